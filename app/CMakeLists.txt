@@ -1,0 +1,17 @@
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+
+add_executable(wmr-tuner
+  main.cpp
+  headless_report.cpp
+  command_line.cpp
+  scenario_catalog.cpp
+)
+target_link_libraries(wmr-tuner PRIVATE wmr_core Qt5::Core wmr_warnings)
+target_compile_definitions(wmr-tuner PRIVATE
+  WMR_VERSION="${PROJECT_VERSION}"
+  WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}"
+  WMR_INSTALL_SCENARIO_REL="${WMR_INSTALL_SCENARIO_DIR}"
+  QT_NO_EMIT)
+# So that "build/app/wmr-tuner" is where the README and share/run.sh say it is.
+set_target_properties(wmr-tuner PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/app")
+install(TARGETS wmr-tuner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,31 @@
+#pragma once
+// The headless report: simulate each scenario, write DIR/<case>.csv and DIR/report.json
+// (atomically) and print a table of our MSE beside the paper's.
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "io/report_io.hpp"
+#include "io/scenario.hpp"
+
+namespace wmr {
+
+/// Applies the command-line overrides and re-validates; errors are prefixed with the case name.
+void applyOverrides(Scenario& scenario, const RunOverrides& overrides);
+
+/// Simulates one scenario with its own controller and log.
+CaseResult simulateCase(const Scenario& scenario);
+
+/// Writes the CSVs and report.json into out_dir (created if missing) and prints the table to
+/// `table`. Throws std::runtime_error on an I/O failure. Returns the exit code: 0 when every
+/// case is ok, 1 when the report was written but some case diverged.
+int writeHeadlessReport(const std::vector<CaseResult>& results, const std::filesystem::path& out_dir,
+                        const std::string& version, std::ostream& table);
+
+/// The table printed to stdout: case, status, our MSE x/y/θ, the paper's.
+std::string reportTable(const std::vector<CaseResult>& results);
+
+}  // namespace wmr

@@ -1,0 +1,27 @@
+# wmr_core: the robot, references, controllers, simulator, metrics and file formats.
+# Plain C++20 + Eigen + nlohmann_json: no Qt, enforced by linking none.
+add_library(wmr_core STATIC
+  control/backstepping_law.cpp
+  control/computed_torque.cpp
+  control/controller.cpp
+  control/gains.cpp
+  control/kinematic.cpp
+  control/paper_pid.cpp
+  control/velocity_pid.cpp
+  io/json_reader.cpp
+  io/report_io.cpp
+  io/scenario.cpp
+  io/scenario_io.cpp
+  io/value_check.cpp
+  metrics/tracking_metrics.cpp
+  model/robot_dynamics.cpp
+  model/robot_params.cpp
+  sim/simulation_settings.cpp
+  sim/simulator.cpp
+  trajectory/circle.cpp
+  trajectory/lemniscate.cpp
+  trajectory/line.cpp
+)
+target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wmr_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE wmr_warnings)
+target_compile_features(wmr_core PUBLIC cxx_std_20)

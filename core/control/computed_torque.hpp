@@ -1,0 +1,17 @@
+#pragma once
+// Baseline: computed-torque backstepping, u2 = u1 of eq. (23), τ = B̄⁻¹(M̄ u1 + V̄ V).
+// Uses k1 … k4; Kp, Ki, Kd are ignored.
+
+#include "control/controller.hpp"
+
+namespace wmr {
+
+class ComputedTorque final : public Controller {
+ public:
+  using Controller::Controller;
+  std::string name() const override { return "computed-torque"; }
+  ControlCommand compute(const ReferenceSample& ref, const PlantState& state, double sample_period_s,
+                         ControllerMemory& memory) const override;
+};
+
+}  // namespace wmr

@@ -1,0 +1,19 @@
+#pragma once
+// Baseline: kinematic control only. The robot's body velocity is set to V_c of eq. (22) at each
+// sample and held (perfect velocity tracking, no dynamics); uses k1, k2, k3. No torques exist
+// in this idealisation, so τ is recorded as 0.
+
+#include "control/controller.hpp"
+
+namespace wmr {
+
+class Kinematic final : public Controller {
+ public:
+  using Controller::Controller;
+  std::string name() const override { return "kinematic"; }
+  Actuation actuation() const override { return Actuation::Velocity; }
+  ControlCommand compute(const ReferenceSample& ref, const PlantState& state, double sample_period_s,
+                         ControllerMemory& memory) const override;
+};
+
+}  // namespace wmr

@@ -1,0 +1,91 @@
+#include "io/json_reader.hpp"
+
+#include <cmath>
+
+#include "io/value_check.hpp"
+
+namespace wmr {
+
+std::string describeJson(const nlohmann::json& value) {
+  std::string text = value.dump();
+  constexpr std::size_t kMax = 60;
+  if (text.size() > kMax) text = text.substr(0, kMax) + "…";
+  if (value.is_object()) return "an object " + text;
+  if (value.is_array()) return "an array " + text;
+  return text;
+}
+
+JsonObjectReader::JsonObjectReader(const nlohmann::json& value, std::string path)
+    : value_(value), path_(std::move(path)) {
+  if (!value_.is_object()) throwInvalid(path_.empty() ? "(top level)" : path_, "an object", describeJson(value_));
+}
+
+std::string JsonObjectReader::pathOf(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+const nlohmann::json& JsonObjectReader::get(const std::string& key, const char* expected) {
+  known_.insert(key);
+  const auto it = value_.find(key);
+  if (it == value_.end()) {
+    throw std::invalid_argument(pathOf(key) + ": missing (expected " + expected + ")");
+  }
+  return *it;
+}
+
+double JsonObjectReader::number(const std::string& key) {
+  const nlohmann::json& v = get(key, "a number");
+  if (!v.is_number()) throwInvalid(pathOf(key), "a number", describeJson(v));
+  const double d = v.get<double>();
+  requireFinite(pathOf(key), d);
+  return d;
+}
+
+std::optional<double> JsonObjectReader::optionalNumber(const std::string& key) {
+  if (!has(key)) {
+    known_.insert(key);
+    return std::nullopt;
+  }
+  return number(key);
+}
+
+std::string JsonObjectReader::string(const std::string& key) {
+  const nlohmann::json& v = get(key, "a string");
+  if (!v.is_string()) throwInvalid(pathOf(key), "a string", describeJson(v));
+  std::string s = v.get<std::string>();
+  if (s.empty()) throwInvalid(pathOf(key), "a non-empty string", "\"\"");
+  return s;
+}
+
+std::optional<std::string> JsonObjectReader::optionalString(const std::string& key) {
+  if (!has(key)) {
+    known_.insert(key);
+    return std::nullopt;
+  }
+  return string(key);
+}
+
+JsonObjectReader JsonObjectReader::object(const std::string& key) {
+  const nlohmann::json& v = get(key, "an object");
+  return JsonObjectReader(v, pathOf(key));
+}
+
+std::optional<JsonObjectReader> JsonObjectReader::optionalObject(const std::string& key) {
+  if (!has(key)) {
+    known_.insert(key);
+    return std::nullopt;
+  }
+  return object(key);
+}
+
+void JsonObjectReader::finish() const {
+  for (auto it = value_.begin(); it != value_.end(); ++it) {
+    if (known_.count(it.key()) == 0) {
+      std::string expected;
+      for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
+      throw std::invalid_argument(pathOf(it.key()) + ": unknown key (expected one of " + expected + ")");
+    }
+  }
+}
+
+}  // namespace wmr

@@ -1,0 +1,42 @@
+#pragma once
+// Strict reading of a JSON object: every error names the key path and the value, e.g.
+// "trajectory.period_s: expected a number > 0, got -3"; keys the schema does not know are errors,
+// so a typo never passes silently as a default.
+
+#include <optional>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace wmr {
+
+class JsonObjectReader {
+ public:
+  /// Throws if value is not an object. path is "" at the top level.
+  JsonObjectReader(const nlohmann::json& value, std::string path);
+
+  double number(const std::string& key);                 ///< required, finite
+  std::optional<double> optionalNumber(const std::string& key);
+  std::string string(const std::string& key);            ///< required, non-empty
+  std::optional<std::string> optionalString(const std::string& key);
+  JsonObjectReader object(const std::string& key);       ///< required
+  std::optional<JsonObjectReader> optionalObject(const std::string& key);
+  bool has(const std::string& key) const { return value_.contains(key); }
+
+  std::string pathOf(const std::string& key) const;
+  /// Throws on the first key that was never read.
+  void finish() const;
+
+ private:
+  const nlohmann::json& get(const std::string& key, const char* expected);
+
+  const nlohmann::json& value_;
+  std::string path_;
+  std::set<std::string> known_;
+};
+
+/// A JSON value as it appears in messages (strings quoted, long values cut).
+std::string describeJson(const nlohmann::json& value);
+
+}  // namespace wmr

@@ -1,0 +1,110 @@
+#include "io/report_io.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "io/value_check.hpp"
+
+namespace wmr {
+
+std::string statusName(RunStatus status) { return status == RunStatus::Ok ? "ok" : "diverged"; }
+
+std::string runCsv(const RunLog& log) {
+  std::string out;
+  out.reserve(32 + log.samples.size() * kSampleColumns.size() * 20);
+  for (std::size_t i = 0; i < kSampleColumns.size(); ++i) {
+    if (i) out += ',';
+    out += kSampleColumns[i];
+  }
+  out += '\n';
+  for (const Sample& s : log.samples) {
+    const auto values = sampleValues(s);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i) out += ',';
+      out += formatNumber(values[i]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+namespace {
+
+nlohmann::json channels(double x, double y, double theta) { return {{"x", x}, {"y", y}, {"theta", theta}}; }
+
+}  // namespace
+
+nlohmann::json caseReportJson(const CaseResult& r) {
+  const Scenario& sc = r.scenario;
+  const SimulationSettings& sim = sc.simulation;
+  const bool ok = r.summary.status == RunStatus::Ok;
+  const TrackingMetrics& m = r.summary.metrics;
+
+  nlohmann::json gains;
+  for (std::size_t i = 0; i < Gains::kCount; ++i) gains[std::string(Gains::kNames[i])] = sc.gains[i];
+
+  nlohmann::json j;
+  j["name"] = sc.name;
+  j["trajectory"] = trajectoryType(sc.trajectory);
+  j["controller"] = sc.controller;
+  j["gains"] = gains;
+  j["duration_s"] = sim.duration_s;
+  j["sample_period_s"] = sim.sample_period_s;
+  j["integrator"] = integratorName(sim.integrator);
+  j["step_s"] = sim.integrator == Integrator::Rk4 ? sim.effectiveStep() : sim.step_s;
+  if (sim.integrator == Integrator::Rk45) {
+    j["rel_tol"] = sim.tolerance.rel;
+    j["abs_tol"] = sim.tolerance.abs;
+  }
+  j["samples"] = r.summary.samples;
+  j["status"] = statusName(r.summary.status);
+  j["diverged_at_s"] = r.summary.diverged_at_s ? nlohmann::json(*r.summary.diverged_at_s) : nlohmann::json();
+  if (ok) {
+    j["mse"] = channels(m.mse_x, m.mse_y, m.mse_theta);
+    j["max_abs_error"] = channels(m.max_error_x, m.max_error_y, m.max_error_theta);
+    j["itae"] = m.itae;
+    j["iae"] = m.iae;
+    j["ise"] = m.ise;
+    j["control_effort"] = m.control_effort;
+  } else {
+    for (const char* key : {"mse", "max_abs_error", "itae", "iae", "ise", "control_effort"}) j[key] = nullptr;
+  }
+  j["paper_mse"] = sc.paper_mse ? channels(sc.paper_mse->x, sc.paper_mse->y, sc.paper_mse->theta) : nlohmann::json();
+  return j;
+}
+
+nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const CaseResult& r : results) cases.push_back(caseReportJson(r));
+  return {{"program", "wmr-tuner"}, {"version", version}, {"cases", cases}};
+}
+
+void writeFileAtomic(const std::filesystem::path& file, const std::string& content) {
+  const std::string name = file.string();
+  // A name unique to this process in the target folder, so rename() stays on one file system.
+  std::filesystem::path temp = file;
+  temp += ".tmp-" + std::to_string(::getpid());
+  std::FILE* f = std::fopen(temp.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error(name + ": cannot write (" + std::strerror(errno) + ")");
+  const std::size_t written = std::fwrite(content.data(), 1, content.size(), f);
+  const int write_errno = errno;
+  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const bool closed = std::fclose(f) == 0;
+  if (written != content.size() || !flushed || !closed) {
+    std::remove(temp.c_str());
+    throw std::runtime_error(name + ": cannot write (" + std::strerror(write_errno ? write_errno : EIO) + ")");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, file, ec);
+  if (ec) {
+    std::remove(temp.c_str());
+    throw std::runtime_error(name + ": cannot write (" + ec.message() + ")");
+  }
+}
+
+}  // namespace wmr

@@ -1,0 +1,41 @@
+#pragma once
+// Results to files: the run's time series as CSV, the report as JSON, and atomic writing
+// (temporary file in the same folder, then rename), so that no reader ever sees half a file.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/scenario.hpp"
+#include "sim/run_log.hpp"
+#include "sim/simulator.hpp"
+
+namespace wmr {
+
+/// One simulated case: the settings that produced it and what came out.
+struct CaseResult {
+  Scenario scenario;
+  RunSummary summary;
+  RunLog log;
+};
+
+std::string statusName(RunStatus status);  ///< "ok", "diverged"
+
+/// CSV with the header t,x,y,theta,…,lyapunov and one row per logged sample, every number in
+/// the shortest text that reads back to the same double.
+std::string runCsv(const RunLog& log);
+
+/// The report object of one case. A diverged case has status "diverged", its time in
+/// diverged_at_s, and null in place of every score: a diverged run is never a number.
+nlohmann::json caseReportJson(const CaseResult& result);
+
+/// The whole report: { program, version, cases: [ … ] }.
+nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version);
+
+/// Writes content to file atomically. Throws std::runtime_error "FILE: cannot write (reason)"
+/// and leaves no temporary file behind on failure.
+void writeFileAtomic(const std::filesystem::path& file, const std::string& content);
+
+}  // namespace wmr

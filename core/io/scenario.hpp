@@ -1,0 +1,51 @@
+#pragma once
+// A scenario: everything needed to reproduce one run (robot, reference, initial state, timing,
+// controller and gains), plus the MSE the paper reports for it, when known.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "control/gains.hpp"
+#include "model/robot_dynamics.hpp"
+#include "model/robot_params.hpp"
+#include "sim/simulation_settings.hpp"
+#include "trajectory/circle.hpp"
+#include "trajectory/lemniscate.hpp"
+#include "trajectory/line.hpp"
+
+namespace wmr {
+
+using TrajectorySpec = std::variant<CircleParams, LemniscateParams, LineParams>;
+std::string trajectoryType(const TrajectorySpec& spec);  ///< "circle", "infinity", "line"
+std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& spec);
+
+/// Initial robot state; the paper's cases start at rest (MODEL.md §7).
+struct InitialState {
+  double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
+  double v_mps = 0.0, omega_radps = 0.0;
+  PlantState toPlantState() const;
+};
+
+/// Values per channel x, y, θ (e.g. the paper's MSE).
+struct ChannelValues {
+  double x = 0.0, y = 0.0, theta = 0.0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  RobotParams robot;
+  TrajectorySpec trajectory = CircleParams{};
+  InitialState initial;
+  SimulationSettings simulation;
+  std::string controller = "paper-pid";
+  Gains gains;
+  std::optional<ChannelValues> paper_mse;
+
+  /// Checks every part (throws std::invalid_argument naming the field).
+  void validate() const;
+};
+
+}  // namespace wmr

@@ -1,0 +1,182 @@
+#include "io/scenario_io.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/json_reader.hpp"
+#include "io/value_check.hpp"
+
+namespace wmr {
+
+namespace {
+
+TrajectorySpec readTrajectory(JsonObjectReader r) {
+  const std::string type = r.string("type");
+  TrajectorySpec spec;
+  if (type == "circle") {
+    CircleParams p;
+    p.center_x_m = r.number("center_x_m");
+    p.center_y_m = r.number("center_y_m");
+    p.radius_m = r.number("radius_m");
+    p.period_s = r.number("period_s");
+    spec = p;
+  } else if (type == "infinity") {
+    LemniscateParams p;
+    p.center_x_m = r.number("center_x_m");
+    p.center_y_m = r.number("center_y_m");
+    p.size_x_m = r.number("size_x_m");
+    p.size_y_m = r.number("size_y_m");
+    p.period_s = r.number("period_s");
+    spec = p;
+  } else if (type == "line") {
+    LineParams p;
+    p.start_x_m = r.number("start_x_m");
+    p.start_y_m = r.number("start_y_m");
+    p.heading_rad = r.number("heading_rad");
+    p.speed_mps = r.number("speed_mps");
+    spec = p;
+  } else {
+    throwInvalid(r.pathOf("type"), "circle, infinity or line", "\"" + type + "\"");
+  }
+  r.finish();
+  return spec;
+}
+
+nlohmann::json trajectoryJson(const TrajectorySpec& spec) {
+  struct Writer {
+    nlohmann::json operator()(const CircleParams& p) const {
+      return {{"type", "circle"}, {"center_x_m", p.center_x_m}, {"center_y_m", p.center_y_m},
+              {"radius_m", p.radius_m}, {"period_s", p.period_s}};
+    }
+    nlohmann::json operator()(const LemniscateParams& p) const {
+      return {{"type", "infinity"}, {"center_x_m", p.center_x_m}, {"center_y_m", p.center_y_m},
+              {"size_x_m", p.size_x_m}, {"size_y_m", p.size_y_m}, {"period_s", p.period_s}};
+    }
+    nlohmann::json operator()(const LineParams& p) const {
+      return {{"type", "line"}, {"start_x_m", p.start_x_m}, {"start_y_m", p.start_y_m},
+              {"heading_rad", p.heading_rad}, {"speed_mps", p.speed_mps}};
+    }
+  };
+  return std::visit(Writer{}, spec);
+}
+
+}  // namespace
+
+Scenario scenarioFromJson(const nlohmann::json& json) {
+  JsonObjectReader top(json, "");
+  Scenario s;
+  s.name = top.string("name");
+  s.description = top.optionalString("description").value_or("");
+
+  {
+    JsonObjectReader r = top.object("robot");
+    s.robot.mass_kg = r.number("mass_kg");
+    s.robot.inertia_c_kgm2 = r.number("inertia_c_kgm2");
+    s.robot.half_track_m = r.number("half_track_m");
+    s.robot.wheel_radius_m = r.number("wheel_radius_m");
+    s.robot.com_offset_m = r.number("com_offset_m");
+    r.finish();
+  }
+  s.trajectory = readTrajectory(top.object("trajectory"));
+  {
+    JsonObjectReader r = top.object("initial");
+    s.initial.x_m = r.number("x_m");
+    s.initial.y_m = r.number("y_m");
+    s.initial.theta_rad = r.number("theta_rad");
+    s.initial.v_mps = r.number("v_mps");
+    s.initial.omega_radps = r.number("omega_radps");
+    r.finish();
+  }
+  {
+    JsonObjectReader r = top.object("simulation");
+    SimulationSettings& sim = s.simulation;
+    sim.duration_s = r.number("duration_s");
+    sim.sample_period_s = r.number("sample_period_s");
+    sim.integrator = parseIntegrator(r.string("integrator"), r.pathOf("integrator"));
+    sim.step_s = r.optionalNumber("step_s").value_or(kDefaultStep);
+    sim.tolerance.rel = r.optionalNumber("rel_tol").value_or(sim.tolerance.rel);
+    sim.tolerance.abs = r.optionalNumber("abs_tol").value_or(sim.tolerance.abs);
+    if (auto d = r.optionalObject("divergence")) {
+      DivergenceLimits& lim = sim.limits;
+      lim.max_position_error_m = d->optionalNumber("max_position_error_m").value_or(lim.max_position_error_m);
+      lim.max_speed_mps = d->optionalNumber("max_speed_mps").value_or(lim.max_speed_mps);
+      lim.max_yaw_rate_radps = d->optionalNumber("max_yaw_rate_radps").value_or(lim.max_yaw_rate_radps);
+      d->finish();
+    }
+    r.finish();
+  }
+  {
+    JsonObjectReader r = top.object("controller");
+    s.controller = r.string("name");
+    JsonObjectReader g = r.object("gains");
+    for (std::size_t i = 0; i < Gains::kCount; ++i) s.gains[i] = g.number(std::string(Gains::kNames[i]));
+    g.finish();
+    r.finish();
+  }
+  if (auto r = top.optionalObject("paper_mse")) {
+    ChannelValues v;
+    v.x = r->number("x");
+    v.y = r->number("y");
+    v.theta = r->number("theta");
+    r->finish();
+    s.paper_mse = v;
+  }
+  top.finish();
+  s.validate();
+  return s;
+}
+
+nlohmann::json scenarioToJson(const Scenario& s) {
+  nlohmann::json j;
+  j["name"] = s.name;
+  if (!s.description.empty()) j["description"] = s.description;
+  j["robot"] = {{"mass_kg", s.robot.mass_kg},
+                {"inertia_c_kgm2", s.robot.inertia_c_kgm2},
+                {"half_track_m", s.robot.half_track_m},
+                {"wheel_radius_m", s.robot.wheel_radius_m},
+                {"com_offset_m", s.robot.com_offset_m}};
+  j["trajectory"] = trajectoryJson(s.trajectory);
+  j["initial"] = {{"x_m", s.initial.x_m},
+                  {"y_m", s.initial.y_m},
+                  {"theta_rad", s.initial.theta_rad},
+                  {"v_mps", s.initial.v_mps},
+                  {"omega_radps", s.initial.omega_radps}};
+  const SimulationSettings& sim = s.simulation;
+  j["simulation"] = {{"duration_s", sim.duration_s},
+                     {"sample_period_s", sim.sample_period_s},
+                     {"integrator", integratorName(sim.integrator)},
+                     {"step_s", sim.step_s},
+                     {"rel_tol", sim.tolerance.rel},
+                     {"abs_tol", sim.tolerance.abs},
+                     {"divergence",
+                      {{"max_position_error_m", sim.limits.max_position_error_m},
+                       {"max_speed_mps", sim.limits.max_speed_mps},
+                       {"max_yaw_rate_radps", sim.limits.max_yaw_rate_radps}}}};
+  nlohmann::json gains;
+  for (std::size_t i = 0; i < Gains::kCount; ++i) gains[std::string(Gains::kNames[i])] = s.gains[i];
+  j["controller"] = {{"name", s.controller}, {"gains", gains}};
+  if (s.paper_mse) j["paper_mse"] = {{"x", s.paper_mse->x}, {"y", s.paper_mse->y}, {"theta", s.paper_mse->theta}};
+  return j;
+}
+
+Scenario loadScenarioFile(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(name + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument(name + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  try {
+    return scenarioFromJson(json);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + ": " + e.what());
+  }
+}
+
+}  // namespace wmr

@@ -1,0 +1,36 @@
+#pragma once
+// Scenario files (JSON). Schema, all lengths in metres, angles in radians, times in seconds:
+//
+// {
+//   "name": "circle-1", "description": "…",                                  (description optional)
+//   "robot": { "mass_kg", "inertia_c_kgm2", "half_track_m", "wheel_radius_m", "com_offset_m" },
+//   "trajectory": { "type": "circle",   "center_x_m", "center_y_m", "radius_m", "period_s" }
+//               | { "type": "infinity", "center_x_m", "center_y_m", "size_x_m", "size_y_m", "period_s" }
+//               | { "type": "line",     "start_x_m", "start_y_m", "heading_rad", "speed_mps" },
+//   "initial": { "x_m", "y_m", "theta_rad", "v_mps", "omega_radps" },
+//   "simulation": { "duration_s", "sample_period_s", "integrator": "rk4"|"rk45",
+//                   "step_s"?, "rel_tol"?, "abs_tol"?,
+//                   "divergence"?: { "max_position_error_m"?, "max_speed_mps"?, "max_yaw_rate_radps"? } },
+//   "controller": { "name": "paper-pid", "gains": { "Kp", "Ki", "Kd", "k1", "k2", "k3", "k4" } },
+//   "paper_mse"?: { "x", "y", "theta" }
+// }
+// Keys marked ? are optional (documented defaults); every other key is required, and unknown keys
+// are errors.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/scenario.hpp"
+
+namespace wmr {
+
+/// Throws std::invalid_argument "key.path: …" on any schema or range error.
+Scenario scenarioFromJson(const nlohmann::json& json);
+nlohmann::json scenarioToJson(const Scenario& scenario);
+
+/// Reads and checks a file; errors are prefixed with the file name: "FILE: key.path: …".
+Scenario loadScenarioFile(const std::filesystem::path& file);
+
+}  // namespace wmr

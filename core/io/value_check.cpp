@@ -1,0 +1,39 @@
+#include "io/value_check.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace wmr {
+
+std::string formatNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+void throwInvalid(std::string_view field, std::string_view expected, std::string_view got) {
+  std::string message(field);
+  message += ": expected ";
+  message += expected;
+  message += ", got ";
+  message += got;
+  throw std::invalid_argument(message);
+}
+
+void requireFinite(std::string_view field, double value) {
+  if (!std::isfinite(value)) throwInvalid(field, "a finite number", formatNumber(value));
+}
+
+void requirePositive(std::string_view field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) throwInvalid(field, "a number > 0", formatNumber(value));
+}
+
+void requireNonNegative(std::string_view field, double value) {
+  if (!std::isfinite(value) || value < 0.0) throwInvalid(field, "a number >= 0", formatNumber(value));
+}
+
+}  // namespace wmr

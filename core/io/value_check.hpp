@@ -1,0 +1,21 @@
+#pragma once
+// User-input checks shared by every part of the core: each throws std::invalid_argument with
+// one line naming the field and the offending value, the form every error message takes.
+
+#include <string>
+#include <string_view>
+
+namespace wmr {
+
+/// Formats a double the way every message and report does: shortest text that reads back
+/// to the same value ("0.1", "-3", "nan", "inf").
+std::string formatNumber(double value);
+
+/// "FIELD: expected WHAT, got VALUE" as std::invalid_argument.
+[[noreturn]] void throwInvalid(std::string_view field, std::string_view expected, std::string_view got);
+
+void requireFinite(std::string_view field, double value);
+void requirePositive(std::string_view field, double value);     ///< finite and > 0
+void requireNonNegative(std::string_view field, double value);  ///< finite and >= 0
+
+}  // namespace wmr

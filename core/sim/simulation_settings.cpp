@@ -1,0 +1,55 @@
+#include "sim/simulation_settings.hpp"
+
+#include <cmath>
+
+#include "io/value_check.hpp"
+
+namespace wmr {
+
+namespace {
+constexpr double kMaxSamples = 1e7;  // 10 million samples × 136 B is a 1.4 GB log: refuse more
+}
+
+std::string integratorName(Integrator integrator) {
+  return integrator == Integrator::Rk4 ? "rk4" : "rk45";
+}
+
+Integrator parseIntegrator(const std::string& name, const std::string& field) {
+  if (name == "rk4") return Integrator::Rk4;
+  if (name == "rk45") return Integrator::Rk45;
+  throwInvalid(field, "rk4 or rk45", "'" + name + "'");
+}
+
+void SimulationSettings::validate() const {
+  requirePositive("simulation.duration_s", duration_s);
+  requirePositive("simulation.sample_period_s", sample_period_s);
+  if (sample_period_s > duration_s)
+    throwInvalid("simulation.sample_period_s", "a number <= duration_s (" + formatNumber(duration_s) + ")",
+                 formatNumber(sample_period_s));
+  if (duration_s / sample_period_s > kMaxSamples)
+    throwInvalid("simulation.duration_s", "at most 1e7 samples of sample_period_s",
+                 formatNumber(duration_s));
+  requirePositive("simulation.step_s", step_s);
+  if (step_s > sample_period_s)
+    throwInvalid("simulation.step_s", "a number <= sample_period_s (" + formatNumber(sample_period_s) + ")",
+                 formatNumber(step_s));
+  if (sample_period_s / step_s > 1e6)
+    throwInvalid("simulation.step_s", "at most 1e6 steps per sample period", formatNumber(step_s));
+  requirePositive("simulation.rel_tol", tolerance.rel);
+  requirePositive("simulation.abs_tol", tolerance.abs);
+  requirePositive("simulation.divergence.max_position_error_m", limits.max_position_error_m);
+  requirePositive("simulation.divergence.max_speed_mps", limits.max_speed_mps);
+  requirePositive("simulation.divergence.max_yaw_rate_radps", limits.max_yaw_rate_radps);
+}
+
+std::size_t SimulationSettings::sampleCount() const {
+  return static_cast<std::size_t>(std::llround(duration_s / sample_period_s));
+}
+
+std::size_t SimulationSettings::substeps() const {
+  // The 1e-9 slack makes T0 = 0.1, h = 0.01 give n = 10 despite 0.1/0.01 = 10.000000000000002.
+  const double ratio = sample_period_s / step_s;
+  return static_cast<std::size_t>(std::max(1.0, std::ceil(ratio - 1e-9)));
+}
+
+}  // namespace wmr

@@ -1,0 +1,46 @@
+#pragma once
+// The sampled-data loop of MODEL.md §7: at t_k = k T0 the controller reads the true state and
+// computes τ_k (or V_c for the kinematic baseline), which is held over [t_k, t_k+1) while the
+// plant is integrated; samples k = 0 … N are logged and scored.
+
+#include <cstddef>
+#include <optional>
+
+#include "control/controller.hpp"
+#include "metrics/tracking_metrics.hpp"
+#include "sim/run_log.hpp"
+#include "sim/simulation_settings.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace wmr {
+
+enum class RunStatus { Ok, Diverged };
+
+struct RunSummary {
+  RunStatus status = RunStatus::Ok;
+  std::optional<double> diverged_at_s;  ///< t_k of the sample that failed the checks [s]
+  std::size_t samples = 0;              ///< samples scored (and logged)
+  TrackingMetrics metrics;              ///< meaningful only when status == Ok
+  std::size_t rhs_evaluations = 0;      ///< plant right-hand-side calls, for benchmarks
+};
+
+/// Immutable once built: run() is const and may be called from several threads at once, each
+/// run owning its controller memory and log.
+class Simulator {
+ public:
+  /// The trajectory and controller must outlive the simulator. Validates the settings.
+  Simulator(const Trajectory& trajectory, const Controller& controller, const SimulationSettings& settings);
+
+  /// Simulates from the initial state. If log is given it is cleared, reserved for all N + 1
+  /// samples up front (no allocation while stepping) and filled.
+  RunSummary run(const PlantState& initial, RunLog* log = nullptr) const;
+
+  const SimulationSettings& settings() const { return settings_; }
+
+ private:
+  const Trajectory& trajectory_;
+  const Controller& controller_;
+  SimulationSettings settings_;
+};
+
+}  // namespace wmr
