@@ -14,8 +14,8 @@ std::string integratorName(Integrator integrator);  ///< "rk4", "rk45"
 Integrator parseIntegrator(const std::string& name, const std::string& field);
 
 /// The default RK4 step [s]. Chosen by measurement (tests/core/sim/default_step_test.cpp): the
-/// coarsest step dividing T0 = 0.1 s whose MSE x, y, θ agree with a 0.1 ms run to 1e-6
-/// relative on all six paper cases with the default gains.
+/// coarsest step of the 1-2-5 series dividing T0 = 0.1 s whose MSE x, y, θ agree with a 0.1 ms
+/// run to 1e-6 relative on all six paper cases with the default gains (6.7e-7; 20 ms gives 9.2e-6).
 inline constexpr double kDefaultStep = 0.01;
 
 /// A run is diverged when any of these is exceeded (or the state is not finite).

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Shared by run.sh and test.sh: installs the Debian packages the build needs (only the missing
+# ones, so a second run installs nothing) and configures + builds the project in build/.
+# Usage (sourced): wmr_install_packages PKG...; wmr_build DIR TARGET [CMAKE_ARGS...]
+set -euo pipefail
+
+WMR_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# What a Release build of the core and the headless app needs on a bare Debian 12.
+WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev qtbase5-dev)
+# What the tests and benchmarks need on top.
+WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev)
+
+wmr_missing_packages() {
+  local pkg
+  for pkg in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      echo "$pkg"
+    fi
+  done
+}
+
+wmr_install_packages() {
+  local missing
+  missing=$(wmr_missing_packages "$@")
+  [ -z "$missing" ] && return 0
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then sudo=(sudo); else
+      echo "setup: these packages are missing and I am not root (and there is no sudo): $missing" >&2
+      return 1
+    fi
+  fi
+  echo "setup: installing $(echo $missing)" >&2
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q >&2
+  # shellcheck disable=SC2086
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing >&2
+}
+
+wmr_jobs() { nproc 2>/dev/null || echo 2; }
+
+# wmr_build BUILD_DIR TARGET [extra cmake args]: configure once (or when args change), build.
+wmr_build() {
+  local dir="$1" target="$2"
+  shift 2
+  local stamp="$dir/.wmr-configure-args" args="$*"
+  if [ ! -f "$dir/CMakeCache.txt" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$args" ]; then
+    cmake -S "$WMR_ROOT" -B "$dir" "$@" >&2
+    echo "$args" > "$stamp"
+  fi
+  cmake --build "$dir" --target "$target" -j "$(wmr_jobs)" >&2
+}

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, builds with tests in build/ (Release) and runs
+# ctest; then builds the core tests with AddressSanitizer + UBSan in build-asan/ and runs them.
+# Exit code non-zero on any failure.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+
+wmr_install_packages "${WMR_BUILD_PACKAGES[@]}" "${WMR_TEST_PACKAGES[@]}"
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+chmod 700 "$XDG_RUNTIME_DIR"
+
+echo "== Release build with tests (build/)" >&2
+wmr_build "$WMR_ROOT/build" all -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_TESTS=ON
+ctest --test-dir "$WMR_ROOT/build" --output-on-failure -j "$(wmr_jobs)"
+
+echo "== AddressSanitizer + UBSan build of the core tests (build-asan/)" >&2
+wmr_build "$WMR_ROOT/build-asan" wmr_core_tests -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWMR_BUILD_TESTS=ON \
+  -DWMR_BUILD_APP=OFF -DWMR_SANITIZE=ON
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$WMR_ROOT/build-asan" --output-on-failure -j "$(wmr_jobs)" -L core

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(wmr_core_tests
+  core/control/backstepping_law_test.cpp
+  core/control/controller_test.cpp
+  core/control/gains_test.cpp
+  core/io/report_io_test.cpp
+  core/io/scenario_io_test.cpp
+  core/metrics/tracking_metrics_test.cpp
+  core/model/robot_dynamics_test.cpp
+  core/sim/default_step_test.cpp
+  core/sim/integrators_test.cpp
+  core/sim/simulator_test.cpp
+  core/trajectory/trajectory_test.cpp
+  support/paper_cases.cpp
+)
+target_include_directories(wmr_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wmr_core_tests PRIVATE wmr_core GTest::gtest_main wmr_warnings)
+target_compile_definitions(wmr_core_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+gtest_discover_tests(wmr_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+
+if(WMR_BUILD_APP)
+  add_executable(wmr_app_tests app/cli_test.cpp)
+  target_link_libraries(wmr_app_tests PRIVATE wmr_core GTest::gtest_main wmr_warnings)
+  target_compile_definitions(wmr_app_tests PRIVATE
+    WMR_TUNER_BINARY="$<TARGET_FILE:wmr-tuner>"
+    WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+  add_dependencies(wmr_app_tests wmr-tuner)
+  gtest_discover_tests(wmr_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND AND NOT WMR_SANITIZE)
+  add_subdirectory(benchmarks)
+endif()

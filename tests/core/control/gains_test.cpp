@@ -1,0 +1,42 @@
+#include "control/gains.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace wmr {
+namespace {
+
+TEST(GainsTest, IndexingFollowsThePapersOrder) {
+  Gains g{1, 2, 3, 4, 5, 6, 7};
+  for (std::size_t i = 0; i < Gains::kCount; ++i) EXPECT_DOUBLE_EQ(g[i], static_cast<double>(i + 1));
+  EXPECT_EQ(Gains::indexOf("k3"), 5u);
+  EXPECT_EQ(Gains::indexOf("Kd"), 2u);
+  EXPECT_FALSE(Gains::indexOf("kp").has_value());
+}
+
+TEST(GainsTest, ValidationNamesTheGainAndValue) {
+  Gains g;
+  g.k2 = 0.0;
+  try {
+    g.validate("controller.gains");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "controller.gains.k2: expected a number > 0, got 0");
+  }
+  g = Gains{};
+  g.Kd = std::nan("");
+  try {
+    g.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "gains.Kd: expected a number >= 0, got nan");
+  }
+  g = Gains{};
+  g.Ki = 0.0;  // zero PID gains are fine
+  EXPECT_NO_THROW(g.validate());
+}
+
+}  // namespace
+}  // namespace wmr

@@ -1,0 +1,92 @@
+#include "io/report_io.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "support/paper_cases.hpp"
+
+namespace wmr {
+namespace {
+
+using testing::loadPaperCase;
+using testing::simulate;
+
+CaseResult runCase(Scenario s) {
+  CaseResult r;
+  r.scenario = s;
+  r.summary = simulate(s, &r.log);
+  return r;
+}
+
+TEST(ReportIoTest, CsvHasTheExactHeaderAndOneRowPerSample) {
+  const CaseResult r = runCase(loadPaperCase("circle-1"));
+  const std::string csv = runCsv(r.log);
+  std::istringstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,x,y,theta,x_r,y_r,theta_r,e1,e2,e3,v,omega,v_c,omega_c,tau_r,tau_l,lyapunov");
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 16);
+  }
+  EXPECT_EQ(rows, r.log.samples.size());
+  // Numbers read back to the same doubles.
+  std::istringstream again(csv);
+  std::getline(again, line);
+  std::getline(again, line);
+  EXPECT_EQ(line.substr(0, line.find(',', 2)), "0,2.5");
+}
+
+TEST(ReportIoTest, OkCaseReportsItsScoresAndSettings) {
+  const CaseResult r = runCase(loadPaperCase("line-2"));
+  const nlohmann::json j = caseReportJson(r);
+  EXPECT_EQ(j["name"], "line-2");
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_TRUE(j["diverged_at_s"].is_null());
+  EXPECT_EQ(j["mse"]["x"].get<double>(), r.summary.metrics.mse_x);
+  EXPECT_EQ(j["itae"].get<double>(), r.summary.metrics.itae);
+  EXPECT_EQ(j["gains"]["k1"].get<double>(), r.scenario.gains.k1);
+  EXPECT_EQ(j["integrator"], "rk4");
+  EXPECT_DOUBLE_EQ(j["step_s"].get<double>(), 0.01);
+  EXPECT_EQ(j["paper_mse"]["theta"].get<double>(), 4.06777214466495e-2);
+}
+
+TEST(ReportIoTest, DivergedCaseHasNullScoresAndNoNaNAnywhere) {
+  Scenario s = loadPaperCase("line-1");
+  s.gains.k1 = 5.0;
+  const CaseResult r = runCase(s);
+  ASSERT_EQ(r.summary.status, RunStatus::Diverged);
+  const nlohmann::json j = reportJson({r}, "test");
+  const nlohmann::json& c = j["cases"][0];
+  EXPECT_EQ(c["status"], "diverged");
+  EXPECT_GT(c["diverged_at_s"].get<double>(), 0.0);
+  EXPECT_TRUE(c["mse"].is_null());
+  EXPECT_TRUE(c["itae"].is_null());
+  const std::string text = j.dump() + runCsv(r.log);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+  EXPECT_EQ(text.find("inf"), std::string::npos);
+}
+
+TEST(ReportIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / "wmr_report_io_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "a.txt";
+  writeFileAtomic(file, "first");
+  writeFileAtomic(file, "second");
+  std::ifstream in(file);
+  std::string content;
+  std::getline(in, content);
+  EXPECT_EQ(content, "second");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
+  EXPECT_THROW(writeFileAtomic(dir / "missing" / "b.txt", "x"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace wmr

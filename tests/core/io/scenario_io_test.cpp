@@ -1,0 +1,163 @@
+#include "io/scenario_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "support/paper_cases.hpp"
+
+namespace wmr {
+namespace {
+
+using nlohmann::json;
+using testing::kPaperCaseNames;
+using testing::loadPaperCase;
+
+json validScenario() { return scenarioToJson(loadPaperCase("circle-1")); }
+
+std::string errorOf(const json& j) {
+  try {
+    scenarioFromJson(j);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(ScenarioIoTest, ShippedCasesHoldThePapersSetUp) {
+  const Scenario c1 = loadPaperCase("circle-1");
+  EXPECT_EQ(c1.name, "circle-1");
+  EXPECT_EQ(trajectoryType(c1.trajectory), "circle");
+  EXPECT_DOUBLE_EQ(c1.initial.x_m, 2.5);
+  EXPECT_DOUBLE_EQ(c1.initial.theta_rad, std::numbers::pi);
+  EXPECT_DOUBLE_EQ(c1.simulation.duration_s, 20 * std::numbers::pi);
+  ASSERT_TRUE(c1.paper_mse.has_value());
+  EXPECT_DOUBLE_EQ(c1.paper_mse->x, 1.94786921055269e-3);
+
+  const Scenario i2 = loadPaperCase("infinity-2");
+  EXPECT_DOUBLE_EQ(i2.initial.theta_rad, std::numbers::pi / 6);  // MODEL.md Choice: Table 3's π/6
+  const Scenario l2 = loadPaperCase("line-2");
+  EXPECT_EQ(trajectoryType(l2.trajectory), "line");
+  EXPECT_DOUBLE_EQ(l2.simulation.duration_s, 60.0);
+  EXPECT_DOUBLE_EQ(l2.paper_mse->y, 2.43976564719479e-2);
+  for (const std::string& name : kPaperCaseNames) {
+    const Scenario s = loadPaperCase(name);
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.simulation.sample_period_s, 0.1);
+    EXPECT_EQ(s.initial.v_mps, 0.0);
+    EXPECT_TRUE(s.paper_mse.has_value());
+  }
+}
+
+TEST(ScenarioIoTest, JsonRoundTripKeepsEveryValue) {
+  const Scenario a = loadPaperCase("infinity-1");
+  const Scenario b = scenarioFromJson(scenarioToJson(a));
+  EXPECT_EQ(scenarioToJson(a), scenarioToJson(b));
+  EXPECT_EQ(b.gains, a.gains);
+}
+
+TEST(ScenarioIoTest, OutOfRangeValueNamesTheKeyPath) {
+  json j = validScenario();
+  j["trajectory"]["period_s"] = -3;
+  EXPECT_EQ(errorOf(j), "trajectory.period_s: expected a number > 0, got -3");
+  j = validScenario();
+  j["robot"]["mass_kg"] = -0.5;
+  EXPECT_EQ(errorOf(j), "robot.mass_kg: expected a number > 0, got -0.5");
+  j = validScenario();
+  j["controller"]["gains"]["k3"] = 0;
+  EXPECT_EQ(errorOf(j), "controller.gains.k3: expected a number > 0, got 0");
+  j = validScenario();
+  j["simulation"]["sample_period_s"] = 0;
+  EXPECT_EQ(errorOf(j), "simulation.sample_period_s: expected a number > 0, got 0");
+}
+
+TEST(ScenarioIoTest, WrongTypeNamesTheKeyAndTheValue) {
+  json j = validScenario();
+  j["initial"]["x_m"] = "2.5";
+  EXPECT_EQ(errorOf(j), "initial.x_m: expected a number, got \"2.5\"");
+  j = validScenario();
+  j["robot"] = 3;
+  EXPECT_EQ(errorOf(j), "robot: expected an object, got 3");
+  j = validScenario();
+  j["controller"]["name"] = 7;
+  EXPECT_EQ(errorOf(j), "controller.name: expected a string, got 7");
+}
+
+TEST(ScenarioIoTest, MissingFieldIsNamed) {
+  json j = validScenario();
+  j["trajectory"].erase("radius_m");
+  EXPECT_EQ(errorOf(j), "trajectory.radius_m: missing (expected a number)");
+  j = validScenario();
+  j.erase("initial");
+  EXPECT_EQ(errorOf(j), "initial: missing (expected an object)");
+  j = validScenario();
+  j["controller"]["gains"].erase("Kd");
+  EXPECT_EQ(errorOf(j), "controller.gains.Kd: missing (expected a number)");
+}
+
+TEST(ScenarioIoTest, UnknownKeyIsAnErrorNotASilentDefault) {
+  json j = validScenario();
+  j["simulation"]["duraton_s"] = 10;
+  EXPECT_EQ(errorOf(j).rfind("simulation.duraton_s: unknown key (expected one of", 0), 0u) << errorOf(j);
+  j = validScenario();
+  j["colour"] = "red";
+  EXPECT_EQ(errorOf(j).rfind("colour: unknown key", 0), 0u);
+}
+
+TEST(ScenarioIoTest, BadEnumerationsAndNamesAreRejected) {
+  json j = validScenario();
+  j["trajectory"] = {{"type", "spiral"}};
+  EXPECT_EQ(errorOf(j), "trajectory.type: expected circle, infinity or line, got \"spiral\"");
+  j = validScenario();
+  j["simulation"]["integrator"] = "euler";
+  EXPECT_EQ(errorOf(j), "simulation.integrator: expected rk4 or rk45, got 'euler'");
+  j = validScenario();
+  j["controller"]["name"] = "lqr";
+  EXPECT_EQ(errorOf(j).rfind("controller.name: expected one of paper-pid", 0), 0u);
+  j = validScenario();
+  j["name"] = "../evil";
+  EXPECT_EQ(errorOf(j).rfind("name: expected letters, digits", 0), 0u);
+}
+
+TEST(ScenarioIoTest, OptionalKeysTakeTheirDocumentedDefaults) {
+  json j = validScenario();
+  j["simulation"].erase("step_s");
+  j["simulation"].erase("divergence");
+  j["simulation"].erase("rel_tol");
+  j.erase("paper_mse");
+  const Scenario s = scenarioFromJson(j);
+  EXPECT_EQ(s.simulation.step_s, kDefaultStep);
+  EXPECT_EQ(s.simulation.limits.max_speed_mps, DivergenceLimits{}.max_speed_mps);
+  EXPECT_FALSE(s.paper_mse.has_value());
+}
+
+TEST(ScenarioIoTest, FileErrorsArePrefixedWithTheFileName) {
+  const auto dir = std::filesystem::temp_directory_path() / "wmr_scenario_io_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "broken.json";
+  std::ofstream(file) << "{ \"name\": \"x\", ";
+  try {
+    loadScenarioFile(file);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": not valid JSON", 0), 0u) << e.what();
+  }
+  json j = validScenario();
+  j["initial"]["v_mps"] = nullptr;
+  std::ofstream(file, std::ios::trunc) << j.dump();
+  try {
+    loadScenarioFile(file);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ": initial.v_mps: expected a number, got null");
+  }
+  EXPECT_THROW(loadScenarioFile(dir / "absent.json"), std::invalid_argument);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace wmr

@@ -1,0 +1,20 @@
+#include "support/paper_cases.hpp"
+
+#include "control/controller.hpp"
+#include "io/scenario_io.hpp"
+
+namespace wmr::testing {
+
+Scenario loadPaperCase(const std::string& name) {
+  return loadScenarioFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/" + name + ".json");
+}
+
+RunSummary simulate(const Scenario& scenario, RunLog* log, const std::string& controller) {
+  const RobotDynamics model(scenario.robot);
+  const auto trajectory = makeTrajectory(scenario.trajectory);
+  const auto ctrl = makeController(controller.empty() ? scenario.controller : controller, scenario.gains, model);
+  const Simulator sim(*trajectory, *ctrl, scenario.simulation);
+  return sim.run(scenario.initial.toPlantState(), log);
+}
+
+}  // namespace wmr::testing

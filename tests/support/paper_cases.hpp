@@ -1,0 +1,22 @@
+#pragma once
+// Test helpers: the shipped scenario files and one-call simulation of a scenario.
+
+#include <string>
+#include <vector>
+
+#include "io/scenario.hpp"
+#include "sim/run_log.hpp"
+#include "sim/simulator.hpp"
+
+namespace wmr::testing {
+
+inline const std::vector<std::string> kPaperCaseNames = {"circle-1",   "circle-2", "infinity-1",
+                                                         "infinity-2", "line-1",   "line-2"};
+
+/// Loads share/scenarios/NAME.json from the source tree.
+Scenario loadPaperCase(const std::string& name);
+
+/// Runs a scenario with its own controller (optionally another one by name) and returns the summary.
+RunSummary simulate(const Scenario& scenario, RunLog* log = nullptr, const std::string& controller = "");
+
+}  // namespace wmr::testing
