@@ -56,6 +56,7 @@ std::string reportTable(const std::vector<CaseResult>& results) {
       {"case", 12},  {"controller", 16}, {"status", 20},  {"MSE x", 12},      {"MSE y", 12},
       {"MSE theta", 12}, {"paper x", 12}, {"paper y", 12}, {"paper theta", 11}};
   for (const auto& [title, width] : columns) out += padded(title, width);
+  while (!out.empty() && out.back() == ' ') out.pop_back();
   out += '\n';
   for (const CaseResult& r : results) {
     const bool ok = r.summary.status == RunStatus::Ok;

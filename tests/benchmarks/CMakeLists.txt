@@ -1,1 +1,7 @@
-# placeholder
+add_executable(wmr_benchmarks sim_benchmark.cpp bare_loop.cpp)
+target_include_directories(wmr_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(wmr_benchmarks PRIVATE wmr_core benchmark::benchmark wmr_warnings)
+target_compile_definitions(wmr_benchmarks PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+# A smoke run in the suite: the benchmark binary works and its bare loop matches the simulator.
+add_test(NAME benchmarks_smoke COMMAND wmr_benchmarks --benchmark_min_time=0.01)
+set_tests_properties(benchmarks_smoke PROPERTIES LABELS benchmark)

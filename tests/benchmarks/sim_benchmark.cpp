@@ -1,0 +1,91 @@
+// Simulator speed against the bare loop (tests/benchmarks/README.md has the figures).
+//   build/tests/benchmarks/wmr_benchmarks --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "bare_loop.hpp"
+#include "control/controller.hpp"
+#include "io/scenario_io.hpp"
+#include "sim/simulator.hpp"
+
+namespace {
+
+using namespace wmr;
+
+Scenario circleOne(double step) {
+  Scenario s = loadScenarioFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/circle-1.json");
+  s.simulation.step_s = step;
+  return s;
+}
+
+void setCounters(benchmark::State& state, std::size_t rk4_steps) {
+  state.counters["rk4_steps"] = static_cast<double>(rk4_steps);
+  state.counters["s_per_rk4_step"] = benchmark::Counter(static_cast<double>(rk4_steps),
+                                                        benchmark::Counter::kIsIterationInvariantRate |
+                                                            benchmark::Counter::kInvert);
+}
+
+void BM_SimulatorCircleOne(benchmark::State& state) {
+  const double step = static_cast<double>(state.range(0)) * 1e-3;
+  const Scenario s = circleOne(step);
+  const RobotDynamics model(s.robot);
+  const auto trajectory = makeTrajectory(s.trajectory);
+  const auto controller = makeController(s.controller, s.gains, model);
+  const Simulator sim(*trajectory, *controller, s.simulation);
+  RunLog log;  // reused: the real cost of logging is the per-sample writes, reserved up front
+  for (auto _ : state) {
+    const RunSummary r = sim.run(s.initial.toPlantState(), &log);
+    benchmark::DoNotOptimize(r.metrics.mse_x);
+  }
+  setCounters(state, s.simulation.sampleCount() * s.simulation.substeps());
+}
+BENCHMARK(BM_SimulatorCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(benchmark::kMillisecond);
+
+void BM_BareLoopCircleOne(benchmark::State& state) {
+  const std::size_t substeps = static_cast<std::size_t>(100 / state.range(0));
+  const Gains g;
+  bench::BareResult r{};
+  for (auto _ : state) {
+    r = bench::bareCircleOne(g.Kp, g.Ki, g.Kd, g.k1, g.k2, g.k3, g.k4, substeps);
+    benchmark::DoNotOptimize(r.mse_x);
+  }
+  setCounters(state, r.rk4_steps);
+}
+BENCHMARK(BM_BareLoopCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(benchmark::kMillisecond);
+
+/// The comparison is only fair if both compute the same thing: check before timing.
+bool bareLoopMatchesSimulator() {
+  for (const double step : {0.01, 0.001}) {
+    const Scenario s = circleOne(step);
+    const RobotDynamics model(s.robot);
+    const auto trajectory = makeTrajectory(s.trajectory);
+    const auto controller = makeController(s.controller, s.gains, model);
+    const RunSummary r = Simulator(*trajectory, *controller, s.simulation).run(s.initial.toPlantState());
+    const Gains& g = s.gains;
+    const bench::BareResult b = bench::bareCircleOne(g.Kp, g.Ki, g.Kd, g.k1, g.k2, g.k3, g.k4,
+                                                     s.simulation.substeps());
+    const double dev = std::max({std::abs(b.mse_x - r.metrics.mse_x) / r.metrics.mse_x,
+                                 std::abs(b.mse_y - r.metrics.mse_y) / r.metrics.mse_y,
+                                 std::abs(b.mse_theta - r.metrics.mse_theta) / r.metrics.mse_theta});
+    if (!(dev < 1e-9)) {
+      std::fprintf(stderr, "bare loop and simulator disagree at step %g: relative MSE deviation %g\n", step, dev);
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (!bareLoopMatchesSimulator()) return 1;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
