@@ -1,5 +1,7 @@
 #include "support/paper_cases.hpp"
 
+#include <stdexcept>
+
 #include "control/controller.hpp"
 #include "io/scenario_io.hpp"
 
@@ -15,6 +17,15 @@ RunSummary simulate(const Scenario& scenario, RunLog* log, const std::string& co
   const auto ctrl = makeController(controller.empty() ? scenario.controller : controller, scenario.gains, model);
   const Simulator sim(*trajectory, *ctrl, scenario.simulation);
   return sim.run(scenario.initial.toPlantState(), log);
+}
+
+std::string invalidArgumentMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no exception)";
 }
 
 }  // namespace wmr::testing

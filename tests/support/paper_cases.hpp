@@ -1,6 +1,7 @@
 #pragma once
 // Test helpers: the shipped scenario files and one-call simulation of a scenario.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,8 @@ Scenario loadPaperCase(const std::string& name);
 
 /// Runs a scenario with its own controller (optionally another one by name) and returns the summary.
 RunSummary simulate(const Scenario& scenario, RunLog* log = nullptr, const std::string& controller = "");
+
+/// The message of the std::invalid_argument that f throws, or "(no exception)".
+std::string invalidArgumentMessage(const std::function<void()>& f);
 
 }  // namespace wmr::testing

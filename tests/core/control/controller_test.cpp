@@ -103,13 +103,8 @@ TEST(ControllerTest, OneDescriptionServesManyRunsBecauseMemoryIsPerRun) {
 
 TEST(ControllerTest, UnknownNameIsRejectedWithTheChoices) {
   const RobotDynamics model{RobotParams{}};
-  try {
-    makeController("pid", Gains{}, model);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "controller.name: expected one of paper-pid velocity-pid computed-torque kinematic, got 'pid'");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { makeController("pid", Gains{}, model); }),
+            "controller.name: expected one of paper-pid velocity-pid computed-torque kinematic, got 'pid'");
   Gains bad;
   bad.k1 = -1;
   EXPECT_THROW(makeController("kinematic", bad, model), std::invalid_argument);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/paper_cases.hpp"
+
 namespace wmr {
 namespace {
 
@@ -19,20 +21,12 @@ TEST(GainsTest, IndexingFollowsThePapersOrder) {
 TEST(GainsTest, ValidationNamesTheGainAndValue) {
   Gains g;
   g.k2 = 0.0;
-  try {
-    g.validate("controller.gains");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "controller.gains.k2: expected a number > 0, got 0");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { g.validate("controller.gains"); }),
+            "controller.gains.k2: expected a number > 0, got 0");
   g = Gains{};
   g.Kd = std::nan("");
-  try {
-    g.validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "gains.Kd: expected a number >= 0, got nan");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { g.validate(); }),
+            "gains.Kd: expected a number >= 0, got nan");
   g = Gains{};
   g.Ki = 0.0;  // zero PID gains are fine
   EXPECT_NO_THROW(g.validate());

@@ -20,12 +20,7 @@ using testing::loadPaperCase;
 json validScenario() { return scenarioToJson(loadPaperCase("circle-1")); }
 
 std::string errorOf(const json& j) {
-  try {
-    scenarioFromJson(j);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return testing::invalidArgumentMessage([&] { scenarioFromJson(j); });
 }
 
 TEST(ScenarioIoTest, ShippedCasesHoldThePapersSetUp) {
@@ -140,21 +135,13 @@ TEST(ScenarioIoTest, FileErrorsArePrefixedWithTheFileName) {
   std::filesystem::create_directories(dir);
   const auto file = dir / "broken.json";
   std::ofstream(file) << "{ \"name\": \"x\", ";
-  try {
-    loadScenarioFile(file);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": not valid JSON", 0), 0u) << e.what();
-  }
+  const std::string parse_error = testing::invalidArgumentMessage([&] { loadScenarioFile(file); });
+  EXPECT_EQ(parse_error.rfind(file.string() + ": not valid JSON", 0), 0u) << parse_error;
   json j = validScenario();
   j["initial"]["v_mps"] = nullptr;
   std::ofstream(file, std::ios::trunc) << j.dump();
-  try {
-    loadScenarioFile(file);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ": initial.v_mps: expected a number, got null");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { loadScenarioFile(file); }),
+            file.string() + ": initial.v_mps: expected a number, got null");
   EXPECT_THROW(loadScenarioFile(dir / "absent.json"), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }

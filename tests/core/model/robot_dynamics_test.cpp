@@ -6,6 +6,8 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "support/paper_cases.hpp"
+
 namespace wmr {
 namespace {
 
@@ -83,12 +85,8 @@ TEST_F(RobotDynamicsTest, DisturbanceEntersThroughSTransposed) {
 TEST_F(RobotDynamicsTest, InvalidParametersNameTheField) {
   RobotParams bad;
   bad.mass_kg = -1;
-  try {
-    RobotDynamics{bad};
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "robot.mass_kg: expected a number > 0, got -1");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { RobotDynamics{bad}; }),
+            "robot.mass_kg: expected a number > 0, got -1");
   bad = RobotParams{};
   bad.wheel_radius_m = std::nan("");
   EXPECT_THROW(RobotDynamics{bad}, std::invalid_argument);

@@ -170,12 +170,8 @@ TEST(SimulatorTest, KinematicControllerHoldsTheCommandedVelocity) {
 TEST(SimulatorTest, InvalidSettingsNameTheField) {
   SimulationSettings bad;
   bad.step_s = 0.5;
-  try {
-    bad.validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "simulation.step_s: expected a number <= sample_period_s (0.1), got 0.5");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { bad.validate(); }),
+            "simulation.step_s: expected a number <= sample_period_s (0.1), got 0.5");
   bad = SimulationSettings{};
   bad.duration_s = -1;
   EXPECT_THROW(bad.validate(), std::invalid_argument);

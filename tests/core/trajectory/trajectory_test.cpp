@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/paper_cases.hpp"
+
 #include "trajectory/circle.hpp"
 #include "trajectory/lemniscate.hpp"
 #include "trajectory/line.hpp"
@@ -86,12 +88,8 @@ TEST(TrajectoryTest, LineMovesAlongItsHeading) {
 TEST(TrajectoryTest, InvalidParametersNameTheField) {
   CircleParams c;
   c.period_s = -3;
-  try {
-    Circle{c};
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "trajectory.period_s: expected a number > 0, got -3");
-  }
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { Circle{c}; }),
+            "trajectory.period_s: expected a number > 0, got -3");
   LemniscateParams l;
   l.size_y_m = 0;
   EXPECT_THROW(Lemniscate{l}, std::invalid_argument);
