@@ -142,7 +142,7 @@ TEST(SimulatorTest, OnlineMetricsEqualMetricsOfTheLog) {
 }
 
 TEST(SimulatorTest, Rk45AndRk4AgreeOnACase) {
-  for (const std::string& name : {"circle-1", "line-2"}) {
+  for (const char* name : {"circle-1", "line-2"}) {
     Scenario s = loadPaperCase(name);
     const RunSummary rk4 = simulate(s);
     s.simulation.integrator = Integrator::Rk45;
