@@ -14,10 +14,6 @@
 
 namespace wmr {
 
-/// The six case studies of the paper, in its order.
-inline constexpr std::array<std::string_view, 6> kPaperCases = {"circle-1",   "circle-2", "infinity-1",
-                                                                "infinity-2", "line-1",   "line-2"};
-
 class ScenarioCatalog {
  public:
   /// executable_dir: the folder of the running binary.

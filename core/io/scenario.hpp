@@ -2,9 +2,11 @@
 // A scenario: everything needed to reproduce one run (robot, reference, initial state, timing,
 // controller and gains), plus the MSE the paper reports for it, when known.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 
 #include "control/gains.hpp"
@@ -16,6 +18,10 @@
 #include "trajectory/line.hpp"
 
 namespace wmr {
+
+/// The paper's six case studies (MODEL.md §3), in its order; shipped as share/scenarios/NAME.json.
+inline constexpr std::array<std::string_view, 6> kPaperCases = {"circle-1",   "circle-2", "infinity-1",
+                                                                "infinity-2", "line-1",   "line-2"};
 
 using TrajectorySpec = std::variant<CircleParams, LemniscateParams, LineParams>;
 std::string trajectoryType(const TrajectorySpec& spec);  ///< "circle", "infinity", "line"

@@ -11,8 +11,8 @@
 
 namespace wmr::testing {
 
-inline const std::vector<std::string> kPaperCaseNames = {"circle-1",   "circle-2", "infinity-1",
-                                                         "infinity-2", "line-1",   "line-2"};
+/// wmr::kPaperCases as strings, for loops and messages.
+inline const std::vector<std::string> kPaperCaseNames(kPaperCases.begin(), kPaperCases.end());
 
 /// Loads share/scenarios/NAME.json from the source tree.
 Scenario loadPaperCase(const std::string& name);
