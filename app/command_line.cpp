@@ -20,7 +20,61 @@ double parsePositive(const QString& flag, const QString& text) {
   return value;
 }
 
+std::size_t parseCount(const QString& flag, const QString& text) {
+  bool ok = false;
+  const qlonglong value = text.trimmed().toLongLong(&ok);
+  if (!ok || value < 1 || value > 1000000)
+    throwInvalid(flag.toStdString(), "a whole number from 1 to 1000000", "'" + text.toStdString() + "'");
+  return static_cast<std::size_t>(value);
+}
+
+double parseNonNegative(const QString& flag, const QString& text) {
+  bool ok = false;
+  const double value = text.trimmed().toDouble(&ok);
+  if (!ok || !std::isfinite(value) || value < 0.0)
+    throwInvalid(flag.toStdString(), "a number >= 0", "'" + text.toStdString() + "'");
+  return value;
+}
+
+std::size_t gainIndex(const std::string& flag, const std::string& name) {
+  const auto index = Gains::indexOf(name);
+  if (!index) throwInvalid(flag, "a gain name among Kp Ki Kd k1 k2 k3 k4", "'" + name + "'");
+  return *index;
+}
+
 }  // namespace
+
+std::array<bool, Gains::kCount> parseGainMask(const std::string& text) {
+  std::array<bool, Gains::kCount> mask{};
+  const QStringList items = QString::fromStdString(text).split(',', Qt::SkipEmptyParts);
+  if (items.isEmpty()) throwInvalid("--tune-gains", "a list such as Kp,k1,k4", "'" + text + "'");
+  for (const QString& item : items) mask[gainIndex("--tune-gains", item.trimmed().toStdString())] = true;
+  return mask;
+}
+
+void parseGainBounds(const std::string& text, GainBounds& bounds) {
+  const QStringList items = QString::fromStdString(text).split(',', Qt::SkipEmptyParts);
+  if (items.isEmpty()) throwInvalid("--bounds", "NAME=LOW:HIGH[,…]", "'" + text + "'");
+  for (const QString& item : items) {
+    const int eq = item.indexOf('='), colon = item.indexOf(':');
+    if (eq <= 0 || colon < eq)
+      throwInvalid("--bounds", "NAME=LOW:HIGH, e.g. k1=0.1:20", "'" + item.trimmed().toStdString() + "'");
+    const std::string name = item.left(eq).trimmed().toStdString();
+    const std::size_t index = gainIndex("--bounds", name);
+    bool ok_low = false, ok_high = false;
+    const double low = item.mid(eq + 1, colon - eq - 1).trimmed().toDouble(&ok_low);
+    const double high = item.mid(colon + 1).trimmed().toDouble(&ok_high);
+    if (!ok_low || !ok_high || !std::isfinite(low) || !std::isfinite(high))
+      throwInvalid("--bounds " + name, "LOW:HIGH as two numbers", "'" + item.mid(eq + 1).trimmed().toStdString() + "'");
+    bounds.lower[index] = low;
+    bounds.upper[index] = high;
+  }
+  try {
+    bounds.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--") + e.what());
+  }
+}
 
 std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& text) {
   std::vector<std::pair<std::size_t, double>> out;
@@ -69,8 +123,26 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption integrator_opt("integrator", "Plant integrator: rk4 (default) or rk45.", "NAME");
   const QCommandLineOption out_opt("out", "Output folder for report.json and the CSVs (default ./out).", "DIR");
   const QCommandLineOption list_opt("list-scenarios", "List the built-in scenarios and exit.");
+  const QCommandLineOption tune_opt("tune", "Tune the gains by PSO before the report (each scenario on its own, or --joint).");
+  const QCommandLineOption preset_opt("preset", "PSO preset: paper (default: 50 x 50, c1 = c2 = 1, w = 1), "
+                                                "constriction, linear-inertia.", "NAME");
+  const QCommandLineOption particles_opt("particles", "Swarm size (preset: 50).", "N");
+  const QCommandLineOption iterations_opt("iterations", "Iterations, the first evaluation included (preset: 50).", "N");
+  const QCommandLineOption c1_opt("c1", "Cognitive coefficient (preset).", "C");
+  const QCommandLineOption c2_opt("c2", "Social coefficient (preset).", "C");
+  const QCommandLineOption inertia_opt("inertia", "Constant inertia weight w (overrides the preset's schedule).", "W");
+  const QCommandLineOption seed_opt("seed", "Random seed (default 1): the same seed gives the same result.", "N");
+  const QCommandLineOption threads_opt("threads", "Worker threads (default: all cores).", "N");
+  const QCommandLineOption objective_opt("objective", "itae (default), mse, iae, ise, or target (beat the scenario's "
+                                                      "target_mse, else the paper's MSE).", "NAME");
+  const QCommandLineOption effort_opt("effort-weight", "Weight of the control effort added to the objective (default 0).", "W");
+  const QCommandLineOption mask_opt("tune-gains", "Gains to tune, e.g. k1,k2,k3,k4 (default: all seven).", "LIST");
+  const QCommandLineOption bounds_opt("bounds", "Search bounds, e.g. k1=0.1:20,Kp=0.5:2 (others: the defaults).", "LIST");
+  const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
   parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, controller_opt, gains_opt, duration_opt,
-                     period_opt, step_opt, integrator_opt, out_opt, list_opt});
+                     period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
+                     iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
+                     mask_opt, bounds_opt, joint_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -100,6 +172,31 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(step_opt)) o.step_s = parsePositive("--step", parser.value(step_opt));
   if (parser.isSet(integrator_opt))
     o.integrator = parseIntegrator(parser.value(integrator_opt).toStdString(), "--integrator");
+  TuneRequest& t = cl.tune;
+  t.enabled = parser.isSet(tune_opt);
+  if (parser.isSet(preset_opt)) t.preset = parsePreset(parser.value(preset_opt).toStdString(), "--preset");
+  t.pso = PsoOptions::preset(t.preset);
+  if (parser.isSet(particles_opt)) t.pso.particles = parseCount("--particles", parser.value(particles_opt));
+  if (parser.isSet(iterations_opt)) t.pso.iterations = parseCount("--iterations", parser.value(iterations_opt));
+  if (parser.isSet(c1_opt)) t.pso.c1 = parseNonNegative("--c1", parser.value(c1_opt));
+  if (parser.isSet(c2_opt)) t.pso.c2 = parseNonNegative("--c2", parser.value(c2_opt));
+  if (parser.isSet(inertia_opt)) t.pso.inertia = t.pso.inertia_end = parseNonNegative("--inertia", parser.value(inertia_opt));
+  if (parser.isSet(seed_opt)) {
+    bool ok = false;
+    t.pso.seed = parser.value(seed_opt).trimmed().toULongLong(&ok);
+    if (!ok) throwInvalid("--seed", "a whole number >= 0", "'" + parser.value(seed_opt).toStdString() + "'");
+  }
+  if (parser.isSet(threads_opt)) t.pso.threads = parseCount("--threads", parser.value(threads_opt));
+  if (parser.isSet(objective_opt))
+    t.tuning.objective = parseObjective(parser.value(objective_opt).toStdString(), "--objective");
+  if (parser.isSet(effort_opt)) t.tuning.effort_weight = parseNonNegative("--effort-weight", parser.value(effort_opt));
+  if (parser.isSet(mask_opt)) t.tuning.mask = parseGainMask(parser.value(mask_opt).toStdString());
+  if (parser.isSet(bounds_opt)) parseGainBounds(parser.value(bounds_opt).toStdString(), t.tuning.bounds);
+  t.joint = parser.isSet(joint_opt);
+  for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
+                          &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &joint_opt})
+    if (!t.enabled && parser.isSet(*opt))
+      throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
   if (parser.isSet(out_opt)) {
     cl.out_dir = parser.value(out_opt).toStdString();
     if (cl.out_dir.empty()) throwInvalid("--out", "a folder", "''");

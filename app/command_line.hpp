@@ -8,7 +8,9 @@
 #include <QStringList>
 
 #include "control/gains.hpp"
+#include "optim/pso.hpp"
 #include "sim/simulation_settings.hpp"
+#include "tuning/tuning_problem.hpp"
 
 namespace wmr {
 
@@ -22,6 +24,15 @@ struct RunOverrides {
   std::optional<Integrator> integrator;
 };
 
+/// --tune and its options.
+struct TuneRequest {
+  bool enabled = false;
+  PsoPreset preset = PsoPreset::Paper;
+  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);
+  TuningOptions tuning;
+  bool joint = false;
+};
+
 struct CommandLine {
   bool headless = false;
   bool list_scenarios = false;
@@ -29,6 +40,7 @@ struct CommandLine {
   bool version = false;
   std::vector<std::string> scenarios;  ///< as given; empty means "paper"
   RunOverrides overrides;
+  TuneRequest tune;
   std::string out_dir = "out";
   std::string help_text;
 };
@@ -39,5 +51,9 @@ CommandLine parseCommandLine(const QStringList& arguments);
 
 /// "Kp=1,Ki=0.5" → (index, value) pairs; throws naming --gains and the bad piece.
 std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& text);
+/// "Kp,k1" → the tuning mask; throws naming --tune-gains.
+std::array<bool, Gains::kCount> parseGainMask(const std::string& text);
+/// "k1=0.1:20,Kp=0:5" applied onto bounds; throws naming --bounds.
+void parseGainBounds(const std::string& text, GainBounds& bounds);
 
 }  // namespace wmr

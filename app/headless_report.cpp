@@ -36,6 +36,54 @@ CaseResult simulateCase(const Scenario& scenario) {
   return result;
 }
 
+std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuneRequest& request,
+                                  std::ostream& progress, bool progress_is_terminal, std::stop_token stop) {
+  std::vector<std::vector<Scenario>> groups;
+  if (request.joint) {
+    groups.push_back(scenarios);
+  } else {
+    for (const Scenario& s : scenarios) groups.push_back({s});
+  }
+  const auto observer = [&](const std::string& label, const PsoIteration& it) {
+    const double total = static_cast<double>(request.pso.iterations);
+    const double done = static_cast<double>(it.iteration);
+    const double eta = it.elapsed_s / done * (total - done);
+    char fitness[32];
+    if (it.global_best_fitness < kDivergedScore)
+      std::snprintf(fitness, sizeof fitness, "%.4e", it.global_best_fitness);
+    else
+      std::snprintf(fitness, sizeof fitness, "diverged");
+    char line[200];
+    if (progress_is_terminal) {
+      const int width = 24, filled = static_cast<int>(width * done / total);
+      std::snprintf(line, sizeof line, "\r%-10s [%s%s] %3zu/%zu  best %s  ETA %.1f s ", label.c_str(),
+                    std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                    std::string(static_cast<std::size_t>(width - filled), '.').c_str(), it.iteration,
+                    request.pso.iterations, fitness, eta);
+      progress << line << (it.iteration == request.pso.iterations ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(line, sizeof line, "%s: iteration %zu/%zu, %zu evaluations, best %s, ETA %.1f s\n", label.c_str(),
+                    it.iteration, request.pso.iterations, it.evaluations, fitness, eta);
+      progress << line << std::flush;
+    }
+  };
+
+  std::vector<CaseResult> results;
+  for (const std::vector<Scenario>& group : groups) {
+    if (stop.stop_requested()) break;
+    auto record = std::make_shared<const TuningRecord>(
+        tuneGains(group, request.tuning, request.preset, request.pso, observer, stop));
+    if (progress_is_terminal && record->result.status != PsoStatus::Completed) progress << '\n';
+    for (Scenario s : group) {
+      s.gains = record->best_gains;
+      CaseResult r = simulateCase(s);
+      r.tuning = record;
+      results.push_back(std::move(r));
+    }
+  }
+  return results;
+}
+
 namespace {
 
 std::string sci(double v) {
@@ -95,12 +143,17 @@ int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& 
   // Everything is computed before the first file is written; each file is written atomically.
   std::vector<std::pair<fs::path, std::string>> files;
   for (const CaseResult& r : results) files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log));
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& t = results[i].tuning;
+    if (t && (i == 0 || results[i - 1].tuning != t))
+      files.emplace_back(out_dir / (t->label + "-pso.csv"), psoHistoryCsv(*t));
+  }
   files.emplace_back(out_dir / "report.json", reportJson(results, version).dump(2) + "\n");
   for (const auto& [path, content] : files) writeFileAtomic(path, content);
 
   table << reportTable(results);
-  table << "wrote " << (out_dir / "report.json").string() << " and " << results.size() << " CSV file"
-        << (results.size() == 1 ? "" : "s") << '\n';
+  table << "wrote " << (out_dir / "report.json").string() << " and " << files.size() - 1 << " CSV file"
+        << (files.size() == 2 ? "" : "s") << '\n';
   for (const CaseResult& r : results)
     if (r.summary.status != RunStatus::Ok) return 1;
   return 0;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,14 @@ void applyOverrides(Scenario& scenario, const RunOverrides& overrides);
 /// Simulates one scenario with its own controller and log.
 CaseResult simulateCase(const Scenario& scenario);
 
-/// Writes the CSVs and report.json into out_dir (created if missing) and prints the table to
+/// Tunes each scenario (or all jointly) with the request's PSO, then simulates the tuned gains.
+/// Progress goes to `progress`: a bar redrawn in place when it is a terminal, one line per
+/// iteration otherwise. A stop request ends the run that is going on with its best so far
+/// (status "cancelled") and skips the rest.
+std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuneRequest& request,
+                                  std::ostream& progress, bool progress_is_terminal, std::stop_token stop);
+
+/// Writes the CSVs (and DIR/<label>-pso.csv for tuned runs) and report.json into out_dir (created if missing) and prints the table to
 /// `table`. Throws std::runtime_error on an I/O failure. Returns the exit code: 0 when every
 /// case is ok, 1 when the report was written but some case diverged.
 int writeHeadlessReport(const std::vector<CaseResult>& results, const std::filesystem::path& out_dir,

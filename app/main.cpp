@@ -3,11 +3,17 @@
 // Exit codes: 0 success; 1 the report was written but some case diverged; 2 bad input or an
 // I/O error (one line on stderr, nothing half-written).
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 #include <iostream>
 #include <set>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include <QCoreApplication>
 
@@ -16,6 +22,12 @@
 #include "scenario_catalog.hpp"
 
 namespace {
+
+// A signal handler can reach only a global, and only a lock-free atomic is safe to touch there.
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "wmr-tuner: %s\n", message.c_str());
@@ -52,9 +64,33 @@ int run(const QCoreApplication& app) {
     }
   }
   std::vector<CaseResult> results;
-  results.reserve(scenarios.size());
-  for (const Scenario& s : scenarios) results.push_back(simulateCase(s));
-  return writeHeadlessReport(results, cl.out_dir, WMR_VERSION, std::cout);
+  if (cl.tune.enabled) {
+    // Ctrl-C stops the tuning cleanly: a watcher turns the flag into a stop request, and the
+    // best gains so far still make a report.
+    std::stop_source stop;
+    std::signal(SIGINT, onInterrupt);
+    std::jthread watcher([&stop](std::stop_token done) {
+      while (!done.stop_requested()) {
+        if (g_interrupted.load()) {
+          stop.request_stop();
+          return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    });
+    results = tuneCases(scenarios, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, stop.get_token());
+    watcher.request_stop();
+    watcher.join();
+    std::signal(SIGINT, SIG_DFL);
+  } else {
+    for (const Scenario& s : scenarios) results.push_back(simulateCase(s));
+  }
+  const int code = writeHeadlessReport(results, cl.out_dir, WMR_VERSION, std::cout);
+  if (g_interrupted.load()) {
+    std::fprintf(stderr, "wmr-tuner: interrupted; the report holds the best gains found so far\n");
+    return 130;
+  }
+  return code;
 }
 
 }  // namespace

@@ -9,10 +9,12 @@ add_executable(wmr_core_tests
   core/io/scenario_io_test.cpp
   core/metrics/tracking_metrics_test.cpp
   core/model/robot_dynamics_test.cpp
+  core/optim/pso_test.cpp
   core/sim/default_step_test.cpp
   core/sim/integrators_test.cpp
   core/sim/simulator_test.cpp
   core/trajectory/trajectory_test.cpp
+  core/tuning/tuning_problem_test.cpp
   support/paper_cases.cpp
 )
 target_include_directories(wmr_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -75,7 +75,103 @@ nlohmann::json caseReportJson(const CaseResult& r) {
     for (const char* key : {"mse", "max_abs_error", "itae", "iae", "ise", "control_effort"}) j[key] = nullptr;
   }
   j["paper_mse"] = sc.paper_mse ? channels(sc.paper_mse->x, sc.paper_mse->y, sc.paper_mse->theta) : nlohmann::json();
+  if (r.tuning) j["tuning"] = tuningJson(*r.tuning);
   return j;
+}
+
+namespace {
+
+nlohmann::json gainsJson(const Gains& g) {
+  nlohmann::json j;
+  for (std::size_t i = 0; i < Gains::kCount; ++i) j[std::string(Gains::kNames[i])] = g[i];
+  return j;
+}
+
+/// A fitness as reports show it: the number, or null for a diverged run's internal score.
+nlohmann::json fitnessJson(double f) { return f < kDivergedScore ? nlohmann::json(f) : nlohmann::json(); }
+
+std::string fitnessCell(double f) { return f < kDivergedScore ? formatNumber(f) : std::string(); }
+
+}  // namespace
+
+nlohmann::json tuningJson(const TuningRecord& t) {
+  const PsoOptions& o = t.options;
+  nlohmann::json tuned = nlohmann::json::array();
+  nlohmann::json bounds;
+  for (const std::size_t i : t.tuned) {
+    const std::string name(Gains::kNames[i]);
+    tuned.push_back(name);
+    bounds[name] = {t.tuning.bounds.lower[i], t.tuning.bounds.upper[i]};
+  }
+  nlohmann::json j = {
+      {"label", t.label},
+      {"scenarios", t.scenarios},
+      {"joint", t.scenarios.size() > 1},
+      {"preset", presetName(t.preset)},
+      {"options",
+       {{"particles", o.particles},
+        {"iterations", o.iterations},
+        {"c1", o.c1},
+        {"c2", o.c2},
+        {"inertia", o.inertia},
+        {"inertia_end", o.inertia_end},
+        {"constriction", o.constriction},
+        {"velocity_clamp", o.velocity_clamp},
+        {"boundary", o.boundary == BoundaryRule::Clamp ? "clamp" : "reflect"},
+        {"topology", o.topology == Topology::Global ? "global" : "ring"},
+        {"threads", o.threads}}},
+      {"seed", o.seed},
+      {"objective", objectiveName(t.tuning.objective)},
+      {"effort_weight", t.tuning.effort_weight},
+      {"tuned_gains", tuned},
+      {"bounds", bounds},
+      {"start_gains", gainsJson(t.start_gains)},
+      {"status", statusName(t.result.status)},
+      {"iterations_done", t.result.history.size()},
+      {"evaluations", t.result.evaluations},
+      {"failed_evaluations", t.result.failed_evaluations},
+      {"wall_time_s", t.result.elapsed_s},
+      {"best_fitness", fitnessJson(t.result.best_fitness)},
+  };
+  if (!t.targets.empty()) {
+    nlohmann::json targets = nlohmann::json::array();
+    static constexpr std::array<const char*, 3> kChannels = {"x", "y", "theta"};
+    for (std::size_t k = 0; k < t.targets.size(); ++k) {
+      const TargetChannels& c = t.targets[k];
+      nlohmann::json left_out = nlohmann::json::array();
+      const std::array<double, 3> floor = {c.floor.x, c.floor.y, c.floor.theta};
+      const std::array<double, 3> target = {c.target.x, c.target.y, c.target.theta};
+      for (std::size_t ch = 0; ch < 3; ++ch)
+        if (!c.included[ch]) left_out.push_back({{"channel", kChannels[ch]}, {"target", target[ch]}, {"floor", floor[ch]}});
+      targets.push_back({{"case", t.scenarios[k]},
+                         {"target_mse", channels(c.target.x, c.target.y, c.target.theta)},
+                         {"floor_mse", channels(c.floor.x, c.floor.y, c.floor.theta)},
+                         {"hold_mse", channels(c.hold.x, c.hold.y, c.hold.theta)},
+                         {"left_out", left_out}});
+    }
+    j["targets"] = targets;
+  }
+  if (!t.result.failure_log.empty()) j["failures"] = t.result.failure_log;
+  return j;
+}
+
+std::string psoHistoryCsv(const TuningRecord& t) {
+  std::string out = "iteration,evaluations,best_fitness,mean_fitness,diversity";
+  for (const auto name : Gains::kNames) {
+    out += ',';
+    out += name;
+  }
+  out += '\n';
+  for (std::size_t k = 0; k < t.result.history.size(); ++k) {
+    const PsoIteration& it = t.result.history[k];
+    out += std::to_string(it.iteration) + ',' + std::to_string(it.evaluations) + ',' +
+           fitnessCell(it.global_best_fitness) + ',' + (it.mean_fitness ? fitnessCell(*it.mean_fitness) : "") + ',' +
+           formatNumber(it.diversity);
+    const Gains& g = t.best_gains_history.at(k);
+    for (std::size_t i = 0; i < Gains::kCount; ++i) out += ',' + formatNumber(g[i]);
+    out += '\n';
+  }
+  return out;
 }
 
 nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version) {

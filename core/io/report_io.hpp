@@ -11,6 +11,7 @@
 #include "io/scenario.hpp"
 #include "sim/run_log.hpp"
 #include "sim/simulator.hpp"
+#include "tuning/tuning_run.hpp"
 
 namespace wmr {
 
@@ -19,6 +20,7 @@ struct CaseResult {
   Scenario scenario;
   RunSummary summary;
   RunLog log;
+  std::shared_ptr<const TuningRecord> tuning;  ///< set when the gains came from --tune (shared when joint)
 };
 
 std::string statusName(RunStatus status);  ///< "ok", "diverged"
@@ -30,6 +32,15 @@ std::string runCsv(const RunLog& log);
 /// The report object of one case. A diverged case has status "diverged", its time in
 /// diverged_at_s, and null in place of every score: a diverged run is never a number.
 nlohmann::json caseReportJson(const CaseResult& result);
+
+/// The tuning object of a report: preset, options, seed, evaluations, wall time, best fitness
+/// (null when the best run diverged: never its internal score), status, and for the target
+/// objective the channels left out with their floors.
+nlohmann::json tuningJson(const TuningRecord& record);
+
+/// One row per iteration: iteration,evaluations,best_fitness,mean_fitness,diversity,Kp,…,k4
+/// (the global best's gains). A fitness cell is empty where the value is a diverged run's score.
+std::string psoHistoryCsv(const TuningRecord& record);
 
 /// The whole report: { program, version, cases: [ … ] }.
 nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version);

@@ -52,6 +52,11 @@ void Scenario::validate() const {
     requireNonNegative("paper_mse.y", paper_mse->y);
     requireNonNegative("paper_mse.theta", paper_mse->theta);
   }
+  if (target_mse) {
+    requirePositive("target_mse.x", target_mse->x);
+    requirePositive("target_mse.y", target_mse->y);
+    requirePositive("target_mse.theta", target_mse->theta);
+  }
 }
 
 }  // namespace wmr

@@ -49,6 +49,7 @@ struct Scenario {
   std::string controller = "paper-pid";
   Gains gains;
   std::optional<ChannelValues> paper_mse;
+  std::optional<ChannelValues> target_mse;  ///< what --objective target aims at (default: paper_mse)
 
   /// Checks every part (throws std::invalid_argument naming the field).
   void validate() const;

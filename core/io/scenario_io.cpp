@@ -114,14 +114,18 @@ Scenario scenarioFromJson(const nlohmann::json& json) {
     g.finish();
     r.finish();
   }
-  if (auto r = top.optionalObject("paper_mse")) {
+  const auto channels = [&](const std::string& key) -> std::optional<ChannelValues> {
+    auto r = top.optionalObject(key);
+    if (!r) return std::nullopt;
     ChannelValues v;
     v.x = r->number("x");
     v.y = r->number("y");
     v.theta = r->number("theta");
     r->finish();
-    s.paper_mse = v;
-  }
+    return v;
+  };
+  s.paper_mse = channels("paper_mse");
+  s.target_mse = channels("target_mse");
   top.finish();
   s.validate();
   return s;
@@ -157,6 +161,8 @@ nlohmann::json scenarioToJson(const Scenario& s) {
   for (std::size_t i = 0; i < Gains::kCount; ++i) gains[std::string(Gains::kNames[i])] = s.gains[i];
   j["controller"] = {{"name", s.controller}, {"gains", gains}};
   if (s.paper_mse) j["paper_mse"] = {{"x", s.paper_mse->x}, {"y", s.paper_mse->y}, {"theta", s.paper_mse->theta}};
+  if (s.target_mse)
+    j["target_mse"] = {{"x", s.target_mse->x}, {"y", s.target_mse->y}, {"theta", s.target_mse->theta}};
   return j;
 }
 

@@ -39,8 +39,8 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) const {
-    const std::string cmd = std::string("QT_QPA_PLATFORM=offscreen '") + WMR_TUNER_BINARY + "' " + args + " >'" +
+  Result run(const std::string& args, const std::string& prefix = "") const {
+    const std::string cmd = prefix + std::string(" env QT_QPA_PLATFORM=offscreen '") + WMR_TUNER_BINARY + "' " + args + " >'" +
                             (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "' </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;
@@ -178,6 +178,108 @@ TEST_F(CliTest, ListVersionHelpAndNoGuiYet) {
   const Result gui = run("");
   EXPECT_EQ(gui.code, 2);
   EXPECT_EQ(lines(gui.err), 1u);
+}
+
+nlohmann::json reportIn(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "report.json")); }
+
+TEST_F(CliTest, TuneWritesTunedGainsTheTuningObjectAndTheHistoryCsv) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --tune --scenario circle-1 --particles 10 --iterations 5 --seed 3 --threads 2 --out '" +
+                       out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json c = reportIn(out)["cases"][0];
+  const nlohmann::json& t = c["tuning"];
+  EXPECT_EQ(t["preset"], "paper");
+  EXPECT_EQ(t["seed"], 3);
+  EXPECT_EQ(t["evaluations"], 50);
+  EXPECT_EQ(t["status"], "completed");
+  EXPECT_EQ(t["objective"], "itae");
+  EXPECT_EQ(t["options"]["particles"], 10);
+  EXPECT_EQ(t["options"]["c1"], 1.0);
+  EXPECT_EQ(t["tuned_gains"].size(), 7u);
+  EXPECT_GT(t["wall_time_s"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(t["best_fitness"].get<double>(), c["itae"].get<double>());  // the tuned run's own ITAE
+  const std::string csv = slurp(out / "circle-1-pso.csv");
+  std::istringstream in(csv);
+  std::string line, last;
+  std::getline(in, line);
+  EXPECT_EQ(line, "iteration,evaluations,best_fitness,mean_fitness,diversity,Kp,Ki,Kd,k1,k2,k3,k4");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 5u);
+  EXPECT_EQ(last.rfind("5,50,", 0), 0u) << last;
+  // The last row's gains (columns 6-12) are the report's gains, to the last bit.
+  std::vector<double> cells;
+  std::istringstream row(last);
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+  ASSERT_EQ(cells.size(), 12u);
+  const char* names[] = {"Kp", "Ki", "Kd", "k1", "k2", "k3", "k4"};
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(cells[5 + i], c["gains"][names[i]].get<double>()) << names[i];
+  // Progress lines go to stderr (not a terminal here): one per iteration.
+  EXPECT_EQ(lines(r.err), 5u) << r.err;
+}
+
+TEST_F(CliTest, TuneIsReproducibleWithTheSameSeedWhateverTheThreadCount) {
+  const std::string common = "--headless --tune --scenario line-2 --particles 8 --iterations 4 --seed 11 ";
+  ASSERT_EQ(run(common + "--threads 1 --out '" + (dir_ / "a").string() + "'").code, 0);
+  ASSERT_EQ(run(common + "--threads 2 --out '" + (dir_ / "b").string() + "'").code, 0);
+  EXPECT_EQ(reportIn(dir_ / "a")["cases"][0]["gains"], reportIn(dir_ / "b")["cases"][0]["gains"]);
+  EXPECT_EQ(slurp(dir_ / "a" / "line-2-pso.csv"), slurp(dir_ / "b" / "line-2-pso.csv"));
+}
+
+TEST_F(CliTest, JointTuningGivesOneGainSetAndOneHistory) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --tune --joint --scenario circle-1 --scenario line-1 --particles 6 --iterations 3 "
+                       "--tune-gains k1,k4 --bounds k1=0.1:1 --objective mse --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json cases = reportIn(out)["cases"];
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0]["gains"], cases[1]["gains"]);
+  EXPECT_EQ(cases[0]["tuning"]["joint"], true);
+  EXPECT_EQ(cases[0]["tuning"]["tuned_gains"], nlohmann::json({"k1", "k4"}));
+  EXPECT_EQ(cases[0]["tuning"]["bounds"]["k1"], nlohmann::json({0.1, 1.0}));
+  EXPECT_EQ(cases[0]["gains"]["k2"], 5.0);  // not tuned
+  EXPECT_TRUE(fs::exists(out / "joint-pso.csv"));
+  EXPECT_FALSE(fs::exists(out / "circle-1-pso.csv"));
+}
+
+TEST_F(CliTest, TargetObjectiveReportsTheChannelsLeftOut) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --tune --scenario infinity-1 --objective target --particles 6 --iterations 2 --out '" +
+                out.string() + "'").code, 0);
+  const nlohmann::json t = reportIn(out)["cases"][0]["tuning"];
+  ASSERT_EQ(t["targets"].size(), 1u);
+  ASSERT_EQ(t["targets"][0]["left_out"].size(), 1u);
+  EXPECT_EQ(t["targets"][0]["left_out"][0]["channel"], "y");
+  EXPECT_DOUBLE_EQ(t["targets"][0]["left_out"][0]["floor"].get<double>(), 0.09 / 501);
+}
+
+TEST_F(CliTest, BadTuningOptionsAreOneLineAndExitTwo) {
+  for (const char* args : {"--headless --tune --particles 0", "--headless --tune --bounds k1=3:1",
+                           "--headless --tune --tune-gains Kq", "--headless --tune --preset fast",
+                           "--headless --tune --objective speed", "--headless --particles 5",
+                           "--headless --tune --c1 -1"}) {
+    const Result r = run(std::string(args) + " --out '" + (dir_ / "o").string() + "'");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "o")) << args;
+  }
+  EXPECT_EQ(run("--headless --tune --bounds k1=3:1").err, "wmr-tuner: --bounds.k1: expected lower < upper, got 3:1\n");
+}
+
+TEST_F(CliTest, InterruptStopsTuningAndStillWritesTheBestSoFar) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --tune --scenario circle-2 --iterations 100000 --threads 1 --out '" + out.string() + "'",
+                       "timeout --preserve-status -s INT 1");
+  EXPECT_EQ(r.code, 130) << r.err;
+  const nlohmann::json c = reportIn(out)["cases"][0];
+  EXPECT_EQ(c["tuning"]["status"], "cancelled");
+  EXPECT_EQ(c["status"], "ok");
+  EXPECT_GT(c["tuning"]["iterations_done"].get<int>(), 0);
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,287 @@
+#include "optim/pso.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <stdexcept>
+
+#include "io/value_check.hpp"
+#include "optim/parallel_for.hpp"
+
+namespace wmr {
+
+std::string presetName(PsoPreset preset) {
+  switch (preset) {
+    case PsoPreset::Paper: return "paper";
+    case PsoPreset::Constriction: return "constriction";
+    default: return "linear-inertia";
+  }
+}
+
+PsoPreset parsePreset(const std::string& name, const std::string& field) {
+  if (name == "paper") return PsoPreset::Paper;
+  if (name == "constriction") return PsoPreset::Constriction;
+  if (name == "linear-inertia") return PsoPreset::LinearInertia;
+  throwInvalid(field, "paper, constriction or linear-inertia", "'" + name + "'");
+}
+
+std::string statusName(PsoStatus status) {
+  switch (status) {
+    case PsoStatus::Completed: return "completed";
+    case PsoStatus::Stalled: return "stalled";
+    default: return "cancelled";
+  }
+}
+
+PsoOptions PsoOptions::preset(PsoPreset preset) {
+  PsoOptions o;  // the paper's: w = 1, c1 = c2 = 1 (section 4)
+  if (preset == PsoPreset::Constriction) {
+    // Clerc & Kennedy (2002): χ = 0.7298 with c1 = c2 = 2.05.
+    o.constriction = 0.7298;
+    o.c1 = o.c2 = 2.05;
+  } else if (preset == PsoPreset::LinearInertia) {
+    // Shi & Eberhart (1998): w from 0.9 down to 0.4, c1 = c2 = 2.
+    o.inertia = 0.9;
+    o.inertia_end = 0.4;
+    o.c1 = o.c2 = 2.0;
+  }
+  return o;
+}
+
+void PsoOptions::validate(const Bounds& bounds) const {
+  if (particles < 1) throwInvalid("pso.particles", "at least 1", std::to_string(particles));
+  if (iterations < 1) throwInvalid("pso.iterations", "at least 1", std::to_string(iterations));
+  requireNonNegative("pso.c1", c1);
+  requireNonNegative("pso.c2", c2);
+  requireNonNegative("pso.inertia", inertia);
+  requireNonNegative("pso.inertia_end", inertia_end);
+  requirePositive("pso.constriction", constriction);
+  requireNonNegative("pso.velocity_clamp", velocity_clamp);
+  requireNonNegative("pso.stall_tolerance", stall_tolerance);
+  if (topology == Topology::Ring && ring_neighbours < 1)
+    throwInvalid("pso.ring_neighbours", "at least 1", std::to_string(ring_neighbours));
+  if (bounds.lower.size() != bounds.upper.size() || bounds.lower.empty())
+    throwInvalid("pso.bounds", "lower and upper of the problem's dimension", std::to_string(bounds.lower.size()));
+  for (std::size_t d = 0; d < bounds.lower.size(); ++d) {
+    const std::string field = "pso.bounds[" + std::to_string(d) + "]";
+    requireFinite(field + ".lower", bounds.lower[d]);
+    requireFinite(field + ".upper", bounds.upper[d]);
+    if (!(bounds.lower[d] < bounds.upper[d]))
+      throwInvalid(field, "lower < upper", formatNumber(bounds.lower[d]) + " >= " + formatNumber(bounds.upper[d]));
+  }
+  for (std::size_t p = 0; p < initial_points.size(); ++p) {
+    if (initial_points[p].size() != bounds.lower.size())
+      throwInvalid("pso.initial_points[" + std::to_string(p) + "]", std::to_string(bounds.lower.size()) + " values",
+                   std::to_string(initial_points[p].size()));
+    for (double v : initial_points[p]) requireFinite("pso.initial_points[" + std::to_string(p) + "]", v);
+  }
+}
+
+namespace {
+
+class Evaluator {
+ public:
+  Evaluator(const Problem& problem, std::size_t threads, std::stop_token stop)
+      : problem_(problem), threads_(problem.threadSafe() ? threads : 1), stop_(std::move(stop)) {}
+
+  /// Evaluates every point into out; false if a stop was requested before all were done.
+  bool operator()(const std::vector<Point>& points, std::vector<double>& out) {
+    out.assign(points.size(), std::numeric_limits<double>::infinity());
+    std::vector<char> done(points.size(), 0);
+    parallelFor(points.size(), threads_, [&](std::size_t i) {
+      if (stop_.stop_requested()) return;
+      double f = std::numeric_limits<double>::infinity();
+      std::string failure;
+      try {
+        f = problem_.fitness(points[i]);
+        if (std::isnan(f)) failure = "fitness returned NaN";
+      } catch (const std::exception& e) {
+        failure = std::string("fitness threw: ") + e.what();
+      }
+      if (!failure.empty()) {
+        f = std::numeric_limits<double>::infinity();
+        const std::lock_guard lock(log_mutex_);
+        ++failed_;
+        if (log_.size() < 20) log_.push_back("particle " + std::to_string(i) + ": " + failure);
+      }
+      out[i] = f;
+      done[i] = 1;
+    });
+    return std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
+  }
+
+  std::size_t failed() const { return failed_; }
+  std::vector<std::string> takeLog() { return std::move(log_); }
+
+ private:
+  const Problem& problem_;
+  std::size_t threads_;
+  std::stop_token stop_;
+  std::size_t failed_ = 0;
+  std::vector<std::string> log_;
+  std::mutex log_mutex_;
+};
+
+double diversityOf(const std::vector<Point>& x, const Bounds& b) {
+  const std::size_t n = x.size(), dim = b.lower.size();
+  Point centroid(dim, 0.0);
+  for (const Point& p : x)
+    for (std::size_t d = 0; d < dim; ++d) centroid[d] += (p[d] - b.lower[d]) / (b.upper[d] - b.lower[d]);
+  for (double& c : centroid) c /= static_cast<double>(n);
+  double sum = 0.0;
+  for (const Point& p : x) {
+    double sq = 0.0;
+    for (std::size_t d = 0; d < dim; ++d) {
+      const double u = (p[d] - b.lower[d]) / (b.upper[d] - b.lower[d]) - centroid[d];
+      sq += u * u;
+    }
+    sum += std::sqrt(sq);
+  }
+  return sum / static_cast<double>(n);
+}
+
+}  // namespace
+
+PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoObserver& observer,
+                   std::stop_token stop) {
+  const Bounds bounds = problem.bounds();
+  const std::size_t dim = problem.dimension();
+  if (bounds.lower.size() != dim || bounds.upper.size() != dim)
+    throw std::invalid_argument("pso.bounds: expected " + std::to_string(dim) + " values per side, got " +
+                                std::to_string(bounds.lower.size()));
+  options.validate(bounds);
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const std::size_t n = options.particles;
+  const double infeasible = problem.infeasibleFrom();
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+
+  Point range(dim), v_max(dim);
+  for (std::size_t d = 0; d < dim; ++d) {
+    range[d] = bounds.upper[d] - bounds.lower[d];
+    v_max[d] = options.velocity_clamp > 0 ? options.velocity_clamp * range[d] : std::numeric_limits<double>::infinity();
+  }
+
+  // Initial swarm: the given points (clamped into the box), then uniform random ones.
+  std::vector<Point> x(n, Point(dim)), v(n, Point(dim, 0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t d = 0; d < dim; ++d) {
+      const double r = unit(rng);  // drawn for every particle, so seeding points do not shift the stream
+      x[i][d] = i < options.initial_points.size()
+                    ? std::clamp(options.initial_points[i][d], bounds.lower[d], bounds.upper[d])
+                    : bounds.lower[d] + r * range[d];
+    }
+  }
+
+  Evaluator evaluate(problem, resolveThreadCount(options.threads), stop);
+  PsoResult result;
+  std::vector<double> f;
+  std::vector<Point> p_best = x;
+  std::vector<double> p_fit(n, std::numeric_limits<double>::infinity());
+  std::size_t g_index = 0;
+  double last_best = std::numeric_limits<double>::infinity();
+  std::size_t stalled_for = 0;
+
+  for (std::size_t it = 1; it <= options.iterations; ++it) {
+    if (it > 1) {
+      // Linear inertia schedule over the update iterations 2 … iterations.
+      const double span = options.iterations > 2 ? static_cast<double>(options.iterations - 2) : 1.0;
+      const double progress = static_cast<double>(it - 2) / span;
+      const double w = options.inertia + (options.inertia_end - options.inertia) * progress;
+      for (std::size_t i = 0; i < n; ++i) {
+        // Neighbourhood best: the swarm's (gbest) or the best of the ring around i (lbest).
+        std::size_t guide = g_index;
+        if (options.topology == Topology::Ring) {
+          guide = i;
+          const std::size_t k = std::min(options.ring_neighbours, (n - 1) / 2);
+          for (std::size_t off = 1; off <= k; ++off) {
+            for (const std::size_t j : {(i + off) % n, (i + n - off) % n})
+              if (p_fit[j] < p_fit[guide]) guide = j;
+          }
+        }
+        for (std::size_t d = 0; d < dim; ++d) {
+          const double r1 = unit(rng), r2 = unit(rng);
+          double vel = options.constriction * (w * v[i][d] + options.c1 * r1 * (p_best[i][d] - x[i][d]) +
+                                               options.c2 * r2 * (p_best[guide][d] - x[i][d]));  // eq. (40)
+          vel = std::clamp(vel, -v_max[d], v_max[d]);
+          double pos = x[i][d] + vel;  // eq. (41)
+          if (pos < bounds.lower[d] || pos > bounds.upper[d]) {
+            if (options.boundary == BoundaryRule::Clamp) {
+              pos = std::clamp(pos, bounds.lower[d], bounds.upper[d]);
+              vel = 0.0;
+            } else {  // reflect off the wall and reverse that velocity component
+              pos = pos < bounds.lower[d] ? 2 * bounds.lower[d] - pos : 2 * bounds.upper[d] - pos;
+              pos = std::clamp(pos, bounds.lower[d], bounds.upper[d]);
+              vel = -vel;
+            }
+          }
+          v[i][d] = vel;
+          x[i][d] = pos;
+        }
+      }
+    }
+
+    if (!evaluate(x, f)) {
+      result.status = PsoStatus::Cancelled;
+      break;
+    }
+    result.evaluations += n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (f[i] < p_fit[i]) {
+        p_fit[i] = f[i];
+        p_best[i] = x[i];
+      }
+      if (p_fit[i] < p_fit[g_index]) g_index = i;
+    }
+
+    PsoIteration rec;
+    rec.iteration = it;
+    rec.positions = x;
+    rec.fitness = f;
+    rec.personal_best = p_best;
+    rec.personal_best_fitness = p_fit;
+    rec.global_best = p_best[g_index];
+    rec.global_best_fitness = p_fit[g_index];
+    double sum = 0.0;
+    std::size_t feasible = 0;
+    for (double value : f)
+      if (value < infeasible) {
+        sum += value;
+        ++feasible;
+      }
+    if (feasible > 0) rec.mean_fitness = sum / static_cast<double>(feasible);
+    rec.diversity = diversityOf(x, bounds);
+    rec.evaluations = result.evaluations;
+    rec.elapsed_s = elapsed();
+    result.history.push_back(rec);
+    if (observer) observer(result.history.back());
+
+    const double best = p_fit[g_index];
+    if (options.stall_iterations > 0) {
+      const bool improved = std::isinf(last_best) ? std::isfinite(best)
+                                                  : last_best - best > options.stall_tolerance * std::abs(last_best);
+      stalled_for = improved ? 0 : stalled_for + 1;
+      last_best = improved ? best : last_best;
+      if (stalled_for >= options.stall_iterations) {
+        result.status = PsoStatus::Stalled;
+        break;
+      }
+    }
+    if (stop.stop_requested() && it < options.iterations) {
+      result.status = PsoStatus::Cancelled;
+      break;
+    }
+  }
+
+  result.best = p_best[g_index];
+  result.best_fitness = p_fit[g_index];
+  result.failed_evaluations = evaluate.failed();
+  result.failure_log = evaluate.takeLog();
+  result.elapsed_s = elapsed();
+  return result;
+}
+
+}  // namespace wmr

@@ -1,0 +1,153 @@
+#include "tuning/tuning_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/backstepping_law.hpp"
+#include "control/controller.hpp"
+#include "io/value_check.hpp"
+
+namespace wmr {
+
+std::string objectiveName(Objective objective) {
+  switch (objective) {
+    case Objective::Itae: return "itae";
+    case Objective::Mse: return "mse";
+    case Objective::Iae: return "iae";
+    case Objective::Ise: return "ise";
+    default: return "target";
+  }
+}
+
+Objective parseObjective(const std::string& name, const std::string& field) {
+  for (const Objective o : {Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise, Objective::Target})
+    if (objectiveName(o) == name) return o;
+  throwInvalid(field, "itae, mse, iae, ise or target", "'" + name + "'");
+}
+
+void GainBounds::validate() const {
+  for (std::size_t i = 0; i < Gains::kCount; ++i) {
+    const std::string field = "bounds." + std::string(Gains::kNames[i]);
+    if (i < 3)
+      requireNonNegative(field + " lower", lower[i]);
+    else
+      requirePositive(field + " lower", lower[i]);
+    requireFinite(field + " upper", upper[i]);
+    if (!(lower[i] < upper[i]))
+      throwInvalid(field, "lower < upper", formatNumber(lower[i]) + ":" + formatNumber(upper[i]));
+  }
+}
+
+void TuningOptions::validate() const {
+  bounds.validate();
+  if (std::none_of(mask.begin(), mask.end(), [](bool b) { return b; }))
+    throwInvalid("tune-gains", "at least one gain to tune", "none");
+  requireNonNegative("effort_weight", effort_weight);
+}
+
+double objectiveScore(Objective objective, const RunSummary& run, double duration_s, double effort_weight,
+                      const TargetChannels* target) {
+  if (run.status != RunStatus::Ok) return kDivergedScore + std::max(0.0, duration_s - run.diverged_at_s.value_or(0.0));
+  const TrackingMetrics& m = run.metrics;
+  double score = 0.0;
+  switch (objective) {
+    case Objective::Itae: score = m.itae; break;
+    case Objective::Mse: score = m.mseSum(); break;
+    case Objective::Iae: score = m.iae; break;
+    case Objective::Ise: score = m.ise; break;
+    case Objective::Target: {
+      if (target == nullptr) throw std::logic_error("target objective without targets");
+      const std::array<double, 3> mse = {m.mse_x, m.mse_y, m.mse_theta};
+      const std::array<double, 3> goal = {target->target.x, target->target.y, target->target.theta};
+      const std::array<double, 3> hold = {target->hold.x, target->hold.y, target->hold.theta};
+      for (std::size_t c = 0; c < 3; ++c)
+        score = std::max(score, mse[c] / (target->included[c] ? goal[c] : hold[c]));
+      break;
+    }
+  }
+  return score + effort_weight * m.control_effort;
+}
+
+TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options)
+    : scenarios_(std::move(scenarios)), options_(options) {
+  if (scenarios_.empty()) throw std::invalid_argument("tuning: expected at least one scenario, got none");
+  options_.validate();
+  base_ = scenarios_.front().gains;
+  for (std::size_t i = 0; i < Gains::kCount; ++i)
+    if (options_.mask[i]) indices_.push_back(i);
+  for (const Scenario& s : scenarios_) {
+    s.validate();
+    trajectories_.push_back(makeTrajectory(s.trajectory));
+    models_.emplace_back(s.robot);
+  }
+  if (options_.objective != Objective::Target) return;
+
+  for (std::size_t k = 0; k < scenarios_.size(); ++k) {
+    const Scenario& s = scenarios_[k];
+    if (!s.target_mse && !s.paper_mse)
+      throw std::invalid_argument(s.name + ": objective target needs target_mse (or paper_mse) in the scenario");
+    TargetChannels t;
+    t.target = s.target_mse ? *s.target_mse : *s.paper_mse;
+    const ReferenceSample ref = trajectories_[k]->at(0.0);
+    const double samples = static_cast<double>(s.simulation.sampleCount() + 1);
+    const double ex = ref.x - s.initial.x_m, ey = ref.y - s.initial.y_m;
+    const double eth = wrapAngle(ref.theta - s.initial.theta_rad);
+    t.floor = {ex * ex / samples, ey * ey / samples, eth * eth / samples};
+    t.included = {t.target.x >= t.floor.x, t.target.y >= t.floor.y, t.target.theta >= t.floor.theta};
+    const RunSummary base_run = simulateCase(k, base_);
+    const bool base_ok = base_run.status == RunStatus::Ok;
+    const auto hold = [&](double base_mse, double target, double floor) {
+      return base_ok && base_mse > 0.0 ? base_mse : std::max(target, 2.0 * floor);
+    };
+    t.hold = {hold(base_run.metrics.mse_x, t.target.x, t.floor.x), hold(base_run.metrics.mse_y, t.target.y, t.floor.y),
+              hold(base_run.metrics.mse_theta, t.target.theta, t.floor.theta)};
+    targets_.push_back(t);
+  }
+}
+
+Bounds TuningProblem::bounds() const {
+  Bounds b;
+  for (const std::size_t i : indices_) {
+    b.lower.push_back(options_.bounds.lower[i]);
+    b.upper.push_back(options_.bounds.upper[i]);
+  }
+  return b;
+}
+
+Gains TuningProblem::gainsFor(std::span<const double> x) const {
+  if (x.size() != indices_.size())
+    throw std::invalid_argument("tuning point: expected " + std::to_string(indices_.size()) + " values, got " +
+                                std::to_string(x.size()));
+  Gains g = base_;
+  for (std::size_t j = 0; j < indices_.size(); ++j) g[indices_[j]] = x[j];
+  return g;
+}
+
+Point TuningProblem::pointFor(const Gains& gains) const {
+  Point p;
+  for (const std::size_t i : indices_) p.push_back(gains[i]);
+  return p;
+}
+
+RunSummary TuningProblem::simulateCase(std::size_t k, const Gains& gains) const {
+  const Scenario& s = scenarios_[k];
+  // Each evaluation owns its controller (and its memory): nothing mutable is shared between threads.
+  const auto controller = makeController(s.controller, gains, models_[k]);
+  const Simulator simulator(*trajectories_[k], *controller, s.simulation);
+  return simulator.run(s.initial.toPlantState());
+}
+
+double TuningProblem::caseScore(std::size_t k, const RunSummary& run) const {
+  return objectiveScore(options_.objective, run, scenarios_[k].simulation.duration_s, options_.effort_weight,
+                        targets_.empty() ? nullptr : &targets_[k]);
+}
+
+double TuningProblem::fitness(std::span<const double> x) const {
+  const Gains g = gainsFor(x);
+  double total = 0.0;
+  for (std::size_t k = 0; k < scenarios_.size(); ++k) total += caseScore(k, simulateCase(k, g));
+  return total;
+}
+
+}  // namespace wmr

@@ -1,0 +1,102 @@
+#pragma once
+// The paper's tuning problem (section 4): choose the controller gains that minimise an objective
+// over one or several scenarios. It binds gains ↔ a point of the optimiser, for the gains
+// selected by a mask (the rest stay at the base gains).
+//
+// Objectives (MODEL.md §5), each plus effort_weight × control effort:
+//   itae (the paper's), mse (MSE_x + MSE_y + MSE_θ), iae, ise, and
+//   target: max over channels c ∈ {x, y, θ} of MSE_c / target_c — "beat these numbers", with the
+//   targets from the scenario (target_mse, else the paper's MSE). A target below the floor that
+//   the initial error alone sets, e_c(0)²/(N + 1), is unreachable: that channel is left out of the
+//   target ratios and reported. It is still held down: it enters the maximum as MSE_c / hold_c,
+//   where hold_c is that channel's MSE under the base gains (or max(target_c, 2 floor_c) if the
+//   base gains diverge), so it improves in proportion with the others instead of drifting up.
+// Joint tuning: the sum of the per-case scores.
+// A diverged run scores kDivergedScore + (duration − diverged_at): below every finite score, and
+// better the longer it survived, so the swarm has a slope to climb.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/gains.hpp"
+#include "io/scenario.hpp"
+#include "optim/problem.hpp"
+#include "sim/simulator.hpp"
+
+namespace wmr {
+
+enum class Objective { Itae, Mse, Iae, Ise, Target };
+std::string objectiveName(Objective objective);
+Objective parseObjective(const std::string& name, const std::string& field);
+
+/// The score of a diverged run is this plus the time it had left [s]; finite scores stay far below.
+inline constexpr double kDivergedScore = 1e12;
+
+struct GainBounds {
+  Gains lower{0.1, 0.0, 0.0, 0.01, 0.1, 0.1, 0.1};
+  Gains upper{10.0, 5.0, 0.5, 5.0, 100.0, 50.0, 50.0};
+  /// Throws naming "bounds.<gain>": Kp…Kd lower >= 0, k1…k4 lower > 0, lower < upper, finite.
+  void validate() const;
+};
+
+struct TuningOptions {
+  std::array<bool, Gains::kCount> mask{true, true, true, true, true, true, true};
+  GainBounds bounds;
+  Objective objective = Objective::Itae;
+  double effort_weight = 0.0;  ///< weight on Σ(τ_r² + τ_l²) T0
+  bool seed_with_start_gains = true;  ///< put the base gains into the initial swarm
+  void validate() const;
+};
+
+/// The target objective's view of one case.
+struct TargetChannels {
+  ChannelValues target;
+  ChannelValues floor;                       ///< e_c(0)² / (N + 1)
+  std::array<bool, 3> included{true, true, true};  ///< false: target below its floor
+  ChannelValues hold;                        ///< the divisor of a left-out channel
+};
+
+class TuningProblem final : public Problem {
+ public:
+  /// The base gains (and the gains not tuned) are the first scenario's. Throws
+  /// std::invalid_argument for invalid options, or for --objective target on a scenario with
+  /// neither target_mse nor paper_mse.
+  TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options);
+
+  std::size_t dimension() const override { return indices_.size(); }
+  Bounds bounds() const override;
+  double fitness(std::span<const double> x) const override;
+  double infeasibleFrom() const override { return kDivergedScore; }
+
+  Gains gainsFor(std::span<const double> x) const;
+  Point pointFor(const Gains& gains) const;
+  const Gains& baseGains() const { return base_; }
+  const std::vector<std::size_t>& tunedIndices() const { return indices_; }
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  const TuningOptions& options() const { return options_; }
+  /// For the target objective: per case; empty otherwise.
+  const std::vector<TargetChannels>& targets() const { return targets_; }
+
+  /// The score of one case's run under this problem's objective.
+  double caseScore(std::size_t case_index, const RunSummary& run) const;
+
+ private:
+  RunSummary simulateCase(std::size_t case_index, const Gains& gains) const;
+
+  std::vector<Scenario> scenarios_;
+  std::vector<std::unique_ptr<Trajectory>> trajectories_;
+  std::vector<RobotDynamics> models_;
+  TuningOptions options_;
+  Gains base_;
+  std::vector<std::size_t> indices_;
+  std::vector<TargetChannels> targets_;
+};
+
+/// The objective value of a finished run, as every report computes it (MODEL.md §5).
+double objectiveScore(Objective objective, const RunSummary& run, double duration_s, double effort_weight,
+                      const TargetChannels* target);
+
+}  // namespace wmr

@@ -1,0 +1,155 @@
+#include "tuning/tuning_problem.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "support/paper_cases.hpp"
+#include "tuning/tuning_run.hpp"
+
+namespace wmr {
+namespace {
+
+using testing::loadPaperCase;
+using testing::simulate;
+
+TEST(TuningProblemTest, MaskBindsGainsToPointsAndKeepsTheRest) {
+  TuningOptions o;
+  o.mask = {false, false, false, true, false, false, true};  // k1, k4
+  const TuningProblem p({loadPaperCase("circle-1")}, o);
+  EXPECT_EQ(p.dimension(), 2u);
+  const Gains g = p.gainsFor(std::vector<double>{0.7, 9.0});
+  EXPECT_EQ(g.k1, 0.7);
+  EXPECT_EQ(g.k4, 9.0);
+  EXPECT_EQ(g.k2, Gains{}.k2);
+  EXPECT_EQ(p.pointFor(g), (Point{0.7, 9.0}));
+  const Bounds b = p.bounds();
+  EXPECT_EQ(b.lower, (Point{o.bounds.lower.k1, o.bounds.lower.k4}));
+}
+
+TEST(TuningProblemTest, FitnessForFixedGainsEqualsTheReportsObjective) {
+  for (const Objective obj : {Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise}) {
+    TuningOptions o;
+    o.objective = obj;
+    o.effort_weight = 0.5;
+    const Scenario s = loadPaperCase("infinity-2");
+    const TuningProblem p({s}, o);
+    const RunSummary run = simulate(s);
+    const TrackingMetrics& m = run.metrics;
+    const double base = obj == Objective::Itae ? m.itae
+                        : obj == Objective::Mse ? m.mse_x + m.mse_y + m.mse_theta
+                        : obj == Objective::Iae ? m.iae
+                                                : m.ise;
+    EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(s.gains)), base + 0.5 * m.control_effort) << objectiveName(obj);
+  }
+}
+
+TEST(TuningProblemTest, JointFitnessIsTheSumOverCases) {
+  const Scenario a = loadPaperCase("circle-1"), b = loadPaperCase("line-2");
+  const TuningProblem joint({a, b}, TuningOptions{});
+  const TuningProblem only_a({a}, TuningOptions{}), only_b({b}, TuningOptions{});
+  const Point x = joint.pointFor(a.gains);
+  EXPECT_DOUBLE_EQ(joint.fitness(x), only_a.fitness(x) + only_b.fitness(x));
+}
+
+TEST(TuningProblemTest, DivergedRunsRankBelowFiniteOnesAndLongerSurvivalRanksBetter) {
+  Scenario s = loadPaperCase("line-1");
+  TuningOptions o;
+  const TuningProblem p({s}, o);
+  Gains early = s.gains, late = s.gains;
+  early.k1 = 5.0;  // diverges at 0.23 s
+  late.k1 = 1.0;   // diverges later (at 4.55 s)
+  const double f_ok = p.fitness(p.pointFor(s.gains));
+  const double f_early = p.fitness(p.pointFor(early));
+  const double f_late = p.fitness(p.pointFor(late));
+  s.gains = early;
+  const RunSummary r_early = simulate(s);
+  s.gains = late;
+  const RunSummary r_late = simulate(s);
+  ASSERT_EQ(r_early.status, RunStatus::Diverged);
+  ASSERT_EQ(r_late.status, RunStatus::Diverged);
+  ASSERT_LT(*r_early.diverged_at_s, *r_late.diverged_at_s);
+  EXPECT_LT(f_ok, kDivergedScore);
+  EXPECT_GE(f_late, kDivergedScore);
+  EXPECT_LT(f_late, f_early);
+  EXPECT_DOUBLE_EQ(f_early, kDivergedScore + (60.0 - *r_early.diverged_at_s));
+}
+
+TEST(TuningProblemTest, TargetObjectiveLeavesOutChannelsBelowTheirFloorAndHoldsThemDown) {
+  TuningOptions o;
+  o.objective = Objective::Target;
+  const Scenario s = loadPaperCase("infinity-1");
+  const TuningProblem p({s}, o);
+  ASSERT_EQ(p.targets().size(), 1u);
+  const TargetChannels& t = p.targets()[0];
+  // e_y(0) = 0 − 0.3: floor = 0.09 / (500 + 1); the paper's 3.65e-5 lies below it.
+  EXPECT_DOUBLE_EQ(t.floor.y, 0.09 / 501.0);
+  EXPECT_EQ(t.floor.x, 0.0);
+  EXPECT_FALSE(t.included[1]);
+  EXPECT_TRUE(t.included[0]);
+  EXPECT_TRUE(t.included[2]);
+  const RunSummary base = simulate(s);
+  EXPECT_EQ(t.hold.y, base.metrics.mse_y);
+  // The score is the largest ratio, with the left-out channel against its hold level.
+  const double expected = std::max({base.metrics.mse_x / t.target.x, base.metrics.mse_y / t.hold.y,
+                                    base.metrics.mse_theta / t.target.theta});
+  EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(s.gains)), expected);
+}
+
+TEST(TuningProblemTest, TargetObjectiveNeedsTargets) {
+  Scenario s = loadPaperCase("circle-1");
+  s.paper_mse.reset();
+  TuningOptions o;
+  o.objective = Objective::Target;
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({s}, o); }),
+            "circle-1: objective target needs target_mse (or paper_mse) in the scenario");
+}
+
+TEST(TuningProblemTest, InvalidBoundsAndEmptyMaskAreRejected) {
+  TuningOptions o;
+  o.bounds.lower.k2 = 0.0;
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({loadPaperCase("circle-1")}, o); }),
+            "bounds.k2 lower: expected a number > 0, got 0");
+  o = TuningOptions{};
+  o.bounds.lower.Kp = 3.0;
+  o.bounds.upper.Kp = 2.0;
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({loadPaperCase("circle-1")}, o); }),
+            "bounds.Kp: expected lower < upper, got 3:2");
+  o = TuningOptions{};
+  o.mask.fill(false);
+  EXPECT_THROW(TuningProblem({loadPaperCase("circle-1")}, o), std::invalid_argument);
+}
+
+TEST(TuningProblemTest, AShortTuningRunImprovesOnItsStart) {
+  PsoOptions pso;
+  pso.particles = 12;
+  pso.iterations = 6;
+  pso.threads = 2;
+  const Scenario s = loadPaperCase("circle-2");
+  const TuningRecord r = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+  const TuningProblem p({s}, TuningOptions{});
+  const double start = p.fitness(p.pointFor(s.gains));
+  EXPECT_EQ(r.result.history.front().positions.front(), p.pointFor(s.gains));  // the start gains are in the swarm
+  EXPECT_LT(r.result.best_fitness, start);
+  EXPECT_EQ(r.best_gains_history.size(), 6u);
+  EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(r.best_gains)), r.result.best_fitness);
+}
+
+TEST(TuningProblemTest, TuningIsDeterministicAcrossThreadCounts) {
+  PsoOptions pso;
+  pso.particles = 10;
+  pso.iterations = 4;
+  pso.seed = 7;
+  const Scenario s = loadPaperCase("line-1");
+  pso.threads = 1;
+  const TuningRecord one = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+  pso.threads = 2;
+  const TuningRecord two = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+  EXPECT_EQ(one.best_gains, two.best_gains);
+  EXPECT_EQ(one.result.best_fitness, two.result.best_fitness);
+  for (std::size_t k = 0; k < one.result.history.size(); ++k)
+    EXPECT_EQ(one.result.history[k].fitness, two.result.history[k].fitness);
+}
+
+}  // namespace
+}  // namespace wmr
