@@ -11,6 +11,7 @@
 #include "control/controller.hpp"
 #include "io/scenario_io.hpp"
 #include "sim/simulator.hpp"
+#include "tuning/tuning_run.hpp"
 
 namespace {
 
@@ -56,6 +57,26 @@ void BM_BareLoopCircleOne(benchmark::State& state) {
   setCounters(state, r.rk4_steps);
 }
 BENCHMARK(BM_BareLoopCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(benchmark::kMillisecond);
+
+/// The paper's full tuning run on circle-1: 50 particles × 50 iterations = 2 500 simulations at
+/// the default step, on 1 or 2 worker threads.
+void BM_PaperPsoCircleOne(benchmark::State& state) {
+  const Scenario s = circleOne(kDefaultStep);
+  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);
+  pso.threads = static_cast<std::size_t>(state.range(0));
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    const TuningRecord r = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+    evaluations = r.result.evaluations;
+    benchmark::DoNotOptimize(r.result.best_fitness);
+  }
+  state.counters["simulations"] = static_cast<double>(evaluations);
+  state.counters["simulations_per_s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["simulations_per_s_per_core"] = benchmark::Counter(
+      static_cast<double>(evaluations) / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PaperPsoCircleOne)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// The comparison is only fair if both compute the same thing: check before timing.
 bool bareLoopMatchesSimulator() {
