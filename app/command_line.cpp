@@ -138,11 +138,13 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption effort_opt("effort-weight", "Weight of the control effort added to the objective (default 0).", "W");
   const QCommandLineOption mask_opt("tune-gains", "Gains to tune, e.g. k1,k2,k3,k4 (default: all seven).", "LIST");
   const QCommandLineOption bounds_opt("bounds", "Search bounds, e.g. k1=0.1:20,Kp=0.5:2 (others: the defaults).", "LIST");
+  const QCommandLineOption stall_opt("stall", "Stop a tuning run after N iterations without a relative improvement "
+                                              "of 1e-6 of the best fitness (default: off).", "N");
   const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
   parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, controller_opt, gains_opt, duration_opt,
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
-                     mask_opt, bounds_opt, joint_opt});
+                     mask_opt, bounds_opt, stall_opt, joint_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -192,9 +194,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(effort_opt)) t.tuning.effort_weight = parseNonNegative("--effort-weight", parser.value(effort_opt));
   if (parser.isSet(mask_opt)) t.tuning.mask = parseGainMask(parser.value(mask_opt).toStdString());
   if (parser.isSet(bounds_opt)) parseGainBounds(parser.value(bounds_opt).toStdString(), t.tuning.bounds);
+  if (parser.isSet(stall_opt)) t.pso.stall_iterations = parseCount("--stall", parser.value(stall_opt));
   t.joint = parser.isSet(joint_opt);
   for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
-                          &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &joint_opt})
+                          &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt})
     if (!t.enabled && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
   if (parser.isSet(out_opt)) {

@@ -246,6 +246,15 @@ TEST_F(CliTest, JointTuningGivesOneGainSetAndOneHistory) {
   EXPECT_FALSE(fs::exists(out / "circle-1-pso.csv"));
 }
 
+TEST_F(CliTest, StallEndsATuningRunEarly) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --tune --scenario circle-1 --particles 4 --iterations 500 --stall 3 --out '" +
+                out.string() + "'").code, 0);
+  const nlohmann::json t = reportIn(out)["cases"][0]["tuning"];
+  EXPECT_EQ(t["status"], "stalled");
+  EXPECT_LT(t["iterations_done"].get<int>(), 500);
+}
+
 TEST_F(CliTest, TargetObjectiveReportsTheChannelsLeftOut) {
   const fs::path out = dir_ / "out";
   ASSERT_EQ(run("--headless --tune --scenario infinity-1 --objective target --particles 6 --iterations 2 --out '" +
