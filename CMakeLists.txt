@@ -4,7 +4,7 @@ project(wmr-tuner VERSION 0.1.0
         LANGUAGES CXX)
 
 option(WMR_BUILD_TESTS "Build the GoogleTest suite and the benchmarks" OFF)
-option(WMR_BUILD_APP "Build the wmr-tuner executable (needs Qt 5 Core)" ON)
+option(WMR_BUILD_APP "Build the wmr-tuner executable and the UI library (Qt 5, Qwt, OSMesa)" ON)
 option(WMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -15,6 +15,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 include(GNUInstallDirs)
 
@@ -43,6 +44,7 @@ set(WMR_SOURCE_SCENARIO_DIR "${PROJECT_SOURCE_DIR}/share/scenarios")
 
 add_subdirectory(core)
 if(WMR_BUILD_APP)
+  add_subdirectory(ui)
   add_subdirectory(app)
 endif()
 

@@ -1,4 +1,4 @@
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Widgets)
 
 add_executable(wmr-tuner
   main.cpp
@@ -6,7 +6,7 @@ add_executable(wmr-tuner
   command_line.cpp
   scenario_catalog.cpp
 )
-target_link_libraries(wmr-tuner PRIVATE wmr_core Qt5::Core wmr_warnings)
+target_link_libraries(wmr-tuner PRIVATE wmr_core wmr_ui Qt5::Widgets wmr_warnings)
 target_compile_definitions(wmr-tuner PRIVATE
   WMR_VERSION="${PROJECT_VERSION}"
   WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}"

@@ -1,5 +1,6 @@
 #include "command_line.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -140,11 +141,17 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption bounds_opt("bounds", "Search bounds, e.g. k1=0.1:20,Kp=0.5:2 (others: the defaults).", "LIST");
   const QCommandLineOption stall_opt("stall", "Stop a tuning run after N iterations without a relative improvement "
                                               "of 1e-6 of the best fitness (default: off).", "N");
+  const QCommandLineOption format_opt("format", "Figure formats, e.g. png,svg,pdf (default png).", "LIST");
+  const QCommandLineOption size_opt("size", "Figure size in pixels (default 1200x800).", "WxH");
+  const QCommandLineOption dpi_opt("dpi", "Figure resolution (default 150): sets the size of text and lines.", "N");
+  const QCommandLineOption frames_opt("frames", "Also write N robot-view frames along the run, <case>-frame-NNNN.png.", "N");
+  const QCommandLineOption no_figures_opt("no-figures", "Write only the reports and CSVs, no figures.");
   const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
   parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, controller_opt, gains_opt, duration_opt,
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
-                     mask_opt, bounds_opt, stall_opt, joint_opt});
+                     mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
+                     no_figures_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -200,6 +207,35 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                           &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt})
     if (!t.enabled && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
+  FigureRequest& f = cl.figures;
+  f.enabled = !parser.isSet(no_figures_opt);
+  if (parser.isSet(format_opt)) {
+    f.formats.clear();
+    for (const QString& item : parser.value(format_opt).split(',', Qt::SkipEmptyParts)) {
+      const std::string name = item.trimmed().toLower().toStdString();
+      if (name != "png" && name != "svg" && name != "pdf")
+        throwInvalid("--format", "a list of png, svg, pdf", "'" + item.trimmed().toStdString() + "'");
+      if (std::find(f.formats.begin(), f.formats.end(), name) == f.formats.end()) f.formats.push_back(name);
+    }
+    if (f.formats.empty()) throwInvalid("--format", "a list of png, svg, pdf", "''");
+  }
+  if (parser.isSet(size_opt)) {
+    const QStringList parts = parser.value(size_opt).toLower().split('x');
+    bool ok_w = false, ok_h = false;
+    const int w = parts.size() == 2 ? parts[0].trimmed().toInt(&ok_w) : 0;
+    const int h = parts.size() == 2 ? parts[1].trimmed().toInt(&ok_h) : 0;
+    if (!ok_w || !ok_h || w < 100 || h < 100 || w > 8000 || h > 8000)
+      throwInvalid("--size", "WIDTHxHEIGHT in pixels, each 100 to 8000", "'" + parser.value(size_opt).toStdString() + "'");
+    f.width_px = w;
+    f.height_px = h;
+  }
+  if (parser.isSet(dpi_opt)) {
+    bool ok = false;
+    const int dpi = parser.value(dpi_opt).trimmed().toInt(&ok);
+    if (!ok || dpi < 30 || dpi > 1200) throwInvalid("--dpi", "a whole number from 30 to 1200", "'" + parser.value(dpi_opt).toStdString() + "'");
+    f.dpi = dpi;
+  }
+  if (parser.isSet(frames_opt)) f.frames = parseCount("--frames", parser.value(frames_opt));
   if (parser.isSet(out_opt)) {
     cl.out_dir = parser.value(out_opt).toStdString();
     if (cl.out_dir.empty()) throwInvalid("--out", "a folder", "''");

@@ -33,6 +33,15 @@ struct TuneRequest {
   bool joint = false;
 };
 
+/// Figures of the headless mode.
+struct FigureRequest {
+  bool enabled = true;
+  std::vector<std::string> formats{"png"};  ///< png, svg, pdf
+  int width_px = 1200, height_px = 800;
+  int dpi = 150;
+  std::size_t frames = 0;
+};
+
 struct CommandLine {
   bool headless = false;
   bool list_scenarios = false;
@@ -41,6 +50,7 @@ struct CommandLine {
   std::vector<std::string> scenarios;  ///< as given; empty means "paper"
   RunOverrides overrides;
   TuneRequest tune;
+  FigureRequest figures;
   std::string out_dir = "out";
   std::string help_text;
 };

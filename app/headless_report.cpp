@@ -134,7 +134,7 @@ std::string reportTable(const std::vector<CaseResult>& results) {
 }
 
 int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& out_dir, const std::string& version,
-                        std::ostream& table) {
+                        std::ostream& table, const std::vector<ExtraFile>& extra, const ReportFigures& figures) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir))
@@ -148,12 +148,17 @@ int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& 
     if (t && (i == 0 || results[i - 1].tuning != t))
       files.emplace_back(out_dir / (t->label + "-pso.csv"), psoHistoryCsv(*t));
   }
+  const std::size_t csv_count = files.size();
+  for (const ExtraFile& e : extra) files.emplace_back(out_dir / e.name, e.content);
+  files.emplace_back(out_dir / "report.csv", reportCsv(results, version));
+  files.emplace_back(out_dir / "report.md", reportMarkdown(results, version, figures));
   files.emplace_back(out_dir / "report.json", reportJson(results, version).dump(2) + "\n");
   for (const auto& [path, content] : files) writeFileAtomic(path, content);
 
   table << reportTable(results);
-  table << "wrote " << (out_dir / "report.json").string() << " and " << files.size() - 1 << " CSV file"
-        << (files.size() == 2 ? "" : "s") << '\n';
+  table << "wrote " << (out_dir / "report.json").string() << ", report.md, report.csv, " << csv_count
+        << " CSV file" << (csv_count == 1 ? "" : "s") << " and " << extra.size() << " figure"
+        << (extra.size() == 1 ? "" : "s") << '\n';
   for (const CaseResult& r : results)
     if (r.summary.status != RunStatus::Ok) return 1;
   return 0;

@@ -30,8 +30,15 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
 /// Writes the CSVs (and DIR/<label>-pso.csv for tuned runs) and report.json into out_dir (created if missing) and prints the table to
 /// `table`. Throws std::runtime_error on an I/O failure. Returns the exit code: 0 when every
 /// case is ok, 1 when the report was written but some case diverged.
+/// A file to write beside the report (a figure), by name inside the output folder.
+struct ExtraFile {
+  std::string name;
+  std::string content;
+};
+
 int writeHeadlessReport(const std::vector<CaseResult>& results, const std::filesystem::path& out_dir,
-                        const std::string& version, std::ostream& table);
+                        const std::string& version, std::ostream& table, const std::vector<ExtraFile>& extra = {},
+                        const ReportFigures& figures = {});
 
 /// The table printed to stdout: case, status, our MSE x/y/θ, the paper's.
 std::string reportTable(const std::vector<CaseResult>& results);

@@ -13,9 +13,16 @@
 #include <set>
 #include <stdexcept>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
-#include <QCoreApplication>
+#include <cerrno>
+
+#include <QApplication>
+#include <QFont>
+
+#include "arena/offscreen_renderer.hpp"
+#include "plots/figure_set.hpp"
 
 #include "command_line.hpp"
 #include "headless_report.hpp"
@@ -32,6 +39,37 @@ extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 int fail(const std::string& message) {
   std::fprintf(stderr, "wmr-tuner: %s\n", message.c_str());
   return 2;
+}
+
+/// Renders every figure of the run into memory (nothing is written until the report is).
+std::vector<wmr::ExtraFile> renderFigures(const std::vector<wmr::CaseResult>& results, const wmr::FigureRequest& request,
+                                          wmr::ReportFigures& embedded) {
+  using namespace wmr;
+  ui::FigureOptions options;
+  options.formats.clear();
+  for (const std::string& f : request.formats)
+    options.formats.push_back(f == "png" ? ui::ImageFormat::Png : f == "svg" ? ui::ImageFormat::Svg : ui::ImageFormat::Pdf);
+  options.render.size = QSize(request.width_px, request.height_px);
+  options.render.dpi = request.dpi;
+  options.frames = request.frames;
+  ui::OffscreenArena arena(request.width_px, request.height_px);
+  std::vector<ExtraFile> files;
+  const auto take = [&](std::vector<ui::FigureFile> figures, std::vector<std::string>& names) {
+    for (ui::FigureFile& f : figures) {
+      // report.md embeds the first format of each figure (PNG unless only SVG/PDF were asked for).
+      if (f.name.size() > 4 && f.name.compare(f.name.size() - 3, 3, request.formats.front()) == 0 &&
+          f.name.find("-frame-") == std::string::npos)
+        names.push_back(f.name);
+      files.push_back({std::move(f.name), f.bytes.toStdString()});
+    }
+  };
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    embedded.per_case.emplace_back();
+    take(ui::renderCaseFigures(results[i], options, arena), embedded.per_case.back());
+    const auto& t = results[i].tuning;
+    if (t && (i == 0 || results[i - 1].tuning != t)) take(ui::renderConvergence(*t, options), embedded.convergence);
+  }
+  return files;
 }
 
 int run(const QCoreApplication& app) {
@@ -85,7 +123,10 @@ int run(const QCoreApplication& app) {
   } else {
     for (const Scenario& s : scenarios) results.push_back(simulateCase(s));
   }
-  const int code = writeHeadlessReport(results, cl.out_dir, WMR_VERSION, std::cout);
+  ReportFigures embedded;
+  const std::vector<ExtraFile> figures =
+      cl.figures.enabled ? renderFigures(results, cl.figures, embedded) : std::vector<ExtraFile>{};
+  const int code = writeHeadlessReport(results, cl.out_dir, WMR_VERSION, std::cout, figures, embedded);
   if (g_interrupted.load()) {
     std::fprintf(stderr, "wmr-tuner: interrupted; the report holds the best gains found so far\n");
     return 130;
@@ -96,7 +137,22 @@ int run(const QCoreApplication& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // This build has no window yet, so nothing needs a display: choose Qt's offscreen platform
+  // before the application exists (STACK.md pitfall 9), unless the caller chose one.
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Qt warns on every start when XDG_RUNTIME_DIR is unset (as for root in a container); give it
+  // the private folder it would fall back to, so that stderr carries only our own lines.
+  if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+    const std::string dir = "/tmp/runtime-" + std::to_string(::getuid());
+    if (::mkdir(dir.c_str(), 0700) == 0 || errno == EEXIST) {
+      struct stat st {};
+      if (::stat(dir.c_str(), &st) == 0 && st.st_uid == ::getuid() && (st.st_mode & 0777) == 0700)
+        qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir));
+    }
+  }
+  QApplication app(argc, argv);
+  // One font everywhere, so that figures are the same on every machine (STACK.md pitfall 10).
+  QApplication::setFont(QFont("DejaVu Sans", 10));
   QCoreApplication::setApplicationName("wmr-tuner");
   QCoreApplication::setApplicationVersion(WMR_VERSION);
   try {

@@ -6,8 +6,10 @@ set -euo pipefail
 
 WMR_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-# What a Release build of the core and the headless app needs on a bare Debian 12.
-WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev qtbase5-dev)
+# What a Release build needs on a bare Debian 12: the core, the headless app and its figures
+# (Qwt plots, the OSMesa robot view, and a font so that figures have text: STACK.md pitfall 10).
+WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev qtbase5-dev libqt5svg5-dev
+  libqwt-qt5-dev libosmesa6-dev fonts-dejavu-core)
 # What the tests and benchmarks need on top.
 WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev)
 

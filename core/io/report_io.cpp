@@ -1,6 +1,7 @@
 #include "io/report_io.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -178,6 +179,127 @@ nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::str
   nlohmann::json cases = nlohmann::json::array();
   for (const CaseResult& r : results) cases.push_back(caseReportJson(r));
   return {{"program", "wmr-tuner"}, {"version", version}, {"cases", cases}};
+}
+
+namespace {
+
+std::string sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4e", v);
+  return buf;
+}
+
+std::string gainsText(const Gains& g) {
+  std::string out;
+  for (std::size_t i = 0; i < Gains::kCount; ++i) {
+    if (i) out += ", ";
+    out += std::string(Gains::kNames[i]) + " = " + formatNumber(g[i]);
+  }
+  return out;
+}
+
+/// (paper − ours) / paper in %: positive when ours is smaller (better).
+std::string improvement(double ours, double paper) {
+  if (!(paper > 0)) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.1f %%", (paper - ours) / paper * 100.0);
+  return buf;
+}
+
+}  // namespace
+
+std::string reportMarkdown(const std::vector<CaseResult>& results, const std::string& version,
+                           const ReportFigures& figures) {
+  std::string md = "# WMR Tuner report\n\nProgram: wmr-tuner " + version +
+                   ". MSE over the controller samples k = 0 … N (MODEL.md §5, §7); improvement = "
+                   "(paper − ours) / paper, positive when ours is smaller.\n";
+  std::size_t convergence_index = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const CaseResult& r = results[i];
+    const Scenario& sc = r.scenario;
+    const SimulationSettings& sim = sc.simulation;
+    const bool ok = r.summary.status == RunStatus::Ok;
+    const TrackingMetrics& m = r.summary.metrics;
+    md += "\n## " + sc.name + "\n\n";
+    if (!sc.description.empty()) md += sc.description + "\n\n";
+    if (ok) {
+      md += "Status: ok.\n\n";
+    } else {
+      md += "Status: **diverged** at t = " + formatNumber(r.summary.diverged_at_s.value_or(0.0)) +
+            " s; no scores are reported.\n\n";
+    }
+    md += "| channel | our MSE | paper's MSE | improvement |\n| --- | --- | --- | --- |\n";
+    const std::array<const char*, 3> names = {"x", "y", "θ"};
+    const std::array<double, 3> ours = {m.mse_x, m.mse_y, m.mse_theta};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double paper = !sc.paper_mse ? 0.0 : c == 0 ? sc.paper_mse->x : c == 1 ? sc.paper_mse->y : sc.paper_mse->theta;
+      md += std::string("| ") + names[c] + " | " + (ok ? sci(ours[c]) : "diverged") + " | " +
+            (sc.paper_mse ? sci(paper) : "–") + " | " + (ok && sc.paper_mse ? improvement(ours[c], paper) : "–") + " |\n";
+    }
+    if (ok) md += "\nITAE " + sci(m.itae) + ", IAE " + sci(m.iae) + ", ISE " + sci(m.ise) + ", control effort " +
+                  sci(m.control_effort) + " N²·m²·s.\n";
+    md += "\nSettings: trajectory " + trajectoryType(sc.trajectory) + ", controller " + sc.controller + ", gains " +
+          gainsText(sc.gains) + "; duration " + formatNumber(sim.duration_s) + " s, T0 " +
+          formatNumber(sim.sample_period_s) + " s, integrator " + integratorName(sim.integrator) + ", step " +
+          formatNumber(sim.integrator == Integrator::Rk4 ? sim.effectiveStep() : sim.step_s) + " s.\n";
+    if (r.tuning && (i == 0 || results[i - 1].tuning != r.tuning)) {
+      const TuningRecord& t = *r.tuning;
+      const PsoOptions& o = t.options;
+      md += "\nTuning (" + t.label + (t.scenarios.size() > 1 ? ", joint over " + std::to_string(t.scenarios.size()) + " cases" : "") +
+            "): preset " + presetName(t.preset) + ", " + std::to_string(o.particles) + " particles × " +
+            std::to_string(o.iterations) + " iterations, c1 = " + formatNumber(o.c1) + ", c2 = " + formatNumber(o.c2) +
+            ", w = " + formatNumber(o.inertia) + (o.inertia_end != o.inertia ? " → " + formatNumber(o.inertia_end) : "") +
+            ", χ = " + formatNumber(o.constriction) + ", seed " + std::to_string(o.seed) + ", objective " +
+            objectiveName(t.tuning.objective) + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
+            formatNumber(std::round(t.result.elapsed_s * 1000) / 1000) + " s, status " + statusName(t.result.status) +
+            ", best fitness " + (t.result.best_fitness < kDivergedScore ? sci(t.result.best_fitness) : "diverged") +
+            "; start gains " + gainsText(t.start_gains) + ".\n";
+      if (convergence_index < figures.convergence.size())
+        md += "\n![PSO convergence](" + figures.convergence[convergence_index++] + ")\n";
+    }
+    if (i < figures.per_case.size() && !figures.per_case[i].empty()) {
+      md += "\n";
+      for (const std::string& f : figures.per_case[i]) md += "![" + f + "](" + f + ")\n";
+    }
+  }
+  return md;
+}
+
+std::string reportCsv(const std::vector<CaseResult>& results, const std::string& version) {
+  std::string out =
+      "case,trajectory,controller,status,diverged_at_s,mse_x,mse_y,mse_theta,paper_mse_x,paper_mse_y,paper_mse_theta,"
+      "itae,iae,ise,control_effort,Kp,Ki,Kd,k1,k2,k3,k4,duration_s,sample_period_s,integrator,step_s,tuned,preset,"
+      "particles,iterations,seed,objective,version\n";
+  for (const CaseResult& r : results) {
+    const Scenario& sc = r.scenario;
+    const SimulationSettings& sim = sc.simulation;
+    const bool ok = r.summary.status == RunStatus::Ok;
+    const TrackingMetrics& m = r.summary.metrics;
+    const auto score = [&](double v) { return ok ? formatNumber(v) : std::string(); };
+    const auto paper = [&](double v) { return sc.paper_mse ? formatNumber(v) : std::string(); };
+    std::vector<std::string> cells = {sc.name, trajectoryType(sc.trajectory), sc.controller, statusName(r.summary.status),
+                                      r.summary.diverged_at_s ? formatNumber(*r.summary.diverged_at_s) : "",
+                                      score(m.mse_x), score(m.mse_y), score(m.mse_theta),
+                                      paper(sc.paper_mse ? sc.paper_mse->x : 0), paper(sc.paper_mse ? sc.paper_mse->y : 0),
+                                      paper(sc.paper_mse ? sc.paper_mse->theta : 0), score(m.itae), score(m.iae),
+                                      score(m.ise), score(m.control_effort)};
+    for (std::size_t i = 0; i < Gains::kCount; ++i) cells.push_back(formatNumber(sc.gains[i]));
+    cells.push_back(formatNumber(sim.duration_s));
+    cells.push_back(formatNumber(sim.sample_period_s));
+    cells.push_back(integratorName(sim.integrator));
+    cells.push_back(formatNumber(sim.integrator == Integrator::Rk4 ? sim.effectiveStep() : sim.step_s));
+    if (r.tuning) {
+      cells.insert(cells.end(), {"yes", presetName(r.tuning->preset), std::to_string(r.tuning->options.particles),
+                                 std::to_string(r.tuning->options.iterations), std::to_string(r.tuning->options.seed),
+                                 objectiveName(r.tuning->tuning.objective)});
+    } else {
+      cells.insert(cells.end(), {"no", "", "", "", "", ""});
+    }
+    cells.push_back(version);
+    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+    out += '\n';
+  }
+  return out;
 }
 
 void writeFileAtomic(const std::filesystem::path& file, const std::string& content) {

@@ -45,6 +45,21 @@ std::string psoHistoryCsv(const TuningRecord& record);
 /// The whole report: { program, version, cases: [ … ] }.
 nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version);
 
+/// Figures to embed in report.md, by relative file name.
+struct ReportFigures {
+  std::vector<std::vector<std::string>> per_case;  ///< same order as the results
+  std::vector<std::string> convergence;             ///< one per tuning record
+};
+
+/// report.md: per case a table of our MSE x/y/θ, the paper's and the improvement in %, the status,
+/// the settings that produced it, the tuning summary, and the figures.
+std::string reportMarkdown(const std::vector<CaseResult>& results, const std::string& version,
+                           const ReportFigures& figures);
+
+/// report.csv: one row per case with its scores and the settings that produced it. Scores of a
+/// diverged case are empty cells.
+std::string reportCsv(const std::vector<CaseResult>& results, const std::string& version);
+
 /// Writes content to file atomically. Throws std::runtime_error "FILE: cannot write (reason)"
 /// and leaves no temporary file behind on failure.
 void writeFileAtomic(const std::filesystem::path& file, const std::string& content);

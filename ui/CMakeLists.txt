@@ -1,0 +1,22 @@
+# wmr_ui: the plot set and the robot view, shared by the GUI and the headless renderer.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg)
+find_package(Qwt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+
+add_library(wmr_ui STATIC
+  arena/arena_renderer.cpp
+  arena/arena_scene.cpp
+  arena/arena_widget.cpp
+  arena/gl_functions.cpp
+  arena/offscreen_renderer.cpp
+  plots/figure_set.cpp
+  plots/figure_widget.cpp
+  plots/image_document.cpp
+  plots/plot_exporter.cpp
+  plots/run_series.cpp
+)
+target_include_directories(wmr_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# No OpenGL::GL here: every GL call goes through the function table (STACK.md pitfall 3).
+target_link_libraries(wmr_ui PUBLIC wmr_core Qt5::Widgets Qt5::Svg Qwt::Qwt PRIVATE PkgConfig::OSMesa wmr_warnings)
+target_compile_definitions(wmr_ui PUBLIC QT_NO_EMIT)

@@ -1,0 +1,133 @@
+#include "arena/arena_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace wmr::ui {
+
+double ArenaView::metresPerPixel() const {
+  return std::max((x_max - x_min) / width_px, (y_max - y_min) / height_px);
+}
+
+std::array<double, 2> ArenaView::toPixel(double x, double y) const {
+  const double m = metresPerPixel();
+  const double cx = 0.5 * (x_min + x_max), cy = 0.5 * (y_min + y_max);
+  return {0.5 * width_px + (x - cx) / m, 0.5 * height_px - (y - cy) / m};
+}
+
+ArenaView ArenaView::fitting(const RunLog& log, int width_px, int height_px) {
+  ArenaView v;
+  v.width_px = width_px;
+  v.height_px = height_px;
+  if (log.samples.empty()) return v;
+  v.x_min = v.y_min = 1e300;
+  v.x_max = v.y_max = -1e300;
+  for (const Sample& s : log.samples) {
+    v.x_min = std::min({v.x_min, s.x, s.x_r});
+    v.x_max = std::max({v.x_max, s.x, s.x_r});
+    v.y_min = std::min({v.y_min, s.y, s.y_r});
+    v.y_max = std::max({v.y_max, s.y, s.y_r});
+  }
+  const double margin = 0.3;  // [m]: room for the robot's body at the edge
+  v.x_min -= margin;
+  v.x_max += margin;
+  v.y_min -= margin;
+  v.y_max += margin;
+  return v;
+}
+
+namespace {
+
+class Builder {
+ public:
+  explicit Builder(std::vector<Vertex>& out) : out_(out) {}
+
+  void triangle(double ax, double ay, double bx, double by, double cx, double cy, Rgba c) {
+    out_.push_back({static_cast<float>(ax), static_cast<float>(ay), c});
+    out_.push_back({static_cast<float>(bx), static_cast<float>(by), c});
+    out_.push_back({static_cast<float>(cx), static_cast<float>(cy), c});
+  }
+
+  /// A wide segment as two triangles (wide GL lines do not exist in a core profile, pitfall 7).
+  void segment(double ax, double ay, double bx, double by, double width, Rgba c) {
+    const double dx = bx - ax, dy = by - ay, len = std::hypot(dx, dy);
+    if (len == 0) return;
+    const double nx = -dy / len * 0.5 * width, ny = dx / len * 0.5 * width;
+    triangle(ax + nx, ay + ny, bx + nx, by + ny, bx - nx, by - ny, c);
+    triangle(ax + nx, ay + ny, bx - nx, by - ny, ax - nx, ay - ny, c);
+  }
+
+  void disc(double cx, double cy, double radius, Rgba c, int pieces = 40) {
+    for (int i = 0; i < pieces; ++i) {
+      const double a0 = 2 * std::numbers::pi * i / pieces, a1 = 2 * std::numbers::pi * (i + 1) / pieces;
+      triangle(cx, cy, cx + radius * std::cos(a0), cy + radius * std::sin(a0), cx + radius * std::cos(a1),
+               cy + radius * std::sin(a1), c);
+    }
+  }
+
+  /// A rectangle centred at (cx, cy), `length` along heading θ and `width` across.
+  void box(double cx, double cy, double theta, double length, double width, Rgba c) {
+    const double ux = std::cos(theta) * 0.5 * length, uy = std::sin(theta) * 0.5 * length;
+    const double vx = -std::sin(theta) * 0.5 * width, vy = std::cos(theta) * 0.5 * width;
+    triangle(cx + ux + vx, cy + uy + vy, cx - ux + vx, cy - uy + vy, cx - ux - vx, cy - uy - vy, c);
+    triangle(cx + ux + vx, cy + uy + vy, cx - ux - vx, cy - uy - vy, cx + ux - vx, cy + uy - vy, c);
+  }
+
+  /// The robot: body disc around the centre of mass, wheels on the axle d behind it, heading wedge.
+  void robot(double x, double y, double theta, const RobotParams& p, Rgba body, Rgba dark) {
+    const double L = p.half_track_m, r = p.wheel_radius_m, d = p.com_offset_m;
+    const double ax = x - d * std::cos(theta), ay = y - d * std::sin(theta);  // axle midpoint
+    const double body_radius = L * 0.9;
+    for (const double side : {1.0, -1.0}) {
+      const double wx = ax - side * L * std::sin(theta), wy = ay + side * L * std::cos(theta);
+      box(wx, wy, theta, 2 * r, 0.25 * L, dark);
+    }
+    disc(x, y, body_radius, body);
+    const double tip = body_radius * 0.95, back = body_radius * 0.35, half = body_radius * 0.35;
+    triangle(x + tip * std::cos(theta), y + tip * std::sin(theta),
+             x + back * std::cos(theta) - half * std::sin(theta), y + back * std::sin(theta) + half * std::cos(theta),
+             x + back * std::cos(theta) + half * std::sin(theta), y + back * std::sin(theta) - half * std::cos(theta),
+             dark);
+  }
+
+ private:
+  std::vector<Vertex>& out_;
+};
+
+}  // namespace
+
+std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotParams& robot, const ArenaView& view) {
+  std::vector<Vertex> out;
+  if (log.samples.empty()) return out;
+  k = std::min(k, log.samples.size() - 1);
+  out.reserve(12 * log.samples.size() + 4000);
+  Builder b(out);
+  const double px = view.metresPerPixel();
+
+  // Grid every 0.5 m, with the axes darker.
+  const Rgba grid{0.85f, 0.85f, 0.85f, 1.0f}, axis{0.6f, 0.6f, 0.6f, 1.0f};
+  const double step = 0.5;
+  for (double gx = std::ceil(view.x_min / step) * step; gx <= view.x_max; gx += step)
+    b.segment(gx, view.y_min - 10, gx, view.y_max + 10, 1.5 * px, std::abs(gx) < 1e-9 ? axis : grid);
+  for (double gy = std::ceil(view.y_min / step) * step; gy <= view.y_max; gy += step)
+    b.segment(view.x_min - 10, gy, view.x_max + 10, gy, 1.5 * px, std::abs(gy) < 1e-9 ? axis : grid);
+
+  // The whole reference path, then the robot's trail so far.
+  const Rgba reference{0.35f, 0.35f, 0.35f, 1.0f}, trail{0.12f, 0.31f, 0.61f, 1.0f};
+  for (std::size_t i = 1; i < log.samples.size(); ++i) {
+    const Sample &a = log.samples[i - 1], &c = log.samples[i];
+    b.segment(a.x_r, a.y_r, c.x_r, c.y_r, 2.0 * px, reference);
+  }
+  for (std::size_t i = 1; i <= k; ++i) {
+    const Sample &a = log.samples[i - 1], &c = log.samples[i];
+    b.segment(a.x, a.y, c.x, c.y, 3.0 * px, trail);
+  }
+
+  const Sample& s = log.samples[k];
+  b.robot(s.x_r, s.y_r, s.theta_r, robot, Rgba{0.5f, 0.5f, 0.5f, 0.35f}, Rgba{0.3f, 0.3f, 0.3f, 0.35f});
+  b.robot(s.x, s.y, s.theta, robot, kRobotColour, Rgba{0.15f, 0.15f, 0.15f, 1.0f});
+  return out;
+}
+
+}  // namespace wmr::ui

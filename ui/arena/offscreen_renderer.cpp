@@ -1,0 +1,60 @@
+#include "arena/offscreen_renderer.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <GL/osmesa.h>
+
+#include "arena/arena_renderer.hpp"
+
+namespace wmr::ui {
+
+struct OffscreenArena::Impl {
+  OSMesaContext context = nullptr;
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;
+  GlFunctions gl;
+  std::unique_ptr<ArenaRenderer> renderer;
+};
+
+OffscreenArena::OffscreenArena(int width_px, int height_px) : impl_(std::make_unique<Impl>()) {
+  if (width_px < 1 || height_px < 1 || width_px > 16384 || height_px > 16384)
+    throw std::runtime_error("robot view: size out of range");
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                         OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (impl_->context == nullptr) throw std::runtime_error("robot view: OSMesa could not create a 3.3 core context");
+  impl_->width = width_px;
+  impl_->height = height_px;
+  impl_->pixels.assign(static_cast<std::size_t>(width_px) * height_px * 4, 0);
+  if (!OSMesaMakeCurrent(impl_->context, impl_->pixels.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
+    OSMesaDestroyContext(impl_->context);
+    throw std::runtime_error("robot view: OSMesaMakeCurrent failed");
+  }
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 is the top row, as in QImage
+  impl_->gl.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+  impl_->renderer = std::make_unique<ArenaRenderer>(impl_->gl);
+}
+
+OffscreenArena::~OffscreenArena() {
+  impl_->renderer.reset();
+  if (impl_->context != nullptr) OSMesaDestroyContext(impl_->context);
+}
+
+QImage OffscreenArena::render(const std::vector<Vertex>& triangles, const ArenaView& view) {
+  OSMesaMakeCurrent(impl_->context, impl_->pixels.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height);
+  ArenaView v = view;
+  v.width_px = impl_->width;
+  v.height_px = impl_->height;
+  impl_->renderer->render(triangles, v);
+  impl_->gl.Finish();
+  return QImage(impl_->pixels.data(), impl_->width, impl_->height, QImage::Format_RGBA8888).copy();
+}
+
+std::string OffscreenArena::rendererName() const {
+  const auto* name = impl_->gl.GetString(GL_RENDERER);
+  return name != nullptr ? reinterpret_cast<const char*>(name) : "";
+}
+
+}  // namespace wmr::ui

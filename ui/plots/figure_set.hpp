@@ -1,0 +1,35 @@
+#pragma once
+// Every figure of a case, rendered to file contents: the run figures, the robot view at the final
+// time (and N frames along the run), and the PSO convergence of a tuning run. Used by the
+// headless mode; the GUI's export uses the same pieces.
+
+#include <string>
+#include <vector>
+
+#include <QByteArray>
+
+#include "io/report_io.hpp"
+#include "plots/plot_exporter.hpp"
+
+namespace wmr::ui {
+
+class OffscreenArena;
+
+struct FigureOptions {
+  std::vector<ImageFormat> formats{ImageFormat::Png};
+  RenderSettings render;
+  std::size_t frames = 0;  ///< robot-view frames along the run (PNG), 0 for none
+};
+
+struct FigureFile {
+  std::string name;  ///< file name, e.g. "circle-1-trajectory.png"
+  QByteArray bytes;
+};
+
+/// "<case>-<figure>.<ext>" for each run figure, "<case>-robot.<ext>", "<case>-frame-NNNN.png".
+std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena);
+
+/// "<label>-convergence.<ext>".
+std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options);
+
+}  // namespace wmr::ui

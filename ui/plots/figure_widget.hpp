@@ -1,0 +1,80 @@
+#pragma once
+// The plot set: one widget per figure, each a QWidget owning a QwtPlot (PlotJuggler's pattern).
+// The GUI shows these widgets; the headless mode renders the very same widgets to files.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <QColor>
+#include <QString>
+#include <QWidget>
+
+#include "optim/pso.hpp"
+#include "plots/run_series.hpp"
+
+class QwtPlot;
+
+namespace wmr::ui {
+
+/// One curve of a time-series figure.
+struct CurveSpec {
+  QString title;
+  SampleValue y;
+  QColor color;
+  Qt::PenStyle style = Qt::SolidLine;
+  bool right_axis = false;
+};
+
+/// A figure over a run: the trajectory (x-y) or a quantity against time.
+struct FigureSpec {
+  std::string id;  ///< file-name part: "trajectory", "position-error", …
+  QString title, x_title, y_title, y2_title;
+  std::vector<CurveSpec> curves;
+  bool trajectory = false;  ///< x-y plot with equal axis scales and start markers
+};
+
+/// The run figures in the order they are rendered: trajectory, position-error, orientation-error,
+/// velocity, torque, lyapunov.
+const std::vector<FigureSpec>& runFigures();
+
+class FigureWidget : public QWidget {
+ public:
+  explicit FigureWidget(const FigureSpec& spec, QWidget* parent = nullptr);
+  ~FigureWidget() override;
+
+  const FigureSpec& spec() const { return spec_; }
+  QwtPlot* plot() const { return plot_; }
+  /// Shows a run (replacing the previous one).
+  void setRun(std::shared_ptr<const RunLog> log);
+  /// Titles, axis titles and legend on or off (tests compare the two).
+  void setTextVisible(bool visible);
+  /// For the trajectory: sets the axis ranges so that one metre is as long on both axes when the
+  /// plot is rendered into a rectangle of this logical size, then replots. Others just replot.
+  void prepareFor(const QSizeF& logical_size);
+
+ private:
+  FigureSpec spec_;
+  QwtPlot* plot_;
+  std::shared_ptr<const RunLog> log_;
+};
+
+/// The PSO convergence figure (the paper's Fig. 4): best and mean fitness per iteration, log scale.
+class ConvergenceWidget : public QWidget {
+ public:
+  explicit ConvergenceWidget(QWidget* parent = nullptr);
+  ~ConvergenceWidget() override;
+  QwtPlot* plot() const { return plot_; }
+  /// iterations' best and mean fitness; values at or above infeasible_from (diverged) are left out.
+  void setHistory(const std::vector<PsoIteration>& history, double infeasible_from, const QString& objective);
+  void setTextVisible(bool visible);
+
+ private:
+  QwtPlot* plot_;
+  QString y_title_ = "fitness";
+};
+
+/// Fonts, colours and the canvas used by every figure, so that print and screen agree.
+void styleFigure(QwtPlot* plot);
+
+}  // namespace wmr::ui
