@@ -30,6 +30,17 @@ if(WMR_BUILD_APP)
     WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
   add_dependencies(wmr_app_tests wmr-tuner)
   gtest_discover_tests(wmr_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+
+  add_executable(wmr_ui_tests
+    ui/ui_test_main.cpp
+    ui/arena/offscreen_renderer_test.cpp
+    ui/plots/figure_widget_test.cpp
+    support/paper_cases.cpp)
+  target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(wmr_ui_tests PRIVATE wmr_ui GTest::gtest wmr_warnings)
+  target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+  gtest_discover_tests(wmr_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
 
 find_package(benchmark QUIET)

@@ -154,12 +154,8 @@ void FigureWidget::setTextVisible(bool visible) {
 void FigureWidget::prepareFor(const QSizeF& logical_size) {
   resize(logical_size.toSize());
   if (spec_.trajectory && log_ && !log_->samples.empty()) {
-    // Equal scales: lay the plot out as the renderer will, for this size, to learn the canvas
-    // rectangle; then widen the tighter axis so that a metre is as long on both.
-    plot_->setAxisAutoScale(QwtPlot::xBottom, true);
-    plot_->setAxisAutoScale(QwtPlot::yLeft, true);
-    plot_->updateAxes();
-    const QRectF canvas = canvasRectFor(*plot_, logical_size);
+    // Equal scales: ask the renderer where the data lands for this size, then widen the tighter
+    // axis so that a metre is as long on both.
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (const Sample& s : log_->samples) {
       x0 = std::min({x0, s.x, s.x_r});
@@ -172,11 +168,19 @@ void FigureWidget::prepareFor(const QSizeF& logical_size) {
     x1 += margin;
     y0 -= margin;
     y1 += margin;
-    const double px_w = std::max(1.0, canvas.width()), px_h = std::max(1.0, canvas.height());
-    const double metres_per_px = std::max((x1 - x0) / px_w, (y1 - y0) / px_h);
-    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-    plot_->setAxisScale(QwtPlot::xBottom, cx - 0.5 * metres_per_px * px_w, cx + 0.5 * metres_per_px * px_w);
-    plot_->setAxisScale(QwtPlot::yLeft, cy - 0.5 * metres_per_px * px_h, cy + 0.5 * metres_per_px * px_h);
+    plot_->setAxisScale(QwtPlot::xBottom, x0, x1);
+    plot_->setAxisScale(QwtPlot::yLeft, y0, y1);
+    // The tick labels' widths depend on the ranges, so the layout settles in two rounds.
+    for (int round = 0; round < 2; ++round) {
+      plot_->updateAxes();
+      const CanvasGeometry g = canvasGeometryFor(*plot_, logical_size);
+      const double px_w = std::max(1.0, std::abs(g.x.p2() - g.x.p1()));
+      const double px_h = std::max(1.0, std::abs(g.y.p2() - g.y.p1()));
+      const double metres_per_px = std::max((x1 - x0) / px_w, (y1 - y0) / px_h);
+      const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+      plot_->setAxisScale(QwtPlot::xBottom, cx - 0.5 * metres_per_px * px_w, cx + 0.5 * metres_per_px * px_w);
+      plot_->setAxisScale(QwtPlot::yLeft, cy - 0.5 * metres_per_px * px_h, cy + 0.5 * metres_per_px * px_h);
+    }
   }
   plot_->replot();
 }

@@ -27,22 +27,25 @@ QwtPlotRenderer& configure(QwtPlotRenderer& renderer) {
   return renderer;
 }
 
-/// A renderer that draws everything but the canvas and remembers where the canvas went.
+/// A renderer that draws everything but the canvas and keeps the maps the canvas would get.
 class CanvasProbe final : public QwtPlotRenderer {
  public:
-  mutable QRectF canvas;
-  void renderCanvas(const QwtPlot*, QPainter*, const QRectF& rect, const QwtScaleMap*) const override { canvas = rect; }
+  mutable CanvasGeometry geometry;
+  void renderCanvas(const QwtPlot*, QPainter*, const QRectF&, const QwtScaleMap* maps) const override {
+    geometry.x = maps[QwtPlot::xBottom];
+    geometry.y = maps[QwtPlot::yLeft];
+  }
 };
 
 }  // namespace
 
-QRectF canvasRectFor(QwtPlot& plot, const QSizeF& logical_size) {
+CanvasGeometry canvasGeometryFor(QwtPlot& plot, const QSizeF& logical_size) {
   CanvasProbe probe;
   configure(probe);
   QImage scratch(logical_size.toSize().expandedTo(QSize(1, 1)), QImage::Format_ARGB32);
   QPainter painter(&scratch);
   probe.render(&plot, &painter, QRectF(QPointF(0, 0), logical_size));
-  return probe.canvas;
+  return probe.geometry;
 }
 
 QByteArray renderPlot(QwtPlot& plot, ImageFormat format, const RenderSettings& settings) {

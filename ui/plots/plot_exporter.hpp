@@ -9,6 +9,8 @@
 #include <QSizeF>
 #include <string>
 
+#include <qwt_scale_map.h>
+
 class QwtPlot;
 
 namespace wmr::ui {
@@ -24,8 +26,12 @@ struct RenderSettings {
   QSizeF logicalSize() const { return QSizeF(size) * (96.0 / dpi); }
 };
 
-/// Where the canvas lands when the plot is rendered into a logical rectangle of this size.
-QRectF canvasRectFor(QwtPlot& plot, const QSizeF& logical_size);
+/// Where the data lands when the plot is rendered into a logical rectangle of this size: the
+/// renderer's own scale maps of the bottom and left axes (logical units, 96 dpi).
+struct CanvasGeometry {
+  QwtScaleMap x, y;
+};
+CanvasGeometry canvasGeometryFor(QwtPlot& plot, const QSizeF& logical_size);
 
 /// The plot must be laid out and replotted for `settings.size` first (FigureWidget::prepareFor).
 QByteArray renderPlot(QwtPlot& plot, ImageFormat format, const RenderSettings& settings);

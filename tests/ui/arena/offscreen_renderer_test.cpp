@@ -1,0 +1,73 @@
+#include "arena/offscreen_renderer.hpp"
+
+#include <QImage>
+#include <gtest/gtest.h>
+
+#include "arena/arena_scene.hpp"
+#include "support/paper_cases.hpp"
+
+namespace wmr::ui {
+namespace {
+
+QColor toColour(const Rgba& c) { return QColor::fromRgbF(c.r, c.g, c.b, c.a); }
+
+bool near(const QColor& a, const QColor& b, int tolerance) {
+  return std::abs(a.red() - b.red()) <= tolerance && std::abs(a.green() - b.green()) <= tolerance &&
+         std::abs(a.blue() - b.blue()) <= tolerance;
+}
+
+TEST(ArenaViewTest, KeepsEqualScalesAndMapsTheCentreToTheMiddle) {
+  ArenaView v{0.0, 4.0, 0.0, 1.0, 800, 600};  // wide window in a 4:3 viewport: x decides the scale
+  EXPECT_DOUBLE_EQ(v.metresPerPixel(), 4.0 / 800);
+  const auto centre = v.toPixel(2.0, 0.5);
+  EXPECT_DOUBLE_EQ(centre[0], 400.0);
+  EXPECT_DOUBLE_EQ(centre[1], 300.0);
+  const auto up = v.toPixel(2.0, 1.5);  // one metre up is 200 px up
+  EXPECT_DOUBLE_EQ(up[1], 100.0);
+}
+
+TEST(OffscreenArenaTest, RobotViewIsNotBlackAndShowsTheRobotWhereItIs) {
+  RunLog log;
+  const Scenario s = testing::loadPaperCase("infinity-1");
+  testing::simulate(s, &log);
+  OffscreenArena arena(640, 480);
+  EXPECT_FALSE(arena.rendererName().empty());
+  const ArenaView view = ArenaView::fitting(log, 640, 480);
+  const std::size_t k = log.samples.size() / 3;
+  const QImage image = arena.render(buildArena(log, k, s.robot, view), view);
+  ASSERT_EQ(image.size(), QSize(640, 480));
+  // Not black (the pitfall of a context that silently draws nothing): the corners are background.
+  EXPECT_TRUE(near(image.pixelColor(2, 2), toColour(kBackground), 3));
+  EXPECT_TRUE(near(image.pixelColor(637, 477), toColour(kBackground), 3));
+  // The robot's body colour at its pose, computed independently of the drawing.
+  const Sample& at = log.samples[k];
+  const auto p = view.toPixel(at.x, at.y);
+  EXPECT_TRUE(near(image.pixelColor(static_cast<int>(p[0]), static_cast<int>(p[1])), toColour(kRobotColour), 12))
+      << image.pixelColor(static_cast<int>(p[0]), static_cast<int>(p[1])).name().toStdString();
+  // And not somewhere else: the robot is small, so its colour covers well under 2 % of the view.
+  int orange = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) orange += near(image.pixelColor(x, y), toColour(kRobotColour), 12);
+  EXPECT_GT(orange, 50);
+  EXPECT_LT(orange, 640 * 480 / 50);
+}
+
+TEST(OffscreenArenaTest, GhostReferenceRobotIsTranslucentAtTheReferencePose) {
+  RunLog log;
+  const Scenario s = testing::loadPaperCase("circle-1");  // at t = 0: robot (2.5, 0), reference (2, 0)
+  testing::simulate(s, &log);
+  OffscreenArena arena(800, 600);
+  const ArenaView view = ArenaView::fitting(log, 800, 600);
+  const QImage image = arena.render(buildArena(log, 0, s.robot, view), view);
+  const auto ref = view.toPixel(2.0, 0.05);  // inside the ghost's body, off its wheels and wedge
+  const QColor ghost = image.pixelColor(static_cast<int>(ref[0]), static_cast<int>(ref[1]));
+  EXPECT_FALSE(near(ghost, toColour(kBackground), 10)) << ghost.name().toStdString();
+  EXPECT_FALSE(near(ghost, toColour(kRobotColour), 30));
+  EXPECT_EQ(ghost.red(), ghost.green()) << "a grey blend";
+  const auto robot = view.toPixel(2.5, 0.0);
+  EXPECT_TRUE(near(image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])), toColour(kRobotColour), 12));
+  EXPECT_EQ(image.pixelColor(0, 0).alpha(), 255) << "opaque output (pitfall 6)";
+}
+
+}  // namespace
+}  // namespace wmr::ui

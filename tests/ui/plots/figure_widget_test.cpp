@@ -1,0 +1,150 @@
+#include "plots/figure_widget.hpp"
+
+#include <QImage>
+#include <QSet>
+#include <QSvgRenderer>
+#include <gtest/gtest.h>
+#include <qwt_plot.h>
+#include <qwt_scale_engine.h>
+
+#include "plots/plot_exporter.hpp"
+#include "support/paper_cases.hpp"
+#include "tuning/tuning_run.hpp"
+
+namespace wmr::ui {
+namespace {
+
+std::shared_ptr<const RunLog> circleOneLog() {
+  auto log = std::make_shared<RunLog>();
+  testing::simulate(testing::loadPaperCase("circle-1"), log.get());
+  return log;
+}
+
+QImage renderPng(FigureWidget& w, const RenderSettings& settings) {
+  w.prepareFor(settings.logicalSize());
+  return QImage::fromData(renderPlot(*w.plot(), ImageFormat::Png, settings), "PNG");
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return colours.size();
+}
+
+int pixelsNear(const QImage& image, const QColor& colour, int tolerance, const QRect& area) {
+  int n = 0;
+  for (int y = area.top(); y <= area.bottom(); ++y)
+    for (int x = area.left(); x <= area.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - colour.red()) <= tolerance && std::abs(c.green() - colour.green()) <= tolerance &&
+          std::abs(c.blue() - colour.blue()) <= tolerance)
+        ++n;
+    }
+  return n;
+}
+
+int darkPixels(const QImage& image, const QRect& area) {
+  int n = 0;
+  for (int y = area.top(); y <= area.bottom(); ++y)
+    for (int x = area.left(); x <= area.right(); ++x)
+      if (qGray(image.pixel(x, y)) < 100) ++n;
+  return n;
+}
+
+const QColor kCurveBlue(31, 78, 156);
+
+TEST(FigureWidgetTest, EveryRunFigureRendersAPngOfTheRequestedSizeWithItsCurves) {
+  const auto log = circleOneLog();
+  const RenderSettings settings{QSize(900, 600), 120};
+  ASSERT_EQ(runFigures().size(), 6u);
+  for (const FigureSpec& spec : runFigures()) {
+    FigureWidget w(spec);
+    w.setRun(log);
+    const QImage image = renderPng(w, settings);
+    ASSERT_FALSE(image.isNull()) << spec.id;
+    EXPECT_EQ(image.size(), QSize(900, 600)) << spec.id;
+    EXPECT_GT(distinctColours(image), 40) << spec.id << ": antialiased curves and text give many colours";
+    // Every figure but the Lyapunov one (black) draws a curve in the first colour.
+    if (spec.id != "lyapunov")
+      EXPECT_GT(pixelsNear(image, kCurveBlue, 20, image.rect()), 300) << spec.id;
+    else
+      EXPECT_GT(darkPixels(image, image.rect().adjusted(100, 60, -20, -120)), 300);
+  }
+}
+
+TEST(FigureWidgetTest, TrajectoryIsDrawnWhereTheDataIsWithEqualScales) {
+  const auto log = circleOneLog();
+  FigureWidget w(runFigures().front());
+  w.setRun(log);
+  const RenderSettings settings{QSize(1000, 700), 96};
+  const QImage image = renderPng(w, settings);
+  const CanvasGeometry g = canvasGeometryFor(*w.plot(), settings.logicalSize());
+  // Equal scales: metres per pixel agree on both axes to 0.5 %.
+  const double mx = std::abs(g.x.s2() - g.x.s1()) / std::abs(g.x.p2() - g.x.p1());
+  const double my = std::abs(g.y.s2() - g.y.s1()) / std::abs(g.y.p2() - g.y.p1());
+  EXPECT_NEAR(mx / my, 1.0, 0.005);
+  const auto toPixel = [&](double x, double y) {
+    return QPoint(static_cast<int>(std::lround(g.x.transform(x))), static_cast<int>(std::lround(g.y.transform(y))));
+  };
+  // The circle's leftmost point (0, 0) and its bottom (1, −1): both curves pass there.
+  for (const QPointF p : {QPointF(0.0, 0.0), QPointF(1.0, -1.0)}) {
+    const QPoint px = toPixel(p.x(), p.y());
+    EXPECT_GT(pixelsNear(image, kCurveBlue, 40, QRect(px - QPoint(3, 3), QSize(7, 7))), 3) << p.x() << "," << p.y();
+  }
+  // The circle's centre (1, 0) is empty canvas.
+  const QPoint centre = toPixel(1.0, 0.0);
+  EXPECT_EQ(pixelsNear(image, kCurveBlue, 40, QRect(centre - QPoint(4, 4), QSize(9, 9))), 0);
+}
+
+TEST(FigureWidgetTest, FiguresHaveText) {
+  const auto log = circleOneLog();
+  const RenderSettings settings{QSize(900, 600), 96};
+  for (const FigureSpec& spec : runFigures()) {
+    FigureWidget w(spec);
+    w.setRun(log);
+    const QImage with_text = renderPng(w, settings);
+    w.setTextVisible(false);
+    const QImage without = renderPng(w, settings);
+    EXPECT_NE(with_text, without) << spec.id;
+    // Titles, axis titles and the legend are dark glyphs: hundreds of pixels that go with them
+    // (more than the larger canvas of the text-less figure adds in curve pixels).
+    EXPECT_GT(darkPixels(with_text, with_text.rect()) - darkPixels(without, without.rect()), 600) << spec.id;
+  }
+}
+
+TEST(FigureWidgetTest, SvgAndPdfAreValidDocuments) {
+  const auto log = circleOneLog();
+  FigureWidget w(runFigures()[1]);
+  w.setRun(log);
+  const RenderSettings settings{QSize(800, 500), 150};
+  w.prepareFor(settings.logicalSize());
+  const QByteArray svg = renderPlot(*w.plot(), ImageFormat::Svg, settings);
+  QSvgRenderer parsed(svg);
+  EXPECT_TRUE(parsed.isValid());
+  EXPECT_EQ(parsed.viewBox().size(), QSize(800, 500));
+  EXPECT_TRUE(svg.contains("Position tracking error"));
+  const QByteArray pdf = renderPlot(*w.plot(), ImageFormat::Pdf, settings);
+  EXPECT_TRUE(pdf.startsWith("%PDF-"));
+  EXPECT_TRUE(pdf.trimmed().endsWith("%%EOF"));
+  EXPECT_GT(pdf.size(), 2000);
+}
+
+TEST(FigureWidgetTest, ConvergenceFigureIsLogScaleWithBothCurves) {
+  PsoOptions pso;
+  pso.particles = 10;
+  pso.iterations = 8;
+  const TuningRecord record = tuneGains({testing::loadPaperCase("circle-1")}, TuningOptions{}, PsoPreset::Paper, pso);
+  ConvergenceWidget w;
+  w.setHistory(record.result.history, kDivergedScore, "itae");
+  EXPECT_NE(dynamic_cast<const QwtLogScaleEngine*>(w.plot()->axisScaleEngine(QwtPlot::yLeft)), nullptr);
+  const RenderSettings settings{QSize(800, 500), 96};
+  w.resize(settings.logicalSize().toSize());
+  const QImage image = QImage::fromData(renderPlot(*w.plot(), ImageFormat::Png, settings), "PNG");
+  EXPECT_EQ(image.size(), QSize(800, 500));
+  EXPECT_GT(pixelsNear(image, kCurveBlue, 20, image.rect()), 100);
+  EXPECT_GT(pixelsNear(image, QColor(230, 120, 20), 30, image.rect()), 50);
+}
+
+}  // namespace
+}  // namespace wmr::ui
