@@ -291,4 +291,74 @@ TEST_F(CliTest, InterruptStopsTuningAndStillWritesTheBestSoFar) {
   EXPECT_NE(r.err.find("interrupted"), std::string::npos);
 }
 
+/// Width and height from a PNG's IHDR chunk.
+std::pair<int, int> pngSize(const std::string& png) {
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  if (png.size() < 24 || png.compare(1, 3, "PNG") != 0) return {0, 0};
+  return {be32(16), be32(20)};
+}
+
+TEST_F(CliTest, FiguresInEveryFormatAtTheRequestedSizeWithFrames) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --scenario circle-1 --format png,svg,pdf --size 640x480 --dpi 100 --frames 3 --out '" +
+                       out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* fig : {"trajectory", "position-error", "orientation-error", "velocity", "torque", "lyapunov", "robot"}) {
+    const std::string base = std::string("circle-1-") + fig;
+    EXPECT_EQ(pngSize(slurp(out / (base + ".png"))), std::make_pair(640, 480)) << fig;
+    EXPECT_NE(slurp(out / (base + ".svg")).find("<svg"), std::string::npos) << fig;
+    EXPECT_EQ(slurp(out / (base + ".pdf")).rfind("%PDF-", 0), 0u) << fig;
+  }
+  for (const char* frame : {"circle-1-frame-0001.png", "circle-1-frame-0002.png", "circle-1-frame-0003.png"})
+    EXPECT_EQ(pngSize(slurp(out / frame)), std::make_pair(640, 480)) << frame;
+  EXPECT_FALSE(fs::exists(out / "circle-1-frame-0004.png"));
+  EXPECT_NE(slurp(out / "circle-1-frame-0001.png"), slurp(out / "circle-1-frame-0003.png"));
+}
+
+TEST_F(CliTest, MarkdownAndCsvReportsRecordScoresSettingsAndFigures) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --scenario circle-2 --scenario line-1 --gains k1=0.25 --out '" + out.string() + "'").code, 0);
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("## circle-2"), std::string::npos);
+  EXPECT_NE(md.find("| channel | our MSE | paper's MSE | improvement |"), std::string::npos);
+  EXPECT_NE(md.find("![circle-2-trajectory.png](circle-2-trajectory.png)"), std::string::npos);
+  EXPECT_NE(md.find("k1 = 0.25"), std::string::npos);
+  EXPECT_NE(md.find("wmr-tuner "), std::string::npos);
+  const std::string csv = slurp(out / "report.csv");
+  EXPECT_EQ(lines(csv), 3u);
+  EXPECT_EQ(csv.rfind("case,trajectory,controller,status,diverged_at_s,mse_x,", 0), 0u);
+  EXPECT_NE(csv.find("line-1,line,paper-pid,ok,,"), std::string::npos) << csv;
+}
+
+TEST_F(CliTest, NoFiguresWritesOnlyReports) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --scenario line-2 --no-figures --out '" + out.string() + "'").code, 0);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    ++files;
+    EXPECT_NE(e.path().extension(), ".png");
+  }
+  EXPECT_EQ(files, 4u);  // line-2.csv, report.json, report.md, report.csv
+}
+
+TEST_F(CliTest, TuningAddsTheConvergenceFigure) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --tune --scenario circle-1 --particles 6 --iterations 4 --out '" + out.string() + "'").code, 0);
+  EXPECT_EQ(pngSize(slurp(out / "circle-1-convergence.png")), std::make_pair(1200, 800));
+  EXPECT_NE(slurp(out / "report.md").find("![PSO convergence](circle-1-convergence.png)"), std::string::npos);
+}
+
+TEST_F(CliTest, BadFigureOptionsAreOneLineAndExitTwo) {
+  for (const char* args : {"--headless --format gif", "--headless --size 10x10", "--headless --size big",
+                           "--headless --dpi 0", "--headless --frames -1"}) {
+    const Result r = run(std::string(args) + " --out '" + (dir_ / "o").string() + "'");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "o")) << args;
+  }
+}
+
 }  // namespace
