@@ -11,7 +11,7 @@ WMR_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev qtbase5-dev libqt5svg5-dev
   libqwt-qt5-dev libosmesa6-dev fonts-dejavu-core)
 # What the tests and benchmarks need on top.
-WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev)
+WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev xvfb xauth)
 
 wmr_missing_packages() {
   local pkg

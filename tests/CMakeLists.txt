@@ -33,6 +33,7 @@ if(WMR_BUILD_APP)
 
   add_executable(wmr_ui_tests
     ui/ui_test_main.cpp
+    ui/arena/arena_widget_test.cpp
     ui/arena/offscreen_renderer_test.cpp
     ui/plots/figure_widget_test.cpp
     support/paper_cases.cpp)
@@ -41,6 +42,14 @@ if(WMR_BUILD_APP)
   target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
   gtest_discover_tests(wmr_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # The window path of the robot view under a real X server.
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME ui_window_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:wmr_ui_tests> --gtest_filter=ArenaWidget*)
+    set_tests_properties(ui_window_under_xvfb PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                         FAIL_REGULAR_EXPRESSION "SKIPPED \\]")
+  endif()
 endif()
 
 find_package(benchmark QUIET)
