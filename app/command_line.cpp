@@ -122,7 +122,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       "step", "Integrator step [s]: RK4 uses the largest step <= S that divides T0 (default 0.01); RK45 starts with it.",
       "S");
   const QCommandLineOption integrator_opt("integrator", "Plant integrator: rk4 (default) or rk45.", "NAME");
-  const QCommandLineOption out_opt("out", "Output folder for report.json and the CSVs (default ./out).", "DIR");
+  const QCommandLineOption out_opt("out", "Output folder for the reports, CSVs and figures (default ./out).", "DIR");
   const QCommandLineOption list_opt("list-scenarios", "List the built-in scenarios and exit.");
   const QCommandLineOption tune_opt("tune", "Tune the gains by PSO before the report (each scenario on its own, or --joint).");
   const QCommandLineOption preset_opt("preset", "PSO preset: paper (default: 50 x 50, c1 = c2 = 1, w = 1), "
@@ -143,7 +143,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                                               "of 1e-6 of the best fitness (default: off).", "N");
   const QCommandLineOption format_opt("format", "Figure formats, e.g. png,svg,pdf (default png).", "LIST");
   const QCommandLineOption size_opt("size", "Figure size in pixels (default 1200x800).", "WxH");
-  const QCommandLineOption dpi_opt("dpi", "Figure resolution (default 150): sets the size of text and lines.", "N");
+  const QCommandLineOption dpi_opt("dpi", "Figure resolution (default 150); text keeps its point size.", "N");
   const QCommandLineOption frames_opt("frames", "Also write N robot-view frames along the run, <case>-frame-NNNN.png.", "N");
   const QCommandLineOption no_figures_opt("no-figures", "Write only the reports and CSVs, no figures.");
   const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
