@@ -38,15 +38,15 @@ double parseNonNegative(const QString& flag, const QString& text) {
 }
 
 std::size_t gainIndex(const std::string& flag, const std::string& name) {
-  const auto index = Gains::indexOf(name);
-  if (!index) throwInvalid(flag, "a gain name among Kp Ki Kd k1 k2 k3 k4", "'" + name + "'");
+  const auto index = ControllerParams::indexOf(name);
+  if (!index) throwInvalid(flag, "a gain name among Kp Ki Kd k1 k2 k3 k4 lambda mu", "'" + name + "'");
   return *index;
 }
 
 }  // namespace
 
-std::array<bool, Gains::kCount> parseGainMask(const std::string& text) {
-  std::array<bool, Gains::kCount> mask{};
+std::array<bool, ControllerParams::kCount> parseGainMask(const std::string& text) {
+  std::array<bool, ControllerParams::kCount> mask{};
   const QStringList items = QString::fromStdString(text).split(',', Qt::SkipEmptyParts);
   if (items.isEmpty()) throwInvalid("--tune-gains", "a list such as Kp,k1,k4", "'" + text + "'");
   for (const QString& item : items) mask[gainIndex("--tune-gains", item.trimmed().toStdString())] = true;
@@ -84,10 +84,9 @@ std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& tex
   for (const QString& item : items) {
     const int eq = item.indexOf('=');
     const std::string piece = item.trimmed().toStdString();
-    if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of Kp Ki Kd k1 k2 k3 k4", "'" + piece + "'");
+    if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of Kp Ki Kd k1 k2 k3 k4 lambda mu", "'" + piece + "'");
     const std::string name = item.left(eq).trimmed().toStdString();
-    const auto index = Gains::indexOf(name);
-    if (!index) throwInvalid("--gains", "a gain name among Kp Ki Kd k1 k2 k3 k4", "'" + name + "'");
+    const auto index = std::optional<std::size_t>(gainIndex("--gains", name));
     bool ok = false;
     const QString value_text = item.mid(eq + 1).trimmed();
     const double value = value_text.toDouble(&ok);

@@ -17,7 +17,7 @@ namespace wmr {
 /// Overrides given on the command line; unset ones keep each scenario's value.
 struct RunOverrides {
   std::optional<std::string> controller;
-  std::vector<std::pair<std::size_t, double>> gains;  ///< (index in Gains, value)
+  std::vector<std::pair<std::size_t, double>> gains;  ///< (index in ControllerParams, value)
   std::optional<double> duration_s;
   std::optional<double> sample_period_s;
   std::optional<double> step_s;
@@ -62,7 +62,7 @@ CommandLine parseCommandLine(const QStringList& arguments);
 /// "Kp=1,Ki=0.5" → (index, value) pairs; throws naming --gains and the bad piece.
 std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& text);
 /// "Kp,k1" → the tuning mask; throws naming --tune-gains.
-std::array<bool, Gains::kCount> parseGainMask(const std::string& text);
+std::array<bool, ControllerParams::kCount> parseGainMask(const std::string& text);
 /// "k1=0.1:20,Kp=0:5" applied onto bounds; throws naming --bounds.
 void parseGainBounds(const std::string& text, GainBounds& bounds);
 

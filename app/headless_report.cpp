@@ -13,7 +13,10 @@ namespace fs = std::filesystem;
 
 void applyOverrides(Scenario& s, const RunOverrides& o) {
   if (o.controller) s.controller = *o.controller;
-  for (const auto& [index, value] : o.gains) s.gains[index] = value;
+  ControllerParams params{s.gains, s.fractional};
+  for (const auto& [index, value] : o.gains) params.set(index, value);
+  s.gains = params.gains;
+  s.fractional = params.fractional;
   if (o.duration_s) s.simulation.duration_s = *o.duration_s;
   if (o.sample_period_s) s.simulation.sample_period_s = *o.sample_period_s;
   if (o.step_s) s.simulation.step_s = *o.step_s;
@@ -30,7 +33,7 @@ CaseResult simulateCase(const Scenario& scenario) {
   result.scenario = scenario;
   const RobotDynamics model(scenario.robot);
   const auto trajectory = makeTrajectory(scenario.trajectory);
-  const auto controller = makeController(scenario.controller, scenario.gains, model);
+  const auto controller = makeController(scenario.controller, scenario.gains, model, scenario.fractional);
   const Simulator simulator(*trajectory, *controller, scenario.simulation);
   result.summary = simulator.run(scenario.initial.toPlantState(), &result.log);
   return result;
@@ -75,7 +78,8 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
         tuneGains(group, request.tuning, request.preset, request.pso, observer, stop));
     if (progress_is_terminal && record->result.status != PsoStatus::Completed) progress << '\n';
     for (Scenario s : group) {
-      s.gains = record->best_gains;
+      s.gains = record->best.gains;
+      s.fractional = record->best.fractional;
       CaseResult r = simulateCase(s);
       r.tuning = record;
       results.push_back(std::move(r));

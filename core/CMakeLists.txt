@@ -4,6 +4,8 @@ add_library(wmr_core STATIC
   control/backstepping_law.cpp
   control/computed_torque.cpp
   control/controller.cpp
+  control/fopid.cpp
+  control/fractional.cpp
   control/gains.cpp
   control/kinematic.cpp
   control/paper_pid.cpp

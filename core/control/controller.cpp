@@ -1,6 +1,7 @@
 #include "control/controller.hpp"
 
 #include "control/computed_torque.hpp"
+#include "control/fopid.hpp"
 #include "control/kinematic.hpp"
 #include "control/paper_pid.hpp"
 #include "control/velocity_pid.hpp"
@@ -32,8 +33,9 @@ Eigen::Vector2d Controller::pid(const Eigen::Vector2d& input, double sample_peri
   return gains_.Kp * input + gains_.Ki * memory.integral + gains_.Kd * derivative;
 }
 
-std::unique_ptr<Controller> makeController(const std::string& name, const Gains& gains,
-                                           const RobotDynamics& model) {
+std::unique_ptr<Controller> makeController(const std::string& name, const Gains& gains, const RobotDynamics& model,
+                                           const FractionalParams& fractional) {
+  if (name == "fopid") return std::make_unique<Fopid>(gains, model, fractional);
   if (name == "paper-pid") return std::make_unique<PaperPid>(gains, model);
   if (name == "velocity-pid") return std::make_unique<VelocityPid>(gains, model);
   if (name == "computed-torque") return std::make_unique<ComputedTorque>(gains, model);

@@ -7,10 +7,12 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "control/backstepping_law.hpp"
+#include "control/fractional.hpp"
 #include "control/gains.hpp"
 #include "model/robot_dynamics.hpp"
 
@@ -25,6 +27,8 @@ struct ControllerMemory {
   Eigen::Vector2d integral = Eigen::Vector2d::Zero();  ///< I_k = I_(k−1) + T0 ē_k
   Eigen::Vector2d previous = Eigen::Vector2d::Zero();  ///< ē_(k−1)
   bool has_previous = false;                           ///< false at k = 0, so D_0 = 0
+  std::vector<Eigen::Vector2d> history;                ///< FOPID: the last inputs, a ring buffer
+  std::size_t samples = 0;                             ///< FOPID: inputs seen so far
   void reset() { *this = ControllerMemory{}; }
 };
 
@@ -63,13 +67,14 @@ class Controller {
 };
 
 /// The names makeController accepts, the default first.
-inline constexpr std::array<std::string_view, 4> kControllerNames = {"paper-pid", "velocity-pid",
-                                                                    "computed-torque", "kinematic"};
+inline constexpr std::array<std::string_view, 5> kControllerNames = {"paper-pid", "velocity-pid", "computed-torque",
+                                                                    "kinematic", "fopid"};
 inline constexpr std::string_view kDefaultController = kControllerNames[0];
 
 /// Throws std::invalid_argument "controller.name: expected one of …, got 'NAME'" for an unknown
 /// name, or the gains' own message for invalid gains.
-std::unique_ptr<Controller> makeController(const std::string& name, const Gains& gains,
-                                           const RobotDynamics& model);
+/// `fractional` is used by "fopid" only.
+std::unique_ptr<Controller> makeController(const std::string& name, const Gains& gains, const RobotDynamics& model,
+                                           const FractionalParams& fractional = {});
 
 }  // namespace wmr

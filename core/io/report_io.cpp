@@ -1,5 +1,6 @@
 #include "io/report_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -54,6 +55,12 @@ nlohmann::json caseReportJson(const CaseResult& r) {
   j["trajectory"] = trajectoryType(sc.trajectory);
   j["controller"] = sc.controller;
   j["gains"] = gains;
+  if (sc.controller == "fopid")
+    j["fractional"] = {{"lambda", sc.fractional.lambda},
+                       {"mu", sc.fractional.mu},
+                       {"method", "grunwald-letnikov"},
+                       {"memory_samples", sc.fractional.memory},
+                       {"memory_s", static_cast<double>(sc.fractional.memory) * sim.sample_period_s}};
   j["duration_s"] = sim.duration_s;
   j["sample_period_s"] = sim.sample_period_s;
   j["integrator"] = integratorName(sim.integrator);
@@ -95,12 +102,18 @@ std::string fitnessCell(double f) { return f < kDivergedScore ? formatNumber(f) 
 
 }  // namespace
 
+namespace {
+bool fractionalTuned(const TuningRecord& t) {
+  return std::any_of(t.tuned.begin(), t.tuned.end(), [](std::size_t i) { return i >= Gains::kCount; });
+}
+}  // namespace
+
 nlohmann::json tuningJson(const TuningRecord& t) {
   const PsoOptions& o = t.options;
   nlohmann::json tuned = nlohmann::json::array();
   nlohmann::json bounds;
   for (const std::size_t i : t.tuned) {
-    const std::string name(Gains::kNames[i]);
+    const std::string name(ControllerParams::kNames[i]);
     tuned.push_back(name);
     bounds[name] = {t.tuning.bounds.lower[i], t.tuning.bounds.upper[i]};
   }
@@ -126,7 +139,7 @@ nlohmann::json tuningJson(const TuningRecord& t) {
       {"effort_weight", t.tuning.effort_weight},
       {"tuned_gains", tuned},
       {"bounds", bounds},
-      {"start_gains", gainsJson(t.start_gains)},
+      {"start_gains", gainsJson(t.start.gains)},
       {"status", statusName(t.result.status)},
       {"iterations_done", t.result.history.size()},
       {"evaluations", t.result.evaluations},
@@ -152,15 +165,18 @@ nlohmann::json tuningJson(const TuningRecord& t) {
     }
     j["targets"] = targets;
   }
+  if (fractionalTuned(t)) j["start_fractional"] = {{"lambda", t.start.fractional.lambda}, {"mu", t.start.fractional.mu}};
   if (!t.result.failure_log.empty()) j["failures"] = t.result.failure_log;
   return j;
 }
 
 std::string psoHistoryCsv(const TuningRecord& t) {
+  // The seven gains always; λ and μ too when they were tuned (fopid).
+  const std::size_t columns = fractionalTuned(t) ? ControllerParams::kCount : Gains::kCount;
   std::string out = "iteration,evaluations,best_fitness,mean_fitness,diversity";
-  for (const auto name : Gains::kNames) {
+  for (std::size_t i = 0; i < columns; ++i) {
     out += ',';
-    out += name;
+    out += ControllerParams::kNames[i];
   }
   out += '\n';
   for (std::size_t k = 0; k < t.result.history.size(); ++k) {
@@ -168,8 +184,8 @@ std::string psoHistoryCsv(const TuningRecord& t) {
     out += std::to_string(it.iteration) + ',' + std::to_string(it.evaluations) + ',' +
            fitnessCell(it.global_best_fitness) + ',' + (it.mean_fitness ? fitnessCell(*it.mean_fitness) : "") + ',' +
            formatNumber(it.diversity);
-    const Gains& g = t.best_gains_history.at(k);
-    for (std::size_t i = 0; i < Gains::kCount; ++i) out += ',' + formatNumber(g[i]);
+    const ControllerParams& p = t.best_history.at(k);
+    for (std::size_t i = 0; i < columns; ++i) out += ',' + formatNumber(p.get(i));
     out += '\n';
   }
   return out;
@@ -253,7 +269,7 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
             objectiveName(t.tuning.objective) + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
             formatNumber(std::round(t.result.elapsed_s * 1000) / 1000) + " s, status " + statusName(t.result.status) +
             ", best fitness " + (t.result.best_fitness < kDivergedScore ? sci(t.result.best_fitness) : "diverged") +
-            "; start gains " + gainsText(t.start_gains) + ".\n";
+            "; start gains " + gainsText(t.start.gains) + ".\n";
       if (convergence_index < figures.convergence.size())
         md += "\n![PSO convergence](" + figures.convergence[convergence_index++] + ")\n";
     }

@@ -46,7 +46,8 @@ void Scenario::validate() const {
   requireFinite("initial.omega_radps", initial.omega_radps);
   simulation.validate();
   gains.validate("controller.gains");
-  (void)makeController(controller, gains, RobotDynamics(robot));  // checks the name
+  fractional.validate("controller.fractional");
+  (void)makeController(controller, gains, RobotDynamics(robot), fractional);  // checks the name
   if (paper_mse) {
     requireNonNegative("paper_mse.x", paper_mse->x);
     requireNonNegative("paper_mse.y", paper_mse->y);

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <variant>
 
+#include "control/fractional.hpp"
 #include "control/gains.hpp"
 #include "model/robot_dynamics.hpp"
 #include "model/robot_params.hpp"
@@ -48,6 +49,7 @@ struct Scenario {
   SimulationSettings simulation;
   std::string controller = "paper-pid";
   Gains gains;
+  FractionalParams fractional;  ///< fopid only: λ, μ and the Grünwald-Letnikov memory
   std::optional<ChannelValues> paper_mse;
   std::optional<ChannelValues> target_mse;  ///< what --objective target aims at (default: paper_mse)
 

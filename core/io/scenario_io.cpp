@@ -1,5 +1,6 @@
 #include "io/scenario_io.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -112,6 +113,16 @@ Scenario scenarioFromJson(const nlohmann::json& json) {
     JsonObjectReader g = r.object("gains");
     for (std::size_t i = 0; i < Gains::kCount; ++i) s.gains[i] = g.number(std::string(Gains::kNames[i]));
     g.finish();
+    if (auto f = r.optionalObject("fractional")) {
+      s.fractional.lambda = f->optionalNumber("lambda").value_or(s.fractional.lambda);
+      s.fractional.mu = f->optionalNumber("mu").value_or(s.fractional.mu);
+      if (const auto memory = f->optionalNumber("memory")) {
+        if (*memory < 1 || *memory > 1e6 || std::floor(*memory) != *memory)
+          throwInvalid(f->pathOf("memory"), "a whole number of samples from 1 to 1000000", formatNumber(*memory));
+        s.fractional.memory = static_cast<std::size_t>(*memory);
+      }
+      f->finish();
+    }
     r.finish();
   }
   const auto channels = [&](const std::string& key) -> std::optional<ChannelValues> {
@@ -160,6 +171,9 @@ nlohmann::json scenarioToJson(const Scenario& s) {
   nlohmann::json gains;
   for (std::size_t i = 0; i < Gains::kCount; ++i) gains[std::string(Gains::kNames[i])] = s.gains[i];
   j["controller"] = {{"name", s.controller}, {"gains", gains}};
+  if (s.controller == "fopid" || !(s.fractional == FractionalParams{}))
+    j["controller"]["fractional"] = {
+        {"lambda", s.fractional.lambda}, {"mu", s.fractional.mu}, {"memory", s.fractional.memory}};
   if (s.paper_mse) j["paper_mse"] = {{"x", s.paper_mse->x}, {"y", s.paper_mse->y}, {"theta", s.paper_mse->theta}};
   if (s.target_mse)
     j["target_mse"] = {{"x", s.target_mse->x}, {"y", s.target_mse->y}, {"theta", s.target_mse->theta}};

@@ -11,7 +11,8 @@
 //   "simulation": { "duration_s", "sample_period_s", "integrator": "rk4"|"rk45",
 //                   "step_s"?, "rel_tol"?, "abs_tol"?,
 //                   "divergence"?: { "max_position_error_m"?, "max_speed_mps"?, "max_yaw_rate_radps"? } },
-//   "controller": { "name": "paper-pid", "gains": { "Kp", "Ki", "Kd", "k1", "k2", "k3", "k4" } },
+//   "controller": { "name": "paper-pid", "gains": { "Kp", "Ki", "Kd", "k1", "k2", "k3", "k4" },
+//                   "fractional"?: { "lambda"?, "mu"?, "memory"? } },       (fopid: 1, 1, 1000)
 //   "paper_mse"?: { "x", "y", "theta" }
 // }
 // Keys marked ? are optional (documented defaults); every other key is required, and unknown keys

@@ -27,13 +27,15 @@ Objective parseObjective(const std::string& name, const std::string& field) {
 }
 
 void GainBounds::validate() const {
-  for (std::size_t i = 0; i < Gains::kCount; ++i) {
-    const std::string field = "bounds." + std::string(Gains::kNames[i]);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    const std::string field = "bounds." + std::string(ControllerParams::kNames[i]);
     if (i < 3)
       requireNonNegative(field + " lower", lower[i]);
     else
       requirePositive(field + " lower", lower[i]);
     requireFinite(field + " upper", upper[i]);
+    if (i >= Gains::kCount && !(upper[i] < 2.0))
+      throwInvalid(field + " upper", "a number < 2 (a fractional order lies in (0, 2))", formatNumber(upper[i]));
     if (!(lower[i] < upper[i]))
       throwInvalid(field, "lower < upper", formatNumber(lower[i]) + ":" + formatNumber(upper[i]));
   }
@@ -73,9 +75,11 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
     : scenarios_(std::move(scenarios)), options_(options) {
   if (scenarios_.empty()) throw std::invalid_argument("tuning: expected at least one scenario, got none");
   options_.validate();
-  base_ = scenarios_.front().gains;
-  for (std::size_t i = 0; i < Gains::kCount; ++i)
-    if (options_.mask[i]) indices_.push_back(i);
+  base_ = {scenarios_.front().gains, scenarios_.front().fractional};
+  const bool fractional = scenarios_.front().controller == "fopid";
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
+    if (options_.mask[i] && (i < Gains::kCount || fractional)) indices_.push_back(i);
+  if (indices_.empty()) throwInvalid("tune-gains", "at least one parameter of the controller", "none");
   for (const Scenario& s : scenarios_) {
     s.validate();
     trajectories_.push_back(makeTrajectory(s.trajectory));
@@ -115,25 +119,25 @@ Bounds TuningProblem::bounds() const {
   return b;
 }
 
-Gains TuningProblem::gainsFor(std::span<const double> x) const {
+ControllerParams TuningProblem::paramsFor(std::span<const double> x) const {
   if (x.size() != indices_.size())
     throw std::invalid_argument("tuning point: expected " + std::to_string(indices_.size()) + " values, got " +
                                 std::to_string(x.size()));
-  Gains g = base_;
-  for (std::size_t j = 0; j < indices_.size(); ++j) g[indices_[j]] = x[j];
-  return g;
-}
-
-Point TuningProblem::pointFor(const Gains& gains) const {
-  Point p;
-  for (const std::size_t i : indices_) p.push_back(gains[i]);
+  ControllerParams p = base_;
+  for (std::size_t j = 0; j < indices_.size(); ++j) p.set(indices_[j], x[j]);
   return p;
 }
 
-RunSummary TuningProblem::simulateCase(std::size_t k, const Gains& gains) const {
+Point TuningProblem::pointFor(const ControllerParams& params) const {
+  Point p;
+  for (const std::size_t i : indices_) p.push_back(params.get(i));
+  return p;
+}
+
+RunSummary TuningProblem::simulateCase(std::size_t k, const ControllerParams& params) const {
   const Scenario& s = scenarios_[k];
   // Each evaluation owns its controller (and its memory): nothing mutable is shared between threads.
-  const auto controller = makeController(s.controller, gains, models_[k]);
+  const auto controller = makeController(s.controller, params.gains, models_[k], params.fractional);
   const Simulator simulator(*trajectories_[k], *controller, s.simulation);
   return simulator.run(s.initial.toPlantState());
 }
@@ -144,7 +148,7 @@ double TuningProblem::caseScore(std::size_t k, const RunSummary& run) const {
 }
 
 double TuningProblem::fitness(std::span<const double> x) const {
-  const Gains g = gainsFor(x);
+  const ControllerParams g = paramsFor(x);
   double total = 0.0;
   for (std::size_t k = 0; k < scenarios_.size(); ++k) total += caseScore(k, simulateCase(k, g));
   return total;

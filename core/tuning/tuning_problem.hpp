@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controller_params.hpp"
 #include "control/gains.hpp"
 #include "io/scenario.hpp"
 #include "optim/problem.hpp"
@@ -35,15 +36,18 @@ Objective parseObjective(const std::string& name, const std::string& field);
 /// The score of a diverged run is this plus the time it had left [s]; finite scores stay far below.
 inline constexpr double kDivergedScore = 1e12;
 
+/// Search bounds per parameter, in ControllerParams order (Kp … k4, λ, μ).
 struct GainBounds {
-  Gains lower{0.1, 0.0, 0.0, 0.01, 0.1, 0.1, 0.1};
-  Gains upper{10.0, 5.0, 0.5, 5.0, 100.0, 50.0, 50.0};
-  /// Throws naming "bounds.<gain>": Kp…Kd lower >= 0, k1…k4 lower > 0, lower < upper, finite.
+  std::array<double, ControllerParams::kCount> lower{0.1, 0.0, 0.0, 0.01, 0.1, 0.1, 0.1, 0.2, 0.2};
+  std::array<double, ControllerParams::kCount> upper{10.0, 5.0, 0.5, 5.0, 100.0, 50.0, 50.0, 1.8, 1.8};
+  /// Throws naming "bounds.<name>": Kp…Kd lower >= 0, k1…k4 lower > 0, λ and μ within (0, 2),
+  /// lower < upper, finite.
   void validate() const;
 };
 
 struct TuningOptions {
-  std::array<bool, Gains::kCount> mask{true, true, true, true, true, true, true};
+  /// Which parameters are tuned; λ and μ count only for the fopid controller.
+  std::array<bool, ControllerParams::kCount> mask{true, true, true, true, true, true, true, true, true};
   GainBounds bounds;
   Objective objective = Objective::Itae;
   double effort_weight = 0.0;  ///< weight on Σ(τ_r² + τ_l²) T0
@@ -61,7 +65,8 @@ struct TargetChannels {
 
 class TuningProblem final : public Problem {
  public:
-  /// The base gains (and the gains not tuned) are the first scenario's. Throws
+  /// The base parameters (and those not tuned) are the first scenario's; λ and μ are tuned only
+  /// when its controller is fopid. Throws
   /// std::invalid_argument for invalid options, or for --objective target on a scenario with
   /// neither target_mse nor paper_mse.
   TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options);
@@ -71,9 +76,9 @@ class TuningProblem final : public Problem {
   double fitness(std::span<const double> x) const override;
   double infeasibleFrom() const override { return kDivergedScore; }
 
-  Gains gainsFor(std::span<const double> x) const;
-  Point pointFor(const Gains& gains) const;
-  const Gains& baseGains() const { return base_; }
+  ControllerParams paramsFor(std::span<const double> x) const;
+  Point pointFor(const ControllerParams& params) const;
+  const ControllerParams& baseParams() const { return base_; }
   const std::vector<std::size_t>& tunedIndices() const { return indices_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
   const TuningOptions& options() const { return options_; }
@@ -84,13 +89,13 @@ class TuningProblem final : public Problem {
   double caseScore(std::size_t case_index, const RunSummary& run) const;
 
  private:
-  RunSummary simulateCase(std::size_t case_index, const Gains& gains) const;
+  RunSummary simulateCase(std::size_t case_index, const ControllerParams& params) const;
 
   std::vector<Scenario> scenarios_;
   std::vector<std::unique_ptr<Trajectory>> trajectories_;
   std::vector<RobotDynamics> models_;
   TuningOptions options_;
-  Gains base_;
+  ControllerParams base_;
   std::vector<std::size_t> indices_;
   std::vector<TargetChannels> targets_;
 };

@@ -13,20 +13,20 @@ TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningOptio
   for (const Scenario& s : scenarios) record.scenarios.push_back(s.name);
   record.preset = preset;
   options.threads = resolveThreadCount(options.threads);
-  if (tuning.seed_with_start_gains) options.initial_points.insert(options.initial_points.begin(), problem.pointFor(problem.baseGains()));
+  if (tuning.seed_with_start_gains) options.initial_points.insert(options.initial_points.begin(), problem.pointFor(problem.baseParams()));
   record.options = options;
   record.tuning = tuning;
   record.tuned = problem.tunedIndices();
-  record.start_gains = problem.baseGains();
+  record.start = problem.baseParams();
   record.targets = problem.targets();
   record.result = minimise(
       problem, options,
       [&](const PsoIteration& it) {
-        record.best_gains_history.push_back(problem.gainsFor(it.global_best));
+        record.best_history.push_back(problem.paramsFor(it.global_best));
         if (observer) observer(record.label, it);
       },
       std::move(stop));
-  record.best_gains = record.result.history.empty() ? record.start_gains : problem.gainsFor(record.result.best);
+  record.best = record.result.history.empty() ? record.start : problem.paramsFor(record.result.best);
   return record;
 }
 

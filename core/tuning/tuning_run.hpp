@@ -17,10 +17,10 @@ struct TuningRecord {
   PsoPreset preset = PsoPreset::Paper;
   PsoOptions options;                  ///< as run (threads resolved)
   TuningOptions tuning;
-  std::vector<std::size_t> tuned;      ///< indices of the tuned gains
-  Gains start_gains, best_gains;
+  std::vector<std::size_t> tuned;      ///< indices (ControllerParams order) of the tuned parameters
+  ControllerParams start, best;
   PsoResult result;
-  std::vector<Gains> best_gains_history;  ///< the global best's gains after each iteration
+  std::vector<ControllerParams> best_history;  ///< the global best's parameters after each iteration
   std::vector<TargetChannels> targets;    ///< objective target only
 };
 

@@ -65,7 +65,7 @@ TEST_F(CliTest, MalformedValuesNameTheFlagAndValue) {
     const char* expected;
   };
   for (const Case& c : {Case{"--headless --gains Kp=abc", "wmr-tuner: --gains Kp: expected a finite number, got 'abc'\n"},
-                        Case{"--headless --gains Kq=1", "wmr-tuner: --gains: expected a gain name among Kp Ki Kd k1 k2 k3 k4, got 'Kq'\n"},
+                        Case{"--headless --gains Kq=1", "wmr-tuner: --gains: expected a gain name among Kp Ki Kd k1 k2 k3 k4 lambda mu, got 'Kq'\n"},
                         Case{"--headless --duration -3", "wmr-tuner: --duration: expected a number > 0, got '-3'\n"},
                         Case{"--headless --integrator euler", "wmr-tuner: --integrator: expected rk4 or rk45, got 'euler'\n"},
                         Case{"--headless --gains k2=0 --scenario circle-1",

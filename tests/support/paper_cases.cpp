@@ -14,7 +14,8 @@ Scenario loadPaperCase(const std::string& name) {
 RunSummary simulate(const Scenario& scenario, RunLog* log, const std::string& controller) {
   const RobotDynamics model(scenario.robot);
   const auto trajectory = makeTrajectory(scenario.trajectory);
-  const auto ctrl = makeController(controller.empty() ? scenario.controller : controller, scenario.gains, model);
+  const auto ctrl =
+      makeController(controller.empty() ? scenario.controller : controller, scenario.gains, model, scenario.fractional);
   const Simulator sim(*trajectory, *ctrl, scenario.simulation);
   return sim.run(scenario.initial.toPlantState(), log);
 }

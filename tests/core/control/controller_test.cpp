@@ -104,7 +104,7 @@ TEST(ControllerTest, OneDescriptionServesManyRunsBecauseMemoryIsPerRun) {
 TEST(ControllerTest, UnknownNameIsRejectedWithTheChoices) {
   const RobotDynamics model{RobotParams{}};
   EXPECT_EQ(testing::invalidArgumentMessage([&] { makeController("pid", Gains{}, model); }),
-            "controller.name: expected one of paper-pid velocity-pid computed-torque kinematic, got 'pid'");
+            "controller.name: expected one of paper-pid velocity-pid computed-torque kinematic fopid, got 'pid'");
   Gains bad;
   bad.k1 = -1;
   EXPECT_THROW(makeController("kinematic", bad, model), std::invalid_argument);

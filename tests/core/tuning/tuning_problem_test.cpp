@@ -13,18 +13,20 @@ namespace {
 using testing::loadPaperCase;
 using testing::simulate;
 
+ControllerParams paramsOf(const Gains& g) { return {g, FractionalParams{}}; }
+
 TEST(TuningProblemTest, MaskBindsGainsToPointsAndKeepsTheRest) {
   TuningOptions o;
-  o.mask = {false, false, false, true, false, false, true};  // k1, k4
+  o.mask = {false, false, false, true, false, false, true, true, true};  // k1, k4 (λ, μ: fopid only)
   const TuningProblem p({loadPaperCase("circle-1")}, o);
   EXPECT_EQ(p.dimension(), 2u);
-  const Gains g = p.gainsFor(std::vector<double>{0.7, 9.0});
-  EXPECT_EQ(g.k1, 0.7);
-  EXPECT_EQ(g.k4, 9.0);
-  EXPECT_EQ(g.k2, Gains{}.k2);
+  const ControllerParams g = p.paramsFor(std::vector<double>{0.7, 9.0});
+  EXPECT_EQ(g.gains.k1, 0.7);
+  EXPECT_EQ(g.gains.k4, 9.0);
+  EXPECT_EQ(g.gains.k2, Gains{}.k2);
   EXPECT_EQ(p.pointFor(g), (Point{0.7, 9.0}));
   const Bounds b = p.bounds();
-  EXPECT_EQ(b.lower, (Point{o.bounds.lower.k1, o.bounds.lower.k4}));
+  EXPECT_EQ(b.lower, (Point{o.bounds.lower[3], o.bounds.lower[6]}));
 }
 
 TEST(TuningProblemTest, FitnessForFixedGainsEqualsTheReportsObjective) {
@@ -40,7 +42,7 @@ TEST(TuningProblemTest, FitnessForFixedGainsEqualsTheReportsObjective) {
                         : obj == Objective::Mse ? m.mse_x + m.mse_y + m.mse_theta
                         : obj == Objective::Iae ? m.iae
                                                 : m.ise;
-    EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(s.gains)), base + 0.5 * m.control_effort) << objectiveName(obj);
+    EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(paramsOf(s.gains))), base + 0.5 * m.control_effort) << objectiveName(obj);
   }
 }
 
@@ -48,7 +50,7 @@ TEST(TuningProblemTest, JointFitnessIsTheSumOverCases) {
   const Scenario a = loadPaperCase("circle-1"), b = loadPaperCase("line-2");
   const TuningProblem joint({a, b}, TuningOptions{});
   const TuningProblem only_a({a}, TuningOptions{}), only_b({b}, TuningOptions{});
-  const Point x = joint.pointFor(a.gains);
+  const Point x = joint.pointFor(paramsOf(a.gains));
   EXPECT_DOUBLE_EQ(joint.fitness(x), only_a.fitness(x) + only_b.fitness(x));
 }
 
@@ -59,9 +61,9 @@ TEST(TuningProblemTest, DivergedRunsRankBelowFiniteOnesAndLongerSurvivalRanksBet
   Gains early = s.gains, late = s.gains;
   early.k1 = 5.0;  // diverges at 0.23 s
   late.k1 = 1.0;   // diverges later (at 4.55 s)
-  const double f_ok = p.fitness(p.pointFor(s.gains));
-  const double f_early = p.fitness(p.pointFor(early));
-  const double f_late = p.fitness(p.pointFor(late));
+  const double f_ok = p.fitness(p.pointFor(paramsOf(s.gains)));
+  const double f_early = p.fitness(p.pointFor(paramsOf(early)));
+  const double f_late = p.fitness(p.pointFor(paramsOf(late)));
   s.gains = early;
   const RunSummary r_early = simulate(s);
   s.gains = late;
@@ -93,7 +95,7 @@ TEST(TuningProblemTest, TargetObjectiveLeavesOutChannelsBelowTheirFloorAndHoldsT
   // The score is the largest ratio, with the left-out channel against its hold level.
   const double expected = std::max({base.metrics.mse_x / t.target.x, base.metrics.mse_y / t.hold.y,
                                     base.metrics.mse_theta / t.target.theta});
-  EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(s.gains)), expected);
+  EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(paramsOf(s.gains))), expected);
 }
 
 TEST(TuningProblemTest, TargetObjectiveNeedsTargets) {
@@ -107,12 +109,12 @@ TEST(TuningProblemTest, TargetObjectiveNeedsTargets) {
 
 TEST(TuningProblemTest, InvalidBoundsAndEmptyMaskAreRejected) {
   TuningOptions o;
-  o.bounds.lower.k2 = 0.0;
+  o.bounds.lower[4] = 0.0;  // k2
   EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({loadPaperCase("circle-1")}, o); }),
             "bounds.k2 lower: expected a number > 0, got 0");
   o = TuningOptions{};
-  o.bounds.lower.Kp = 3.0;
-  o.bounds.upper.Kp = 2.0;
+  o.bounds.lower[0] = 3.0;  // Kp
+  o.bounds.upper[0] = 2.0;
   EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({loadPaperCase("circle-1")}, o); }),
             "bounds.Kp: expected lower < upper, got 3:2");
   o = TuningOptions{};
@@ -128,11 +130,11 @@ TEST(TuningProblemTest, AShortTuningRunImprovesOnItsStart) {
   const Scenario s = loadPaperCase("circle-2");
   const TuningRecord r = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
   const TuningProblem p({s}, TuningOptions{});
-  const double start = p.fitness(p.pointFor(s.gains));
-  EXPECT_EQ(r.result.history.front().positions.front(), p.pointFor(s.gains));  // the start gains are in the swarm
+  const double start = p.fitness(p.pointFor(paramsOf(s.gains)));
+  EXPECT_EQ(r.result.history.front().positions.front(), p.pointFor(paramsOf(s.gains)));  // the start gains are in the swarm
   EXPECT_LT(r.result.best_fitness, start);
-  EXPECT_EQ(r.best_gains_history.size(), 6u);
-  EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(r.best_gains)), r.result.best_fitness);
+  EXPECT_EQ(r.best_history.size(), 6u);
+  EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(r.best)), r.result.best_fitness);
 }
 
 TEST(TuningProblemTest, TuningIsDeterministicAcrossThreadCounts) {
@@ -145,7 +147,7 @@ TEST(TuningProblemTest, TuningIsDeterministicAcrossThreadCounts) {
   const TuningRecord one = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
   pso.threads = 2;
   const TuningRecord two = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
-  EXPECT_EQ(one.best_gains, two.best_gains);
+  EXPECT_EQ(one.best, two.best);
   EXPECT_EQ(one.result.best_fitness, two.result.best_fitness);
   for (std::size_t k = 0; k < one.result.history.size(); ++k)
     EXPECT_EQ(one.result.history[k].fitness, two.result.history[k].fitness);

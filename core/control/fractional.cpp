@@ -1,0 +1,25 @@
+#include "control/fractional.hpp"
+
+#include <string>
+
+#include "io/value_check.hpp"
+
+namespace wmr {
+
+void FractionalParams::validate(std::string_view prefix) const {
+  const std::string p(prefix);
+  for (const auto& [name, value] : {std::pair{"lambda", lambda}, std::pair{"mu", mu}})
+    if (!(value > 0.0 && value < 2.0)) throwInvalid(p + "." + name, "a number in (0, 2)", formatNumber(value));
+  if (memory < 1 || memory > 1000000)
+    throwInvalid(p + ".memory", "a whole number of samples from 1 to 1000000", std::to_string(memory));
+}
+
+std::vector<double> grunwaldLetnikovWeights(double alpha, std::size_t count) {
+  std::vector<double> w(count);
+  if (count == 0) return w;
+  w[0] = 1.0;
+  for (std::size_t j = 1; j < count; ++j) w[j] = w[j - 1] * (1.0 - (alpha + 1.0) / static_cast<double>(j));
+  return w;
+}
+
+}  // namespace wmr
