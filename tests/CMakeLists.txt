@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(wmr_core_tests
   core/control/backstepping_law_test.cpp
   core/control/controller_test.cpp
+  core/control/fopid_test.cpp
   core/control/gains_test.cpp
   core/io/report_io_test.cpp
   core/io/scenario_io_test.cpp
