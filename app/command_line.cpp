@@ -145,12 +145,15 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption dpi_opt("dpi", "Figure resolution (default 150); text keeps its point size.", "N");
   const QCommandLineOption frames_opt("frames", "Also write N robot-view frames along the run, <case>-frame-NNNN.png.", "N");
   const QCommandLineOption no_figures_opt("no-figures", "Write only the reports and CSVs, no figures.");
+  const QCommandLineOption compare_opt(
+      "compare", "Compare controllers on each scenario, e.g. paper-pid,fopid (the first against the others, as the "
+                 "paper's Table 3); with --tune each is tuned with the same budget and seed.", "LIST");
   const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
   parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, controller_opt, gains_opt, duration_opt,
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
                      mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
-                     no_figures_opt});
+                     no_figures_opt, compare_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -206,6 +209,22 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                           &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt})
     if (!t.enabled && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
+  if (parser.isSet(compare_opt)) {
+    std::string names;
+    for (const auto n : kControllerNames) names += (names.empty() ? "" : ", ") + std::string(n);
+    for (const QString& item : parser.value(compare_opt).split(',', Qt::SkipEmptyParts)) {
+      const std::string name = item.trimmed().toStdString();
+      if (std::find(kControllerNames.begin(), kControllerNames.end(), name) == kControllerNames.end())
+        throwInvalid("--compare", "controllers among " + names, "'" + name + "'");
+      if (std::find(cl.compare.begin(), cl.compare.end(), name) != cl.compare.end())
+        throwInvalid("--compare", "each controller once", "'" + name + "' twice");
+      cl.compare.push_back(name);
+    }
+    if (cl.compare.size() < 2)
+      throwInvalid("--compare", "at least two controllers, e.g. paper-pid,fopid", "'" + parser.value(compare_opt).toStdString() + "'");
+    if (parser.isSet(controller_opt)) throwInvalid("--compare", "no --controller with it", "--controller");
+    if (t.joint) throwInvalid("--compare", "no --joint with it", "--joint");
+  }
   FigureRequest& f = cl.figures;
   f.enabled = !parser.isSet(no_figures_opt);
   if (parser.isSet(format_opt)) {

@@ -48,6 +48,7 @@ struct CommandLine {
   bool help = false;
   bool version = false;
   std::vector<std::string> scenarios;  ///< as given; empty means "paper"
+  std::vector<std::string> compare;    ///< --compare: controllers, the first compared with the others
   RunOverrides overrides;
   TuneRequest tune;
   FigureRequest figures;

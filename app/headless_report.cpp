@@ -105,7 +105,7 @@ std::string padded(const std::string& s, std::size_t width) {
 std::string reportTable(const std::vector<CaseResult>& results) {
   std::string out;
   const std::vector<std::pair<std::string, std::size_t>> columns = {
-      {"case", 12},  {"controller", 16}, {"status", 20},  {"MSE x", 12},      {"MSE y", 12},
+      {"case", 28},  {"controller", 16}, {"status", 20},  {"MSE x", 12},      {"MSE y", 12},
       {"MSE theta", 12}, {"paper x", 12}, {"paper y", 12}, {"paper theta", 11}};
   for (const auto& [title, width] : columns) out += padded(title, width);
   while (!out.empty() && out.back() == ' ') out.pop_back();
@@ -137,13 +137,68 @@ std::string reportTable(const std::vector<CaseResult>& results) {
   return out;
 }
 
-int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& out_dir, const std::string& version,
-                        std::ostream& table, const std::vector<ExtraFile>& extra, const ReportFigures& figures) {
+void writeOutputs(const fs::path& out_dir, const std::vector<std::pair<fs::path, std::string>>& files) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir))
     throw std::runtime_error("--out: cannot create the folder '" + out_dir.string() + "' (" +
                              (ec ? ec.message() : std::string("not a folder")) + ")");
+  for (const auto& [path, content] : files) writeFileAtomic(path, content);
+}
+
+std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scenarios,
+                                               const std::vector<std::string>& controllers, const TuneRequest& tune,
+                                               std::ostream& progress, bool progress_is_terminal, std::stop_token stop) {
+  std::vector<ComparisonCase> cases;
+  for (const Scenario& base : scenarios) {
+    ComparisonCase c{base.name, {}};
+    for (const std::string& controller : controllers) {
+      if (stop.stop_requested()) break;
+      Scenario s = base;
+      s.controller = controller;
+      s.name = base.name + "-" + controller;
+      s.validate();
+      if (tune.enabled) {
+        std::vector<CaseResult> tuned = tuneCases({s}, tune, progress, progress_is_terminal, stop);
+        if (tuned.empty()) break;
+        c.runs.push_back(std::move(tuned.front()));
+      } else {
+        c.runs.push_back(simulateCase(s));
+      }
+    }
+    if (c.runs.size() == controllers.size()) cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+int writeComparisonReport(const std::vector<ComparisonCase>& cases, const fs::path& out_dir, const std::string& version,
+                          std::ostream& table, const std::vector<ExtraFile>& figures,
+                          const std::vector<std::vector<std::string>>& figure_names) {
+  std::vector<std::pair<fs::path, std::string>> files;
+  int code = 0;
+  for (const ComparisonCase& c : cases)
+    for (const CaseResult& r : c.runs) {
+      files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log));
+      if (r.tuning) files.emplace_back(out_dir / (r.tuning->label + "-pso.csv"), psoHistoryCsv(*r.tuning));
+      if (r.summary.status != RunStatus::Ok) code = 1;
+    }
+  for (const ExtraFile& e : figures) files.emplace_back(out_dir / e.name, e.content);
+  files.emplace_back(out_dir / "compare.csv", comparisonCsv(cases, version));
+  files.emplace_back(out_dir / "compare.md", comparisonMarkdown(cases, version, figure_names));
+  files.emplace_back(out_dir / "compare.json", comparisonJson(cases, version).dump(2) + "\n");
+  writeOutputs(out_dir, files);
+  // The table: per case and channel, each controller's MSE and the first's improvement over it.
+  for (const ComparisonCase& c : cases) {
+    std::vector<CaseResult> runs = c.runs;
+    table << c.name << '\n' << reportTable(runs);
+  }
+  table << "wrote " << (out_dir / "compare.md").string() << ", compare.json, compare.csv and " << files.size() - 3
+        << " more files\n";
+  return code;
+}
+
+int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& out_dir, const std::string& version,
+                        std::ostream& table, const std::vector<ExtraFile>& extra, const ReportFigures& figures) {
   // Everything is computed before the first file is written; each file is written atomically.
   std::vector<std::pair<fs::path, std::string>> files;
   for (const CaseResult& r : results) files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log));
@@ -157,7 +212,7 @@ int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& 
   files.emplace_back(out_dir / "report.csv", reportCsv(results, version));
   files.emplace_back(out_dir / "report.md", reportMarkdown(results, version, figures));
   files.emplace_back(out_dir / "report.json", reportJson(results, version).dump(2) + "\n");
-  for (const auto& [path, content] : files) writeFileAtomic(path, content);
+  writeOutputs(out_dir, files);
 
   table << reportTable(results);
   table << "wrote " << (out_dir / "report.json").string() << ", report.md, report.csv, " << csv_count

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "command_line.hpp"
+#include "io/comparison_io.hpp"
 #include "io/report_io.hpp"
 #include "io/scenario.hpp"
 
@@ -35,6 +36,21 @@ struct ExtraFile {
   std::string name;
   std::string content;
 };
+
+/// Creates the folder and writes every file atomically; the contents are all computed before.
+void writeOutputs(const std::filesystem::path& out_dir, const std::vector<std::pair<std::filesystem::path, std::string>>& files);
+
+/// --compare: each scenario with each controller (tuned first with --tune), the runs named
+/// "<case>-<controller>".
+std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scenarios,
+                                               const std::vector<std::string>& controllers, const TuneRequest& tune,
+                                               std::ostream& progress, bool progress_is_terminal, std::stop_token stop);
+
+/// Writes compare.md, compare.json, compare.csv, the runs' CSVs (and PSO histories) and the
+/// figures; prints the comparison table. Returns 0, or 1 if a run diverged.
+int writeComparisonReport(const std::vector<ComparisonCase>& cases, const std::filesystem::path& out_dir,
+                          const std::string& version, std::ostream& table, const std::vector<ExtraFile>& figures,
+                          const std::vector<std::vector<std::string>>& figure_names);
 
 int writeHeadlessReport(const std::vector<CaseResult>& results, const std::filesystem::path& out_dir,
                         const std::string& version, std::ostream& table, const std::vector<ExtraFile>& extra = {},

@@ -22,7 +22,9 @@
 #include <QFont>
 
 #include "arena/offscreen_renderer.hpp"
+#include "plots/comparison_widget.hpp"
 #include "plots/figure_set.hpp"
+#include "plots/plot_exporter.hpp"
 
 #include "command_line.hpp"
 #include "headless_report.hpp"
@@ -36,22 +38,55 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 
+/// While it lives, Ctrl-C becomes a stop request (a watcher polls the flag the handler sets) so
+/// that tuning ends cleanly with its best so far.
+class InterruptWatcher {
+ public:
+  InterruptWatcher()
+      : watcher_([this](std::stop_token done) {
+          while (!done.stop_requested()) {
+            if (g_interrupted.load()) {
+              stop_.request_stop();
+              return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+          }
+        }) {
+    std::signal(SIGINT, onInterrupt);
+  }
+  ~InterruptWatcher() { std::signal(SIGINT, SIG_DFL); }
+  InterruptWatcher(const InterruptWatcher&) = delete;
+  InterruptWatcher& operator=(const InterruptWatcher&) = delete;
+  std::stop_token token() const { return stop_.get_token(); }
+
+ private:
+  std::stop_source stop_;
+  std::jthread watcher_;  // last: stops and joins before stop_ goes
+};
+
 int fail(const std::string& message) {
   std::fprintf(stderr, "wmr-tuner: %s\n", message.c_str());
   return 2;
+}
+
+wmr::ui::FigureOptions figureOptions(const wmr::FigureRequest& request) {
+  wmr::ui::FigureOptions options;
+  options.formats.clear();
+  for (const std::string& f : request.formats)
+    options.formats.push_back(f == "png"   ? wmr::ui::ImageFormat::Png
+                              : f == "svg" ? wmr::ui::ImageFormat::Svg
+                                           : wmr::ui::ImageFormat::Pdf);
+  options.render.size = QSize(request.width_px, request.height_px);
+  options.render.dpi = request.dpi;
+  options.frames = request.frames;
+  return options;
 }
 
 /// Renders every figure of the run into memory (nothing is written until the report is).
 std::vector<wmr::ExtraFile> renderFigures(const std::vector<wmr::CaseResult>& results, const wmr::FigureRequest& request,
                                           wmr::ReportFigures& embedded) {
   using namespace wmr;
-  ui::FigureOptions options;
-  options.formats.clear();
-  for (const std::string& f : request.formats)
-    options.formats.push_back(f == "png" ? ui::ImageFormat::Png : f == "svg" ? ui::ImageFormat::Svg : ui::ImageFormat::Pdf);
-  options.render.size = QSize(request.width_px, request.height_px);
-  options.render.dpi = request.dpi;
-  options.frames = request.frames;
+  const ui::FigureOptions options = figureOptions(request);
   ui::OffscreenArena arena(request.width_px, request.height_px);
   std::vector<ExtraFile> files;
   const auto take = [&](std::vector<ui::FigureFile> figures, std::vector<std::string>& names) {
@@ -68,6 +103,33 @@ std::vector<wmr::ExtraFile> renderFigures(const std::vector<wmr::CaseResult>& re
     take(ui::renderCaseFigures(results[i], options, arena), embedded.per_case.back());
     const auto& t = results[i].tuning;
     if (t && (i == 0 || results[i - 1].tuning != t)) take(ui::renderConvergence(*t, options), embedded.convergence);
+  }
+  return files;
+}
+
+/// The overlay figures of a comparison, "<case>-compare-<figure>.<ext>".
+std::vector<wmr::ExtraFile> renderComparisonFigures(const std::vector<wmr::ComparisonCase>& cases,
+                                                    const wmr::FigureRequest& request,
+                                                    std::vector<std::vector<std::string>>& embedded) {
+  using namespace wmr;
+  const ui::FigureOptions options = figureOptions(request);
+  std::vector<ExtraFile> files;
+  for (const ComparisonCase& c : cases) {
+    embedded.emplace_back();
+    std::vector<ui::LabelledRun> runs;
+    for (const CaseResult& r : c.runs)
+      runs.push_back({QString::fromStdString(r.scenario.controller), std::make_shared<const RunLog>(r.log)});
+    for (const auto kind : {ui::ComparisonKind::Trajectory, ui::ComparisonKind::PositionError,
+                            ui::ComparisonKind::OrientationError}) {
+      ui::ComparisonWidget widget(kind);
+      widget.setRuns(runs);
+      widget.prepareFor(options.render.logicalSize());
+      for (std::size_t i = 0; i < options.formats.size(); ++i) {
+        const std::string name = c.name + "-" + ui::comparisonId(kind) + "." + ui::formatExtension(options.formats[i]);
+        if (i == 0) embedded.back().push_back(name);
+        files.push_back({name, ui::renderPlot(*widget.plot(), options.formats[i], options.render).toStdString()});
+      }
+    }
   }
   return files;
 }
@@ -101,25 +163,23 @@ int run(const QCoreApplication& app) {
       scenarios.push_back(std::move(s));
     }
   }
+  if (!cl.compare.empty()) {
+    const InterruptWatcher interrupt;
+    const std::vector<ComparisonCase> cases =
+        compareControllers(scenarios, cl.compare, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
+    std::vector<std::vector<std::string>> embedded;
+    const std::vector<ExtraFile> figures =
+        cl.figures.enabled ? renderComparisonFigures(cases, cl.figures, embedded) : std::vector<ExtraFile>{};
+    const int code = writeComparisonReport(cases, cl.out_dir, WMR_VERSION, std::cout, figures, embedded);
+    return g_interrupted.load() ? 130 : code;
+  }
+
   std::vector<CaseResult> results;
   if (cl.tune.enabled) {
     // Ctrl-C stops the tuning cleanly: a watcher turns the flag into a stop request, and the
     // best gains so far still make a report.
-    std::stop_source stop;
-    std::signal(SIGINT, onInterrupt);
-    std::jthread watcher([&stop](std::stop_token done) {
-      while (!done.stop_requested()) {
-        if (g_interrupted.load()) {
-          stop.request_stop();
-          return;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-    });
-    results = tuneCases(scenarios, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, stop.get_token());
-    watcher.request_stop();
-    watcher.join();
-    std::signal(SIGINT, SIG_DFL);
+    const InterruptWatcher interrupt;
+    results = tuneCases(scenarios, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
   } else {
     for (const Scenario& s : scenarios) results.push_back(simulateCase(s));
   }

@@ -10,6 +10,7 @@ add_library(wmr_core STATIC
   control/kinematic.cpp
   control/paper_pid.cpp
   control/velocity_pid.cpp
+  io/comparison_io.cpp
   io/json_reader.cpp
   io/report_io.cpp
   io/scenario.cpp

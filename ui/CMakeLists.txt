@@ -10,6 +10,7 @@ add_library(wmr_ui STATIC
   arena/arena_widget.cpp
   arena/gl_functions.cpp
   arena/offscreen_renderer.cpp
+  plots/comparison_widget.cpp
   plots/figure_set.cpp
   plots/figure_widget.cpp
   plots/image_document.cpp

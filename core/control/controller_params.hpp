@@ -37,4 +37,15 @@ struct ControllerParams {
   bool operator==(const ControllerParams&) const = default;
 };
 
+/// The parameters a controller reads (the others do not change its run): paper-pid all seven
+/// gains, fopid those and λ, μ, velocity-pid Kp Ki Kd k1 k2 k3, computed-torque k1…k4,
+/// kinematic k1 k2 k3.
+inline std::array<bool, ControllerParams::kCount> parametersUsedBy(std::string_view controller) {
+  if (controller == "fopid") return {true, true, true, true, true, true, true, true, true};
+  if (controller == "velocity-pid") return {true, true, true, true, true, true, false, false, false};
+  if (controller == "computed-torque") return {false, false, false, true, true, true, true, false, false};
+  if (controller == "kinematic") return {false, false, false, true, true, true, false, false, false};
+  return {true, true, true, true, true, true, true, false, false};  // paper-pid
+}
+
 }  // namespace wmr

@@ -76,9 +76,10 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
   if (scenarios_.empty()) throw std::invalid_argument("tuning: expected at least one scenario, got none");
   options_.validate();
   base_ = {scenarios_.front().gains, scenarios_.front().fractional};
-  const bool fractional = scenarios_.front().controller == "fopid";
+  // Only what the controller reads is searched: a gain it ignores would only dilute the swarm.
+  const auto used = parametersUsedBy(scenarios_.front().controller);
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
-    if (options_.mask[i] && (i < Gains::kCount || fractional)) indices_.push_back(i);
+    if (options_.mask[i] && used[i]) indices_.push_back(i);
   if (indices_.empty()) throwInvalid("tune-gains", "at least one parameter of the controller", "none");
   for (const Scenario& s : scenarios_) {
     s.validate();

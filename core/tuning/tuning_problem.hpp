@@ -46,7 +46,7 @@ struct GainBounds {
 };
 
 struct TuningOptions {
-  /// Which parameters are tuned; λ and μ count only for the fopid controller.
+  /// Which parameters are tuned, among those the controller reads (parametersUsedBy).
   std::array<bool, ControllerParams::kCount> mask{true, true, true, true, true, true, true, true, true};
   GainBounds bounds;
   Objective objective = Objective::Itae;
@@ -65,8 +65,8 @@ struct TargetChannels {
 
 class TuningProblem final : public Problem {
  public:
-  /// The base parameters (and those not tuned) are the first scenario's; λ and μ are tuned only
-  /// when its controller is fopid. Throws
+  /// The base parameters (and those not tuned) are the first scenario's; only the parameters its
+  /// controller reads are tuned. Throws
   /// std::invalid_argument for invalid options, or for --objective target on a scenario with
   /// neither target_mse nor paper_mse.
   TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options);

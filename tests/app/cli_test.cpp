@@ -361,4 +361,46 @@ TEST_F(CliTest, BadFigureOptionsAreOneLineAndExitTwo) {
   }
 }
 
+TEST_F(CliTest, CompareWritesTheTableThreeReportAndOverlayFigures) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --scenario infinity-2 --scenario line-1 --compare paper-pid,fopid,computed-torque "
+                       "--tune --particles 8 --iterations 3 --seed 5 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json cmp = nlohmann::json::parse(slurp(out / "compare.json"));
+  ASSERT_EQ(cmp["cases"].size(), 2u);
+  const nlohmann::json& c = cmp["cases"][0];
+  EXPECT_EQ(c["name"], "infinity-2");
+  ASSERT_EQ(c["runs"].size(), 3u);
+  EXPECT_EQ(c["runs"][1]["controller"], "fopid");
+  EXPECT_EQ(c["runs"][1]["fractional"]["method"], "grunwald-letnikov");
+  EXPECT_EQ(c["runs"][1]["fractional"]["memory_samples"], 1000);
+  EXPECT_EQ(c["runs"][1]["tuning"]["tuned_gains"].size(), 9u);
+  EXPECT_EQ(c["runs"][2]["tuning"]["tuned_gains"].size(), 4u);
+  EXPECT_EQ(c["runs"][0]["tuning"]["seed"], 5);
+  EXPECT_EQ(c["runs"][1]["tuning"]["evaluations"], c["runs"][0]["tuning"]["evaluations"]) << "the same budget";
+  // The improvement of the first over another, computed from the two MSE values.
+  for (const char* ch : {"x", "y", "theta"}) {
+    const double first = c["channels"][ch]["mse"]["paper-pid"], other = c["channels"][ch]["mse"]["fopid"];
+    EXPECT_NEAR(c["channels"][ch]["improvement_of_first_pct"]["fopid"].get<double>(), (other - first) / other * 100, 1e-9);
+  }
+  const std::string md = slurp(out / "compare.md");
+  EXPECT_NE(md.find("| channel | MSE paper-pid | MSE fopid | MSE computed-torque | paper-pid vs fopid |"), std::string::npos);
+  EXPECT_NE(md.find("Grünwald-Letnikov, memory 1000 samples = 100 s at T0 = 0.1 s"), std::string::npos);
+  EXPECT_NE(md.find("![infinity-2-compare-trajectory.png](infinity-2-compare-trajectory.png)"), std::string::npos);
+  EXPECT_EQ(lines(slurp(out / "compare.csv")), 1u + 2 * 3 * 3);
+  for (const char* f : {"infinity-2-compare-trajectory.png", "line-1-compare-position-error.png",
+                        "line-1-compare-orientation-error.png", "line-1-fopid.csv", "line-1-fopid-pso.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(slurp(out / "line-1-fopid-pso.csv").find(",k4,lambda,mu\n"), std::string::npos);
+}
+
+TEST_F(CliTest, CompareNeedsTwoKnownControllers) {
+  for (const char* args : {"--headless --compare paper-pid", "--headless --compare paper-pid,lqr",
+                           "--headless --compare fopid,fopid", "--headless --compare paper-pid,fopid --controller kinematic"}) {
+    const Result r = run(std::string(args) + " --out '" + (dir_ / "o").string() + "'");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+  }
+}
+
 }  // namespace

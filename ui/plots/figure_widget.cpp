@@ -151,37 +151,40 @@ void FigureWidget::setTextVisible(bool visible) {
   setTexts(plot_, spec_.title, spec_.x_title, spec_.y_title, spec_.y2_title, visible);
 }
 
+void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size) {
+  const double margin = 0.05 * std::max({data.width(), data.height(), 0.1});
+  const double x0 = data.left() - margin, x1 = data.right() + margin;
+  const double y0 = data.top() - margin, y1 = data.bottom() + margin;
+  plot.setAxisScale(QwtPlot::xBottom, x0, x1);
+  plot.setAxisScale(QwtPlot::yLeft, y0, y1);
+  // Ask the renderer where the data lands for this size, then widen the tighter axis so that a
+  // metre is as long on both; tick labels' widths depend on the ranges, so it settles in two rounds.
+  for (int round = 0; round < 2; ++round) {
+    plot.updateAxes();
+    const CanvasGeometry g = canvasGeometryFor(plot, logical_size);
+    const double px_w = std::max(1.0, std::abs(g.x.p2() - g.x.p1()));
+    const double px_h = std::max(1.0, std::abs(g.y.p2() - g.y.p1()));
+    const double metres_per_px = std::max((x1 - x0) / px_w, (y1 - y0) / px_h);
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+    plot.setAxisScale(QwtPlot::xBottom, cx - 0.5 * metres_per_px * px_w, cx + 0.5 * metres_per_px * px_w);
+    plot.setAxisScale(QwtPlot::yLeft, cy - 0.5 * metres_per_px * px_h, cy + 0.5 * metres_per_px * px_h);
+  }
+}
+
+QRectF pathBounds(const RunLog& log) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const Sample& s : log.samples) {
+    x0 = std::min({x0, s.x, s.x_r});
+    x1 = std::max({x1, s.x, s.x_r});
+    y0 = std::min({y0, s.y, s.y_r});
+    y1 = std::max({y1, s.y, s.y_r});
+  }
+  return QRectF(QPointF(x0, y0), QPointF(x1, y1));
+}
+
 void FigureWidget::prepareFor(const QSizeF& logical_size) {
   resize(logical_size.toSize());
-  if (spec_.trajectory && log_ && !log_->samples.empty()) {
-    // Equal scales: ask the renderer where the data lands for this size, then widen the tighter
-    // axis so that a metre is as long on both.
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const Sample& s : log_->samples) {
-      x0 = std::min({x0, s.x, s.x_r});
-      x1 = std::max({x1, s.x, s.x_r});
-      y0 = std::min({y0, s.y, s.y_r});
-      y1 = std::max({y1, s.y, s.y_r});
-    }
-    const double margin = 0.05 * std::max({x1 - x0, y1 - y0, 0.1});
-    x0 -= margin;
-    x1 += margin;
-    y0 -= margin;
-    y1 += margin;
-    plot_->setAxisScale(QwtPlot::xBottom, x0, x1);
-    plot_->setAxisScale(QwtPlot::yLeft, y0, y1);
-    // The tick labels' widths depend on the ranges, so the layout settles in two rounds.
-    for (int round = 0; round < 2; ++round) {
-      plot_->updateAxes();
-      const CanvasGeometry g = canvasGeometryFor(*plot_, logical_size);
-      const double px_w = std::max(1.0, std::abs(g.x.p2() - g.x.p1()));
-      const double px_h = std::max(1.0, std::abs(g.y.p2() - g.y.p1()));
-      const double metres_per_px = std::max((x1 - x0) / px_w, (y1 - y0) / px_h);
-      const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-      plot_->setAxisScale(QwtPlot::xBottom, cx - 0.5 * metres_per_px * px_w, cx + 0.5 * metres_per_px * px_w);
-      plot_->setAxisScale(QwtPlot::yLeft, cy - 0.5 * metres_per_px * px_h, cy + 0.5 * metres_per_px * px_h);
-    }
-  }
+  if (spec_.trajectory && log_ && !log_->samples.empty()) fitEqualScales(*plot_, pathBounds(*log_), logical_size);
   plot_->replot();
 }
 

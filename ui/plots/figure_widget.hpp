@@ -77,4 +77,10 @@ class ConvergenceWidget : public QWidget {
 /// Fonts, colours and the canvas used by every figure, so that print and screen agree.
 void styleFigure(QwtPlot* plot);
 
+/// Sets the x and y ranges to cover `data` (plus a margin) with one metre as long on both axes
+/// when the plot is rendered into a rectangle of this logical size.
+void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size);
+/// The rectangle covering the robot's and the reference's paths.
+QRectF pathBounds(const RunLog& log);
+
 }  // namespace wmr::ui

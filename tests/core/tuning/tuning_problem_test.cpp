@@ -29,6 +29,24 @@ TEST(TuningProblemTest, MaskBindsGainsToPointsAndKeepsTheRest) {
   EXPECT_EQ(b.lower, (Point{o.bounds.lower[3], o.bounds.lower[6]}));
 }
 
+TEST(TuningProblemTest, OnlyTheParametersTheControllerReadsAreTuned) {
+  Scenario s = loadPaperCase("circle-1");
+  const std::vector<std::pair<std::string, std::size_t>> expected = {
+      {"paper-pid", 7}, {"fopid", 9}, {"velocity-pid", 6}, {"computed-torque", 4}, {"kinematic", 3}};
+  for (const auto& [controller, dimension] : expected) {
+    s.controller = controller;
+    EXPECT_EQ(TuningProblem({s}, TuningOptions{}).dimension(), dimension) << controller;
+  }
+  s.controller = "fopid";
+  TuningOptions o;
+  o.mask = {false, false, false, false, false, false, false, true, true};  // λ and μ only
+  const TuningProblem p({s}, o);
+  EXPECT_EQ(p.tunedIndices(), (std::vector<std::size_t>{ControllerParams::kLambda, ControllerParams::kMu}));
+  EXPECT_EQ(p.paramsFor(std::vector<double>{0.6, 1.3}).fractional, (FractionalParams{0.6, 1.3, 1000}));
+  s.controller = "kinematic";
+  EXPECT_THROW(TuningProblem({s}, o), std::invalid_argument) << "λ and μ mean nothing to the kinematic controller";
+}
+
 TEST(TuningProblemTest, FitnessForFixedGainsEqualsTheReportsObjective) {
   for (const Objective obj : {Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise}) {
     TuningOptions o;
