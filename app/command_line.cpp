@@ -112,8 +112,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                   "case studies (the default). Repeatable.",
       "NAME|FILE");
   const QCommandLineOption controller_opt(
-      "controller", "Controller: paper-pid (default), velocity-pid, computed-torque, kinematic.", "NAME");
-  const QCommandLineOption gains_opt("gains", "Gains to override, e.g. Kp=1,k1=0.3 (the others keep the scenario's).",
+      "controller", "Controller: paper-pid (default), velocity-pid, computed-torque, kinematic, fopid.", "NAME");
+  const QCommandLineOption gains_opt("gains", "Gains to override, e.g. Kp=1,k1=0.3 (lambda, mu for fopid; the others keep the scenario's).",
                                      "LIST");
   const QCommandLineOption duration_opt("duration", "Simulated time [s] (default: the scenario's).", "S");
   const QCommandLineOption period_opt("sample-period", "Controller sample period T0 [s] (default 0.1).", "S");
