@@ -163,6 +163,10 @@ int run(const QCoreApplication& app) {
       scenarios.push_back(std::move(s));
     }
   }
+  // Fail on an unwritable output folder now, not after minutes of tuning.
+  writeOutputs(cl.out_dir, {{std::filesystem::path(cl.out_dir) / ".wmr-tuner-write-test", ""}});
+  std::filesystem::remove(std::filesystem::path(cl.out_dir) / ".wmr-tuner-write-test");
+
   if (!cl.compare.empty()) {
     const InterruptWatcher interrupt;
     const std::vector<ComparisonCase> cases =
@@ -171,7 +175,11 @@ int run(const QCoreApplication& app) {
     const std::vector<ExtraFile> figures =
         cl.figures.enabled ? renderComparisonFigures(cases, cl.figures, embedded) : std::vector<ExtraFile>{};
     const int code = writeComparisonReport(cases, cl.out_dir, WMR_VERSION, std::cout, figures, embedded);
-    return g_interrupted.load() ? 130 : code;
+    if (g_interrupted.load()) {
+      std::fprintf(stderr, "wmr-tuner: interrupted; the comparison holds the cases finished so far\n");
+      return 130;
+    }
+    return code;
   }
 
   std::vector<CaseResult> results;
