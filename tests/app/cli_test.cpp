@@ -282,7 +282,7 @@ TEST_F(CliTest, BadTuningOptionsAreOneLineAndExitTwo) {
 TEST_F(CliTest, InterruptStopsTuningAndStillWritesTheBestSoFar) {
   const fs::path out = dir_ / "out";
   const Result r = run("--headless --tune --scenario circle-2 --iterations 100000 --threads 1 --out '" + out.string() + "'",
-                       "timeout --preserve-status -s INT 1");
+                       "timeout --preserve-status -s INT 3");  // 3 s: the handler is installed long before
   EXPECT_EQ(r.code, 130) << r.err;
   const nlohmann::json c = reportIn(out)["cases"][0];
   EXPECT_EQ(c["tuning"]["status"], "cancelled");
