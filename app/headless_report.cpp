@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "control/controller.hpp"
+#include "io/value_check.hpp"
 #include "sim/simulator.hpp"
 
 namespace wmr {
@@ -51,11 +52,9 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
     const double total = static_cast<double>(request.pso.iterations);
     const double done = static_cast<double>(it.iteration);
     const double eta = it.elapsed_s / done * (total - done);
-    char fitness[32];
-    if (it.global_best_fitness < kDivergedScore)
-      std::snprintf(fitness, sizeof fitness, "%.4e", it.global_best_fitness);
-    else
-      std::snprintf(fitness, sizeof fitness, "diverged");
+    const std::string best =
+        it.global_best_fitness < kDivergedScore ? formatScientific(it.global_best_fitness) : "diverged";
+    const char* fitness = best.c_str();
     char line[200];
     if (progress_is_terminal) {
       const int width = 24, filled = static_cast<int>(width * done / total);
@@ -90,12 +89,6 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
 
 namespace {
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4e", v);
-  return buf;
-}
-
 std::string padded(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
 }
@@ -124,12 +117,12 @@ std::string reportTable(const std::vector<CaseResult>& results) {
         r.scenario.name,
         r.scenario.controller,
         status,
-        ok ? sci(m.mse_x) : "-",
-        ok ? sci(m.mse_y) : "-",
-        ok ? sci(m.mse_theta) : "-",
-        p ? sci(p->x) : "-",
-        p ? sci(p->y) : "-",
-        p ? sci(p->theta) : "-"};
+        ok ? formatScientific(m.mse_x) : "-",
+        ok ? formatScientific(m.mse_y) : "-",
+        ok ? formatScientific(m.mse_theta) : "-",
+        p ? formatScientific(p->x) : "-",
+        p ? formatScientific(p->y) : "-",
+        p ? formatScientific(p->theta) : "-"};
     for (std::size_t i = 0; i < cells.size(); ++i) out += padded(cells[i], columns[i].second);
     while (!out.empty() && out.back() == ' ') out.pop_back();
     out += '\n';

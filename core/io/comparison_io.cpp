@@ -25,8 +25,7 @@ std::optional<double> improvement(const std::optional<double>& first, const std:
 
 std::string describeController(const CaseResult& r) {
   const Scenario& s = r.scenario;
-  std::string text = s.controller + " (";
-  for (std::size_t i = 0; i < Gains::kCount; ++i) text += (i ? ", " : "") + std::string(Gains::kNames[i]) + " = " + formatNumber(s.gains[i]);
+  std::string text = s.controller + " (" + gainsText(s.gains);
   if (s.controller == "fopid")
     text += ", λ = " + formatNumber(s.fractional.lambda) + ", μ = " + formatNumber(s.fractional.mu) +
             "; Grünwald-Letnikov, memory " + std::to_string(s.fractional.memory) + " samples = " +
@@ -40,12 +39,7 @@ std::string describeController(const CaseResult& r) {
   return text;
 }
 
-std::string sci(const std::optional<double>& v) {
-  if (!v) return "diverged";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4e", *v);
-  return buf;
-}
+std::string sci(const std::optional<double>& v) { return v ? formatScientific(*v) : "diverged"; }
 
 std::string pct(const std::optional<double>& v) {
   if (!v) return "–";

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "io/scenario_io.hpp"
 #include "io/value_check.hpp"
 
 namespace wmr {
@@ -47,14 +48,11 @@ nlohmann::json caseReportJson(const CaseResult& r) {
   const bool ok = r.summary.status == RunStatus::Ok;
   const TrackingMetrics& m = r.summary.metrics;
 
-  nlohmann::json gains;
-  for (std::size_t i = 0; i < Gains::kCount; ++i) gains[std::string(Gains::kNames[i])] = sc.gains[i];
-
   nlohmann::json j;
   j["name"] = sc.name;
   j["trajectory"] = trajectoryType(sc.trajectory);
   j["controller"] = sc.controller;
-  j["gains"] = gains;
+  j["gains"] = gainsToJson(sc.gains);
   if (sc.controller == "fopid")
     j["fractional"] = {{"lambda", sc.fractional.lambda},
                        {"mu", sc.fractional.mu},
@@ -88,12 +86,6 @@ nlohmann::json caseReportJson(const CaseResult& r) {
 }
 
 namespace {
-
-nlohmann::json gainsJson(const Gains& g) {
-  nlohmann::json j;
-  for (std::size_t i = 0; i < Gains::kCount; ++i) j[std::string(Gains::kNames[i])] = g[i];
-  return j;
-}
 
 /// A fitness as reports show it: the number, or null for a diverged run's internal score.
 nlohmann::json fitnessJson(double f) { return f < kDivergedScore ? nlohmann::json(f) : nlohmann::json(); }
@@ -139,7 +131,7 @@ nlohmann::json tuningJson(const TuningRecord& t) {
       {"effort_weight", t.tuning.effort_weight},
       {"tuned_gains", tuned},
       {"bounds", bounds},
-      {"start_gains", gainsJson(t.start.gains)},
+      {"start_gains", gainsToJson(t.start.gains)},
       {"status", statusName(t.result.status)},
       {"iterations_done", t.result.history.size()},
       {"evaluations", t.result.evaluations},
@@ -191,20 +183,6 @@ std::string psoHistoryCsv(const TuningRecord& t) {
   return out;
 }
 
-nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version) {
-  nlohmann::json cases = nlohmann::json::array();
-  for (const CaseResult& r : results) cases.push_back(caseReportJson(r));
-  return {{"program", "wmr-tuner"}, {"version", version}, {"cases", cases}};
-}
-
-namespace {
-
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4e", v);
-  return buf;
-}
-
 std::string gainsText(const Gains& g) {
   std::string out;
   for (std::size_t i = 0; i < Gains::kCount; ++i) {
@@ -213,6 +191,16 @@ std::string gainsText(const Gains& g) {
   }
   return out;
 }
+
+nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const CaseResult& r : results) cases.push_back(caseReportJson(r));
+  return {{"program", "wmr-tuner"}, {"version", version}, {"cases", cases}};
+}
+
+namespace {
+
+std::string sci(double v) { return formatScientific(v); }
 
 /// (paper − ours) / paper in %: positive when ours is smaller (better).
 std::string improvement(double ours, double paper) {

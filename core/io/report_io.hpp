@@ -42,6 +42,9 @@ nlohmann::json tuningJson(const TuningRecord& record);
 /// (the global best's gains). A fitness cell is empty where the value is a diverged run's score.
 std::string psoHistoryCsv(const TuningRecord& record);
 
+/// "Kp = 1, Ki = 0, …" for reports.
+std::string gainsText(const Gains& gains);
+
 /// The whole report: { program, version, cases: [ … ] }.
 nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version);
 

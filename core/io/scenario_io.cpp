@@ -142,6 +142,12 @@ Scenario scenarioFromJson(const nlohmann::json& json) {
   return s;
 }
 
+nlohmann::json gainsToJson(const Gains& gains) {
+  nlohmann::json j;
+  for (std::size_t i = 0; i < Gains::kCount; ++i) j[std::string(Gains::kNames[i])] = gains[i];
+  return j;
+}
+
 nlohmann::json scenarioToJson(const Scenario& s) {
   nlohmann::json j;
   j["name"] = s.name;
@@ -168,9 +174,7 @@ nlohmann::json scenarioToJson(const Scenario& s) {
                       {{"max_position_error_m", sim.limits.max_position_error_m},
                        {"max_speed_mps", sim.limits.max_speed_mps},
                        {"max_yaw_rate_radps", sim.limits.max_yaw_rate_radps}}}};
-  nlohmann::json gains;
-  for (std::size_t i = 0; i < Gains::kCount; ++i) gains[std::string(Gains::kNames[i])] = s.gains[i];
-  j["controller"] = {{"name", s.controller}, {"gains", gains}};
+  j["controller"] = {{"name", s.controller}, {"gains", gainsToJson(s.gains)}};
   if (s.controller == "fopid" || !(s.fractional == FractionalParams{}))
     j["controller"]["fractional"] = {
         {"lambda", s.fractional.lambda}, {"mu", s.fractional.mu}, {"memory", s.fractional.memory}};

@@ -27,6 +27,9 @@
 
 namespace wmr {
 
+/// {"Kp": …, …, "k4": …}: the gains as every file writes them.
+nlohmann::json gainsToJson(const Gains& gains);
+
 /// Throws std::invalid_argument "key.path: …" on any schema or range error.
 Scenario scenarioFromJson(const nlohmann::json& json);
 nlohmann::json scenarioToJson(const Scenario& scenario);

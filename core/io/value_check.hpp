@@ -11,6 +11,9 @@ namespace wmr {
 /// to the same value ("0.1", "-3", "nan", "inf").
 std::string formatNumber(double value);
 
+/// Four significant decimals in scientific notation ("1.9479e-03"), as the tables print MSE.
+std::string formatScientific(double value);
+
 /// "FIELD: expected WHAT, got VALUE" as std::invalid_argument.
 [[noreturn]] void throwInvalid(std::string_view field, std::string_view expected, std::string_view got);
 

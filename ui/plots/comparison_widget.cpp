@@ -15,13 +15,7 @@ namespace wmr::ui {
 
 namespace {
 
-double sampleTime(const Sample& s) { return s.t; }
-double robotX(const Sample& s) { return s.x; }
-double robotY(const Sample& s) { return s.y; }
-double refX(const Sample& s) { return s.x_r; }
-double refY(const Sample& s) { return s.y_r; }
-double distance(const Sample& s) { return std::hypot(s.x_r - s.x, s.y_r - s.y); }
-double heading(const Sample& s) { return s.e3; }
+using namespace sample_value;
 
 struct Style {
   QColor colour;
@@ -84,14 +78,14 @@ void ComparisonWidget::setRuns(const std::vector<LabelledRun>& runs) {
     curve->attach(plot_);
   };
   if (kind_ == ComparisonKind::Trajectory && !runs_.empty())
-    add("reference", new RunSeries(runs_.front().log, refX, refY), Qt::black, Qt::SolidLine);
+    add("reference", new RunSeries(runs_.front().log, xRef, yRef), Qt::black, Qt::SolidLine);
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     const Style& style = kStyles[i % std::size(kStyles)];
     const auto& log = runs_[i].log;
     switch (kind_) {
-      case ComparisonKind::Trajectory: add(runs_[i].label, new RunSeries(log, robotX, robotY), style.colour, style.pen); break;
-      case ComparisonKind::PositionError: add(runs_[i].label, new RunSeries(log, sampleTime, distance), style.colour, style.pen); break;
-      case ComparisonKind::OrientationError: add(runs_[i].label, new RunSeries(log, sampleTime, heading), style.colour, style.pen); break;
+      case ComparisonKind::Trajectory: add(runs_[i].label, new RunSeries(log, sample_value::x, sample_value::y), style.colour, style.pen); break;
+      case ComparisonKind::PositionError: add(runs_[i].label, new RunSeries(log, time, distance), style.colour, style.pen); break;
+      case ComparisonKind::OrientationError: add(runs_[i].label, new RunSeries(log, time, errorTheta), style.colour, style.pen); break;
     }
   }
   plot_->replot();

@@ -28,21 +28,7 @@ const QColor kOrange(230, 120, 20);
 const QColor kBlack(0, 0, 0);
 const QColor kGrey(120, 120, 120);
 
-double sampleTime(const Sample& s) { return s.t; }
-double robotX(const Sample& s) { return s.x; }
-double robotY(const Sample& s) { return s.y; }
-double xRef(const Sample& s) { return s.x_r; }
-double yRef(const Sample& s) { return s.y_r; }
-double errorX(const Sample& s) { return s.x_r - s.x; }
-double errorY(const Sample& s) { return s.y_r - s.y; }
-double errorTheta(const Sample& s) { return s.e3; }
-double v(const Sample& s) { return s.v; }
-double vCmd(const Sample& s) { return s.v_c; }
-double w(const Sample& s) { return s.omega; }
-double wCmd(const Sample& s) { return s.omega_c; }
-double tauR(const Sample& s) { return s.tau_r; }
-double tauL(const Sample& s) { return s.tau_l; }
-double lyap(const Sample& s) { return s.lyapunov; }
+using namespace sample_value;
 
 QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
                        Qt::PenStyle style, int y_axis = QwtPlot::yLeft) {
@@ -96,14 +82,14 @@ const std::vector<FigureSpec>& runFigures() {
       {"orientation-error", "Orientation error", "t [s]", "e3 [rad]", "",
        {{"e3 = θ_r − θ", errorTheta, kBlue, Qt::SolidLine}}, false},
       {"velocity", "Linear and angular velocity", "t [s]", "v [m/s]", "ω [rad/s]",
-       {{"v", v, kBlue, Qt::SolidLine},
+       {{"v", sample_value::v, kBlue, Qt::SolidLine},
         {"v_c (commanded)", vCmd, kBlue, Qt::DashLine},
-        {"ω", w, kOrange, Qt::SolidLine, true},
-        {"ω_c (commanded)", wCmd, kOrange, Qt::DashLine, true}},
+        {"ω", omega, kOrange, Qt::SolidLine, true},
+        {"ω_c (commanded)", omegaCmd, kOrange, Qt::DashLine, true}},
        false},
       {"torque", "Wheel torques", "t [s]", "τ [N·m]", "",
        {{"τ_r (right)", tauR, kBlue, Qt::SolidLine}, {"τ_l (left)", tauL, kOrange, Qt::DashLine}}, false},
-      {"lyapunov", "Lyapunov function V*", "t [s]", "V* [m²]", "", {{"V*", lyap, kBlack, Qt::SolidLine}}, false},
+      {"lyapunov", "Lyapunov function V*", "t [s]", "V* [m²]", "", {{"V*", lyapunov, kBlack, Qt::SolidLine}}, false},
   };
   return figures;
 }
@@ -127,7 +113,7 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
   if (spec_.trajectory) {
     addCurve(plot_, spec_.curves[0].title, new RunSeries(log_, xRef, yRef), spec_.curves[0].color, spec_.curves[0].style);
-    addCurve(plot_, spec_.curves[1].title, new RunSeries(log_, robotX, robotY), spec_.curves[1].color, spec_.curves[1].style);
+    addCurve(plot_, spec_.curves[1].title, new RunSeries(log_, sample_value::x, sample_value::y), spec_.curves[1].color, spec_.curves[1].style);
     if (!log_->samples.empty()) {
       const Sample& first = log_->samples.front();
       const auto marker = [&](double mx, double my, QwtSymbol::Style style, const QColor& color, const QString& label) {
@@ -142,7 +128,7 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
     }
   } else {
     for (const CurveSpec& c : spec_.curves)
-      addCurve(plot_, c.title, new RunSeries(log_, sampleTime, c.y), c.color, c.style, c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+      addCurve(plot_, c.title, new RunSeries(log_, time, c.y), c.color, c.style, c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
   }
   plot_->replot();
 }
