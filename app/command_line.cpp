@@ -149,6 +149,12 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       "compare", "Compare controllers on each scenario, e.g. paper-pid,fopid (the first against the others, as the "
                  "paper's Table 3); with --tune each is tuned with the same budget and seed.", "LIST");
   const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
+  // Not "--session": QGuiApplication takes -session/--session (X11 session management) out of the arguments.
+  const QCommandLineOption session_opt("session-file",
+                                       "Window: open this session file (scenario, gains, PSO settings, baseline).", "FILE");
+  const QCommandLineOption screenshot_opt(
+      "screenshot", "Window: save a PNG of the window once the first run is drawn, then exit.", "FILE");
+  parser.addOptions({session_opt, screenshot_opt});
   parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, controller_opt, gains_opt, duration_opt,
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
@@ -254,6 +260,26 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     f.dpi = dpi;
   }
   if (parser.isSet(frames_opt)) f.frames = parseCount("--frames", parser.value(frames_opt));
+  cl.session = parser.value(session_opt).toStdString();
+  cl.screenshot = parser.value(screenshot_opt).toStdString();
+  if (!cl.headless && !cl.help && !cl.version && !cl.list_scenarios) {
+    // The window takes one scenario or a session; everything else is the headless report's.
+    for (const auto* opt : {&tune_opt, &out_opt, &format_opt, &size_opt, &dpi_opt, &frames_opt, &no_figures_opt,
+                            &compare_opt, &controller_opt, &gains_opt, &duration_opt, &period_opt, &step_opt,
+                            &integrator_opt})
+      if (parser.isSet(*opt))
+        throwInvalid("--" + opt->names().front().toStdString(), "--headless with it (the window sets it in its panels)",
+                     "no --headless");
+    if (cl.scenarios.size() > 1 || (cl.scenarios.size() == 1 && cl.scenarios.front() == "paper"))
+      throwInvalid("--scenario", "one case or file for the window (several need --headless)",
+                   "'" + parser.values(scenario_opt).join(",").toStdString() + "'");
+    if (!cl.session.empty() && !cl.scenarios.empty())
+      throwInvalid("--session-file", "no --scenario with it (the session holds its scenario)", "--scenario");
+  } else {
+    for (const auto* opt : {&session_opt, &screenshot_opt})
+      if (parser.isSet(*opt) && cl.headless)
+        throwInvalid("--" + opt->names().front().toStdString(), "the window (no --headless)", "--headless");
+  }
   if (parser.isSet(out_opt)) {
     cl.out_dir = parser.value(out_opt).toStdString();
     if (cl.out_dir.empty()) throwInvalid("--out", "a folder", "''");

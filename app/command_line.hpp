@@ -53,6 +53,8 @@ struct CommandLine {
   TuneRequest tune;
   FigureRequest figures;
   std::string out_dir = "out";
+  std::string session;     ///< --session-file: a session file to open in the window
+  std::string screenshot;  ///< --screenshot: save the window as PNG after the first run, then exit
   std::string help_text;
 };
 

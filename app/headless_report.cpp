@@ -29,16 +29,6 @@ void applyOverrides(Scenario& s, const RunOverrides& o) {
   }
 }
 
-CaseResult simulateCase(const Scenario& scenario) {
-  CaseResult result;
-  result.scenario = scenario;
-  const RobotDynamics model(scenario.robot);
-  const auto trajectory = makeTrajectory(scenario.trajectory);
-  const auto controller = makeController(scenario.controller, scenario.gains, model, scenario.fractional);
-  const Simulator simulator(*trajectory, *controller, scenario.simulation);
-  result.summary = simulator.run(scenario.initial.toPlantState(), &result.log);
-  return result;
-}
 
 std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuneRequest& request,
                                   std::ostream& progress, bool progress_is_terminal, std::stop_token stop) {
@@ -48,7 +38,9 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
   } else {
     for (const Scenario& s : scenarios) groups.push_back({s});
   }
-  const auto observer = [&](const std::string& label, const PsoIteration& it) {
+  const auto observer = [&](const TuningProgress& p) {
+    const std::string& label = p.label;
+    const PsoIteration& it = p.iteration;
     const double total = static_cast<double>(request.pso.iterations);
     const double done = static_cast<double>(it.iteration);
     const double eta = it.elapsed_s / done * (total - done);

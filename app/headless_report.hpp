@@ -18,9 +18,6 @@ namespace wmr {
 /// Applies the command-line overrides and re-validates; errors are prefixed with the case name.
 void applyOverrides(Scenario& scenario, const RunOverrides& overrides);
 
-/// Simulates one scenario with its own controller and log.
-CaseResult simulateCase(const Scenario& scenario);
-
 /// Tunes each scenario (or all jointly) with the request's PSO, then simulates the tuned gains.
 /// Progress goes to `progress`: a bar redrawn in place when it is a terminal, one line per
 /// iteration otherwise. A stop request ends the run that is going on with its best so far

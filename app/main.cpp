@@ -7,6 +7,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 #include <iostream>
@@ -20,8 +22,13 @@
 
 #include <QApplication>
 #include <QFont>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QTimer>
 
 #include "arena/offscreen_renderer.hpp"
+#include "main_window.hpp"
+#include "session/session_io.hpp"
 #include "plots/comparison_widget.hpp"
 #include "plots/figure_set.hpp"
 #include "plots/plot_exporter.hpp"
@@ -63,6 +70,14 @@ class InterruptWatcher {
   std::stop_source stop_;
   std::jthread watcher_;  // last: stops and joins before stop_ goes
 };
+
+/// Qt's offscreen platform warns that it "does not support propagateSizeHints()" whenever a
+/// dock widget is laid out: harmless there, and noise on stderr, so it alone is dropped.
+QtMessageHandler g_default_handler = nullptr;
+void filterQtMessages(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (message.contains("does not support propagateSizeHints")) return;
+  if (g_default_handler) g_default_handler(type, context, message);
+}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "wmr-tuner: %s\n", message.c_str());
@@ -134,7 +149,59 @@ std::vector<wmr::ExtraFile> renderComparisonFigures(const std::vector<wmr::Compa
   return files;
 }
 
-int run(const QCoreApplication& app) {
+/// Set when the program chose the offscreen platform because there is no display.
+bool g_no_display = false;
+
+/// The desktop window. Startup files are checked first: a bad one is one line and exit code 2.
+int runWindow(QApplication& app, const wmr::CommandLine& cl, const wmr::ScenarioCatalog& catalog) {
+  using namespace wmr;
+  if (g_no_display)
+    return fail("no display to open the window on (DISPLAY is not set); use --headless for the report and figures, "
+                "or run under xvfb-run");
+  std::vector<Scenario> builtins = catalog.resolve("paper");
+  std::string first_case = "circle-1";
+  std::string scenario_file;
+  if (!cl.scenarios.empty()) {
+    const std::vector<Scenario> chosen = catalog.resolve(cl.scenarios.front());  // throws one clear line
+    const bool builtin = std::any_of(builtins.begin(), builtins.end(),
+                                     [&](const Scenario& s) { return s.name == cl.scenarios.front(); });
+    if (builtin)
+      first_case = cl.scenarios.front();
+    else
+      scenario_file = cl.scenarios.front();
+  }
+  if (!cl.session.empty()) (void)ui::loadSessionFile(cl.session);  // throws one clear line
+  if (!cl.screenshot.empty()) {
+    // Fail on an unwritable target now, not after the window has opened.
+    writeFileAtomic(cl.screenshot, "");
+    std::filesystem::remove(cl.screenshot);
+  }
+  ui::MainWindow window(std::move(builtins), WMR_VERSION, first_case);
+  if (!scenario_file.empty()) window.openScenarioFile(QString::fromStdString(scenario_file));
+  if (!cl.session.empty()) window.openSessionFile(QString::fromStdString(cl.session));
+  window.show();
+  int code = 0;
+  if (!cl.screenshot.empty()) {
+    window.setDialogHandlers([](const QString& m) { std::fprintf(stderr, "wmr-tuner: %s\n", m.toLocal8Bit().constData()); },
+                             [](const QString&) { return QMessageBox::Discard; });
+    QObject::connect(&window, &ui::MainWindow::runShown, &window, [&] {
+      // Let the window settle (docks laid out, the GL view drawn) before the grab.
+      QTimer::singleShot(400, &window, [&] {
+        const QImage image = window.grab().toImage();
+        if (image.isNull() || !image.save(QString::fromStdString(cl.screenshot), "PNG")) {
+          std::fprintf(stderr, "wmr-tuner: %s: cannot write the screenshot\n", cl.screenshot.c_str());
+          code = 2;
+        }
+        window.close();
+        app.quit();
+      });
+    });
+  }
+  const int rc = app.exec();
+  return code != 0 ? code : rc;
+}
+
+int run(QApplication& app) {
   using namespace wmr;
   const CommandLine cl = parseCommandLine(app.arguments());
   if (cl.help) {
@@ -150,7 +217,7 @@ int run(const QCoreApplication& app) {
     for (const Scenario& s : catalog.all()) std::cout << s.name << "\t" << s.description << '\n';
     return 0;
   }
-  if (!cl.headless) return fail("the desktop GUI is not part of this build yet; run with --headless (see --help)");
+  if (!cl.headless) return runWindow(app, cl, catalog);
 
   std::vector<Scenario> scenarios;
   const std::vector<std::string> requested = cl.scenarios.empty() ? std::vector<std::string>{"paper"} : cl.scenarios;
@@ -205,9 +272,25 @@ int run(const QCoreApplication& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // This build has no window yet, so nothing needs a display: choose Qt's offscreen platform
-  // before the application exists (STACK.md pitfall 9), unless the caller chose one.
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Only the window needs a display. For --headless (and --help, --version, --list-scenarios),
+  // or when there is no display at all, choose Qt's offscreen platform before the application
+  // exists (STACK.md pitfall 9), unless the caller chose one; without a display the window
+  // mode then says so in one line instead of aborting.
+  bool window_mode = true;
+  for (int i = 1; i < argc; ++i)
+    for (const char* flag : {"--headless", "-h", "--help", "-v", "--version", "--list-scenarios"})
+      if (std::strcmp(argv[i], flag) == 0) window_mode = false;
+  const bool has_display = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && (!window_mode || !has_display)) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    g_no_display = window_mode;
+  }
+  // The robot view's QOpenGLWidget needs a 3.3 core context, asked for before the application
+  // exists (STACK.md pitfall 8).
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  QSurfaceFormat::setDefaultFormat(format);
   // Qt warns on every start when XDG_RUNTIME_DIR is unset (as for root in a container); give it
   // the private folder it would fall back to, so that stderr carries only our own lines.
   if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
@@ -218,10 +301,12 @@ int main(int argc, char** argv) {
         qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir));
     }
   }
+  g_default_handler = qInstallMessageHandler(filterQtMessages);
   QApplication app(argc, argv);
   // One font everywhere, so that figures are the same on every machine (STACK.md pitfall 10).
   QApplication::setFont(QFont("DejaVu Sans", 10));
   QCoreApplication::setApplicationName("wmr-tuner");
+  QCoreApplication::setOrganizationName("wmr-tuner");
   QCoreApplication::setApplicationVersion(WMR_VERSION);
   try {
     return run(app);

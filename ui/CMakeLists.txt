@@ -5,6 +5,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(wmr_ui STATIC
+  main_window.cpp
+  panels/gains_panel.cpp
+  panels/pso_panel.cpp
+  panels/robot_view.cpp
+  panels/scenario_panel.cpp
+  session/session_io.cpp
+  workers/simulation_worker.cpp
+  workers/tuning_worker.cpp
   arena/arena_renderer.cpp
   arena/arena_scene.cpp
   arena/arena_widget.cpp
@@ -17,6 +25,8 @@ add_library(wmr_ui STATIC
   plots/plot_exporter.cpp
   plots/run_series.cpp
 )
+# The GUI's QObjects (panels, workers, window) declare signals: moc runs on them.
+set_target_properties(wmr_ui PROPERTIES AUTOMOC ON)
 target_include_directories(wmr_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No OpenGL::GL here: every GL call goes through the function table (STACK.md pitfall 3).
 target_link_libraries(wmr_ui PUBLIC wmr_core Qt5::Widgets Qt5::Svg Qwt::Qwt PRIVATE PkgConfig::OSMesa wmr_warnings)

@@ -1,6 +1,8 @@
 #include "io/json_reader.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "io/value_check.hpp"
 
@@ -68,6 +70,25 @@ std::optional<std::string> JsonObjectReader::optionalString(const std::string& k
 JsonObjectReader JsonObjectReader::object(const std::string& key) {
   const nlohmann::json& v = get(key, "an object");
   return JsonObjectReader(v, pathOf(key));
+}
+
+const nlohmann::json* JsonObjectReader::optionalValue(const std::string& key) {
+  known_.insert(key);
+  const auto it = value_.find(key);
+  return it == value_.end() ? nullptr : &*it;
+}
+
+nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
+  const std::string name = file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(name + ": cannot open the " + what + " file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument(name + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
 }
 
 std::optional<JsonObjectReader> JsonObjectReader::optionalObject(const std::string& key) {

@@ -3,6 +3,7 @@
 // "trajectory.period_s: expected a number > 0, got -3"; keys the schema does not know are errors,
 // so a typo never passes silently as a default.
 
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
@@ -22,6 +23,8 @@ class JsonObjectReader {
   std::optional<std::string> optionalString(const std::string& key);
   JsonObjectReader object(const std::string& key);       ///< required
   std::optional<JsonObjectReader> optionalObject(const std::string& key);
+  /// The value as it is (for arrays and booleans the caller checks); optional: nullptr if absent.
+  const nlohmann::json* optionalValue(const std::string& key);
   bool has(const std::string& key) const { return value_.contains(key); }
 
   std::string pathOf(const std::string& key) const;
@@ -35,6 +38,10 @@ class JsonObjectReader {
   std::string path_;
   std::set<std::string> known_;
 };
+
+/// Reads and parses a JSON file; throws std::invalid_argument "FILE: cannot open the WHAT file"
+/// or "FILE: not valid JSON (…)".
+nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what);
 
 /// A JSON value as it appears in messages (strings quoted, long values cut).
 std::string describeJson(const nlohmann::json& value);

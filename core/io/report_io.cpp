@@ -10,10 +10,22 @@
 
 #include <unistd.h>
 
+#include "control/controller.hpp"
 #include "io/scenario_io.hpp"
 #include "io/value_check.hpp"
 
 namespace wmr {
+
+CaseResult simulateCase(const Scenario& scenario) {
+  CaseResult result;
+  result.scenario = scenario;
+  const RobotDynamics model(scenario.robot);
+  const auto trajectory = makeTrajectory(scenario.trajectory);
+  const auto controller = makeController(scenario.controller, scenario.gains, model, scenario.fractional);
+  const Simulator simulator(*trajectory, *controller, scenario.simulation);
+  result.summary = simulator.run(scenario.initial.toPlantState(), &result.log);
+  return result;
+}
 
 std::string statusName(RunStatus status) { return status == RunStatus::Ok ? "ok" : "diverged"; }
 

@@ -23,6 +23,9 @@ struct CaseResult {
   std::shared_ptr<const TuningRecord> tuning;  ///< set when the gains came from --tune (shared when joint)
 };
 
+/// Simulates one scenario with its own controller and a full log (the scenario must be valid).
+CaseResult simulateCase(const Scenario& scenario);
+
 std::string statusName(RunStatus status);  ///< "ok", "diverged"
 
 /// CSV with the header t,x,y,theta,…,lyapunov and one row per logged sample, every number in

@@ -186,16 +186,7 @@ nlohmann::json scenarioToJson(const Scenario& s) {
 
 Scenario loadScenarioFile(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::invalid_argument(name + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument(name + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
+  const nlohmann::json json = readJsonFile(file, "scenario");
   try {
     return scenarioFromJson(json);
   } catch (const std::invalid_argument& e) {

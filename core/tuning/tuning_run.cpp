@@ -5,8 +5,7 @@
 namespace wmr {
 
 TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningOptions& tuning, PsoPreset preset,
-                       PsoOptions options, const std::function<void(const std::string&, const PsoIteration&)>& observer,
-                       std::stop_token stop) {
+                       PsoOptions options, const TuningObserver& observer, std::stop_token stop) {
   const TuningProblem problem(scenarios, tuning);
   TuningRecord record;
   record.label = scenarios.size() == 1 ? scenarios.front().name : "joint";
@@ -23,7 +22,7 @@ TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningOptio
       problem, options,
       [&](const PsoIteration& it) {
         record.best_history.push_back(problem.paramsFor(it.global_best));
-        if (observer) observer(record.label, it);
+        if (observer) observer({record.label, it, record.tuned, record.best_history.back(), options.iterations});
       },
       std::move(stop));
   record.best = record.result.history.empty() ? record.start : problem.paramsFor(record.result.best);

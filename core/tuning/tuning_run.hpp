@@ -24,10 +24,20 @@ struct TuningRecord {
   std::vector<TargetChannels> targets;    ///< objective target only
 };
 
+/// What the observer sees after each iteration: the swarm's positions are points over the tuned
+/// parameters (in `tuned` order); `best` is the global best as full controller parameters.
+struct TuningProgress {
+  const std::string& label;
+  const PsoIteration& iteration;
+  const std::vector<std::size_t>& tuned;
+  const ControllerParams& best;
+  std::size_t total_iterations;
+};
+using TuningObserver = std::function<void(const TuningProgress&)>;
+
 /// Tunes the gains on the scenarios (jointly, if several). The observer is called after every
-/// iteration with the record's label. Throws std::invalid_argument for invalid options.
+/// iteration, on the calling thread. Throws std::invalid_argument for invalid options.
 TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningOptions& tuning, PsoPreset preset,
-                       PsoOptions options, const std::function<void(const std::string&, const PsoIteration&)>& observer = {},
-                       std::stop_token stop = {});
+                       PsoOptions options, const TuningObserver& observer = {}, std::stop_token stop = {});
 
 }  // namespace wmr

@@ -39,8 +39,13 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args, const std::string& prefix = "") const {
-    const std::string cmd = prefix + std::string(" env QT_QPA_PLATFORM=offscreen '") + WMR_TUNER_BINARY + "' " + args + " >'" +
+  /// platform empty: QT_QPA_PLATFORM, DISPLAY and WAYLAND_DISPLAY unset (a machine with no display).
+  Result run(const std::string& args, const std::string& prefix = "", const std::string& platform = "offscreen") const {
+    // The window keeps its layout and recent files in QSettings: a folder of the test's own.
+    const std::string config = " XDG_CONFIG_HOME='" + (dir_ / "config").string() + "'";
+    const std::string env = platform.empty() ? " env -u QT_QPA_PLATFORM -u DISPLAY -u WAYLAND_DISPLAY" + config + " '"
+                                             : " env QT_QPA_PLATFORM=" + platform + config + " '";
+    const std::string cmd = prefix + env + WMR_TUNER_BINARY + "' " + args + " >'" +
                             (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "' </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;
@@ -162,7 +167,7 @@ TEST_F(CliTest, UnwritableOutputFolderIsExitTwoAndOneLine) {
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
 }
 
-TEST_F(CliTest, ListVersionHelpAndNoGuiYet) {
+TEST_F(CliTest, ListVersionHelpAndTheWindowWithoutADisplay) {
   const Result list = run("--list-scenarios");
   EXPECT_EQ(list.code, 0);
   EXPECT_EQ(lines(list.out), 6u) << list.out;
@@ -175,9 +180,50 @@ TEST_F(CliTest, ListVersionHelpAndNoGuiYet) {
   for (const char* flag : {"--headless", "--scenario", "--controller", "--gains", "--duration", "--sample-period",
                            "--step", "--integrator", "--out", "--list-scenarios"})
     EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
-  const Result gui = run("");
+  for (const char* flag : {"--session-file", "--screenshot"}) EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+  // The window on a machine with no display: one line that says so, exit code 2, no abort.
+  const Result gui = run("", "", "");
   EXPECT_EQ(gui.code, 2);
-  EXPECT_EQ(lines(gui.err), 1u);
+  EXPECT_EQ(lines(gui.err), 1u) << gui.err;
+  EXPECT_NE(gui.err.find("no display"), std::string::npos) << gui.err;
+  EXPECT_NE(gui.err.find("--headless"), std::string::npos) << gui.err;
+}
+
+TEST_F(CliTest, WindowFlagsAreCheckedBeforeAnyWindowOpens) {
+  // Each is one line naming the flag, exit code 2, whatever the display.
+  const std::pair<std::string, std::string> cases[] = {
+      {"--tune", "--tune"},
+      {"--out x", "--out"},
+      {"--gains Kp=2", "--gains"},
+      {"--scenario circle-1 --scenario line-1", "--scenario"},
+      {"--scenario paper", "--scenario"},
+      {"--scenario nowhere.json", "nowhere.json"},
+      {"--headless --session-file s.json", "--session-file"},
+  };
+  for (const auto& [args, named] : cases) {
+    const Result r = run(args + " --screenshot '" + (dir_ / "shot.png").string() + "'");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "shot.png")) << args;
+  }
+  // A bad session file: its name and the key at fault.
+  std::ofstream(dir_ / "bad.json") << R"({"format": "wmr-tuner-session", "version": 1, "pso": {}})";
+  const Result r = run("--session-file '" + (dir_ / "bad.json").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("bad.json: scenario"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, ScreenshotOpensTheWindowDrawsTheFirstRunAndExits) {
+  // The offscreen platform: the whole window, robot view through OSMesa, without an X server.
+  const fs::path shot = dir_ / "window.png";
+  const Result r = run("--scenario line-1 --screenshot '" + shot.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::string png = slurp(shot);
+  ASSERT_GT(png.size(), 10000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
 nlohmann::json reportIn(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "report.json")); }

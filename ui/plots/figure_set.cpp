@@ -12,13 +12,15 @@
 
 namespace wmr::ui {
 
-std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena) {
+std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena,
+                                          std::shared_ptr<const RunLog> baseline) {
   std::vector<FigureFile> files;
   const std::string& name = result.scenario.name;
   auto log = std::make_shared<const RunLog>(result.log);
   for (const FigureSpec& spec : runFigures()) {
     FigureWidget widget(spec);
     widget.setRun(log);
+    if (baseline) widget.setBaseline(baseline);
     widget.prepareFor(options.render.logicalSize());
     for (const ImageFormat f : options.formats)
       files.push_back({name + "-" + spec.id + "." + formatExtension(f), renderPlot(*widget.plot(), f, options.render)});

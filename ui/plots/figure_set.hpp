@@ -3,6 +3,7 @@
 // time (and N frames along the run), and the PSO convergence of a tuning run. Used by the
 // headless mode; the GUI's export uses the same pieces.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,9 @@ struct FigureFile {
 };
 
 /// "<case>-<figure>.<ext>" for each run figure, "<case>-robot.<ext>", "<case>-frame-NNNN.png".
-std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena);
+/// A baseline run, when given, is drawn as ghost curves under the case's own (the GUI's pinned run).
+std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena,
+                                          std::shared_ptr<const RunLog> baseline = nullptr);
 
 /// "<label>-convergence.<ext>".
 std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options);

@@ -6,7 +6,14 @@
 #include <cmath>
 
 #include <QVBoxLayout>
+#include <QResizeEvent>
 #include <qwt_legend.h>
+#include <qwt_legend_label.h>
+#include <qwt_picker_machine.h>
+#include <qwt_plot_magnifier.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_picker.h>
+#include <qwt_plot_zoomer.h>
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
@@ -109,28 +116,238 @@ FigureWidget::~FigureWidget() = default;
 
 void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
   log_ = std::move(log);
+  rebuild();
+}
+
+void FigureWidget::setBaseline(std::shared_ptr<const RunLog> log) {
+  baseline_ = std::move(log);
+  rebuild();
+}
+
+void FigureWidget::rebuild() {
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
+  // The baseline first, so that the current run is drawn over its ghost.
+  for (const bool ghost : {true, false}) {
+    const std::shared_ptr<const RunLog>& log = ghost ? baseline_ : log_;
+    if (!log) continue;
+    const auto colourOf = [&](const CurveSpec& c) {
+      QColor colour = c.color;
+      if (ghost) colour.setAlpha(90);
+      return colour;
+    };
+    const auto titleOf = [&](const CurveSpec& c) { return ghost ? c.title + " (baseline)" : c.title; };
+    if (spec_.trajectory) {
+      const SampleValue xs[2] = {xRef, sample_value::x}, ys[2] = {yRef, sample_value::y};
+      for (std::size_t i = 0; i < 2; ++i)
+        addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(log, xs[i], ys[i]), colourOf(spec_.curves[i]),
+                 spec_.curves[i].style);
+      if (!ghost && !log->samples.empty()) {
+        const Sample& first = log->samples.front();
+        const auto marker = [&](double mx, double my, QwtSymbol::Style style, const QColor& color, const QString& label) {
+          auto* m = new QwtPlotMarker(label);
+          m->setSymbol(new QwtSymbol(style, QBrush(color), QPen(Qt::black, 1.0), QSize(10, 10)));
+          m->setValue(mx, my);
+          m->setItemAttribute(QwtPlotItem::Legend, true);
+          m->attach(plot_);
+        };
+        marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
+        marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
+      }
+    } else {
+      for (const CurveSpec& c : spec_.curves)
+        addCurve(plot_, titleOf(c), new RunSeries(log, time, c.y), colourOf(c), c.style,
+                 c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+    }
+  }
+  auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
+  for (QwtPlotItem* item : plot_->itemList()) {
+    const bool hide = hidden_.count(item->title().text()) != 0;
+    item->setVisible(!hide);
+    if (legend)
+      if (auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(plot_->itemToInfo(item)))) label->setChecked(hide);
+  }
+  attachCursor();
+  autoscale();
+}
+
+namespace {
+/// The sample at or just after t (the last one past the end).
+const Sample* sampleAt(const RunLog* log, double t) {
+  if (!log || log->samples.empty()) return nullptr;
+  const auto it = std::lower_bound(log->samples.begin(), log->samples.end(), t - 1e-9,
+                                   [](const Sample& s, double value) { return s.t < value; });
+  return it == log->samples.end() ? &log->samples.back() : &*it;
+}
+
+QString valueText(double v) { return QString::number(v, 'g', 4); }
+
+/// Wheel zoom that tells when the user changed the view.
+class Magnifier final : public QwtPlotMagnifier {
+ public:
+  Magnifier(QWidget* canvas, std::function<void()> on_change) : QwtPlotMagnifier(canvas), on_change_(std::move(on_change)) {
+    setMouseButton(Qt::NoButton);  // the right button is the zoomer's "back to the whole run"
+  }
+
+ protected:
+  void rescale(double factor) override {
+    QwtPlotMagnifier::rescale(factor);
+    on_change_();
+  }
+
+ private:
+  std::function<void()> on_change_;
+};
+}  // namespace
+
+void FigureWidget::setTimeCursor(std::optional<double> t_s) {
+  cursor_t_ = t_s;
+  rebuild();
+}
+
+QString FigureWidget::cursorText() const {
+  if (!cursor_t_) return {};
+  QStringList lines{QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
+  for (const bool ghost : {false, true}) {
+    const Sample* s = sampleAt(ghost ? baseline_.get() : log_.get(), *cursor_t_);
+    if (!s) continue;
+    const QString suffix = ghost ? " (baseline)" : "";
+    if (spec_.trajectory) {
+      lines << QString("robot%1 (%2, %3)").arg(suffix, valueText(s->x), valueText(s->y));
+      lines << QString("reference%1 (%2, %3)").arg(suffix, valueText(s->x_r), valueText(s->y_r));
+    } else {
+      for (const CurveSpec& c : spec_.curves)
+        if (hidden_.count(c.title + suffix) == 0) lines << c.title + suffix + " = " + valueText(c.y(*s));
+    }
+  }
+  return lines.join('\n');
+}
+
+void FigureWidget::attachCursor() {
+  if (!cursor_t_) return;
+  // These markers have no legend entry: the legend stays the run's curves.
+  const QColor cursor_colour(200, 30, 30);
+  QwtText label(cursorText());
+  label.setColor(cursor_colour);
+  label.setBackgroundBrush(QColor(255, 255, 255, 220));
+  label.setRenderFlags(Qt::AlignLeft);
+  label.setFont(QFont("DejaVu Sans", 9));
   if (spec_.trajectory) {
-    addCurve(plot_, spec_.curves[0].title, new RunSeries(log_, xRef, yRef), spec_.curves[0].color, spec_.curves[0].style);
-    addCurve(plot_, spec_.curves[1].title, new RunSeries(log_, sample_value::x, sample_value::y), spec_.curves[1].color, spec_.curves[1].style);
-    if (!log_->samples.empty()) {
-      const Sample& first = log_->samples.front();
-      const auto marker = [&](double mx, double my, QwtSymbol::Style style, const QColor& color, const QString& label) {
-        auto* m = new QwtPlotMarker(label);
-        m->setSymbol(new QwtSymbol(style, QBrush(color), QPen(Qt::black, 1.0), QSize(10, 10)));
-        m->setValue(mx, my);
-        m->setItemAttribute(QwtPlotItem::Legend, true);
-        m->attach(plot_);
-      };
-      marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
-      marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
+    const Sample* s = sampleAt(log_.get(), *cursor_t_);
+    if (!s) return;
+    for (const bool robot : {true, false}) {
+      auto* m = new QwtPlotMarker(robot ? "robot at t" : "reference at t");
+      m->setSymbol(new QwtSymbol(robot ? QwtSymbol::Ellipse : QwtSymbol::Rect, QBrush(robot ? cursor_colour : Qt::white),
+                                 QPen(cursor_colour, 2.0), QSize(11, 11)));
+      m->setValue(robot ? s->x : s->x_r, robot ? s->y : s->y_r);
+      if (robot) {
+        m->setLabel(label);
+        m->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
+      }
+      m->setZ(1000);
+      m->attach(plot_);
     }
   } else {
-    for (const CurveSpec& c : spec_.curves)
-      addCurve(plot_, c.title, new RunSeries(log_, time, c.y), c.color, c.style, c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+    auto* line = new QwtPlotMarker("time cursor");
+    line->setLineStyle(QwtPlotMarker::VLine);
+    line->setLinePen(QPen(cursor_colour, 1.0, Qt::SolidLine));
+    line->setXValue(*cursor_t_);
+    line->setLabel(label);
+    line->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    line->setZ(1000);
+    line->attach(plot_);
+  }
+}
+
+void FigureWidget::enableInteraction(std::function<void(double)> on_time_picked) {
+  if (interactive_) return;
+  interactive_ = true;
+  QWidget* canvas = plot_->canvas();
+  new Magnifier(canvas, [this] { user_view_ = true; });
+  for (const auto& [button, modifiers] : {std::pair{Qt::MiddleButton, Qt::KeyboardModifiers(Qt::NoModifier)},
+                                          std::pair{Qt::LeftButton, Qt::KeyboardModifiers(Qt::ControlModifier)}}) {
+    auto* panner = new QwtPlotPanner(canvas);
+    panner->setMouseButton(button, modifiers);
+    connect(panner, &QwtPanner::panned, this, [this](int, int) { user_view_ = true; });
+  }
+  zoomer_ = new QwtPlotZoomer(QwtPlot::xBottom, QwtPlot::yLeft, canvas);
+  zoomer_->setRubberBandPen(QPen(QColor(31, 78, 156), 1.0, Qt::DashLine));
+  zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
+  // A right click goes to the zoom base, which is the automatic view: the whole run.
+  connect(zoomer_, &QwtPlotZoomer::zoomed, this, [this](const QRectF&) {
+    if (zoomer_->zoomRectIndex() == 0)
+      resetZoom();
+    else
+      user_view_ = true;
+  });
+  if (on_time_picked && !spec_.trajectory) {
+    auto* picker = new QwtPlotPicker(QwtPlot::xBottom, QwtPlot::yLeft, QwtPicker::NoRubberBand, QwtPicker::AlwaysOff, canvas);
+    picker->setStateMachine(new QwtPickerClickPointMachine());
+    picker->setMousePattern(QwtEventPattern::MouseSelect1, Qt::LeftButton, Qt::ShiftModifier);
+    connect(picker, qOverload<const QPointF&>(&QwtPlotPicker::selected), this,
+            [on_time_picked](const QPointF& p) { on_time_picked(p.x()); });
+  }
+  // Screen sizes: smaller type than the print figures, so that six plots fit beside the panels.
+  const QFont tick("DejaVu Sans", 8), label("DejaVu Sans", 8), heading("DejaVu Sans", 9, QFont::Bold);
+  QwtText title(spec_.title);
+  title.setFont(heading);
+  plot_->setTitle(title);
+  const std::pair<int, QString> axis_titles[] = {
+      {QwtPlot::xBottom, spec_.x_title}, {QwtPlot::yLeft, spec_.y_title}, {QwtPlot::yRight, spec_.y2_title}};
+  for (const auto& [axis, text] : axis_titles) {
+    QwtText t(text);
+    t.setFont(label);
+    plot_->setAxisTitle(axis, t);
+    plot_->setAxisFont(axis, tick);
+  }
+  auto* legend = new QwtLegend();
+  legend->setDefaultItemMode(QwtLegendData::Checkable);
+  legend->setFont(label);
+  legend->setMaxColumns(4);
+  legend->setToolTip("Click an entry to hide or show its curve");
+  plot_->insertLegend(legend, QwtPlot::BottomLegend);
+  connect(legend, &QwtLegend::checked, this, [this](const QVariant& info, bool on, int) {
+    if (QwtPlotItem* item = plot_->infoToItem(info)) setCurveHidden(item->title().text(), on);
+  });
+  rebuild();
+}
+
+void FigureWidget::setCurveHidden(const QString& title, bool hidden) {
+  if (hidden)
+    hidden_.insert(title);
+  else
+    hidden_.erase(title);
+  rebuild();
+}
+
+QRectF FigureWidget::dataBounds() const {
+  QRectF bounds;
+  for (const RunLog* log : {log_.get(), baseline_.get()})
+    if (log && !log->samples.empty()) bounds = bounds.isNull() ? pathBounds(*log) : bounds.united(pathBounds(*log));
+  return bounds;
+}
+
+void FigureWidget::resetZoom() {
+  user_view_ = false;
+  autoscale();
+}
+
+void FigureWidget::autoscale() {
+  if (!user_view_) {
+    if (spec_.trajectory && interactive_ && (log_ || baseline_)) {
+      const QRectF bounds = dataBounds();
+      if (!bounds.isNull()) fitEqualScales(*plot_, bounds, plot_->size());
+    } else {
+      for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->setAxisAutoScale(axis, true);
+    }
   }
   plot_->replot();
+  if (zoomer_ && !user_view_) zoomer_->setZoomBase(false);
+}
+
+void FigureWidget::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  if (spec_.trajectory && interactive_ && !user_view_) autoscale();
 }
 
 void FigureWidget::setTextVisible(bool visible) {
@@ -170,7 +387,10 @@ QRectF pathBounds(const RunLog& log) {
 
 void FigureWidget::prepareFor(const QSizeF& logical_size) {
   resize(logical_size.toSize());
-  if (spec_.trajectory && log_ && !log_->samples.empty()) fitEqualScales(*plot_, pathBounds(*log_), logical_size);
+  if (spec_.trajectory) {
+    const QRectF bounds = dataBounds();
+    if (!bounds.isNull()) fitEqualScales(*plot_, bounds, logical_size);
+  }
   plot_->replot();
 }
 

@@ -2,7 +2,10 @@
 // The plot set: one widget per figure, each a QWidget owning a QwtPlot (PlotJuggler's pattern).
 // The GUI shows these widgets; the headless mode renders the very same widgets to files.
 
+#include <functional>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "plots/run_series.hpp"
 
 class QwtPlot;
+class QwtPlotZoomer;
 
 namespace wmr::ui {
 
@@ -45,18 +49,50 @@ class FigureWidget : public QWidget {
 
   const FigureSpec& spec() const { return spec_; }
   QwtPlot* plot() const { return plot_; }
-  /// Shows a run (replacing the previous one).
+  /// Shows a run (replacing the previous one). A pinned baseline and hidden curves stay.
   void setRun(std::shared_ptr<const RunLog> log);
+  /// A second run drawn as faint "ghost" curves under the current one (none: nullptr).
+  void setBaseline(std::shared_ptr<const RunLog> log);
+  /// The time cursor: a vertical line with the curves' values at t (the trajectory marks the
+  /// robot and the reference at t); nullopt removes it.
+  void setTimeCursor(std::optional<double> t_s);
+  /// The values the cursor label shows at t (one line per visible curve, run and baseline).
+  QString cursorText() const;
+
+  /// The GUI's interaction (not used for files): wheel zoom, middle- or Ctrl-drag pan, rubber-band
+  /// zoom with the left button, right click back to the whole run, a click on a legend entry
+  /// hides its curve, Shift-click on a time plot moves the time cursor (the callback gets t).
+  void enableInteraction(std::function<void(double)> on_time_picked = {});
+  /// Back to the automatic ranges that cover the whole run (and the baseline).
+  void resetZoom();
+  /// True while the user has zoomed or panned away from the automatic ranges.
+  bool isZoomed() const { return user_view_; }
+  /// Titles of the curves hidden by a legend click.
+  const std::set<QString>& hiddenCurves() const { return hidden_; }
+  void setCurveHidden(const QString& title, bool hidden);
   /// Titles, axis titles and legend on or off (tests compare the two).
   void setTextVisible(bool visible);
   /// For the trajectory: sets the axis ranges so that one metre is as long on both axes when the
   /// plot is rendered into a rectangle of this logical size, then replots. Others just replot.
   void prepareFor(const QSizeF& logical_size);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  void rebuild();
+  void attachCursor();
+  void autoscale();
+  QRectF dataBounds() const;  ///< trajectory: the paths of the run and the baseline
+
   FigureSpec spec_;
   QwtPlot* plot_;
-  std::shared_ptr<const RunLog> log_;
+  std::shared_ptr<const RunLog> log_, baseline_;
+  std::optional<double> cursor_t_;
+  std::set<QString> hidden_;
+  QwtPlotZoomer* zoomer_ = nullptr;
+  bool user_view_ = false;
+  bool interactive_ = false;
 };
 
 /// The PSO convergence figure (the paper's Fig. 4): best and mean fitness per iteration, log scale.

@@ -1,0 +1,138 @@
+#pragma once
+// The desktop window: layout and actions only. Every simulation runs on the SimulationWorker and
+// every PSO run on the TuningWorker; this class wires the panels to them. The file actions are
+// public methods (the menus add the dialogs), so that tests drive them without dialogs.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QMessageBox>
+#include <QTimer>
+
+#include "io/report_io.hpp"
+#include "plots/figure_set.hpp"
+#include "session/session_io.hpp"
+#include "workers/simulation_worker.hpp"
+#include "workers/tuning_worker.hpp"
+
+class QDockWidget;
+class QMenu;
+
+namespace wmr::ui {
+
+class FigureWidget;
+class GainsPanel;
+class PsoPanel;
+class RobotView;
+class ScenarioPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// builtins: the six paper cases (their order is the menu's); the window opens with
+  /// `first_case` loaded and simulated.
+  MainWindow(std::vector<Scenario> builtins, std::string version, const std::string& first_case = "circle-1",
+             QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // The actions. Each shows its own error (message box) and returns false on failure, keeping
+  // the state it had.
+  bool loadCase(const std::string& name);
+  /// A scenario or a session file, told apart by the session's "format" key.
+  bool openFile(const QString& path);
+  bool openScenarioFile(const QString& path);
+  bool saveScenarioFile(const QString& path);
+  bool openSessionFile(const QString& path);
+  bool saveSessionFile(const QString& path);
+  /// which: "all" or one figure id (trajectory … lyapunov, robot, convergence).
+  bool exportFigures(const QString& dir, const FigureOptions& options, const QString& which = "all");
+  /// By the extension: .json, .md or .csv.
+  bool exportReport(const QString& path);
+  bool exportTimeSeries(const QString& path);
+  bool exportPsoHistory(const QString& path);
+  void pinBaseline();
+  void unpinBaseline();
+  bool startPso();
+  void stopPso();
+  void applyBest();
+  void resetZoom();
+
+  // State, for tests and benchmarks.
+  CaseResultPtr currentResult() const { return result_; }
+  CaseResultPtr baselineResult() const { return baseline_; }
+  TuningRecordPtr tuningRecord() const { return tuning_; }
+  /// The scenario as the panels edit it (not validated).
+  Scenario editedScenario() const;
+  bool isModified() const { return modified_; }
+  std::size_t runsShown() const { return runs_shown_; }
+  std::size_t tuningDraws() const { return tuning_draws_; }
+  GainsPanel* gainsPanel() const { return gains_; }
+  ScenarioPanel* scenarioPanel() const { return scenario_; }
+  PsoPanel* psoPanel() const { return pso_; }
+  RobotView* robotView() const { return robot_; }
+  const std::vector<FigureWidget*>& figures() const { return figures_; }
+  SimulationWorker* simulationWorker() const { return sim_; }
+  TuningWorker* tuningWorker() const { return tuner_; }
+  QStringList recentFiles() const;
+
+  /// Replaces the message boxes (tests): errors, and the "save the session?" question on close.
+  void setDialogHandlers(std::function<void(const QString&)> error,
+                         std::function<QMessageBox::StandardButton(const QString&)> ask);
+
+ Q_SIGNALS:
+  /// A run is on screen (every plot replotted).
+  void runShown(quint64 generation);
+  void psoFinished();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void requestRun();
+  void onRunFinished(const CaseResultPtr& result, quint64 generation);
+  void onTuningProgress();
+  void drawTuning();
+  void onTuningFinished(const TuningRecordPtr& record);
+  void showScenario(const Scenario& scenario, const std::string& case_name);
+  void setModified(bool modified);
+  void showError(const QString& message);
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  void updateTitle();
+  void exportFiguresDialog();
+  /// The report's case: the run on screen, with the PSO record when its gains are the best found.
+  CaseResult reportCase() const;
+
+  std::vector<Scenario> builtins_;
+  std::string version_;
+  Scenario base_;            ///< as loaded: the fields the panels do not edit, and "reset gains"
+  std::string case_name_;    ///< the built-in case loaded, empty for a file
+  CaseResultPtr result_, baseline_;
+  TuningRecordPtr tuning_;
+  QString session_path_;
+  bool modified_ = false;
+  std::size_t runs_shown_ = 0, tuning_draws_ = 0;
+
+  ScenarioPanel* scenario_;
+  GainsPanel* gains_;
+  PsoPanel* pso_;
+  RobotView* robot_;
+  std::vector<FigureWidget*> figures_;
+  QDockWidget *scenario_dock_, *gains_dock_, *pso_dock_, *robot_dock_;
+  QMenu* recent_menu_ = nullptr;
+  SimulationWorker* sim_;
+  SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline
+  TuningWorker* tuner_;
+  QTimer draw_timer_;
+  QElapsedTimer last_draw_;
+  std::function<void(const QString&)> error_handler_;
+  std::function<QMessageBox::StandardButton(const QString&)> ask_handler_;
+};
+
+}  // namespace wmr::ui

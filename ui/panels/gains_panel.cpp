@@ -1,0 +1,199 @@
+#include "panels/gains_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QDoubleSpinBox>
+#include <QFont>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "io/value_check.hpp"
+#include "tuning/tuning_problem.hpp"
+
+namespace wmr::ui {
+
+SliderScale SliderScale::forRange(double lower, double upper) {
+  return {lower, upper, lower > 0.0 && upper / lower >= 100.0};
+}
+
+double SliderScale::valueAt(int position) const {
+  const double f = std::clamp(position, 0, kSteps) / static_cast<double>(kSteps);
+  if (log) return lower * std::pow(upper / lower, f);
+  return lower + f * (upper - lower);
+}
+
+int SliderScale::positionOf(double value) const {
+  double f = 0.0;
+  if (log)
+    f = value <= lower ? 0.0 : std::log(value / lower) / std::log(upper / lower);
+  else
+    f = (value - lower) / (upper - lower);
+  return static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * kSteps));
+}
+
+namespace {
+/// The ranges of the sliders: the PSO's default search box (the spin boxes take any valid value).
+SliderScale defaultScale(std::size_t i) {
+  const GainBounds bounds;
+  return SliderScale::forRange(bounds.lower[i], bounds.upper[i]);
+}
+
+QString tooltipFor(std::size_t i) {
+  switch (i) {
+    case 0: return "Kp: proportional gain of the velocity-error PID, eq. (26)";
+    case 1: return "Ki: integral gain of the velocity-error PID, eq. (26)";
+    case 2: return "Kd: derivative gain of the velocity-error PID, eq. (26)";
+    case 3: return "k1: backstepping gain on e1 (longitudinal error), eq. (21)";
+    case 4: return "k2: backstepping gain on e2 (lateral error), eq. (21)";
+    case 5: return "k3: backstepping gain on sin e3 (heading error), eq. (21)";
+    case 6: return "k4: gain on the velocity error ec, eq. (26)";
+    case 7: return "λ: order of the FOPID's integral (fopid only)";
+    default: return "μ: order of the FOPID's derivative (fopid only)";
+  }
+}
+
+QString scoreText(const CaseResult* r, double TrackingMetrics::*field) {
+  if (r == nullptr) return "–";
+  if (r->summary.status != RunStatus::Ok)
+    return "diverged at " + QString::number(r->summary.diverged_at_s.value_or(0.0), 'f', 2) + " s";
+  return QString::number(r->summary.metrics.*field, 'e', 3);
+}
+}  // namespace
+
+GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto* grid = new QGridLayout();
+  layout->addLayout(grid);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    Row& row = rows_[i];
+    const int r = static_cast<int>(i);
+    row.scale = defaultScale(i);
+    const QString name = i == ControllerParams::kLambda ? "λ" : i == ControllerParams::kMu ? "μ"
+                                                                : QString::fromLatin1(ControllerParams::kNames[i].data());
+    row.label = new QLabel(name, this);
+    row.label->setToolTip(tooltipFor(i));
+    row.slider = new QSlider(Qt::Horizontal, this);
+    row.slider->setRange(0, SliderScale::kSteps);
+    row.slider->setObjectName(QString("slider-%1").arg(ControllerParams::kNames[i].data()));
+    row.slider->setToolTip(tooltipFor(i) + (row.scale.log ? " (log scale)" : ""));
+    row.spin = new QDoubleSpinBox(this);
+    row.spin->setDecimals(5);
+    row.spin->setKeyboardTracking(false);
+    // Kp, Ki, Kd ≥ 0; k1 … k4 > 0; λ, μ in (0, 2): the scenario's own checks, as far as a box can.
+    if (i < 3)
+      row.spin->setRange(0.0, 1e6);
+    else if (i < Gains::kCount)
+      row.spin->setRange(1e-5, 1e6);
+    else
+      row.spin->setRange(0.01, 1.99);
+    row.spin->setSingleStep(row.scale.log ? 0.1 : (row.scale.upper - row.scale.lower) / 100.0);
+    row.spin->setObjectName(QString("spin-%1").arg(ControllerParams::kNames[i].data()));
+    row.range = new QLabel(row.scale.log ? "log" : "", this);
+    row.range->setToolTip(QString("slider range %1 … %2%3; the box takes any valid value")
+                              .arg(row.scale.lower)
+                              .arg(row.scale.upper)
+                              .arg(row.scale.log ? ", logarithmic" : ""));
+    row.range->setStyleSheet("color: grey");
+    grid->addWidget(row.label, r, 0);
+    grid->addWidget(row.slider, r, 1);
+    grid->addWidget(row.spin, r, 2);
+    grid->addWidget(row.range, r, 3);
+    connect(row.slider, &QSlider::valueChanged, this, [this, i](int position) {
+      const QSignalBlocker block(rows_[i].spin);
+      rows_[i].spin->setValue(rows_[i].scale.valueAt(position));
+      Q_EMIT paramsChanged();
+    });
+    connect(row.spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i](double value) {
+      const QSignalBlocker block(rows_[i].slider);
+      rows_[i].slider->setValue(rows_[i].scale.positionOf(value));
+      Q_EMIT paramsChanged();
+    });
+  }
+  grid->setColumnStretch(1, 1);
+
+  auto* buttons = new QHBoxLayout();
+  auto* reset = new QPushButton("Reset gains", this);
+  reset->setToolTip("Back to the gains of the scenario as loaded");
+  pin_ = new QPushButton("Pin as baseline", this);
+  pin_->setToolTip("Keep this run drawn as a ghost in every plot for A/B comparison (Ctrl+B)");
+  unpin_ = new QPushButton("Unpin", this);
+  unpin_->setEnabled(false);
+  buttons->addWidget(reset);
+  buttons->addWidget(pin_);
+  buttons->addWidget(unpin_);
+  layout->addLayout(buttons);
+  connect(reset, &QPushButton::clicked, this, &GainsPanel::resetRequested);
+  connect(pin_, &QPushButton::clicked, this, &GainsPanel::pinRequested);
+  connect(unpin_, &QPushButton::clicked, this, &GainsPanel::unpinRequested);
+
+  scores_ = new QTableWidget(4, 3, this);
+  scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline"});
+  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE"});
+  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (MODEL.md §5); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4");
+  scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  scores_->setFont(QFont("DejaVu Sans", 8));
+  scores_->setWordWrap(false);
+  scores_->setFixedHeight(scores_->verticalHeader()->length() + scores_->horizontalHeader()->height() + 4);
+  layout->addWidget(scores_);
+  layout->addStretch(1);
+  showScores(nullptr, nullptr);
+}
+
+void GainsPanel::setParams(const ControllerParams& params) {
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    const QSignalBlocker a(rows_[i].spin), b(rows_[i].slider);
+    rows_[i].spin->setValue(params.get(i));
+    rows_[i].slider->setValue(rows_[i].scale.positionOf(params.get(i)));
+  }
+}
+
+ControllerParams GainsPanel::params() const {
+  ControllerParams p;
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) p.set(i, rows_[i].spin->value());
+  return p;
+}
+
+void GainsPanel::setController(const std::string& controller) {
+  const auto used = parametersUsedBy(controller);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    Row& row = rows_[i];
+    const bool fractional = i >= Gains::kCount;
+    for (QWidget* w : {static_cast<QWidget*>(row.label), static_cast<QWidget*>(row.slider), static_cast<QWidget*>(row.spin),
+                       static_cast<QWidget*>(row.range)}) {
+      w->setEnabled(used[i]);
+      if (fractional) w->setVisible(used[i]);
+    }
+  }
+}
+
+void GainsPanel::showScores(const CaseResult* run, const CaseResult* baseline) {
+  double TrackingMetrics::*const fields[4] = {&TrackingMetrics::mse_x, &TrackingMetrics::mse_y, &TrackingMetrics::mse_theta,
+                                              &TrackingMetrics::itae};
+  const auto set = [this](int r, int c, const QString& text) {
+    auto* item = new QTableWidgetItem(text);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    scores_->setItem(r, c, item);
+  };
+  for (int r = 0; r < 4; ++r) {
+    set(r, 0, scoreText(run, fields[r]));
+    set(r, 2, scoreText(baseline, fields[r]));
+    QString paper = "–";
+    if (run && run->scenario.paper_mse && r < 3) {
+      const ChannelValues& m = *run->scenario.paper_mse;
+      paper = QString::number(r == 0 ? m.x : r == 1 ? m.y : m.theta, 'e', 3);
+    }
+    set(r, 1, paper);
+  }
+  unpin_->setEnabled(baseline != nullptr);
+}
+
+}  // namespace wmr::ui

@@ -1,0 +1,73 @@
+#pragma once
+// The Gains panel: a slider and a spin box per controller parameter (the slider on a log scale
+// where its range spans two decades or more), reset, pin as baseline, and the live scores of the
+// run on screen beside the paper's and the baseline's.
+
+#include <array>
+#include <optional>
+
+#include <QWidget>
+
+#include "control/controller_params.hpp"
+#include "io/report_io.hpp"
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QTableWidget;
+
+namespace wmr::ui {
+
+/// Maps a slider position 0 … kSteps onto [lower, upper], linearly or logarithmically.
+struct SliderScale {
+  static constexpr int kSteps = 1000;
+  double lower = 0.0, upper = 1.0;
+  bool log = false;
+  /// Log when lower > 0 and upper / lower ≥ 100.
+  static SliderScale forRange(double lower, double upper);
+  double valueAt(int position) const;
+  int positionOf(double value) const;  ///< clamped to the ends
+};
+
+class GainsPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit GainsPanel(QWidget* parent = nullptr);
+
+  /// Shows these values (no paramsChanged).
+  void setParams(const ControllerParams& params);
+  ControllerParams params() const;
+  /// Enables the rows the controller reads; λ and μ are shown for fopid only.
+  void setController(const std::string& controller);
+  /// The scores of the run on screen (nullptr: none yet), the paper's and the baseline's.
+  void showScores(const CaseResult* run, const CaseResult* baseline);
+
+  QSlider* slider(std::size_t i) const { return rows_[i].slider; }
+  QDoubleSpinBox* spinBox(std::size_t i) const { return rows_[i].spin; }
+  const SliderScale& scale(std::size_t i) const { return rows_[i].scale; }
+  QPushButton* pinButton() const { return pin_; }
+  QTableWidget* scores() const { return scores_; }
+
+ Q_SIGNALS:
+  void paramsChanged();
+  void resetRequested();
+  void pinRequested();
+  void unpinRequested();
+
+ private:
+  struct Row {
+    QLabel* label = nullptr;
+    QSlider* slider = nullptr;
+    QDoubleSpinBox* spin = nullptr;
+    QLabel* range = nullptr;
+    SliderScale scale;
+  };
+  std::array<Row, ControllerParams::kCount> rows_;
+  QPushButton* pin_ = nullptr;
+  QPushButton* unpin_ = nullptr;
+  QTableWidget* scores_ = nullptr;
+};
+
+}  // namespace wmr::ui

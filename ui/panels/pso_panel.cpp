@@ -1,0 +1,341 @@
+#include "panels/pso_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+
+#include "io/report_io.hpp"
+#include "io/value_check.hpp"
+#include "plots/figure_widget.hpp"
+
+namespace wmr::ui {
+
+namespace {
+constexpr std::array<PsoPreset, 3> kPresets{PsoPreset::Paper, PsoPreset::Constriction, PsoPreset::LinearInertia};
+constexpr std::array<Objective, 5> kObjectives{Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise,
+                                               Objective::Target};
+QString paramName(std::size_t i) { return QString::fromLatin1(ControllerParams::kNames[i].data()); }
+
+QString fitnessText(double f) {
+  return f >= kDivergedScore ? QString("diverged") : QString::fromStdString(formatScientific(f));
+}
+}  // namespace
+
+PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+
+  auto* options = new QGroupBox("Swarm", this);
+  auto* grid = new QGridLayout(options);
+  preset_ = new QComboBox(options);
+  for (const PsoPreset p : kPresets) preset_->addItem(QString::fromStdString(presetName(p)));
+  preset_->setToolTip("paper: w = χ = c1 = c2 = 1, eq. (40-41); constriction: Clerc's χ = 0.7298, c = 2.05; "
+                      "linear-inertia: w 0.9 → 0.4, c = 2");
+  objective_ = new QComboBox(options);
+  for (const Objective o : kObjectives) objective_->addItem(QString::fromStdString(objectiveName(o)));
+  objective_->setToolTip("itae: the paper's; mse: MSE x + y + θ; target: beat the paper's MSE on every channel");
+  const auto spin = [options](int lo, int hi, const QString& tip) {
+    auto* box = new QSpinBox(options);
+    box->setRange(lo, hi);
+    box->setToolTip(tip);
+    return box;
+  };
+  particles_ = spin(1, 100000, "particles in the swarm");
+  iterations_ = spin(1, 100000, "iterations, the first evaluation of the swarm included");
+  seed_ = spin(0, 2147483647, "random seed: the same seed gives the same result whatever the thread count");
+  threads_ = spin(0, 1024, "worker threads for the simulations (0: all cores)");
+  threads_->setSpecialValueText("all cores");
+  grid->addWidget(new QLabel("preset"), 0, 0);
+  grid->addWidget(preset_, 0, 1);
+  grid->addWidget(new QLabel("objective"), 0, 2);
+  grid->addWidget(objective_, 0, 3);
+  grid->addWidget(new QLabel("particles"), 1, 0);
+  grid->addWidget(particles_, 1, 1);
+  grid->addWidget(new QLabel("iterations"), 1, 2);
+  grid->addWidget(iterations_, 1, 3);
+  grid->addWidget(new QLabel("seed"), 2, 0);
+  grid->addWidget(seed_, 2, 1);
+  grid->addWidget(new QLabel("threads"), 2, 2);
+  grid->addWidget(threads_, 2, 3);
+  layout->addWidget(options);
+
+  auto* middle = new QHBoxLayout();
+  table_ = new QTableWidget(static_cast<int>(ControllerParams::kCount), 3, this);
+  table_->setHorizontalHeaderLabels({"tune", "lower", "upper"});
+  table_->verticalHeader()->setVisible(false);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->setToolTip("The parameters to tune (the others stay at the sliders' values) and their search box");
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    const int r = static_cast<int>(i);
+    auto* item = new QTableWidgetItem(paramName(i));
+    item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
+    item->setCheckState(Qt::Checked);
+    table_->setItem(r, 0, item);
+    for (auto* boxes : {&lower_, &upper_}) {
+      auto* box = new QDoubleSpinBox(table_);
+      box->setRange(0.0, 1e6);
+      box->setDecimals(4);
+      box->setFrame(false);
+      (*boxes)[i] = box;
+      table_->setCellWidget(r, boxes == &lower_ ? 1 : 2, box);
+      connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
+    }
+  }
+  table_->setMinimumHeight(150);
+  middle->addWidget(table_, 3);
+  auto* joint_box = new QVBoxLayout();
+  joint_box->addWidget(new QLabel("also tune on (joint):"));
+  joint_ = new QListWidget(this);
+  for (const std::string& name : case_names) {
+    auto* item = new QListWidgetItem(QString::fromStdString(name), joint_);
+    item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
+    item->setCheckState(Qt::Unchecked);
+  }
+  joint_->setToolTip("Built-in cases scored together with the current scenario (the sum of the scores), with the "
+                     "current controller and gains");
+  joint_box->addWidget(joint_);
+  middle->addLayout(joint_box, 2);
+  layout->addLayout(middle);
+
+  auto* run = new QHBoxLayout();
+  start_ = new QPushButton("Start PSO", this);
+  start_->setToolTip("F5");
+  stop_ = new QPushButton("Stop", this);
+  stop_->setToolTip("Shift+F5");
+  stop_->setEnabled(false);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  run->addWidget(start_);
+  run->addWidget(stop_);
+  run->addWidget(progress_, 1);
+  layout->addLayout(run);
+  status_ = new QLabel("idle", this);
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+
+  auto* plots = new QHBoxLayout();
+  convergence_ = new ConvergenceWidget(this);
+  convergence_->setMinimumSize(220, 180);
+  plots->addWidget(convergence_, 1);
+  auto* cloud_box = new QVBoxLayout();
+  auto* axes = new QHBoxLayout();
+  cloud_x_ = new QComboBox(this);
+  cloud_y_ = new QComboBox(this);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    cloud_x_->addItem(paramName(i));
+    cloud_y_->addItem(paramName(i));
+  }
+  axes->addWidget(new QLabel("cloud on"));
+  axes->addWidget(cloud_x_);
+  axes->addWidget(new QLabel("×"));
+  axes->addWidget(cloud_y_);
+  cloud_box->addLayout(axes);
+  cloud_plot_ = new QwtPlot(this);
+  styleFigure(cloud_plot_);
+  cloud_plot_->setMinimumSize(220, 160);
+  cloud_curve_ = new QwtPlotCurve("particles");
+  cloud_curve_->setStyle(QwtPlotCurve::NoCurve);
+  cloud_curve_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(31, 78, 156, 140)), QPen(Qt::NoPen), QSize(6, 6)));
+  cloud_curve_->attach(cloud_plot_);
+  best_marker_ = new QwtPlotMarker("global best");
+  best_marker_->setSymbol(new QwtSymbol(QwtSymbol::Star1, QBrush(QColor(200, 30, 30)), QPen(QColor(200, 30, 30), 2.0), QSize(14, 14)));
+  best_marker_->setVisible(false);
+  best_marker_->attach(cloud_plot_);
+  cloud_box->addWidget(cloud_plot_, 1);
+  plots->addLayout(cloud_box, 1);
+  layout->addLayout(plots, 1);
+
+  auto* best = new QHBoxLayout();
+  best_ = new QLabel("best gains: –", this);
+  best_->setWordWrap(true);
+  best_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  apply_ = new QPushButton("Apply", this);
+  apply_->setToolTip("Move the best gains onto the sliders");
+  apply_->setEnabled(false);
+  best->addWidget(best_, 1);
+  best->addWidget(apply_);
+  layout->addLayout(best);
+
+  connect(start_, &QPushButton::clicked, this, &PsoPanel::startRequested);
+  connect(stop_, &QPushButton::clicked, this, &PsoPanel::stopRequested);
+  connect(apply_, &QPushButton::clicked, this, &PsoPanel::applyRequested);
+  for (QComboBox* box : {preset_, objective_})
+    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, &PsoPanel::settingsChanged);
+  for (QComboBox* box : {cloud_x_, cloud_y_})
+    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+      redrawCloud();
+      Q_EMIT settingsChanged();
+    });
+  for (QSpinBox* box : {particles_, iterations_, seed_, threads_})
+    connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
+  connect(table_, &QTableWidget::itemChanged, this, &PsoPanel::settingsChanged);
+  connect(joint_, &QListWidget::itemChanged, this, &PsoPanel::settingsChanged);
+  setSettings(PsoSettings{});
+}
+
+PsoSettings PsoPanel::settings() const {
+  PsoSettings s;
+  s.preset = kPresets[static_cast<std::size_t>(preset_->currentIndex())];
+  s.objective = kObjectives[static_cast<std::size_t>(objective_->currentIndex())];
+  s.particles = static_cast<std::size_t>(particles_->value());
+  s.iterations = static_cast<std::size_t>(iterations_->value());
+  s.seed = static_cast<std::uint64_t>(seed_->value());
+  s.threads = static_cast<std::size_t>(threads_->value());
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    s.mask[i] = table_->item(static_cast<int>(i), 0)->checkState() == Qt::Checked;
+    s.bounds.lower[i] = lower_[i]->value();
+    s.bounds.upper[i] = upper_[i]->value();
+  }
+  for (int i = 0; i < joint_->count(); ++i)
+    if (joint_->item(i)->checkState() == Qt::Checked && !joint_->item(i)->isHidden())
+      s.joint_with.push_back(joint_->item(i)->text().toStdString());
+  s.cloud = {static_cast<std::size_t>(cloud_x_->currentIndex()), static_cast<std::size_t>(cloud_y_->currentIndex())};
+  return s;
+}
+
+void PsoPanel::setSettings(const PsoSettings& s) {
+  const QSignalBlocker b0(this);
+  std::vector<std::unique_ptr<QSignalBlocker>> blockers;
+  for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
+                                                     joint_, cloud_x_, cloud_y_})
+    blockers.push_back(std::make_unique<QSignalBlocker>(o));
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    blockers.push_back(std::make_unique<QSignalBlocker>(lower_[i]));
+    blockers.push_back(std::make_unique<QSignalBlocker>(upper_[i]));
+  }
+  preset_->setCurrentText(QString::fromStdString(presetName(s.preset)));
+  objective_->setCurrentText(QString::fromStdString(objectiveName(s.objective)));
+  particles_->setValue(static_cast<int>(s.particles));
+  iterations_->setValue(static_cast<int>(s.iterations));
+  seed_->setValue(static_cast<int>(s.seed));
+  threads_->setValue(static_cast<int>(s.threads));
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    table_->item(static_cast<int>(i), 0)->setCheckState(s.mask[i] ? Qt::Checked : Qt::Unchecked);
+    lower_[i]->setValue(s.bounds.lower[i]);
+    upper_[i]->setValue(s.bounds.upper[i]);
+  }
+  for (int i = 0; i < joint_->count(); ++i) {
+    const std::string name = joint_->item(i)->text().toStdString();
+    const bool on = std::find(s.joint_with.begin(), s.joint_with.end(), name) != s.joint_with.end();
+    joint_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+  }
+  cloud_x_->setCurrentIndex(static_cast<int>(s.cloud[0]));
+  cloud_y_->setCurrentIndex(static_cast<int>(s.cloud[1]));
+}
+
+void PsoPanel::setContext(const std::string& controller, const std::string& current_case) {
+  current_case_ = current_case;
+  const auto used = parametersUsedBy(controller);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    const int r = static_cast<int>(i);
+    table_->setRowHidden(r, i >= Gains::kCount && !used[i]);
+    QTableWidgetItem* item = table_->item(r, 0);
+    const QSignalBlocker block(table_);
+    item->setFlags(used[i] ? (Qt::ItemIsUserCheckable | Qt::ItemIsEnabled) : Qt::ItemIsUserCheckable);
+    lower_[i]->setEnabled(used[i]);
+    upper_[i]->setEnabled(used[i]);
+  }
+  for (int i = 0; i < joint_->count(); ++i) joint_->item(i)->setHidden(joint_->item(i)->text().toStdString() == current_case);
+}
+
+void PsoPanel::setRunning(bool running) {
+  start_->setEnabled(!running);
+  stop_->setEnabled(running);
+  for (QWidget* w : std::initializer_list<QWidget*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_, joint_})
+    w->setEnabled(!running);
+  if (running) {
+    apply_->setEnabled(false);
+    progress_->setRange(0, iterations_->value());
+    progress_->setValue(0);
+    status_->setText("starting…");
+    convergence_->setHistory({}, kDivergedScore, objective_->currentText());
+    last_ = TuningSnapshot{};
+    redrawCloud();
+  }
+}
+
+void PsoPanel::showSnapshot(const TuningSnapshot& s) {
+  last_ = s;
+  progress_->setRange(0, static_cast<int>(s.total_iterations));
+  progress_->setValue(static_cast<int>(s.iteration));
+  status_->setText(QString("%1: iteration %2/%3 · %4 evaluations · best %5 · ETA %6 s")
+                       .arg(QString::fromStdString(s.label))
+                       .arg(s.iteration)
+                       .arg(s.total_iterations)
+                       .arg(s.evaluations)
+                       .arg(fitnessText(s.best_fitness))
+                       .arg(s.etaSeconds(), 0, 'f', 1));
+  best_->setText("best gains: " + QString::fromStdString(gainsText(s.best.gains)));
+  convergence_->setHistory(s.history, kDivergedScore, objective_->currentText());
+  redrawCloud();
+}
+
+void PsoPanel::showFinished(const TuningRecord& record) {
+  const PsoResult& r = record.result;
+  status_->setText(QString("%1 %2 after %3 iterations, %4 evaluations in %5 s · best %6%7")
+                       .arg(QString::fromStdString(record.label))
+                       .arg(QString::fromStdString(statusName(r.status)))
+                       .arg(r.history.size())
+                       .arg(r.evaluations)
+                       .arg(r.elapsed_s, 0, 'f', 2)
+                       .arg(fitnessText(r.best_fitness))
+                       .arg(r.failed_evaluations ? QString(" · %1 evaluations failed").arg(r.failed_evaluations) : QString()));
+  QString best = "best gains: " + QString::fromStdString(gainsText(record.best.gains));
+  if (record.best.fractional.lambda != record.start.fractional.lambda || record.best.fractional.mu != record.start.fractional.mu)
+    best += QString(", λ = %1, μ = %2").arg(record.best.fractional.lambda).arg(record.best.fractional.mu);
+  best_->setText(best);
+  apply_->setEnabled(!r.history.empty());
+  setRunning(false);
+  progress_->setRange(0, static_cast<int>(record.options.iterations));
+  progress_->setValue(static_cast<int>(r.history.size()));
+}
+
+void PsoPanel::showFailure(const QString& message) {
+  setRunning(false);
+  status_->setText("not started: " + message);
+}
+
+std::size_t PsoPanel::cloudPoints() const { return cloud_curve_->dataSize(); }
+
+void PsoPanel::redrawCloud() {
+  const std::size_t xi = static_cast<std::size_t>(cloud_x_->currentIndex());
+  const std::size_t yi = static_cast<std::size_t>(cloud_y_->currentIndex());
+  cloud_plot_->setAxisTitle(QwtPlot::xBottom, paramName(xi));
+  cloud_plot_->setAxisTitle(QwtPlot::yLeft, paramName(yi));
+  // Coordinates of the chosen parameters in the tuned point; a parameter not tuned sits at its value.
+  const auto coordinate = [&](const Point& p, std::size_t param) {
+    for (std::size_t d = 0; d < last_.tuned.size(); ++d)
+      if (last_.tuned[d] == param && d < p.size()) return p[d];
+    return last_.best.get(param);
+  };
+  QVector<QPointF> points;
+  for (const Point& p : last_.positions) points.append({coordinate(p, xi), coordinate(p, yi)});
+  cloud_curve_->setSamples(points);
+  best_marker_->setVisible(!last_.global_best.empty());
+  if (!last_.global_best.empty()) best_marker_->setValue(coordinate(last_.global_best, xi), coordinate(last_.global_best, yi));
+  // The search box of the two parameters, so that the swarm is seen contracting inside it.
+  const PsoSettings s = settings();
+  cloud_plot_->setAxisScale(QwtPlot::xBottom, s.bounds.lower[xi], s.bounds.upper[xi]);
+  cloud_plot_->setAxisScale(QwtPlot::yLeft, s.bounds.lower[yi], s.bounds.upper[yi]);
+  cloud_plot_->replot();
+}
+
+}  // namespace wmr::ui

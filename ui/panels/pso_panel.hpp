@@ -1,0 +1,90 @@
+#pragma once
+// The PSO panel: preset and options, the parameters to tune and their bounds, the objective, the
+// cases tuned jointly with the current one, seed and threads; Start/Stop; progress with
+// iteration, evaluations, best fitness and ETA; the live convergence plot; the live particle
+// cloud on two parameters with the global best marked; the best gains and "Apply".
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <QWidget>
+
+#include "session/session_io.hpp"
+#include "workers/tuning_worker.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QwtPlot;
+class QwtPlotCurve;
+class QwtPlotMarker;
+
+namespace wmr::ui {
+
+class ConvergenceWidget;
+
+class PsoPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PsoPanel(const std::vector<std::string>& case_names, QWidget* parent = nullptr);
+
+  PsoSettings settings() const;
+  void setSettings(const PsoSettings& settings);
+  /// The controller being tuned: rows it does not read are disabled; the current case is not
+  /// offered as a joint case.
+  void setContext(const std::string& controller, const std::string& current_case);
+  void setRunning(bool running);
+  void showSnapshot(const TuningSnapshot& snapshot);
+  void showFinished(const TuningRecord& record);
+  void showFailure(const QString& message);
+
+  QPushButton* startButton() const { return start_; }
+  QPushButton* stopButton() const { return stop_; }
+  QPushButton* applyButton() const { return apply_; }
+  QProgressBar* progressBar() const { return progress_; }
+  QLabel* statusLabel() const { return status_; }
+  QLabel* bestLabel() const { return best_; }
+  ConvergenceWidget* convergence() const { return convergence_; }
+  QwtPlot* cloudPlot() const { return cloud_plot_; }
+  /// Points in the cloud as last drawn.
+  std::size_t cloudPoints() const;
+  QSpinBox* particlesBox() const { return particles_; }
+  QSpinBox* iterationsBox() const { return iterations_; }
+  QSpinBox* seedBox() const { return seed_; }
+
+ Q_SIGNALS:
+  void startRequested();
+  void stopRequested();
+  void applyRequested();
+  void settingsChanged();
+
+ private:
+  void redrawCloud();
+
+  QComboBox* preset_;
+  QSpinBox *particles_, *iterations_, *seed_, *threads_;
+  QComboBox* objective_;
+  QTableWidget* table_;
+  std::array<QDoubleSpinBox*, ControllerParams::kCount> lower_{}, upper_{};
+  QListWidget* joint_;
+  QPushButton *start_, *stop_, *apply_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  QLabel* best_;
+  ConvergenceWidget* convergence_;
+  QComboBox *cloud_x_, *cloud_y_;
+  QwtPlot* cloud_plot_;
+  QwtPlotCurve* cloud_curve_;
+  QwtPlotMarker* best_marker_;
+  TuningSnapshot last_;
+  std::string current_case_;
+};
+
+}  // namespace wmr::ui

@@ -1,0 +1,153 @@
+#include "panels/robot_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QComboBox>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QStyle>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "arena/arena_scene.hpp"
+#include "arena/arena_widget.hpp"
+#include "arena/offscreen_renderer.hpp"
+
+namespace wmr::ui {
+
+ImageArena::ImageArena(QWidget* parent) : QWidget(parent) { setMinimumSize(160, 120); }
+ImageArena::~ImageArena() = default;
+
+void ImageArena::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot) {
+  log_ = std::move(log);
+  robot_ = robot;
+  k_ = log_ && !log_->samples.empty() ? log_->samples.size() - 1 : 0;
+  update();
+}
+
+void ImageArena::setSampleIndex(std::size_t k) {
+  k_ = k;
+  update();
+}
+
+void ImageArena::draw() {
+  const QSize size = this->size().expandedTo(QSize(16, 16));
+  if (!arena_ || arena_size_ != size) {
+    arena_ = std::make_unique<OffscreenArena>(size.width(), size.height());
+    arena_size_ = size;
+  }
+  if (!log_ || log_->samples.empty()) {
+    frame_ = arena_->render({}, ArenaView{0, 1, 0, 1, size.width(), size.height()});
+    return;
+  }
+  const ArenaView view = ArenaView::fitting(*log_, size.width(), size.height());
+  frame_ = arena_->render(buildArena(*log_, std::min(k_, log_->samples.size() - 1), robot_, view), view);
+}
+
+void ImageArena::paintEvent(QPaintEvent*) {
+  draw();
+  QPainter painter(this);
+  painter.drawImage(QPoint(0, 0), frame_);
+}
+
+RobotView::RobotView(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  if (QGuiApplication::platformName() == "offscreen") {
+    image_ = new ImageArena(this);
+    arena_ = image_;
+  } else {
+    gl_ = new ArenaWidget(this);
+    gl_->setMinimumSize(160, 120);
+    arena_ = gl_;
+  }
+  layout->addWidget(arena_, 1);
+  auto* controls = new QHBoxLayout();
+  play_ = new QToolButton(this);
+  play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  play_->setToolTip("Play / pause (Space)");
+  speed_ = new QComboBox(this);
+  for (const double s : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) speed_->addItem(QString("%1×").arg(s), s);
+  speed_->setCurrentIndex(2);
+  speed_->setToolTip("Playback speed against the simulated time");
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setToolTip("Time: moves the robot and the time cursor of every plot");
+  time_label_ = new QLabel("t = 0.00 s", this);
+  time_label_->setMinimumWidth(90);
+  controls->addWidget(play_);
+  controls->addWidget(speed_);
+  controls->addWidget(slider_, 1);
+  controls->addWidget(time_label_);
+  layout->addLayout(controls);
+
+  connect(play_, &QToolButton::clicked, this, [this] { setPlaying(!isPlaying()); });
+  connect(slider_, &QSlider::valueChanged, this, [this](int k) {
+    showSample(static_cast<std::size_t>(k));
+    Q_EMIT timeChanged(t_);
+  });
+  timer_.setInterval(16);
+  connect(&timer_, &QTimer::timeout, this, &RobotView::tick);
+}
+
+RobotView::~RobotView() = default;
+
+void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot) {
+  log_ = std::move(log);
+  if (gl_) gl_->setRun(log_, robot);
+  if (image_) image_->setRun(log_, robot);
+  const int last = log_ && !log_->samples.empty() ? static_cast<int>(log_->samples.size()) - 1 : 0;
+  const QSignalBlocker block(slider_);
+  slider_->setRange(0, last);
+  setTime(t_);
+}
+
+void RobotView::setTime(double t_s) {
+  if (!log_ || log_->samples.empty()) return;
+  // The sample at or before t (plus a hair, so that t = k T0 computed in floating point finds k).
+  const auto it = std::upper_bound(log_->samples.begin(), log_->samples.end(), t_s + 1e-9,
+                                   [](double t, const Sample& s) { return t < s.t; });
+  const std::size_t k = it == log_->samples.begin() ? 0 : static_cast<std::size_t>(it - log_->samples.begin()) - 1;
+  const QSignalBlocker block(slider_);
+  slider_->setValue(static_cast<int>(k));
+  showSample(k);
+}
+
+void RobotView::showSample(std::size_t k) {
+  if (!log_ || log_->samples.empty()) return;
+  k = std::min(k, log_->samples.size() - 1);
+  t_ = log_->samples[k].t;
+  if (gl_) gl_->setSampleIndex(k);
+  if (image_) image_->setSampleIndex(k);
+  time_label_->setText(QString("t = %1 s").arg(t_, 0, 'f', 2));
+}
+
+void RobotView::setPlaying(bool playing) {
+  if (playing == isPlaying()) return;
+  if (playing) {
+    if (log_ && !log_->samples.empty() && t_ >= log_->samples.back().t) setTime(0.0);
+    play_t_ = t_;
+    clock_.start();
+    timer_.start();
+  } else {
+    timer_.stop();
+  }
+  play_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void RobotView::tick() {
+  if (!log_ || log_->samples.empty()) return setPlaying(false);
+  const double dt = static_cast<double>(clock_.restart()) * 1e-3 * speed_->currentData().toDouble();
+  const double end = log_->samples.back().t;
+  play_t_ = std::min(play_t_ + dt, end);
+  const double before = t_;
+  setTime(play_t_);
+  if (t_ != before) Q_EMIT timeChanged(t_);
+  if (play_t_ >= end) setPlaying(false);
+}
+
+}  // namespace wmr::ui

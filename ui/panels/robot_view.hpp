@@ -1,0 +1,87 @@
+#pragma once
+// The Robot view panel: the arena (OpenGL in a window; OSMesa into an image on the offscreen
+// platform, where QOpenGLWidget has no context — STACK.md pitfall 9), play/pause, speed, and a
+// time slider whose time is the time cursor of every plot.
+
+#include <memory>
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QWidget>
+
+#include "model/robot_params.hpp"
+#include "sim/run_log.hpp"
+
+class QComboBox;
+class QLabel;
+class QSlider;
+class QToolButton;
+
+namespace wmr::ui {
+
+class ArenaWidget;
+class OffscreenArena;
+
+/// The arena drawn by OSMesa into an image, for the offscreen platform (tests, benchmarks).
+class ImageArena : public QWidget {
+ public:
+  explicit ImageArena(QWidget* parent = nullptr);
+  ~ImageArena() override;
+  void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
+  void setSampleIndex(std::size_t k);
+  /// The last frame drawn (for tests).
+  QImage frame() const { return frame_; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  void draw();
+  std::shared_ptr<const RunLog> log_;
+  RobotParams robot_;
+  std::size_t k_ = 0;
+  std::unique_ptr<OffscreenArena> arena_;
+  QSize arena_size_;
+  QImage frame_;
+};
+
+class RobotView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RobotView(QWidget* parent = nullptr);
+  ~RobotView() override;
+
+  /// Shows a new run and keeps the current time (clamped to the run).
+  void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
+  /// Moves to the sample at or before t (no timeChanged()).
+  void setTime(double t_s);
+  double time() const { return t_; }
+  bool isPlaying() const { return timer_.isActive(); }
+  void setPlaying(bool playing);
+  QSlider* timeSlider() const { return slider_; }
+  /// The arena widget in use: an ArenaWidget or an ImageArena.
+  QWidget* arena() const { return arena_; }
+
+ Q_SIGNALS:
+  void timeChanged(double t_s);
+
+ private:
+  void showSample(std::size_t k);
+  void tick();
+
+  std::shared_ptr<const RunLog> log_;
+  double t_ = 0.0;       ///< the time of the sample shown
+  double play_t_ = 0.0;  ///< playback's continuous clock
+  QWidget* arena_ = nullptr;
+  ArenaWidget* gl_ = nullptr;
+  ImageArena* image_ = nullptr;
+  QToolButton* play_;
+  QComboBox* speed_;
+  QSlider* slider_;
+  QLabel* time_label_;
+  QTimer timer_;
+  QElapsedTimer clock_;
+};
+
+}  // namespace wmr::ui

@@ -1,0 +1,59 @@
+#pragma once
+// The Scenario panel: the built-in cases, open/save a scenario file, the controller, the robot's
+// parameters and the timing. It edits a Scenario; the window validates it before every run and
+// shows the first error inline.
+
+#include <string>
+#include <vector>
+
+#include <QWidget>
+
+#include "io/scenario.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+
+namespace wmr::ui {
+
+class ScenarioPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ScenarioPanel(const std::vector<std::string>& case_names, QWidget* parent = nullptr);
+
+  /// Shows the scenario (no edited()). `case_name` selects the built-in entry; empty: a file's.
+  void setScenario(const Scenario& scenario, const std::string& case_name);
+  /// The scenario with the panel's controller, robot and timing (the gains are the caller's).
+  Scenario applyTo(Scenario scenario) const;
+  /// The first problem of the scenario being edited, or empty when it is valid.
+  void showError(const QString& message);
+
+  QComboBox* caseBox() const { return case_; }
+  QComboBox* controllerBox() const { return controller_; }
+  QDoubleSpinBox* massBox() const { return mass_; }
+  QDoubleSpinBox* durationBox() const { return duration_; }
+  QDoubleSpinBox* samplePeriodBox() const { return period_; }
+  QLabel* errorLabel() const { return error_; }
+
+ Q_SIGNALS:
+  void edited();
+  void caseChosen(QString name);
+  void openRequested();
+  void saveRequested();
+
+ private:
+  QComboBox* case_;
+  QPushButton* open_;
+  QPushButton* save_;
+  QComboBox* controller_;
+  QDoubleSpinBox *mass_, *inertia_, *half_track_, *wheel_radius_, *com_offset_;
+  QDoubleSpinBox *duration_, *period_, *step_;
+  QComboBox* integrator_;
+  QLabel* description_;
+  QLabel* error_;
+  Scenario shown_;  ///< as last set, for the values the boxes show rounded
+};
+
+}  // namespace wmr::ui

@@ -1,0 +1,70 @@
+#include "workers/simulation_worker.hpp"
+
+#include <QMetaObject>
+
+namespace wmr::ui {
+
+SimulationWorker::SimulationWorker(QObject* parent)
+    : QObject(parent), thread_([this](std::stop_token stop) { loop(stop); }) {
+  qRegisterMetaType<CaseResultPtr>();
+}
+
+SimulationWorker::~SimulationWorker() {
+  thread_.request_stop();
+  wake_.notify_all();
+  thread_.join();
+}
+
+std::uint64_t SimulationWorker::request(Scenario scenario) {
+  std::uint64_t generation = 0;
+  {
+    const std::lock_guard lock(mutex_);
+    generation = latest_.load() + 1;
+    latest_.store(generation);
+    if (pending_) dropped_.fetch_add(1);  // replaced before it started
+    pending_.emplace(generation, std::move(scenario));
+  }
+  wake_.notify_one();
+  return generation;
+}
+
+bool SimulationWorker::busy() const {
+  const std::lock_guard lock(mutex_);
+  return running_ || pending_.has_value();
+}
+
+void SimulationWorker::loop(std::stop_token stop) {
+  while (true) {
+    std::pair<std::uint64_t, Scenario> job;
+    {
+      std::unique_lock lock(mutex_);
+      if (!wake_.wait(lock, stop, [this] { return pending_.has_value(); })) return;
+      job = std::move(*pending_);
+      pending_.reset();
+      running_ = true;
+    }
+    started_.fetch_add(1);
+    auto result = std::make_shared<const CaseResult>(simulateCase(job.second));
+    {
+      const std::lock_guard lock(mutex_);
+      running_ = false;
+    }
+    const std::uint64_t generation = job.first;
+    if (generation != latest_.load()) {
+      dropped_.fetch_add(1);
+      continue;
+    }
+    // Delivered on the GUI thread; checked again there, since a request may have come meanwhile.
+    QMetaObject::invokeMethod(
+        this,
+        [this, result = std::move(result), generation] {
+          if (generation == latest_.load())
+            Q_EMIT finished(result, generation);
+          else
+            dropped_.fetch_add(1);
+        },
+        Qt::QueuedConnection);
+  }
+}
+
+}  // namespace wmr::ui

@@ -1,0 +1,56 @@
+#pragma once
+// Re-simulation off the GUI thread, latest wins: a request replaces any request that has not
+// started, and a result whose request has been superseded is dropped, never shown. So a slider
+// dragged across its range costs at most one run in flight and one waiting.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <QObject>
+
+#include "io/report_io.hpp"
+
+namespace wmr::ui {
+
+using CaseResultPtr = std::shared_ptr<const CaseResult>;
+
+class SimulationWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit SimulationWorker(QObject* parent = nullptr);
+  ~SimulationWorker() override;  ///< stops the thread (after the run in flight, if any)
+
+  /// Queues the scenario (already validated) and returns its generation number.
+  std::uint64_t request(Scenario scenario);
+  std::uint64_t latestRequest() const { return latest_.load(); }
+  /// Runs started, and results dropped because a newer request came (for tests and benchmarks).
+  std::size_t runsStarted() const { return started_.load(); }
+  std::size_t resultsDropped() const { return dropped_.load(); }
+  /// True while a request is waiting or running.
+  bool busy() const;
+
+ Q_SIGNALS:
+  /// On the GUI thread, only for the latest request.
+  void finished(wmr::ui::CaseResultPtr result, quint64 generation);
+
+ private:
+  void loop(std::stop_token stop);
+
+  mutable std::mutex mutex_;
+  std::condition_variable_any wake_;
+  std::optional<std::pair<std::uint64_t, Scenario>> pending_;
+  bool running_ = false;
+  std::atomic<std::uint64_t> latest_{0};
+  std::atomic<std::size_t> started_{0}, dropped_{0};
+  std::jthread thread_;  // last: joins before the members above go
+};
+
+}  // namespace wmr::ui
+
+Q_DECLARE_METATYPE(wmr::ui::CaseResultPtr)

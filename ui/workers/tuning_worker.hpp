@@ -1,0 +1,77 @@
+#pragma once
+// The PSO off the GUI thread. The tuning thread writes the latest progress into a snapshot under
+// a mutex and posts at most one "progress" notification at a time; the GUI takes the snapshot
+// when it draws, so a fast swarm never floods the event loop. stop() returns at once; the run
+// ends within one simulation and then reports "finished" with its best so far.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "tuning/tuning_run.hpp"
+
+namespace wmr::ui {
+
+using TuningRecordPtr = std::shared_ptr<const TuningRecord>;
+
+/// The latest iteration as the GUI draws it.
+struct TuningSnapshot {
+  std::string label;
+  std::size_t iteration = 0, total_iterations = 0, evaluations = 0;
+  double best_fitness = 0.0;
+  double elapsed_s = 0.0;
+  std::vector<std::size_t> tuned;  ///< the ControllerParams indices of the points' coordinates
+  ControllerParams best;
+  std::vector<Point> positions;    ///< this iteration's particles
+  Point global_best;
+  std::vector<PsoIteration> history;  ///< per iteration, without the particles (for the convergence plot)
+  /// Seconds left at the current pace.
+  double etaSeconds() const;
+};
+
+/// What a run needs, all checked by start().
+struct TuningJob {
+  std::vector<Scenario> scenarios;
+  TuningOptions tuning;
+  PsoPreset preset = PsoPreset::Paper;
+  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);
+};
+
+class TuningWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit TuningWorker(QObject* parent = nullptr);
+  ~TuningWorker() override;  ///< stops and joins (within one simulation)
+
+  /// Starts a run; false if one is going on. Invalid options arrive as failed().
+  bool start(TuningJob job);
+  /// Asks the run to stop; returns at once.
+  void stop();
+  bool isRunning() const { return running_.load(); }
+  TuningSnapshot snapshot() const;
+
+ Q_SIGNALS:
+  void started();
+  /// A new snapshot is there; not sent again until snapshot() has been taken.
+  void progress();
+  void finished(wmr::ui::TuningRecordPtr record);
+  void failed(QString message);
+
+ private:
+  mutable std::mutex mutex_;
+  TuningSnapshot snapshot_;
+  std::atomic<bool> running_{false};
+  mutable std::atomic<bool> notified_{false};
+  std::jthread thread_;
+};
+
+}  // namespace wmr::ui
+
+Q_DECLARE_METATYPE(wmr::ui::TuningRecordPtr)
