@@ -43,9 +43,33 @@ if(WMR_BUILD_APP)
   target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
   gtest_discover_tests(wmr_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-  # The window path of the robot view under a real X server.
+  # The window (QtTest): each test function is a ctest test of its own.
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+  add_executable(wmr_gui_tests gui/main_window_test.cpp support/paper_cases.cpp)
+  set_target_properties(wmr_gui_tests PROPERTIES AUTOMOC ON)
+  target_include_directories(wmr_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(wmr_gui_tests PRIVATE wmr_ui Qt5::Test wmr_warnings)
+  target_compile_definitions(wmr_gui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+  foreach(fn opensWithCircleOneSimulatedWithTheDefaultGains movingAGainSliderChangesTheGainsAndShowsANewRun
+             aBurstOfSliderMovesShowsOnlyTheLastValue pinningTheBaselineAddsGhostCurvesToEveryPlot
+             legendClickHidesACurveAndTheTimeSliderMovesEveryCursor wheelZoomIsKeptAcrossRunsUntilReset
+             startAndStopThePsoUpdateTheProgressAndTheBestGains exportActionsWriteValidFiles
+             aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState invalidInputInThePanelsIsShownInlineAndNotSimulated
+             aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
+             closingWithUnsavedChangesAsksFirst)
+    add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
+    set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                         FAIL_REGULAR_EXPRESSION "SKIP  ")
+  endforeach()
+
+  # The window paths under a real X server.
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
+    add_test(NAME gui_window_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:wmr_gui_tests>
+                     underXvfbTheWindowShowsPlotsWithDataAndTheRobot)
+    set_tests_properties(gui_window_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                         FAIL_REGULAR_EXPRESSION "SKIP  ")
     add_test(NAME ui_window_under_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:wmr_ui_tests> --gtest_filter=ArenaWidget*)
     set_tests_properties(ui_window_under_xvfb PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=xcb"

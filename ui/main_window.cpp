@@ -104,7 +104,6 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   gains_dock_->raise();
   robot_dock_->raise();
   resize(1600, 1000);  // before restoreGeometry; the window manager caps it to the screen
-  resizeDocks({gains_dock_, robot_dock_}, {340, 440}, Qt::Horizontal);
 
   buildMenus();
   statusBar()->showMessage("ready");
@@ -161,7 +160,10 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
 
   const QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  if (!restoreState(settings.value("window/state").toByteArray())) {
+    // First start: the plots get the middle; the docks take their widths once the window is laid out.
+    QTimer::singleShot(0, this, [this] { resizeDocks({gains_dock_, robot_dock_}, {340, 420}, Qt::Horizontal); });
+  }
   if (!loadCase(first_case)) loadCase(builtins_.front().name);
   setModified(false);
 }

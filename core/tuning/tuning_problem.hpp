@@ -43,6 +43,7 @@ struct GainBounds {
   /// Throws naming "bounds.<name>": Kp…Kd lower >= 0, k1…k4 lower > 0, λ and μ within (0, 2),
   /// lower < upper, finite.
   void validate() const;
+  bool operator==(const GainBounds&) const = default;
 };
 
 struct TuningOptions {

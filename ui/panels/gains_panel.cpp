@@ -108,11 +108,13 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(row.range, r, 3);
     connect(row.slider, &QSlider::valueChanged, this, [this, i](int position) {
       const QSignalBlocker block(rows_[i].spin);
-      rows_[i].spin->setValue(rows_[i].scale.valueAt(position));
+      values_.set(i, rows_[i].scale.valueAt(position));
+      rows_[i].spin->setValue(values_.get(i));
       Q_EMIT paramsChanged();
     });
     connect(row.spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i](double value) {
       const QSignalBlocker block(rows_[i].slider);
+      values_.set(i, value);
       rows_[i].slider->setValue(rows_[i].scale.positionOf(value));
       Q_EMIT paramsChanged();
     });
@@ -149,6 +151,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void GainsPanel::setParams(const ControllerParams& params) {
+  values_ = params;
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     const QSignalBlocker a(rows_[i].spin), b(rows_[i].slider);
     rows_[i].spin->setValue(params.get(i));
@@ -156,11 +159,7 @@ void GainsPanel::setParams(const ControllerParams& params) {
   }
 }
 
-ControllerParams GainsPanel::params() const {
-  ControllerParams p;
-  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) p.set(i, rows_[i].spin->value());
-  return p;
-}
+ControllerParams GainsPanel::params() const { return values_; }
 
 void GainsPanel::setController(const std::string& controller) {
   const auto used = parametersUsedBy(controller);

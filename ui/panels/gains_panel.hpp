@@ -38,6 +38,8 @@ class GainsPanel : public QWidget {
 
   /// Shows these values (no paramsChanged).
   void setParams(const ControllerParams& params);
+  /// The values in use: exactly those set, or the slider's value, or what was typed. A spin box
+  /// shows them rounded to its 5 decimals, but a PSO result applied here is used to the last bit.
   ControllerParams params() const;
   /// Enables the rows the controller reads; λ and μ are shown for fopid only.
   void setController(const std::string& controller);
@@ -65,6 +67,7 @@ class GainsPanel : public QWidget {
     SliderScale scale;
   };
   std::array<Row, ControllerParams::kCount> rows_;
+  ControllerParams values_;
   QPushButton* pin_ = nullptr;
   QPushButton* unpin_ = nullptr;
   QTableWidget* scores_ = nullptr;

@@ -16,6 +16,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <qwt_text.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
@@ -134,6 +135,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   auto* plots = new QHBoxLayout();
   convergence_ = new ConvergenceWidget(this);
   convergence_->setMinimumSize(220, 180);
+  useScreenFonts(*convergence_->plot());
   plots->addWidget(convergence_, 1);
   auto* cloud_box = new QVBoxLayout();
   auto* axes = new QHBoxLayout();
@@ -151,6 +153,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   cloud_plot_ = new QwtPlot(this);
   styleFigure(cloud_plot_);
   cloud_plot_->setMinimumSize(220, 160);
+  cloud_plot_->setAxisTitle(QwtPlot::xBottom, "k1");
+  cloud_plot_->setAxisTitle(QwtPlot::yLeft, "k2");
+  useScreenFonts(*cloud_plot_);
   cloud_curve_ = new QwtPlotCurve("particles");
   cloud_curve_->setStyle(QwtPlotCurve::NoCurve);
   cloud_curve_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(31, 78, 156, 140)), QPen(Qt::NoPen), QSize(6, 6)));
@@ -243,6 +248,7 @@ void PsoPanel::setSettings(const PsoSettings& s) {
 
 void PsoPanel::setContext(const std::string& controller, const std::string& current_case) {
   current_case_ = current_case;
+  controller_ = controller;
   const auto used = parametersUsedBy(controller);
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     const int r = static_cast<int>(i);
@@ -283,7 +289,7 @@ void PsoPanel::showSnapshot(const TuningSnapshot& s) {
                        .arg(s.evaluations)
                        .arg(fitnessText(s.best_fitness))
                        .arg(s.etaSeconds(), 0, 'f', 1));
-  best_->setText("best gains: " + QString::fromStdString(gainsText(s.best.gains)));
+  showBest(s.best);
   convergence_->setHistory(s.history, kDivergedScore, objective_->currentText());
   redrawCloud();
 }
@@ -298,10 +304,7 @@ void PsoPanel::showFinished(const TuningRecord& record) {
                        .arg(r.elapsed_s, 0, 'f', 2)
                        .arg(fitnessText(r.best_fitness))
                        .arg(r.failed_evaluations ? QString(" · %1 evaluations failed").arg(r.failed_evaluations) : QString()));
-  QString best = "best gains: " + QString::fromStdString(gainsText(record.best.gains));
-  if (record.best.fractional.lambda != record.start.fractional.lambda || record.best.fractional.mu != record.start.fractional.mu)
-    best += QString(", λ = %1, μ = %2").arg(record.best.fractional.lambda).arg(record.best.fractional.mu);
-  best_->setText(best);
+  showBest(record.best);
   apply_->setEnabled(!r.history.empty());
   setRunning(false);
   progress_->setRange(0, static_cast<int>(record.options.iterations));
@@ -313,13 +316,29 @@ void PsoPanel::showFailure(const QString& message) {
   status_->setText("not started: " + message);
 }
 
+void PsoPanel::showBest(const ControllerParams& best) {
+  // Five significant digits to read; the exact values (what Apply uses) in the tooltip.
+  QStringList shown;
+  const auto used = parametersUsedBy(controller_);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
+    if (used[i]) shown << paramName(i) + " = " + QString::number(best.get(i), 'g', 5);
+  best_->setText("best: " + shown.join(", "));
+  std::string exact = gainsText(best.gains);
+  if (used[ControllerParams::kLambda])
+    exact += ", lambda = " + formatNumber(best.fractional.lambda) + ", mu = " + formatNumber(best.fractional.mu);
+  best_->setToolTip(QString::fromStdString(exact));
+}
+
 std::size_t PsoPanel::cloudPoints() const { return cloud_curve_->dataSize(); }
 
 void PsoPanel::redrawCloud() {
   const std::size_t xi = static_cast<std::size_t>(cloud_x_->currentIndex());
   const std::size_t yi = static_cast<std::size_t>(cloud_y_->currentIndex());
-  cloud_plot_->setAxisTitle(QwtPlot::xBottom, paramName(xi));
-  cloud_plot_->setAxisTitle(QwtPlot::yLeft, paramName(yi));
+  for (const auto& [axis, name] : {std::pair{QwtPlot::xBottom, paramName(xi)}, std::pair{QwtPlot::yLeft, paramName(yi)}}) {
+    QwtText title = cloud_plot_->axisTitle(axis);  // keeps its font
+    title.setText(name);
+    cloud_plot_->setAxisTitle(axis, title);
+  }
   // Coordinates of the chosen parameters in the tuned point; a parameter not tuned sits at its value.
   const auto coordinate = [&](const Point& p, std::size_t param) {
     for (std::size_t d = 0; d < last_.tuned.size(); ++d)

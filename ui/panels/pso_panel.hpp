@@ -67,6 +67,7 @@ class PsoPanel : public QWidget {
 
  private:
   void redrawCloud();
+  void showBest(const ControllerParams& best);
 
   QComboBox* preset_;
   QSpinBox *particles_, *iterations_, *seed_, *threads_;
@@ -85,6 +86,7 @@ class PsoPanel : public QWidget {
   QwtPlotMarker* best_marker_;
   TuningSnapshot last_;
   std::string current_case_;
+  std::string controller_ = "paper-pid";
 };
 
 }  // namespace wmr::ui

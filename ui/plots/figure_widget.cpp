@@ -13,6 +13,7 @@
 #include <qwt_plot_magnifier.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
+#include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
@@ -63,6 +64,20 @@ void setTexts(QwtPlot* plot, const QString& title, const QString& x_title, const
 }
 
 }  // namespace
+
+void useScreenFonts(QwtPlot& plot) {
+  const QFont tick("DejaVu Sans", 8), label("DejaVu Sans", 8), heading("DejaVu Sans", 9, QFont::Bold);
+  QwtText title = plot.title();
+  title.setFont(heading);
+  plot.setTitle(title);
+  for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) {
+    QwtText t = plot.axisTitle(axis);
+    t.setFont(label);
+    plot.setAxisTitle(axis, t);
+    plot.setAxisFont(axis, tick);
+  }
+  if (plot.legend()) plot.legend()->setFont(label);
+}
 
 void styleFigure(QwtPlot* plot) {
   QFont font("DejaVu Sans", 10);
@@ -127,6 +142,7 @@ void FigureWidget::setBaseline(std::shared_ptr<const RunLog> log) {
 void FigureWidget::rebuild() {
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
+  plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
   // The baseline first, so that the current run is drawn over its ghost.
   for (const bool ghost : {true, false}) {
     const std::shared_ptr<const RunLog>& log = ghost ? baseline_ : log_;
@@ -182,11 +198,22 @@ const Sample* sampleAt(const RunLog* log, double t) {
 
 QString valueText(double v) { return QString::number(v, 'g', 4); }
 
+/// A curve's name without its explanation: "v_c (commanded)" → "v_c", "e3 = θ_r − θ" → "e3".
+QString shortTitle(const QString& title) {
+  QString t = title;
+  for (const QString& cut : {QString(" ("), QString(" = ")}) {
+    const int at = t.indexOf(cut);
+    if (at > 0) t = t.left(at);
+  }
+  return t;
+}
+
 /// Wheel zoom that tells when the user changed the view.
 class Magnifier final : public QwtPlotMagnifier {
  public:
   Magnifier(QWidget* canvas, std::function<void()> on_change) : QwtPlotMagnifier(canvas), on_change_(std::move(on_change)) {
     setMouseButton(Qt::NoButton);  // the right button is the zoomer's "back to the whole run"
+    setWheelFactor(1.1);           // wheel forward zooms in
   }
 
  protected:
@@ -213,11 +240,11 @@ QString FigureWidget::cursorText() const {
     if (!s) continue;
     const QString suffix = ghost ? " (baseline)" : "";
     if (spec_.trajectory) {
-      lines << QString("robot%1 (%2, %3)").arg(suffix, valueText(s->x), valueText(s->y));
-      lines << QString("reference%1 (%2, %3)").arg(suffix, valueText(s->x_r), valueText(s->y_r));
+      lines << QString("robot%1 %2, %3").arg(suffix, valueText(s->x), valueText(s->y));
+      lines << QString("ref.%1 %2, %3").arg(suffix, valueText(s->x_r), valueText(s->y_r));
     } else {
       for (const CurveSpec& c : spec_.curves)
-        if (hidden_.count(c.title + suffix) == 0) lines << c.title + suffix + " = " + valueText(c.y(*s));
+        if (hidden_.count(c.title + suffix) == 0) lines << shortTitle(c.title) + suffix + " = " + valueText(c.y(*s));
     }
   }
   return lines.join('\n');
@@ -232,6 +259,13 @@ void FigureWidget::attachCursor() {
   label.setBackgroundBrush(QColor(255, 255, 255, 220));
   label.setRenderFlags(Qt::AlignLeft);
   label.setFont(QFont("DejaVu Sans", 9));
+  // The values go in a box in the top corner away from the cursor, so that they stay on the canvas.
+  const QwtInterval shown_x = plot_->axisInterval(QwtPlot::xBottom);
+  const auto corner = [&](double x) {
+    return (x > shown_x.minValue() + 0.5 * shown_x.width() ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignTop;
+  };
+  label.setBorderRadius(3.0);
+  label.setBorderPen(QPen(cursor_colour, 0.5));
   if (spec_.trajectory) {
     const Sample* s = sampleAt(log_.get(), *cursor_t_);
     if (!s) return;
@@ -240,22 +274,31 @@ void FigureWidget::attachCursor() {
       m->setSymbol(new QwtSymbol(robot ? QwtSymbol::Ellipse : QwtSymbol::Rect, QBrush(robot ? cursor_colour : Qt::white),
                                  QPen(cursor_colour, 2.0), QSize(11, 11)));
       m->setValue(robot ? s->x : s->x_r, robot ? s->y : s->y_r);
-      if (robot) {
-        m->setLabel(label);
-        m->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
-      }
       m->setZ(1000);
       m->attach(plot_);
     }
+    // Trajectory: the corner opposite the robot, in both directions.
+    const QwtInterval shown_y = plot_->axisInterval(QwtPlot::yLeft);
+    const Qt::Alignment vertical = s->y > shown_y.minValue() + 0.5 * shown_y.width() ? Qt::AlignBottom : Qt::AlignTop;
+    label.setRenderFlags(static_cast<int>((corner(s->x) & Qt::AlignHorizontal_Mask) | vertical));
+    auto* values = new QwtPlotTextLabel();
+    values->setText(label);
+    values->setMargin(4);
+    values->setZ(1001);
+    values->attach(plot_);
   } else {
     auto* line = new QwtPlotMarker("time cursor");
     line->setLineStyle(QwtPlotMarker::VLine);
     line->setLinePen(QPen(cursor_colour, 1.0, Qt::SolidLine));
     line->setXValue(*cursor_t_);
-    line->setLabel(label);
-    line->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
     line->setZ(1000);
     line->attach(plot_);
+    label.setRenderFlags(static_cast<int>(corner(*cursor_t_)));
+    auto* values = new QwtPlotTextLabel();
+    values->setText(label);
+    values->setMargin(4);
+    values->setZ(1001);
+    values->attach(plot_);
   }
 }
 
@@ -287,25 +330,12 @@ void FigureWidget::enableInteraction(std::function<void(double)> on_time_picked)
     connect(picker, qOverload<const QPointF&>(&QwtPlotPicker::selected), this,
             [on_time_picked](const QPointF& p) { on_time_picked(p.x()); });
   }
-  // Screen sizes: smaller type than the print figures, so that six plots fit beside the panels.
-  const QFont tick("DejaVu Sans", 8), label("DejaVu Sans", 8), heading("DejaVu Sans", 9, QFont::Bold);
-  QwtText title(spec_.title);
-  title.setFont(heading);
-  plot_->setTitle(title);
-  const std::pair<int, QString> axis_titles[] = {
-      {QwtPlot::xBottom, spec_.x_title}, {QwtPlot::yLeft, spec_.y_title}, {QwtPlot::yRight, spec_.y2_title}};
-  for (const auto& [axis, text] : axis_titles) {
-    QwtText t(text);
-    t.setFont(label);
-    plot_->setAxisTitle(axis, t);
-    plot_->setAxisFont(axis, tick);
-  }
   auto* legend = new QwtLegend();
   legend->setDefaultItemMode(QwtLegendData::Checkable);
-  legend->setFont(label);
   legend->setMaxColumns(4);
   legend->setToolTip("Click an entry to hide or show its curve");
   plot_->insertLegend(legend, QwtPlot::BottomLegend);
+  useScreenFonts(*plot_);
   connect(legend, &QwtLegend::checked, this, [this](const QVariant& info, bool on, int) {
     if (QwtPlotItem* item = plot_->infoToItem(info)) setCurveHidden(item->title().text(), on);
   });
@@ -418,7 +448,9 @@ void ConvergenceWidget::setHistory(const std::vector<PsoIteration>& history, dou
   addCurve(plot_, "best", new QwtPointSeriesData(best), kBlue, Qt::SolidLine);
   addCurve(plot_, "mean of the swarm", new QwtPointSeriesData(mean), kOrange, Qt::DashLine);
   y_title_ = "fitness (" + objective + ")";
-  plot_->setAxisTitle(QwtPlot::yLeft, y_title_);
+  QwtText title = plot_->axisTitle(QwtPlot::yLeft);  // keeps its font
+  title.setText(y_title_);
+  plot_->setAxisTitle(QwtPlot::yLeft, title);
   plot_->replot();
 }
 

@@ -112,6 +112,8 @@ class ConvergenceWidget : public QWidget {
 
 /// Fonts, colours and the canvas used by every figure, so that print and screen agree.
 void styleFigure(QwtPlot* plot);
+/// Smaller type for plots on screen (titles 9 pt, axes and legend 8 pt); files keep the print sizes.
+void useScreenFonts(QwtPlot& plot);
 
 /// Sets the x and y ranges to cover `data` (plus a margin) with one metre as long on both axes
 /// when the plot is rendered into a rectangle of this logical size.

@@ -1,0 +1,496 @@
+// The window on the offscreen platform, driven as a user would: sliders, buttons, legend
+// clicks and the file actions (called directly, without their file dialogs).
+
+#include <QComboBox>
+#include <QOpenGLWidget>
+#include <QSet>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QStatusBar>
+#include <QWheelEvent>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QImage>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSvgRenderer>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <nlohmann/json.hpp>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "gui_test_main.hpp"
+#include "main_window.hpp"
+#include "panels/gains_panel.hpp"
+#include "panels/pso_panel.hpp"
+#include "panels/robot_view.hpp"
+#include "panels/scenario_panel.hpp"
+#include "arena/arena_scene.hpp"
+#include "plots/figure_widget.hpp"
+#include "support/paper_cases.hpp"
+
+using namespace wmr;
+using namespace wmr::ui;
+
+namespace {
+
+std::vector<Scenario> builtins() {
+  std::vector<Scenario> out;
+  for (const std::string& name : testing::kPaperCaseNames) out.push_back(testing::loadPaperCase(name));
+  return out;
+}
+
+std::vector<QwtPlotCurve*> curvesOf(const FigureWidget* f) {
+  std::vector<QwtPlotCurve*> out;
+  for (QwtPlotItem* item : f->plot()->itemList(QwtPlotItem::Rtti_PlotCurve)) out.push_back(static_cast<QwtPlotCurve*>(item));
+  return out;
+}
+
+std::string slurp(const QString& path) {
+  std::ifstream in(path.toStdString(), std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+constexpr std::size_t kK1 = 3;
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+  QStringList errors_;
+  QMessageBox::StandardButton answer_ = QMessageBox::Discard;
+  QStringList questions_;
+
+  /// A window with circle-1 on screen; errors and questions are recorded instead of shown.
+  MainWindow& open() {
+    errors_.clear();
+    questions_.clear();
+    window_ = std::make_unique<MainWindow>(builtins(), "test");
+    window_->setDialogHandlers([this](const QString& m) { errors_ << m; },
+                               [this](const QString& q) {
+                                 questions_ << q;
+                                 return answer_;
+                               });
+    window_->resize(1400, 900);
+    window_->show();
+    return *window_;
+  }
+
+ private Q_SLOTS:
+  void cleanup() {
+    if (window_) {
+      window_->setDialogHandlers([](const QString&) {}, [](const QString&) { return QMessageBox::Discard; });
+      window_.reset();
+    }
+  }
+
+  void opensWithCircleOneSimulatedWithTheDefaultGains() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const CaseResult& r = *w.currentResult();
+    QCOMPARE(QString::fromStdString(r.scenario.name), QString("circle-1"));
+    QCOMPARE(r.scenario.gains.k1, testing::loadPaperCase("circle-1").gains.k1);
+    QVERIFY(r.summary.status == RunStatus::Ok);
+    // Every plot shows the run: its curves hold all the samples.
+    for (const FigureWidget* f : w.figures()) {
+      const auto curves = curvesOf(f);
+      QVERIFY(!curves.empty());
+      for (const QwtPlotCurve* c : curves) QCOMPARE(c->dataSize(), r.log.samples.size());
+    }
+    // The readout shows our MSE beside the paper's.
+    const QTableWidget* scores = w.gainsPanel()->scores();
+    QCOMPARE(scores->item(0, 0)->text(), QString::number(r.summary.metrics.mse_x, 'e', 3));
+    QCOMPARE(scores->item(0, 1)->text(), QString::number(r.scenario.paper_mse->x, 'e', 3));
+    QVERIFY(!w.isModified());
+  }
+
+  void movingAGainSliderChangesTheGainsAndShowsANewRun() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const CaseResultPtr before = w.currentResult();
+    const std::size_t shown = w.runsShown();
+    QSlider* slider = w.gainsPanel()->slider(kK1);
+    const int target = slider->value() + 150;
+    slider->setValue(target);
+    const double k1 = w.gainsPanel()->scale(kK1).valueAt(target);
+    QCOMPARE(w.gainsPanel()->params().gains.k1, k1);
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->value(), std::round(k1 * 1e5) / 1e5);  // shown to 5 decimals
+    QTRY_VERIFY(w.runsShown() > shown);
+    const CaseResult& after = *w.currentResult();
+    QCOMPARE(after.scenario.gains.k1, k1);
+    QVERIFY(after.summary.metrics.mse_x != before->summary.metrics.mse_x);
+    // The trajectory plot draws the new run: its last point is the new run's last sample.
+    const QwtPlotCurve* robot = curvesOf(w.figures()[0])[1];
+    QCOMPARE(robot->sample(static_cast<int>(robot->dataSize()) - 1).x(), after.log.samples.back().x);
+    QVERIFY(w.isModified());
+  }
+
+  void aBurstOfSliderMovesShowsOnlyTheLastValue() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QTRY_VERIFY(!w.simulationWorker()->busy());
+    const std::size_t shown = w.runsShown();
+    QSlider* slider = w.gainsPanel()->slider(kK1);
+    for (int i = 1; i <= 60; ++i) slider->setValue(slider->value() + (i % 2 ? 7 : -3));
+    const double last = w.gainsPanel()->params().gains.k1;
+    QTRY_VERIFY(!w.simulationWorker()->busy());
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, last);
+    QTest::qWait(50);
+    // Latest wins: one run reaches the screen, the outdated ones are dropped.
+    QCOMPARE(w.runsShown(), shown + 1);
+    QVERIFY(w.simulationWorker()->resultsDropped() > 0);
+    QVERIFY(w.simulationWorker()->runsStarted() < 60);
+  }
+
+  void pinningTheBaselineAddsGhostCurvesToEveryPlot() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    std::vector<std::size_t> counts;
+    for (const FigureWidget* f : w.figures()) counts.push_back(curvesOf(f).size());
+    w.gainsPanel()->pinButton()->click();
+    QVERIFY(w.baselineResult() == w.currentResult());
+    for (std::size_t i = 0; i < w.figures().size(); ++i) {
+      const auto curves = curvesOf(w.figures()[i]);
+      QCOMPARE(curves.size(), 2 * counts[i]);
+      QVERIFY(curves.front()->title().text().endsWith("(baseline)"));
+      QVERIFY(curves.front()->pen().color().alpha() < 255);
+    }
+    // A new run keeps the ghost; the baseline column holds the pinned scores.
+    const CaseResultPtr pinned = w.currentResult();
+    const std::size_t shown = w.runsShown();
+    w.gainsPanel()->slider(kK1)->setValue(w.gainsPanel()->slider(kK1)->value() + 100);
+    QTRY_VERIFY(w.runsShown() > shown);
+    QCOMPARE(curvesOf(w.figures()[1]).size(), 2 * counts[1]);
+    QCOMPARE(w.gainsPanel()->scores()->item(0, 2)->text(), QString::number(pinned->summary.metrics.mse_x, 'e', 3));
+    w.unpinBaseline();
+    QCOMPARE(curvesOf(w.figures()[1]).size(), counts[1]);
+  }
+
+  void legendClickHidesACurveAndTheTimeSliderMovesEveryCursor() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    FigureWidget* errors = w.figures()[1];
+    auto* legend = qobject_cast<QwtLegend*>(errors->plot()->legend());
+    QVERIFY(legend != nullptr);
+    QwtPlotCurve* ex = curvesOf(errors)[0];
+    auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(errors->plot()->itemToInfo(ex)));
+    QVERIFY(label != nullptr);
+    QTest::mouseClick(label, Qt::LeftButton);
+    QVERIFY(errors->hiddenCurves().count("x_r − x") == 1);
+    QVERIFY(!curvesOf(errors)[0]->isVisible());
+    QTest::mouseClick(qobject_cast<QwtLegendLabel*>(legend->legendWidget(errors->plot()->itemToInfo(curvesOf(errors)[0]))),
+                      Qt::LeftButton);
+    QVERIFY(curvesOf(errors)[0]->isVisible());
+
+    w.robotView()->timeSlider()->setValue(100);  // t = 100 T0 = 10 s
+    const Sample& s = w.currentResult()->log.samples[100];
+    for (const FigureWidget* f : w.figures()) QVERIFY2(f->cursorText().startsWith("t = 10.00 s"), qPrintable(f->cursorText()));
+    QVERIFY(errors->cursorText().contains("x_r − x = " + QString::number(s.x_r - s.x, 'g', 4)));
+  }
+
+  void wheelZoomIsKeptAcrossRunsUntilReset() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    FigureWidget* f = w.figures()[2];
+    const double width = f->plot()->axisInterval(QwtPlot::xBottom).width();
+    QWidget* canvas = f->plot()->canvas();
+    QWheelEvent wheel(QPointF(canvas->width() / 2.0, canvas->height() / 2.0), canvas->mapToGlobal(canvas->rect().center()),
+                      QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas, &wheel);
+    QVERIFY(f->isZoomed());
+    const double zoomed = f->plot()->axisInterval(QwtPlot::xBottom).width();
+    QVERIFY(zoomed < 0.99 * width);
+    const std::size_t shown = w.runsShown();
+    w.gainsPanel()->slider(kK1)->setValue(w.gainsPanel()->slider(kK1)->value() + 50);
+    QTRY_VERIFY(w.runsShown() > shown);
+    QCOMPARE(f->plot()->axisInterval(QwtPlot::xBottom).width(), zoomed);
+    w.resetZoom();
+    QVERIFY(!f->isZoomed());
+    QCOMPARE(f->plot()->axisInterval(QwtPlot::xBottom).width(), width);
+  }
+
+  void startAndStopThePsoUpdateTheProgressAndTheBestGains() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    PsoPanel* pso = w.psoPanel();
+    pso->particlesBox()->setValue(8);
+    pso->iterationsBox()->setValue(6);
+    QSignalSpy finished(&w, &MainWindow::psoFinished);
+    pso->startButton()->click();
+    QVERIFY(w.tuningWorker()->isRunning());
+    QVERIFY(!pso->startButton()->isEnabled());
+    QVERIFY(finished.wait(20000));
+    const TuningRecordPtr record = w.tuningRecord();
+    QVERIFY(record != nullptr);
+    QCOMPARE(record->result.history.size(), std::size_t{6});
+    QCOMPARE(pso->progressBar()->value(), 6);
+    QCOMPARE(pso->progressBar()->maximum(), 6);
+    QVERIFY(w.tuningDraws() >= 1);
+    QVERIFY2(pso->bestLabel()->toolTip().contains(QString::fromStdString(gainsText(record->best.gains))),
+             qPrintable(pso->bestLabel()->toolTip()));
+    QVERIFY(pso->bestLabel()->text().contains("k1 = " + QString::number(record->best.gains.k1, 'g', 5)));
+    QCOMPARE(pso->cloudPoints(), std::size_t{8});
+    QVERIFY(!pso->convergence()->plot()->itemList(QwtPlotItem::Rtti_PlotCurve).empty());
+    QVERIFY(static_cast<QwtPlotCurve*>(pso->convergence()->plot()->itemList(QwtPlotItem::Rtti_PlotCurve).front())->dataSize() > 0);
+    // Apply puts the best gains on the sliders, and the run on screen uses them.
+    QVERIFY(pso->applyButton()->isEnabled());
+    const std::size_t shown = w.runsShown();
+    pso->applyButton()->click();
+    QCOMPARE(w.gainsPanel()->params().gains, record->best.gains);
+    QTRY_VERIFY(w.runsShown() > shown);
+    QCOMPARE(w.currentResult()->scenario.gains, record->best.gains);
+
+    // Stop: a long run ends promptly with its best so far, status cancelled.
+    pso->iterationsBox()->setValue(5000);
+    pso->startButton()->click();
+    QTRY_VERIFY(pso->progressBar()->value() >= 1);
+    QElapsedTimer clock;
+    clock.start();
+    pso->stopButton()->click();
+    QVERIFY(finished.wait(5000));
+    QVERIFY(clock.elapsed() < 5000);
+    QVERIFY(w.tuningRecord()->result.status == PsoStatus::Cancelled);
+    QVERIFY(w.tuningRecord()->result.history.size() < 5000);
+    QVERIFY(pso->startButton()->isEnabled());
+    QVERIFY(pso->statusLabel()->text().contains("cancelled"));
+  }
+
+  void exportActionsWriteValidFiles() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.pinBaseline();
+    QTemporaryDir dir;
+    FigureOptions options;
+    options.formats = {ImageFormat::Png, ImageFormat::Svg, ImageFormat::Pdf};
+    options.render.size = QSize(640, 480);
+    options.render.dpi = 96;
+    QVERIFY(w.exportFigures(dir.path(), options));
+    for (const FigureSpec& spec : runFigures()) {
+      const QString base = dir.path() + "/circle-1-" + QString::fromStdString(spec.id);
+      const QImage png(base + ".png");
+      QCOMPARE(png.size(), QSize(640, 480));
+      QVERIFY(QSvgRenderer(base + ".svg").isValid());
+      QVERIFY(slurp(base + ".pdf").rfind("%PDF", 0) == 0);
+    }
+    QVERIFY(!QImage(dir.path() + "/circle-1-robot.png").isNull());
+    // One figure only.
+    QTemporaryDir one;
+    options.formats = {ImageFormat::Png};
+    QVERIFY(w.exportFigures(one.path(), options, "torque"));
+    QCOMPARE(QDir(one.path()).entryList(QDir::Files), QStringList{"circle-1-torque.png"});
+
+    const CaseResult& r = *w.currentResult();
+    QVERIFY(w.exportReport(dir.path() + "/report.json"));
+    const nlohmann::json report = nlohmann::json::parse(slurp(dir.path() + "/report.json"));
+    QCOMPARE(QString::fromStdString(report["cases"][0]["name"].get<std::string>()), QString("circle-1"));
+    QCOMPARE(report["cases"][0]["mse"]["x"].get<double>(), r.summary.metrics.mse_x);
+    QVERIFY(w.exportReport(dir.path() + "/report.md"));
+    QVERIFY(slurp(dir.path() + "/report.md").find("circle-1") != std::string::npos);
+    QVERIFY(w.exportReport(dir.path() + "/report.csv"));
+    const std::string report_csv = slurp(dir.path() + "/report.csv");
+    QCOMPARE(std::count(report_csv.begin(), report_csv.end(), '\n'), 2L);  // header + the case
+    QVERIFY(w.exportTimeSeries(dir.path() + "/run.csv"));
+    const std::string csv = slurp(dir.path() + "/run.csv");
+    QCOMPARE(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), r.log.samples.size() + 1);
+    QVERIFY(errors_.isEmpty());
+
+    // No PSO yet: no history, one clear message.
+    QVERIFY(!w.exportPsoHistory(dir.path() + "/pso.csv"));
+    QCOMPARE(errors_.size(), 1);
+    QVERIFY(errors_.back().contains("PSO"));
+    QVERIFY(!QFile::exists(dir.path() + "/pso.csv"));
+    // An unknown report type and an unwritable target: a message each, no file, the window works.
+    QVERIFY(!w.exportReport(dir.path() + "/report.txt"));
+    QVERIFY(errors_.back().contains(".txt"));
+    QVERIFY(!w.exportTimeSeries("/proc/wmr-tuner-cannot-write/run.csv"));
+    QVERIFY(errors_.back().contains("/proc/wmr-tuner-cannot-write"));
+    QVERIFY(!w.exportFigures("/proc/wmr-tuner-cannot-write", options));
+    QCOMPARE(errors_.size(), 4);
+    QVERIFY(w.currentResult() != nullptr);
+  }
+
+  void aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const CaseResultPtr before = w.currentResult();
+    QTemporaryDir dir;
+    const QString bad = dir.path() + "/bad.json";
+    nlohmann::json json = nlohmann::json::parse(slurp(QString(WMR_SOURCE_SCENARIO_DIR) + "/line-1.json"));
+    json["robot"]["mass_kg"] = -2.0;
+    std::ofstream(bad.toStdString()) << json.dump();
+    QVERIFY(!w.openScenarioFile(bad));
+    QCOMPARE(errors_.size(), 1);
+    QVERIFY2(errors_.back().contains("robot.mass_kg") && errors_.back().contains("-2"), qPrintable(errors_.back()));
+    QVERIFY(!w.openFile(dir.path() + "/missing.json"));
+    std::ofstream((dir.path() + "/session.json").toStdString()) << R"({"format": "wmr-tuner-session", "version": 1,)";
+    QVERIFY(!w.openSessionFile(dir.path() + "/session.json"));
+    QVERIFY(errors_.back().contains("not valid JSON"));
+    QCOMPARE(errors_.size(), 3);
+    QTest::qWait(50);
+    QCOMPARE(QString::fromStdString(w.editedScenario().name), QString("circle-1"));
+    QVERIFY(w.currentResult() == before);
+
+    // A good scenario file opens and runs.
+    json["robot"]["mass_kg"] = 0.65;
+    json["name"] = "my-line";
+    std::ofstream((dir.path() + "/good.json").toStdString()) << json.dump();
+    QVERIFY(w.openFile(dir.path() + "/good.json"));
+    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("my-line"));
+    QVERIFY(w.recentFiles().contains(QFileInfo(dir.path() + "/good.json").absoluteFilePath()));
+  }
+
+  void invalidInputInThePanelsIsShownInlineAndNotSimulated() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const CaseResultPtr before = w.currentResult();
+    w.scenarioPanel()->massBox()->setValue(0.0);
+    QVERIFY2(w.scenarioPanel()->errorLabel()->text().contains("robot.mass_kg"),
+             qPrintable(w.scenarioPanel()->errorLabel()->text()));
+    QTest::qWait(50);
+    QVERIFY(w.currentResult() == before);
+    QVERIFY(errors_.isEmpty());  // inline, not a dialog
+    w.scenarioPanel()->massBox()->setValue(0.65);
+    QTRY_VERIFY(w.currentResult() != before);
+    QVERIFY(w.scenarioPanel()->errorLabel()->text().isEmpty());
+  }
+
+  void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(w.loadCase("line-2"));
+    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("line-2"));
+    w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // diverges on line-2 (README: the edge is not monotone)
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
+    QVERIFY(w.currentResult()->summary.status == RunStatus::Diverged);
+    QVERIFY(w.gainsPanel()->scores()->item(0, 0)->text().startsWith("diverged at"));
+    QVERIFY(w.statusBar()->currentMessage().contains("DIVERGED"));
+    QVERIFY(!w.statusBar()->currentMessage().contains("nan", Qt::CaseInsensitive));
+  }
+
+  void sessionSaveThenLoadRoundTrips() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.loadCase("infinity-1");
+    w.gainsPanel()->spinBox(kK1)->setValue(0.7);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.7);
+    w.pinBaseline();
+    w.gainsPanel()->spinBox(0)->setValue(2.5);
+    w.psoPanel()->seedBox()->setValue(42);
+    w.psoPanel()->particlesBox()->setValue(12);
+    const Scenario edited = w.editedScenario();
+    const PsoSettings pso = w.psoPanel()->settings();
+    QTemporaryDir dir;
+    const QString path = dir.path() + "/session.json";
+    QVERIFY(w.saveSessionFile(path));
+    QVERIFY(!w.isModified());
+
+    MainWindow& again = open();
+    QTRY_VERIFY(again.currentResult() != nullptr);
+    QVERIFY(again.openSessionFile(path));
+    const Scenario loaded = again.editedScenario();
+    QCOMPARE(QString::fromStdString(loaded.name), QString("infinity-1"));
+    QCOMPARE(loaded.gains, edited.gains);
+    QCOMPARE(loaded.simulation.duration_s, edited.simulation.duration_s);
+    QVERIFY(again.psoPanel()->settings() == pso);
+    QTRY_VERIFY(again.baselineResult() != nullptr);
+    QCOMPARE(again.baselineResult()->scenario.gains.k1, 0.7);
+    QCOMPARE(again.baselineResult()->scenario.gains.Kp, 1.0);  // pinned before Kp was changed
+    QTRY_COMPARE(again.currentResult()->scenario.gains.Kp, 2.5);
+    QVERIFY(!again.isModified());
+  }
+
+  /// Under a real X server (ctest runs it with xvfb-run; skipped, and so failed, elsewhere): the
+  /// window as a user sees it, OpenGL robot view included.
+  void underXvfbTheWindowShowsPlotsWithDataAndTheRobot() {
+    if (QGuiApplication::platformName() == "offscreen") QSKIP("needs an X server (ctest runs it under xvfb-run)");
+    MainWindow& w = open();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.robotView()->timeSlider()->setValue(200);
+    QTest::qWait(300);
+    const QImage shot = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) shot.save(QString(dir) + "/window.png");
+    QVERIFY(shot.width() >= 800 && shot.height() >= 500);
+    // Not blank: a drawn window has many colours.
+    QSet<QRgb> colours;
+    for (int y = 0; y < shot.height(); y += 3)
+      for (int x = 0; x < shot.width(); x += 3) colours.insert(shot.pixel(x, y));
+    QVERIFY2(colours.size() > 100, qPrintable(QString::number(colours.size())));
+    const auto countNear = [&](const QRect& area, const QColor& c, int tolerance) {
+      int n = 0;
+      for (int y = area.top(); y <= area.bottom(); ++y)
+        for (int x = area.left(); x <= area.right(); ++x) {
+          const QColor p = shot.pixelColor(x, y);
+          if (std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) + std::abs(p.blue() - c.blue()) <= tolerance) ++n;
+        }
+      return n;
+    };
+    // Every plot's canvas shows its curves in the figures' blue (the Lyapunov plot: black).
+    for (const FigureWidget* f : w.figures()) {
+      QWidget* canvas = f->plot()->canvas();
+      const QRect area(canvas->mapTo(&w, QPoint(0, 0)), canvas->size());
+      const QColor colour = f->spec().id == "lyapunov" ? QColor(0, 0, 0) : QColor(31, 78, 156);
+      QVERIFY2(countNear(area.adjusted(2, 2, -2, -2), colour, 60) > 30, f->spec().id.c_str());
+    }
+    // The robot view (OpenGL) draws the robot in its orange.
+    QWidget* arena = w.robotView()->arena();
+    QVERIFY(qobject_cast<QOpenGLWidget*>(arena) != nullptr);
+    const QRect area(arena->mapTo(&w, QPoint(0, 0)), arena->size());
+    const QColor robot = QColor::fromRgbF(kRobotColour.r, kRobotColour.g, kRobotColour.b);
+    QVERIFY(countNear(area, robot, 40) > 20);
+
+    // The PSO tab during a run: the particle cloud is drawn in its blue inside the plot.
+    w.psoPanel()->particlesBox()->setValue(30);
+    w.psoPanel()->iterationsBox()->setValue(25);
+    QSignalSpy finished(&w, &MainWindow::psoFinished);
+    QVERIFY(w.startPso());
+    QVERIFY(finished.wait(30000));
+    QTest::qWait(100);
+    const QImage pso = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) pso.save(QString(dir) + "/window-pso.png");
+    QWidget* cloud = w.psoPanel()->cloudPlot()->canvas();
+    QVERIFY(cloud->isVisible());
+    const QRect cloud_area(cloud->mapTo(&w, QPoint(0, 0)), cloud->size());
+    int blue = 0;
+    for (int y = cloud_area.top(); y <= cloud_area.bottom(); ++y)
+      for (int x = cloud_area.left(); x <= cloud_area.right(); ++x) {
+        const QColor p = pso.pixelColor(x, y);
+        if (p.blue() > p.red() + 60 && p.blue() > 120) ++blue;
+      }
+    QVERIFY2(blue > 20, qPrintable(QString::number(blue)));
+  }
+
+  void closingWithUnsavedChangesAsksFirst() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(w.close());  // nothing changed: no question
+    QVERIFY(questions_.isEmpty());
+    MainWindow& edited = open();
+    QTRY_VERIFY(edited.currentResult() != nullptr);
+    edited.gainsPanel()->spinBox(kK1)->setValue(0.4);
+    answer_ = QMessageBox::Cancel;
+    QVERIFY(!edited.close());
+    QCOMPARE(questions_.size(), 1);
+    QVERIFY(edited.isVisible());
+    answer_ = QMessageBox::Discard;
+    QVERIFY(edited.close());
+  }
+};
+
+WMR_GUI_TEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
