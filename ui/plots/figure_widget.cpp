@@ -43,6 +43,8 @@ QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPoint
   auto* curve = new QwtPlotCurve(title);
   curve->setPen(QPen(color, 2.0, style));
   curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+  // Several samples per pixel are common (6 000 samples on a 300 px plot): drawn once each.
+  curve->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
   curve->setData(data);
   curve->setYAxis(y_axis);
   curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
@@ -130,8 +132,19 @@ FigureWidget::FigureWidget(const FigureSpec& spec, QWidget* parent) : QWidget(pa
 FigureWidget::~FigureWidget() = default;
 
 void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
+  const bool same_items = log_ && log && !run_curves_.empty();
   log_ = std::move(log);
-  rebuild();
+  if (!same_items) return rebuild();
+  // The fast path of a slider move: the same curves get the new run's data; no item or legend
+  // entry is made or destroyed.
+  for (const RunCurve& c : run_curves_) c.curve->setData(new RunSeries(log_, c.x, c.y));
+  if (!log_->samples.empty() && start_markers_[0] && start_markers_[1]) {
+    const Sample& first = log_->samples.front();
+    start_markers_[0]->setValue(first.x_r, first.y_r);
+    start_markers_[1]->setValue(first.x, first.y);
+  }
+  refreshCursor();
+  autoscale();
 }
 
 void FigureWidget::setBaseline(std::shared_ptr<const RunLog> log) {
@@ -143,6 +156,9 @@ void FigureWidget::rebuild() {
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
+  run_curves_.clear();
+  cursor_items_.clear();
+  start_markers_ = {nullptr, nullptr};
   // The baseline first, so that the current run is drawn over its ghost.
   for (const bool ghost : {true, false}) {
     const std::shared_ptr<const RunLog>& log = ghost ? baseline_ : log_;
@@ -155,9 +171,11 @@ void FigureWidget::rebuild() {
     const auto titleOf = [&](const CurveSpec& c) { return ghost ? c.title + " (baseline)" : c.title; };
     if (spec_.trajectory) {
       const SampleValue xs[2] = {xRef, sample_value::x}, ys[2] = {yRef, sample_value::y};
-      for (std::size_t i = 0; i < 2; ++i)
-        addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(log, xs[i], ys[i]), colourOf(spec_.curves[i]),
-                 spec_.curves[i].style);
+      for (std::size_t i = 0; i < 2; ++i) {
+        QwtPlotCurve* curve = addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(log, xs[i], ys[i]),
+                                       colourOf(spec_.curves[i]), spec_.curves[i].style);
+        if (!ghost) run_curves_.push_back({curve, xs[i], ys[i]});
+      }
       if (!ghost && !log->samples.empty()) {
         const Sample& first = log->samples.front();
         const auto marker = [&](double mx, double my, QwtSymbol::Style style, const QColor& color, const QString& label) {
@@ -166,14 +184,17 @@ void FigureWidget::rebuild() {
           m->setValue(mx, my);
           m->setItemAttribute(QwtPlotItem::Legend, true);
           m->attach(plot_);
+          return m;
         };
-        marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
-        marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
+        start_markers_[0] = marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
+        start_markers_[1] = marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
       }
     } else {
-      for (const CurveSpec& c : spec_.curves)
-        addCurve(plot_, titleOf(c), new RunSeries(log, time, c.y), colourOf(c), c.style,
-                 c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+      for (const CurveSpec& c : spec_.curves) {
+        QwtPlotCurve* curve = addCurve(plot_, titleOf(c), new RunSeries(log, time, c.y), colourOf(c), c.style,
+                                       c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+        if (!ghost) run_curves_.push_back({curve, time, c.y});
+      }
     }
   }
   auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
@@ -229,7 +250,17 @@ class Magnifier final : public QwtPlotMagnifier {
 
 void FigureWidget::setTimeCursor(std::optional<double> t_s) {
   cursor_t_ = t_s;
-  rebuild();
+  refreshCursor();
+  plot_->replot();
+}
+
+void FigureWidget::refreshCursor() {
+  for (QwtPlotItem* item : cursor_items_) {
+    item->detach();
+    delete item;
+  }
+  cursor_items_.clear();
+  attachCursor();
 }
 
 QString FigureWidget::cursorText() const {
@@ -276,6 +307,7 @@ void FigureWidget::attachCursor() {
       m->setValue(robot ? s->x : s->x_r, robot ? s->y : s->y_r);
       m->setZ(1000);
       m->attach(plot_);
+      cursor_items_.push_back(m);
     }
     // Trajectory: the corner opposite the robot, in both directions.
     const QwtInterval shown_y = plot_->axisInterval(QwtPlot::yLeft);
@@ -286,6 +318,7 @@ void FigureWidget::attachCursor() {
     values->setMargin(4);
     values->setZ(1001);
     values->attach(plot_);
+    cursor_items_.push_back(values);
   } else {
     auto* line = new QwtPlotMarker("time cursor");
     line->setLineStyle(QwtPlotMarker::VLine);
@@ -293,12 +326,14 @@ void FigureWidget::attachCursor() {
     line->setXValue(*cursor_t_);
     line->setZ(1000);
     line->attach(plot_);
+    cursor_items_.push_back(line);
     label.setRenderFlags(static_cast<int>(corner(*cursor_t_)));
     auto* values = new QwtPlotTextLabel();
     values->setText(label);
     values->setMargin(4);
     values->setZ(1001);
     values->attach(plot_);
+    cursor_items_.push_back(values);
   }
 }
 

@@ -2,6 +2,7 @@
 // The plot set: one widget per figure, each a QWidget owning a QwtPlot (PlotJuggler's pattern).
 // The GUI shows these widgets; the headless mode renders the very same widgets to files.
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -17,6 +18,9 @@
 #include "plots/run_series.hpp"
 
 class QwtPlot;
+class QwtPlotCurve;
+class QwtPlotItem;
+class QwtPlotMarker;
 class QwtPlotZoomer;
 
 namespace wmr::ui {
@@ -82,12 +86,20 @@ class FigureWidget : public QWidget {
  private:
   void rebuild();
   void attachCursor();
+  void refreshCursor();
   void autoscale();
   QRectF dataBounds() const;  ///< trajectory: the paths of the run and the baseline
 
   FigureSpec spec_;
   QwtPlot* plot_;
   std::shared_ptr<const RunLog> log_, baseline_;
+  struct RunCurve {
+    QwtPlotCurve* curve;
+    SampleValue x, y;
+  };
+  std::vector<RunCurve> run_curves_;  ///< the current run's curves (not the baseline's)
+  std::array<QwtPlotMarker*, 2> start_markers_{nullptr, nullptr};  ///< trajectory: reference, robot
+  std::vector<QwtPlotItem*> cursor_items_;
   std::optional<double> cursor_t_;
   std::set<QString> hidden_;
   QwtPlotZoomer* zoomer_ = nullptr;

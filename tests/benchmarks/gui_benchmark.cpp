@@ -1,0 +1,176 @@
+// The window's responsiveness, measured on the real MainWindow (offscreen platform unless
+// QT_QPA_PLATFORM says otherwise, e.g. xcb under xvfb-run):
+//   1. slider → every plot replotted: from QSlider::setValue to MainWindow::runShown, which is
+//      emitted after the six plots have repainted (Qwt repaints a canvas synchronously on
+//      replot), for circle-1 (20π s) at T0 = 0.1 s and at T0 = 0.01 s;
+//   2. during the paper's PSO run (50 × 50): the longest gap between two turns of the GUI event
+//      loop (a 1 ms timer's ticks), and how often the convergence plot was redrawn;
+//   3. Stop → idle: from the Stop click to MainWindow::psoFinished.
+// Prints medians, p95 and maxima. --quick runs few repetitions (the ctest smoke run).
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFont>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include "main_window.hpp"
+#include "panels/gains_panel.hpp"
+#include "panels/pso_panel.hpp"
+#include "panels/scenario_panel.hpp"
+#include "support/paper_cases.hpp"
+
+using namespace wmr;
+using namespace wmr::ui;
+
+namespace {
+
+struct Stats {
+  double median = 0, p95 = 0, max = 0;
+};
+
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))]; };
+  return {at(0.5), at(0.95), v.back()};
+}
+
+/// Runs the event loop until pred() or the timeout; false on timeout.
+template <class Pred>
+bool waitFor(Pred pred, int timeout_ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!pred()) {
+    if (t.elapsed() > timeout_ms) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+  }
+  return true;
+}
+
+int benchSlider(MainWindow& w, double sample_period, int moves) {
+  w.scenarioPanel()->samplePeriodBox()->setValue(sample_period);
+  if (!waitFor([&] { return w.currentResult() && w.currentResult()->scenario.simulation.sample_period_s == sample_period; }, 10000))
+    return 1;
+  const std::size_t samples = w.currentResult()->log.samples.size();
+  QSlider* slider = w.gainsPanel()->slider(3);  // k1
+  const int base = slider->value();
+  std::vector<double> ms;
+  QElapsedTimer clock;
+  for (int i = 0; i < moves; ++i) {
+    const std::size_t shown = w.runsShown();
+    clock.start();
+    slider->setValue(base + (i % 2 ? 40 : -40) + (i % 7));
+    if (!waitFor([&] { return w.runsShown() > shown; }, 10000)) return 1;
+    ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    QCoreApplication::processEvents();
+  }
+  const Stats s = stats(ms);
+  std::printf("slider -> 6 plots replotted, circle-1 20pi s, T0 = %g s (%zu samples), %d moves: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+              sample_period, samples, moves, s.median, s.p95, s.max);
+  slider->setValue(base);
+  return 0;
+}
+
+int benchPso(MainWindow& w, int runs) {
+  PsoPanel* pso = w.psoPanel();
+  pso->particlesBox()->setValue(50);
+  pso->iterationsBox()->setValue(50);
+  std::vector<double> gaps, walls, rates;
+  for (int r = 0; r < runs; ++r) {
+    QElapsedTimer tick;
+    double max_gap = 0;
+    QTimer probe;
+    probe.setInterval(1);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+      max_gap = std::max(max_gap, static_cast<double>(tick.nsecsElapsed()) * 1e-6);
+      tick.restart();
+    });
+    const std::size_t draws_before = w.tuningDraws();
+    bool done = false;
+    const auto c = QObject::connect(&w, &MainWindow::psoFinished, [&] { done = true; });
+    QElapsedTimer wall;
+    wall.start();
+    tick.start();
+    probe.start();
+    pso->startButton()->click();
+    if (!waitFor([&] { return done; }, 60000)) return 1;
+    probe.stop();
+    QObject::disconnect(c);
+    const double seconds = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
+    const double draws = static_cast<double>(w.tuningDraws() - draws_before);
+    gaps.push_back(max_gap);
+    walls.push_back(seconds * 1e3);
+    rates.push_back(draws / seconds);
+    std::printf("  PSO run %d: %.0f ms, longest event-loop gap %.1f ms, %.0f convergence redraws (%.0f per second, %zu iterations)\n",
+                r + 1, seconds * 1e3, max_gap, draws, draws / seconds, w.tuningRecord()->result.history.size());
+  }
+  const Stats g = stats(gaps), t = stats(walls), d = stats(rates);
+  std::printf("paper PSO run (50 x 50) with the window open, %d runs: wall median %.0f ms; longest GUI gap median %.1f ms, max %.1f ms; "
+              "convergence redraws median %.0f/s\n",
+              runs, t.median, g.median, g.max, d.median);
+  return 0;
+}
+
+int benchStop(MainWindow& w, int runs) {
+  PsoPanel* pso = w.psoPanel();
+  pso->iterationsBox()->setValue(100000);
+  std::vector<double> ms;
+  for (int r = 0; r < runs; ++r) {
+    bool done = false;
+    const auto c = QObject::connect(&w, &MainWindow::psoFinished, [&] { done = true; });
+    pso->startButton()->click();
+    if (!waitFor([&] { return w.tuningDraws() > 0 && pso->stopButton()->isEnabled(); }, 10000)) return 1;
+    QElapsedTimer settle;
+    settle.start();
+    waitFor([&] { return settle.elapsed() > 150; }, 1000);  // mid-run
+    QElapsedTimer clock;
+    clock.start();
+    pso->stopButton()->click();
+    if (!waitFor([&] { return done; }, 10000)) return 1;
+    ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    QObject::disconnect(c);
+  }
+  const Stats s = stats(ms);
+  std::printf("Stop -> PSO idle (psoFinished on the GUI thread), %d runs: median %.1f ms, max %.1f ms\n", runs, s.median, s.max);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QTemporaryDir config;
+  qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  QApplication::setFont(QFont("DejaVu Sans", 10));
+  std::vector<Scenario> builtins;
+  for (const std::string& name : testing::kPaperCaseNames) builtins.push_back(testing::loadPaperCase(name));
+  MainWindow w(builtins, "bench");
+  w.setDialogHandlers([](const QString& m) { std::fprintf(stderr, "error: %s\n", m.toLocal8Bit().constData()); },
+                      [](const QString&) { return QMessageBox::Discard; });
+  w.resize(1400, 900);
+  w.show();
+  if (!waitFor([&] { return w.currentResult() != nullptr; }, 10000)) return 1;
+  std::printf("platform %s\n", QGuiApplication::platformName().toLocal8Bit().constData());
+  int rc = benchSlider(w, 0.1, quick ? 10 : 200);
+  rc |= benchSlider(w, 0.01, quick ? 5 : 100);
+  w.scenarioPanel()->samplePeriodBox()->setValue(0.1);
+  rc |= benchPso(w, quick ? 1 : 5);
+  rc |= benchStop(w, quick ? 2 : 10);
+  return rc;
+}
