@@ -2,6 +2,7 @@
 // clicks and the file actions (called directly, without their file dialogs).
 
 #include <QComboBox>
+#include <QDockWidget>
 #include <QOpenGLWidget>
 #include <QSet>
 #include <QDir>
@@ -447,9 +448,13 @@ class MainWindowTest : public QObject {
       const QColor colour = f->spec().id == "lyapunov" ? QColor(0, 0, 0) : QColor(31, 78, 156);
       QVERIFY2(countNear(area.adjusted(2, 2, -2, -2), colour, 60) > 30, f->spec().id.c_str());
     }
-    // The robot view (OpenGL) draws the robot in its orange.
+    // The robot view draws the robot in its orange: through a QOpenGLWidget when WMR_ROBOT_VIEW=gl
+    // (the second ctest run), else by OSMesa, which the software GL of Xvfb selects.
     QWidget* arena = w.robotView()->arena();
-    QVERIFY(qobject_cast<QOpenGLWidget*>(arena) != nullptr);
+    const bool forced_gl = qEnvironmentVariable("WMR_ROBOT_VIEW") == "gl";
+    QCOMPARE(qobject_cast<QOpenGLWidget*>(arena) != nullptr, forced_gl);
+    QVERIFY2(w.robotView()->backend().description.contains(forced_gl ? "OpenGL window" : "llvmpipe"),
+             qPrintable(w.robotView()->backend().description));
     const QRect area(arena->mapTo(&w, QPoint(0, 0)), arena->size());
     const QColor robot = QColor::fromRgbF(kRobotColour.r, kRobotColour.g, kRobotColour.b);
     QVERIFY(countNear(area, robot, 40) > 20);
@@ -473,6 +478,51 @@ class MainWindowTest : public QObject {
         if (p.blue() > p.red() + 60 && p.blue() > 120) ++blue;
       }
     QVERIFY2(blue > 20, qPrintable(QString::number(blue)));
+
+    // The Scenario tab with the FOPID chosen (for the eye; the checks are in the offscreen tests).
+    if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) {
+      w.scenarioPanel()->controllerBox()->setCurrentText("fopid");
+      w.scenarioPanel()->parentWidget()->raise();
+      w.findChild<QDockWidget*>("dock-scenario")->raise();
+      QTest::qWait(200);
+      w.grab().save(QString(dir) + "/window-scenario.png");
+      w.findChild<QDockWidget*>("dock-gains")->raise();
+      QTest::qWait(200);
+      w.grab().save(QString(dir) + "/window-fopid.png");
+    }
+  }
+
+  void choosingFopidShowsItsOrdersAndSimulatesIt() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    GainsPanel* gains = w.gainsPanel();
+    QVERIFY(!gains->slider(ControllerParams::kLambda)->isVisible());
+    w.scenarioPanel()->controllerBox()->setCurrentText("fopid");
+    QVERIFY(gains->slider(ControllerParams::kLambda)->isVisibleTo(gains));
+    QVERIFY(gains->slider(ControllerParams::kMu)->isVisibleTo(gains));
+    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.controller), QString("fopid"));
+    gains->spinBox(ControllerParams::kLambda)->setValue(0.8);
+    QTRY_COMPARE(w.currentResult()->scenario.fractional.lambda, 0.8);
+    QVERIFY(w.currentResult()->summary.status == RunStatus::Ok);
+    // computed-torque reads k1 … k4 only: the PID rows are disabled.
+    w.scenarioPanel()->controllerBox()->setCurrentText("computed-torque");
+    QVERIFY(!gains->slider(0)->isEnabled());
+    QVERIFY(gains->slider(kK1)->isEnabled());
+    QVERIFY(!gains->slider(ControllerParams::kLambda)->isVisibleTo(gains));
+  }
+
+  void playMovesTheTimeCursorForward() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    RobotView* view = w.robotView();
+    view->setPlaying(true);
+    QVERIFY(view->isPlaying());
+    QTRY_VERIFY(view->time() > 0.2);
+    view->setPlaying(false);
+    const double t = view->time();
+    QVERIFY(w.figures()[2]->cursorText().startsWith(QString("t = %1 s").arg(t, 0, 'f', 2)));
+    QTest::qWait(100);
+    QCOMPARE(view->time(), t);  // paused
   }
 
   void closingWithUnsavedChangesAsksFirst() {

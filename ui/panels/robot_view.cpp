@@ -5,6 +5,9 @@
 
 #include <QComboBox>
 #include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -55,10 +58,34 @@ void ImageArena::paintEvent(QPaintEvent*) {
   painter.drawImage(QPoint(0, 0), frame_);
 }
 
+RobotViewBackend chooseRobotViewBackend() {
+  const QString forced = qEnvironmentVariable("WMR_ROBOT_VIEW");
+  if (QGuiApplication::platformName() == "offscreen") return {true, "OSMesa (the offscreen platform has no GL context)"};
+  if (forced == "osmesa") return {true, "OSMesa (WMR_ROBOT_VIEW=osmesa)"};
+  if (forced == "gl") return {false, "OpenGL window (WMR_ROBOT_VIEW=gl)"};
+  // Ask the window system's GL what it is. A software renderer makes every frame of a window that
+  // holds a QOpenGLWidget go through GL composition (about 15 ms per frame measured on llvmpipe
+  // under Xvfb), so there the view is drawn by OSMesa into an image instead.
+  QOpenGLContext context;
+  context.setFormat(QSurfaceFormat::defaultFormat());
+  QOffscreenSurface surface;
+  surface.setFormat(context.format());
+  surface.create();
+  if (!context.create() || !surface.isValid() || !context.makeCurrent(&surface))
+    return {true, "OSMesa (no OpenGL context from the window system)"};
+  const auto* name = reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+  const QString renderer = name ? QString::fromLatin1(name) : QString("unknown");
+  context.doneCurrent();
+  for (const char* software : {"llvmpipe", "softpipe", "swrast", "Software"})
+    if (renderer.contains(software, Qt::CaseInsensitive)) return {true, "OSMesa (the window system's GL is software: " + renderer + ")"};
+  return {false, "OpenGL window (" + renderer + ")"};
+}
+
 RobotView::RobotView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
-  if (QGuiApplication::platformName() == "offscreen") {
+  backend_ = chooseRobotViewBackend();
+  if (backend_.osmesa) {
     image_ = new ImageArena(this);
     arena_ = image_;
   } else {

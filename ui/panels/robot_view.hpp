@@ -1,11 +1,13 @@
 #pragma once
-// The Robot view panel: the arena (OpenGL in a window; OSMesa into an image on the offscreen
-// platform, where QOpenGLWidget has no context — STACK.md pitfall 9), play/pause, speed, and a
-// time slider whose time is the time cursor of every plot.
+// The Robot view panel: the arena (the same GL 3.3 renderer either in a QOpenGLWidget, or through
+// OSMesa into an image — on the offscreen platform, where QOpenGLWidget has no context, STACK.md
+// pitfall 9, and where the window system's GL is a software one), play/pause, speed, and a time
+// slider whose time is the time cursor of every plot.
 
 #include <memory>
 
 #include <QElapsedTimer>
+#include <QString>
 #include <QTimer>
 #include <QWidget>
 
@@ -45,6 +47,14 @@ class ImageArena : public QWidget {
   QImage frame_;
 };
 
+/// How the robot view draws: OSMesa into an image, or a QOpenGLWidget. WMR_ROBOT_VIEW=gl or
+/// osmesa forces one; by default the window's GL is used unless it is a software renderer.
+struct RobotViewBackend {
+  bool osmesa = true;
+  QString description;  ///< e.g. "OpenGL window (Mesa Intel(R) UHD Graphics 620)"
+};
+RobotViewBackend chooseRobotViewBackend();
+
 class RobotView : public QWidget {
   Q_OBJECT
 
@@ -62,6 +72,7 @@ class RobotView : public QWidget {
   QSlider* timeSlider() const { return slider_; }
   /// The arena widget in use: an ArenaWidget or an ImageArena.
   QWidget* arena() const { return arena_; }
+  const RobotViewBackend& backend() const { return backend_; }
 
  Q_SIGNALS:
   void timeChanged(double t_s);
@@ -71,6 +82,7 @@ class RobotView : public QWidget {
   void tick();
 
   std::shared_ptr<const RunLog> log_;
+  RobotViewBackend backend_;
   double t_ = 0.0;       ///< the time of the sample shown
   double play_t_ = 0.0;  ///< playback's continuous clock
   QWidget* arena_ = nullptr;
