@@ -36,7 +36,10 @@ if(WMR_BUILD_APP)
     ui/ui_test_main.cpp
     ui/arena/arena_widget_test.cpp
     ui/arena/offscreen_renderer_test.cpp
+    ui/panels/slider_scale_test.cpp
     ui/plots/figure_widget_test.cpp
+    ui/session/session_io_test.cpp
+    ui/workers/workers_test.cpp
     support/paper_cases.cpp)
   target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wmr_ui_tests PRIVATE wmr_ui GTest::gtest wmr_warnings)

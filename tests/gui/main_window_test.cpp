@@ -107,6 +107,12 @@ class MainWindowTest : public QObject {
     QCOMPARE(QString::fromStdString(r.scenario.name), QString("circle-1"));
     QCOMPARE(r.scenario.gains.k1, testing::loadPaperCase("circle-1").gains.k1);
     QVERIFY(r.summary.status == RunStatus::Ok);
+    // The window's run is the headless run, bit for bit: the panels hand on the scenario's exact
+    // values (20π s stays 20π s although the box shows 62.832).
+    const RunSummary headless = testing::simulate(testing::loadPaperCase("circle-1"));
+    QVERIFY(r.summary.metrics.mse_x == headless.metrics.mse_x);
+    QVERIFY(r.summary.metrics.mse_theta == headless.metrics.mse_theta);
+    QVERIFY(w.editedScenario().simulation.duration_s == testing::loadPaperCase("circle-1").simulation.duration_s);
     // Every plot shows the run: its curves hold all the samples.
     for (const FigureWidget* f : w.figures()) {
       const auto curves = curvesOf(f);

@@ -1,0 +1,86 @@
+#include "session/session_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include "io/scenario_io.hpp"
+#include "support/paper_cases.hpp"
+
+namespace wmr::ui {
+namespace {
+
+Session sample() {
+  Session s;
+  s.scenario = testing::loadPaperCase("line-1");
+  s.scenario.gains.k1 = 0.123456789012345;
+  s.baseline = testing::loadPaperCase("line-1");
+  s.pso.preset = PsoPreset::Constriction;
+  s.pso.particles = 12;
+  s.pso.iterations = 7;
+  s.pso.seed = 99;
+  s.pso.threads = 2;
+  s.pso.objective = Objective::Target;
+  s.pso.mask = {false, false, false, true, true, true, true, false, false};
+  s.pso.bounds.upper[4] = 42.5;
+  s.pso.joint_with = {"line-2", "circle-1"};
+  s.pso.cloud = {4, 6};
+  return s;
+}
+
+TEST(SessionIoTest, RoundTripsEveryField) {
+  const Session s = sample();
+  const Session back = sessionFromJson(nlohmann::json::parse(sessionToJson(s).dump()));
+  EXPECT_EQ(scenarioToJson(back.scenario), scenarioToJson(s.scenario));
+  EXPECT_EQ(back.scenario.gains.k1, 0.123456789012345);  // to the last bit
+  ASSERT_TRUE(back.baseline.has_value());
+  EXPECT_EQ(scenarioToJson(*back.baseline), scenarioToJson(*s.baseline));
+  EXPECT_TRUE(back.pso == s.pso);
+  s.pso.psoOptions().validate(Bounds{{0.0}, {1.0}});
+  EXPECT_EQ(back.pso.psoOptions().particles, 12u);
+  EXPECT_EQ(back.pso.psoOptions().c1, PsoOptions::preset(PsoPreset::Constriction).c1);
+}
+
+TEST(SessionIoTest, NoBaselineIsNull) {
+  Session s = sample();
+  s.baseline.reset();
+  const nlohmann::json j = sessionToJson(s);
+  EXPECT_TRUE(j["baseline"].is_null());
+  EXPECT_FALSE(sessionFromJson(j).baseline.has_value());
+}
+
+TEST(SessionIoTest, ErrorsNameTheKeyPathAndTheValue) {
+  const nlohmann::json good = sessionToJson(sample());
+  const auto message = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    return testing::invalidArgumentMessage([&] { (void)sessionFromJson(j); });
+  };
+  EXPECT_EQ(message([](auto&) {}), "(no exception)");
+  EXPECT_NE(message([](auto& j) { j["format"] = "other"; }).find("format"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["version"] = 2; }).find("version"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j.erase("scenario"); }).find("scenario: missing"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["scenario"]["robot"]["mass_kg"] = -1; }).find("scenario.robot.mass_kg"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["baseline"]["controller"]["gains"]["k2"] = 0; }).find("baseline.controller.gains.k2"),
+            std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["particles"] = 0; }).find("pso.particles"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["iterations"] = 2.5; }).find("pso.iterations"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["preset"] = "fast"; }).find("pso.preset"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["objective"] = "speed"; }).find("pso.objective"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["tune"] = {"k9"}; }).find("pso.tune[0]"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["bounds"]["k1"] = {5, 1}; }).find("k1"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["bounds"]["k1"] = "wide"; }).find("pso.bounds.k1"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["bounds"]["k7"] = {1, 2}; }).find("k7"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["joint_with"] = {"line-2", "line-2"}; }).find("pso.joint_with[1]"),
+            std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["joint_with"] = {"nowhere"}; }).find("\"nowhere\""), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["cloud"] = {"k1"}; }).find("pso.cloud"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["speed"] = 1; }).find("pso.speed"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["extra"] = 1; }).find("extra"), std::string::npos);
+}
+
+TEST(SessionIoTest, FileErrorsNameTheFile) {
+  EXPECT_NE(testing::invalidArgumentMessage([] { (void)loadSessionFile("/nonexistent/s.json"); }).find("/nonexistent/s.json"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace wmr::ui
