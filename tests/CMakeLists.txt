@@ -60,10 +60,10 @@ if(WMR_BUILD_APP)
              aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState invalidInputInThePanelsIsShownInlineAndNotSimulated
              aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
              choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
-             closingWithUnsavedChangesAsksFirst)
+             closingWithUnsavedChangesAsksFirst closingDuringAPsoRunStopsItPromptly)
     add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
     set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-                         FAIL_REGULAR_EXPRESSION "SKIP  ")
+                         FAIL_REGULAR_EXPRESSION "SKIP  " TIMEOUT 120)
   endforeach()
 
   # The window paths under a real X server.

@@ -2,6 +2,7 @@
 // clicks and the file actions (called directly, without their file dialogs).
 
 #include <QComboBox>
+#include <QSettings>
 #include <QDockWidget>
 #include <QOpenGLWidget>
 #include <QSet>
@@ -81,6 +82,7 @@ class MainWindowTest : public QObject {
   MainWindow& open() {
     errors_.clear();
     questions_.clear();
+    answer_ = QMessageBox::Discard;
     window_ = std::make_unique<MainWindow>(builtins(), "test");
     window_->setDialogHandlers([this](const QString& m) { errors_ << m; },
                                [this](const QString& q) {
@@ -266,11 +268,8 @@ class MainWindowTest : public QObject {
     pso->iterationsBox()->setValue(5000);
     pso->startButton()->click();
     QTRY_VERIFY(pso->progressBar()->value() >= 1);
-    QElapsedTimer clock;
-    clock.start();
     pso->stopButton()->click();
-    QVERIFY(finished.wait(5000));
-    QVERIFY(clock.elapsed() < 5000);
+    QVERIFY(finished.wait(10000));  // a guard against a hang, not a timing (the benchmark times it)
     QVERIFY(w.tuningRecord()->result.status == PsoStatus::Cancelled);
     QVERIFY(w.tuningRecord()->result.history.size() < 5000);
     QVERIFY(pso->startButton()->isEnabled());
@@ -545,6 +544,19 @@ class MainWindowTest : public QObject {
     QVERIFY(edited.isVisible());
     answer_ = QMessageBox::Discard;
     QVERIFY(edited.close());
+    // The layout is kept for the next start.
+    QVERIFY(!QSettings().value("window/state").toByteArray().isEmpty());
+  }
+
+  void closingDuringAPsoRunStopsItPromptly() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.psoPanel()->iterationsBox()->setValue(100000);
+    QVERIFY(w.startPso());
+    QTRY_VERIFY(w.psoPanel()->progressBar()->value() >= 1);
+    QVERIFY(w.close());
+    QVERIFY(w.tuningWorker()->isRunning());  // asked to stop; the thread ends within one simulation
+    window_.reset();  // joins it (the benchmark times this; a hang fails the test by ctest's timeout)
   }
 };
 
