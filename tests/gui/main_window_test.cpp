@@ -397,6 +397,10 @@ class MainWindowTest : public QObject {
     w.pinBaseline();
     w.gainsPanel()->spinBox(0)->setValue(2.5);
     w.psoPanel()->seedBox()->setValue(42);
+    w.psoPanel()->presetBox()->setCurrentText("linear-inertia");  // puts its coefficients in the boxes
+    QCOMPARE(w.psoPanel()->settings().inertia, 0.9);
+    QCOMPARE(w.psoPanel()->settings().inertia_end, 0.4);
+    w.psoPanel()->c1Box()->setValue(1.7);
     w.psoPanel()->particlesBox()->setValue(12);
     const Scenario edited = w.editedScenario();
     const PsoSettings pso = w.psoPanel()->settings();

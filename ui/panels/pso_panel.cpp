@@ -75,6 +75,33 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   grid->addWidget(seed_, 2, 1);
   grid->addWidget(new QLabel("threads"), 2, 2);
   grid->addWidget(threads_, 2, 3);
+  const auto coefficient = [options](double max, const QString& tip) {
+    auto* box = new QDoubleSpinBox(options);
+    box->setRange(0.0, max);
+    box->setDecimals(4);
+    box->setSingleStep(0.05);
+    box->setToolTip(tip);
+    return box;
+  };
+  c1_ = coefficient(10.0, "c1: cognitive coefficient, eq. (40)");
+  c2_ = coefficient(10.0, "c2: social coefficient, eq. (40)");
+  inertia_ = coefficient(5.0, "w at the first iteration (inertia weight)");
+  inertia_end_ = coefficient(5.0, "w at the last iteration (linear in between; equal to the first for a constant w)");
+  constriction_ = coefficient(5.0, "χ: constriction factor multiplying the whole velocity update");
+  stall_ = spin(0, 100000, "stop after N iterations without a relative improvement of 1e-6 (0: off)");
+  stall_->setSpecialValueText("off");
+  grid->addWidget(new QLabel("c1"), 3, 0);
+  grid->addWidget(c1_, 3, 1);
+  grid->addWidget(new QLabel("c2"), 3, 2);
+  grid->addWidget(c2_, 3, 3);
+  grid->addWidget(new QLabel("w first"), 4, 0);
+  grid->addWidget(inertia_, 4, 1);
+  grid->addWidget(new QLabel("w last"), 4, 2);
+  grid->addWidget(inertia_end_, 4, 3);
+  grid->addWidget(new QLabel("χ"), 5, 0);
+  grid->addWidget(constriction_, 5, 1);
+  grid->addWidget(new QLabel("stall stop"), 5, 2);
+  grid->addWidget(stall_, 5, 3);
   layout->addWidget(options);
 
   auto* middle = new QHBoxLayout();
@@ -182,14 +209,22 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   connect(start_, &QPushButton::clicked, this, &PsoPanel::startRequested);
   connect(stop_, &QPushButton::clicked, this, &PsoPanel::stopRequested);
   connect(apply_, &QPushButton::clicked, this, &PsoPanel::applyRequested);
-  for (QComboBox* box : {preset_, objective_})
-    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, &PsoPanel::settingsChanged);
+  connect(objective_, qOverload<int>(&QComboBox::currentIndexChanged), this, &PsoPanel::settingsChanged);
+  connect(preset_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    // A preset is a set of coefficients: choosing one puts them in the boxes, to edit from there.
+    PsoSettings s = settings();
+    s.usePreset(kPresets[static_cast<std::size_t>(index)]);
+    setSettings(s);
+    Q_EMIT settingsChanged();
+  });
+  for (QDoubleSpinBox* box : {c1_, c2_, inertia_, inertia_end_, constriction_})
+    connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   for (QComboBox* box : {cloud_x_, cloud_y_})
     connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
       redrawCloud();
       Q_EMIT settingsChanged();
     });
-  for (QSpinBox* box : {particles_, iterations_, seed_, threads_})
+  for (QSpinBox* box : {particles_, iterations_, seed_, threads_, stall_})
     connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   connect(table_, &QTableWidget::itemChanged, this, &PsoPanel::settingsChanged);
   connect(joint_, &QListWidget::itemChanged, this, &PsoPanel::settingsChanged);
@@ -204,6 +239,12 @@ PsoSettings PsoPanel::settings() const {
   s.iterations = static_cast<std::size_t>(iterations_->value());
   s.seed = static_cast<std::uint64_t>(seed_->value());
   s.threads = static_cast<std::size_t>(threads_->value());
+  s.c1 = c1_->value();
+  s.c2 = c2_->value();
+  s.inertia = inertia_->value();
+  s.inertia_end = inertia_end_->value();
+  s.constriction = constriction_->value();
+  s.stall_iterations = static_cast<std::size_t>(stall_->value());
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     s.mask[i] = table_->item(static_cast<int>(i), 0)->checkState() == Qt::Checked;
     s.bounds.lower[i] = lower_[i]->value();
@@ -220,7 +261,8 @@ void PsoPanel::setSettings(const PsoSettings& s) {
   const QSignalBlocker b0(this);
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
-                                                     joint_, cloud_x_, cloud_y_})
+                                                     joint_, cloud_x_, cloud_y_, c1_, c2_, inertia_, inertia_end_,
+                                                     constriction_, stall_})
     blockers.push_back(std::make_unique<QSignalBlocker>(o));
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     blockers.push_back(std::make_unique<QSignalBlocker>(lower_[i]));
@@ -232,6 +274,12 @@ void PsoPanel::setSettings(const PsoSettings& s) {
   iterations_->setValue(static_cast<int>(s.iterations));
   seed_->setValue(static_cast<int>(s.seed));
   threads_->setValue(static_cast<int>(s.threads));
+  c1_->setValue(s.c1);
+  c2_->setValue(s.c2);
+  inertia_->setValue(s.inertia);
+  inertia_end_->setValue(s.inertia_end);
+  constriction_->setValue(s.constriction);
+  stall_->setValue(static_cast<int>(s.stall_iterations));
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     table_->item(static_cast<int>(i), 0)->setCheckState(s.mask[i] ? Qt::Checked : Qt::Unchecked);
     lower_[i]->setValue(s.bounds.lower[i]);
@@ -265,7 +313,8 @@ void PsoPanel::setContext(const std::string& controller, const std::string& curr
 void PsoPanel::setRunning(bool running) {
   start_->setEnabled(!running);
   stop_->setEnabled(running);
-  for (QWidget* w : std::initializer_list<QWidget*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_, joint_})
+  for (QWidget* w : std::initializer_list<QWidget*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
+                                                     joint_, c1_, c2_, inertia_, inertia_end_, constriction_, stall_})
     w->setEnabled(!running);
   if (running) {
     apply_->setEnabled(false);

@@ -58,6 +58,8 @@ class PsoPanel : public QWidget {
   QSpinBox* particlesBox() const { return particles_; }
   QSpinBox* iterationsBox() const { return iterations_; }
   QSpinBox* seedBox() const { return seed_; }
+  QComboBox* presetBox() const { return preset_; }
+  QDoubleSpinBox* c1Box() const { return c1_; }
 
  Q_SIGNALS:
   void startRequested();
@@ -70,7 +72,8 @@ class PsoPanel : public QWidget {
   void showBest(const ControllerParams& best);
 
   QComboBox* preset_;
-  QSpinBox *particles_, *iterations_, *seed_, *threads_;
+  QSpinBox *particles_, *iterations_, *seed_, *threads_, *stall_;
+  QDoubleSpinBox *c1_, *c2_, *inertia_, *inertia_end_, *constriction_;
   QComboBox* objective_;
   QTableWidget* table_;
   std::array<QDoubleSpinBox*, ControllerParams::kCount> lower_{}, upper_{};

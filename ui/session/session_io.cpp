@@ -46,8 +46,24 @@ Scenario scenarioAt(const nlohmann::json& json, const std::string& path) {
 
 }  // namespace
 
+void PsoSettings::usePreset(PsoPreset p) {
+  preset = p;
+  const PsoOptions o = PsoOptions::preset(p);
+  c1 = o.c1;
+  c2 = o.c2;
+  inertia = o.inertia;
+  inertia_end = o.inertia_end;
+  constriction = o.constriction;
+}
+
 PsoOptions PsoSettings::psoOptions() const {
   PsoOptions o = PsoOptions::preset(preset);
+  o.c1 = c1;
+  o.c2 = c2;
+  o.inertia = inertia;
+  o.inertia_end = inertia_end;
+  o.constriction = constriction;
+  o.stall_iterations = stall_iterations;
   o.particles = particles;
   o.iterations = iterations;
   o.seed = seed;
@@ -74,6 +90,12 @@ nlohmann::json sessionToJson(const Session& session) {
         {"iterations", p.iterations},
         {"seed", p.seed},
         {"threads", p.threads},
+        {"c1", p.c1},
+        {"c2", p.c2},
+        {"inertia", p.inertia},
+        {"inertia_end", p.inertia_end},
+        {"constriction", p.constriction},
+        {"stall", p.stall_iterations},
         {"objective", objectiveName(p.objective)},
         {"tune", tune},
         {"bounds", bounds},
@@ -100,6 +122,16 @@ Session sessionFromJson(const nlohmann::json& json) {
   p.iterations = count(pso, "iterations", 1, 100000);
   p.seed = static_cast<std::uint64_t>(count(pso, "seed", 0, 9007199254740992.0));
   p.threads = count(pso, "threads", 0, 1024);
+  p.c1 = pso.number("c1");
+  p.c2 = pso.number("c2");
+  p.inertia = pso.number("inertia");
+  p.inertia_end = pso.number("inertia_end");
+  p.constriction = pso.number("constriction");
+  p.stall_iterations = count(pso, "stall", 0, 100000);
+  for (const auto& [key, value] : {std::pair{"c1", p.c1}, std::pair{"c2", p.c2}, std::pair{"inertia", p.inertia},
+                                   std::pair{"inertia_end", p.inertia_end}})
+    requireNonNegative(pso.pathOf(key), value);
+  requirePositive(pso.pathOf("constriction"), p.constriction);
   p.objective = parseObjective(pso.string("objective"), "pso.objective");
   p.mask.fill(false);
   const nlohmann::json& tune = array(pso.optionalValue("tune"), "pso.tune");

@@ -6,6 +6,7 @@
 //   "scenario": { …a scenario file's object… },
 //   "baseline": { …a scenario… } | null,            (re-simulated on load)
 //   "pso": { "preset": "paper", "particles": 50, "iterations": 50, "seed": 1, "threads": 0,
+//            "c1": 1, "c2": 1, "inertia": 1, "inertia_end": 1, "constriction": 1, "stall": 0,
 //            "objective": "itae", "tune": ["Kp", …], "bounds": { "Kp": [0.1, 10], … },
 //            "joint_with": ["circle-2", …], "cloud": ["k1", "k2"] } }
 //
@@ -32,13 +33,20 @@ struct PsoSettings {
   std::size_t particles = 50, iterations = 50;
   std::uint64_t seed = 1;
   std::size_t threads = 0;  ///< 0: all cores
+  /// The coefficients, the preset's unless edited (eq. 40-41): c1, c2, w at the first and the
+  /// last iteration, χ; and the stall stop (0: off).
+  double c1 = 1.0, c2 = 1.0, inertia = 1.0, inertia_end = 1.0, constriction = 1.0;
+  std::size_t stall_iterations = 0;
+  /// Sets the coefficients to the preset's.
+  void usePreset(PsoPreset p);
   Objective objective = Objective::Itae;
   std::array<bool, ControllerParams::kCount> mask{true, true, true, true, true, true, true, true, true};
   GainBounds bounds;
   std::vector<std::string> joint_with;  ///< built-in cases tuned together with the current scenario
   std::array<std::size_t, 2> cloud{3, 4};  ///< the particle cloud's axes (ControllerParams indices): k1, k2
 
-  /// The optimiser's options: the preset's coefficients with this size, seed and thread count.
+  /// The optimiser's options: these coefficients, size, seed, threads and stall stop (the rest:
+  /// the preset's).
   PsoOptions psoOptions() const;
   bool operator==(const PsoSettings&) const = default;
 };

@@ -13,7 +13,9 @@ Session sample() {
   s.scenario = testing::loadPaperCase("line-1");
   s.scenario.gains.k1 = 0.123456789012345;
   s.baseline = testing::loadPaperCase("line-1");
-  s.pso.preset = PsoPreset::Constriction;
+  s.pso.usePreset(PsoPreset::Constriction);
+  s.pso.c2 = 1.5;  // edited after the preset
+  s.pso.stall_iterations = 4;
   s.pso.particles = 12;
   s.pso.iterations = 7;
   s.pso.seed = 99;
@@ -37,6 +39,9 @@ TEST(SessionIoTest, RoundTripsEveryField) {
   s.pso.psoOptions().validate(Bounds{{0.0}, {1.0}});
   EXPECT_EQ(back.pso.psoOptions().particles, 12u);
   EXPECT_EQ(back.pso.psoOptions().c1, PsoOptions::preset(PsoPreset::Constriction).c1);
+  EXPECT_EQ(back.pso.psoOptions().constriction, 0.7298);
+  EXPECT_EQ(back.pso.psoOptions().c2, 1.5);
+  EXPECT_EQ(back.pso.psoOptions().stall_iterations, 4u);
 }
 
 TEST(SessionIoTest, NoBaselineIsNull) {
@@ -74,6 +79,9 @@ TEST(SessionIoTest, ErrorsNameTheKeyPathAndTheValue) {
   EXPECT_NE(message([](auto& j) { j["pso"]["joint_with"] = {"nowhere"}; }).find("\"nowhere\""), std::string::npos);
   EXPECT_NE(message([](auto& j) { j["pso"]["cloud"] = {"k1"}; }).find("pso.cloud"), std::string::npos);
   EXPECT_NE(message([](auto& j) { j["pso"]["speed"] = 1; }).find("pso.speed"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["c1"] = -1; }).find("pso.c1"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"]["constriction"] = 0; }).find("pso.constriction"), std::string::npos);
+  EXPECT_NE(message([](auto& j) { j["pso"].erase("inertia_end"); }).find("pso.inertia_end: missing"), std::string::npos);
   EXPECT_NE(message([](auto& j) { j["extra"] = 1; }).find("extra"), std::string::npos);
 }
 
