@@ -22,6 +22,7 @@
 
 #include <QApplication>
 #include <QFont>
+#include <QIcon>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -305,6 +306,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   // One font everywhere, so that figures are the same on every machine (STACK.md pitfall 10).
   QApplication::setFont(QFont("DejaVu Sans", 10));
+  QApplication::setWindowIcon(QIcon(":/icons/wmr-tuner.svg"));
   QCoreApplication::setApplicationName("wmr-tuner");
   QCoreApplication::setOrganizationName("wmr-tuner");
   QCoreApplication::setApplicationVersion(WMR_VERSION);
