@@ -109,6 +109,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   statusBar()->showMessage("ready");
 
   connect(sim_, &SimulationWorker::finished, this, &MainWindow::onRunFinished);
+  connect(sim_, &SimulationWorker::failed, this, [this](const QString& message, quint64) { showError("not simulated: " + message); });
+  connect(baseline_sim_, &SimulationWorker::failed, this,
+          [this](const QString& message, quint64) { showError("the session's baseline: " + message); });
   connect(baseline_sim_, &SimulationWorker::finished, this, [this](const CaseResultPtr& r, quint64) {
     baseline_ = r;
     for (FigureWidget* f : figures_) f->setBaseline(logOf(baseline_));

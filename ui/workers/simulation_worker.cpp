@@ -44,12 +44,27 @@ void SimulationWorker::loop(std::stop_token stop) {
       running_ = true;
     }
     started_.fetch_add(1);
-    auto result = std::make_shared<const CaseResult>(simulateCase(job.second));
+    const std::uint64_t generation = job.first;
+    CaseResultPtr result;
+    QString error;
+    try {
+      result = std::make_shared<const CaseResult>(simulateCase(job.second));
+    } catch (const std::bad_alloc&) {
+      error = "not enough memory for this run's log (" + QString::number(job.second.simulation.sampleCount() + 1) +
+              " samples): shorten the duration or lengthen T0";
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
     {
       const std::lock_guard lock(mutex_);
       running_ = false;
     }
-    const std::uint64_t generation = job.first;
+    if (!result) {
+      // Never lost and never fatal: the window says why and keeps the last run on screen.
+      QMetaObject::invokeMethod(
+          this, [this, error, generation] { Q_EMIT failed(error, generation); }, Qt::QueuedConnection);
+      continue;
+    }
     if (generation != latest_.load()) {
       dropped_.fetch_add(1);
       continue;

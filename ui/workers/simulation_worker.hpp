@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <QObject>
+#include <QString>
 
 #include "io/report_io.hpp"
 
@@ -38,6 +39,8 @@ class SimulationWorker : public QObject {
  Q_SIGNALS:
   /// On the GUI thread, only for the latest request.
   void finished(wmr::ui::CaseResultPtr result, quint64 generation);
+  /// A run that could not be made (out of memory, or an exception of the model).
+  void failed(QString message, quint64 generation);
 
  private:
   void loop(std::stop_token stop);

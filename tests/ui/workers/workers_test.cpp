@@ -47,6 +47,23 @@ TEST(SimulationWorkerTest, OnlyTheLatestRequestIsDeliveredAndItIsTheHeadlessRun)
   EXPECT_EQ(got[0].first->log.samples.size(), log.samples.size());
 }
 
+TEST(SimulationWorkerTest, AFailingRunIsReportedNotFatal) {
+  SimulationWorker worker;
+  QString message;
+  bool finished = false;
+  QObject::connect(&worker, &SimulationWorker::failed, [&](const QString& m, quint64) { message = m; });
+  QObject::connect(&worker, &SimulationWorker::finished, [&](const CaseResultPtr&, quint64) { finished = true; });
+  Scenario s = testing::loadPaperCase("circle-1");
+  s.controller = "no-such-controller";  // not validated: the model itself refuses it
+  worker.request(s);
+  ASSERT_TRUE(waitFor([&] { return !message.isEmpty(); }));
+  EXPECT_TRUE(message.contains("no-such-controller")) << message.toStdString();
+  EXPECT_FALSE(finished);
+  // The worker goes on serving.
+  worker.request(testing::loadPaperCase("circle-1"));
+  ASSERT_TRUE(waitFor([&] { return finished; }));
+}
+
 TuningRecordPtr tuneInWorker(std::size_t threads) {
   TuningWorker worker;
   TuningRecordPtr record;
