@@ -16,14 +16,14 @@
 
 namespace wmr {
 
-CaseResult simulateCase(const Scenario& scenario) {
+CaseResult simulateCase(const Scenario& scenario, std::stop_token stop) {
   CaseResult result;
   result.scenario = scenario;
   const RobotDynamics model(scenario.robot);
   const auto trajectory = makeTrajectory(scenario.trajectory);
   const auto controller = makeController(scenario.controller, scenario.gains, model, scenario.fractional);
   const Simulator simulator(*trajectory, *controller, scenario.simulation);
-  result.summary = simulator.run(scenario.initial.toPlantState(), &result.log);
+  result.summary = simulator.run(scenario.initial.toPlantState(), &result.log, std::move(stop));
   return result;
 }
 

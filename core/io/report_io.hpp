@@ -3,6 +3,7 @@
 // (temporary file in the same folder, then rename), so that no reader ever sees half a file.
 
 #include <filesystem>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,8 @@ struct CaseResult {
 };
 
 /// Simulates one scenario with its own controller and a full log (the scenario must be valid).
-CaseResult simulateCase(const Scenario& scenario);
+/// A stop request ends it early with summary.cancelled set.
+CaseResult simulateCase(const Scenario& scenario, std::stop_token stop = {});
 
 std::string statusName(RunStatus status);  ///< "ok", "diverged"
 

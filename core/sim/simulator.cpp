@@ -10,7 +10,7 @@ Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
   settings_.validate();
 }
 
-RunSummary Simulator::run(const PlantState& initial, RunLog* log) const {
+RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_token stop) const {
   using namespace state_index;
   const std::size_t n = settings_.sampleCount();
   const double t0 = settings_.sample_period_s;
@@ -63,6 +63,10 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log) const {
   };
 
   for (std::size_t k = 0; k <= n; ++k) {
+    if ((k & 255u) == 255u && stop.stop_requested()) {
+      summary.cancelled = true;
+      break;
+    }
     // t_k from k, not by accumulation, so that sample times carry no drift.
     const double t = static_cast<double>(k) * t0;
     const ReferenceSample ref = trajectory_.at(t);

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <stop_token>
 
 #include "control/controller.hpp"
 #include "metrics/tracking_metrics.hpp"
@@ -22,6 +23,7 @@ struct RunSummary {
   std::size_t samples = 0;              ///< samples scored (and logged)
   TrackingMetrics metrics;              ///< meaningful only when status == Ok
   std::size_t rhs_evaluations = 0;      ///< plant right-hand-side calls, for benchmarks
+  bool cancelled = false;               ///< stopped by a stop request: incomplete, never to be shown
 };
 
 /// Immutable once built: run() is const and may be called from several threads at once, each
@@ -32,8 +34,9 @@ class Simulator {
   Simulator(const Trajectory& trajectory, const Controller& controller, const SimulationSettings& settings);
 
   /// Simulates from the initial state. If log is given it is cleared, reserved for all N + 1
-  /// samples up front (no allocation while stepping) and filled.
-  RunSummary run(const PlantState& initial, RunLog* log = nullptr) const;
+  /// samples up front (no allocation while stepping) and filled. A stop request ends the run
+  /// within 256 samples with `cancelled` set (the GUI drops a run a newer one has made outdated).
+  RunSummary run(const PlantState& initial, RunLog* log = nullptr, std::stop_token stop = {}) const;
 
   const SimulationSettings& settings() const { return settings_; }
 

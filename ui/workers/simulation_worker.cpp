@@ -10,6 +10,10 @@ SimulationWorker::SimulationWorker(QObject* parent)
 }
 
 SimulationWorker::~SimulationWorker() {
+  {
+    const std::lock_guard lock(mutex_);
+    running_stop_.request_stop();
+  }
   thread_.request_stop();
   wake_.notify_all();
   thread_.join();
@@ -23,6 +27,7 @@ std::uint64_t SimulationWorker::request(Scenario scenario) {
     latest_.store(generation);
     if (pending_) dropped_.fetch_add(1);  // replaced before it started
     pending_.emplace(generation, std::move(scenario));
+    if (running_) running_stop_.request_stop();  // the run in flight is outdated: end it now
   }
   wake_.notify_one();
   return generation;
@@ -36,19 +41,22 @@ bool SimulationWorker::busy() const {
 void SimulationWorker::loop(std::stop_token stop) {
   while (true) {
     std::pair<std::uint64_t, Scenario> job;
+    std::stop_token job_stop;
     {
       std::unique_lock lock(mutex_);
       if (!wake_.wait(lock, stop, [this] { return pending_.has_value(); })) return;
       job = std::move(*pending_);
       pending_.reset();
       running_ = true;
+      running_stop_ = std::stop_source();
+      job_stop = running_stop_.get_token();
     }
     started_.fetch_add(1);
     const std::uint64_t generation = job.first;
     CaseResultPtr result;
     QString error;
     try {
-      result = std::make_shared<const CaseResult>(simulateCase(job.second));
+      result = std::make_shared<const CaseResult>(simulateCase(job.second, job_stop));
     } catch (const std::bad_alloc&) {
       error = "not enough memory for this run's log (" + QString::number(job.second.simulation.sampleCount() + 1) +
               " samples): shorten the duration or lengthen T0";
@@ -65,7 +73,7 @@ void SimulationWorker::loop(std::stop_token stop) {
           this, [this, error, generation] { Q_EMIT failed(error, generation); }, Qt::QueuedConnection);
       continue;
     }
-    if (generation != latest_.load()) {
+    if (generation != latest_.load() || result->summary.cancelled) {
       dropped_.fetch_add(1);
       continue;
     }

@@ -1,7 +1,8 @@
 #pragma once
 // Re-simulation off the GUI thread, latest wins: a request replaces any request that has not
-// started, and a result whose request has been superseded is dropped, never shown. So a slider
-// dragged across its range costs at most one run in flight and one waiting.
+// started, stops the run in flight (within 256 samples), and a result whose request has been
+// superseded is dropped, never shown. So a slider dragged across a long case never waits for
+// outdated runs.
 
 #include <atomic>
 #include <condition_variable>
@@ -9,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <thread>
 
 #include <QObject>
@@ -49,6 +51,7 @@ class SimulationWorker : public QObject {
   std::condition_variable_any wake_;
   std::optional<std::pair<std::uint64_t, Scenario>> pending_;
   bool running_ = false;
+  std::stop_source running_stop_;  ///< of the run in flight (guarded by mutex_)
   std::atomic<std::uint64_t> latest_{0};
   std::atomic<std::size_t> started_{0}, dropped_{0};
   std::jthread thread_;  // last: joins before the members above go

@@ -194,3 +194,27 @@ TEST(SimulatorTest, Rk4StepIsTheLargestDivisorOfT0NotAboveTheSetting) {
 
 }  // namespace
 }  // namespace wmr
+
+namespace wmr {
+namespace {
+
+TEST(SimulatorTest, AStopRequestEndsTheRunEarlyAndMarksItCancelled) {
+  const Scenario s = testing::loadPaperCase("circle-1");
+  const RobotDynamics model(s.robot);
+  const auto trajectory = makeTrajectory(s.trajectory);
+  const auto controller = makeController(s.controller, s.gains, model);
+  const Simulator simulator(*trajectory, *controller, s.simulation);
+  std::stop_source stop;
+  stop.request_stop();
+  RunLog log;
+  const RunSummary cut = simulator.run(s.initial.toPlantState(), &log, stop.get_token());
+  EXPECT_TRUE(cut.cancelled);
+  EXPECT_EQ(cut.samples, 255u);  // checked every 256 samples
+  EXPECT_EQ(log.samples.size(), 255u);
+  const RunSummary whole = simulator.run(s.initial.toPlantState(), nullptr, std::stop_source().get_token());
+  EXPECT_FALSE(whole.cancelled);
+  EXPECT_EQ(whole.samples, s.simulation.sampleCount() + 1);
+}
+
+}  // namespace
+}  // namespace wmr
