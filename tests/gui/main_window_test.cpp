@@ -125,6 +125,9 @@ class MainWindowTest : public QObject {
     const QTableWidget* scores = w.gainsPanel()->scores();
     QCOMPARE(scores->item(0, 0)->text(), QString::number(r.summary.metrics.mse_x, 'e', 3));
     QCOMPARE(scores->item(0, 1)->text(), QString::number(r.scenario.paper_mse->x, 'e', 3));
+    // Untuned circle-1 is above the paper's MSE x: marked red, not green.
+    QVERIFY(r.summary.metrics.mse_x > r.scenario.paper_mse->x);
+    QVERIFY(scores->item(0, 0)->foreground().color().red() > scores->item(0, 0)->foreground().color().green());
     QVERIFY(!w.isModified());
   }
 

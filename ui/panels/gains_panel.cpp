@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QDoubleSpinBox>
+#include <QColor>
 #include <QFont>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -188,7 +189,14 @@ void GainsPanel::showScores(const CaseResult* run, const CaseResult* baseline) {
     QString paper = "–";
     if (run && run->scenario.paper_mse && r < 3) {
       const ChannelValues& m = *run->scenario.paper_mse;
-      paper = QString::number(r == 0 ? m.x : r == 1 ? m.y : m.theta, 'e', 3);
+      const double theirs = r == 0 ? m.x : r == 1 ? m.y : m.theta;
+      paper = QString::number(theirs, 'e', 3);
+      // Green where this run beats the paper's number, dark red where it does not.
+      if (run->summary.status == RunStatus::Ok) {
+        const bool better = run->summary.metrics.*fields[r] <= theirs;
+        scores_->item(r, 0)->setForeground(better ? QColor(0, 120, 40) : QColor(170, 30, 30));
+        scores_->item(r, 0)->setToolTip(better ? "at or below the paper's MSE" : "above the paper's MSE");
+      }
     }
     set(r, 1, paper);
   }
