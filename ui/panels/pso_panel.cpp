@@ -161,7 +161,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
 
   auto* plots = new QHBoxLayout();
   convergence_ = new ConvergenceWidget(this);
-  convergence_->setMinimumSize(220, 180);
+  convergence_->setMinimumSize(170, 170);
   useScreenFonts(*convergence_->plot());
   plots->addWidget(convergence_, 1);
   auto* cloud_box = new QVBoxLayout();
@@ -179,7 +179,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   cloud_box->addLayout(axes);
   cloud_plot_ = new QwtPlot(this);
   styleFigure(cloud_plot_);
-  cloud_plot_->setMinimumSize(220, 160);
+  cloud_plot_->setMinimumSize(170, 150);
   cloud_plot_->setAxisTitle(QwtPlot::xBottom, "k1");
   cloud_plot_->setAxisTitle(QwtPlot::yLeft, "k2");
   useScreenFonts(*cloud_plot_);
