@@ -59,7 +59,7 @@ if(WMR_BUILD_APP)
              startAndStopThePsoUpdateTheProgressAndTheBestGains exportActionsWriteValidFiles
              aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState invalidInputInThePanelsIsShownInlineAndNotSimulated
              aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
-             choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
+             theReferenceAndTheStartCanBeEdited choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
              closingWithUnsavedChangesAsksFirst closingDuringAPsoRunStopsItPromptly)
     add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
     set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"

@@ -20,6 +20,7 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -84,10 +85,20 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   }
   setCentralWidget(central);
 
-  const auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+  const auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area,
+                           bool scrollable = false) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
-    d->setWidget(content);
+    if (scrollable) {
+      // The form panels: a panel taller than a small screen stays usable.
+      auto* scroll = new QScrollArea(d);
+      scroll->setWidget(content);
+      scroll->setWidgetResizable(true);
+      scroll->setFrameShape(QFrame::NoFrame);
+      d->setWidget(scroll);
+    } else {
+      d->setWidget(content);
+    }
     addDockWidget(area, d);
     return d;
   };
@@ -95,8 +106,8 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   gains_ = new GainsPanel(this);
   pso_ = new PsoPanel(caseNames(builtins_), this);
   robot_ = new RobotView(this);
-  scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea);
-  gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea);
+  scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
+  gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea, true);
   robot_dock_ = dock("Robot view", "dock-robot", robot_, Qt::RightDockWidgetArea);
   pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea);
   tabifyDockWidget(scenario_dock_, gains_dock_);

@@ -378,6 +378,28 @@ class MainWindowTest : public QObject {
     QVERIFY(w.scenarioPanel()->errorLabel()->text().isEmpty());
   }
 
+  void theReferenceAndTheStartCanBeEdited() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    // circle-1: centre (1, 0), radius 1. A radius of 1.5 moves the reference out to x = 2.5.
+    w.scenarioPanel()->referenceBox(2)->setValue(1.5);
+    QTRY_COMPARE(std::get<CircleParams>(w.currentResult()->scenario.trajectory).radius_m, 1.5);
+    double max_xr = -1e9;
+    for (const Sample& s : w.currentResult()->log.samples) max_xr = std::max(max_xr, s.x_r);
+    QVERIFY(std::abs(max_xr - 2.5) < 1e-3);
+    w.scenarioPanel()->initialThetaBox()->setValue(1.0);
+    QTRY_COMPARE(w.currentResult()->log.samples.front().theta, 1.0);
+    // The period stays exactly 20π s although its box shows 62.8319.
+    QVERIFY(std::get<CircleParams>(w.currentResult()->scenario.trajectory).period_s ==
+            std::get<CircleParams>(testing::loadPaperCase("circle-1").trajectory).period_s);
+    // A line case shows the line's numbers.
+    w.loadCase("line-1");
+    QTRY_VERIFY(std::holds_alternative<LineParams>(w.currentResult()->scenario.trajectory));
+    QVERIFY(w.scenarioPanel()->referenceBox(3)->isVisibleTo(w.scenarioPanel()));
+    QVERIFY(!w.scenarioPanel()->referenceBox(4)->isVisibleTo(w.scenarioPanel()));
+    QCOMPARE(w.scenarioPanel()->referenceBox(2)->value(), 0.463);
+  }
+
   void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);

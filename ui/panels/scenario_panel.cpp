@@ -29,6 +29,39 @@ QDoubleSpinBox* numberBox(QWidget* parent, double max, int decimals, const QStri
   box->setToolTip(tip);
   return box;
 }
+/// The reference's editable numbers, per type: label, suffix, a getter and a setter on the spec.
+struct ReferenceField {
+  const char* label;
+  const char* suffix;
+  double (*get)(const TrajectorySpec&);
+  void (*set)(TrajectorySpec&, double);
+};
+
+#define WMR_FIELD(Type, member, label, suffix)                                                  \
+  ReferenceField {                                                                              \
+    label, suffix, [](const TrajectorySpec& t) { return std::get<Type>(t).member; },            \
+        [](TrajectorySpec& t, double v) { std::get<Type>(t).member = v; }                       \
+  }
+
+std::vector<ReferenceField> referenceFields(const TrajectorySpec& spec) {
+  if (std::holds_alternative<CircleParams>(spec))
+    return {WMR_FIELD(CircleParams, center_x_m, "centre x", " m"), WMR_FIELD(CircleParams, center_y_m, "centre y", " m"),
+            WMR_FIELD(CircleParams, radius_m, "radius", " m"), WMR_FIELD(CircleParams, period_s, "period", " s")};
+  if (std::holds_alternative<LemniscateParams>(spec))
+    return {WMR_FIELD(LemniscateParams, center_x_m, "centre x", " m"), WMR_FIELD(LemniscateParams, center_y_m, "centre y", " m"),
+            WMR_FIELD(LemniscateParams, size_x_m, "size a", " m"), WMR_FIELD(LemniscateParams, size_y_m, "size b", " m"),
+            WMR_FIELD(LemniscateParams, period_s, "period", " s")};
+  return {WMR_FIELD(LineParams, start_x_m, "start x", " m"), WMR_FIELD(LineParams, start_y_m, "start y", " m"),
+          WMR_FIELD(LineParams, heading_rad, "heading", " rad"), WMR_FIELD(LineParams, speed_mps, "speed", " m/s")};
+}
+#undef WMR_FIELD
+
+QString referenceTitle(const TrajectorySpec& spec) {
+  if (std::holds_alternative<CircleParams>(spec)) return "Reference: circle, eq. (15-16)";
+  if (std::holds_alternative<LemniscateParams>(spec)) return "Reference: infinity (lemniscate), eq. (17-18)";
+  return "Reference: straight line, eq. (19-20)";
+}
+
 }  // namespace
 
 ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
@@ -70,6 +103,24 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   robot_form->addRow("CoM offset d", com_offset_);
   layout->addWidget(robot);
 
+  reference_group_ = new QGroupBox("Reference", this);
+  auto* reference_form = new QFormLayout(reference_group_);
+  for (std::size_t i = 0; i < reference_.size(); ++i) {
+    auto* box = numberBox(reference_group_, 1e4, 4, "", "");
+    box->setMinimum(-1e4);  // centres and starts may be anywhere; the scenario checks the rest
+    reference_[i] = box;
+    reference_labels_[i] = new QLabel(reference_group_);
+    reference_form->addRow(reference_labels_[i], box);
+  }
+  initial_x_ = numberBox(reference_group_, 1e4, 4, " m", "the robot's x at t = 0");
+  initial_y_ = numberBox(reference_group_, 1e4, 4, " m", "the robot's y at t = 0");
+  initial_theta_ = numberBox(reference_group_, 100, 5, " rad", "the robot's heading at t = 0");
+  for (QDoubleSpinBox* box : {initial_x_, initial_y_, initial_theta_}) box->setMinimum(-box->maximum());
+  reference_form->addRow("robot start x", initial_x_);
+  reference_form->addRow("robot start y", initial_y_);
+  reference_form->addRow("robot start θ", initial_theta_);
+  layout->addWidget(reference_group_);
+
   auto* timing = new QGroupBox("Simulation", this);
   auto* timing_form = new QFormLayout(timing);
   duration_ = numberBox(timing, 1e5, 3, " s", "simulated time");
@@ -97,13 +148,17 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   connect(save_, &QPushButton::clicked, this, &ScenarioPanel::saveRequested);
   connect(controller_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ScenarioPanel::edited);
   connect(integrator_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ScenarioPanel::edited);
-  for (QDoubleSpinBox* box : {mass_, inertia_, half_track_, wheel_radius_, com_offset_, duration_, period_, step_})
+  for (QDoubleSpinBox* box : {mass_, inertia_, half_track_, wheel_radius_, com_offset_, duration_, period_, step_,
+                              initial_x_, initial_y_, initial_theta_, reference_[0], reference_[1], reference_[2],
+                              reference_[3], reference_[4]})
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ScenarioPanel::edited);
 }
 
 void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name) {
-  const QList<QWidget*> boxes{case_, controller_, integrator_, mass_, inertia_, half_track_, wheel_radius_, com_offset_,
-                              duration_, period_, step_};
+  const QList<QWidget*> boxes{case_,       controller_,  integrator_,   mass_,         inertia_,      half_track_,
+                              wheel_radius_, com_offset_, duration_,   period_,       step_,         initial_x_,
+                              initial_y_,    initial_theta_, reference_[0], reference_[1], reference_[2], reference_[3],
+                              reference_[4]};
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QWidget* w : boxes) blockers.push_back(std::make_unique<QSignalBlocker>(w));
   const int file_entry = case_->findData("file");
@@ -126,6 +181,20 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
   period_->setValue(s.simulation.sample_period_s);
   integrator_->setCurrentText(QString::fromStdString(integratorName(s.simulation.integrator)));
   step_->setValue(s.simulation.step_s);
+  reference_group_->setTitle(referenceTitle(s.trajectory));
+  const std::vector<ReferenceField> fields = referenceFields(s.trajectory);
+  for (std::size_t i = 0; i < reference_.size(); ++i) {
+    const bool used = i < fields.size();
+    reference_[i]->setVisible(used);
+    reference_labels_[i]->setVisible(used);
+    if (!used) continue;
+    reference_labels_[i]->setText(fields[i].label);
+    reference_[i]->setSuffix(fields[i].suffix);
+    reference_[i]->setValue(fields[i].get(s.trajectory));
+  }
+  initial_x_->setValue(s.initial.x_m);
+  initial_y_->setValue(s.initial.y_m);
+  initial_theta_->setValue(s.initial.theta_rad);
 }
 
 namespace {
@@ -149,6 +218,12 @@ Scenario ScenarioPanel::applyTo(Scenario s) const {
   s.simulation.sample_period_s = exactOr(period_, shown_.simulation.sample_period_s);
   s.simulation.integrator = integrator_->currentIndex() == 0 ? Integrator::Rk4 : Integrator::Rk45;
   s.simulation.step_s = exactOr(step_, shown_.simulation.step_s);
+  const std::vector<ReferenceField> fields = referenceFields(s.trajectory);
+  for (std::size_t i = 0; i < fields.size() && i < reference_.size(); ++i)
+    fields[i].set(s.trajectory, exactOr(reference_[i], fields[i].get(shown_.trajectory)));
+  s.initial.x_m = exactOr(initial_x_, shown_.initial.x_m);
+  s.initial.y_m = exactOr(initial_y_, shown_.initial.y_m);
+  s.initial.theta_rad = exactOr(initial_theta_, shown_.initial.theta_rad);
   return s;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The Scenario panel: the built-in cases, open/save a scenario file, the controller, the robot's
-// parameters and the timing. It edits a Scenario; the window validates it before every run and
+// parameters, the reference's numbers and the robot's start, and the timing. It edits a Scenario; the window validates it before every run and
 // shows the first error inline.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "io/scenario.hpp"
 
 class QComboBox;
+class QGroupBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -35,6 +37,9 @@ class ScenarioPanel : public QWidget {
   QDoubleSpinBox* massBox() const { return mass_; }
   QDoubleSpinBox* durationBox() const { return duration_; }
   QDoubleSpinBox* samplePeriodBox() const { return period_; }
+  /// The i-th number of the reference (circle: centre x, centre y, radius, period).
+  QDoubleSpinBox* referenceBox(std::size_t i) const { return reference_[i]; }
+  QDoubleSpinBox* initialThetaBox() const { return initial_theta_; }
   QLabel* errorLabel() const { return error_; }
 
  Q_SIGNALS:
@@ -50,6 +55,10 @@ class ScenarioPanel : public QWidget {
   QComboBox* controller_;
   QDoubleSpinBox *mass_, *inertia_, *half_track_, *wheel_radius_, *com_offset_;
   QDoubleSpinBox *duration_, *period_, *step_;
+  QGroupBox* reference_group_;
+  std::array<QDoubleSpinBox*, 5> reference_{};  ///< the reference type's numbers (4 or 5 used)
+  std::array<QLabel*, 5> reference_labels_{};
+  QDoubleSpinBox *initial_x_, *initial_y_, *initial_theta_;
   QComboBox* integrator_;
   QLabel* description_;
   QLabel* error_;
