@@ -344,24 +344,33 @@ bool MainWindow::loadCase(const std::string& name) {
   return true;
 }
 
-bool MainWindow::openFile(const QString& path) {
+bool MainWindow::guarded(const std::function<void()>& action) {
   try {
-    const nlohmann::json json = readJsonFile(toPath(path), "session or scenario");
-    return json.is_object() && json.contains("format") ? openSessionFile(path) : openScenarioFile(path);
-  } catch (const std::invalid_argument& e) {
+    action();
+    return true;
+  } catch (const std::exception& e) {
     showError(QString::fromStdString(e.what()));
     return false;
   }
 }
 
+void MainWindow::requireRun() const {
+  if (!result_) throw std::runtime_error("nothing to export yet: no run has finished");
+}
+
+bool MainWindow::openFile(const QString& path) {
+  bool session = false;
+  if (!guarded([&] {
+        const nlohmann::json json = readJsonFile(toPath(path), "session or scenario");
+        session = json.is_object() && json.contains("format");
+      }))
+    return false;
+  return session ? openSessionFile(path) : openScenarioFile(path);
+}
+
 bool MainWindow::openScenarioFile(const QString& path) {
   Scenario s;
-  try {
-    s = loadScenarioFile(toPath(path));
-  } catch (const std::invalid_argument& e) {
-    showError(QString::fromStdString(e.what()));
-    return false;
-  }
+  if (!guarded([&] { s = loadScenarioFile(toPath(path)); })) return false;
   showScenario(s, "");
   setModified(true);
   addRecent(path);
@@ -370,14 +379,12 @@ bool MainWindow::openScenarioFile(const QString& path) {
 }
 
 bool MainWindow::saveScenarioFile(const QString& path) {
-  try {
-    const Scenario s = editedScenario();
-    s.validate();
-    writeFileAtomic(toPath(path), scenarioToJson(s).dump(2) + "\n");
-  } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
+  if (!guarded([&] {
+        const Scenario s = editedScenario();
+        s.validate();
+        writeFileAtomic(toPath(path), scenarioToJson(s).dump(2) + "\n");
+      }))
     return false;
-  }
   addRecent(path);
   statusBar()->showMessage("saved the scenario to " + path);
   return true;
@@ -385,12 +392,7 @@ bool MainWindow::saveScenarioFile(const QString& path) {
 
 bool MainWindow::openSessionFile(const QString& path) {
   Session session;
-  try {
-    session = loadSessionFile(toPath(path));
-  } catch (const std::invalid_argument& e) {
-    showError(QString::fromStdString(e.what()));
-    return false;
-  }
+  if (!guarded([&] { session = loadSessionFile(toPath(path)); })) return false;
   const bool builtin = std::any_of(builtins_.begin(), builtins_.end(),
                                    [&](const Scenario& s) { return s.name == session.scenario.name; });
   pso_->setSettings(session.pso);
@@ -410,13 +412,11 @@ bool MainWindow::saveSessionFile(const QString& path) {
   session.scenario = editedScenario();
   if (baseline_) session.baseline = baseline_->scenario;
   session.pso = pso_->settings();
-  try {
-    session.scenario.validate();
-    writeFileAtomic(toPath(path), sessionToJson(session).dump(2) + "\n");
-  } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
+  if (!guarded([&] {
+        session.scenario.validate();
+        writeFileAtomic(toPath(path), sessionToJson(session).dump(2) + "\n");
+      }))
     return false;
-  }
   session_path_ = path;
   addRecent(path);
   setModified(false);
@@ -431,11 +431,8 @@ CaseResult MainWindow::reportCase() const {
 }
 
 bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options, const QString& which) {
-  if (!result_) {
-    showError("nothing to export yet: no run has finished");
-    return false;
-  }
-  try {
+  return guarded([&] {
+    requireRun();
     if (options.formats.empty()) throw std::invalid_argument("export: choose at least one format");
     std::vector<FigureFile> files;
     {
@@ -456,20 +453,13 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
     if (!std::filesystem::is_directory(folder, ec)) throw std::runtime_error(folder.string() + ": not a folder");
     for (const FigureFile& f : files) writeFileAtomic(folder / f.name, f.bytes.toStdString());
     statusBar()->showMessage(QString("wrote %1 figure files to %2").arg(files.size()).arg(dir));
-  } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
-    return false;
-  }
-  return true;
+  });
 }
 
 bool MainWindow::exportReport(const QString& path) {
-  if (!result_) {
-    showError("nothing to export yet: no run has finished");
-    return false;
-  }
   const QString suffix = QFileInfo(path).suffix().toLower();
-  try {
+  return guarded([&] {
+    requireRun();
     const std::vector<CaseResult> cases{reportCase()};
     std::string text;
     if (suffix == "json")
@@ -482,42 +472,24 @@ bool MainWindow::exportReport(const QString& path) {
       throw std::invalid_argument(path.toStdString() + ": unknown report format '." + suffix.toStdString() +
                                   "' (use .json, .md or .csv)");
     writeFileAtomic(toPath(path), text);
-  } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
-    return false;
-  }
-  statusBar()->showMessage("wrote the report to " + path);
-  return true;
+    statusBar()->showMessage("wrote the report to " + path);
+  });
 }
 
 bool MainWindow::exportTimeSeries(const QString& path) {
-  if (!result_) {
-    showError("nothing to export yet: no run has finished");
-    return false;
-  }
-  try {
+  return guarded([&] {
+    requireRun();
     writeFileAtomic(toPath(path), runCsv(result_->log));
-  } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
-    return false;
-  }
-  statusBar()->showMessage("wrote the time series to " + path);
-  return true;
+    statusBar()->showMessage("wrote the time series to " + path);
+  });
 }
 
 bool MainWindow::exportPsoHistory(const QString& path) {
-  if (!tuning_) {
-    showError("no PSO history yet: run the PSO first (F5)");
-    return false;
-  }
-  try {
+  return guarded([&] {
+    if (!tuning_) throw std::runtime_error("no PSO history yet: run the PSO first (F5)");
     writeFileAtomic(toPath(path), psoHistoryCsv(*tuning_));
-  } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
-    return false;
-  }
-  statusBar()->showMessage("wrote the PSO history to " + path);
-  return true;
+    statusBar()->showMessage("wrote the PSO history to " + path);
+  });
 }
 
 void MainWindow::exportFiguresDialog() {

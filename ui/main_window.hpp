@@ -102,6 +102,9 @@ class MainWindow : public QMainWindow {
   void showScenario(const Scenario& scenario, const std::string& case_name);
   void setModified(bool modified);
   void showError(const QString& message);
+  /// Runs the action; an exception becomes one message and false, and the state stays.
+  bool guarded(const std::function<void()>& action);
+  void requireRun() const;  ///< throws "nothing to export yet" before the first run
   void addRecent(const QString& path);
   void rebuildRecentMenu();
   void updateTitle();

@@ -29,9 +29,11 @@
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
 #include "support/paper_cases.hpp"
+#include "support/qt_support.hpp"
 
 using namespace wmr;
 using namespace wmr::ui;
+using wmr::testing::waitFor;
 
 namespace {
 
@@ -43,18 +45,6 @@ Stats stats(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))]; };
   return {at(0.5), at(0.95), v.back()};
-}
-
-/// Runs the event loop until pred() or the timeout; false on timeout.
-template <class Pred>
-bool waitFor(Pred pred, int timeout_ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!pred()) {
-    if (t.elapsed() > timeout_ms) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-  }
-  return true;
 }
 
 int benchSlider(MainWindow& w, double sample_period, int moves) {
@@ -149,13 +139,9 @@ int benchStop(MainWindow& w, int runs) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  testing::prepareQtApplication();
   QTemporaryDir config;
   qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  QSurfaceFormat::setDefaultFormat(format);
   QApplication app(argc, argv);
   QApplication::setFont(QFont("DejaVu Sans", 10));
   std::vector<Scenario> builtins;

@@ -6,19 +6,16 @@
 
 #include <QApplication>
 #include <QFont>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "support/qt_support.hpp"
+
 #define WMR_GUI_TEST_MAIN(TestClass)                                                \
   int main(int argc, char** argv) {                                                 \
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen"); \
+    wmr::testing::prepareQtApplication();                                           \
     QTemporaryDir config;                                                           \
     qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());                        \
-    QSurfaceFormat format;                                                          \
-    format.setVersion(3, 3);                                                        \
-    format.setProfile(QSurfaceFormat::CoreProfile);                                 \
-    QSurfaceFormat::setDefaultFormat(format);                                       \
     QApplication app(argc, argv);                                                   \
     QApplication::setFont(QFont("DejaVu Sans", 10));                                \
     QCoreApplication::setOrganizationName("wmr-tuner-tests");                       \

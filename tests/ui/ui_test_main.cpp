@@ -4,15 +4,12 @@
 
 #include <QApplication>
 #include <QFont>
-#include <QSurfaceFormat>
 #include <gtest/gtest.h>
 
+#include "support/qt_support.hpp"
+
 int main(int argc, char** argv) {
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  QSurfaceFormat::setDefaultFormat(format);
+  wmr::testing::prepareQtApplication();
   QApplication app(argc, argv);
   QApplication::setFont(QFont("DejaVu Sans", 10));
   ::testing::InitGoogleTest(&argc, argv);

@@ -313,12 +313,6 @@ void FigureWidget::attachCursor() {
     const QwtInterval shown_y = plot_->axisInterval(QwtPlot::yLeft);
     const Qt::Alignment vertical = s->y > shown_y.minValue() + 0.5 * shown_y.width() ? Qt::AlignBottom : Qt::AlignTop;
     label.setRenderFlags(static_cast<int>((corner(s->x) & Qt::AlignHorizontal_Mask) | vertical));
-    auto* values = new QwtPlotTextLabel();
-    values->setText(label);
-    values->setMargin(4);
-    values->setZ(1001);
-    values->attach(plot_);
-    cursor_items_.push_back(values);
   } else {
     auto* line = new QwtPlotMarker("time cursor");
     line->setLineStyle(QwtPlotMarker::VLine);
@@ -328,13 +322,13 @@ void FigureWidget::attachCursor() {
     line->attach(plot_);
     cursor_items_.push_back(line);
     label.setRenderFlags(static_cast<int>(corner(*cursor_t_)));
-    auto* values = new QwtPlotTextLabel();
-    values->setText(label);
-    values->setMargin(4);
-    values->setZ(1001);
-    values->attach(plot_);
-    cursor_items_.push_back(values);
   }
+  auto* values = new QwtPlotTextLabel();
+  values->setText(label);
+  values->setMargin(4);
+  values->setZ(1001);
+  values->attach(plot_);
+  cursor_items_.push_back(values);
 }
 
 void FigureWidget::enableInteraction(std::function<void(double)> on_time_picked) {

@@ -5,22 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "support/paper_cases.hpp"
+#include "support/qt_support.hpp"
 #include "workers/simulation_worker.hpp"
 #include "workers/tuning_worker.hpp"
 
 namespace wmr::ui {
 namespace {
 
-template <class Pred>
-bool waitFor(Pred pred, int timeout_ms = 20000) {
-  QElapsedTimer t;
-  t.start();
-  while (!pred()) {
-    if (t.elapsed() > timeout_ms) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-  }
-  return true;
-}
+using testing::waitFor;
 
 TEST(SimulationWorkerTest, OnlyTheLatestRequestIsDeliveredAndItIsTheHeadlessRun) {
   SimulationWorker worker;
