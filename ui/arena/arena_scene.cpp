@@ -130,4 +130,11 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
   return out;
 }
 
+ArenaFrame arenaFrame(const RunLog* log, std::size_t k, const RobotParams& robot, int width_px, int height_px) {
+  if (log == nullptr || log->samples.empty()) return {ArenaView{0, 1, 0, 1, width_px, height_px}, {}};
+  ArenaFrame frame{ArenaView::fitting(*log, width_px, height_px), {}};
+  frame.triangles = buildArena(*log, std::min(k, log->samples.size() - 1), robot, frame.view);
+  return frame;
+}
+
 }  // namespace wmr::ui

@@ -40,4 +40,12 @@ struct ArenaView {
 /// Triangles (3 vertices each) for sample index k of the run.
 std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotParams& robot, const ArenaView& view);
 
+/// What a viewport of this pixel size shows of sample k (clamped to the run): the fitted view and
+/// its triangles; no run (or an empty one) gives an empty scene.
+struct ArenaFrame {
+  ArenaView view;
+  std::vector<Vertex> triangles;
+};
+ArenaFrame arenaFrame(const RunLog* log, std::size_t k, const RobotParams& robot, int width_px, int height_px);
+
 }  // namespace wmr::ui

@@ -36,12 +36,8 @@ void ArenaWidget::paintGL() {
   if (!renderer_) return;
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
-  if (!log_ || log_->samples.empty()) {
-    renderer_->render({}, ArenaView{0, 1, 0, 1, w, h});
-    return;
-  }
-  const ArenaView view = ArenaView::fitting(*log_, w, h);
-  renderer_->render(buildArena(*log_, k_, robot_, view), view);
+  const ArenaFrame frame = arenaFrame(log_.get(), k_, robot_, w, h);
+  renderer_->render(frame.triangles, frame.view);
 }
 
 }  // namespace wmr::ui

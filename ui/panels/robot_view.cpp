@@ -44,12 +44,8 @@ void ImageArena::draw() {
     arena_ = std::make_unique<OffscreenArena>(size.width(), size.height());
     arena_size_ = size;
   }
-  if (!log_ || log_->samples.empty()) {
-    frame_ = arena_->render({}, ArenaView{0, 1, 0, 1, size.width(), size.height()});
-    return;
-  }
-  const ArenaView view = ArenaView::fitting(*log_, size.width(), size.height());
-  frame_ = arena_->render(buildArena(*log_, std::min(k_, log_->samples.size() - 1), robot_, view), view);
+  const ArenaFrame frame = arenaFrame(log_.get(), k_, robot_, size.width(), size.height());
+  frame_ = arena_->render(frame.triangles, frame.view);
 }
 
 void ImageArena::paintEvent(QPaintEvent*) {
