@@ -142,8 +142,9 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   layout->addWidget(error_);
   layout->addStretch(1);
 
-  connect(case_, qOverload<int>(&QComboBox::activated), this,
-          [this](int index) { Q_EMIT caseChosen(case_->itemText(index)); });
+  connect(case_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    if (case_->itemData(index).toString() != "file") Q_EMIT caseChosen(case_->itemText(index));  // the file's own entry: nothing to load
+  });
   connect(open_, &QPushButton::clicked, this, &ScenarioPanel::openRequested);
   connect(save_, &QPushButton::clicked, this, &ScenarioPanel::saveRequested);
   connect(controller_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ScenarioPanel::edited);
