@@ -60,7 +60,8 @@ if(WMR_BUILD_APP)
              aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState invalidInputInThePanelsIsShownInlineAndNotSimulated
              aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
              theReferenceAndTheStartCanBeEdited choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
-             closingWithUnsavedChangesAsksFirst closingDuringAPsoRunStopsItPromptly)
+             closingWithUnsavedChangesAsksFirst loadingAnotherCaseAsksBeforeDroppingEdits
+             closingDuringAPsoRunStopsItPromptly)
     add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
     set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                          FAIL_REGULAR_EXPRESSION "SKIP  " TIMEOUT 120)

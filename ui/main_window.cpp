@@ -132,10 +132,12 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     const std::string controller = scenario_->controllerBox()->currentText().toStdString();
     gains_->setController(controller);
     pso_->setContext(controller, case_name_);
-    setModified(true);
+    markEdited();
     requestRun();
   });
-  connect(scenario_, &ScenarioPanel::caseChosen, this, [this](const QString& name) { loadCase(name.toStdString()); });
+  connect(scenario_, &ScenarioPanel::caseChosen, this, [this](const QString& name) {
+    if (!loadCase(name.toStdString())) scenario_->revertCaseChoice();
+  });
   connect(scenario_, &ScenarioPanel::openRequested, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open a scenario", {}, "Scenario files (*.json)");
     if (!path.isEmpty()) openScenarioFile(path);
@@ -146,12 +148,12 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     if (!path.isEmpty()) saveScenarioFile(path);
   });
   connect(gains_, &GainsPanel::paramsChanged, this, [this] {
-    setModified(true);
+    markEdited();
     requestRun();
   });
   connect(gains_, &GainsPanel::resetRequested, this, [this] {
     gains_->setParams(paramsOf(base_));
-    setModified(true);
+    markEdited();
     requestRun();
   });
   connect(gains_, &GainsPanel::pinRequested, this, &MainWindow::pinBaseline);
@@ -323,6 +325,7 @@ void MainWindow::onRunFinished(const CaseResultPtr& result, quint64 generation) 
 }
 
 void MainWindow::showScenario(const Scenario& scenario, const std::string& case_name) {
+  edited_ = false;
   base_ = scenario;
   case_name_ = case_name;
   scenario_->setScenario(scenario, case_name);
@@ -339,6 +342,7 @@ bool MainWindow::loadCase(const std::string& name) {
     showError(QString::fromStdString("no built-in case named '" + name + "'"));
     return false;
   }
+  if (!confirmReplace()) return false;
   showScenario(*it, name);
   setModified(true);
   return true;
@@ -371,6 +375,7 @@ bool MainWindow::openFile(const QString& path) {
 bool MainWindow::openScenarioFile(const QString& path) {
   Scenario s;
   if (!guarded([&] { s = loadScenarioFile(toPath(path)); })) return false;
+  if (!confirmReplace()) return false;
   showScenario(s, "");
   setModified(true);
   addRecent(path);
@@ -393,6 +398,7 @@ bool MainWindow::saveScenarioFile(const QString& path) {
 bool MainWindow::openSessionFile(const QString& path) {
   Session session;
   if (!guarded([&] { session = loadSessionFile(toPath(path)); })) return false;
+  if (!confirmReplace()) return false;
   const bool builtin = std::any_of(builtins_.begin(), builtins_.end(),
                                    [&](const Scenario& s) { return s.name == session.scenario.name; });
   pso_->setSettings(session.pso);
@@ -419,6 +425,7 @@ bool MainWindow::saveSessionFile(const QString& path) {
     return false;
   session_path_ = path;
   addRecent(path);
+  edited_ = false;
   setModified(false);
   statusBar()->showMessage("saved the session to " + path);
   return true;
@@ -624,7 +631,7 @@ void MainWindow::applyBest() {
   if (!tuning_ || tuning_->result.history.empty()) return;
   ControllerParams best = tuning_->best;
   gains_->setParams(best);
-  setModified(true);
+  markEdited();
   requestRun();
 }
 
@@ -665,21 +672,34 @@ void MainWindow::rebuildRecentMenu() {
   recent_menu_->setEnabled(!files.isEmpty());
 }
 
-void MainWindow::closeEvent(QCloseEvent* event) {
-  if (modified_) {
-    const QString question = "The session has changes that are not saved. Save them before closing?";
-    const QMessageBox::StandardButton answer =
-        ask_handler_ ? ask_handler_(question)
-                     : QMessageBox::question(this, "WMR Tuner", question,
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel) return event->ignore();
-    if (answer == QMessageBox::Save) {
-      QString path = session_path_;
-      if (path.isEmpty() && !ask_handler_)
-        path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
-      if (path.isEmpty() || !saveSessionFile(path)) return event->ignore();
-    }
+bool MainWindow::settleUnsaved(const QString& question) {
+  const QMessageBox::StandardButton answer =
+      ask_handler_ ? ask_handler_(question)
+                   : QMessageBox::question(this, "WMR Tuner", question,
+                                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = session_path_;
+    if (path.isEmpty() && !ask_handler_)
+      path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
+    return !path.isEmpty() && saveSessionFile(path);
   }
+  return true;  // discard
+}
+
+bool MainWindow::confirmReplace() {
+  return !edited_ || settleUnsaved("The gains or the scenario have changes that are not saved. Save the session before "
+                                   "loading another?");
+}
+
+void MainWindow::markEdited() {
+  edited_ = true;
+  setModified(true);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (modified_ && !settleUnsaved("The session has changes that are not saved. Save them before closing?"))
+    return event->ignore();
   tuner_->stop();
   robot_->setPlaying(false);
   QSettings settings;

@@ -101,6 +101,12 @@ class MainWindow : public QMainWindow {
   void onTuningFinished(const TuningRecordPtr& record);
   void showScenario(const Scenario& scenario, const std::string& case_name);
   void setModified(bool modified);
+  /// The user changed the gains or the scenario: what loading another would lose.
+  void markEdited();
+  /// Asks Save / Discard / Cancel; true when it may go on (saved, or discarded).
+  bool settleUnsaved(const QString& question);
+  /// Before a case, scenario or session replaces the one on screen: asks if it has unsaved edits.
+  bool confirmReplace();
   void showError(const QString& message);
   /// Runs the action; an exception becomes one message and false, and the state stays.
   bool guarded(const std::function<void()>& action);
@@ -119,7 +125,8 @@ class MainWindow : public QMainWindow {
   CaseResultPtr result_, baseline_;
   TuningRecordPtr tuning_;
   QString session_path_;
-  bool modified_ = false;
+  bool modified_ = false;  ///< anything unsaved (asked about on closing)
+  bool edited_ = false;    ///< unsaved edits of the gains or scenario (asked about before loading another)
   std::size_t runs_shown_ = 0, tuning_draws_ = 0;
 
   ScenarioPanel* scenario_;

@@ -577,6 +577,26 @@ class MainWindowTest : public QObject {
     QVERIFY(!QSettings().value("window/state").toByteArray().isEmpty());
   }
 
+  void loadingAnotherCaseAsksBeforeDroppingEdits() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(w.loadCase("circle-2"));  // nothing edited: no question
+    QVERIFY(questions_.isEmpty());
+    w.gainsPanel()->spinBox(kK1)->setValue(0.45);
+    answer_ = QMessageBox::Cancel;
+    QComboBox* cases = w.scenarioPanel()->caseBox();
+    cases->setCurrentText("line-1");
+    Q_EMIT cases->activated(cases->currentIndex());  // as a user's choice in the list
+    QCOMPARE(questions_.size(), 1);
+    QCOMPARE(cases->currentText(), QString("circle-2"));  // the choice is undone
+    QCOMPARE(w.gainsPanel()->params().gains.k1, 0.45);    // and the edit kept
+    QCOMPARE(QString::fromStdString(w.editedScenario().name), QString("circle-2"));
+    answer_ = QMessageBox::Discard;
+    QVERIFY(w.loadCase("line-1"));
+    QCOMPARE(questions_.size(), 2);
+    QCOMPARE(QString::fromStdString(w.editedScenario().name), QString("line-1"));
+  }
+
   void closingDuringAPsoRunStopsItPromptly() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);

@@ -171,6 +171,7 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
     case_->setCurrentText(QString::fromStdString(case_name));
   }
   shown_ = s;
+  shown_case_ = case_->currentIndex();
   description_->setText(QString::fromStdString(s.description));
   controller_->setCurrentText(QString::fromStdString(s.controller));
   mass_->setValue(s.robot.mass_kg);
@@ -229,5 +230,10 @@ Scenario ScenarioPanel::applyTo(Scenario s) const {
 }
 
 void ScenarioPanel::showError(const QString& message) { error_->setText(message); }
+
+void ScenarioPanel::revertCaseChoice() {
+  const QSignalBlocker block(case_);
+  case_->setCurrentIndex(shown_case_);
+}
 
 }  // namespace wmr::ui

@@ -31,6 +31,8 @@ class ScenarioPanel : public QWidget {
   Scenario applyTo(Scenario scenario) const;
   /// The first problem of the scenario being edited, or empty when it is valid.
   void showError(const QString& message);
+  /// Back to the case entry last set (after a choice that was not carried out).
+  void revertCaseChoice();
 
   QComboBox* caseBox() const { return case_; }
   QComboBox* controllerBox() const { return controller_; }
@@ -63,6 +65,7 @@ class ScenarioPanel : public QWidget {
   QLabel* description_;
   QLabel* error_;
   Scenario shown_;  ///< as last set, for the values the boxes show rounded
+  int shown_case_ = 0;
 };
 
 }  // namespace wmr::ui
