@@ -234,6 +234,30 @@ class MainWindowTest : public QObject {
     w.resetZoom();
     QVERIFY(!f->isZoomed());
     QCOMPARE(f->plot()->axisInterval(QwtPlot::xBottom).width(), width);
+
+    // A rubber band on the velocity plot zooms both its y axes.
+    FigureWidget* velocity = w.figures()[3];
+    QWidget* vcanvas = velocity->plot()->canvas();
+    const double left = velocity->plot()->axisInterval(QwtPlot::yLeft).width();
+    const double right = velocity->plot()->axisInterval(QwtPlot::yRight).width();
+    const QPoint a(vcanvas->width() / 4, vcanvas->height() / 4), b(3 * vcanvas->width() / 4, 3 * vcanvas->height() / 4);
+    // Mouse events as a drag delivers them (QTest::mouseMove carries no pressed button).
+    const auto send = [vcanvas](QEvent::Type type, const QPoint& p, Qt::MouseButtons buttons) {
+      QMouseEvent e(type, p, vcanvas->mapToGlobal(p), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                    Qt::NoModifier);
+      QApplication::sendEvent(vcanvas, &e);
+    };
+    send(QEvent::MouseButtonPress, a, Qt::LeftButton);
+    send(QEvent::MouseMove, (a + b) / 2, Qt::LeftButton);
+    send(QEvent::MouseMove, b, Qt::LeftButton);
+    send(QEvent::MouseButtonRelease, b, Qt::NoButton);
+    QVERIFY(velocity->isZoomed());
+    QVERIFY(velocity->plot()->axisInterval(QwtPlot::yLeft).width() < 0.8 * left);
+    QVERIFY(velocity->plot()->axisInterval(QwtPlot::yRight).width() < 0.8 * right);
+    // A right click goes back to the whole run, on both axes.
+    QTest::mouseClick(vcanvas, Qt::RightButton, Qt::NoModifier, a);
+    QVERIFY(!velocity->isZoomed());
+    QCOMPARE(velocity->plot()->axisInterval(QwtPlot::yRight).width(), right);
   }
 
   void startAndStopThePsoUpdateTheProgressAndTheBestGains() {

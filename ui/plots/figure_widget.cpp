@@ -345,6 +345,12 @@ void FigureWidget::enableInteraction(std::function<void(double)> on_time_picked)
   zoomer_ = new QwtPlotZoomer(QwtPlot::xBottom, QwtPlot::yLeft, canvas);
   zoomer_->setRubberBandPen(QPen(QColor(31, 78, 156), 1.0, Qt::DashLine));
   zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
+  if (!spec_.y2_title.isEmpty()) {
+    // A second zoomer on the same mouse strokes zooms the right axis along (no band of its own).
+    right_zoomer_ = new QwtPlotZoomer(QwtPlot::xBottom, QwtPlot::yRight, canvas);
+    right_zoomer_->setRubberBand(QwtPicker::NoRubberBand);
+    right_zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
+  }
   // A right click goes to the zoom base, which is the automatic view: the whole run.
   connect(zoomer_, &QwtPlotZoomer::zoomed, this, [this](const QRectF&) {
     if (zoomer_->zoomRectIndex() == 0)
@@ -401,7 +407,9 @@ void FigureWidget::autoscale() {
     }
   }
   plot_->replot();
-  if (zoomer_ && !user_view_) zoomer_->setZoomBase(false);
+  if (!user_view_)
+    for (QwtPlotZoomer* z : {zoomer_, right_zoomer_})
+      if (z) z->setZoomBase(false);
 }
 
 void FigureWidget::resizeEvent(QResizeEvent* event) {

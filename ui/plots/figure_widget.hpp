@@ -103,6 +103,7 @@ class FigureWidget : public QWidget {
   std::optional<double> cursor_t_;
   std::set<QString> hidden_;
   QwtPlotZoomer* zoomer_ = nullptr;
+  QwtPlotZoomer* right_zoomer_ = nullptr;  ///< two-axis plots: zooms the right axis along
   bool user_view_ = false;
   bool interactive_ = false;
 };
