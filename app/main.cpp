@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <thread>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -160,26 +161,28 @@ int runWindow(QApplication& app, const wmr::CommandLine& cl, const wmr::Scenario
     return fail("no display to open the window on (DISPLAY is not set); use --headless for the report and figures, "
                 "or run under xvfb-run");
   std::vector<Scenario> builtins = catalog.resolve("paper");
+  // Each startup file is read once, here: a bad one is one line, before any window opens.
   std::string first_case = "circle-1";
-  std::string scenario_file;
+  std::optional<Scenario> scenario_file;
   if (!cl.scenarios.empty()) {
-    const std::vector<Scenario> chosen = catalog.resolve(cl.scenarios.front());  // throws one clear line
+    std::vector<Scenario> chosen = catalog.resolve(cl.scenarios.front());
     const bool builtin = std::any_of(builtins.begin(), builtins.end(),
                                      [&](const Scenario& s) { return s.name == cl.scenarios.front(); });
     if (builtin)
       first_case = cl.scenarios.front();
     else
-      scenario_file = cl.scenarios.front();
+      scenario_file = std::move(chosen.front());
   }
-  if (!cl.session.empty()) (void)ui::loadSessionFile(cl.session);  // throws one clear line
+  std::optional<ui::Session> session;
+  if (!cl.session.empty()) session = ui::loadSessionFile(cl.session);
   if (!cl.screenshot.empty()) {
     // Fail on an unwritable target now, not after the window has opened.
     writeFileAtomic(cl.screenshot, "");
     std::filesystem::remove(cl.screenshot);
   }
   ui::MainWindow window(std::move(builtins), WMR_VERSION, first_case);
-  if (!scenario_file.empty()) window.openScenarioFile(QString::fromStdString(scenario_file));
-  if (!cl.session.empty()) window.openSessionFile(QString::fromStdString(cl.session));
+  if (scenario_file) window.openScenario(*scenario_file, QString::fromStdString(cl.scenarios.front()));
+  if (session) window.openSession(*session, QString::fromStdString(cl.session));
   window.show();
   int code = 0;
   if (!cl.screenshot.empty()) {

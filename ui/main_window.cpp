@@ -336,14 +336,19 @@ void MainWindow::showScenario(const Scenario& scenario, const std::string& case_
   requestRun();
 }
 
-bool MainWindow::loadCase(const std::string& name) {
+const Scenario* MainWindow::builtin(const std::string& name) const {
   const auto it = std::find_if(builtins_.begin(), builtins_.end(), [&](const Scenario& s) { return s.name == name; });
-  if (it == builtins_.end()) {
+  return it == builtins_.end() ? nullptr : &*it;
+}
+
+bool MainWindow::loadCase(const std::string& name) {
+  const Scenario* scenario = builtin(name);
+  if (scenario == nullptr) {
     showError(QString::fromStdString("no built-in case named '" + name + "'"));
     return false;
   }
   if (!confirmReplace()) return false;
-  showScenario(*it, name);
+  showScenario(*scenario, name);
   setModified(true);
   return true;
 }
@@ -375,6 +380,10 @@ bool MainWindow::openFile(const QString& path) {
 bool MainWindow::openScenarioFile(const QString& path) {
   Scenario s;
   if (!guarded([&] { s = loadScenarioFile(toPath(path)); })) return false;
+  return openScenario(s, path);
+}
+
+bool MainWindow::openScenario(const Scenario& s, const QString& path) {
   if (!confirmReplace()) return false;
   showScenario(s, "");
   setModified(true);
@@ -398,11 +407,13 @@ bool MainWindow::saveScenarioFile(const QString& path) {
 bool MainWindow::openSessionFile(const QString& path) {
   Session session;
   if (!guarded([&] { session = loadSessionFile(toPath(path)); })) return false;
+  return openSession(session, path);
+}
+
+bool MainWindow::openSession(const Session& session, const QString& path) {
   if (!confirmReplace()) return false;
-  const bool builtin = std::any_of(builtins_.begin(), builtins_.end(),
-                                   [&](const Scenario& s) { return s.name == session.scenario.name; });
   pso_->setSettings(session.pso);
-  showScenario(session.scenario, builtin ? session.scenario.name : "");
+  showScenario(session.scenario, builtin(session.scenario.name) ? session.scenario.name : "");
   baseline_.reset();
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
   if (session.baseline) baseline_sim_->request(*session.baseline);
@@ -571,9 +582,9 @@ bool MainWindow::startPso() {
     current.validate();
     job.scenarios.push_back(current);
     for (const std::string& name : settings.joint_with) {
-      const auto it = std::find_if(builtins_.begin(), builtins_.end(), [&](const Scenario& s) { return s.name == name; });
-      if (it == builtins_.end() || name == current.name) continue;
-      Scenario other = *it;
+      const Scenario* joint = builtin(name);
+      if (joint == nullptr || name == current.name) continue;
+      Scenario other = *joint;
       other.controller = current.controller;
       other.gains = current.gains;
       other.fractional = current.fractional;

@@ -48,6 +48,9 @@ class MainWindow : public QMainWindow {
   bool openScenarioFile(const QString& path);
   bool saveScenarioFile(const QString& path);
   bool openSessionFile(const QString& path);
+  /// What the two above do once the file is read (path: for the recent files and the title).
+  bool openScenario(const Scenario& scenario, const QString& path);
+  bool openSession(const Session& session, const QString& path);
   bool saveSessionFile(const QString& path);
   /// which: "all" or one figure id (trajectory … lyapunov, robot, convergence).
   bool exportFigures(const QString& dir, const FigureOptions& options, const QString& which = "all");
@@ -94,6 +97,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  const Scenario* builtin(const std::string& name) const;  ///< the built-in case of that name, or nullptr
   void requestRun();
   void onRunFinished(const CaseResultPtr& result, quint64 generation);
   void onTuningProgress();
