@@ -44,8 +44,7 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
     const double total = static_cast<double>(request.pso.iterations);
     const double done = static_cast<double>(it.iteration);
     const double eta = it.elapsed_s / done * (total - done);
-    const std::string best =
-        it.global_best_fitness < kDivergedScore ? formatScientific(it.global_best_fitness) : "diverged";
+    const std::string best = fitnessText(it.global_best_fitness);
     const char* fitness = best.c_str();
     char line[200];
     if (progress_is_terminal) {

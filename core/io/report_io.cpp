@@ -268,7 +268,7 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
             ", χ = " + formatNumber(o.constriction) + ", seed " + std::to_string(o.seed) + ", objective " +
             objectiveName(t.tuning.objective) + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
             formatNumber(std::round(t.result.elapsed_s * 1000) / 1000) + " s, status " + statusName(t.result.status) +
-            ", best fitness " + (t.result.best_fitness < kDivergedScore ? sci(t.result.best_fitness) : "diverged") +
+            ", best fitness " + fitnessText(t.result.best_fitness) +
             "; start gains " + gainsText(t.start.gains) + ".\n";
       if (convergence_index < figures.convergence.size())
         md += "\n![PSO convergence](" + figures.convergence[convergence_index++] + ")\n";

@@ -155,4 +155,6 @@ double TuningProblem::fitness(std::span<const double> x) const {
   return total;
 }
 
+std::string fitnessText(double fitness) { return fitness < kDivergedScore ? formatScientific(fitness) : "diverged"; }
+
 }  // namespace wmr

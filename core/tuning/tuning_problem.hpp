@@ -101,6 +101,9 @@ class TuningProblem final : public Problem {
   std::vector<TargetChannels> targets_;
 };
 
+/// A fitness as text: "1.2345e-02", or "diverged" for a diverged run's score (never the number).
+std::string fitnessText(double fitness);
+
 /// The objective value of a finished run, as every report computes it (MODEL.md §5).
 double objectiveScore(Objective objective, const RunSummary& run, double duration_s, double effort_weight,
                       const TargetChannels* target);

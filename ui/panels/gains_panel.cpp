@@ -16,7 +16,6 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "io/value_check.hpp"
 #include "tuning/tuning_problem.hpp"
 
 namespace wmr::ui {

@@ -35,9 +35,7 @@ constexpr std::array<Objective, 5> kObjectives{Objective::Itae, Objective::Mse, 
                                                Objective::Target};
 QString paramName(std::size_t i) { return QString::fromLatin1(ControllerParams::kNames[i].data()); }
 
-QString fitnessText(double f) {
-  return f >= kDivergedScore ? QString("diverged") : QString::fromStdString(formatScientific(f));
-}
+QString fitnessLabel(double f) { return QString::fromStdString(fitnessText(f)); }
 }  // namespace
 
 PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
@@ -336,7 +334,7 @@ void PsoPanel::showSnapshot(const TuningSnapshot& s) {
                        .arg(s.iteration)
                        .arg(s.total_iterations)
                        .arg(s.evaluations)
-                       .arg(fitnessText(s.best_fitness))
+                       .arg(fitnessLabel(s.best_fitness))
                        .arg(s.etaSeconds(), 0, 'f', 1));
   showBest(s.best);
   convergence_->setHistory(s.history, kDivergedScore, objective_->currentText());
@@ -351,7 +349,7 @@ void PsoPanel::showFinished(const TuningRecord& record) {
                        .arg(r.history.size())
                        .arg(r.evaluations)
                        .arg(r.elapsed_s, 0, 'f', 2)
-                       .arg(fitnessText(r.best_fitness))
+                       .arg(fitnessLabel(r.best_fitness))
                        .arg(r.failed_evaluations ? QString(" · %1 evaluations failed").arg(r.failed_evaluations) : QString()));
   showBest(record.best);
   apply_->setEnabled(!r.history.empty());
