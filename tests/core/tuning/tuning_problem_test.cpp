@@ -1,4 +1,5 @@
 #include "tuning/tuning_problem.hpp"
+#include "io/value_check.hpp"
 
 #include <cmath>
 
@@ -169,6 +170,18 @@ TEST(TuningProblemTest, TuningIsDeterministicAcrossThreadCounts) {
   EXPECT_EQ(one.result.best_fitness, two.result.best_fitness);
   for (std::size_t k = 0; k < one.result.history.size(); ++k)
     EXPECT_EQ(one.result.history[k].fitness, two.result.history[k].fitness);
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+TEST(TuningProblemTest, FitnessTextNeverShowsADivergedRunsScore) {
+  EXPECT_EQ(fitnessText(kDivergedScore + 12.5), "diverged");
+  EXPECT_EQ(fitnessText(kDivergedScore), "diverged");
+  EXPECT_EQ(fitnessText(0.0123), formatScientific(0.0123));
 }
 
 }  // namespace
