@@ -31,6 +31,9 @@ if(WMR_BUILD_APP)
     WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
   add_dependencies(wmr_app_tests wmr-tuner)
   gtest_discover_tests(wmr_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+  # Behaviour kept to the byte across refactors: reports, CSVs, PSO histories and comparisons.
+  add_test(NAME golden_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:wmr-tuner>)
+  set_tests_properties(golden_outputs PROPERTIES LABELS app)
 
   add_executable(wmr_ui_tests
     ui/ui_test_main.cpp
@@ -43,7 +46,8 @@ if(WMR_BUILD_APP)
     support/paper_cases.cpp)
   target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wmr_ui_tests PRIVATE wmr_ui GTest::gtest wmr_warnings)
-  target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+  target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}"
+                             WMR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/expected")
   gtest_discover_tests(wmr_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   # The window (QtTest): each test function is a ctest test of its own.

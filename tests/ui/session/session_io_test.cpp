@@ -1,5 +1,9 @@
 #include "session/session_io.hpp"
 
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "io/scenario_io.hpp"
@@ -83,6 +87,21 @@ TEST(SessionIoTest, ErrorsNameTheKeyPathAndTheValue) {
   EXPECT_NE(message([](auto& j) { j["pso"]["constriction"] = 0; }).find("pso.constriction"), std::string::npos);
   EXPECT_NE(message([](auto& j) { j["pso"].erase("inertia_end"); }).find("pso.inertia_end: missing"), std::string::npos);
   EXPECT_NE(message([](auto& j) { j["extra"] = 1; }).find("extra"), std::string::npos);
+}
+
+// The session the window saves (sessionToJson, two-space indent) is byte-identical to the one
+// recorded before the layered-core refactor; loading that file and saving it again gives it back.
+// WMR_RECORD_GOLDEN=1 writes the file instead (only when the format is meant to change).
+TEST(SessionIoTest, SavedSessionIsByteIdenticalToTheRecordedOne) {
+  const std::string file = std::string(WMR_GOLDEN_DIR) + "/session.json";
+  const std::string saved = sessionToJson(sample()).dump(2) + "\n";
+  if (std::getenv("WMR_RECORD_GOLDEN") != nullptr) std::ofstream(file) << saved;
+  std::ifstream in(file);
+  ASSERT_TRUE(in.good()) << file;
+  std::stringstream recorded;
+  recorded << in.rdbuf();
+  EXPECT_EQ(saved, recorded.str());
+  EXPECT_EQ(sessionToJson(sessionFromJson(nlohmann::json::parse(recorded.str()))).dump(2) + "\n", recorded.str());
 }
 
 TEST(SessionIoTest, FileErrorsNameTheFile) {
