@@ -7,7 +7,7 @@
 #include <QCommandLineParser>
 
 #include "control/controller.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "control/controller.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 #include "sim/simulator.hpp"
 
 namespace wmr {
@@ -70,9 +70,7 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
     for (Scenario s : group) {
       s.gains = record->best.gains;
       s.fractional = record->best.fractional;
-      CaseResult r = simulateCase(s);
-      r.tuning = record;
-      results.push_back(std::move(r));
+      results.emplace_back(runCase(s), record);
     }
   }
   return results;
@@ -147,7 +145,7 @@ std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scen
         if (tuned.empty()) break;
         c.runs.push_back(std::move(tuned.front()));
       } else {
-        c.runs.push_back(simulateCase(s));
+        c.runs.push_back(runCase(s));
       }
     }
     if (c.runs.size() == controllers.size()) cases.push_back(std::move(c));

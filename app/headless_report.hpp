@@ -11,7 +11,7 @@
 #include "command_line.hpp"
 #include "io/comparison_io.hpp"
 #include "io/report_io.hpp"
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace wmr {
 

@@ -30,7 +30,7 @@
 
 #include "arena/offscreen_renderer.hpp"
 #include "main_window.hpp"
-#include "session/session_io.hpp"
+#include "io/session_io.hpp"
 #include "plots/comparison_widget.hpp"
 #include "plots/figure_set.hpp"
 #include "plots/plot_exporter.hpp"
@@ -173,8 +173,8 @@ int runWindow(QApplication& app, const wmr::CommandLine& cl, const wmr::Scenario
     else
       scenario_file = std::move(chosen.front());
   }
-  std::optional<ui::Session> session;
-  if (!cl.session.empty()) session = ui::loadSessionFile(cl.session);
+  std::optional<Session> session;
+  if (!cl.session.empty()) session = loadSessionFile(cl.session);
   if (!cl.screenshot.empty()) {
     // Fail on an unwritable target now, not after the window has opened.
     writeFileAtomic(cl.screenshot, "");
@@ -260,7 +260,7 @@ int run(QApplication& app) {
     const InterruptWatcher interrupt;
     results = tuneCases(scenarios, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
   } else {
-    for (const Scenario& s : scenarios) results.push_back(simulateCase(s));
+    for (const Scenario& s : scenarios) results.push_back(runCase(s));
   }
   ReportFigures embedded;
   const std::vector<ExtraFile> figures =

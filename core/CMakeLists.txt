@@ -1,36 +1,26 @@
-# wmr_core: the robot, references, controllers, simulator, metrics and file formats.
-# Plain C++20 + Eigen + nlohmann_json: no Qt, enforced by linking none.
-add_library(wmr_core STATIC
-  control/backstepping_law.cpp
-  control/computed_torque.cpp
-  control/controller.cpp
-  control/fopid.cpp
-  control/fractional.cpp
-  control/gains.cpp
-  control/kinematic.cpp
-  control/paper_pid.cpp
-  control/velocity_pid.cpp
-  io/comparison_io.cpp
-  io/json_reader.cpp
-  io/report_io.cpp
-  io/scenario.cpp
-  io/scenario_io.cpp
-  io/value_check.cpp
-  metrics/tracking_metrics.cpp
-  model/robot_dynamics.cpp
-  optim/parallel_for.cpp
-  optim/pso.cpp
-  model/robot_params.cpp
-  sim/simulation_settings.cpp
-  sim/simulator.cpp
-  trajectory/circle.cpp
-  trajectory/lemniscate.cpp
-  trajectory/line.cpp
-  tuning/tuning_problem.cpp
-  tuning/tuning_run.cpp
-)
-target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wmr_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE wmr_warnings)
-target_compile_features(wmr_core PUBLIC cxx_std_20)
+# The core: plain C++20 + Eigen + nlohmann_json, no Qt (enforced by linking none). One static
+# library per layer of layers.txt, each linked only to the layers that table puts below it, so
+# that an upward dependency fails to link; wmr_core is all of them.
+file(STRINGS layers.txt layer_lines REGEX "^[a-z]+:")
+set(WMR_CORE_LAYERS "")
+foreach(line IN LISTS layer_lines)
+  string(REGEX MATCH "^[a-z]+" layer "${line}")
+  string(REGEX REPLACE "^[a-z]+:[ ]*" "" deps "${line}")
+  separate_arguments(deps)
+  # A new source file in a layer's folder is part of it at the next build, with no edit here.
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp")
+  add_library(wmr_${layer} STATIC ${sources})
+  target_include_directories(wmr_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(wmr_${layer} PUBLIC cxx_std_20)
+  target_link_libraries(wmr_${layer} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE wmr_warnings)
+  foreach(dep IN LISTS deps)
+    target_link_libraries(wmr_${layer} PUBLIC wmr_${dep})
+  endforeach()
+  list(APPEND WMR_CORE_LAYERS wmr_${layer})
+endforeach()
+
 find_package(Threads REQUIRED)
-target_link_libraries(wmr_core PUBLIC Threads::Threads)
+target_link_libraries(wmr_optim PUBLIC Threads::Threads)
+
+add_library(wmr_core INTERFACE)
+target_link_libraries(wmr_core INTERFACE ${WMR_CORE_LAYERS})

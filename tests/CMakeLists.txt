@@ -8,20 +8,27 @@ add_executable(wmr_core_tests
   core/control/gains_test.cpp
   core/io/report_io_test.cpp
   core/io/scenario_io_test.cpp
-  core/metrics/tracking_metrics_test.cpp
+  core/io/session_io_test.cpp
   core/model/robot_dynamics_test.cpp
   core/optim/pso_test.cpp
   core/sim/default_step_test.cpp
   core/sim/integrators_test.cpp
   core/sim/simulator_test.cpp
+  core/sim/tracking_metrics_test.cpp
   core/trajectory/trajectory_test.cpp
   core/tuning/tuning_problem_test.cpp
   support/paper_cases.cpp
 )
 target_include_directories(wmr_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wmr_core_tests PRIVATE wmr_core GTest::gtest_main wmr_warnings)
-target_compile_definitions(wmr_core_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+target_compile_definitions(wmr_core_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}"
+                           WMR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/expected")
 gtest_discover_tests(wmr_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+
+# The core's layers (core/layers.txt): no include points up a layer; and the check itself can fail.
+add_test(NAME core_layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh ${PROJECT_SOURCE_DIR}/core)
+add_test(NAME core_layering_self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh --self-test)
+set_tests_properties(core_layering core_layering_self_test PROPERTIES LABELS core)
 
 if(WMR_BUILD_APP)
   add_executable(wmr_app_tests app/cli_test.cpp)
@@ -41,13 +48,11 @@ if(WMR_BUILD_APP)
     ui/arena/offscreen_renderer_test.cpp
     ui/panels/slider_scale_test.cpp
     ui/plots/figure_widget_test.cpp
-    ui/session/session_io_test.cpp
     ui/workers/workers_test.cpp
     support/paper_cases.cpp)
   target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wmr_ui_tests PRIVATE wmr_ui GTest::gtest wmr_warnings)
-  target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}"
-                             WMR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/expected")
+  target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
   gtest_discover_tests(wmr_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   # The window (QtTest): each test function is a ctest test of its own.

@@ -10,7 +10,6 @@ add_library(wmr_ui STATIC
   panels/pso_panel.cpp
   panels/robot_view.cpp
   panels/scenario_panel.cpp
-  session/session_io.cpp
   workers/simulation_worker.cpp
   workers/tuning_worker.cpp
   arena/arena_renderer.cpp

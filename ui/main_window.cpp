@@ -28,7 +28,7 @@
 #include "arena/offscreen_renderer.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
@@ -48,7 +48,7 @@ std::vector<std::string> caseNames(const std::vector<Scenario>& builtins) {
   return names;
 }
 
-std::shared_ptr<const RunLog> logOf(const CaseResultPtr& result) {
+std::shared_ptr<const RunLog> logOf(const CaseRunPtr& result) {
   return result ? std::shared_ptr<const RunLog>(result, &result->log) : nullptr;
 }
 
@@ -123,7 +123,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(sim_, &SimulationWorker::failed, this, [this](const QString& message, quint64) { showError("not simulated: " + message); });
   connect(baseline_sim_, &SimulationWorker::failed, this,
           [this](const QString& message, quint64) { showError("the session's baseline: " + message); });
-  connect(baseline_sim_, &SimulationWorker::finished, this, [this](const CaseResultPtr& r, quint64) {
+  connect(baseline_sim_, &SimulationWorker::finished, this, [this](const CaseRunPtr& r, quint64) {
     baseline_ = r;
     for (FigureWidget* f : figures_) f->setBaseline(logOf(baseline_));
     gains_->showScores(result_.get(), baseline_.get());
@@ -303,7 +303,7 @@ void MainWindow::requestRun() {
   sim_->request(s);
 }
 
-void MainWindow::onRunFinished(const CaseResultPtr& result, quint64 generation) {
+void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   result_ = result;
   const auto log = logOf(result_);
   for (FigureWidget* f : figures_) f->setRun(log);

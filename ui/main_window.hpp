@@ -15,7 +15,7 @@
 
 #include "io/report_io.hpp"
 #include "plots/figure_set.hpp"
-#include "session/session_io.hpp"
+#include "io/session_io.hpp"
 #include "workers/simulation_worker.hpp"
 #include "workers/tuning_worker.hpp"
 
@@ -66,8 +66,8 @@ class MainWindow : public QMainWindow {
   void resetZoom();
 
   // State, for tests and benchmarks.
-  CaseResultPtr currentResult() const { return result_; }
-  CaseResultPtr baselineResult() const { return baseline_; }
+  CaseRunPtr currentResult() const { return result_; }
+  CaseRunPtr baselineResult() const { return baseline_; }
   TuningRecordPtr tuningRecord() const { return tuning_; }
   /// The scenario as the panels edit it (not validated).
   Scenario editedScenario() const;
@@ -99,7 +99,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   const Scenario* builtin(const std::string& name) const;  ///< the built-in case of that name, or nullptr
   void requestRun();
-  void onRunFinished(const CaseResultPtr& result, quint64 generation);
+  void onRunFinished(const CaseRunPtr& result, quint64 generation);
   void onTuningProgress();
   void drawTuning();
   void onTuningFinished(const TuningRecordPtr& record);
@@ -126,7 +126,7 @@ class MainWindow : public QMainWindow {
   std::string version_;
   Scenario base_;            ///< as loaded: the fields the panels do not edit, and "reset gains"
   std::string case_name_;    ///< the built-in case loaded, empty for a file
-  CaseResultPtr result_, baseline_;
+  CaseRunPtr result_, baseline_;
   TuningRecordPtr tuning_;
   QString session_path_;
   bool modified_ = false;  ///< anything unsaved (asked about on closing)

@@ -5,7 +5,7 @@
 #include "control/kinematic.hpp"
 #include "control/paper_pid.hpp"
 #include "control/velocity_pid.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

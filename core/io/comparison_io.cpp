@@ -3,7 +3,7 @@
 #include <array>
 #include <cstdio>
 
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

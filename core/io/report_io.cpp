@@ -8,26 +8,11 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <unistd.h>
-
 #include "control/controller.hpp"
 #include "io/scenario_io.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
-
-CaseResult simulateCase(const Scenario& scenario, std::stop_token stop) {
-  CaseResult result;
-  result.scenario = scenario;
-  const RobotDynamics model(scenario.robot);
-  const auto trajectory = makeTrajectory(scenario.trajectory);
-  const auto controller = makeController(scenario.controller, scenario.gains, model, scenario.fractional);
-  const Simulator simulator(*trajectory, *controller, scenario.simulation);
-  result.summary = simulator.run(scenario.initial.toPlantState(), &result.log, std::move(stop));
-  return result;
-}
-
-std::string statusName(RunStatus status) { return status == RunStatus::Ok ? "ok" : "diverged"; }
 
 std::string runCsv(const RunLog& log) {
   std::string out;
@@ -316,29 +301,6 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
     out += '\n';
   }
   return out;
-}
-
-void writeFileAtomic(const std::filesystem::path& file, const std::string& content) {
-  const std::string name = file.string();
-  // A name unique to this process in the target folder, so rename() stays on one file system.
-  std::filesystem::path temp = file;
-  temp += ".tmp-" + std::to_string(::getpid());
-  std::FILE* f = std::fopen(temp.c_str(), "wb");
-  if (f == nullptr) throw std::runtime_error(name + ": cannot write (" + std::strerror(errno) + ")");
-  const std::size_t written = std::fwrite(content.data(), 1, content.size(), f);
-  const int write_errno = errno;
-  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  const bool closed = std::fclose(f) == 0;
-  if (written != content.size() || !flushed || !closed) {
-    std::remove(temp.c_str());
-    throw std::runtime_error(name + ": cannot write (" + std::strerror(write_errno ? write_errno : EIO) + ")");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    throw std::runtime_error(name + ": cannot write (" + ec.message() + ")");
-  }
 }
 
 }  // namespace wmr

@@ -1,6 +1,5 @@
 #pragma once
-// Results to files: the run's time series as CSV, the report as JSON, and atomic writing
-// (temporary file in the same folder, then rename), so that no reader ever sees half a file.
+// Results to files: the run's time series as CSV, the report as JSON, Markdown and CSV.
 
 #include <filesystem>
 #include <stop_token>
@@ -9,26 +8,22 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/scenario.hpp"
+#include "io/atomic_file.hpp"
+#include "scenario/case_run.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/run_log.hpp"
 #include "sim/simulator.hpp"
 #include "tuning/tuning_run.hpp"
 
 namespace wmr {
 
-/// One simulated case: the settings that produced it and what came out.
-struct CaseResult {
-  Scenario scenario;
-  RunSummary summary;
-  RunLog log;
-  std::shared_ptr<const TuningRecord> tuning;  ///< set when the gains came from --tune (shared when joint)
+/// A simulated case as a report shows it: the run, and where its gains came from.
+struct CaseResult : CaseRun {
+  CaseResult() = default;
+  CaseResult(CaseRun run, std::shared_ptr<const TuningRecord> record = {})
+      : CaseRun(std::move(run)), tuning(std::move(record)) {}
+  std::shared_ptr<const TuningRecord> tuning;  ///< set when the gains came from tuning (shared when joint)
 };
-
-/// Simulates one scenario with its own controller and a full log (the scenario must be valid).
-/// A stop request ends it early with summary.cancelled set.
-CaseResult simulateCase(const Scenario& scenario, std::stop_token stop = {});
-
-std::string statusName(RunStatus status);  ///< "ok", "diverged"
 
 /// CSV with the header t,x,y,theta,…,lyapunov and one row per logged sample, every number in
 /// the shortest text that reads back to the same double.
@@ -67,9 +62,5 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
 /// report.csv: one row per case with its scores and the settings that produced it. Scores of a
 /// diverged case are empty cells.
 std::string reportCsv(const std::vector<CaseResult>& results, const std::string& version);
-
-/// Writes content to file atomically. Throws std::runtime_error "FILE: cannot write (reason)"
-/// and leaves no temporary file behind on failure.
-void writeFileAtomic(const std::filesystem::path& file, const std::string& content);
 
 }  // namespace wmr

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "io/json_reader.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

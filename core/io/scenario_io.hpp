@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace wmr {
 

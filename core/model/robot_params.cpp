@@ -1,6 +1,6 @@
 #include "model/robot_params.hpp"
 
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

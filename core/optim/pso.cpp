@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 #include "optim/parallel_for.hpp"
 
 namespace wmr {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

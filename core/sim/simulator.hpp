@@ -8,7 +8,7 @@
 #include <stop_token>
 
 #include "control/controller.hpp"
-#include "metrics/tracking_metrics.hpp"
+#include "sim/tracking_metrics.hpp"
 #include "sim/run_log.hpp"
 #include "sim/simulation_settings.hpp"
 #include "trajectory/trajectory.hpp"

@@ -6,7 +6,7 @@
 
 #include "control/backstepping_law.hpp"
 #include "control/controller.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 
@@ -82,9 +82,7 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
     if (options_.mask[i] && used[i]) indices_.push_back(i);
   if (indices_.empty()) throwInvalid("tune-gains", "at least one parameter of the controller", "none");
   for (const Scenario& s : scenarios_) {
-    s.validate();
-    trajectories_.push_back(makeTrajectory(s.trajectory));
-    models_.emplace_back(s.robot);
+    cases_.emplace_back(s);
   }
   if (options_.objective != Objective::Target) return;
 
@@ -94,13 +92,13 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
       throw std::invalid_argument(s.name + ": objective target needs target_mse (or paper_mse) in the scenario");
     TargetChannels t;
     t.target = s.target_mse ? *s.target_mse : *s.paper_mse;
-    const ReferenceSample ref = trajectories_[k]->at(0.0);
+    const ReferenceSample ref = cases_[k].trajectory().at(0.0);
     const double samples = static_cast<double>(s.simulation.sampleCount() + 1);
     const double ex = ref.x - s.initial.x_m, ey = ref.y - s.initial.y_m;
     const double eth = wrapAngle(ref.theta - s.initial.theta_rad);
     t.floor = {ex * ex / samples, ey * ey / samples, eth * eth / samples};
     t.included = {t.target.x >= t.floor.x, t.target.y >= t.floor.y, t.target.theta >= t.floor.theta};
-    const RunSummary base_run = simulateCase(k, base_);
+    const RunSummary base_run = cases_[k].run(base_);
     const bool base_ok = base_run.status == RunStatus::Ok;
     const auto hold = [&](double base_mse, double target, double floor) {
       return base_ok && base_mse > 0.0 ? base_mse : std::max(target, 2.0 * floor);
@@ -135,14 +133,6 @@ Point TuningProblem::pointFor(const ControllerParams& params) const {
   return p;
 }
 
-RunSummary TuningProblem::simulateCase(std::size_t k, const ControllerParams& params) const {
-  const Scenario& s = scenarios_[k];
-  // Each evaluation owns its controller (and its memory): nothing mutable is shared between threads.
-  const auto controller = makeController(s.controller, params.gains, models_[k], params.fractional);
-  const Simulator simulator(*trajectories_[k], *controller, s.simulation);
-  return simulator.run(s.initial.toPlantState());
-}
-
 double TuningProblem::caseScore(std::size_t k, const RunSummary& run) const {
   return objectiveScore(options_.objective, run, scenarios_[k].simulation.duration_s, options_.effort_weight,
                         targets_.empty() ? nullptr : &targets_[k]);
@@ -151,7 +141,7 @@ double TuningProblem::caseScore(std::size_t k, const RunSummary& run) const {
 double TuningProblem::fitness(std::span<const double> x) const {
   const ControllerParams g = paramsFor(x);
   double total = 0.0;
-  for (std::size_t k = 0; k < scenarios_.size(); ++k) total += caseScore(k, simulateCase(k, g));
+  for (std::size_t k = 0; k < scenarios_.size(); ++k) total += caseScore(k, cases_[k].run(g));
   return total;
 }
 

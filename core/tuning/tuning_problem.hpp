@@ -23,7 +23,8 @@
 
 #include "control/controller_params.hpp"
 #include "control/gains.hpp"
-#include "io/scenario.hpp"
+#include "scenario/case_run.hpp"
+#include "scenario/scenario.hpp"
 #include "optim/problem.hpp"
 #include "sim/simulator.hpp"
 
@@ -90,11 +91,8 @@ class TuningProblem final : public Problem {
   double caseScore(std::size_t case_index, const RunSummary& run) const;
 
  private:
-  RunSummary simulateCase(std::size_t case_index, const ControllerParams& params) const;
-
   std::vector<Scenario> scenarios_;
-  std::vector<std::unique_ptr<Trajectory>> trajectories_;
-  std::vector<RobotDynamics> models_;
+  std::vector<CaseAssembly> cases_;  ///< one per scenario: its model and reference, built once
   TuningOptions options_;
   ControllerParams base_;
   std::vector<std::size_t> indices_;

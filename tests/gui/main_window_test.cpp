@@ -134,7 +134,7 @@ class MainWindowTest : public QObject {
   void movingAGainSliderChangesTheGainsAndShowsANewRun() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
-    const CaseResultPtr before = w.currentResult();
+    const CaseRunPtr before = w.currentResult();
     const std::size_t shown = w.runsShown();
     QSlider* slider = w.gainsPanel()->slider(kK1);
     const int target = slider->value() + 150;
@@ -183,7 +183,7 @@ class MainWindowTest : public QObject {
       QVERIFY(curves.front()->pen().color().alpha() < 255);
     }
     // A new run keeps the ghost; the baseline column holds the pinned scores.
-    const CaseResultPtr pinned = w.currentResult();
+    const CaseRunPtr pinned = w.currentResult();
     const std::size_t shown = w.runsShown();
     w.gainsPanel()->slider(kK1)->setValue(w.gainsPanel()->slider(kK1)->value() + 100);
     QTRY_VERIFY(w.runsShown() > shown);
@@ -360,7 +360,7 @@ class MainWindowTest : public QObject {
   void aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
-    const CaseResultPtr before = w.currentResult();
+    const CaseRunPtr before = w.currentResult();
     QTemporaryDir dir;
     const QString bad = dir.path() + "/bad.json";
     nlohmann::json json = nlohmann::json::parse(slurp(QString(WMR_SOURCE_SCENARIO_DIR) + "/line-1.json"));
@@ -390,7 +390,7 @@ class MainWindowTest : public QObject {
   void invalidInputInThePanelsIsShownInlineAndNotSimulated() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
-    const CaseResultPtr before = w.currentResult();
+    const CaseRunPtr before = w.currentResult();
     w.scenarioPanel()->massBox()->setValue(0.0);
     QVERIFY2(w.scenarioPanel()->errorLabel()->text().contains("robot.mass_kg"),
              qPrintable(w.scenarioPanel()->errorLabel()->text()));

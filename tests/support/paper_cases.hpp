@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/run_log.hpp"
 #include "sim/simulator.hpp"
 

@@ -60,7 +60,7 @@ QString tooltipFor(std::size_t i) {
   }
 }
 
-QString scoreText(const CaseResult* r, double TrackingMetrics::*field) {
+QString scoreText(const CaseRun* r, double TrackingMetrics::*field) {
   if (r == nullptr) return "–";
   if (r->summary.status != RunStatus::Ok)
     return "diverged at " + QString::number(r->summary.diverged_at_s.value_or(0.0), 'f', 2) + " s";
@@ -174,7 +174,7 @@ void GainsPanel::setController(const std::string& controller) {
   }
 }
 
-void GainsPanel::showScores(const CaseResult* run, const CaseResult* baseline) {
+void GainsPanel::showScores(const CaseRun* run, const CaseRun* baseline) {
   double TrackingMetrics::*const fields[4] = {&TrackingMetrics::mse_x, &TrackingMetrics::mse_y, &TrackingMetrics::mse_theta,
                                               &TrackingMetrics::itae};
   const auto set = [this](int r, int c, const QString& text) {

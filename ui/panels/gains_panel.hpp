@@ -44,7 +44,7 @@ class GainsPanel : public QWidget {
   /// Enables the rows the controller reads; λ and μ are shown for fopid only.
   void setController(const std::string& controller);
   /// The scores of the run on screen (nullptr: none yet), the paper's and the baseline's.
-  void showScores(const CaseResult* run, const CaseResult* baseline);
+  void showScores(const CaseRun* run, const CaseRun* baseline);
 
   QSlider* slider(std::size_t i) const { return rows_[i].slider; }
   QDoubleSpinBox* spinBox(std::size_t i) const { return rows_[i].spin; }

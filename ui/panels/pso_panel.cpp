@@ -24,7 +24,7 @@
 #include <qwt_text.h>
 
 #include "io/report_io.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 #include "plots/figure_widget.hpp"
 
 namespace wmr::ui {

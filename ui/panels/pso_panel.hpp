@@ -10,7 +10,7 @@
 
 #include <QWidget>
 
-#include "session/session_io.hpp"
+#include "io/session_io.hpp"
 #include "workers/tuning_worker.hpp"
 
 class QComboBox;

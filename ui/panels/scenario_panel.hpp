@@ -9,7 +9,7 @@
 
 #include <QWidget>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 class QComboBox;
 class QGroupBox;

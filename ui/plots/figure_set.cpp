@@ -12,7 +12,7 @@
 
 namespace wmr::ui {
 
-std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena,
+std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOptions& options, OffscreenArena& arena,
                                           std::shared_ptr<const RunLog> baseline) {
   std::vector<FigureFile> files;
   const std::string& name = result.scenario.name;

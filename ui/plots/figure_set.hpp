@@ -29,7 +29,7 @@ struct FigureFile {
 
 /// "<case>-<figure>.<ext>" for each run figure, "<case>-robot.<ext>", "<case>-frame-NNNN.png".
 /// A baseline run, when given, is drawn as ghost curves under the case's own (the GUI's pinned run).
-std::vector<FigureFile> renderCaseFigures(const CaseResult& result, const FigureOptions& options, OffscreenArena& arena,
+std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOptions& options, OffscreenArena& arena,
                                           std::shared_ptr<const RunLog> baseline = nullptr);
 
 /// "<label>-convergence.<ext>".

@@ -6,7 +6,7 @@ namespace wmr::ui {
 
 SimulationWorker::SimulationWorker(QObject* parent)
     : QObject(parent), thread_([this](std::stop_token stop) { loop(stop); }) {
-  qRegisterMetaType<CaseResultPtr>();
+  qRegisterMetaType<CaseRunPtr>();
 }
 
 SimulationWorker::~SimulationWorker() {
@@ -53,10 +53,10 @@ void SimulationWorker::loop(std::stop_token stop) {
     }
     started_.fetch_add(1);
     const std::uint64_t generation = job.first;
-    CaseResultPtr result;
+    CaseRunPtr result;
     QString error;
     try {
-      result = std::make_shared<const CaseResult>(simulateCase(job.second, job_stop));
+      result = std::make_shared<const CaseRun>(runCase(job.second, job_stop));
     } catch (const std::bad_alloc&) {
       error = "not enough memory for this run's log (" + QString::number(job.second.simulation.sampleCount() + 1) +
               " samples): shorten the duration or lengthen T0";

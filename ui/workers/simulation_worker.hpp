@@ -16,11 +16,11 @@
 #include <QObject>
 #include <QString>
 
-#include "io/report_io.hpp"
+#include "scenario/case_run.hpp"
 
 namespace wmr::ui {
 
-using CaseResultPtr = std::shared_ptr<const CaseResult>;
+using CaseRunPtr = std::shared_ptr<const CaseRun>;
 
 class SimulationWorker : public QObject {
   Q_OBJECT
@@ -40,7 +40,7 @@ class SimulationWorker : public QObject {
 
  Q_SIGNALS:
   /// On the GUI thread, only for the latest request.
-  void finished(wmr::ui::CaseResultPtr result, quint64 generation);
+  void finished(wmr::ui::CaseRunPtr result, quint64 generation);
   /// A run that could not be made (out of memory, or an exception of the model).
   void failed(QString message, quint64 generation);
 
@@ -59,4 +59,4 @@ class SimulationWorker : public QObject {
 
 }  // namespace wmr::ui
 
-Q_DECLARE_METATYPE(wmr::ui::CaseResultPtr)
+Q_DECLARE_METATYPE(wmr::ui::CaseRunPtr)

@@ -12,17 +12,11 @@ namespace wmr {
 namespace {
 
 using testing::loadPaperCase;
-using testing::simulate;
 
-CaseResult runCase(Scenario s) {
-  CaseResult r;
-  r.scenario = s;
-  r.summary = simulate(s, &r.log);
-  return r;
-}
+CaseResult reportedRun(const Scenario& s) { return CaseResult(runCase(s)); }
 
 TEST(ReportIoTest, CsvHasTheExactHeaderAndOneRowPerSample) {
-  const CaseResult r = runCase(loadPaperCase("circle-1"));
+  const CaseResult r = reportedRun(loadPaperCase("circle-1"));
   const std::string csv = runCsv(r.log);
   std::istringstream in(csv);
   std::string header;
@@ -43,7 +37,7 @@ TEST(ReportIoTest, CsvHasTheExactHeaderAndOneRowPerSample) {
 }
 
 TEST(ReportIoTest, OkCaseReportsItsScoresAndSettings) {
-  const CaseResult r = runCase(loadPaperCase("line-2"));
+  const CaseResult r = reportedRun(loadPaperCase("line-2"));
   const nlohmann::json j = caseReportJson(r);
   EXPECT_EQ(j["name"], "line-2");
   EXPECT_EQ(j["status"], "ok");
@@ -59,7 +53,7 @@ TEST(ReportIoTest, OkCaseReportsItsScoresAndSettings) {
 TEST(ReportIoTest, DivergedCaseHasNullScoresAndNoNaNAnywhere) {
   Scenario s = loadPaperCase("line-1");
   s.gains.k1 = 5.0;
-  const CaseResult r = runCase(s);
+  const CaseResult r = reportedRun(s);
   ASSERT_EQ(r.summary.status, RunStatus::Diverged);
   const nlohmann::json j = reportJson({r}, "test");
   const nlohmann::json& c = j["cases"][0];

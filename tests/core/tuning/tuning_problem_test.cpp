@@ -1,5 +1,5 @@
 #include "tuning/tuning_problem.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 #include <cmath>
 

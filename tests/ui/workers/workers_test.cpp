@@ -16,8 +16,8 @@ using testing::waitFor;
 
 TEST(SimulationWorkerTest, OnlyTheLatestRequestIsDeliveredAndItIsTheHeadlessRun) {
   SimulationWorker worker;
-  std::vector<std::pair<CaseResultPtr, quint64>> got;
-  QObject::connect(&worker, &SimulationWorker::finished, [&](const CaseResultPtr& r, quint64 g) { got.push_back({r, g}); });
+  std::vector<std::pair<CaseRunPtr, quint64>> got;
+  QObject::connect(&worker, &SimulationWorker::finished, [&](const CaseRunPtr& r, quint64 g) { got.push_back({r, g}); });
   Scenario s = testing::loadPaperCase("circle-1");
   quint64 last = 0;
   for (int i = 0; i < 20; ++i) {
@@ -44,7 +44,7 @@ TEST(SimulationWorkerTest, AFailingRunIsReportedNotFatal) {
   QString message;
   bool finished = false;
   QObject::connect(&worker, &SimulationWorker::failed, [&](const QString& m, quint64) { message = m; });
-  QObject::connect(&worker, &SimulationWorker::finished, [&](const CaseResultPtr&, quint64) { finished = true; });
+  QObject::connect(&worker, &SimulationWorker::finished, [&](const CaseRunPtr&, quint64) { finished = true; });
   Scenario s = testing::loadPaperCase("circle-1");
   s.controller = "no-such-controller";  // not validated: the model itself refuses it
   worker.request(s);

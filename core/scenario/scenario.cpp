@@ -1,7 +1,7 @@
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 #include "control/controller.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 

@@ -1,4 +1,4 @@
-#include "session/session_io.hpp"
+#include "io/session_io.hpp"
 
 #include <cmath>
 #include <set>
@@ -6,9 +6,9 @@
 
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
-namespace wmr::ui {
+namespace wmr {
 
 namespace {
 
@@ -182,4 +182,4 @@ Session loadSessionFile(const std::filesystem::path& file) {
   }
 }
 
-}  // namespace wmr::ui
+}  // namespace wmr

@@ -1,4 +1,4 @@
-#include "io/value_check.hpp"
+#include "common/value_check.hpp"
 
 #include <array>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "session/session_io.hpp"
+#include "io/session_io.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -9,7 +9,7 @@
 #include "io/scenario_io.hpp"
 #include "support/paper_cases.hpp"
 
-namespace wmr::ui {
+namespace wmr {
 namespace {
 
 Session sample() {
@@ -110,4 +110,4 @@ TEST(SessionIoTest, FileErrorsNameTheFile) {
 }
 
 }  // namespace
-}  // namespace wmr::ui
+}  // namespace wmr

@@ -21,11 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "optim/pso.hpp"
 #include "tuning/tuning_problem.hpp"
 
-namespace wmr::ui {
+namespace wmr {
 
 /// The PSO panel's settings.
 struct PsoSettings {
@@ -63,4 +63,4 @@ Session sessionFromJson(const nlohmann::json& json);
 /// Errors are prefixed with the file name.
 Session loadSessionFile(const std::filesystem::path& file);
 
-}  // namespace wmr::ui
+}  // namespace wmr

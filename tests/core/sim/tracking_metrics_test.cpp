@@ -1,4 +1,4 @@
-#include "metrics/tracking_metrics.hpp"
+#include "sim/tracking_metrics.hpp"
 
 #include <gtest/gtest.h>
 

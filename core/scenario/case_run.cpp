@@ -1,0 +1,34 @@
+#include "scenario/case_run.hpp"
+
+#include <utility>
+
+namespace wmr {
+
+namespace {
+Scenario validated(Scenario scenario) {
+  scenario.validate();
+  return scenario;
+}
+}  // namespace
+
+CaseAssembly::CaseAssembly(Scenario scenario)
+    : scenario_(validated(std::move(scenario))), model_(scenario_.robot), trajectory_(makeTrajectory(scenario_.trajectory)) {}
+
+RunSummary CaseAssembly::run(const ControllerParams& params, RunLog* log, std::stop_token stop) const {
+  const Scenario& s = scenario_;
+  const auto controller = makeController(s.controller, params.gains, model_, params.fractional);
+  const Simulator simulator(*trajectory_, *controller, s.simulation);
+  return simulator.run(s.initial.toPlantState(), log, std::move(stop));
+}
+
+CaseRun runCase(const Scenario& scenario, std::stop_token stop) {
+  CaseRun result;
+  result.scenario = scenario;
+  const CaseAssembly assembly(scenario);
+  result.summary = assembly.run({scenario.gains, scenario.fractional}, &result.log, std::move(stop));
+  return result;
+}
+
+std::string statusName(RunStatus status) { return status == RunStatus::Ok ? "ok" : "diverged"; }
+
+}  // namespace wmr

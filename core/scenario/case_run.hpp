@@ -1,0 +1,45 @@
+#pragma once
+// The one case assembly: the robot model, reference, controller and simulator a scenario
+// describes, built and run. Reports, tuning and the window's workers all simulate through here.
+
+#include <memory>
+#include <stop_token>
+#include <string>
+
+#include "control/controller_params.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/run_log.hpp"
+#include "sim/simulator.hpp"
+
+namespace wmr {
+
+/// One simulated case: the settings that produced it and what came out.
+struct CaseRun {
+  Scenario scenario;
+  RunSummary summary;
+  RunLog log;
+};
+
+/// Simulates one scenario with its own controller and a full log (the scenario must be valid).
+/// A stop request ends it early with summary.cancelled set.
+CaseRun runCase(const Scenario& scenario, std::stop_token stop = {});
+
+/// A scenario's robot model and reference, built once; each run builds its own controller (and so
+/// owns its memory), so run() may be called from several threads at once.
+class CaseAssembly {
+ public:
+  explicit CaseAssembly(Scenario scenario);  ///< validates the scenario
+  /// Simulates with `params` in place of the scenario's controller parameters; fills `log` when given.
+  RunSummary run(const ControllerParams& params, RunLog* log = nullptr, std::stop_token stop = {}) const;
+  const Scenario& scenario() const { return scenario_; }
+  const Trajectory& trajectory() const { return *trajectory_; }
+
+ private:
+  Scenario scenario_;
+  RobotDynamics model_;
+  std::unique_ptr<Trajectory> trajectory_;
+};
+
+std::string statusName(RunStatus status);  ///< "ok", "diverged"
+
+}  // namespace wmr
