@@ -6,7 +6,8 @@
 
 #include <QCommandLineParser>
 
-#include "control/controller.hpp"
+#include "scenario/registry.hpp"
+#include "tuning/objectives.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
@@ -37,16 +38,32 @@ double parseNonNegative(const QString& flag, const QString& text) {
   return value;
 }
 
+/// "Kp Ki Kd k1 k2 k3 k4 lambda mu"
+std::string parameterNames() {
+  std::string out;
+  for (const ParameterSpec& p : kParameters) out += (out.empty() ? "" : " ") + std::string(p.name);
+  return out;
+}
+
 std::size_t gainIndex(const std::string& flag, const std::string& name) {
-  const auto index = ControllerParams::indexOf(name);
-  if (!index) throwInvalid(flag, "a gain name among Kp Ki Kd k1 k2 k3 k4 lambda mu", "'" + name + "'");
+  const auto index = parameterIndex(name);
+  if (!index) throwInvalid(flag, "a gain name among " + parameterNames(), "'" + name + "'");
   return *index;
+}
+
+/// "paper-pid (default), velocity-pid, …": a registry's names for the help text.
+template <typename Entries, typename Name>
+QString namesWithDefault(const Entries& entries, Name name) {
+  QString out;
+  for (const auto& e : entries)
+    out += (out.isEmpty() ? "" : ", ") + QString::fromStdString(std::string(name(e))) + (out.isEmpty() ? " (default)" : "");
+  return out;
 }
 
 }  // namespace
 
-std::array<bool, ControllerParams::kCount> parseGainMask(const std::string& text) {
-  std::array<bool, ControllerParams::kCount> mask{};
+ParameterMask parseGainMask(const std::string& text) {
+  ParameterMask mask{};
   const QStringList items = QString::fromStdString(text).split(',', Qt::SkipEmptyParts);
   if (items.isEmpty()) throwInvalid("--tune-gains", "a list such as Kp,k1,k4", "'" + text + "'");
   for (const QString& item : items) mask[gainIndex("--tune-gains", item.trimmed().toStdString())] = true;
@@ -84,7 +101,7 @@ std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& tex
   for (const QString& item : items) {
     const int eq = item.indexOf('=');
     const std::string piece = item.trimmed().toStdString();
-    if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of Kp Ki Kd k1 k2 k3 k4 lambda mu", "'" + piece + "'");
+    if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of " + parameterNames(), "'" + piece + "'");
     const std::string name = item.left(eq).trimmed().toStdString();
     const auto index = std::optional<std::size_t>(gainIndex("--gains", name));
     bool ok = false;
@@ -111,8 +128,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       "scenario", "Scenario to run: a built-in name (see --list-scenarios), a .json file, or 'paper' for all six "
                   "case studies (the default). Repeatable.",
       "NAME|FILE");
+  const Registry& registry = builtinRegistry();
   const QCommandLineOption controller_opt(
-      "controller", "Controller: paper-pid (default), velocity-pid, computed-torque, kinematic, fopid.", "NAME");
+      "controller",
+      "Controller: " + namesWithDefault(registry.controllers(), [](const auto& c) { return c->name; }) + ".", "NAME");
   const QCommandLineOption gains_opt("gains", "Gains to override, e.g. Kp=1,k1=0.3 (lambda, mu for fopid; the others keep the scenario's).",
                                      "LIST");
   const QCommandLineOption duration_opt("duration", "Simulated time [s] (default: the scenario's).", "S");
@@ -124,8 +143,12 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption out_opt("out", "Output folder for the reports, CSVs and figures (default ./out).", "DIR");
   const QCommandLineOption list_opt("list-scenarios", "List the built-in scenarios and exit.");
   const QCommandLineOption tune_opt("tune", "Tune the gains by PSO before the report (each scenario on its own, or --joint).");
-  const QCommandLineOption preset_opt("preset", "PSO preset: paper (default: 50 x 50, c1 = c2 = 1, w = 1), "
-                                                "constriction, linear-inertia.", "NAME");
+  QString presets;
+  for (const PsoPresetEntry& e : kPsoPresets)
+    presets += (presets.isEmpty() ? "" : "; ") + QString::fromLatin1(e.name.data(), static_cast<int>(e.name.size())) +
+               (presets.isEmpty() ? " (default, " : " (") +
+               QString::fromLatin1(e.description.data(), static_cast<int>(e.description.size())) + ")";
+  const QCommandLineOption preset_opt("preset", "PSO preset: " + presets + ".", "NAME");
   const QCommandLineOption particles_opt("particles", "Swarm size (preset: 50).", "N");
   const QCommandLineOption iterations_opt("iterations", "Iterations, the first evaluation included (preset: 50).", "N");
   const QCommandLineOption c1_opt("c1", "Cognitive coefficient (preset).", "C");
@@ -133,8 +156,11 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption inertia_opt("inertia", "Constant inertia weight w (overrides the preset's schedule).", "W");
   const QCommandLineOption seed_opt("seed", "Random seed (default 1): the same seed gives the same result.", "N");
   const QCommandLineOption threads_opt("threads", "Worker threads (default: all cores).", "N");
-  const QCommandLineOption objective_opt("objective", "itae (default), mse, iae, ise, or target (beat the scenario's "
-                                                      "target_mse, else the paper's MSE).", "NAME");
+  QString objective_help;
+  for (const ObjectiveType& o : objectives())
+    objective_help += (objective_help.isEmpty() ? "" : "; ") + QString::fromStdString(o.name) +
+                      (objective_help.isEmpty() ? " (default)" : "") + ": " + QString::fromStdString(o.description);
+  const QCommandLineOption objective_opt("objective", "Tuning objective: " + objective_help + ".", "NAME");
   const QCommandLineOption effort_opt("effort-weight", "Weight of the control effort added to the objective (default 0).", "W");
   const QCommandLineOption mask_opt("tune-gains", "Gains to tune, e.g. k1,k2,k3,k4 (default: all seven).", "LIST");
   const QCommandLineOption bounds_opt("bounds", "Search bounds, e.g. k1=0.1:20,Kp=0.5:2 (others: the defaults).", "LIST");
@@ -174,14 +200,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   for (const QString& s : parser.values(scenario_opt)) cl.scenarios.push_back(s.toStdString());
   RunOverrides& o = cl.overrides;
   if (parser.isSet(controller_opt)) {
-    o.controller = parser.value(controller_opt).toStdString();
-    bool known = false;
-    std::string names;
-    for (const auto n : kControllerNames) {
-      known = known || n == *o.controller;
-      names += (names.empty() ? "" : ", ") + std::string(n);
-    }
-    if (!known) throwInvalid("--controller", "one of " + names, "'" + *o.controller + "'");
+    const std::string name = parser.value(controller_opt).toStdString();
+    if (!std::any_of(registry.controllers().begin(), registry.controllers().end(), [&](const auto& c) { return c->name == name; }))
+      throwInvalid("--controller", "one of " + registry.controllerNames(), "'" + name + "'");
+    o.controller = name;
   }
   if (parser.isSet(gains_opt)) o.gains = parseGainList(parser.value(gains_opt).toStdString());
   if (parser.isSet(duration_opt)) o.duration_s = parsePositive("--duration", parser.value(duration_opt));
@@ -189,8 +211,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(step_opt)) o.step_s = parsePositive("--step", parser.value(step_opt));
   if (parser.isSet(integrator_opt))
     o.integrator = parseIntegrator(parser.value(integrator_opt).toStdString(), "--integrator");
-  TuneRequest& t = cl.tune;
-  t.enabled = parser.isSet(tune_opt);
+  TuningRequest& t = cl.tuning;
+  cl.tune = parser.isSet(tune_opt);
   if (parser.isSet(preset_opt)) t.preset = parsePreset(parser.value(preset_opt).toStdString(), "--preset");
   t.pso = PsoOptions::preset(t.preset);
   if (parser.isSet(particles_opt)) t.pso.particles = parseCount("--particles", parser.value(particles_opt));
@@ -200,12 +222,12 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(inertia_opt)) t.pso.inertia = t.pso.inertia_end = parseNonNegative("--inertia", parser.value(inertia_opt));
   if (parser.isSet(seed_opt)) {
     bool ok = false;
-    t.pso.seed = parser.value(seed_opt).trimmed().toULongLong(&ok);
+    t.seed = parser.value(seed_opt).trimmed().toULongLong(&ok);
     if (!ok) throwInvalid("--seed", "a whole number >= 0", "'" + parser.value(seed_opt).toStdString() + "'");
   }
   if (parser.isSet(threads_opt)) t.pso.threads = parseCount("--threads", parser.value(threads_opt));
   if (parser.isSet(objective_opt))
-    t.tuning.objective = parseObjective(parser.value(objective_opt).toStdString(), "--objective");
+    t.tuning.objective = objectiveNamed(parser.value(objective_opt).toStdString(), "--objective").name;
   if (parser.isSet(effort_opt)) t.tuning.effort_weight = parseNonNegative("--effort-weight", parser.value(effort_opt));
   if (parser.isSet(mask_opt)) t.tuning.mask = parseGainMask(parser.value(mask_opt).toStdString());
   if (parser.isSet(bounds_opt)) parseGainBounds(parser.value(bounds_opt).toStdString(), t.tuning.bounds);
@@ -213,15 +235,13 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   t.joint = parser.isSet(joint_opt);
   for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
                           &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt})
-    if (!t.enabled && parser.isSet(*opt))
+    if (!cl.tune && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
   if (parser.isSet(compare_opt)) {
-    std::string names;
-    for (const auto n : kControllerNames) names += (names.empty() ? "" : ", ") + std::string(n);
     for (const QString& item : parser.value(compare_opt).split(',', Qt::SkipEmptyParts)) {
       const std::string name = item.trimmed().toStdString();
-      if (std::find(kControllerNames.begin(), kControllerNames.end(), name) == kControllerNames.end())
-        throwInvalid("--compare", "controllers among " + names, "'" + name + "'");
+      if (!std::any_of(registry.controllers().begin(), registry.controllers().end(), [&](const auto& c) { return c->name == name; }))
+        throwInvalid("--compare", "controllers among " + registry.controllerNames(), "'" + name + "'");
       if (std::find(cl.compare.begin(), cl.compare.end(), name) != cl.compare.end())
         throwInvalid("--compare", "each controller once", "'" + name + "' twice");
       cl.compare.push_back(name);

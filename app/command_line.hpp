@@ -10,7 +10,7 @@
 #include "control/gains.hpp"
 #include "optim/pso.hpp"
 #include "sim/simulation_settings.hpp"
-#include "tuning/tuning_problem.hpp"
+#include "tuning/tuning_request.hpp"
 
 namespace wmr {
 
@@ -24,14 +24,6 @@ struct RunOverrides {
   std::optional<Integrator> integrator;
 };
 
-/// --tune and its options.
-struct TuneRequest {
-  bool enabled = false;
-  PsoPreset preset = PsoPreset::Paper;
-  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);
-  TuningOptions tuning;
-  bool joint = false;
-};
 
 /// Figures of the headless mode.
 struct FigureRequest {
@@ -50,7 +42,8 @@ struct CommandLine {
   std::vector<std::string> scenarios;  ///< as given; empty means "paper"
   std::vector<std::string> compare;    ///< --compare: controllers, the first compared with the others
   RunOverrides overrides;
-  TuneRequest tune;
+  bool tune = false;    ///< --tune
+  TuningRequest tuning;  ///< its options (--preset, --particles, …, --joint)
   FigureRequest figures;
   std::string out_dir = "out";
   std::string session;     ///< --session-file: a session file to open in the window
@@ -65,7 +58,7 @@ CommandLine parseCommandLine(const QStringList& arguments);
 /// "Kp=1,Ki=0.5" → (index, value) pairs; throws naming --gains and the bad piece.
 std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& text);
 /// "Kp,k1" → the tuning mask; throws naming --tune-gains.
-std::array<bool, ControllerParams::kCount> parseGainMask(const std::string& text);
+ParameterMask parseGainMask(const std::string& text);
 /// "k1=0.1:20,Kp=0:5" applied onto bounds; throws naming --bounds.
 void parseGainBounds(const std::string& text, GainBounds& bounds);
 

@@ -13,7 +13,7 @@ namespace wmr {
 namespace fs = std::filesystem;
 
 void applyOverrides(Scenario& s, const RunOverrides& o) {
-  if (o.controller) s.controller = *o.controller;
+  if (o.controller) s.controller = builtinRegistry().controller(*o.controller, "--controller");
   ControllerParams params{s.gains, s.fractional};
   for (const auto& [index, value] : o.gains) params.set(index, value);
   s.gains = params.gains;
@@ -30,7 +30,7 @@ void applyOverrides(Scenario& s, const RunOverrides& o) {
 }
 
 
-std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuneRequest& request,
+std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuningRequest& request,
                                   std::ostream& progress, bool progress_is_terminal, std::stop_token stop) {
   std::vector<std::vector<Scenario>> groups;
   if (request.joint) {
@@ -40,10 +40,10 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
   }
   const auto observer = [&](const TuningProgress& p) {
     const std::string& label = p.label;
-    const PsoIteration& it = p.iteration;
-    const double total = static_cast<double>(request.pso.iterations);
+    const OptimiserIteration& it = p.iteration;
+    const double total = static_cast<double>(p.total_iterations);
     const double done = static_cast<double>(it.iteration);
-    const double eta = it.elapsed_s / done * (total - done);
+    const double eta = remainingSeconds(it, p.total_iterations);
     const std::string best = fitnessText(it.global_best_fitness);
     const char* fitness = best.c_str();
     char line[200];
@@ -52,11 +52,11 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
       std::snprintf(line, sizeof line, "\r%-10s [%s%s] %3zu/%zu  best %s  ETA %.1f s ", label.c_str(),
                     std::string(static_cast<std::size_t>(filled), '#').c_str(),
                     std::string(static_cast<std::size_t>(width - filled), '.').c_str(), it.iteration,
-                    request.pso.iterations, fitness, eta);
-      progress << line << (it.iteration == request.pso.iterations ? "\n" : "") << std::flush;
+                    p.total_iterations, fitness, eta);
+      progress << line << (it.iteration == p.total_iterations ? "\n" : "") << std::flush;
     } else {
       std::snprintf(line, sizeof line, "%s: iteration %zu/%zu, %zu evaluations, best %s, ETA %.1f s\n", label.c_str(),
-                    it.iteration, request.pso.iterations, it.evaluations, fitness, eta);
+                    it.iteration, p.total_iterations, it.evaluations, fitness, eta);
       progress << line << std::flush;
     }
   };
@@ -65,8 +65,8 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
   for (const std::vector<Scenario>& group : groups) {
     if (stop.stop_requested()) break;
     auto record = std::make_shared<const TuningRecord>(
-        tuneGains(group, request.tuning, request.preset, request.pso, observer, stop));
-    if (progress_is_terminal && record->result.status != PsoStatus::Completed) progress << '\n';
+        tuneGains(group, request, observer, stop));
+    if (progress_is_terminal && record->result.status != OptimiserStatus::Completed) progress << '\n';
     for (Scenario s : group) {
       s.gains = record->best.gains;
       s.fractional = record->best.fractional;
@@ -104,7 +104,7 @@ std::string reportTable(const std::vector<CaseResult>& results) {
     const auto& p = r.scenario.paper_mse;
     const std::vector<std::string> cells = {
         r.scenario.name,
-        r.scenario.controller,
+        r.scenario.controllerName(),
         status,
         ok ? formatScientific(m.mse_x) : "-",
         ok ? formatScientific(m.mse_y) : "-",
@@ -129,7 +129,7 @@ void writeOutputs(const fs::path& out_dir, const std::vector<std::pair<fs::path,
 }
 
 std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scenarios,
-                                               const std::vector<std::string>& controllers, const TuneRequest& tune,
+                                               const std::vector<std::string>& controllers, const TuningRequest* tune,
                                                std::ostream& progress, bool progress_is_terminal, std::stop_token stop) {
   std::vector<ComparisonCase> cases;
   for (const Scenario& base : scenarios) {
@@ -137,11 +137,11 @@ std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scen
     for (const std::string& controller : controllers) {
       if (stop.stop_requested()) break;
       Scenario s = base;
-      s.controller = controller;
+      s.controller = builtinRegistry().controller(controller, "--compare");
       s.name = base.name + "-" + controller;
       s.validate();
-      if (tune.enabled) {
-        std::vector<CaseResult> tuned = tuneCases({s}, tune, progress, progress_is_terminal, stop);
+      if (tune != nullptr) {
+        std::vector<CaseResult> tuned = tuneCases({s}, *tune, progress, progress_is_terminal, stop);
         if (tuned.empty()) break;
         c.runs.push_back(std::move(tuned.front()));
       } else {

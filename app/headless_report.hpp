@@ -22,7 +22,7 @@ void applyOverrides(Scenario& scenario, const RunOverrides& overrides);
 /// Progress goes to `progress`: a bar redrawn in place when it is a terminal, one line per
 /// iteration otherwise. A stop request ends the run that is going on with its best so far
 /// (status "cancelled") and skips the rest.
-std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuneRequest& request,
+std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const TuningRequest& request,
                                   std::ostream& progress, bool progress_is_terminal, std::stop_token stop);
 
 /// Writes the CSVs (and DIR/<label>-pso.csv for tuned runs) and report.json into out_dir (created if missing) and prints the table to
@@ -37,10 +37,10 @@ struct ExtraFile {
 /// Creates the folder and writes every file atomically; the contents are all computed before.
 void writeOutputs(const std::filesystem::path& out_dir, const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
-/// --compare: each scenario with each controller (tuned first with --tune), the runs named
+/// --compare: each scenario with each controller (tuned first when `tune` is given), the runs named
 /// "<case>-<controller>".
 std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scenarios,
-                                               const std::vector<std::string>& controllers, const TuneRequest& tune,
+                                               const std::vector<std::string>& controllers, const TuningRequest* tune,
                                                std::ostream& progress, bool progress_is_terminal, std::stop_token stop);
 
 /// Writes compare.md, compare.json, compare.csv, the runs' CSVs (and PSO histories) and the

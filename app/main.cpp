@@ -135,7 +135,7 @@ std::vector<wmr::ExtraFile> renderComparisonFigures(const std::vector<wmr::Compa
     embedded.emplace_back();
     std::vector<ui::LabelledRun> runs;
     for (const CaseResult& r : c.runs)
-      runs.push_back({QString::fromStdString(r.scenario.controller), std::make_shared<const RunLog>(r.log)});
+      runs.push_back({QString::fromStdString(r.scenario.controllerName()), std::make_shared<const RunLog>(r.log)});
     for (const auto kind : {ui::ComparisonKind::Trajectory, ui::ComparisonKind::PositionError,
                             ui::ComparisonKind::OrientationError}) {
       ui::ComparisonWidget widget(kind);
@@ -241,7 +241,7 @@ int run(QApplication& app) {
   if (!cl.compare.empty()) {
     const InterruptWatcher interrupt;
     const std::vector<ComparisonCase> cases =
-        compareControllers(scenarios, cl.compare, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
+        compareControllers(scenarios, cl.compare, cl.tune ? &cl.tuning : nullptr, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
     std::vector<std::vector<std::string>> embedded;
     const std::vector<ExtraFile> figures =
         cl.figures.enabled ? renderComparisonFigures(cases, cl.figures, embedded) : std::vector<ExtraFile>{};
@@ -254,11 +254,11 @@ int run(QApplication& app) {
   }
 
   std::vector<CaseResult> results;
-  if (cl.tune.enabled) {
+  if (cl.tune) {
     // Ctrl-C stops the tuning cleanly: a watcher turns the flag into a stop request, and the
     // best gains so far still make a report.
     const InterruptWatcher interrupt;
-    results = tuneCases(scenarios, cl.tune, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
+    results = tuneCases(scenarios, cl.tuning, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
   } else {
     for (const Scenario& s : scenarios) results.push_back(runCase(s));
   }

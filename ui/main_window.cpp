@@ -52,7 +52,6 @@ std::shared_ptr<const RunLog> logOf(const CaseRunPtr& result) {
   return result ? std::shared_ptr<const RunLog>(result, &result->log) : nullptr;
 }
 
-ControllerParams paramsOf(const Scenario& s) { return {s.gains, s.fractional}; }
 
 std::filesystem::path toPath(const QString& path) { return std::filesystem::path(path.toStdString()); }
 
@@ -129,9 +128,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     gains_->showScores(result_.get(), baseline_.get());
   });
   connect(scenario_, &ScenarioPanel::edited, this, [this] {
-    const std::string controller = scenario_->controllerBox()->currentText().toStdString();
-    gains_->setController(controller);
-    pso_->setContext(controller, case_name_);
+    const std::shared_ptr<const ControllerType> controller = scenario_->controller();
+    gains_->setController(*controller);
+    pso_->setContext(*controller, case_name_);
     markEdited();
     requestRun();
   });
@@ -152,7 +151,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     requestRun();
   });
   connect(gains_, &GainsPanel::resetRequested, this, [this] {
-    gains_->setParams(paramsOf(base_));
+    gains_->setParams(base_.params());
     markEdited();
     requestRun();
   });
@@ -311,7 +310,7 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   gains_->showScores(result_.get(), baseline_.get());
   ++runs_shown_;
   const RunSummary& r = result_->summary;
-  QString text = QString::fromStdString(result_->scenario.name + " · " + result_->scenario.controller) + " · ";
+  QString text = QString::fromStdString(result_->scenario.name + " · " + result_->scenario.controllerName()) + " · ";
   if (r.status == RunStatus::Ok)
     text += QString("ok · MSE x %1, y %2, θ %3 · ITAE %4")
                 .arg(QString::fromStdString(formatScientific(r.metrics.mse_x)),
@@ -329,9 +328,9 @@ void MainWindow::showScenario(const Scenario& scenario, const std::string& case_
   base_ = scenario;
   case_name_ = case_name;
   scenario_->setScenario(scenario, case_name);
-  gains_->setParams(paramsOf(scenario));
-  gains_->setController(scenario.controller);
-  pso_->setContext(scenario.controller, case_name);
+  gains_->setParams(scenario.params());
+  gains_->setController(*scenario.controller);
+  pso_->setContext(*scenario.controller, case_name);
   updateTitle();
   requestRun();
 }
@@ -412,7 +411,8 @@ bool MainWindow::openSessionFile(const QString& path) {
 
 bool MainWindow::openSession(const Session& session, const QString& path) {
   if (!confirmReplace()) return false;
-  pso_->setSettings(session.pso);
+  pso_->setRequest(session.tuning);
+  pso_->setCloudAxes(session.cloud);
   showScenario(session.scenario, builtin(session.scenario.name) ? session.scenario.name : "");
   baseline_.reset();
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
@@ -428,7 +428,8 @@ bool MainWindow::saveSessionFile(const QString& path) {
   Session session;
   session.scenario = editedScenario();
   if (baseline_) session.baseline = baseline_->scenario;
-  session.pso = pso_->settings();
+  session.tuning = pso_->request();
+  session.cloud = pso_->cloudAxes();
   if (!guarded([&] {
         session.scenario.validate();
         writeFileAtomic(toPath(path), sessionToJson(session).dump(2) + "\n");
@@ -444,7 +445,7 @@ bool MainWindow::saveSessionFile(const QString& path) {
 
 CaseResult MainWindow::reportCase() const {
   CaseResult c = *result_;
-  if (tuning_ && paramsOf(c.scenario) == tuning_->best) c.tuning = tuning_;
+  if (tuning_ && c.scenario.params() == tuning_->best) c.tuning = tuning_;
   return c;
 }
 
@@ -575,13 +576,13 @@ void MainWindow::unpinBaseline() {
 
 bool MainWindow::startPso() {
   if (tuner_->isRunning()) return false;
-  const PsoSettings settings = pso_->settings();
   TuningJob job;
+  job.request = pso_->request();
   try {
     Scenario current = editedScenario();
     current.validate();
     job.scenarios.push_back(current);
-    for (const std::string& name : settings.joint_with) {
+    for (const std::string& name : job.request.joint_with) {
       const Scenario* joint = builtin(name);
       if (joint == nullptr || name == current.name) continue;
       Scenario other = *joint;
@@ -590,12 +591,7 @@ bool MainWindow::startPso() {
       other.fractional = current.fractional;
       job.scenarios.push_back(other);
     }
-    job.tuning.mask = settings.mask;
-    job.tuning.bounds = settings.bounds;
-    job.tuning.objective = settings.objective;
-    job.tuning.validate();
-    job.preset = settings.preset;
-    job.pso = settings.psoOptions();
+    job.request.tuning.validate();
   } catch (const std::invalid_argument& e) {
     showError(QString("PSO: ") + e.what());
     return false;

@@ -1,5 +1,7 @@
 #include "common/value_check.hpp"
 
+#include "common/demand.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -41,6 +43,18 @@ void requirePositive(std::string_view field, double value) {
 
 void requireNonNegative(std::string_view field, double value) {
   if (!std::isfinite(value) || value < 0.0) throwInvalid(field, "a number >= 0", formatNumber(value));
+}
+
+void requireRule(std::string_view field, ValueRule rule, double value) {
+  switch (rule) {
+    case ValueRule::Finite: return requireFinite(field, value);
+    case ValueRule::NonNegative: return requireNonNegative(field, value);
+    case ValueRule::Positive: return requirePositive(field, value);
+    case ValueRule::FractionalOrder:
+      if (!(value > 0.0 && value < 2.0)) throwInvalid(field, "a number in (0, 2)", formatNumber(value));
+      return;
+  }
+  WMR_DEMAND(false);
 }
 
 }  // namespace wmr

@@ -17,6 +17,17 @@ std::string formatScientific(double value);
 /// "FIELD: expected WHAT, got VALUE" as std::invalid_argument.
 [[noreturn]] void throwInvalid(std::string_view field, std::string_view expected, std::string_view got);
 
+/// What a number read from the user must be; every table of fields (controller parameters,
+/// trajectory fields) names one per field, and requireRule() checks it.
+enum class ValueRule {
+  Finite,           ///< any finite number
+  NonNegative,      ///< finite and >= 0
+  Positive,         ///< finite and > 0
+  FractionalOrder,  ///< in (0, 2): an order of a fractional integral or derivative
+};
+/// Throws std::invalid_argument "FIELD: expected …, got VALUE" when value breaks the rule.
+void requireRule(std::string_view field, ValueRule rule, double value);
+
 void requireFinite(std::string_view field, double value);
 void requirePositive(std::string_view field, double value);     ///< finite and > 0
 void requireNonNegative(std::string_view field, double value);  ///< finite and >= 0

@@ -10,8 +10,10 @@ class ComputedTorque final : public Controller {
  public:
   using Controller::Controller;
   std::string name() const override { return "computed-torque"; }
-  ControlCommand compute(const ReferenceSample& ref, const PlantState& state, double sample_period_s,
-                         ControllerMemory& memory) const override;
+
+ protected:
+  WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                     ControllerState& state) const override;
 };
 
 }  // namespace wmr

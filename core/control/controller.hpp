@@ -1,19 +1,18 @@
 #pragma once
 // A controller description is immutable and shared; everything that changes during a run lives
-// in a ControllerMemory owned by that run (Drake's System/Context split), so one description
-// can drive many simulations on many threads at once.
+// in a ControllerState the controller makes for that run (Drake's System/Context split), so one
+// description can drive many simulations on many threads at once.
+//
+// Every controller here is built on the backstepping law of eq. (21-25): compute() evaluates the
+// law once and asks the controller only for its torque, so the law's preamble is written once.
 
-#include <array>
 #include <memory>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include <Eigen/Core>
 
 #include "control/backstepping_law.hpp"
-#include "control/fractional.hpp"
-#include "control/gains.hpp"
+#include "control/controller_params.hpp"
 #include "model/robot_dynamics.hpp"
 
 namespace wmr {
@@ -22,14 +21,16 @@ namespace wmr {
 /// directly (the kinematic-only baseline: the robot follows V_c perfectly).
 enum class Actuation { Torque, Velocity };
 
-/// Per-run memory of the discrete PID of MODEL.md §7.
-struct ControllerMemory {
+/// A run's mutable controller state; each controller type derives its own.
+struct ControllerState {
+  virtual ~ControllerState() = default;
+};
+
+/// The discrete PID's memory of docs/model.md §7.
+struct PidState final : ControllerState {
   Eigen::Vector2d integral = Eigen::Vector2d::Zero();  ///< I_k = I_(k−1) + T0 ē_k
   Eigen::Vector2d previous = Eigen::Vector2d::Zero();  ///< ē_(k−1)
   bool has_previous = false;                           ///< false at k = 0, so D_0 = 0
-  std::vector<Eigen::Vector2d> history;                ///< FOPID: the last inputs, a ring buffer
-  std::size_t samples = 0;                             ///< FOPID: inputs seen so far
-  void reset() { *this = ControllerMemory{}; }
 };
 
 /// One sample's command, held over [t_k, t_k+1).
@@ -46,35 +47,29 @@ class Controller {
 
   virtual std::string name() const = 0;
   virtual Actuation actuation() const { return Actuation::Torque; }
+  /// A fresh state for one run (the PID's by default).
+  virtual std::unique_ptr<ControllerState> makeState() const { return std::make_unique<PidState>(); }
 
-  /// The command at sample time t_k from the true state; T0 is the sample period [s].
-  virtual ControlCommand compute(const ReferenceSample& ref, const PlantState& state,
-                                 double sample_period_s, ControllerMemory& memory) const = 0;
+  /// The command at sample time t_k from the true state; T0 is the sample period [s]. `state`
+  /// must come from this controller's makeState().
+  ControlCommand compute(const ReferenceSample& ref, const PlantState& plant, double sample_period_s,
+                         ControllerState& state) const;
 
   const Gains& gains() const { return gains_; }
   const RobotDynamics& model() const { return model_; }
 
  protected:
-  BacksteppingOutput law(const ReferenceSample& ref, const PlantState& s) const;
+  /// The wheel torques for this sample, given the law's output at t_k.
+  virtual WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                             ControllerState& state) const = 0;
   /// Computed torque for body acceleration u2, eq. (38).
   WheelTorque torqueFor(const PlantState& s, const Eigen::Vector2d& u2) const;
-  /// Kp ē + Ki I_k + Kd D_k on both channels, updating the memory (MODEL.md §7).
-  Eigen::Vector2d pid(const Eigen::Vector2d& input, double sample_period_s, ControllerMemory& memory) const;
+  /// Kp ē + Ki I_k + Kd D_k on both channels, updating the state (docs/model.md §7).
+  Eigen::Vector2d pid(const Eigen::Vector2d& input, double sample_period_s, PidState& state) const;
 
  private:
   Gains gains_;
   RobotDynamics model_;
 };
-
-/// The names makeController accepts, the default first.
-inline constexpr std::array<std::string_view, 5> kControllerNames = {"paper-pid", "velocity-pid", "computed-torque",
-                                                                    "kinematic", "fopid"};
-inline constexpr std::string_view kDefaultController = kControllerNames[0];
-
-/// Throws std::invalid_argument "controller.name: expected one of …, got 'NAME'" for an unknown
-/// name, or the gains' own message for invalid gains.
-/// `fractional` is used by "fopid" only.
-std::unique_ptr<Controller> makeController(const std::string& name, const Gains& gains, const RobotDynamics& model,
-                                           const FractionalParams& fractional = {});
 
 }  // namespace wmr

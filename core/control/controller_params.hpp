@@ -1,14 +1,14 @@
 #pragma once
-// Every tunable parameter of a controller by index and name: the seven gains in the paper's order,
-// then the FOPID's orders λ and μ (used by "fopid" only).
+// The values of every tunable parameter of kParameters (control/parameters.hpp) by index: the
+// seven gains in the paper's order, then the FOPID's orders λ and μ (with its memory length,
+// which is a setting, not tuned).
 
-#include <array>
 #include <cstddef>
-#include <optional>
-#include <string_view>
 
+#include "common/demand.hpp"
 #include "control/fractional.hpp"
 #include "control/gains.hpp"
+#include "control/parameters.hpp"
 
 namespace wmr {
 
@@ -16,12 +16,16 @@ struct ControllerParams {
   Gains gains;
   FractionalParams fractional;
 
-  static constexpr std::size_t kCount = Gains::kCount + 2;
+  static constexpr std::size_t kCount = kParameters.size();
   static constexpr std::size_t kLambda = Gains::kCount, kMu = Gains::kCount + 1;
-  static constexpr std::array<std::string_view, kCount> kNames = {"Kp", "Ki", "Kd", "k1", "k2", "k3", "k4", "lambda", "mu"};
+  static_assert(kCount == Gains::kCount + 2 && kParameters[kLambda].name == "lambda" && kParameters[kMu].name == "mu");
 
-  double get(std::size_t i) const { return i < Gains::kCount ? gains[i] : i == kLambda ? fractional.lambda : fractional.mu; }
+  double get(std::size_t i) const {
+    WMR_DEMAND(i < kCount);
+    return i < Gains::kCount ? gains[i] : i == kLambda ? fractional.lambda : fractional.mu;
+  }
   void set(std::size_t i, double value) {
+    WMR_DEMAND(i < kCount);
     if (i < Gains::kCount)
       gains[i] = value;
     else if (i == kLambda)
@@ -29,23 +33,10 @@ struct ControllerParams {
     else
       fractional.mu = value;
   }
-  static std::optional<std::size_t> indexOf(std::string_view name) {
-    for (std::size_t i = 0; i < kCount; ++i)
-      if (kNames[i] == name) return i;
-    return std::nullopt;
-  }
   bool operator==(const ControllerParams&) const = default;
 };
 
-/// The parameters a controller reads (the others do not change its run): paper-pid all seven
-/// gains, fopid those and λ, μ, velocity-pid Kp Ki Kd k1 k2 k3, computed-torque k1…k4,
-/// kinematic k1 k2 k3.
-inline std::array<bool, ControllerParams::kCount> parametersUsedBy(std::string_view controller) {
-  if (controller == "fopid") return {true, true, true, true, true, true, true, true, true};
-  if (controller == "velocity-pid") return {true, true, true, true, true, true, false, false, false};
-  if (controller == "computed-torque") return {false, false, false, true, true, true, true, false, false};
-  if (controller == "kinematic") return {false, false, false, true, true, true, false, false, false};
-  return {true, true, true, true, true, true, true, false, false};  // paper-pid
-}
+/// One flag per parameter of kParameters.
+using ParameterMask = std::array<bool, ControllerParams::kCount>;
 
 }  // namespace wmr

@@ -1,5 +1,8 @@
 #include "control/fopid.hpp"
 
+#include "common/demand.hpp"
+#include "control/controller_type.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,17 +15,18 @@ Fopid::Fopid(const Gains& gains, const RobotDynamics& model, const FractionalPar
   derivative_weights_ = grunwaldLetnikovWeights(fractional_.mu, fractional_.memory);
 }
 
-ControlCommand Fopid::compute(const ReferenceSample& ref, const PlantState& state, double sample_period_s,
-                              ControllerMemory& memory) const {
-  ControlCommand cmd;
-  cmd.law = law(ref, state);
-  cmd.velocity = cmd.law.v_c;
+std::unique_ptr<ControllerState> Fopid::makeState() const {
+  auto state = std::make_unique<FopidState>();
+  state->history.assign(fractional_.memory, Eigen::Vector2d::Zero());  // the one allocation of a run's memory
+  return state;
+}
+
+WheelTorque Fopid::torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                          ControllerState& base_state) const {
+  auto& memory = static_cast<FopidState&>(base_state);
   const std::size_t m = fractional_.memory;
-  if (memory.history.size() != m) {  // first sample of a run: the one allocation of its memory
-    memory.history.assign(m, Eigen::Vector2d::Zero());
-    memory.samples = 0;
-  }
-  const Eigen::Vector2d e = cmd.law.u1;  // ē = u1, eq. (36)
+  WMR_DEMAND(memory.history.size() == m);
+  const Eigen::Vector2d e = law.u1;  // ē = u1, eq. (36)
   const std::size_t k = memory.samples;
   memory.history[k % m] = e;
   memory.samples = k + 1;
@@ -40,8 +44,15 @@ ControlCommand Fopid::compute(const ReferenceSample& ref, const PlantState& stat
 
   const Gains& g = gains();
   const Eigen::Vector2d u2 = g.Kp * e + g.Ki * integral + g.Kd * derivative;
-  cmd.tau = torqueFor(state, u2);
-  return cmd;
+  return torqueFor(plant, u2);
+}
+
+ControllerType fopidType() {
+  return {"fopid", "the paper's comparison: a fractional-order PID (Grünwald-Letnikov) in the place of its PID",
+          parameterMask({"Kp", "Ki", "Kd", "k1", "k2", "k3", "k4", "lambda", "mu"}), true,
+          [](const ControllerParams& p, const RobotDynamics& model) {
+            return std::make_unique<Fopid>(p.gains, model, p.fractional);
+          }};
 }
 
 }  // namespace wmr

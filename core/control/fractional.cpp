@@ -8,8 +8,8 @@ namespace wmr {
 
 void FractionalParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  for (const auto& [name, value] : {std::pair{"lambda", lambda}, std::pair{"mu", mu}})
-    if (!(value > 0.0 && value < 2.0)) throwInvalid(p + "." + name, "a number in (0, 2)", formatNumber(value));
+  requireRule(p + ".lambda", ValueRule::FractionalOrder, lambda);
+  requireRule(p + ".mu", ValueRule::FractionalOrder, mu);
   if (memory < 1 || memory > 1000000)
     throwInvalid(p + ".memory", "a whole number of samples from 1 to 1000000", std::to_string(memory));
 }

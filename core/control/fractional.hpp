@@ -12,8 +12,8 @@ namespace wmr {
 /// The FOPID's fractional orders and its memory length, with the paper's PID (λ = μ = 1) and
 /// a memory of 1000 samples (100 s at T0 = 0.1 s: every paper case whole) as defaults.
 struct FractionalParams {
-  double lambda = 1.0;        ///< integral order λ in (0, 2)
-  double mu = 1.0;            ///< derivative order μ in (0, 2)
+  double lambda = 1.0;        ///< integral order λ in (0, 2) (kParameters' "lambda")
+  double mu = 1.0;            ///< derivative order μ in (0, 2) (kParameters' "mu")
   std::size_t memory = 1000;  ///< samples of history in the sums, 1 … 1e6
   /// Throws std::invalid_argument naming "<prefix>.lambda" etc.
   void validate(std::string_view prefix = "controller.fractional") const;

@@ -2,11 +2,13 @@
 
 #include <string>
 
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
 
 double& Gains::operator[](std::size_t i) {
+  WMR_DEMAND(i < kCount);
   switch (i) {
     case 0: return Kp;
     case 1: return Ki;
@@ -20,20 +22,9 @@ double& Gains::operator[](std::size_t i) {
 
 double Gains::operator[](std::size_t i) const { return const_cast<Gains&>(*this)[i]; }
 
-std::optional<std::size_t> Gains::indexOf(std::string_view name) {
-  for (std::size_t i = 0; i < kCount; ++i)
-    if (kNames[i] == name) return i;
-  return std::nullopt;
-}
-
 void Gains::validate(std::string_view prefix) const {
-  for (std::size_t i = 0; i < kCount; ++i) {
-    const std::string field = std::string(prefix) + "." + std::string(kNames[i]);
-    if (i < 3)
-      requireNonNegative(field, (*this)[i]);
-    else
-      requirePositive(field, (*this)[i]);
-  }
+  for (std::size_t i = 0; i < kCount; ++i)
+    requireRule(std::string(prefix) + "." + std::string(kParameters[i].name), kParameters[i].rule, (*this)[i]);
 }
 
 }  // namespace wmr

@@ -1,15 +1,19 @@
 #include "control/paper_pid.hpp"
 
+#include "control/controller_type.hpp"
+
 namespace wmr {
 
-ControlCommand PaperPid::compute(const ReferenceSample& ref, const PlantState& state,
-                                 double sample_period_s, ControllerMemory& memory) const {
-  ControlCommand cmd;
-  cmd.law = law(ref, state);
-  cmd.velocity = cmd.law.v_c;
-  const Eigen::Vector2d u2 = pid(cmd.law.u1, sample_period_s, memory);  // eq. (36-37), ē = u1
-  cmd.tau = torqueFor(state, u2);                                       // eq. (39)
-  return cmd;
+WheelTorque PaperPid::torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                             ControllerState& state) const {
+  const Eigen::Vector2d u2 = pid(law.u1, sample_period_s, static_cast<PidState&>(state));  // eq. (36-37), ē = u1
+  return torqueFor(plant, u2);                                                             // eq. (39)
+}
+
+ControllerType paperPidType() {
+  return {"paper-pid", "the paper's: backstepping, then a PID on ē = u1 and computed torque, eq. (36-39)",
+          parameterMask({"Kp", "Ki", "Kd", "k1", "k2", "k3", "k4"}), false,
+          [](const ControllerParams& p, const RobotDynamics& model) { return std::make_unique<PaperPid>(p.gains, model); }};
 }
 
 }  // namespace wmr

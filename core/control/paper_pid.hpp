@@ -12,8 +12,10 @@ class PaperPid final : public Controller {
  public:
   using Controller::Controller;
   std::string name() const override { return "paper-pid"; }
-  ControlCommand compute(const ReferenceSample& ref, const PlantState& state, double sample_period_s,
-                         ControllerMemory& memory) const override;
+
+ protected:
+  WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                     ControllerState& state) const override;
 };
 
 }  // namespace wmr

@@ -1,16 +1,20 @@
 #include "control/velocity_pid.hpp"
 
+#include "control/controller_type.hpp"
+
 namespace wmr {
 
-ControlCommand VelocityPid::compute(const ReferenceSample& ref, const PlantState& state,
-                                    double sample_period_s, ControllerMemory& memory) const {
-  ControlCommand cmd;
-  cmd.law = law(ref, state);
-  cmd.velocity = cmd.law.v_c;
-  const Eigen::Vector2d e_c = cmd.law.v_c - state.tail<2>();
-  const Eigen::Vector2d u2 = cmd.law.v_c_dot + pid(e_c, sample_period_s, memory);
-  cmd.tau = torqueFor(state, u2);
-  return cmd;
+WheelTorque VelocityPid::torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                                ControllerState& state) const {
+  const Eigen::Vector2d e_c = law.v_c - plant.tail<2>();
+  const Eigen::Vector2d u2 = law.v_c_dot + pid(e_c, sample_period_s, static_cast<PidState&>(state));
+  return torqueFor(plant, u2);
+}
+
+ControllerType velocityPidType() {
+  return {"velocity-pid", "backstepping, then a PID on the velocity error V_c − V with V̇_c fed forward (k4 unused)",
+          parameterMask({"Kp", "Ki", "Kd", "k1", "k2", "k3"}), false,
+          [](const ControllerParams& p, const RobotDynamics& model) { return std::make_unique<VelocityPid>(p.gains, model); }};
 }
 
 }  // namespace wmr

@@ -1,6 +1,6 @@
 #pragma once
-// Velocity-loop structure (MODEL.md §4, a setting): PID on the velocity error e_c = V_c − V with
-// V̇_c as feed-forward,  u2 = V̇_c + Kp e_c + Ki ∫e_c dt + Kd ė_c,  τ = B̄⁻¹(M̄ u2 + V̄ V).
+// Velocity-loop structure (docs/model.md §4, a setting): PID on the velocity error e_c = V_c − V
+// with V̇_c as feed-forward,  u2 = V̇_c + Kp e_c + Ki ∫e_c dt + Kd ė_c,  τ = B̄⁻¹(M̄ u2 + V̄ V).
 // k4 is not used: Kp takes its place.
 
 #include "control/controller.hpp"
@@ -11,8 +11,10 @@ class VelocityPid final : public Controller {
  public:
   using Controller::Controller;
   std::string name() const override { return "velocity-pid"; }
-  ControlCommand compute(const ReferenceSample& ref, const PlantState& state, double sample_period_s,
-                         ControllerMemory& memory) const override;
+
+ protected:
+  WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
+                     ControllerState& state) const override;
 };
 
 }  // namespace wmr

@@ -25,17 +25,17 @@ std::optional<double> improvement(const std::optional<double>& first, const std:
 
 std::string describeController(const CaseResult& r) {
   const Scenario& s = r.scenario;
-  std::string text = s.controller + " (" + gainsText(s.gains);
-  if (s.controller == "fopid")
+  std::string text = s.controllerName() + " (" + gainsText(s.gains);
+  if (s.controller->fractional)
     text += ", λ = " + formatNumber(s.fractional.lambda) + ", μ = " + formatNumber(s.fractional.mu) +
             "; Grünwald-Letnikov, memory " + std::to_string(s.fractional.memory) + " samples = " +
             formatNumber(static_cast<double>(s.fractional.memory) * s.simulation.sample_period_s) + " s at T0 = " +
             formatNumber(s.simulation.sample_period_s) + " s";
   text += ")";
   if (r.tuning)
-    text += ", tuned: " + presetName(r.tuning->preset) + " " + std::to_string(r.tuning->options.particles) + " × " +
-            std::to_string(r.tuning->options.iterations) + ", seed " + std::to_string(r.tuning->options.seed) + ", " +
-            objectiveName(r.tuning->tuning.objective);
+    text += ", tuned: " + presetName(r.tuning->request.preset) + " " + std::to_string(r.tuning->request.pso.particles) + " × " +
+            std::to_string(r.tuning->request.pso.iterations) + ", seed " + std::to_string(r.tuning->request.seed) + ", " +
+            r.tuning->request.tuning.objective;
   return text;
 }
 
@@ -59,7 +59,7 @@ nlohmann::json comparisonJson(const std::vector<ComparisonCase>& cases, const st
       nlohmann::json row = {{"mse", nlohmann::json::object()}, {"improvement_of_first_pct", nlohmann::json::object()}};
       const auto first = mseOf(c.runs.front(), ch);
       for (std::size_t i = 0; i < c.runs.size(); ++i) {
-        const std::string& name = c.runs[i].scenario.controller;
+        const std::string& name = c.runs[i].scenario.controllerName();
         const auto m = mseOf(c.runs[i], ch);
         row["mse"][name] = m ? nlohmann::json(*m) : nlohmann::json();
         if (i > 0) {
@@ -82,10 +82,10 @@ std::string comparisonMarkdown(const std::vector<ComparisonCase>& cases, const s
                    "paper's Table 3).\n";
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const ComparisonCase& c = cases[k];
-    const std::string& first = c.runs.front().scenario.controller;
+    const std::string& first = c.runs.front().scenario.controllerName();
     md += "\n## " + c.name + "\n\n| channel |";
-    for (const CaseResult& r : c.runs) md += " MSE " + r.scenario.controller + " |";
-    for (std::size_t i = 1; i < c.runs.size(); ++i) md += " " + first + " vs " + c.runs[i].scenario.controller + " |";
+    for (const CaseResult& r : c.runs) md += " MSE " + r.scenario.controllerName() + " |";
+    for (std::size_t i = 1; i < c.runs.size(); ++i) md += " " + first + " vs " + c.runs[i].scenario.controllerName() + " |";
     md += "\n| --- |";
     for (std::size_t i = 0; i < 2 * c.runs.size() - 1; ++i) md += " --- |";
     md += "\n";
@@ -118,8 +118,8 @@ std::string comparisonCsv(const std::vector<ComparisonCase>& cases, const std::s
         const CaseResult& r = c.runs[i];
         const auto m = mseOf(r, ch);
         const auto imp = i == 0 ? std::nullopt : improvement(mseOf(c.runs.front(), ch), m);
-        const bool fopid = r.scenario.controller == "fopid";
-        out += c.name + "," + kChannels[ch] + "," + r.scenario.controller + "," + statusName(r.summary.status) + "," +
+        const bool fopid = r.scenario.controller->fractional;
+        out += c.name + "," + kChannels[ch] + "," + r.scenario.controllerName() + "," + statusName(r.summary.status) + "," +
                (m ? formatNumber(*m) : "") + "," + (imp ? formatNumber(*imp) : "") + "," + (r.tuning ? "yes" : "no") +
                "," + (fopid ? formatNumber(r.scenario.fractional.lambda) : "") + "," +
                (fopid ? formatNumber(r.scenario.fractional.mu) : "") + "," +

@@ -28,6 +28,7 @@ class JsonObjectReader {
   bool has(const std::string& key) const { return value_.contains(key); }
 
   std::string pathOf(const std::string& key) const;
+  const std::string& path() const { return path_; }  ///< "" at the top level
   /// Throws on the first key that was never read.
   void finish() const;
 

@@ -10,6 +10,7 @@
 
 #include "control/controller.hpp"
 #include "io/scenario_io.hpp"
+#include "io/tuning_request_io.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
@@ -47,10 +48,10 @@ nlohmann::json caseReportJson(const CaseResult& r) {
 
   nlohmann::json j;
   j["name"] = sc.name;
-  j["trajectory"] = trajectoryType(sc.trajectory);
-  j["controller"] = sc.controller;
+  j["trajectory"] = sc.trajectory.typeName();
+  j["controller"] = sc.controllerName();
   j["gains"] = gainsToJson(sc.gains);
-  if (sc.controller == "fopid")
+  if (sc.controller->fractional)
     j["fractional"] = {{"lambda", sc.fractional.lambda},
                        {"mu", sc.fractional.mu},
                        {"method", "grunwald-letnikov"},
@@ -98,34 +99,24 @@ bool fractionalTuned(const TuningRecord& t) {
 }  // namespace
 
 nlohmann::json tuningJson(const TuningRecord& t) {
-  const PsoOptions& o = t.options;
+  const TuningOptions& to = t.request.tuning;
   nlohmann::json tuned = nlohmann::json::array();
   nlohmann::json bounds;
   for (const std::size_t i : t.tuned) {
-    const std::string name(ControllerParams::kNames[i]);
+    const std::string name(kParameters[i].name);
     tuned.push_back(name);
-    bounds[name] = {t.tuning.bounds.lower[i], t.tuning.bounds.upper[i]};
+    bounds[name] = {to.bounds.lower[i], to.bounds.upper[i]};
   }
   nlohmann::json j = {
       {"label", t.label},
       {"scenarios", t.scenarios},
       {"joint", t.scenarios.size() > 1},
-      {"preset", presetName(t.preset)},
-      {"options",
-       {{"particles", o.particles},
-        {"iterations", o.iterations},
-        {"c1", o.c1},
-        {"c2", o.c2},
-        {"inertia", o.inertia},
-        {"inertia_end", o.inertia_end},
-        {"constriction", o.constriction},
-        {"velocity_clamp", o.velocity_clamp},
-        {"boundary", o.boundary == BoundaryRule::Clamp ? "clamp" : "reflect"},
-        {"topology", o.topology == Topology::Global ? "global" : "ring"},
-        {"threads", o.threads}}},
-      {"seed", o.seed},
-      {"objective", objectiveName(t.tuning.objective)},
-      {"effort_weight", t.tuning.effort_weight},
+      {"optimiser", t.request.optimiser},
+      {"preset", presetName(t.request.preset)},
+      {"options", optimiserOptionsJson(t.request.pso)},
+      {"seed", t.request.seed},
+      {"objective", to.objective},
+      {"effort_weight", to.effort_weight},
       {"tuned_gains", tuned},
       {"bounds", bounds},
       {"start_gains", gainsToJson(t.start.gains)},
@@ -165,11 +156,11 @@ std::string psoHistoryCsv(const TuningRecord& t) {
   std::string out = "iteration,evaluations,best_fitness,mean_fitness,diversity";
   for (std::size_t i = 0; i < columns; ++i) {
     out += ',';
-    out += ControllerParams::kNames[i];
+    out += kParameters[i].name;
   }
   out += '\n';
   for (std::size_t k = 0; k < t.result.history.size(); ++k) {
-    const PsoIteration& it = t.result.history[k];
+    const OptimiserIteration& it = t.result.history[k];
     out += std::to_string(it.iteration) + ',' + std::to_string(it.evaluations) + ',' +
            fitnessCell(it.global_best_fitness) + ',' + (it.mean_fitness ? fitnessCell(*it.mean_fitness) : "") + ',' +
            formatNumber(it.diversity);
@@ -184,7 +175,7 @@ std::string gainsText(const Gains& g) {
   std::string out;
   for (std::size_t i = 0; i < Gains::kCount; ++i) {
     if (i) out += ", ";
-    out += std::string(Gains::kNames[i]) + " = " + formatNumber(g[i]);
+    out += std::string(kParameters[i].name) + " = " + formatNumber(g[i]);
   }
   return out;
 }
@@ -239,19 +230,19 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
     }
     if (ok) md += "\nITAE " + sci(m.itae) + ", IAE " + sci(m.iae) + ", ISE " + sci(m.ise) + ", control effort " +
                   sci(m.control_effort) + " N²·m²·s.\n";
-    md += "\nSettings: trajectory " + trajectoryType(sc.trajectory) + ", controller " + sc.controller + ", gains " +
+    md += "\nSettings: trajectory " + sc.trajectory.typeName() + ", controller " + sc.controllerName() + ", gains " +
           gainsText(sc.gains) + "; duration " + formatNumber(sim.duration_s) + " s, T0 " +
           formatNumber(sim.sample_period_s) + " s, integrator " + integratorName(sim.integrator) + ", step " +
           formatNumber(sim.integrator == Integrator::Rk4 ? sim.effectiveStep() : sim.step_s) + " s.\n";
     if (r.tuning && (i == 0 || results[i - 1].tuning != r.tuning)) {
       const TuningRecord& t = *r.tuning;
-      const PsoOptions& o = t.options;
+      const PsoOptions& o = t.request.pso;
       md += "\nTuning (" + t.label + (t.scenarios.size() > 1 ? ", joint over " + std::to_string(t.scenarios.size()) + " cases" : "") +
-            "): preset " + presetName(t.preset) + ", " + std::to_string(o.particles) + " particles × " +
+            "): preset " + presetName(t.request.preset) + ", " + std::to_string(o.particles) + " particles × " +
             std::to_string(o.iterations) + " iterations, c1 = " + formatNumber(o.c1) + ", c2 = " + formatNumber(o.c2) +
             ", w = " + formatNumber(o.inertia) + (o.inertia_end != o.inertia ? " → " + formatNumber(o.inertia_end) : "") +
-            ", χ = " + formatNumber(o.constriction) + ", seed " + std::to_string(o.seed) + ", objective " +
-            objectiveName(t.tuning.objective) + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
+            ", χ = " + formatNumber(o.constriction) + ", seed " + std::to_string(t.request.seed) + ", objective " +
+            t.request.tuning.objective + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
             formatNumber(std::round(t.result.elapsed_s * 1000) / 1000) + " s, status " + statusName(t.result.status) +
             ", best fitness " + fitnessText(t.result.best_fitness) +
             "; start gains " + gainsText(t.start.gains) + ".\n";
@@ -278,7 +269,7 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
     const TrackingMetrics& m = r.summary.metrics;
     const auto score = [&](double v) { return ok ? formatNumber(v) : std::string(); };
     const auto paper = [&](double v) { return sc.paper_mse ? formatNumber(v) : std::string(); };
-    std::vector<std::string> cells = {sc.name, trajectoryType(sc.trajectory), sc.controller, statusName(r.summary.status),
+    std::vector<std::string> cells = {sc.name, sc.trajectory.typeName(), sc.controllerName(), statusName(r.summary.status),
                                       r.summary.diverged_at_s ? formatNumber(*r.summary.diverged_at_s) : "",
                                       score(m.mse_x), score(m.mse_y), score(m.mse_theta),
                                       paper(sc.paper_mse ? sc.paper_mse->x : 0), paper(sc.paper_mse ? sc.paper_mse->y : 0),
@@ -290,9 +281,9 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
     cells.push_back(integratorName(sim.integrator));
     cells.push_back(formatNumber(sim.integrator == Integrator::Rk4 ? sim.effectiveStep() : sim.step_s));
     if (r.tuning) {
-      cells.insert(cells.end(), {"yes", presetName(r.tuning->preset), std::to_string(r.tuning->options.particles),
-                                 std::to_string(r.tuning->options.iterations), std::to_string(r.tuning->options.seed),
-                                 objectiveName(r.tuning->tuning.objective)});
+      cells.insert(cells.end(), {"yes", presetName(r.tuning->request.preset), std::to_string(r.tuning->request.pso.particles),
+                                 std::to_string(r.tuning->request.pso.iterations), std::to_string(r.tuning->request.seed),
+                                 r.tuning->request.tuning.objective});
     } else {
       cells.insert(cells.end(), {"no", "", "", "", "", ""});
     }

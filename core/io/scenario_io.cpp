@@ -12,59 +12,23 @@ namespace wmr {
 
 namespace {
 
-TrajectorySpec readTrajectory(JsonObjectReader r) {
+TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry) {
   const std::string type = r.string("type");
-  TrajectorySpec spec;
-  if (type == "circle") {
-    CircleParams p;
-    p.center_x_m = r.number("center_x_m");
-    p.center_y_m = r.number("center_y_m");
-    p.radius_m = r.number("radius_m");
-    p.period_s = r.number("period_s");
-    spec = p;
-  } else if (type == "infinity") {
-    LemniscateParams p;
-    p.center_x_m = r.number("center_x_m");
-    p.center_y_m = r.number("center_y_m");
-    p.size_x_m = r.number("size_x_m");
-    p.size_y_m = r.number("size_y_m");
-    p.period_s = r.number("period_s");
-    spec = p;
-  } else if (type == "line") {
-    LineParams p;
-    p.start_x_m = r.number("start_x_m");
-    p.start_y_m = r.number("start_y_m");
-    p.heading_rad = r.number("heading_rad");
-    p.speed_mps = r.number("speed_mps");
-    spec = p;
-  } else {
-    throwInvalid(r.pathOf("type"), "circle, infinity or line", "\"" + type + "\"");
-  }
+  TrajectorySpec spec = TrajectorySpec::defaults(registry.trajectory(type, r.pathOf("type")));
+  for (std::size_t i = 0; i < spec.values.size(); ++i) spec.values[i] = r.number(spec.type->fields[i].key);
   r.finish();
   return spec;
 }
 
 nlohmann::json trajectoryJson(const TrajectorySpec& spec) {
-  struct Writer {
-    nlohmann::json operator()(const CircleParams& p) const {
-      return {{"type", "circle"}, {"center_x_m", p.center_x_m}, {"center_y_m", p.center_y_m},
-              {"radius_m", p.radius_m}, {"period_s", p.period_s}};
-    }
-    nlohmann::json operator()(const LemniscateParams& p) const {
-      return {{"type", "infinity"}, {"center_x_m", p.center_x_m}, {"center_y_m", p.center_y_m},
-              {"size_x_m", p.size_x_m}, {"size_y_m", p.size_y_m}, {"period_s", p.period_s}};
-    }
-    nlohmann::json operator()(const LineParams& p) const {
-      return {{"type", "line"}, {"start_x_m", p.start_x_m}, {"start_y_m", p.start_y_m},
-              {"heading_rad", p.heading_rad}, {"speed_mps", p.speed_mps}};
-    }
-  };
-  return std::visit(Writer{}, spec);
+  nlohmann::json j = {{"type", spec.typeName()}};
+  for (std::size_t i = 0; i < spec.values.size(); ++i) j[spec.type->fields[i].key] = spec.values[i];
+  return j;
 }
 
 }  // namespace
 
-Scenario scenarioFromJson(const nlohmann::json& json) {
+Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry) {
   JsonObjectReader top(json, "");
   Scenario s;
   s.name = top.string("name");
@@ -79,7 +43,7 @@ Scenario scenarioFromJson(const nlohmann::json& json) {
     s.robot.com_offset_m = r.number("com_offset_m");
     r.finish();
   }
-  s.trajectory = readTrajectory(top.object("trajectory"));
+  s.trajectory = readTrajectory(top.object("trajectory"), registry);
   {
     JsonObjectReader r = top.object("initial");
     s.initial.x_m = r.number("x_m");
@@ -109,9 +73,9 @@ Scenario scenarioFromJson(const nlohmann::json& json) {
   }
   {
     JsonObjectReader r = top.object("controller");
-    s.controller = r.string("name");
+    s.controller = registry.controller(r.string("name"), r.pathOf("name"));
     JsonObjectReader g = r.object("gains");
-    for (std::size_t i = 0; i < Gains::kCount; ++i) s.gains[i] = g.number(std::string(Gains::kNames[i]));
+    for (std::size_t i = 0; i < Gains::kCount; ++i) s.gains[i] = g.number(std::string(kParameters[i].name));
     g.finish();
     if (auto f = r.optionalObject("fractional")) {
       s.fractional.lambda = f->optionalNumber("lambda").value_or(s.fractional.lambda);
@@ -144,7 +108,7 @@ Scenario scenarioFromJson(const nlohmann::json& json) {
 
 nlohmann::json gainsToJson(const Gains& gains) {
   nlohmann::json j;
-  for (std::size_t i = 0; i < Gains::kCount; ++i) j[std::string(Gains::kNames[i])] = gains[i];
+  for (std::size_t i = 0; i < Gains::kCount; ++i) j[std::string(kParameters[i].name)] = gains[i];
   return j;
 }
 
@@ -174,8 +138,8 @@ nlohmann::json scenarioToJson(const Scenario& s) {
                       {{"max_position_error_m", sim.limits.max_position_error_m},
                        {"max_speed_mps", sim.limits.max_speed_mps},
                        {"max_yaw_rate_radps", sim.limits.max_yaw_rate_radps}}}};
-  j["controller"] = {{"name", s.controller}, {"gains", gainsToJson(s.gains)}};
-  if (s.controller == "fopid" || !(s.fractional == FractionalParams{}))
+  j["controller"] = {{"name", s.controllerName()}, {"gains", gainsToJson(s.gains)}};
+  if (s.controller->fractional || !(s.fractional == FractionalParams{}))
     j["controller"]["fractional"] = {
         {"lambda", s.fractional.lambda}, {"mu", s.fractional.mu}, {"memory", s.fractional.memory}};
   if (s.paper_mse) j["paper_mse"] = {{"x", s.paper_mse->x}, {"y", s.paper_mse->y}, {"theta", s.paper_mse->theta}};
@@ -184,11 +148,11 @@ nlohmann::json scenarioToJson(const Scenario& s) {
   return j;
 }
 
-Scenario loadScenarioFile(const std::filesystem::path& file) {
+Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry) {
   const std::string name = file.string();
   const nlohmann::json json = readJsonFile(file, "scenario");
   try {
-    return scenarioFromJson(json);
+    return scenarioFromJson(json, registry);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(name + ": " + e.what());
   }

@@ -4,15 +4,17 @@
 // {
 //   "name": "circle-1", "description": "…",                                  (description optional)
 //   "robot": { "mass_kg", "inertia_c_kgm2", "half_track_m", "wheel_radius_m", "com_offset_m" },
-//   "trajectory": { "type": "circle",   "center_x_m", "center_y_m", "radius_m", "period_s" }
-//               | { "type": "infinity", "center_x_m", "center_y_m", "size_x_m", "size_y_m", "period_s" }
-//               | { "type": "line",     "start_x_m", "start_y_m", "heading_rad", "speed_mps" },
+//   "trajectory": { "type": NAME, …its type's fields… }   (the registry's field tables:
+//                 circle: center_x_m, center_y_m, radius_m, period_s; infinity: center_x_m,
+//                 center_y_m, size_x_m, size_y_m, period_s; line: start_x_m, start_y_m,
+//                 heading_rad, speed_mps),
 //   "initial": { "x_m", "y_m", "theta_rad", "v_mps", "omega_radps" },
 //   "simulation": { "duration_s", "sample_period_s", "integrator": "rk4"|"rk45",
 //                   "step_s"?, "rel_tol"?, "abs_tol"?,
 //                   "divergence"?: { "max_position_error_m"?, "max_speed_mps"?, "max_yaw_rate_radps"? } },
-//   "controller": { "name": "paper-pid", "gains": { "Kp", "Ki", "Kd", "k1", "k2", "k3", "k4" },
-//                   "fractional"?: { "lambda"?, "mu"?, "memory"? } },       (fopid: 1, 1, 1000)
+//   "controller": { "name": a registered controller, "gains": { "Kp", "Ki", "Kd", "k1", "k2", "k3", "k4" },
+//                   "fractional"?: { "lambda"?, "mu"?, "memory"? } },       (defaults 1, 1, 1000;
+//                 written for a controller that reads them, or when they differ from the defaults)
 //   "paper_mse"?: { "x", "y", "theta" }
 // }
 // Keys marked ? are optional (documented defaults); every other key is required, and unknown keys
@@ -23,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario/registry.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wmr {
@@ -31,10 +34,10 @@ namespace wmr {
 nlohmann::json gainsToJson(const Gains& gains);
 
 /// Throws std::invalid_argument "key.path: …" on any schema or range error.
-Scenario scenarioFromJson(const nlohmann::json& json);
+Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry = builtinRegistry());
 nlohmann::json scenarioToJson(const Scenario& scenario);
 
 /// Reads and checks a file; errors are prefixed with the file name: "FILE: key.path: …".
-Scenario loadScenarioFile(const std::filesystem::path& file);
+Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry = builtinRegistry());
 
 }  // namespace wmr

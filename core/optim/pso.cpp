@@ -2,36 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <random>
 #include <stdexcept>
 
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 #include "optim/parallel_for.hpp"
 
 namespace wmr {
 
 std::string presetName(PsoPreset preset) {
-  switch (preset) {
-    case PsoPreset::Paper: return "paper";
-    case PsoPreset::Constriction: return "constriction";
-    default: return "linear-inertia";
-  }
+  for (const PsoPresetEntry& e : kPsoPresets)
+    if (e.preset == preset) return std::string(e.name);
+  WMR_DEMAND(false);
+  return {};
 }
 
 PsoPreset parsePreset(const std::string& name, const std::string& field) {
-  if (name == "paper") return PsoPreset::Paper;
-  if (name == "constriction") return PsoPreset::Constriction;
-  if (name == "linear-inertia") return PsoPreset::LinearInertia;
-  throwInvalid(field, "paper, constriction or linear-inertia", "'" + name + "'");
-}
-
-std::string statusName(PsoStatus status) {
-  switch (status) {
-    case PsoStatus::Completed: return "completed";
-    case PsoStatus::Stalled: return "stalled";
-    default: return "cancelled";
+  std::string expected;
+  for (std::size_t i = 0; i < kPsoPresets.size(); ++i) {
+    if (kPsoPresets[i].name == name) return kPsoPresets[i].preset;
+    expected += (i == 0 ? "" : i + 1 == kPsoPresets.size() ? " or " : ", ") + std::string(kPsoPresets[i].name);
   }
+  throwInvalid(field, expected, "'" + name + "'");
 }
 
 PsoOptions PsoOptions::preset(PsoPreset preset) {
@@ -78,73 +71,11 @@ void PsoOptions::validate(const Bounds& bounds) const {
   }
 }
 
-namespace {
+Pso::Pso(PsoOptions options) : options_(std::move(options)) {}
 
-class Evaluator {
- public:
-  Evaluator(const Problem& problem, std::size_t threads, std::stop_token stop)
-      : problem_(problem), threads_(problem.threadSafe() ? threads : 1), stop_(std::move(stop)) {}
-
-  /// Evaluates every point into out; false if a stop was requested before all were done.
-  bool operator()(const std::vector<Point>& points, std::vector<double>& out) {
-    out.assign(points.size(), std::numeric_limits<double>::infinity());
-    std::vector<char> done(points.size(), 0);
-    parallelFor(points.size(), threads_, [&](std::size_t i) {
-      if (stop_.stop_requested()) return;
-      double f = std::numeric_limits<double>::infinity();
-      std::string failure;
-      try {
-        f = problem_.fitness(points[i]);
-        if (std::isnan(f)) failure = "fitness returned NaN";
-      } catch (const std::exception& e) {
-        failure = std::string("fitness threw: ") + e.what();
-      }
-      if (!failure.empty()) {
-        f = std::numeric_limits<double>::infinity();
-        const std::lock_guard lock(log_mutex_);
-        ++failed_;
-        if (log_.size() < 20) log_.push_back("particle " + std::to_string(i) + ": " + failure);
-      }
-      out[i] = f;
-      done[i] = 1;
-    });
-    return std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
-  }
-
-  std::size_t failed() const { return failed_; }
-  std::vector<std::string> takeLog() { return std::move(log_); }
-
- private:
-  const Problem& problem_;
-  std::size_t threads_;
-  std::stop_token stop_;
-  std::size_t failed_ = 0;
-  std::vector<std::string> log_;
-  std::mutex log_mutex_;
-};
-
-double diversityOf(const std::vector<Point>& x, const Bounds& b) {
-  const std::size_t n = x.size(), dim = b.lower.size();
-  Point centroid(dim, 0.0);
-  for (const Point& p : x)
-    for (std::size_t d = 0; d < dim; ++d) centroid[d] += (p[d] - b.lower[d]) / (b.upper[d] - b.lower[d]);
-  for (double& c : centroid) c /= static_cast<double>(n);
-  double sum = 0.0;
-  for (const Point& p : x) {
-    double sq = 0.0;
-    for (std::size_t d = 0; d < dim; ++d) {
-      const double u = (p[d] - b.lower[d]) / (b.upper[d] - b.lower[d]) - centroid[d];
-      sq += u * u;
-    }
-    sum += std::sqrt(sq);
-  }
-  return sum / static_cast<double>(n);
-}
-
-}  // namespace
-
-PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoObserver& observer,
-                   std::stop_token stop) {
+OptimiserResult Pso::run(const Problem& problem, std::uint64_t seed, const IterationObserver& observer,
+                         std::stop_token stop) const {
+  const PsoOptions& options = options_;
   const Bounds bounds = problem.bounds();
   const std::size_t dim = problem.dimension();
   if (bounds.lower.size() != dim || bounds.upper.size() != dim)
@@ -156,7 +87,7 @@ PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoO
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const std::size_t n = options.particles;
   const double infeasible = problem.infeasibleFrom();
-  std::mt19937_64 rng(options.seed);
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
 
   Point range(dim), v_max(dim);
@@ -176,8 +107,8 @@ PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoO
     }
   }
 
-  Evaluator evaluate(problem, resolveThreadCount(options.threads), stop);
-  PsoResult result;
+  BatchEvaluator evaluate(problem, resolveThreadCount(options.threads), stop);
+  OptimiserResult result;
   std::vector<double> f;
   std::vector<Point> p_best = x;
   std::vector<double> p_fit(n, std::numeric_limits<double>::infinity());
@@ -225,7 +156,7 @@ PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoO
     }
 
     if (!evaluate(x, f)) {
-      result.status = PsoStatus::Cancelled;
+      result.status = OptimiserStatus::Cancelled;
       break;
     }
     result.evaluations += n;
@@ -237,26 +168,12 @@ PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoO
       if (p_fit[i] < p_fit[g_index]) g_index = i;
     }
 
-    PsoIteration rec;
-    rec.iteration = it;
-    rec.positions = x;
-    rec.fitness = f;
+    OptimiserIteration rec = makeIteration(it, x, f, p_best[g_index], p_fit[g_index], bounds, infeasible);
     rec.personal_best = p_best;
     rec.personal_best_fitness = p_fit;
-    rec.global_best = p_best[g_index];
-    rec.global_best_fitness = p_fit[g_index];
-    double sum = 0.0;
-    std::size_t feasible = 0;
-    for (double value : f)
-      if (value < infeasible) {
-        sum += value;
-        ++feasible;
-      }
-    if (feasible > 0) rec.mean_fitness = sum / static_cast<double>(feasible);
-    rec.diversity = diversityOf(x, bounds);
     rec.evaluations = result.evaluations;
     rec.elapsed_s = elapsed();
-    result.history.push_back(rec);
+    result.history.push_back(std::move(rec));
     if (observer) observer(result.history.back());
 
     const double best = p_fit[g_index];
@@ -266,12 +183,12 @@ PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoO
       stalled_for = improved ? 0 : stalled_for + 1;
       last_best = improved ? best : last_best;
       if (stalled_for >= options.stall_iterations) {
-        result.status = PsoStatus::Stalled;
+        result.status = OptimiserStatus::Stalled;
         break;
       }
     }
     if (stop.stop_requested() && it < options.iterations) {
-      result.status = PsoStatus::Cancelled;
+      result.status = OptimiserStatus::Cancelled;
       break;
     }
   }

@@ -2,34 +2,47 @@
 // Particle Swarm Optimisation, the paper's section 4, eq. (40-41), per particle i and dimension d:
 //   v ← χ (w v + c1 r1 (p_best − x) + c2 r2 (g_best − x)),   x ← x + v
 // with r1, r2 ~ U[0, 1] drawn afresh for every particle and dimension. The paper's preset is
-// χ = 1, w = 1, c1 = c2 = 1, 50 particles, 50 iterations. MODEL.md §5 Choice: a velocity clamp
+// χ = 1, w = 1, c1 = c2 = 1, 50 particles, 50 iterations. docs/model.md §5 Choice: a velocity clamp
 // (default 20 % of each range), box bounds and a boundary rule (clamp and zero that velocity).
 //
-// Deterministic: every random number comes from one generator seeded by `seed`, drawn on the
+// Deterministic: every random number comes from one generator seeded by run()'s `seed`, drawn on the
 // calling thread in a fixed order (initial positions particle by particle, then per iteration r1,
 // r2 per particle and dimension). Fitness evaluations of one iteration run in parallel and land
 // in their particle's slot, so the result is bit-identical for any thread count.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "optim/optimiser.hpp"
 #include "optim/problem.hpp"
 
 namespace wmr {
 
 enum class PsoPreset { Paper, Constriction, LinearInertia };
-std::string presetName(PsoPreset preset);              ///< "paper", "constriction", "linear-inertia"
+struct PsoPresetEntry {
+  PsoPreset preset;
+  std::string_view name;
+  std::string_view description;
+};
+/// Every preset, the paper's first: the one list the CLI's help, the window and the files use.
+inline constexpr std::array<PsoPresetEntry, 3> kPsoPresets = {{
+    {PsoPreset::Paper, "paper", "the paper's: 50 x 50, c1 = c2 = 1, w = 1"},
+    {PsoPreset::Constriction, "constriction", "Clerc & Kennedy: chi = 0.7298, c1 = c2 = 2.05"},
+    {PsoPreset::LinearInertia, "linear-inertia", "Shi & Eberhart: w from 0.9 to 0.4, c1 = c2 = 2"},
+}};
+std::string presetName(PsoPreset preset);  ///< "paper", "constriction", "linear-inertia"
+/// Throws std::invalid_argument "FIELD: expected paper, constriction or linear-inertia, got 'NAME'".
 PsoPreset parsePreset(const std::string& name, const std::string& field);
 
 enum class Topology { Global, Ring };
 enum class BoundaryRule { Clamp, Reflect };
-enum class PsoStatus { Completed, Stalled, Cancelled };
-std::string statusName(PsoStatus status);  ///< "completed", "stalled", "cancelled"
 
 struct PsoOptions {
   std::size_t particles = 50;
@@ -49,49 +62,30 @@ struct PsoOptions {
   /// stall_iterations iterations in a row; 0 disables.
   std::size_t stall_iterations = 0;
   double stall_tolerance = 1e-6;
-  std::uint64_t seed = 1;
   std::size_t threads = 0;  ///< 0: all cores
   /// Points placed in the initial swarm before the random ones (e.g. the current gains).
   std::vector<Point> initial_points;
 
   static PsoOptions preset(PsoPreset preset);
+  bool operator==(const PsoOptions&) const = default;
   /// Throws std::invalid_argument naming the option ("pso.particles: expected …").
   void validate(const Bounds& bounds) const;
 };
 
-/// One iteration as the observer sees it and the history keeps it.
-struct PsoIteration {
-  std::size_t iteration = 0;       ///< 1-based
-  std::vector<Point> positions;    ///< every particle's position, evaluated this iteration
-  std::vector<double> fitness;     ///< their fitness
-  std::vector<Point> personal_best;
-  std::vector<double> personal_best_fitness;
-  Point global_best;
-  double global_best_fitness = 0.0;
-  std::optional<double> mean_fitness;  ///< over feasible particles; none when all are infeasible
-  double diversity = 0.0;  ///< mean distance of the particles to their centroid, in units of the bounds' ranges
-  std::size_t evaluations = 0;  ///< so far
-  double elapsed_s = 0.0;
+/// The swarm of eq. (40-41) with these options.
+class Pso final : public Optimiser {
+ public:
+  explicit Pso(PsoOptions options);
+  std::string name() const override { return "pso"; }
+  std::size_t plannedIterations() const override { return options_.iterations; }
+  /// The observer runs on the calling thread after every iteration. Exceptions of the problem's
+  /// dimension()/bounds() and of the observer reach the caller.
+  OptimiserResult run(const Problem& problem, std::uint64_t seed, const IterationObserver& observer = {},
+                      std::stop_token stop = {}) const override;
+  const PsoOptions& options() const { return options_; }
+
+ private:
+  PsoOptions options_;
 };
-
-struct PsoResult {
-  PsoStatus status = PsoStatus::Completed;
-  Point best;
-  double best_fitness = 0.0;
-  std::size_t evaluations = 0;
-  std::size_t failed_evaluations = 0;     ///< fitness threw or was NaN: scored +∞
-  std::vector<std::string> failure_log;   ///< the first messages of those (at most 20)
-  std::vector<PsoIteration> history;
-  double elapsed_s = 0.0;
-};
-
-using PsoObserver = std::function<void(const PsoIteration&)>;
-
-/// Minimises problem. Options are validated before anything runs. A stop request returns within
-/// one fitness evaluation with the best so far and status Cancelled. The observer runs on the
-/// calling thread after every iteration. Exceptions of the problem's dimension()/bounds() and of
-/// the observer reach the caller.
-PsoResult minimise(const Problem& problem, const PsoOptions& options, const PsoObserver& observer = {},
-                   std::stop_token stop = {});
 
 }  // namespace wmr

@@ -12,11 +12,11 @@ Scenario validated(Scenario scenario) {
 }  // namespace
 
 CaseAssembly::CaseAssembly(Scenario scenario)
-    : scenario_(validated(std::move(scenario))), model_(scenario_.robot), trajectory_(makeTrajectory(scenario_.trajectory)) {}
+    : scenario_(validated(std::move(scenario))), model_(scenario_.robot), trajectory_(scenario_.trajectory.make()) {}
 
 RunSummary CaseAssembly::run(const ControllerParams& params, RunLog* log, std::stop_token stop) const {
   const Scenario& s = scenario_;
-  const auto controller = makeController(s.controller, params.gains, model_, params.fractional);
+  const auto controller = s.controller->make(params, model_);
   const Simulator simulator(*trajectory_, *controller, s.simulation);
   return simulator.run(s.initial.toPlantState(), log, std::move(stop));
 }
@@ -25,7 +25,7 @@ CaseRun runCase(const Scenario& scenario, std::stop_token stop) {
   CaseRun result;
   result.scenario = scenario;
   const CaseAssembly assembly(scenario);
-  result.summary = assembly.run({scenario.gains, scenario.fractional}, &result.log, std::move(stop));
+  result.summary = assembly.run(scenario.params(), &result.log, std::move(stop));
   return result;
 }
 

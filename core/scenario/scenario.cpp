@@ -1,29 +1,9 @@
 #include "scenario/scenario.hpp"
 
-#include "control/controller.hpp"
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
-
-std::string trajectoryType(const TrajectorySpec& spec) {
-  struct Namer {
-    std::string operator()(const CircleParams&) const { return "circle"; }
-    std::string operator()(const LemniscateParams&) const { return "infinity"; }
-    std::string operator()(const LineParams&) const { return "line"; }
-  };
-  return std::visit(Namer{}, spec);
-}
-
-std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& spec) {
-  struct Maker {
-    std::unique_ptr<Trajectory> operator()(const CircleParams& p) const { return std::make_unique<Circle>(p); }
-    std::unique_ptr<Trajectory> operator()(const LemniscateParams& p) const {
-      return std::make_unique<Lemniscate>(p);
-    }
-    std::unique_ptr<Trajectory> operator()(const LineParams& p) const { return std::make_unique<Line>(p); }
-  };
-  return std::visit(Maker{}, spec);
-}
 
 PlantState InitialState::toPlantState() const {
   PlantState s;
@@ -38,7 +18,7 @@ void Scenario::validate() const {
       name[0] != '.';
   if (!portable) throwInvalid("name", "letters, digits, '.', '_' or '-' (not starting with '.')", "\"" + name + "\"");
   robot.validate();
-  std::visit([](const auto& p) { p.validate(); }, trajectory);
+  trajectory.validate();
   requireFinite("initial.x_m", initial.x_m);
   requireFinite("initial.y_m", initial.y_m);
   requireFinite("initial.theta_rad", initial.theta_rad);
@@ -47,7 +27,8 @@ void Scenario::validate() const {
   simulation.validate();
   gains.validate("controller.gains");
   fractional.validate("controller.fractional");
-  (void)makeController(controller, gains, RobotDynamics(robot), fractional);  // checks the name
+  WMR_DEMAND(controller != nullptr);
+  (void)controller->make(params(), RobotDynamics(robot));  // the controller's own checks
   if (paper_mse) {
     requireNonNegative("paper_mse.x", paper_mse->x);
     requireNonNegative("paper_mse.y", paper_mse->y);

@@ -7,26 +7,22 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <variant>
 
+#include "control/controller_params.hpp"
 #include "control/fractional.hpp"
 #include "control/gains.hpp"
 #include "model/robot_dynamics.hpp"
 #include "model/robot_params.hpp"
+#include "scenario/registry.hpp"
 #include "sim/simulation_settings.hpp"
-#include "trajectory/circle.hpp"
-#include "trajectory/lemniscate.hpp"
-#include "trajectory/line.hpp"
+#include "trajectory/trajectory_type.hpp"
 
 namespace wmr {
 
-/// The paper's six case studies (MODEL.md §3), in its order; shipped as share/scenarios/NAME.json.
+/// The paper's six case studies (docs/model.md §3), in its order; shipped as share/scenarios/NAME.json.
 inline constexpr std::array<std::string_view, 6> kPaperCases = {"circle-1",   "circle-2", "infinity-1",
                                                                 "infinity-2", "line-1",   "line-2"};
 
-using TrajectorySpec = std::variant<CircleParams, LemniscateParams, LineParams>;
-std::string trajectoryType(const TrajectorySpec& spec);  ///< "circle", "infinity", "line"
-std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& spec);
 
 /// Initial robot state; the paper's cases start at rest (MODEL.md §7).
 struct InitialState {
@@ -44,14 +40,21 @@ struct Scenario {
   std::string name;
   std::string description;
   RobotParams robot;
-  TrajectorySpec trajectory = CircleParams{};
+  TrajectorySpec trajectory = TrajectorySpec::defaults(builtinRegistry().trajectories().front());
   InitialState initial;
   SimulationSettings simulation;
-  std::string controller = "paper-pid";
+  std::shared_ptr<const ControllerType> controller = builtinRegistry().controllers().front();
   Gains gains;
   FractionalParams fractional;  ///< fopid only: λ, μ and the Grünwald-Letnikov memory
   std::optional<ChannelValues> paper_mse;
   std::optional<ChannelValues> target_mse;  ///< what --objective target aims at (default: paper_mse)
+
+  const std::string& controllerName() const { return controller->name; }
+  ControllerParams params() const { return {gains, fractional}; }
+  void setParams(const ControllerParams& p) {
+    gains = p.gains;
+    fractional = p.fractional;
+  }
 
   /// Checks every part (throws std::invalid_argument naming the field).
   void validate() const;

@@ -27,7 +27,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   }
   RunSummary summary;
   MetricsAccumulator metrics(t0);
-  ControllerMemory memory;
+  const std::unique_ptr<ControllerState> memory = controller_.makeState();
   DormandPrince adaptive(settings_.tolerance, settings_.step_s);
   PlantState state = initial;
   WheelTorque tau = WheelTorque::Zero();
@@ -70,7 +70,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     // t_k from k, not by accumulation, so that sample times carry no drift.
     const double t = static_cast<double>(k) * t0;
     const ReferenceSample ref = trajectory_.at(t);
-    const ControlCommand cmd = controller_.compute(ref, state, t0, memory);
+    const ControlCommand cmd = controller_.compute(ref, state, t0, *memory);
     if (!cmd.tau.allFinite() || !cmd.velocity.allFinite()) {
       diverge(t);
       break;

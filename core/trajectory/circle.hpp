@@ -12,12 +12,11 @@ struct CircleParams {
   double center_y_m = 0.0;
   double radius_m = 1.0;
   double period_s = 62.83185307179586;  ///< 20π s: one lap at 0.1 rad/s
-  void validate() const;                ///< throws naming "trajectory.<field>"
 };
 
 class Circle final : public Trajectory {
  public:
-  explicit Circle(const CircleParams& params);
+  explicit Circle(const CircleParams& params);  ///< radius and period > 0 (WMR_DEMAND)
   std::string type() const override { return "circle"; }
   ReferenceSample at(double t) const override;
   const CircleParams& params() const { return params_; }

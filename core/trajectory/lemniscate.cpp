@@ -3,20 +3,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "common/value_check.hpp"
+#include "common/demand.hpp"
+#include "trajectory/trajectory_type.hpp"
 
 namespace wmr {
 
-void LemniscateParams::validate() const {
-  requireFinite("trajectory.center_x_m", center_x_m);
-  requireFinite("trajectory.center_y_m", center_y_m);
-  requirePositive("trajectory.size_x_m", size_x_m);
-  requirePositive("trajectory.size_y_m", size_y_m);
-  requirePositive("trajectory.period_s", period_s);
-}
-
 Lemniscate::Lemniscate(const LemniscateParams& params) : params_(params) {
-  params_.validate();
+  WMR_DEMAND(params_.size_x_m > 0.0 && params_.size_y_m > 0.0 && params_.period_s > 0.0);
   rate_ = 2.0 * std::numbers::pi / params_.period_s;
 }
 
@@ -50,6 +43,20 @@ ReferenceSample Lemniscate::at(double t) const {
   s.v_dot = dot / speed;
   s.omega_dot = (cross_dot * speed_sq - 2.0 * cross * dot) / (speed_sq * speed_sq);
   return s;
+}
+
+TrajectoryType lemniscateType() {
+  const LemniscateParams d;
+  return {"infinity",
+          "the paper's infinity (section 5.2): a lemniscate of Gerono, centre, sizes a and b, one lap per period",
+          {{"center_x_m", "centre x", "m", d.center_x_m, ValueRule::Finite},
+           {"center_y_m", "centre y", "m", d.center_y_m, ValueRule::Finite},
+           {"size_x_m", "size a", "m", d.size_x_m, ValueRule::Positive},
+           {"size_y_m", "size b", "m", d.size_y_m, ValueRule::Positive},
+           {"period_s", "period", "s", d.period_s, ValueRule::Positive}},
+          [](std::span<const double> v) {
+            return std::make_unique<Lemniscate>(LemniscateParams{v[0], v[1], v[2], v[3], v[4]});
+          }};
 }
 
 }  // namespace wmr

@@ -14,7 +14,6 @@ struct LemniscateParams {
   double size_x_m = 0.75;  ///< a [m]
   double size_y_m = 0.75;  ///< b [m]
   double period_s = 50.0;  ///< P [s], one lap
-  void validate() const;
 };
 
 class Lemniscate final : public Trajectory {

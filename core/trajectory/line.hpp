@@ -14,7 +14,6 @@ struct LineParams {
   double start_y_m = 2.0;
   double heading_rad = 0.463;
   double speed_mps = 0.1;
-  void validate() const;
 };
 
 class Line final : public Trajectory {

@@ -6,35 +6,21 @@
 
 #include "control/backstepping_law.hpp"
 #include "control/controller.hpp"
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
 
-std::string objectiveName(Objective objective) {
-  switch (objective) {
-    case Objective::Itae: return "itae";
-    case Objective::Mse: return "mse";
-    case Objective::Iae: return "iae";
-    case Objective::Ise: return "ise";
-    default: return "target";
-  }
-}
-
-Objective parseObjective(const std::string& name, const std::string& field) {
-  for (const Objective o : {Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise, Objective::Target})
-    if (objectiveName(o) == name) return o;
-  throwInvalid(field, "itae, mse, iae, ise or target", "'" + name + "'");
-}
-
 void GainBounds::validate() const {
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
-    const std::string field = "bounds." + std::string(ControllerParams::kNames[i]);
-    if (i < 3)
+    const std::string field = "bounds." + std::string(kParameters[i].name);
+    const ValueRule rule = kParameters[i].rule;
+    if (rule == ValueRule::NonNegative)
       requireNonNegative(field + " lower", lower[i]);
     else
       requirePositive(field + " lower", lower[i]);
     requireFinite(field + " upper", upper[i]);
-    if (i >= Gains::kCount && !(upper[i] < 2.0))
+    if (rule == ValueRule::FractionalOrder && !(upper[i] < 2.0))
       throwInvalid(field + " upper", "a number < 2 (a fractional order lies in (0, 2))", formatNumber(upper[i]));
     if (!(lower[i] < upper[i]))
       throwInvalid(field, "lower < upper", formatNumber(lower[i]) + ":" + formatNumber(upper[i]));
@@ -46,29 +32,14 @@ void TuningOptions::validate() const {
   if (std::none_of(mask.begin(), mask.end(), [](bool b) { return b; }))
     throwInvalid("tune-gains", "at least one gain to tune", "none");
   requireNonNegative("effort_weight", effort_weight);
+  (void)objectiveNamed(objective, "objective");
 }
 
-double objectiveScore(Objective objective, const RunSummary& run, double duration_s, double effort_weight,
+double objectiveScore(const ObjectiveType& objective, const RunSummary& run, double duration_s, double effort_weight,
                       const TargetChannels* target) {
   if (run.status != RunStatus::Ok) return kDivergedScore + std::max(0.0, duration_s - run.diverged_at_s.value_or(0.0));
-  const TrackingMetrics& m = run.metrics;
-  double score = 0.0;
-  switch (objective) {
-    case Objective::Itae: score = m.itae; break;
-    case Objective::Mse: score = m.mseSum(); break;
-    case Objective::Iae: score = m.iae; break;
-    case Objective::Ise: score = m.ise; break;
-    case Objective::Target: {
-      if (target == nullptr) throw std::logic_error("target objective without targets");
-      const std::array<double, 3> mse = {m.mse_x, m.mse_y, m.mse_theta};
-      const std::array<double, 3> goal = {target->target.x, target->target.y, target->target.theta};
-      const std::array<double, 3> hold = {target->hold.x, target->hold.y, target->hold.theta};
-      for (std::size_t c = 0; c < 3; ++c)
-        score = std::max(score, mse[c] / (target->included[c] ? goal[c] : hold[c]));
-      break;
-    }
-  }
-  return score + effort_weight * m.control_effort;
+  WMR_DEMAND(objective.needs_targets == (target != nullptr));
+  return objective.score(run.metrics, target) + effort_weight * run.metrics.control_effort;
 }
 
 TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options)
@@ -77,14 +48,15 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
   options_.validate();
   base_ = {scenarios_.front().gains, scenarios_.front().fractional};
   // Only what the controller reads is searched: a gain it ignores would only dilute the swarm.
-  const auto used = parametersUsedBy(scenarios_.front().controller);
+  const ParameterMask& used = scenarios_.front().controller->reads;
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
     if (options_.mask[i] && used[i]) indices_.push_back(i);
   if (indices_.empty()) throwInvalid("tune-gains", "at least one parameter of the controller", "none");
   for (const Scenario& s : scenarios_) {
     cases_.emplace_back(s);
   }
-  if (options_.objective != Objective::Target) return;
+  objective_ = &objectiveNamed(options_.objective, "objective");
+  if (!objective_->needs_targets) return;
 
   for (std::size_t k = 0; k < scenarios_.size(); ++k) {
     const Scenario& s = scenarios_[k];
@@ -134,7 +106,7 @@ Point TuningProblem::pointFor(const ControllerParams& params) const {
 }
 
 double TuningProblem::caseScore(std::size_t k, const RunSummary& run) const {
-  return objectiveScore(options_.objective, run, scenarios_[k].simulation.duration_s, options_.effort_weight,
+  return objectiveScore(*objective_, run, scenarios_[k].simulation.duration_s, options_.effort_weight,
                         targets_.empty() ? nullptr : &targets_[k]);
 }
 

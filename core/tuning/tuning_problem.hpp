@@ -3,7 +3,7 @@
 // over one or several scenarios. It binds gains ↔ a point of the optimiser, for the gains
 // selected by a mask (the rest stay at the base gains).
 //
-// Objectives (MODEL.md §5), each plus effort_weight × control effort:
+// Objectives (docs/model.md §5, tuning/objectives.hpp), each plus effort_weight × control effort:
 //   itae (the paper's), mse (MSE_x + MSE_y + MSE_θ), iae, ise, and
 //   target: max over channels c ∈ {x, y, θ} of MSE_c / target_c — "beat these numbers", with the
 //   targets from the scenario (target_mse, else the paper's MSE). A target below the floor that
@@ -26,43 +26,41 @@
 #include "scenario/case_run.hpp"
 #include "scenario/scenario.hpp"
 #include "optim/problem.hpp"
+#include "tuning/objectives.hpp"
 #include "sim/simulator.hpp"
 
 namespace wmr {
 
-enum class Objective { Itae, Mse, Iae, Ise, Target };
-std::string objectiveName(Objective objective);
-Objective parseObjective(const std::string& name, const std::string& field);
-
 /// The score of a diverged run is this plus the time it had left [s]; finite scores stay far below.
 inline constexpr double kDivergedScore = 1e12;
 
-/// Search bounds per parameter, in ControllerParams order (Kp … k4, λ, μ).
+/// Search bounds per parameter, in kParameters order (Kp … k4, λ, μ); the defaults are the table's.
 struct GainBounds {
-  std::array<double, ControllerParams::kCount> lower{0.1, 0.0, 0.0, 0.01, 0.1, 0.1, 0.1, 0.2, 0.2};
-  std::array<double, ControllerParams::kCount> upper{10.0, 5.0, 0.5, 5.0, 100.0, 50.0, 50.0, 1.8, 1.8};
+  using Values = std::array<double, ControllerParams::kCount>;
+  Values lower = column(&ParameterSpec::search_lower);
+  Values upper = column(&ParameterSpec::search_upper);
   /// Throws naming "bounds.<name>": Kp…Kd lower >= 0, k1…k4 lower > 0, λ and μ within (0, 2),
   /// lower < upper, finite.
   void validate() const;
   bool operator==(const GainBounds&) const = default;
+
+ private:
+  static constexpr Values column(double ParameterSpec::*field) {
+    Values v{};
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = kParameters[i].*field;
+    return v;
+  }
 };
 
 struct TuningOptions {
-  /// Which parameters are tuned, among those the controller reads (parametersUsedBy).
-  std::array<bool, ControllerParams::kCount> mask{true, true, true, true, true, true, true, true, true};
+  /// Which parameters are tuned, among those the controller reads (its registry entry).
+  ParameterMask mask{true, true, true, true, true, true, true, true, true};
   GainBounds bounds;
-  Objective objective = Objective::Itae;
+  std::string objective = objectives().front().name;  ///< a name of objectives()
   double effort_weight = 0.0;  ///< weight on Σ(τ_r² + τ_l²) T0
   bool seed_with_start_gains = true;  ///< put the base gains into the initial swarm
   void validate() const;
-};
-
-/// The target objective's view of one case.
-struct TargetChannels {
-  ChannelValues target;
-  ChannelValues floor;                       ///< e_c(0)² / (N + 1)
-  std::array<bool, 3> included{true, true, true};  ///< false: target below its floor
-  ChannelValues hold;                        ///< the divisor of a left-out channel
+  bool operator==(const TuningOptions&) const = default;
 };
 
 class TuningProblem final : public Problem {
@@ -94,6 +92,7 @@ class TuningProblem final : public Problem {
   std::vector<Scenario> scenarios_;
   std::vector<CaseAssembly> cases_;  ///< one per scenario: its model and reference, built once
   TuningOptions options_;
+  const ObjectiveType* objective_ = nullptr;  ///< an entry of objectives()
   ControllerParams base_;
   std::vector<std::size_t> indices_;
   std::vector<TargetChannels> targets_;
@@ -102,8 +101,8 @@ class TuningProblem final : public Problem {
 /// A fitness as text: "1.2345e-02", or "diverged" for a diverged run's score (never the number).
 std::string fitnessText(double fitness);
 
-/// The objective value of a finished run, as every report computes it (MODEL.md §5).
-double objectiveScore(Objective objective, const RunSummary& run, double duration_s, double effort_weight,
+/// The objective value of a finished run, as every report computes it (docs/model.md §5).
+double objectiveScore(const ObjectiveType& objective, const RunSummary& run, double duration_s, double effort_weight,
                       const TargetChannels* target);
 
 }  // namespace wmr

@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 #include "bare_loop.hpp"
-#include "control/controller.hpp"
+#include "scenario/registry.hpp"
 #include "io/scenario_io.hpp"
 #include "sim/simulator.hpp"
 #include "tuning/tuning_run.hpp"
@@ -34,8 +34,8 @@ void BM_SimulatorCircleOne(benchmark::State& state) {
   const double step = static_cast<double>(state.range(0)) * 1e-3;
   const Scenario s = circleOne(step);
   const RobotDynamics model(s.robot);
-  const auto trajectory = makeTrajectory(s.trajectory);
-  const auto controller = makeController(s.controller, s.gains, model);
+  const auto trajectory = s.trajectory.make();
+  const auto controller = makeController(s.controllerName(), s.gains, model);
   const Simulator sim(*trajectory, *controller, s.simulation);
   RunLog log;  // reused: the real cost of logging is the per-sample writes, reserved up front
   for (auto _ : state) {
@@ -62,11 +62,11 @@ BENCHMARK(BM_BareLoopCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(bench
 /// the default step, on 1 or 2 worker threads.
 void BM_PaperPsoCircleOne(benchmark::State& state) {
   const Scenario s = circleOne(kDefaultStep);
-  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);
-  pso.threads = static_cast<std::size_t>(state.range(0));
+  TuningRequest request;  // the paper's preset, seed 1
+  request.pso.threads = static_cast<std::size_t>(state.range(0));
   std::size_t evaluations = 0;
   for (auto _ : state) {
-    const TuningRecord r = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+    const TuningRecord r = tuneGains({s}, request);
     evaluations = r.result.evaluations;
     benchmark::DoNotOptimize(r.result.best_fitness);
   }
@@ -83,8 +83,8 @@ bool bareLoopMatchesSimulator() {
   for (const double step : {0.01, 0.001}) {
     const Scenario s = circleOne(step);
     const RobotDynamics model(s.robot);
-    const auto trajectory = makeTrajectory(s.trajectory);
-    const auto controller = makeController(s.controller, s.gains, model);
+    const auto trajectory = s.trajectory.make();
+    const auto controller = makeController(s.controllerName(), s.gains, model);
     const RunSummary r = Simulator(*trajectory, *controller, s.simulation).run(s.initial.toPlantState());
     const Gains& g = s.gains;
     const bench::BareResult b = bench::bareCircleOne(g.Kp, g.Ki, g.Kd, g.k1, g.k2, g.k3, g.k4,

@@ -297,7 +297,7 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(pso->progressBar()->value() >= 1);
     pso->stopButton()->click();
     QVERIFY(finished.wait(10000));  // a guard against a hang, not a timing (the benchmark times it)
-    QVERIFY(w.tuningRecord()->result.status == PsoStatus::Cancelled);
+    QVERIFY(w.tuningRecord()->result.status == OptimiserStatus::Cancelled);
     QVERIFY(w.tuningRecord()->result.history.size() < 5000);
     QVERIFY(pso->startButton()->isEnabled());
     QVERIFY(pso->statusLabel()->text().contains("cancelled"));
@@ -407,21 +407,24 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(w.currentResult() != nullptr);
     // circle-1: centre (1, 0), radius 1. A radius of 1.5 moves the reference out to x = 2.5.
     w.scenarioPanel()->referenceBox(2)->setValue(1.5);
-    QTRY_COMPARE(std::get<CircleParams>(w.currentResult()->scenario.trajectory).radius_m, 1.5);
+    QTRY_COMPARE(w.currentResult()->scenario.trajectory.get("radius_m"), 1.5);
     double max_xr = -1e9;
     for (const Sample& s : w.currentResult()->log.samples) max_xr = std::max(max_xr, s.x_r);
     QVERIFY(std::abs(max_xr - 2.5) < 1e-3);
     w.scenarioPanel()->initialThetaBox()->setValue(1.0);
     QTRY_COMPARE(w.currentResult()->log.samples.front().theta, 1.0);
     // The period stays exactly 20π s although its box shows 62.8319.
-    QVERIFY(std::get<CircleParams>(w.currentResult()->scenario.trajectory).period_s ==
-            std::get<CircleParams>(testing::loadPaperCase("circle-1").trajectory).period_s);
+    QVERIFY(w.currentResult()->scenario.trajectory.get("period_s") ==
+            testing::loadPaperCase("circle-1").trajectory.get("period_s"));
     // A line case shows the line's numbers.
     w.loadCase("line-1");
-    QTRY_VERIFY(std::holds_alternative<LineParams>(w.currentResult()->scenario.trajectory));
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.typeName() == "line");
+    QCOMPARE(w.scenarioPanel()->referenceCount(), std::size_t{4});  // the line type's field table
     QVERIFY(w.scenarioPanel()->referenceBox(3)->isVisibleTo(w.scenarioPanel()));
-    QVERIFY(!w.scenarioPanel()->referenceBox(4)->isVisibleTo(w.scenarioPanel()));
     QCOMPARE(w.scenarioPanel()->referenceBox(2)->value(), 0.463);
+    w.loadCase("infinity-1");
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.typeName() == "infinity");
+    QCOMPARE(w.scenarioPanel()->referenceCount(), std::size_t{5});
   }
 
   void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {
@@ -447,12 +450,12 @@ class MainWindowTest : public QObject {
     w.gainsPanel()->spinBox(0)->setValue(2.5);
     w.psoPanel()->seedBox()->setValue(42);
     w.psoPanel()->presetBox()->setCurrentText("linear-inertia");  // puts its coefficients in the boxes
-    QCOMPARE(w.psoPanel()->settings().inertia, 0.9);
-    QCOMPARE(w.psoPanel()->settings().inertia_end, 0.4);
+    QCOMPARE(w.psoPanel()->request().pso.inertia, 0.9);
+    QCOMPARE(w.psoPanel()->request().pso.inertia_end, 0.4);
     w.psoPanel()->c1Box()->setValue(1.7);
     w.psoPanel()->particlesBox()->setValue(12);
     const Scenario edited = w.editedScenario();
-    const PsoSettings pso = w.psoPanel()->settings();
+    const TuningRequest pso = w.psoPanel()->request();
     QTemporaryDir dir;
     const QString path = dir.path() + "/session.json";
     QVERIFY(w.saveSessionFile(path));
@@ -465,7 +468,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(QString::fromStdString(loaded.name), QString("infinity-1"));
     QCOMPARE(loaded.gains, edited.gains);
     QCOMPARE(loaded.simulation.duration_s, edited.simulation.duration_s);
-    QVERIFY(again.psoPanel()->settings() == pso);
+    QVERIFY(again.psoPanel()->request() == pso);
     QTRY_VERIFY(again.baselineResult() != nullptr);
     QCOMPARE(again.baselineResult()->scenario.gains.k1, 0.7);
     QCOMPARE(again.baselineResult()->scenario.gains.Kp, 1.0);  // pinned before Kp was changed
@@ -558,7 +561,7 @@ class MainWindowTest : public QObject {
     w.scenarioPanel()->controllerBox()->setCurrentText("fopid");
     QVERIFY(gains->slider(ControllerParams::kLambda)->isVisibleTo(gains));
     QVERIFY(gains->slider(ControllerParams::kMu)->isVisibleTo(gains));
-    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.controller), QString("fopid"));
+    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.controllerName()), QString("fopid"));
     gains->spinBox(ControllerParams::kLambda)->setValue(0.8);
     QTRY_COMPARE(w.currentResult()->scenario.fractional.lambda, 0.8);
     QVERIFY(w.currentResult()->summary.status == RunStatus::Ok);

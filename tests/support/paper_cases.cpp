@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "control/controller.hpp"
+#include "scenario/registry.hpp"
 #include "io/scenario_io.hpp"
 
 namespace wmr::testing {
@@ -13,11 +13,19 @@ Scenario loadPaperCase(const std::string& name) {
 
 RunSummary simulate(const Scenario& scenario, RunLog* log, const std::string& controller) {
   const RobotDynamics model(scenario.robot);
-  const auto trajectory = makeTrajectory(scenario.trajectory);
+  const auto trajectory = scenario.trajectory.make();
   const auto ctrl =
-      makeController(controller.empty() ? scenario.controller : controller, scenario.gains, model, scenario.fractional);
+      makeController(controller.empty() ? scenario.controllerName() : controller, scenario.gains, model, scenario.fractional);
   const Simulator sim(*trajectory, *ctrl, scenario.simulation);
   return sim.run(scenario.initial.toPlantState(), log);
+}
+
+TuningRequest requestWith(const PsoOptions& pso, std::uint64_t seed, const TuningOptions& tuning) {
+  TuningRequest r;
+  r.pso = pso;
+  r.seed = seed;
+  r.tuning = tuning;
+  return r;
 }
 
 std::string invalidArgumentMessage(const std::function<void()>& f) {

@@ -8,6 +8,7 @@
 #include "scenario/scenario.hpp"
 #include "sim/run_log.hpp"
 #include "sim/simulator.hpp"
+#include "tuning/tuning_request.hpp"
 
 namespace wmr::testing {
 
@@ -19,6 +20,9 @@ Scenario loadPaperCase(const std::string& name);
 
 /// Runs a scenario with its own controller (optionally another one by name) and returns the summary.
 RunSummary simulate(const Scenario& scenario, RunLog* log = nullptr, const std::string& controller = "");
+
+/// A PSO tuning request with these options and seed, the rest the defaults.
+TuningRequest requestWith(const PsoOptions& pso, std::uint64_t seed = 1, const TuningOptions& tuning = {});
 
 /// The message of the std::invalid_argument that f throws, or "(no exception)".
 std::string invalidArgumentMessage(const std::function<void()>& f);

@@ -40,24 +40,19 @@ int SliderScale::positionOf(double value) const {
 }
 
 namespace {
-/// The ranges of the sliders: the PSO's default search box (the spin boxes take any valid value).
+/// The slider of a parameter: its search range in kParameters, on the table's scale.
 SliderScale defaultScale(std::size_t i) {
-  const GainBounds bounds;
-  return SliderScale::forRange(bounds.lower[i], bounds.upper[i]);
+  const ParameterSpec& p = kParameters[i];
+  SliderScale scale = SliderScale::forRange(p.search_lower, p.search_upper);
+  scale.log = p.slider == ScaleKind::Log && p.search_lower > 0.0;
+  return scale;
 }
 
+QString utf8(std::string_view text) { return QString::fromUtf8(text.data(), static_cast<int>(text.size())); }
+
 QString tooltipFor(std::size_t i) {
-  switch (i) {
-    case 0: return "Kp: proportional gain of the velocity-error PID, eq. (26)";
-    case 1: return "Ki: integral gain of the velocity-error PID, eq. (26)";
-    case 2: return "Kd: derivative gain of the velocity-error PID, eq. (26)";
-    case 3: return "k1: backstepping gain on e1 (longitudinal error), eq. (21)";
-    case 4: return "k2: backstepping gain on e2 (lateral error), eq. (21)";
-    case 5: return "k3: backstepping gain on sin e3 (heading error), eq. (21)";
-    case 6: return "k4: gain on the velocity error ec, eq. (26)";
-    case 7: return "λ: order of the FOPID's integral (fopid only)";
-    default: return "μ: order of the FOPID's derivative (fopid only)";
-  }
+  const ParameterSpec& p = kParameters[i];
+  return utf8(p.label) + " [" + utf8(p.unit) + "]: " + utf8(p.description);
 }
 
 QString scoreText(const CaseRun* r, double TrackingMetrics::*field) {
@@ -76,26 +71,24 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     Row& row = rows_[i];
     const int r = static_cast<int>(i);
     row.scale = defaultScale(i);
-    const QString name = i == ControllerParams::kLambda ? "λ" : i == ControllerParams::kMu ? "μ"
-                                                                : QString::fromLatin1(ControllerParams::kNames[i].data());
-    row.label = new QLabel(name, this);
+    row.label = new QLabel(utf8(kParameters[i].label), this);
     row.label->setToolTip(tooltipFor(i));
     row.slider = new QSlider(Qt::Horizontal, this);
     row.slider->setRange(0, SliderScale::kSteps);
-    row.slider->setObjectName(QString("slider-%1").arg(ControllerParams::kNames[i].data()));
+    row.slider->setObjectName(QString("slider-%1").arg(kParameters[i].name.data()));
     row.slider->setToolTip(tooltipFor(i) + (row.scale.log ? " (log scale)" : ""));
     row.spin = new QDoubleSpinBox(this);
     row.spin->setDecimals(5);
     row.spin->setKeyboardTracking(false);
-    // Kp, Ki, Kd ≥ 0; k1 … k4 > 0; λ, μ in (0, 2): the scenario's own checks, as far as a box can.
-    if (i < 3)
-      row.spin->setRange(0.0, 1e6);
-    else if (i < Gains::kCount)
-      row.spin->setRange(1e-5, 1e6);
-    else
-      row.spin->setRange(0.01, 1.99);
+    // The parameter's own rule, as far as a box can hold it.
+    switch (kParameters[i].rule) {
+      case ValueRule::Finite: row.spin->setRange(-1e6, 1e6); break;
+      case ValueRule::NonNegative: row.spin->setRange(0.0, 1e6); break;
+      case ValueRule::Positive: row.spin->setRange(1e-5, 1e6); break;
+      case ValueRule::FractionalOrder: row.spin->setRange(0.01, 1.99); break;
+    }
     row.spin->setSingleStep(row.scale.log ? 0.1 : (row.scale.upper - row.scale.lower) / 100.0);
-    row.spin->setObjectName(QString("spin-%1").arg(ControllerParams::kNames[i].data()));
+    row.spin->setObjectName(QString("spin-%1").arg(kParameters[i].name.data()));
     row.range = new QLabel(row.scale.log ? "log" : "", this);
     row.range->setToolTip(QString("slider range %1 … %2%3; the box takes any valid value")
                               .arg(row.scale.lower)
@@ -139,7 +132,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
   scores_ = new QTableWidget(4, 3, this);
   scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline"});
   scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE"});
-  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (MODEL.md §5); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4");
+  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §5); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4");
   scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   scores_->setFont(QFont("DejaVu Sans", 8));
@@ -161,10 +154,11 @@ void GainsPanel::setParams(const ControllerParams& params) {
 
 ControllerParams GainsPanel::params() const { return values_; }
 
-void GainsPanel::setController(const std::string& controller) {
-  const auto used = parametersUsedBy(controller);
+void GainsPanel::setController(const ControllerType& controller) {
+  const ParameterMask& used = controller.reads;
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     Row& row = rows_[i];
+    // The seven gains stay in view (greyed out when unused); a group's parameters only for its controllers.
     const bool fractional = i >= Gains::kCount;
     for (QWidget* w : {static_cast<QWidget*>(row.label), static_cast<QWidget*>(row.slider), static_cast<QWidget*>(row.spin),
                        static_cast<QWidget*>(row.range)}) {

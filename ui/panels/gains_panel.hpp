@@ -9,7 +9,8 @@
 #include <QWidget>
 
 #include "control/controller_params.hpp"
-#include "io/report_io.hpp"
+#include "control/controller_type.hpp"
+#include "scenario/case_run.hpp"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -42,7 +43,7 @@ class GainsPanel : public QWidget {
   /// shows them rounded to its 5 decimals, but a PSO result applied here is used to the last bit.
   ControllerParams params() const;
   /// Enables the rows the controller reads; λ and μ are shown for fopid only.
-  void setController(const std::string& controller);
+  void setController(const ControllerType& controller);
   /// The scores of the run on screen (nullptr: none yet), the paper's and the baseline's.
   void showScores(const CaseRun* run, const CaseRun* baseline);
 

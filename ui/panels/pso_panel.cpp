@@ -30,10 +30,7 @@
 namespace wmr::ui {
 
 namespace {
-constexpr std::array<PsoPreset, 3> kPresets{PsoPreset::Paper, PsoPreset::Constriction, PsoPreset::LinearInertia};
-constexpr std::array<Objective, 5> kObjectives{Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise,
-                                               Objective::Target};
-QString paramName(std::size_t i) { return QString::fromLatin1(ControllerParams::kNames[i].data()); }
+QString paramName(std::size_t i) { return QString::fromLatin1(kParameters[i].name.data()); }
 
 QString fitnessLabel(double f) { return QString::fromStdString(fitnessText(f)); }
 }  // namespace
@@ -44,12 +41,20 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   auto* options = new QGroupBox("Swarm", this);
   auto* grid = new QGridLayout(options);
   preset_ = new QComboBox(options);
-  for (const PsoPreset p : kPresets) preset_->addItem(QString::fromStdString(presetName(p)));
-  preset_->setToolTip("paper: w = χ = c1 = c2 = 1, eq. (40-41); constriction: Clerc's χ = 0.7298, c = 2.05; "
-                      "linear-inertia: w 0.9 → 0.4, c = 2");
+  QStringList preset_tips;
+  for (const PsoPresetEntry& e : kPsoPresets) {
+    const QString name = QString::fromLatin1(e.name.data(), static_cast<int>(e.name.size()));
+    preset_->addItem(name);
+    preset_tips << name + ": " + QString::fromUtf8(e.description.data(), static_cast<int>(e.description.size()));
+  }
+  preset_->setToolTip("eq. (40-41) with the coefficients of " + preset_tips.join("; "));
   objective_ = new QComboBox(options);
-  for (const Objective o : kObjectives) objective_->addItem(QString::fromStdString(objectiveName(o)));
-  objective_->setToolTip("itae: the paper's; mse: MSE x + y + θ; target: beat the paper's MSE on every channel");
+  QStringList objective_tips;
+  for (const ObjectiveType& o : objectives()) {
+    objective_->addItem(QString::fromStdString(o.name));
+    objective_tips << QString::fromStdString(o.name + ": " + o.description);
+  }
+  objective_->setToolTip(objective_tips.join("\n"));
   const auto spin = [options](int lo, int hi, const QString& tip) {
     auto* box = new QSpinBox(options);
     box->setRange(lo, hi);
@@ -210,9 +215,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   connect(objective_, qOverload<int>(&QComboBox::currentIndexChanged), this, &PsoPanel::settingsChanged);
   connect(preset_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
     // A preset is a set of coefficients: choosing one puts them in the boxes, to edit from there.
-    PsoSettings s = settings();
-    s.usePreset(kPresets[static_cast<std::size_t>(index)]);
-    setSettings(s);
+    TuningRequest r = request();
+    r.usePreset(kPsoPresets[static_cast<std::size_t>(index)].preset);
+    setRequest(r);
     Q_EMIT settingsChanged();
   });
   for (QDoubleSpinBox* box : {c1_, c2_, inertia_, inertia_end_, constriction_})
@@ -226,36 +231,51 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
     connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   connect(table_, &QTableWidget::itemChanged, this, &PsoPanel::settingsChanged);
   connect(joint_, &QListWidget::itemChanged, this, &PsoPanel::settingsChanged);
-  setSettings(PsoSettings{});
+  setRequest(TuningRequest{});
 }
 
-PsoSettings PsoPanel::settings() const {
-  PsoSettings s;
-  s.preset = kPresets[static_cast<std::size_t>(preset_->currentIndex())];
-  s.objective = kObjectives[static_cast<std::size_t>(objective_->currentIndex())];
-  s.particles = static_cast<std::size_t>(particles_->value());
-  s.iterations = static_cast<std::size_t>(iterations_->value());
-  s.seed = static_cast<std::uint64_t>(seed_->value());
-  s.threads = static_cast<std::size_t>(threads_->value());
-  s.c1 = c1_->value();
-  s.c2 = c2_->value();
-  s.inertia = inertia_->value();
-  s.inertia_end = inertia_end_->value();
-  s.constriction = constriction_->value();
-  s.stall_iterations = static_cast<std::size_t>(stall_->value());
+TuningRequest PsoPanel::request() const {
+  TuningRequest r;
+  r.preset = kPsoPresets[static_cast<std::size_t>(preset_->currentIndex())].preset;
+  r.pso = PsoOptions::preset(r.preset);
+  r.tuning.objective = objectives()[static_cast<std::size_t>(objective_->currentIndex())].name;
+  r.pso.particles = static_cast<std::size_t>(particles_->value());
+  r.pso.iterations = static_cast<std::size_t>(iterations_->value());
+  r.seed = static_cast<std::uint64_t>(seed_->value());
+  r.pso.threads = static_cast<std::size_t>(threads_->value());
+  r.pso.c1 = c1_->value();
+  r.pso.c2 = c2_->value();
+  r.pso.inertia = inertia_->value();
+  r.pso.inertia_end = inertia_end_->value();
+  r.pso.constriction = constriction_->value();
+  r.pso.stall_iterations = static_cast<std::size_t>(stall_->value());
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
-    s.mask[i] = table_->item(static_cast<int>(i), 0)->checkState() == Qt::Checked;
-    s.bounds.lower[i] = lower_[i]->value();
-    s.bounds.upper[i] = upper_[i]->value();
+    r.tuning.mask[i] = table_->item(static_cast<int>(i), 0)->checkState() == Qt::Checked;
+    r.tuning.bounds.lower[i] = lower_[i]->value();
+    r.tuning.bounds.upper[i] = upper_[i]->value();
   }
   for (int i = 0; i < joint_->count(); ++i)
     if (joint_->item(i)->checkState() == Qt::Checked && !joint_->item(i)->isHidden())
-      s.joint_with.push_back(joint_->item(i)->text().toStdString());
-  s.cloud = {static_cast<std::size_t>(cloud_x_->currentIndex()), static_cast<std::size_t>(cloud_y_->currentIndex())};
-  return s;
+      r.joint_with.push_back(joint_->item(i)->text().toStdString());
+  return r;
 }
 
-void PsoPanel::setSettings(const PsoSettings& s) {
+std::array<std::size_t, 2> PsoPanel::cloudAxes() const {
+  return {static_cast<std::size_t>(cloud_x_->currentIndex()), static_cast<std::size_t>(cloud_y_->currentIndex())};
+}
+
+void PsoPanel::setCloudAxes(const std::array<std::size_t, 2>& axes) {
+  {
+    const QSignalBlocker bx(cloud_x_), by(cloud_y_);
+    cloud_x_->setCurrentIndex(static_cast<int>(axes[0]));
+    cloud_y_->setCurrentIndex(static_cast<int>(axes[1]));
+  }
+  redrawCloud();
+}
+
+void PsoPanel::setRequest(const TuningRequest& r) {
+  const PsoOptions& o = r.pso;
+  const TuningOptions& s = r.tuning;
   const QSignalBlocker b0(this);
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
@@ -266,18 +286,18 @@ void PsoPanel::setSettings(const PsoSettings& s) {
     blockers.push_back(std::make_unique<QSignalBlocker>(lower_[i]));
     blockers.push_back(std::make_unique<QSignalBlocker>(upper_[i]));
   }
-  preset_->setCurrentText(QString::fromStdString(presetName(s.preset)));
-  objective_->setCurrentText(QString::fromStdString(objectiveName(s.objective)));
-  particles_->setValue(static_cast<int>(s.particles));
-  iterations_->setValue(static_cast<int>(s.iterations));
-  seed_->setValue(static_cast<int>(s.seed));
-  threads_->setValue(static_cast<int>(s.threads));
-  c1_->setValue(s.c1);
-  c2_->setValue(s.c2);
-  inertia_->setValue(s.inertia);
-  inertia_end_->setValue(s.inertia_end);
-  constriction_->setValue(s.constriction);
-  stall_->setValue(static_cast<int>(s.stall_iterations));
+  preset_->setCurrentText(QString::fromStdString(presetName(r.preset)));
+  objective_->setCurrentText(QString::fromStdString(s.objective));
+  particles_->setValue(static_cast<int>(o.particles));
+  iterations_->setValue(static_cast<int>(o.iterations));
+  seed_->setValue(static_cast<int>(r.seed));
+  threads_->setValue(static_cast<int>(o.threads));
+  c1_->setValue(o.c1);
+  c2_->setValue(o.c2);
+  inertia_->setValue(o.inertia);
+  inertia_end_->setValue(o.inertia_end);
+  constriction_->setValue(o.constriction);
+  stall_->setValue(static_cast<int>(o.stall_iterations));
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     table_->item(static_cast<int>(i), 0)->setCheckState(s.mask[i] ? Qt::Checked : Qt::Unchecked);
     lower_[i]->setValue(s.bounds.lower[i]);
@@ -285,17 +305,15 @@ void PsoPanel::setSettings(const PsoSettings& s) {
   }
   for (int i = 0; i < joint_->count(); ++i) {
     const std::string name = joint_->item(i)->text().toStdString();
-    const bool on = std::find(s.joint_with.begin(), s.joint_with.end(), name) != s.joint_with.end();
+    const bool on = std::find(r.joint_with.begin(), r.joint_with.end(), name) != r.joint_with.end();
     joint_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
   }
-  cloud_x_->setCurrentIndex(static_cast<int>(s.cloud[0]));
-  cloud_y_->setCurrentIndex(static_cast<int>(s.cloud[1]));
 }
 
-void PsoPanel::setContext(const std::string& controller, const std::string& current_case) {
+void PsoPanel::setContext(const ControllerType& controller, const std::string& current_case) {
   current_case_ = current_case;
-  controller_ = controller;
-  const auto used = parametersUsedBy(controller);
+  used_ = controller.reads;
+  const ParameterMask& used = used_;
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     const int r = static_cast<int>(i);
     table_->setRowHidden(r, i >= Gains::kCount && !used[i]);
@@ -335,14 +353,14 @@ void PsoPanel::showSnapshot(const TuningSnapshot& s) {
                        .arg(s.total_iterations)
                        .arg(s.evaluations)
                        .arg(fitnessLabel(s.best_fitness))
-                       .arg(s.etaSeconds(), 0, 'f', 1));
+                       .arg(s.eta_s, 0, 'f', 1));
   showBest(s.best);
   convergence_->setHistory(s.history, kDivergedScore, objective_->currentText());
   redrawCloud();
 }
 
 void PsoPanel::showFinished(const TuningRecord& record) {
-  const PsoResult& r = record.result;
+  const OptimiserResult& r = record.result;
   status_->setText(QString("%1 %2 after %3 iterations, %4 evaluations in %5 s · best %6%7")
                        .arg(QString::fromStdString(record.label))
                        .arg(QString::fromStdString(statusName(r.status)))
@@ -354,7 +372,7 @@ void PsoPanel::showFinished(const TuningRecord& record) {
   showBest(record.best);
   apply_->setEnabled(!r.history.empty());
   setRunning(false);
-  progress_->setRange(0, static_cast<int>(record.options.iterations));
+  progress_->setRange(0, static_cast<int>(record.planned_iterations));
   progress_->setValue(static_cast<int>(r.history.size()));
 }
 
@@ -366,7 +384,7 @@ void PsoPanel::showFailure(const QString& message) {
 void PsoPanel::showBest(const ControllerParams& best) {
   // Five significant digits to read; the exact values (what Apply uses) in the tooltip.
   QStringList shown;
-  const auto used = parametersUsedBy(controller_);
+  const ParameterMask& used = used_;
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
     if (used[i]) shown << paramName(i) + " = " + QString::number(best.get(i), 'g', 5);
   best_->setText("best: " + shown.join(", "));
@@ -398,9 +416,9 @@ void PsoPanel::redrawCloud() {
   best_marker_->setVisible(!last_.global_best.empty());
   if (!last_.global_best.empty()) best_marker_->setValue(coordinate(last_.global_best, xi), coordinate(last_.global_best, yi));
   // The search box of the two parameters, so that the swarm is seen contracting inside it.
-  const PsoSettings s = settings();
-  cloud_plot_->setAxisScale(QwtPlot::xBottom, s.bounds.lower[xi], s.bounds.upper[xi]);
-  cloud_plot_->setAxisScale(QwtPlot::yLeft, s.bounds.lower[yi], s.bounds.upper[yi]);
+  const GainBounds& b = request().tuning.bounds;
+  cloud_plot_->setAxisScale(QwtPlot::xBottom, b.lower[xi], b.upper[xi]);
+  cloud_plot_->setAxisScale(QwtPlot::yLeft, b.lower[yi], b.upper[yi]);
   cloud_plot_->replot();
 }
 

@@ -35,11 +35,15 @@ class PsoPanel : public QWidget {
  public:
   explicit PsoPanel(const std::vector<std::string>& case_names, QWidget* parent = nullptr);
 
-  PsoSettings settings() const;
-  void setSettings(const PsoSettings& settings);
+  /// The tuning request the boxes describe, and back.
+  TuningRequest request() const;
+  void setRequest(const TuningRequest& request);
+  /// The particle cloud's two axes (kParameters indices).
+  std::array<std::size_t, 2> cloudAxes() const;
+  void setCloudAxes(const std::array<std::size_t, 2>& axes);
   /// The controller being tuned: rows it does not read are disabled; the current case is not
   /// offered as a joint case.
-  void setContext(const std::string& controller, const std::string& current_case);
+  void setContext(const ControllerType& controller, const std::string& current_case);
   void setRunning(bool running);
   void showSnapshot(const TuningSnapshot& snapshot);
   void showFinished(const TuningRecord& record);
@@ -89,7 +93,7 @@ class PsoPanel : public QWidget {
   QwtPlotMarker* best_marker_;
   TuningSnapshot last_;
   std::string current_case_;
-  std::string controller_ = "paper-pid";
+  ParameterMask used_ = builtinRegistry().controllers().front()->reads;  ///< by the controller being tuned
 };
 
 }  // namespace wmr::ui

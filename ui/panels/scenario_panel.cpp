@@ -14,7 +14,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
-#include "control/controller.hpp"
+#include "scenario/registry.hpp"
 
 namespace wmr::ui {
 
@@ -29,39 +29,6 @@ QDoubleSpinBox* numberBox(QWidget* parent, double max, int decimals, const QStri
   box->setToolTip(tip);
   return box;
 }
-/// The reference's editable numbers, per type: label, suffix, a getter and a setter on the spec.
-struct ReferenceField {
-  const char* label;
-  const char* suffix;
-  double (*get)(const TrajectorySpec&);
-  void (*set)(TrajectorySpec&, double);
-};
-
-#define WMR_FIELD(Type, member, label, suffix)                                                  \
-  ReferenceField {                                                                              \
-    label, suffix, [](const TrajectorySpec& t) { return std::get<Type>(t).member; },            \
-        [](TrajectorySpec& t, double v) { std::get<Type>(t).member = v; }                       \
-  }
-
-std::vector<ReferenceField> referenceFields(const TrajectorySpec& spec) {
-  if (std::holds_alternative<CircleParams>(spec))
-    return {WMR_FIELD(CircleParams, center_x_m, "centre x", " m"), WMR_FIELD(CircleParams, center_y_m, "centre y", " m"),
-            WMR_FIELD(CircleParams, radius_m, "radius", " m"), WMR_FIELD(CircleParams, period_s, "period", " s")};
-  if (std::holds_alternative<LemniscateParams>(spec))
-    return {WMR_FIELD(LemniscateParams, center_x_m, "centre x", " m"), WMR_FIELD(LemniscateParams, center_y_m, "centre y", " m"),
-            WMR_FIELD(LemniscateParams, size_x_m, "size a", " m"), WMR_FIELD(LemniscateParams, size_y_m, "size b", " m"),
-            WMR_FIELD(LemniscateParams, period_s, "period", " s")};
-  return {WMR_FIELD(LineParams, start_x_m, "start x", " m"), WMR_FIELD(LineParams, start_y_m, "start y", " m"),
-          WMR_FIELD(LineParams, heading_rad, "heading", " rad"), WMR_FIELD(LineParams, speed_mps, "speed", " m/s")};
-}
-#undef WMR_FIELD
-
-QString referenceTitle(const TrajectorySpec& spec) {
-  if (std::holds_alternative<CircleParams>(spec)) return "Reference: circle, eq. (15-16)";
-  if (std::holds_alternative<LemniscateParams>(spec)) return "Reference: infinity (lemniscate), eq. (17-18)";
-  return "Reference: straight line, eq. (19-20)";
-}
-
 }  // namespace
 
 ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
@@ -83,9 +50,12 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
 
   auto* form = new QFormLayout();
   controller_ = new QComboBox(this);
-  for (const std::string_view name : kControllerNames) controller_->addItem(QString::fromLatin1(name.data(), static_cast<int>(name.size())));
-  controller_->setToolTip("paper-pid: backstepping + PID on the velocity error (the paper's); fopid: its fractional form "
-                          "(Table 3); velocity-pid, computed-torque, kinematic: baselines");
+  QStringList tips;
+  for (const auto& type : builtinRegistry().controllers()) {
+    controller_->addItem(QString::fromStdString(type->name));
+    tips << QString::fromStdString(type->name + ": " + type->description);
+  }
+  controller_->setToolTip(tips.join("\n"));
   form->addRow("Controller", controller_);
   layout->addLayout(form);
 
@@ -104,14 +74,11 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   layout->addWidget(robot);
 
   reference_group_ = new QGroupBox("Reference", this);
-  auto* reference_form = new QFormLayout(reference_group_);
-  for (std::size_t i = 0; i < reference_.size(); ++i) {
-    auto* box = numberBox(reference_group_, 1e4, 4, "", "");
-    box->setMinimum(-1e4);  // centres and starts may be anywhere; the scenario checks the rest
-    reference_[i] = box;
-    reference_labels_[i] = new QLabel(reference_group_);
-    reference_form->addRow(reference_labels_[i], box);
-  }
+  auto* reference_layout = new QVBoxLayout(reference_group_);
+  reference_form_ = new QFormLayout();
+  auto* reference_form = new QFormLayout();
+  reference_layout->addLayout(reference_form_);
+  reference_layout->addLayout(reference_form);
   initial_x_ = numberBox(reference_group_, 1e4, 4, " m", "the robot's x at t = 0");
   initial_y_ = numberBox(reference_group_, 1e4, 4, " m", "the robot's y at t = 0");
   initial_theta_ = numberBox(reference_group_, 100, 5, " rad", "the robot's heading at t = 0");
@@ -150,16 +117,35 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   connect(controller_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ScenarioPanel::edited);
   connect(integrator_, qOverload<int>(&QComboBox::currentIndexChanged), this, &ScenarioPanel::edited);
   for (QDoubleSpinBox* box : {mass_, inertia_, half_track_, wheel_radius_, com_offset_, duration_, period_, step_,
-                              initial_x_, initial_y_, initial_theta_, reference_[0], reference_[1], reference_[2],
-                              reference_[3], reference_[4]})
+                              initial_x_, initial_y_, initial_theta_})
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ScenarioPanel::edited);
 }
 
+std::shared_ptr<const ControllerType> ScenarioPanel::controller() const {
+  return builtinRegistry().controller(controller_->currentText().toStdString());
+}
+
+void ScenarioPanel::buildReferenceRows(const TrajectoryType& type) {
+  if (type.name == reference_type_) return;
+  while (reference_form_->rowCount() > 0) reference_form_->removeRow(0);
+  reference_.clear();
+  for (const TrajectoryField& field : type.fields) {
+    const QString unit = QString::fromStdString(field.unit);
+    auto* box = numberBox(reference_group_, 1e4, 4, " " + unit, QString::fromStdString(field.label + " [" + field.unit + "]"));
+    box->setMinimum(-1e4);  // centres and starts may be anywhere; the scenario's own rules check the rest
+    box->setObjectName(QString::fromStdString("reference-" + field.key));
+    reference_.push_back(box);
+    reference_form_->addRow(QString::fromStdString(field.label), box);
+    connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ScenarioPanel::edited);
+  }
+  reference_type_ = type.name;
+}
+
 void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name) {
-  const QList<QWidget*> boxes{case_,       controller_,  integrator_,   mass_,         inertia_,      half_track_,
-                              wheel_radius_, com_offset_, duration_,   period_,       step_,         initial_x_,
-                              initial_y_,    initial_theta_, reference_[0], reference_[1], reference_[2], reference_[3],
-                              reference_[4]};
+  buildReferenceRows(*s.trajectory.type);
+  QList<QWidget*> boxes{case_,         controller_, integrator_, mass_,   inertia_, half_track_, wheel_radius_,
+                        com_offset_,   duration_,   period_,     step_,   initial_x_, initial_y_, initial_theta_};
+  for (QDoubleSpinBox* box : reference_) boxes.append(box);
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QWidget* w : boxes) blockers.push_back(std::make_unique<QSignalBlocker>(w));
   const int file_entry = case_->findData("file");
@@ -173,7 +159,7 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
   shown_ = s;
   shown_case_ = case_->currentIndex();
   description_->setText(QString::fromStdString(s.description));
-  controller_->setCurrentText(QString::fromStdString(s.controller));
+  controller_->setCurrentText(QString::fromStdString(s.controllerName()));
   mass_->setValue(s.robot.mass_kg);
   inertia_->setValue(s.robot.inertia_c_kgm2);
   half_track_->setValue(s.robot.half_track_m);
@@ -183,17 +169,9 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
   period_->setValue(s.simulation.sample_period_s);
   integrator_->setCurrentText(QString::fromStdString(integratorName(s.simulation.integrator)));
   step_->setValue(s.simulation.step_s);
-  reference_group_->setTitle(referenceTitle(s.trajectory));
-  const std::vector<ReferenceField> fields = referenceFields(s.trajectory);
-  for (std::size_t i = 0; i < reference_.size(); ++i) {
-    const bool used = i < fields.size();
-    reference_[i]->setVisible(used);
-    reference_labels_[i]->setVisible(used);
-    if (!used) continue;
-    reference_labels_[i]->setText(fields[i].label);
-    reference_[i]->setSuffix(fields[i].suffix);
-    reference_[i]->setValue(fields[i].get(s.trajectory));
-  }
+  reference_group_->setTitle("Reference: " + QString::fromStdString(s.trajectory.typeName()));
+  reference_group_->setToolTip(QString::fromStdString(s.trajectory.type->description));
+  for (std::size_t i = 0; i < reference_.size(); ++i) reference_[i]->setValue(s.trajectory.values[i]);
   initial_x_->setValue(s.initial.x_m);
   initial_y_->setValue(s.initial.y_m);
   initial_theta_->setValue(s.initial.theta_rad);
@@ -210,7 +188,7 @@ double exactOr(const QDoubleSpinBox* box, double exact) {
 }  // namespace
 
 Scenario ScenarioPanel::applyTo(Scenario s) const {
-  s.controller = controller_->currentText().toStdString();
+  s.controller = controller();
   s.robot.mass_kg = exactOr(mass_, shown_.robot.mass_kg);
   s.robot.inertia_c_kgm2 = exactOr(inertia_, shown_.robot.inertia_c_kgm2);
   s.robot.half_track_m = exactOr(half_track_, shown_.robot.half_track_m);
@@ -220,9 +198,10 @@ Scenario ScenarioPanel::applyTo(Scenario s) const {
   s.simulation.sample_period_s = exactOr(period_, shown_.simulation.sample_period_s);
   s.simulation.integrator = integrator_->currentIndex() == 0 ? Integrator::Rk4 : Integrator::Rk45;
   s.simulation.step_s = exactOr(step_, shown_.simulation.step_s);
-  const std::vector<ReferenceField> fields = referenceFields(s.trajectory);
-  for (std::size_t i = 0; i < fields.size() && i < reference_.size(); ++i)
-    fields[i].set(s.trajectory, exactOr(reference_[i], fields[i].get(shown_.trajectory)));
+  // The boxes are the shown type's; the type stays the file's.
+  if (s.trajectory.typeName() == reference_type_ && shown_.trajectory.typeName() == reference_type_)
+    for (std::size_t i = 0; i < reference_.size(); ++i)
+      s.trajectory.values[i] = exactOr(reference_[i], shown_.trajectory.values[i]);
   s.initial.x_m = exactOr(initial_x_, shown_.initial.x_m);
   s.initial.y_m = exactOr(initial_y_, shown_.initial.y_m);
   s.initial.theta_rad = exactOr(initial_theta_, shown_.initial.theta_rad);

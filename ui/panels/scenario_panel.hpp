@@ -4,6 +4,7 @@
 // shows the first error inline.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 class QComboBox;
 class QGroupBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QPushButton;
 
@@ -36,11 +38,15 @@ class ScenarioPanel : public QWidget {
 
   QComboBox* caseBox() const { return case_; }
   QComboBox* controllerBox() const { return controller_; }
+  /// The controller chosen in the list (a registry entry).
+  std::shared_ptr<const ControllerType> controller() const;
   QDoubleSpinBox* massBox() const { return mass_; }
   QDoubleSpinBox* durationBox() const { return duration_; }
   QDoubleSpinBox* samplePeriodBox() const { return period_; }
-  /// The i-th number of the reference (circle: centre x, centre y, radius, period).
-  QDoubleSpinBox* referenceBox(std::size_t i) const { return reference_[i]; }
+  /// The i-th number of the reference, in its type's field order (circle: centre x, centre y,
+  /// radius, period).
+  QDoubleSpinBox* referenceBox(std::size_t i) const { return reference_.at(i); }
+  std::size_t referenceCount() const { return reference_.size(); }
   QDoubleSpinBox* initialThetaBox() const { return initial_theta_; }
   QLabel* errorLabel() const { return error_; }
 
@@ -57,9 +63,13 @@ class ScenarioPanel : public QWidget {
   QComboBox* controller_;
   QDoubleSpinBox *mass_, *inertia_, *half_track_, *wheel_radius_, *com_offset_;
   QDoubleSpinBox *duration_, *period_, *step_;
+  /// Rows for the reference type's fields (its field table), rebuilt when the type changes.
+  void buildReferenceRows(const TrajectoryType& type);
+
   QGroupBox* reference_group_;
-  std::array<QDoubleSpinBox*, 5> reference_{};  ///< the reference type's numbers (4 or 5 used)
-  std::array<QLabel*, 5> reference_labels_{};
+  QFormLayout* reference_form_;
+  std::string reference_type_;                ///< the type the rows were built for
+  std::vector<QDoubleSpinBox*> reference_;    ///< one per field of the reference's type
   QDoubleSpinBox *initial_x_, *initial_y_, *initial_theta_;
   QComboBox* integrator_;
   QLabel* description_;

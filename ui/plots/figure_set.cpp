@@ -43,7 +43,7 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
 
 std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options) {
   ConvergenceWidget widget;
-  widget.setHistory(record.result.history, kDivergedScore, QString::fromStdString(objectiveName(record.tuning.objective)));
+  widget.setHistory(record.result.history, kDivergedScore, QString::fromStdString(record.request.tuning.objective));
   widget.resize(options.render.logicalSize().toSize());
   widget.plot()->replot();
   std::vector<FigureFile> files;

@@ -473,11 +473,11 @@ ConvergenceWidget::ConvergenceWidget(QWidget* parent) : QWidget(parent) {
 
 ConvergenceWidget::~ConvergenceWidget() = default;
 
-void ConvergenceWidget::setHistory(const std::vector<PsoIteration>& history, double infeasible_from,
+void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& history, double infeasible_from,
                                    const QString& objective) {
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   QVector<QPointF> best, mean;
-  for (const PsoIteration& it : history) {
+  for (const OptimiserIteration& it : history) {
     const double i = static_cast<double>(it.iteration);
     if (it.global_best_fitness < infeasible_from && it.global_best_fitness > 0) best.append({i, it.global_best_fitness});
     if (it.mean_fitness && *it.mean_fitness > 0) mean.append({i, *it.mean_fitness});

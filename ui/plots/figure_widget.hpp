@@ -115,7 +115,7 @@ class ConvergenceWidget : public QWidget {
   ~ConvergenceWidget() override;
   QwtPlot* plot() const { return plot_; }
   /// iterations' best and mean fitness; values at or above infeasible_from (diverged) are left out.
-  void setHistory(const std::vector<PsoIteration>& history, double infeasible_from, const QString& objective);
+  void setHistory(const std::vector<OptimiserIteration>& history, double infeasible_from, const QString& objective);
   void setTextVisible(bool visible);
 
  private:

@@ -6,11 +6,6 @@
 
 namespace wmr::ui {
 
-double TuningSnapshot::etaSeconds() const {
-  if (iteration == 0 || total_iterations <= iteration) return 0.0;
-  return elapsed_s / static_cast<double>(iteration) * static_cast<double>(total_iterations - iteration);
-}
-
 TuningWorker::TuningWorker(QObject* parent) : QObject(parent) { qRegisterMetaType<TuningRecordPtr>(); }
 
 TuningWorker::~TuningWorker() {
@@ -24,7 +19,7 @@ bool TuningWorker::start(TuningJob job) {
   {
     const std::lock_guard lock(mutex_);
     snapshot_ = TuningSnapshot{};
-    snapshot_.total_iterations = job.pso.iterations;
+    snapshot_.total_iterations = job.request.pso.iterations;
   }
   notified_.store(false);
   Q_EMIT started();
@@ -39,11 +34,12 @@ bool TuningWorker::start(TuningJob job) {
         s.evaluations = p.iteration.evaluations;
         s.best_fitness = p.iteration.global_best_fitness;
         s.elapsed_s = p.iteration.elapsed_s;
+        s.eta_s = remainingSeconds(p.iteration, p.total_iterations);
         s.tuned = p.tuned;
         s.best = p.best;
         s.positions = p.iteration.positions;
         s.global_best = p.iteration.global_best;
-        PsoIteration light;
+        OptimiserIteration light;
         light.iteration = p.iteration.iteration;
         light.global_best_fitness = p.iteration.global_best_fitness;
         light.mean_fitness = p.iteration.mean_fitness;
@@ -55,7 +51,7 @@ bool TuningWorker::start(TuningJob job) {
     };
     try {
       auto record = std::make_shared<const TuningRecord>(
-          tuneGains(job.scenarios, job.tuning, job.preset, job.pso, observer, stop));
+          tuneGains(job.scenarios, job.request, observer, stop));
       QMetaObject::invokeMethod(
           this,
           [this, record] {

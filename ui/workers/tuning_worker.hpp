@@ -26,21 +26,18 @@ struct TuningSnapshot {
   std::size_t iteration = 0, total_iterations = 0, evaluations = 0;
   double best_fitness = 0.0;
   double elapsed_s = 0.0;
+  double eta_s = 0.0;  ///< seconds left at the current pace (remainingSeconds)
   std::vector<std::size_t> tuned;  ///< the ControllerParams indices of the points' coordinates
   ControllerParams best;
   std::vector<Point> positions;    ///< this iteration's particles
   Point global_best;
-  std::vector<PsoIteration> history;  ///< per iteration, without the particles (for the convergence plot)
-  /// Seconds left at the current pace.
-  double etaSeconds() const;
+  std::vector<OptimiserIteration> history;  ///< per iteration, without the particles (for the convergence plot)
 };
 
 /// What a run needs, all checked by start().
 struct TuningJob {
-  std::vector<Scenario> scenarios;
-  TuningOptions tuning;
-  PsoPreset preset = PsoPreset::Paper;
-  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);
+  std::vector<Scenario> scenarios;  ///< the first is the one on screen; the rest are tuned jointly with it
+  TuningRequest request;
 };
 
 class TuningWorker : public QObject {

@@ -57,7 +57,7 @@ TEST(ControllerTest, VelocityPidWithKpEqualToK4IsComputedTorque) {
   }
 }
 
-TEST(ControllerTest, PidMemoryFollowsTheDiscreteRulesOfModelSection7) {
+TEST(ControllerTest, PidMemoryFollowsTheDiscreteRulesOfTheModelsSection7) {
   // Robot at rest on the reference point of a resting reference with heading error 0 but a
   // lateral offset: u1 is constant while the state is held, so the PID terms are predictable.
   const RobotDynamics model{RobotParams{}};
@@ -70,7 +70,8 @@ TEST(ControllerTest, PidMemoryFollowsTheDiscreteRulesOfModelSection7) {
   ReferenceSample ref;
   ref.x = 0.5;  // e1 = 0.5 → u1 = (k4 k1 e1, 0) with V = 0 and a still reference
   PlantState s = PlantState::Zero();
-  ControllerMemory memory, unused;
+  const auto memory_owner = pid->makeState(), unused_owner = ct->makeState();
+  ControllerState &memory = *memory_owner, &unused = *unused_owner;
   const double T0 = 0.1;
   const Eigen::Vector2d u1 = ct->compute(ref, s, T0, unused).law.u1;
   // I_0 = T0 u1 → u2 = Ki T0 u1; the torque is the computed torque of that acceleration.
@@ -83,7 +84,8 @@ TEST(ControllerTest, PidMemoryFollowsTheDiscreteRulesOfModelSection7) {
   g.Ki = 0.0;
   g.Kd = 1.0;
   const auto pd = makeController("paper-pid", g, model);
-  ControllerMemory dm;
+  const auto dm_owner = pd->makeState();
+  ControllerState& dm = *dm_owner;
   EXPECT_LT(pd->compute(ref, s, T0, dm).tau.norm(), 1e-15);
   ReferenceSample moved = ref;
   moved.x = 0.6;  // ē changes by k4 k1 · 0.1
@@ -108,7 +110,8 @@ TEST(ControllerTest, UnknownNameIsRejectedWithTheChoices) {
   Gains bad;
   bad.k1 = -1;
   EXPECT_THROW(makeController("kinematic", bad, model), std::invalid_argument);
-  for (const auto name : kControllerNames) EXPECT_EQ(makeController(std::string(name), Gains{}, model)->name(), name);
+  for (const auto& type : builtinRegistry().controllers())
+    EXPECT_EQ(type->make(ControllerParams{}, model)->name(), type->name);
 }
 
 }  // namespace

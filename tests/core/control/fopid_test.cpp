@@ -58,7 +58,7 @@ TEST(FopidTest, OrdersOfOneGiveThePapersPidToRounding) {
     s.gains.Kd = 0.01;
     RunLog pid, fopid;
     ASSERT_EQ(simulate(s, &pid, "paper-pid").status, RunStatus::Ok);
-    s.controller = "fopid";
+    s.controller = builtinRegistry().controller("fopid");
     s.fractional = FractionalParams{1.0, 1.0, 1000};  // covers the 601 samples of the longest case
     ASSERT_EQ(simulate(s, &fopid, "fopid").status, RunStatus::Ok);
     ASSERT_EQ(pid.samples.size(), fopid.samples.size());
@@ -74,7 +74,7 @@ TEST(FopidTest, OtherOrdersChangeTheRun) {
   Scenario s = loadPaperCase("circle-2");
   s.gains.Ki = 0.4;
   s.gains.Kd = 0.02;
-  s.controller = "fopid";
+  s.controller = builtinRegistry().controller("fopid");
   RunLog one, other;
   simulate(s, &one);
   s.fractional.lambda = 0.7;
@@ -109,8 +109,8 @@ TEST(FopidTest, ATunedFopidIsFiniteAndOkOnEveryPaperCase) {
   pso.threads = 2;
   for (const std::string& name : kPaperCaseNames) {
     Scenario s = loadPaperCase(name);
-    s.controller = "fopid";
-    const TuningRecord r = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+    s.controller = builtinRegistry().controller("fopid");
+    const TuningRecord r = tuneGains({s}, testing::requestWith(pso));
     EXPECT_EQ(r.tuned.size(), 9u) << name << ": λ and μ are tuned with the gains";
     s.gains = r.best.gains;
     s.fractional = r.best.fractional;

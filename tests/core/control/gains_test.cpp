@@ -13,9 +13,9 @@ namespace {
 TEST(GainsTest, IndexingFollowsThePapersOrder) {
   Gains g{1, 2, 3, 4, 5, 6, 7};
   for (std::size_t i = 0; i < Gains::kCount; ++i) EXPECT_DOUBLE_EQ(g[i], static_cast<double>(i + 1));
-  EXPECT_EQ(Gains::indexOf("k3"), 5u);
-  EXPECT_EQ(Gains::indexOf("Kd"), 2u);
-  EXPECT_FALSE(Gains::indexOf("kp").has_value());
+  EXPECT_EQ(parameterIndex("k3"), 5u);
+  EXPECT_EQ(parameterIndex("Kd"), 2u);
+  EXPECT_FALSE(parameterIndex("kp").has_value());
 }
 
 TEST(GainsTest, ValidationNamesTheGainAndValue) {

@@ -26,7 +26,7 @@ std::string errorOf(const json& j) {
 TEST(ScenarioIoTest, ShippedCasesHoldThePapersSetUp) {
   const Scenario c1 = loadPaperCase("circle-1");
   EXPECT_EQ(c1.name, "circle-1");
-  EXPECT_EQ(trajectoryType(c1.trajectory), "circle");
+  EXPECT_EQ(c1.trajectory.typeName(), "circle");
   EXPECT_DOUBLE_EQ(c1.initial.x_m, 2.5);
   EXPECT_DOUBLE_EQ(c1.initial.theta_rad, std::numbers::pi);
   EXPECT_DOUBLE_EQ(c1.simulation.duration_s, 20 * std::numbers::pi);
@@ -36,7 +36,7 @@ TEST(ScenarioIoTest, ShippedCasesHoldThePapersSetUp) {
   const Scenario i2 = loadPaperCase("infinity-2");
   EXPECT_DOUBLE_EQ(i2.initial.theta_rad, std::numbers::pi / 6);  // MODEL.md Choice: Table 3's π/6
   const Scenario l2 = loadPaperCase("line-2");
-  EXPECT_EQ(trajectoryType(l2.trajectory), "line");
+  EXPECT_EQ(l2.trajectory.typeName(), "line");
   EXPECT_DOUBLE_EQ(l2.simulation.duration_s, 60.0);
   EXPECT_DOUBLE_EQ(l2.paper_mse->y, 2.43976564719479e-2);
   for (const std::string& name : kPaperCaseNames) {

@@ -17,18 +17,18 @@ Session sample() {
   s.scenario = testing::loadPaperCase("line-1");
   s.scenario.gains.k1 = 0.123456789012345;
   s.baseline = testing::loadPaperCase("line-1");
-  s.pso.usePreset(PsoPreset::Constriction);
-  s.pso.c2 = 1.5;  // edited after the preset
-  s.pso.stall_iterations = 4;
-  s.pso.particles = 12;
-  s.pso.iterations = 7;
-  s.pso.seed = 99;
-  s.pso.threads = 2;
-  s.pso.objective = Objective::Target;
-  s.pso.mask = {false, false, false, true, true, true, true, false, false};
-  s.pso.bounds.upper[4] = 42.5;
-  s.pso.joint_with = {"line-2", "circle-1"};
-  s.pso.cloud = {4, 6};
+  s.tuning.usePreset(PsoPreset::Constriction);
+  s.tuning.pso.c2 = 1.5;  // edited after the preset
+  s.tuning.pso.stall_iterations = 4;
+  s.tuning.pso.particles = 12;
+  s.tuning.pso.iterations = 7;
+  s.tuning.seed = 99;
+  s.tuning.pso.threads = 2;
+  s.tuning.tuning.objective = "target";
+  s.tuning.tuning.mask = {false, false, false, true, true, true, true, false, false};
+  s.tuning.tuning.bounds.upper[4] = 42.5;
+  s.tuning.joint_with = {"line-2", "circle-1"};
+  s.cloud = {4, 6};
   return s;
 }
 
@@ -39,13 +39,15 @@ TEST(SessionIoTest, RoundTripsEveryField) {
   EXPECT_EQ(back.scenario.gains.k1, 0.123456789012345);  // to the last bit
   ASSERT_TRUE(back.baseline.has_value());
   EXPECT_EQ(scenarioToJson(*back.baseline), scenarioToJson(*s.baseline));
-  EXPECT_TRUE(back.pso == s.pso);
-  s.pso.psoOptions().validate(Bounds{{0.0}, {1.0}});
-  EXPECT_EQ(back.pso.psoOptions().particles, 12u);
-  EXPECT_EQ(back.pso.psoOptions().c1, PsoOptions::preset(PsoPreset::Constriction).c1);
-  EXPECT_EQ(back.pso.psoOptions().constriction, 0.7298);
-  EXPECT_EQ(back.pso.psoOptions().c2, 1.5);
-  EXPECT_EQ(back.pso.psoOptions().stall_iterations, 4u);
+  EXPECT_TRUE(back.tuning == s.tuning);
+  EXPECT_EQ(back.cloud, s.cloud);
+  s.tuning.pso.validate(Bounds{{0.0}, {1.0}});
+  EXPECT_EQ(back.tuning.pso.particles, 12u);
+  EXPECT_EQ(back.tuning.pso.c1, PsoOptions::preset(PsoPreset::Constriction).c1);
+  EXPECT_EQ(back.tuning.pso.constriction, 0.7298);
+  EXPECT_EQ(back.tuning.pso.c2, 1.5);
+  EXPECT_EQ(back.tuning.pso.stall_iterations, 4u);
+  EXPECT_EQ(back.tuning.seed, 99u);
 }
 
 TEST(SessionIoTest, NoBaselineIsNull) {
@@ -102,6 +104,18 @@ TEST(SessionIoTest, SavedSessionIsByteIdenticalToTheRecordedOne) {
   recorded << in.rdbuf();
   EXPECT_EQ(saved, recorded.str());
   EXPECT_EQ(sessionToJson(sessionFromJson(nlohmann::json::parse(recorded.str()))).dump(2) + "\n", recorded.str());
+}
+
+TEST(SessionIoTest, ASessionWithoutTheLaterOptimiserKeysStillOpens) {
+  // Sessions saved before velocity_clamp, boundary and topology were written hold none: defaults.
+  nlohmann::json j = sessionToJson(sample());
+  for (const char* key : {"velocity_clamp", "boundary", "topology"}) j["pso"].erase(key);
+  const Session back = sessionFromJson(j);
+  EXPECT_EQ(back.tuning.pso.velocity_clamp, PsoOptions{}.velocity_clamp);
+  EXPECT_EQ(back.tuning.pso.boundary, BoundaryRule::Clamp);
+  j["pso"]["boundary"] = "bounce";
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { (void)sessionFromJson(j); }),
+            "pso.boundary: expected clamp or reflect, got 'bounce'");
 }
 
 TEST(SessionIoTest, FileErrorsNameTheFile) {

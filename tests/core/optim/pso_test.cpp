@@ -39,10 +39,10 @@ class Rosenbrock : public Problem {
   }
 };
 
-bool sameHistory(const PsoResult& a, const PsoResult& b) {
+bool sameHistory(const OptimiserResult& a, const OptimiserResult& b) {
   if (a.history.size() != b.history.size() || a.best != b.best || a.best_fitness != b.best_fitness) return false;
   for (std::size_t k = 0; k < a.history.size(); ++k) {
-    const PsoIteration &p = a.history[k], &q = b.history[k];
+    const OptimiserIteration &p = a.history[k], &q = b.history[k];
     if (p.positions != q.positions || p.fitness != q.fitness || p.global_best != q.global_best ||
         p.personal_best != q.personal_best || p.mean_fitness != q.mean_fitness || p.diversity != q.diversity)
       return false;
@@ -50,15 +50,21 @@ bool sameHistory(const PsoResult& a, const PsoResult& b) {
   return true;
 }
 
+/// The swarm of these options on problem, seed 1 unless given.
+OptimiserResult minimise(const Problem& problem, const PsoOptions& options, const IterationObserver& observer = {},
+                         std::stop_token stop = {}, std::uint64_t seed = 1) {
+  return Pso(options).run(problem, seed, observer, std::move(stop));
+}
+
 TEST(PsoTest, SphereConvergesWithEveryPreset) {
   for (const PsoPreset preset : {PsoPreset::Paper, PsoPreset::Constriction, PsoPreset::LinearInertia}) {
     PsoOptions o = PsoOptions::preset(preset);
     o.iterations = 100;
-    const PsoResult r = minimise(Sphere(4), o);
-    // The paper's w = 1 never lets the swarm settle (MODEL.md §5): it gets close, not exact.
+    const OptimiserResult r = minimise(Sphere(4), o);
+    // The paper's w = 1 never lets the swarm settle (docs/model.md §5): it gets close, not exact.
     EXPECT_LT(r.best_fitness, preset == PsoPreset::Paper ? 0.1 : 1e-6) << presetName(preset);
     EXPECT_EQ(r.evaluations, 50u * 100u);
-    EXPECT_EQ(r.status, PsoStatus::Completed);
+    EXPECT_EQ(r.status, OptimiserStatus::Completed);
   }
 }
 
@@ -66,7 +72,7 @@ TEST(PsoTest, RosenbrockConvergesWithConstrictionAndRing) {
   PsoOptions o = PsoOptions::preset(PsoPreset::Constriction);
   o.iterations = 300;
   o.topology = Topology::Ring;
-  const PsoResult r = minimise(Rosenbrock(), o);
+  const OptimiserResult r = minimise(Rosenbrock(), o);
   EXPECT_NEAR(r.best[0], 1.0, 0.05);
   EXPECT_NEAR(r.best[1], 1.0, 0.1);
 }
@@ -74,16 +80,14 @@ TEST(PsoTest, RosenbrockConvergesWithConstrictionAndRing) {
 TEST(PsoTest, SameSeedGivesIdenticalHistoryTwiceAndWithOneOrTwoThreads) {
   PsoOptions o;
   o.iterations = 30;
-  o.seed = 42;
   o.threads = 1;
-  const PsoResult a = minimise(Rosenbrock(), o);
-  const PsoResult b = minimise(Rosenbrock(), o);
+  const OptimiserResult a = minimise(Rosenbrock(), o, {}, {}, 42);
+  const OptimiserResult b = minimise(Rosenbrock(), o, {}, {}, 42);
   o.threads = 2;
-  const PsoResult c = minimise(Rosenbrock(), o);
+  const OptimiserResult c = minimise(Rosenbrock(), o, {}, {}, 42);
   EXPECT_TRUE(sameHistory(a, b));
   EXPECT_TRUE(sameHistory(a, c));
-  o.seed = 43;
-  EXPECT_FALSE(sameHistory(a, minimise(Rosenbrock(), o)));
+  EXPECT_FALSE(sameHistory(a, minimise(Rosenbrock(), o, {}, {}, 43)));
 }
 
 TEST(PsoTest, PositionsStayWithinBoundsAndVelocitiesWithinTheClamp) {
@@ -93,7 +97,7 @@ TEST(PsoTest, PositionsStayWithinBoundsAndVelocitiesWithinTheClamp) {
     o.iterations = 40;
     o.velocity_clamp = 0.5;
     std::size_t checked = 0;
-    minimise(Sphere(3), o, [&](const PsoIteration& it) {
+    minimise(Sphere(3), o, [&](const OptimiserIteration& it) {
       for (const Point& p : it.positions)
         for (double v : p) {
           EXPECT_GE(v, -5.0);
@@ -153,7 +157,7 @@ TEST(PsoTest, NaNAndThrowingFitnessCountAsInfinityAndAreLogged) {
   };
   PsoOptions o;
   o.iterations = 20;
-  const PsoResult r = minimise(Flaky(), o);
+  const OptimiserResult r = minimise(Flaky(), o);
   EXPECT_GT(r.failed_evaluations, 0u);
   ASSERT_FALSE(r.failure_log.empty());
   EXPECT_LT(r.best_fitness, 0.1);
@@ -164,7 +168,7 @@ TEST(PsoTest, NaNAndThrowingFitnessCountAsInfinityAndAreLogged) {
   }
   EXPECT_TRUE(saw_throw);
   EXPECT_TRUE(saw_nan);
-  for (const PsoIteration& it : r.history)
+  for (const OptimiserIteration& it : r.history)
     for (double f : it.fitness) EXPECT_FALSE(std::isnan(f));
 }
 
@@ -175,7 +179,7 @@ TEST(PsoTest, AnExceptionOfTheProblemItselfReachesTheCaller) {
   };
   EXPECT_THROW(minimise(Broken(), PsoOptions{}), std::runtime_error);
   PsoOptions o;
-  EXPECT_THROW(minimise(Sphere(2), o, [](const PsoIteration&) { throw std::logic_error("observer"); }),
+  EXPECT_THROW(minimise(Sphere(2), o, [](const OptimiserIteration&) { throw std::logic_error("observer"); }),
                std::logic_error);
 }
 
@@ -196,9 +200,9 @@ TEST(PsoTest, CancelReturnsPromptlyWithTheBestSoFar) {
     stop.request_stop();
   });
   const auto t0 = std::chrono::steady_clock::now();
-  const PsoResult r = minimise(Slow(), o, {}, stop.get_token());
+  const OptimiserResult r = minimise(Slow(), o, {}, stop.get_token());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(r.status, PsoStatus::Cancelled);
+  EXPECT_EQ(r.status, OptimiserStatus::Cancelled);
   EXPECT_FALSE(r.history.empty());
   EXPECT_LT(r.history.size(), 1000u);
   EXPECT_EQ(r.best_fitness, r.history.back().global_best_fitness);
@@ -214,8 +218,8 @@ TEST(PsoTest, StallStopsWhenTheBestNoLongerImproves) {
   PsoOptions o;
   o.iterations = 200;
   o.stall_iterations = 5;
-  const PsoResult r = minimise(Flat(), o);
-  EXPECT_EQ(r.status, PsoStatus::Stalled);
+  const OptimiserResult r = minimise(Flat(), o);
+  EXPECT_EQ(r.status, OptimiserStatus::Stalled);
   EXPECT_EQ(r.history.size(), 6u);  // the first iteration improves on +∞, then 5 without improvement
 }
 
@@ -223,7 +227,7 @@ TEST(PsoTest, InitialPointsSeedTheSwarm) {
   PsoOptions o;
   o.iterations = 1;
   o.initial_points = {{1.0, 1.0}};
-  const PsoResult r = minimise(Sphere(2), o);
+  const OptimiserResult r = minimise(Sphere(2), o);
   EXPECT_EQ(r.history.front().positions.front(), (Point{1.0, 1.0}));
   EXPECT_EQ(r.best_fitness, 0.0);
 }
@@ -233,7 +237,7 @@ TEST(PsoTest, ObserverSeesEveryIterationWithCountsAndDiversity) {
   o.iterations = 10;
   o.particles = 8;
   std::vector<std::size_t> evaluations;
-  const PsoResult r = minimise(Sphere(2), o, [&](const PsoIteration& it) {
+  const OptimiserResult r = minimise(Sphere(2), o, [&](const OptimiserIteration& it) {
     evaluations.push_back(it.evaluations);
     EXPECT_EQ(it.positions.size(), 8u);
     EXPECT_EQ(it.personal_best.size(), 8u);

@@ -65,7 +65,7 @@ TEST(SimulatorTest, LogIsReservedUpFrontSoSteppingDoesNotReallocate) {
 
 double worstLyapunovRise(const std::string& name, double sample_period_s, RunLog* log_out = nullptr) {
   Scenario s = loadPaperCase(name);
-  s.controller = "kinematic";
+  s.controller = builtinRegistry().controller("kinematic");
   s.simulation.sample_period_s = sample_period_s;
   s.simulation.step_s = sample_period_s;
   RunLog log;
@@ -117,7 +117,7 @@ TEST(SimulatorTest, DivergingGainsAreReportedDivergedWithTheirTimeAndNoNaN) {
 TEST(SimulatorTest, NonFiniteInitialStateIsDivergedAtTimeZero) {
   Scenario s = loadPaperCase("circle-1");
   const RobotDynamics model(s.robot);
-  const auto traj = makeTrajectory(s.trajectory);
+  const auto traj = s.trajectory.make();
   const auto ctrl = makeController("paper-pid", s.gains, model);
   const Simulator sim(*traj, *ctrl, s.simulation);
   PlantState q = s.initial.toPlantState();
@@ -157,7 +157,7 @@ TEST(SimulatorTest, Rk45AndRk4AgreeOnACase) {
 
 TEST(SimulatorTest, KinematicControllerHoldsTheCommandedVelocity) {
   Scenario s = loadPaperCase("circle-2");
-  s.controller = "kinematic";
+  s.controller = builtinRegistry().controller("kinematic");
   RunLog log;
   ASSERT_EQ(simulate(s, &log).status, RunStatus::Ok);
   for (std::size_t k = 1; k < log.samples.size(); ++k) {
@@ -201,8 +201,8 @@ namespace {
 TEST(SimulatorTest, AStopRequestEndsTheRunEarlyAndMarksItCancelled) {
   const Scenario s = testing::loadPaperCase("circle-1");
   const RobotDynamics model(s.robot);
-  const auto trajectory = makeTrajectory(s.trajectory);
-  const auto controller = makeController(s.controller, s.gains, model);
+  const auto trajectory = s.trajectory.make();
+  const auto controller = makeController(s.controllerName(), s.gains, model);
   const Simulator simulator(*trajectory, *controller, s.simulation);
   std::stop_source stop;
   stop.request_stop();

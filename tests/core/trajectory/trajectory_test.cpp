@@ -1,10 +1,13 @@
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "trajectory/trajectory_type.hpp"
 
 #include "support/paper_cases.hpp"
 
@@ -85,17 +88,34 @@ TEST(TrajectoryTest, LineMovesAlongItsHeading) {
   EXPECT_DOUBLE_EQ(s.omega, 0.0);
 }
 
-TEST(TrajectoryTest, InvalidParametersNameTheField) {
-  CircleParams c;
-  c.period_s = -3;
-  EXPECT_EQ(testing::invalidArgumentMessage([&] { Circle{c}; }),
-            "trajectory.period_s: expected a number > 0, got -3");
-  LemniscateParams l;
-  l.size_y_m = 0;
-  EXPECT_THROW(Lemniscate{l}, std::invalid_argument);
-  LineParams n;
-  n.speed_mps = std::nan("");
-  EXPECT_THROW(Line{n}, std::invalid_argument);
+TEST(TrajectoryTest, InvalidParametersNameTheFieldByTheTypesFieldTable) {
+  TrajectorySpec c = TrajectorySpec::defaults(std::make_shared<const TrajectoryType>(circleType()));
+  c.set("period_s", -3);
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { (void)c.make(); }), "trajectory.period_s: expected a number > 0, got -3");
+  TrajectorySpec l = TrajectorySpec::defaults(std::make_shared<const TrajectoryType>(lemniscateType()));
+  l.set("size_y_m", 0);
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { l.validate(); }), "trajectory.size_y_m: expected a number > 0, got 0");
+  TrajectorySpec n = TrajectorySpec::defaults(std::make_shared<const TrajectoryType>(lineType()));
+  n.set("speed_mps", std::nan(""));
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { n.validate(); }), "trajectory.speed_mps: expected a number > 0, got nan");
+  n.set("heading_rad", std::numeric_limits<double>::infinity());
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { n.validate(); }), "trajectory.heading_rad: expected a finite number, got inf");
+}
+
+TEST(TrajectoryTest, EachTypesFactoryBuildsItsShapeFromTheFieldValuesInOrder) {
+  for (const auto& type : {circleType(), lemniscateType(), lineType()}) {
+    const TrajectorySpec spec = TrajectorySpec::defaults(std::make_shared<const TrajectoryType>(type));
+    EXPECT_EQ(spec.make()->type(), type.name);
+  }
+  // The circle's factory reads the fields in the table's order: centre (2, 3), radius 0.5.
+  TrajectorySpec c = TrajectorySpec::defaults(std::make_shared<const TrajectoryType>(circleType()));
+  c.set("center_x_m", 2.0);
+  c.set("center_y_m", 3.0);
+  c.set("radius_m", 0.5);
+  const ReferenceSample s = c.make()->at(0.0);
+  EXPECT_DOUBLE_EQ(s.x, 2.5);  // c_x + R cos 0
+  EXPECT_DOUBLE_EQ(s.y, 3.0);  // c_y + R sin 0
+  EXPECT_THROW((void)Circle(CircleParams{0, 0, -1, 1}), std::logic_error);  // the class demands a valid spec
 }
 
 }  // namespace

@@ -35,21 +35,21 @@ TEST(TuningProblemTest, OnlyTheParametersTheControllerReadsAreTuned) {
   const std::vector<std::pair<std::string, std::size_t>> expected = {
       {"paper-pid", 7}, {"fopid", 9}, {"velocity-pid", 6}, {"computed-torque", 4}, {"kinematic", 3}};
   for (const auto& [controller, dimension] : expected) {
-    s.controller = controller;
+    s.controller = builtinRegistry().controller(controller);
     EXPECT_EQ(TuningProblem({s}, TuningOptions{}).dimension(), dimension) << controller;
   }
-  s.controller = "fopid";
+  s.controller = builtinRegistry().controller("fopid");
   TuningOptions o;
   o.mask = {false, false, false, false, false, false, false, true, true};  // λ and μ only
   const TuningProblem p({s}, o);
   EXPECT_EQ(p.tunedIndices(), (std::vector<std::size_t>{ControllerParams::kLambda, ControllerParams::kMu}));
   EXPECT_EQ(p.paramsFor(std::vector<double>{0.6, 1.3}).fractional, (FractionalParams{0.6, 1.3, 1000}));
-  s.controller = "kinematic";
+  s.controller = builtinRegistry().controller("kinematic");
   EXPECT_THROW(TuningProblem({s}, o), std::invalid_argument) << "λ and μ mean nothing to the kinematic controller";
 }
 
 TEST(TuningProblemTest, FitnessForFixedGainsEqualsTheReportsObjective) {
-  for (const Objective obj : {Objective::Itae, Objective::Mse, Objective::Iae, Objective::Ise}) {
+  for (const std::string obj : {"itae", "mse", "iae", "ise"}) {
     TuningOptions o;
     o.objective = obj;
     o.effort_weight = 0.5;
@@ -57,11 +57,8 @@ TEST(TuningProblemTest, FitnessForFixedGainsEqualsTheReportsObjective) {
     const TuningProblem p({s}, o);
     const RunSummary run = simulate(s);
     const TrackingMetrics& m = run.metrics;
-    const double base = obj == Objective::Itae ? m.itae
-                        : obj == Objective::Mse ? m.mse_x + m.mse_y + m.mse_theta
-                        : obj == Objective::Iae ? m.iae
-                                                : m.ise;
-    EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(paramsOf(s.gains))), base + 0.5 * m.control_effort) << objectiveName(obj);
+    const double base = obj == "itae" ? m.itae : obj == "mse" ? m.mse_x + m.mse_y + m.mse_theta : obj == "iae" ? m.iae : m.ise;
+    EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(paramsOf(s.gains))), base + 0.5 * m.control_effort) << obj;
   }
 }
 
@@ -98,7 +95,7 @@ TEST(TuningProblemTest, DivergedRunsRankBelowFiniteOnesAndLongerSurvivalRanksBet
 
 TEST(TuningProblemTest, TargetObjectiveLeavesOutChannelsBelowTheirFloorAndHoldsThemDown) {
   TuningOptions o;
-  o.objective = Objective::Target;
+  o.objective = "target";
   const Scenario s = loadPaperCase("infinity-1");
   const TuningProblem p({s}, o);
   ASSERT_EQ(p.targets().size(), 1u);
@@ -117,11 +114,18 @@ TEST(TuningProblemTest, TargetObjectiveLeavesOutChannelsBelowTheirFloorAndHoldsT
   EXPECT_DOUBLE_EQ(p.fitness(p.pointFor(paramsOf(s.gains))), expected);
 }
 
+TEST(TuningProblemTest, AnUnknownObjectiveIsRejectedWithTheChoices) {
+  TuningOptions o;
+  o.objective = "speed";
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({loadPaperCase("circle-1")}, o); }),
+            "objective: expected itae, mse, iae, ise or target, got 'speed'");
+}
+
 TEST(TuningProblemTest, TargetObjectiveNeedsTargets) {
   Scenario s = loadPaperCase("circle-1");
   s.paper_mse.reset();
   TuningOptions o;
-  o.objective = Objective::Target;
+  o.objective = "target";
   EXPECT_EQ(testing::invalidArgumentMessage([&] { TuningProblem({s}, o); }),
             "circle-1: objective target needs target_mse (or paper_mse) in the scenario");
 }
@@ -147,7 +151,7 @@ TEST(TuningProblemTest, AShortTuningRunImprovesOnItsStart) {
   pso.iterations = 6;
   pso.threads = 2;
   const Scenario s = loadPaperCase("circle-2");
-  const TuningRecord r = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+  const TuningRecord r = tuneGains({s}, testing::requestWith(pso));
   const TuningProblem p({s}, TuningOptions{});
   const double start = p.fitness(p.pointFor(paramsOf(s.gains)));
   EXPECT_EQ(r.result.history.front().positions.front(), p.pointFor(paramsOf(s.gains)));  // the start gains are in the swarm
@@ -160,12 +164,11 @@ TEST(TuningProblemTest, TuningIsDeterministicAcrossThreadCounts) {
   PsoOptions pso;
   pso.particles = 10;
   pso.iterations = 4;
-  pso.seed = 7;
   const Scenario s = loadPaperCase("line-1");
   pso.threads = 1;
-  const TuningRecord one = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+  const TuningRecord one = tuneGains({s}, testing::requestWith(pso, 7));
   pso.threads = 2;
-  const TuningRecord two = tuneGains({s}, TuningOptions{}, PsoPreset::Paper, pso);
+  const TuningRecord two = tuneGains({s}, testing::requestWith(pso, 7));
   EXPECT_EQ(one.best, two.best);
   EXPECT_EQ(one.result.best_fitness, two.result.best_fitness);
   for (std::size_t k = 0; k < one.result.history.size(); ++k)

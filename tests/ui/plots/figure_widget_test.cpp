@@ -134,7 +134,7 @@ TEST(FigureWidgetTest, ConvergenceFigureIsLogScaleWithBothCurves) {
   PsoOptions pso;
   pso.particles = 10;
   pso.iterations = 8;
-  const TuningRecord record = tuneGains({testing::loadPaperCase("circle-1")}, TuningOptions{}, PsoPreset::Paper, pso);
+  const TuningRecord record = tuneGains({testing::loadPaperCase("circle-1")}, testing::requestWith(pso));
   ConvergenceWidget w;
   w.setHistory(record.result.history, kDivergedScore, "itae");
   EXPECT_NE(dynamic_cast<const QwtLogScaleEngine*>(w.plot()->axisScaleEngine(QwtPlot::yLeft)), nullptr);

@@ -46,10 +46,10 @@ TEST(SimulationWorkerTest, AFailingRunIsReportedNotFatal) {
   QObject::connect(&worker, &SimulationWorker::failed, [&](const QString& m, quint64) { message = m; });
   QObject::connect(&worker, &SimulationWorker::finished, [&](const CaseRunPtr&, quint64) { finished = true; });
   Scenario s = testing::loadPaperCase("circle-1");
-  s.controller = "no-such-controller";  // not validated: the model itself refuses it
+  s.gains.k2 = -1.0;  // not validated by the caller: the case assembly itself refuses it
   worker.request(s);
   ASSERT_TRUE(waitFor([&] { return !message.isEmpty(); }));
-  EXPECT_TRUE(message.contains("no-such-controller")) << message.toStdString();
+  EXPECT_TRUE(message.contains("controller.gains.k2")) << message.toStdString();
   EXPECT_FALSE(finished);
   // The worker goes on serving.
   worker.request(testing::loadPaperCase("circle-1"));
@@ -67,10 +67,10 @@ TuningRecordPtr tuneInWorker(std::size_t threads) {
   });
   TuningJob job;
   job.scenarios = {testing::loadPaperCase("circle-1")};
-  job.pso.particles = 10;
-  job.pso.iterations = 6;
-  job.pso.seed = 7;
-  job.pso.threads = threads;
+  job.request.pso.particles = 10;
+  job.request.pso.iterations = 6;
+  job.request.seed = 7;
+  job.request.pso.threads = threads;
   EXPECT_TRUE(worker.start(job));
   EXPECT_FALSE(worker.start(job));  // one run at a time
   EXPECT_TRUE(waitFor([&] { return record != nullptr; }));
@@ -92,8 +92,7 @@ TEST(TuningWorkerTest, TheSameSeedGivesTheHeadlessResultWhateverTheThreadCount) 
   PsoOptions pso;
   pso.particles = 10;
   pso.iterations = 6;
-  pso.seed = 7;
-  const TuningRecord headless = tuneGains({testing::loadPaperCase("circle-1")}, TuningOptions{}, PsoPreset::Paper, pso);
+  const TuningRecord headless = tuneGains({testing::loadPaperCase("circle-1")}, testing::requestWith(pso, 7));
   EXPECT_EQ(one->best, headless.best);
 }
 
@@ -103,7 +102,7 @@ TEST(TuningWorkerTest, InvalidOptionsArriveAsOneMessage) {
   QObject::connect(&worker, &TuningWorker::failed, [&](const QString& m) { message = m; });
   TuningJob job;
   job.scenarios = {testing::loadPaperCase("circle-1")};
-  job.pso.particles = 0;
+  job.request.pso.particles = 0;
   ASSERT_TRUE(worker.start(job));
   ASSERT_TRUE(waitFor([&] { return !message.isEmpty(); }));
   EXPECT_TRUE(message.contains("particles")) << message.toStdString();
@@ -116,12 +115,12 @@ TEST(TuningWorkerTest, StopEndsARunWithItsBestSoFar) {
   QObject::connect(&worker, &TuningWorker::finished, [&](const TuningRecordPtr& r) { record = r; });
   TuningJob job;
   job.scenarios = {testing::loadPaperCase("circle-1")};
-  job.pso.iterations = 100000;
+  job.request.pso.iterations = 100000;
   ASSERT_TRUE(worker.start(job));
   ASSERT_TRUE(waitFor([&] { return worker.snapshot().iteration >= 2; }));
   worker.stop();
   ASSERT_TRUE(waitFor([&] { return record != nullptr; }, 5000));
-  EXPECT_EQ(record->result.status, PsoStatus::Cancelled);
+  EXPECT_EQ(record->result.status, OptimiserStatus::Cancelled);
   EXPECT_LT(record->result.history.size(), 100000u);
   EXPECT_GE(record->result.history.size(), 2u);
 }

@@ -1,0 +1,140 @@
+#include "io/tuning_request_io.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "common/value_check.hpp"
+#include "scenario/scenario.hpp"
+#include "tuning/objectives.hpp"
+
+namespace wmr {
+
+namespace {
+
+std::size_t count(JsonObjectReader& r, const std::string& key, double min, double max) {
+  const double v = r.number(key);
+  if (v != std::floor(v) || v < min || v > max)
+    throwInvalid(r.pathOf(key), "a whole number in [" + formatNumber(min) + ", " + formatNumber(max) + "]",
+                 formatNumber(v));
+  return static_cast<std::size_t>(v);
+}
+
+const nlohmann::json& array(const nlohmann::json* value, const std::string& path) {
+  if (value == nullptr || !value->is_array()) throwInvalid(path, "an array", value ? describeJson(*value) : "nothing");
+  return *value;
+}
+
+}  // namespace
+
+std::size_t parameterAt(const nlohmann::json& value, const std::string& path) {
+  if (value.is_string())
+    if (const auto i = parameterIndex(value.get<std::string>())) return *i;
+  throwInvalid(path, "a parameter name (" + parameterNameList() + ")", describeJson(value));
+}
+
+nlohmann::json optimiserOptionsJson(const PsoOptions& o) {
+  return {{"particles", o.particles},
+          {"iterations", o.iterations},
+          {"c1", o.c1},
+          {"c2", o.c2},
+          {"inertia", o.inertia},
+          {"inertia_end", o.inertia_end},
+          {"constriction", o.constriction},
+          {"velocity_clamp", o.velocity_clamp},
+          {"boundary", o.boundary == BoundaryRule::Clamp ? "clamp" : "reflect"},
+          {"topology", o.topology == Topology::Global ? "global" : "ring"},
+          {"stall", o.stall_iterations},
+          {"threads", o.threads}};
+}
+
+void readOptimiserOptions(JsonObjectReader& r, PsoOptions& o) {
+  o.particles = count(r, "particles", 1, 100000);
+  o.iterations = count(r, "iterations", 1, 100000);
+  o.threads = count(r, "threads", 0, 1024);
+  o.c1 = r.number("c1");
+  o.c2 = r.number("c2");
+  o.inertia = r.number("inertia");
+  o.inertia_end = r.number("inertia_end");
+  o.constriction = r.number("constriction");
+  o.stall_iterations = count(r, "stall", 0, 100000);
+  for (const auto& [key, value] :
+       {std::pair{"c1", o.c1}, std::pair{"c2", o.c2}, std::pair{"inertia", o.inertia}, std::pair{"inertia_end", o.inertia_end}})
+    requireNonNegative(r.pathOf(key), value);
+  requirePositive(r.pathOf("constriction"), o.constriction);
+  o.velocity_clamp = r.optionalNumber("velocity_clamp").value_or(o.velocity_clamp);
+  requireNonNegative(r.pathOf("velocity_clamp"), o.velocity_clamp);
+  if (const auto boundary = r.optionalString("boundary")) {
+    if (*boundary != "clamp" && *boundary != "reflect")
+      throwInvalid(r.pathOf("boundary"), "clamp or reflect", "'" + *boundary + "'");
+    o.boundary = *boundary == "clamp" ? BoundaryRule::Clamp : BoundaryRule::Reflect;
+  }
+  if (const auto topology = r.optionalString("topology")) {
+    if (*topology != "global" && *topology != "ring")
+      throwInvalid(r.pathOf("topology"), "global or ring", "'" + *topology + "'");
+    o.topology = *topology == "global" ? Topology::Global : Topology::Ring;
+  }
+}
+
+nlohmann::json tuningRequestJson(const TuningRequest& request) {
+  nlohmann::json j = optimiserOptionsJson(request.pso);
+  nlohmann::json tune = nlohmann::json::array(), bounds = nlohmann::json::object();
+  const TuningOptions& t = request.tuning;
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    const std::string name(kParameters[i].name);
+    if (t.mask[i]) tune.push_back(name);
+    bounds[name] = {t.bounds.lower[i], t.bounds.upper[i]};
+  }
+  j["preset"] = presetName(request.preset);
+  j["seed"] = request.seed;
+  j["objective"] = t.objective;
+  j["tune"] = tune;
+  j["bounds"] = bounds;
+  j["joint_with"] = request.joint_with;
+  return j;
+}
+
+TuningRequest readTuningRequest(JsonObjectReader& r) {
+  TuningRequest request;
+  request.preset = parsePreset(r.string("preset"), r.pathOf("preset"));
+  request.pso = PsoOptions::preset(request.preset);
+  readOptimiserOptions(r, request.pso);
+  request.seed = static_cast<std::uint64_t>(count(r, "seed", 0, 9007199254740992.0));
+  TuningOptions& t = request.tuning;
+  t.objective = objectiveNamed(r.string("objective"), r.pathOf("objective")).name;
+  t.mask.fill(false);
+  const nlohmann::json& tune = array(r.optionalValue("tune"), r.pathOf("tune"));
+  for (std::size_t i = 0; i < tune.size(); ++i) t.mask[parameterAt(tune[i], r.pathOf("tune") + "[" + std::to_string(i) + "]")] = true;
+  JsonObjectReader bounds = r.object("bounds");
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    const std::string name(kParameters[i].name);
+    const nlohmann::json* b = bounds.optionalValue(name);
+    if (b == nullptr) continue;  // the default range
+    const std::string path = bounds.pathOf(name);
+    if (!b->is_array() || b->size() != 2 || !(*b)[0].is_number() || !(*b)[1].is_number())
+      throwInvalid(path, "[lower, upper]", describeJson(*b));
+    t.bounds.lower[i] = (*b)[0].get<double>();
+    t.bounds.upper[i] = (*b)[1].get<double>();
+  }
+  bounds.finish();
+  try {
+    t.bounds.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(r.path().empty() ? std::string(e.what()) : r.path() + "." + e.what());
+  }
+  const nlohmann::json& joint = array(r.optionalValue("joint_with"), r.pathOf("joint_with"));
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < joint.size(); ++i) {
+    const std::string path = r.pathOf("joint_with") + "[" + std::to_string(i) + "]";
+    const nlohmann::json& name = joint[i];
+    bool known = false;
+    if (name.is_string())
+      for (const std::string_view c : kPaperCases) known = known || c == name.get<std::string>();
+    if (!known) throwInvalid(path, "one of the six built-in cases", describeJson(name));
+    if (!seen.insert(name.get<std::string>()).second) throwInvalid(path, "a case not listed before", describeJson(name));
+    request.joint_with.push_back(name.get<std::string>());
+  }
+  return request;
+}
+
+}  // namespace wmr

@@ -1,0 +1,81 @@
+#include "scenario/registry.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "common/value_check.hpp"
+
+namespace wmr {
+
+Registry Registry::builtin() {
+  Registry r;
+  // Controllers: one line each; the first is the default.
+  r.add(paperPidType());
+  r.add(velocityPidType());
+  r.add(computedTorqueType());
+  r.add(kinematicType());
+  r.add(fopidType());
+  // Reference shapes: one line each; the first is the default.
+  r.add(circleType());
+  r.add(lemniscateType());
+  r.add(lineType());
+  return r;
+}
+
+namespace {
+
+template <typename T>
+void addEntry(std::vector<std::shared_ptr<const T>>& entries, T type, const char* what) {
+  if (type.name.empty() || !type.make) throw std::logic_error(std::string("registry: a ") + what + " needs a name and a factory");
+  if (std::any_of(entries.begin(), entries.end(), [&](const auto& e) { return e->name == type.name; }))
+    throw std::logic_error(std::string("registry: the ") + what + " '" + type.name + "' is registered twice");
+  entries.push_back(std::make_shared<const T>(std::move(type)));
+}
+
+template <typename T>
+std::shared_ptr<const T> findEntry(const std::vector<std::shared_ptr<const T>>& entries, std::string_view name) {
+  for (const auto& e : entries)
+    if (e->name == name) return e;
+  return nullptr;
+}
+
+}  // namespace
+
+void Registry::add(ControllerType type) { addEntry(controllers_, std::move(type), "controller"); }
+void Registry::add(TrajectoryType type) { addEntry(trajectories_, std::move(type), "trajectory type"); }
+
+std::shared_ptr<const ControllerType> Registry::controller(std::string_view name, std::string_view field) const {
+  if (auto found = findEntry(controllers_, name)) return found;
+  throwInvalid(field, "one of " + controllerNames(" "), "'" + std::string(name) + "'");
+}
+
+std::shared_ptr<const TrajectoryType> Registry::trajectory(std::string_view name, std::string_view field) const {
+  if (auto found = findEntry(trajectories_, name)) return found;
+  std::string expected;
+  for (std::size_t i = 0; i < trajectories_.size(); ++i) {
+    if (i) expected += i + 1 == trajectories_.size() ? " or " : ", ";
+    expected += trajectories_[i]->name;
+  }
+  throwInvalid(field, expected, "\"" + std::string(name) + "\"");
+}
+
+std::string Registry::controllerNames(std::string_view separator) const {
+  std::string out;
+  for (const auto& c : controllers_) {
+    if (!out.empty()) out += separator;
+    out += c->name;
+  }
+  return out;
+}
+
+const Registry& builtinRegistry() {
+  static const Registry registry = Registry::builtin();  // immutable after this thread-safe initialisation
+  return registry;
+}
+
+std::unique_ptr<Controller> makeController(std::string_view name, const Gains& gains, const RobotDynamics& model,
+                                           const FractionalParams& fractional) {
+  return builtinRegistry().controller(name)->make({gains, fractional}, model);
+}
+
+}  // namespace wmr
