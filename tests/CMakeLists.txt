@@ -11,6 +11,7 @@ add_executable(wmr_core_tests
   core/io/session_io_test.cpp
   core/model/robot_dynamics_test.cpp
   core/optim/pso_test.cpp
+  core/scenario/registry_test.cpp
   core/sim/default_step_test.cpp
   core/sim/integrators_test.cpp
   core/sim/simulator_test.cpp
