@@ -4,6 +4,7 @@ add_executable(wmr-tuner
   ${PROJECT_SOURCE_DIR}/resources/wmr-tuner.qrc
   main.cpp
   headless_report.cpp
+  headless_run.cpp
   command_line.cpp
   scenario_catalog.cpp
 )

@@ -28,15 +28,11 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 
-#include "arena/offscreen_renderer.hpp"
 #include "main_window.hpp"
 #include "io/session_io.hpp"
-#include "plots/comparison_widget.hpp"
-#include "plots/figure_set.hpp"
-#include "plots/plot_exporter.hpp"
 
 #include "command_line.hpp"
-#include "headless_report.hpp"
+#include "headless_run.hpp"
 #include "scenario_catalog.hpp"
 
 namespace {
@@ -84,71 +80,6 @@ void filterQtMessages(QtMsgType type, const QMessageLogContext& context, const Q
 int fail(const std::string& message) {
   std::fprintf(stderr, "wmr-tuner: %s\n", message.c_str());
   return 2;
-}
-
-wmr::ui::FigureOptions figureOptions(const wmr::FigureRequest& request) {
-  wmr::ui::FigureOptions options;
-  options.formats.clear();
-  for (const std::string& f : request.formats)
-    options.formats.push_back(f == "png"   ? wmr::ui::ImageFormat::Png
-                              : f == "svg" ? wmr::ui::ImageFormat::Svg
-                                           : wmr::ui::ImageFormat::Pdf);
-  options.render.size = QSize(request.width_px, request.height_px);
-  options.render.dpi = request.dpi;
-  options.frames = request.frames;
-  return options;
-}
-
-/// Renders every figure of the run into memory (nothing is written until the report is).
-std::vector<wmr::ExtraFile> renderFigures(const std::vector<wmr::CaseResult>& results, const wmr::FigureRequest& request,
-                                          wmr::ReportFigures& embedded) {
-  using namespace wmr;
-  const ui::FigureOptions options = figureOptions(request);
-  ui::OffscreenArena arena(request.width_px, request.height_px);
-  std::vector<ExtraFile> files;
-  const auto take = [&](std::vector<ui::FigureFile> figures, std::vector<std::string>& names) {
-    for (ui::FigureFile& f : figures) {
-      // report.md embeds the first format of each figure (PNG unless only SVG/PDF were asked for).
-      if (f.name.size() > 4 && f.name.compare(f.name.size() - 3, 3, request.formats.front()) == 0 &&
-          f.name.find("-frame-") == std::string::npos)
-        names.push_back(f.name);
-      files.push_back({std::move(f.name), f.bytes.toStdString()});
-    }
-  };
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    embedded.per_case.emplace_back();
-    take(ui::renderCaseFigures(results[i], options, arena), embedded.per_case.back());
-    const auto& t = results[i].tuning;
-    if (t && (i == 0 || results[i - 1].tuning != t)) take(ui::renderConvergence(*t, options), embedded.convergence);
-  }
-  return files;
-}
-
-/// The overlay figures of a comparison, "<case>-compare-<figure>.<ext>".
-std::vector<wmr::ExtraFile> renderComparisonFigures(const std::vector<wmr::ComparisonCase>& cases,
-                                                    const wmr::FigureRequest& request,
-                                                    std::vector<std::vector<std::string>>& embedded) {
-  using namespace wmr;
-  const ui::FigureOptions options = figureOptions(request);
-  std::vector<ExtraFile> files;
-  for (const ComparisonCase& c : cases) {
-    embedded.emplace_back();
-    std::vector<ui::LabelledRun> runs;
-    for (const CaseResult& r : c.runs)
-      runs.push_back({QString::fromStdString(r.scenario.controllerName()), std::make_shared<const RunLog>(r.log)});
-    for (const auto kind : {ui::ComparisonKind::Trajectory, ui::ComparisonKind::PositionError,
-                            ui::ComparisonKind::OrientationError}) {
-      ui::ComparisonWidget widget(kind);
-      widget.setRuns(runs);
-      widget.prepareFor(options.render.logicalSize());
-      for (std::size_t i = 0; i < options.formats.size(); ++i) {
-        const std::string name = c.name + "-" + ui::comparisonId(kind) + "." + ui::formatExtension(options.formats[i]);
-        if (i == 0) embedded.back().push_back(name);
-        files.push_back({name, ui::renderPlot(*widget.plot(), options.formats[i], options.render).toStdString()});
-      }
-    }
-  }
-  return files;
 }
 
 /// Set when the program chose the offscreen platform because there is no display.
@@ -223,54 +154,12 @@ int run(QApplication& app) {
   }
   if (!cl.headless) return runWindow(app, cl, catalog);
 
-  std::vector<Scenario> scenarios;
-  const std::vector<std::string> requested = cl.scenarios.empty() ? std::vector<std::string>{"paper"} : cl.scenarios;
-  std::set<std::string> names;
-  for (const std::string& r : requested) {
-    for (Scenario& s : catalog.resolve(r)) {
-      if (!names.insert(s.name).second)
-        throw std::invalid_argument("--scenario: the case '" + s.name + "' is given twice");
-      applyOverrides(s, cl.overrides);
-      scenarios.push_back(std::move(s));
-    }
-  }
-  // Fail on an unwritable output folder now, not after minutes of tuning.
-  writeOutputs(cl.out_dir, {{std::filesystem::path(cl.out_dir) / ".wmr-tuner-write-test", ""}});
-  std::filesystem::remove(std::filesystem::path(cl.out_dir) / ".wmr-tuner-write-test");
-
-  if (!cl.compare.empty()) {
-    const InterruptWatcher interrupt;
-    const std::vector<ComparisonCase> cases =
-        compareControllers(scenarios, cl.compare, cl.tune ? &cl.tuning : nullptr, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
-    std::vector<std::vector<std::string>> embedded;
-    const std::vector<ExtraFile> figures =
-        cl.figures.enabled ? renderComparisonFigures(cases, cl.figures, embedded) : std::vector<ExtraFile>{};
-    const int code = writeComparisonReport(cases, cl.out_dir, WMR_VERSION, std::cout, figures, embedded);
-    if (g_interrupted.load()) {
-      std::fprintf(stderr, "wmr-tuner: interrupted; the comparison holds the cases finished so far\n");
-      return 130;
-    }
-    return code;
-  }
-
-  std::vector<CaseResult> results;
-  if (cl.tune) {
-    // Ctrl-C stops the tuning cleanly: a watcher turns the flag into a stop request, and the
-    // best gains so far still make a report.
-    const InterruptWatcher interrupt;
-    results = tuneCases(scenarios, cl.tuning, std::cerr, isatty(fileno(stderr)) != 0, interrupt.token());
-  } else {
-    for (const Scenario& s : scenarios) results.push_back(runCase(s));
-  }
-  ReportFigures embedded;
-  const std::vector<ExtraFile> figures =
-      cl.figures.enabled ? renderFigures(results, cl.figures, embedded) : std::vector<ExtraFile>{};
-  const int code = writeHeadlessReport(results, cl.out_dir, WMR_VERSION, std::cout, figures, embedded);
-  if (g_interrupted.load()) {
-    std::fprintf(stderr, "wmr-tuner: interrupted; the report holds the best gains found so far\n");
-    return 130;
-  }
-  return code;
+  // Ctrl-C stops tuning cleanly (the best so far still makes a report): a watcher turns the flag
+  // into a stop request. A plain run is short and keeps Ctrl-C's default.
+  std::optional<InterruptWatcher> interrupt;
+  if (cl.tune || !cl.compare.empty()) interrupt.emplace();
+  HeadlessRun headless(cl, catalog, WMR_VERSION, std::cout, std::cerr, isatty(fileno(stderr)) != 0);
+  return headless.run(interrupt ? interrupt->token() : std::stop_token{});
 }
 
 }  // namespace

@@ -463,8 +463,8 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
       files.insert(files.end(), convergence.begin(), convergence.end());
     }
     if (which != "all") {
-      const std::string tag = "-" + which.toStdString() + ".";
-      std::erase_if(files, [&](const FigureFile& f) { return f.name.find(tag) == std::string::npos; });
+      const std::string figure = which.toStdString();
+      std::erase_if(files, [&](const FigureFile& f) { return f.figure != figure; });
       if (files.empty()) throw std::invalid_argument("export: no figure '" + which.toStdString() + "' (nothing to draw)");
     }
     const std::filesystem::path folder = toPath(dir);

@@ -23,20 +23,20 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
     if (baseline) widget.setBaseline(baseline);
     widget.prepareFor(options.render.logicalSize());
     for (const ImageFormat f : options.formats)
-      files.push_back({name + "-" + spec.id + "." + formatExtension(f), renderPlot(*widget.plot(), f, options.render)});
+      files.push_back({name + "-" + spec.id + "." + formatExtension(f), renderPlot(*widget.plot(), f, options.render), spec.id, f});
   }
   if (log->samples.empty()) return files;
   const ArenaView view = ArenaView::fitting(*log, options.render.size.width(), options.render.size.height());
   const QImage final_view = arena.render(buildArena(*log, log->samples.size() - 1, result.scenario.robot, view), view);
   for (const ImageFormat f : options.formats)
-    files.push_back({name + "-robot." + formatExtension(f), renderImage(final_view, f, options.render.dpi)});
+    files.push_back({name + "-robot." + formatExtension(f), renderImage(final_view, f, options.render.dpi), "robot", f});
   for (std::size_t i = 0; i < options.frames; ++i) {
     const std::size_t last = log->samples.size() - 1;
     const std::size_t k = options.frames == 1 ? last : i * last / (options.frames - 1);
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, "-frame-%04zu.png", i + 1);
     const QImage frame = arena.render(buildArena(*log, k, result.scenario.robot, view), view);
-    files.push_back({name + suffix, renderImage(frame, ImageFormat::Png, options.render.dpi)});
+    files.push_back({name + suffix, renderImage(frame, ImageFormat::Png, options.render.dpi), "frame", ImageFormat::Png});
   }
   return files;
 }
@@ -48,7 +48,8 @@ std::vector<FigureFile> renderConvergence(const TuningRecord& record, const Figu
   widget.plot()->replot();
   std::vector<FigureFile> files;
   for (const ImageFormat f : options.formats)
-    files.push_back({record.label + "-convergence." + formatExtension(f), renderPlot(*widget.plot(), f, options.render)});
+    files.push_back(
+        {record.label + "-convergence." + formatExtension(f), renderPlot(*widget.plot(), f, options.render), "convergence", f});
   return files;
 }
 

@@ -23,8 +23,11 @@ struct FigureOptions {
 };
 
 struct FigureFile {
-  std::string name;  ///< file name, e.g. "circle-1-trajectory.png"
+  std::string name;    ///< file name, e.g. "circle-1-trajectory.png"
   QByteArray bytes;
+  std::string figure;  ///< what it shows: a run figure's id ("trajectory", …), "robot", "frame" or "convergence"
+  ImageFormat format = ImageFormat::Png;
+  bool isFrame() const { return figure == "frame"; }
 };
 
 /// "<case>-<figure>.<ext>" for each run figure, "<case>-robot.<ext>", "<case>-frame-NNNN.png".

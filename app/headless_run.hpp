@@ -1,0 +1,44 @@
+#pragma once
+// The headless run of wmr-tuner as one object: the scenarios the command line names, simulated
+// or tuned (or compared across controllers), the figures rendered into memory, and every file
+// written atomically once all of it is computed. main.cpp only builds it and calls run().
+//
+// Exit codes: 0 success; 1 the report was written but some case diverged; 2 bad input or an I/O
+// error (thrown as an exception; main prints it in one line); 130 interrupted (the report holds
+// what was finished).
+
+#include <iosfwd>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "headless_report.hpp"
+#include "scenario_catalog.hpp"
+
+namespace wmr {
+
+class HeadlessRun {
+ public:
+  /// progress: where tuning reports each iteration (redrawn in place when it is a terminal).
+  HeadlessRun(const CommandLine& command_line, const ScenarioCatalog& catalog, std::string version,
+              std::ostream& table, std::ostream& progress, bool progress_is_terminal);
+
+  /// Runs to the end or to a stop request; returns the exit code.
+  int run(std::stop_token stop);
+
+ private:
+  std::vector<Scenario> scenarios() const;  ///< resolved, each with the command line's overrides
+  void checkOutputFolder() const;           ///< fails now on an unwritable folder, not after minutes of tuning
+  int report(const std::vector<Scenario>& scenarios, std::stop_token stop);
+  int compare(const std::vector<Scenario>& scenarios, std::stop_token stop);
+
+  const CommandLine& cl_;
+  const ScenarioCatalog& catalog_;
+  std::string version_;
+  std::ostream& table_;
+  std::ostream& progress_;
+  bool progress_is_terminal_;
+};
+
+}  // namespace wmr
