@@ -12,6 +12,7 @@ add_library(wmr_ui STATIC
   panels/scenario_panel.cpp
   workers/simulation_worker.cpp
   workers/tuning_worker.cpp
+  arena/arena_display.cpp
   arena/arena_renderer.cpp
   arena/arena_scene.cpp
   arena/arena_widget.cpp

@@ -14,18 +14,6 @@ ArenaWidget::~ArenaWidget() {
   doneCurrent();
 }
 
-void ArenaWidget::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot) {
-  log_ = std::move(log);
-  robot_ = robot;
-  k_ = log_ && !log_->samples.empty() ? log_->samples.size() - 1 : 0;
-  update();
-}
-
-void ArenaWidget::setSampleIndex(std::size_t k) {
-  k_ = k;
-  update();
-}
-
 void ArenaWidget::initializeGL() {
   QOpenGLContext* ctx = context();
   gl_.load([ctx](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); });
@@ -36,8 +24,8 @@ void ArenaWidget::paintGL() {
   if (!renderer_) return;
   const qreal ratio = devicePixelRatioF();
   const int w = static_cast<int>(width() * ratio), h = static_cast<int>(height() * ratio);
-  const ArenaFrame frame = arenaFrame(log_.get(), k_, robot_, w, h);
-  renderer_->render(frame.triangles, frame.view);
+  const ArenaFrame scene = frame(w, h);
+  renderer_->render(scene.triangles, scene.view);
 }
 
 }  // namespace wmr::ui

@@ -7,6 +7,7 @@
 
 #include <QOpenGLWidget>
 
+#include "arena/arena_display.hpp"
 #include "arena/arena_scene.hpp"
 #include "arena/gl_functions.hpp"
 
@@ -14,22 +15,18 @@ namespace wmr::ui {
 
 class ArenaRenderer;
 
-class ArenaWidget : public QOpenGLWidget {
+class ArenaWidget : public QOpenGLWidget, public ArenaDisplay {
  public:
   explicit ArenaWidget(QWidget* parent = nullptr);
   ~ArenaWidget() override;
-
-  void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
-  void setSampleIndex(std::size_t k);
+  QWidget* widget() override { return this; }
 
  protected:
   void initializeGL() override;
   void paintGL() override;
+  void redraw() override { update(); }
 
  private:
-  std::shared_ptr<const RunLog> log_;
-  RobotParams robot_;
-  std::size_t k_ = 0;
   GlFunctions gl_;
   std::unique_ptr<ArenaRenderer> renderer_;
 };

@@ -274,7 +274,7 @@ void PsoPanel::setCloudAxes(const std::array<std::size_t, 2>& axes) {
 }
 
 void PsoPanel::setRequest(const TuningRequest& r) {
-  const PsoOptions& o = r.pso;
+  const PsoOptions& options = r.pso;
   const TuningOptions& s = r.tuning;
   const QSignalBlocker b0(this);
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
@@ -288,16 +288,16 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   }
   preset_->setCurrentText(QString::fromStdString(presetName(r.preset)));
   objective_->setCurrentText(QString::fromStdString(s.objective));
-  particles_->setValue(static_cast<int>(o.particles));
-  iterations_->setValue(static_cast<int>(o.iterations));
+  particles_->setValue(static_cast<int>(options.particles));
+  iterations_->setValue(static_cast<int>(options.iterations));
   seed_->setValue(static_cast<int>(r.seed));
-  threads_->setValue(static_cast<int>(o.threads));
-  c1_->setValue(o.c1);
-  c2_->setValue(o.c2);
-  inertia_->setValue(o.inertia);
-  inertia_end_->setValue(o.inertia_end);
-  constriction_->setValue(o.constriction);
-  stall_->setValue(static_cast<int>(o.stall_iterations));
+  threads_->setValue(static_cast<int>(options.threads));
+  c1_->setValue(options.c1);
+  c2_->setValue(options.c2);
+  inertia_->setValue(options.inertia);
+  inertia_end_->setValue(options.inertia_end);
+  constriction_->setValue(options.constriction);
+  stall_->setValue(static_cast<int>(options.stall_iterations));
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     table_->item(static_cast<int>(i), 0)->setCheckState(s.mask[i] ? Qt::Checked : Qt::Unchecked);
     lower_[i]->setValue(s.bounds.lower[i]);

@@ -26,26 +26,14 @@ namespace wmr::ui {
 ImageArena::ImageArena(QWidget* parent) : QWidget(parent) { setMinimumSize(160, 120); }
 ImageArena::~ImageArena() = default;
 
-void ImageArena::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot) {
-  log_ = std::move(log);
-  robot_ = robot;
-  k_ = log_ && !log_->samples.empty() ? log_->samples.size() - 1 : 0;
-  update();
-}
-
-void ImageArena::setSampleIndex(std::size_t k) {
-  k_ = k;
-  update();
-}
-
 void ImageArena::draw() {
   const QSize size = this->size().expandedTo(QSize(16, 16));
   if (!arena_ || arena_size_ != size) {
     arena_ = std::make_unique<OffscreenArena>(size.width(), size.height());
     arena_size_ = size;
   }
-  const ArenaFrame frame = arenaFrame(log_.get(), k_, robot_, size.width(), size.height());
-  frame_ = arena_->render(frame.triangles, frame.view);
+  const ArenaFrame scene = frame(size.width(), size.height());
+  frame_ = arena_->render(scene.triangles, scene.view);
 }
 
 void ImageArena::paintEvent(QPaintEvent*) {
@@ -82,14 +70,13 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(2, 2, 2, 2);
   backend_ = chooseRobotViewBackend();
   if (backend_.osmesa) {
-    image_ = new ImageArena(this);
-    arena_ = image_;
+    display_ = new ImageArena(this);
   } else {
-    gl_ = new ArenaWidget(this);
-    gl_->setMinimumSize(160, 120);
-    arena_ = gl_;
+    auto* gl = new ArenaWidget(this);
+    gl->setMinimumSize(160, 120);
+    display_ = gl;
   }
-  layout->addWidget(arena_, 1);
+  layout->addWidget(display_->widget(), 1);
   auto* controls = new QHBoxLayout();
   play_ = new QToolButton(this);
   play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
@@ -121,8 +108,7 @@ RobotView::~RobotView() = default;
 
 void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot) {
   log_ = std::move(log);
-  if (gl_) gl_->setRun(log_, robot);
-  if (image_) image_->setRun(log_, robot);
+  display_->setRun(log_, robot);
   const int last = log_ && !log_->samples.empty() ? static_cast<int>(log_->samples.size()) - 1 : 0;
   const QSignalBlocker block(slider_);
   slider_->setRange(0, last);
@@ -144,8 +130,7 @@ void RobotView::showSample(std::size_t k) {
   if (!log_ || log_->samples.empty()) return;
   k = std::min(k, log_->samples.size() - 1);
   t_ = log_->samples[k].t;
-  if (gl_) gl_->setSampleIndex(k);
-  if (image_) image_->setSampleIndex(k);
+  display_->setSampleIndex(k);
   time_label_->setText(QString("t = %1 s").arg(t_, 0, 'f', 2));
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The Robot view panel: the arena (the same GL 3.3 renderer either in a QOpenGLWidget, or through
 // OSMesa into an image — on the offscreen platform, where QOpenGLWidget has no context, STACK.md
-// pitfall 9, and where the window system's GL is a software one), play/pause, speed, and a time
+// and where the window system's GL is a software one), play/pause, speed, and a time
 // slider whose time is the time cursor of every plot.
 
 #include <memory>
@@ -11,6 +11,7 @@
 #include <QTimer>
 #include <QWidget>
 
+#include "arena/arena_display.hpp"
 #include "model/robot_params.hpp"
 #include "sim/run_log.hpp"
 
@@ -21,27 +22,23 @@ class QToolButton;
 
 namespace wmr::ui {
 
-class ArenaWidget;
 class OffscreenArena;
 
 /// The arena drawn by OSMesa into an image, for the offscreen platform (tests, benchmarks).
-class ImageArena : public QWidget {
+class ImageArena : public QWidget, public ArenaDisplay {
  public:
   explicit ImageArena(QWidget* parent = nullptr);
   ~ImageArena() override;
-  void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
-  void setSampleIndex(std::size_t k);
+  QWidget* widget() override { return this; }
   /// The last frame drawn (for tests).
-  QImage frame() const { return frame_; }
+  QImage lastFrame() const { return frame_; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void redraw() override { update(); }
 
  private:
   void draw();
-  std::shared_ptr<const RunLog> log_;
-  RobotParams robot_;
-  std::size_t k_ = 0;
   std::unique_ptr<OffscreenArena> arena_;
   QSize arena_size_;
   QImage frame_;
@@ -71,7 +68,7 @@ class RobotView : public QWidget {
   void setPlaying(bool playing);
   QSlider* timeSlider() const { return slider_; }
   /// The arena widget in use: an ArenaWidget or an ImageArena.
-  QWidget* arena() const { return arena_; }
+  QWidget* arena() const { return display_->widget(); }
   const RobotViewBackend& backend() const { return backend_; }
 
  Q_SIGNALS:
@@ -85,9 +82,7 @@ class RobotView : public QWidget {
   RobotViewBackend backend_;
   double t_ = 0.0;       ///< the time of the sample shown
   double play_t_ = 0.0;  ///< playback's continuous clock
-  QWidget* arena_ = nullptr;
-  ArenaWidget* gl_ = nullptr;
-  ImageArena* image_ = nullptr;
+  ArenaDisplay* display_ = nullptr;  ///< owned as a child widget
   QToolButton* play_;
   QComboBox* speed_;
   QSlider* slider_;

@@ -143,7 +143,7 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
     start_markers_[0]->setValue(first.x_r, first.y_r);
     start_markers_[1]->setValue(first.x, first.y);
   }
-  refreshCursor();
+  updateCursor();
   autoscale();
 }
 
@@ -157,7 +157,7 @@ void FigureWidget::rebuild() {
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
   run_curves_.clear();
-  cursor_items_.clear();
+  cursor_ = {};
   start_markers_ = {nullptr, nullptr};
   // The baseline first, so that the current run is drawn over its ghost.
   for (const bool ghost : {true, false}) {
@@ -204,7 +204,8 @@ void FigureWidget::rebuild() {
     if (legend)
       if (auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(plot_->itemToInfo(item)))) label->setChecked(hide);
   }
-  attachCursor();
+  createCursor();
+  updateCursor();
   autoscale();
 }
 
@@ -250,17 +251,8 @@ class Magnifier final : public QwtPlotMagnifier {
 
 void FigureWidget::setTimeCursor(std::optional<double> t_s) {
   cursor_t_ = t_s;
-  refreshCursor();
+  updateCursor();  // moves the cursor's items: playback replots each plot once per frame, nothing is rebuilt
   plot_->replot();
-}
-
-void FigureWidget::refreshCursor() {
-  for (QwtPlotItem* item : cursor_items_) {
-    item->detach();
-    delete item;
-  }
-  cursor_items_.clear();
-  attachCursor();
 }
 
 QString FigureWidget::cursorText() const {
@@ -281,54 +273,67 @@ QString FigureWidget::cursorText() const {
   return lines.join('\n');
 }
 
-void FigureWidget::attachCursor() {
-  if (!cursor_t_) return;
-  // These markers have no legend entry: the legend stays the run's curves.
-  const QColor cursor_colour(200, 30, 30);
+namespace {
+const QColor kCursorColour(200, 30, 30);
+}  // namespace
+
+void FigureWidget::createCursor() {
+  // These markers have no legend entry: the legend stays the run's curves. They are made once per
+  // set of curves and only moved (updateCursor) while the time changes.
+  const auto attach = [this](QwtPlotItem* item, double z) {
+    item->setZ(z);
+    item->setVisible(false);
+    item->attach(plot_);
+  };
+  if (spec_.trajectory) {
+    for (const bool robot : {true, false}) {
+      auto* m = new QwtPlotMarker(robot ? "robot at t" : "reference at t");
+      m->setSymbol(new QwtSymbol(robot ? QwtSymbol::Ellipse : QwtSymbol::Rect, QBrush(robot ? kCursorColour : Qt::white),
+                                 QPen(kCursorColour, 2.0), QSize(11, 11)));
+      attach(m, 1000);
+      (robot ? cursor_.robot : cursor_.reference) = m;
+    }
+  } else {
+    cursor_.line = new QwtPlotMarker("time cursor");
+    cursor_.line->setLineStyle(QwtPlotMarker::VLine);
+    cursor_.line->setLinePen(QPen(kCursorColour, 1.0, Qt::SolidLine));
+    attach(cursor_.line, 1000);
+  }
+  cursor_.values = new QwtPlotTextLabel();
+  cursor_.values->setMargin(4);
+  attach(cursor_.values, 1001);
+}
+
+void FigureWidget::updateCursor() {
+  const Sample* s = cursor_t_ ? sampleAt(log_.get(), *cursor_t_) : nullptr;
+  const bool shown = cursor_t_.has_value() && (!spec_.trajectory || s != nullptr);
+  for (QwtPlotItem* item : {static_cast<QwtPlotItem*>(cursor_.robot), static_cast<QwtPlotItem*>(cursor_.reference),
+                            static_cast<QwtPlotItem*>(cursor_.line), static_cast<QwtPlotItem*>(cursor_.values)})
+    if (item) item->setVisible(shown);
+  if (!shown || !cursor_.values) return;
   QwtText label(cursorText());
-  label.setColor(cursor_colour);
+  label.setColor(kCursorColour);
   label.setBackgroundBrush(QColor(255, 255, 255, 220));
-  label.setRenderFlags(Qt::AlignLeft);
   label.setFont(QFont("DejaVu Sans", 9));
+  label.setBorderRadius(3.0);
+  label.setBorderPen(QPen(kCursorColour, 0.5));
   // The values go in a box in the top corner away from the cursor, so that they stay on the canvas.
   const QwtInterval shown_x = plot_->axisInterval(QwtPlot::xBottom);
   const auto corner = [&](double x) {
     return (x > shown_x.minValue() + 0.5 * shown_x.width() ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignTop;
   };
-  label.setBorderRadius(3.0);
-  label.setBorderPen(QPen(cursor_colour, 0.5));
   if (spec_.trajectory) {
-    const Sample* s = sampleAt(log_.get(), *cursor_t_);
-    if (!s) return;
-    for (const bool robot : {true, false}) {
-      auto* m = new QwtPlotMarker(robot ? "robot at t" : "reference at t");
-      m->setSymbol(new QwtSymbol(robot ? QwtSymbol::Ellipse : QwtSymbol::Rect, QBrush(robot ? cursor_colour : Qt::white),
-                                 QPen(cursor_colour, 2.0), QSize(11, 11)));
-      m->setValue(robot ? s->x : s->x_r, robot ? s->y : s->y_r);
-      m->setZ(1000);
-      m->attach(plot_);
-      cursor_items_.push_back(m);
-    }
+    cursor_.robot->setValue(s->x, s->y);
+    cursor_.reference->setValue(s->x_r, s->y_r);
     // Trajectory: the corner opposite the robot, in both directions.
     const QwtInterval shown_y = plot_->axisInterval(QwtPlot::yLeft);
     const Qt::Alignment vertical = s->y > shown_y.minValue() + 0.5 * shown_y.width() ? Qt::AlignBottom : Qt::AlignTop;
     label.setRenderFlags(static_cast<int>((corner(s->x) & Qt::AlignHorizontal_Mask) | vertical));
   } else {
-    auto* line = new QwtPlotMarker("time cursor");
-    line->setLineStyle(QwtPlotMarker::VLine);
-    line->setLinePen(QPen(cursor_colour, 1.0, Qt::SolidLine));
-    line->setXValue(*cursor_t_);
-    line->setZ(1000);
-    line->attach(plot_);
-    cursor_items_.push_back(line);
+    cursor_.line->setXValue(*cursor_t_);
     label.setRenderFlags(static_cast<int>(corner(*cursor_t_)));
   }
-  auto* values = new QwtPlotTextLabel();
-  values->setText(label);
-  values->setMargin(4);
-  values->setZ(1001);
-  values->attach(plot_);
-  cursor_items_.push_back(values);
+  cursor_.values->setText(label);
 }
 
 void FigureWidget::enableInteraction(std::function<void(double)> on_time_picked) {

@@ -21,6 +21,7 @@ class QwtPlot;
 class QwtPlotCurve;
 class QwtPlotItem;
 class QwtPlotMarker;
+class QwtPlotTextLabel;
 class QwtPlotZoomer;
 
 namespace wmr::ui {
@@ -85,8 +86,8 @@ class FigureWidget : public QWidget {
 
  private:
   void rebuild();
-  void attachCursor();
-  void refreshCursor();
+  void createCursor();  ///< the cursor's items, hidden, once per rebuild
+  void updateCursor();  ///< moves them to cursor_t_ (or hides them)
   void autoscale();
   QRectF dataBounds() const;  ///< trajectory: the paths of the run and the baseline
 
@@ -99,7 +100,13 @@ class FigureWidget : public QWidget {
   };
   std::vector<RunCurve> run_curves_;  ///< the current run's curves (not the baseline's)
   std::array<QwtPlotMarker*, 2> start_markers_{nullptr, nullptr};  ///< trajectory: reference, robot
-  std::vector<QwtPlotItem*> cursor_items_;
+  struct CursorItems {
+    QwtPlotMarker* robot = nullptr;      ///< trajectory: the robot at t
+    QwtPlotMarker* reference = nullptr;  ///< trajectory: the reference at t
+    QwtPlotMarker* line = nullptr;       ///< time plots: the vertical line at t
+    QwtPlotTextLabel* values = nullptr;  ///< the curves' values at t, in a corner box
+  };
+  CursorItems cursor_;  ///< owned by the plot; made by createCursor(), moved by updateCursor()
   std::optional<double> cursor_t_;
   std::set<QString> hidden_;
   QwtPlotZoomer* zoomer_ = nullptr;
