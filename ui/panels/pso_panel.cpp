@@ -180,21 +180,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   axes->addWidget(new QLabel("×"));
   axes->addWidget(cloud_y_);
   cloud_box->addLayout(axes);
-  cloud_plot_ = new QwtPlot(this);
-  styleFigure(cloud_plot_);
-  cloud_plot_->setMinimumSize(170, 150);
-  cloud_plot_->setAxisTitle(QwtPlot::xBottom, "k1");
-  cloud_plot_->setAxisTitle(QwtPlot::yLeft, "k2");
-  useScreenFonts(*cloud_plot_);
-  cloud_curve_ = new QwtPlotCurve("particles");
-  cloud_curve_->setStyle(QwtPlotCurve::NoCurve);
-  cloud_curve_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(31, 78, 156, 140)), QPen(Qt::NoPen), QSize(6, 6)));
-  cloud_curve_->attach(cloud_plot_);
-  best_marker_ = new QwtPlotMarker("global best");
-  best_marker_->setSymbol(new QwtSymbol(QwtSymbol::Star1, QBrush(QColor(200, 30, 30)), QPen(QColor(200, 30, 30), 2.0), QSize(14, 14)));
-  best_marker_->setVisible(false);
-  best_marker_->attach(cloud_plot_);
-  cloud_box->addWidget(cloud_plot_, 1);
+  cloud_ = new CloudWidget(this);
+  cloud_->setMinimumSize(170, 150);
+  cloud_box->addWidget(cloud_, 1);
   plots->addLayout(cloud_box, 1);
   layout->addLayout(plots, 1);
 
@@ -394,16 +382,15 @@ void PsoPanel::showBest(const ControllerParams& best) {
   best_->setToolTip(QString::fromStdString(exact));
 }
 
-std::size_t PsoPanel::cloudPoints() const { return cloud_curve_->dataSize(); }
+std::size_t PsoPanel::cloudPoints() const { return cloud_->points(); }
+QwtPlot* PsoPanel::cloudPlot() const { return cloud_->plot(); }
 
 void PsoPanel::redrawCloud() {
   const std::size_t xi = static_cast<std::size_t>(cloud_x_->currentIndex());
   const std::size_t yi = static_cast<std::size_t>(cloud_y_->currentIndex());
-  for (const auto& [axis, name] : {std::pair{QwtPlot::xBottom, paramName(xi)}, std::pair{QwtPlot::yLeft, paramName(yi)}}) {
-    QwtText title = cloud_plot_->axisTitle(axis);  // keeps its font
-    title.setText(name);
-    cloud_plot_->setAxisTitle(axis, title);
-  }
+  // The search box of the two parameters, so that the swarm is seen contracting inside it.
+  const GainBounds& b = request().tuning.bounds;
+  cloud_->setAxes(paramName(xi), b.lower[xi], b.upper[xi], paramName(yi), b.lower[yi], b.upper[yi]);
   // Coordinates of the chosen parameters in the tuned point; a parameter not tuned sits at its value.
   const auto coordinate = [&](const Point& p, std::size_t param) {
     for (std::size_t d = 0; d < last_.tuned.size(); ++d)
@@ -412,14 +399,9 @@ void PsoPanel::redrawCloud() {
   };
   QVector<QPointF> points;
   for (const Point& p : last_.positions) points.append({coordinate(p, xi), coordinate(p, yi)});
-  cloud_curve_->setSamples(points);
-  best_marker_->setVisible(!last_.global_best.empty());
-  if (!last_.global_best.empty()) best_marker_->setValue(coordinate(last_.global_best, xi), coordinate(last_.global_best, yi));
-  // The search box of the two parameters, so that the swarm is seen contracting inside it.
-  const GainBounds& b = request().tuning.bounds;
-  cloud_plot_->setAxisScale(QwtPlot::xBottom, b.lower[xi], b.upper[xi]);
-  cloud_plot_->setAxisScale(QwtPlot::yLeft, b.lower[yi], b.upper[yi]);
-  cloud_plot_->replot();
+  std::optional<QPointF> best;
+  if (!last_.global_best.empty()) best = QPointF(coordinate(last_.global_best, xi), coordinate(last_.global_best, yi));
+  cloud_->setCloud(points, best);
 }
 
 }  // namespace wmr::ui

@@ -27,6 +27,7 @@ class QwtPlotMarker;
 
 namespace wmr::ui {
 
+class CloudWidget;
 class ConvergenceWidget;
 
 class PsoPanel : public QWidget {
@@ -56,7 +57,7 @@ class PsoPanel : public QWidget {
   QLabel* statusLabel() const { return status_; }
   QLabel* bestLabel() const { return best_; }
   ConvergenceWidget* convergence() const { return convergence_; }
-  QwtPlot* cloudPlot() const { return cloud_plot_; }
+  QwtPlot* cloudPlot() const;
   /// Points in the cloud as last drawn.
   std::size_t cloudPoints() const;
   QSpinBox* particlesBox() const { return particles_; }
@@ -88,9 +89,7 @@ class PsoPanel : public QWidget {
   QLabel* best_;
   ConvergenceWidget* convergence_;
   QComboBox *cloud_x_, *cloud_y_;
-  QwtPlot* cloud_plot_;
-  QwtPlotCurve* cloud_curve_;
-  QwtPlotMarker* best_marker_;
+  CloudWidget* cloud_;
   TuningSnapshot last_;
   std::string current_case_;
   ParameterMask used_ = builtinRegistry().controllers().front()->reads;  ///< by the controller being tuned

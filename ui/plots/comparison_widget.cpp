@@ -70,12 +70,7 @@ void ComparisonWidget::setRuns(const std::vector<LabelledRun>& runs) {
   runs_ = runs;
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   const auto add = [&](const QString& title, QwtSeriesData<QPointF>* series, const QColor& colour, Qt::PenStyle pen) {
-    auto* curve = new QwtPlotCurve(title);
-    curve->setPen(QPen(colour, 2.0, pen));
-    curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-    curve->setData(series);
-    curve->attach(plot_);
+    addCurve(plot_, title, series, colour, pen);
   };
   if (kind_ == ComparisonKind::Trajectory && !runs_.empty())
     add("reference", new RunSeries(runs_.front().log, xRef, yRef), Qt::black, Qt::SolidLine);

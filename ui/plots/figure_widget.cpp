@@ -38,20 +38,6 @@ const QColor kGrey(120, 120, 120);
 
 using namespace sample_value;
 
-QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
-                       Qt::PenStyle style, int y_axis = QwtPlot::yLeft) {
-  auto* curve = new QwtPlotCurve(title);
-  curve->setPen(QPen(color, 2.0, style));
-  curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-  // Several samples per pixel are common (6 000 samples on a 300 px plot): drawn once each.
-  curve->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
-  curve->setData(data);
-  curve->setYAxis(y_axis);
-  curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-  curve->attach(plot);
-  return curve;
-}
-
 void setTexts(QwtPlot* plot, const QString& title, const QString& x_title, const QString& y_title,
               const QString& y2_title, bool visible) {
   plot->setTitle(visible ? title : QString());
@@ -499,5 +485,58 @@ void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& histor
 void ConvergenceWidget::setTextVisible(bool visible) {
   setTexts(plot_, "PSO convergence", "iteration", y_title_, "", visible);
 }
+
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
+                       Qt::PenStyle style, int y_axis) {
+  auto* curve = new QwtPlotCurve(title);
+  curve->setPen(QPen(color, 2.0, style));
+  curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+  // Several samples per pixel are common (6 000 samples on a 300 px plot): drawn once each.
+  curve->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
+  curve->setData(data);
+  curve->setYAxis(y_axis);
+  curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+  curve->attach(plot);
+  return curve;
+}
+
+CloudWidget::CloudWidget(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  plot_ = new QwtPlot(this);
+  layout->addWidget(plot_);
+  styleFigure(plot_);
+  useScreenFonts(*plot_);
+  members_ = new QwtPlotCurve("members");
+  members_->setStyle(QwtPlotCurve::NoCurve);
+  members_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(31, 78, 156, 140)), QPen(Qt::NoPen), QSize(6, 6)));
+  members_->attach(plot_);
+  best_ = new QwtPlotMarker("best so far");
+  best_->setSymbol(new QwtSymbol(QwtSymbol::Star1, QBrush(QColor(200, 30, 30)), QPen(QColor(200, 30, 30), 2.0), QSize(14, 14)));
+  best_->setVisible(false);
+  best_->attach(plot_);
+}
+
+CloudWidget::~CloudWidget() = default;
+
+void CloudWidget::setAxes(const QString& x_title, double x_lower, double x_upper, const QString& y_title, double y_lower,
+                          double y_upper) {
+  for (const auto& [axis, title] : {std::pair{QwtPlot::xBottom, x_title}, std::pair{QwtPlot::yLeft, y_title}}) {
+    QwtText text = plot_->axisTitle(axis);  // keeps its font
+    text.setText(title);
+    plot_->setAxisTitle(axis, text);
+  }
+  plot_->setAxisScale(QwtPlot::xBottom, x_lower, x_upper);
+  plot_->setAxisScale(QwtPlot::yLeft, y_lower, y_upper);
+}
+
+void CloudWidget::setCloud(const QVector<QPointF>& members, std::optional<QPointF> best) {
+  members_->setSamples(members);
+  best_->setVisible(best.has_value());
+  if (best) best_->setValue(*best);
+  plot_->replot();
+}
+
+std::size_t CloudWidget::points() const { return members_->dataSize(); }
 
 }  // namespace wmr::ui

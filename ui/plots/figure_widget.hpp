@@ -21,6 +21,9 @@ class QwtPlot;
 class QwtPlotCurve;
 class QwtPlotItem;
 class QwtPlotMarker;
+template <typename T>
+class QwtSeriesData;
+class QwtPlotCurve;
 class QwtPlotTextLabel;
 class QwtPlotZoomer;
 
@@ -129,6 +132,29 @@ class ConvergenceWidget : public QWidget {
   QwtPlot* plot_;
   QString y_title_ = "fitness";
 };
+
+/// The optimiser's members on two of the tuned parameters inside their search box, the best so
+/// far as a red star: the live particle cloud of the PSO panel.
+class CloudWidget : public QWidget {
+ public:
+  explicit CloudWidget(QWidget* parent = nullptr);
+  ~CloudWidget() override;
+  QwtPlot* plot() const { return plot_; }
+  /// The two parameters' names and search boxes.
+  void setAxes(const QString& x_title, double x_lower, double x_upper, const QString& y_title, double y_lower,
+               double y_upper);
+  void setCloud(const QVector<QPointF>& members, std::optional<QPointF> best);
+  std::size_t points() const;  ///< members drawn
+
+ private:
+  QwtPlot* plot_;
+  QwtPlotCurve* members_;
+  QwtPlotMarker* best_;
+};
+
+/// A curve as every figure draws it (2 px, antialiased, one point per pixel, in the legend).
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
+                       Qt::PenStyle style, int y_axis = 0 /* QwtPlot::yLeft */);
 
 /// Fonts, colours and the canvas used by every figure, so that print and screen agree.
 void styleFigure(QwtPlot* plot);
