@@ -47,6 +47,7 @@ if(WMR_BUILD_APP)
     ui/ui_test_main.cpp
     ui/arena/arena_widget_test.cpp
     ui/arena/offscreen_renderer_test.cpp
+    ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
     ui/plots/figure_widget_test.cpp
     ui/workers/workers_test.cpp

@@ -6,11 +6,14 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(wmr_ui STATIC
   main_window.cpp
+  dialogs/export_dialog.cpp
+  document/session_document.cpp
   panels/gains_panel.cpp
   panels/pso_panel.cpp
   panels/robot_view.cpp
   panels/scenario_panel.cpp
   workers/simulation_worker.cpp
+  workers/draw_throttle.cpp
   workers/tuning_worker.cpp
   arena/arena_display.cpp
   arena/arena_renderer.cpp

@@ -1,5 +1,7 @@
 #include "main_window.hpp"
 
+#include "dialogs/export_dialog.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
@@ -42,12 +44,6 @@ namespace {
 constexpr int kDrawIntervalMs = 25;  // the PSO views redraw at most 40 times a second
 constexpr int kMaxRecent = 8;
 
-std::vector<std::string> caseNames(const std::vector<Scenario>& builtins) {
-  std::vector<std::string> names;
-  for (const Scenario& s : builtins) names.push_back(s.name);
-  return names;
-}
-
 std::shared_ptr<const RunLog> logOf(const CaseRunPtr& result) {
   return result ? std::shared_ptr<const RunLog>(result, &result->log) : nullptr;
 }
@@ -58,8 +54,7 @@ std::filesystem::path toPath(const QString& path) { return std::filesystem::path
 }  // namespace
 
 MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, const std::string& first_case, QWidget* parent)
-    : QMainWindow(parent), builtins_(std::move(builtins)), version_(std::move(version)) {
-  if (builtins_.empty()) throw std::invalid_argument("no built-in scenarios: the six paper cases are needed");
+    : QMainWindow(parent), doc_(std::move(builtins)), version_(std::move(version)) {
   setObjectName("main-window");
   sim_ = new SimulationWorker(this);
   baseline_sim_ = new SimulationWorker(this);
@@ -101,9 +96,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     addDockWidget(area, d);
     return d;
   };
-  scenario_ = new ScenarioPanel(caseNames(builtins_), this);
+  scenario_ = new ScenarioPanel(doc_.builtinNames(), this);
   gains_ = new GainsPanel(this);
-  pso_ = new PsoPanel(caseNames(builtins_), this);
+  pso_ = new PsoPanel(doc_.builtinNames(), this);
   robot_ = new RobotView(this);
   scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
   gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea, true);
@@ -123,14 +118,14 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(baseline_sim_, &SimulationWorker::failed, this,
           [this](const QString& message, quint64) { showError("the session's baseline: " + message); });
   connect(baseline_sim_, &SimulationWorker::finished, this, [this](const CaseRunPtr& r, quint64) {
-    baseline_ = r;
-    for (FigureWidget* f : figures_) f->setBaseline(logOf(baseline_));
-    gains_->showScores(result_.get(), baseline_.get());
+    doc_.setBaseline(r);
+    for (FigureWidget* f : figures_) f->setBaseline(logOf(doc_.baseline()));
+    gains_->showScores(doc_.result().get(), doc_.baseline().get());
   });
   connect(scenario_, &ScenarioPanel::edited, this, [this] {
     const std::shared_ptr<const ControllerType> controller = scenario_->controller();
     gains_->setController(*controller);
-    pso_->setContext(*controller, case_name_);
+    pso_->setContext(*controller, doc_.caseName());
     markEdited();
     requestRun();
   });
@@ -141,37 +136,28 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     const QString path = QFileDialog::getOpenFileName(this, "Open a scenario", {}, "Scenario files (*.json)");
     if (!path.isEmpty()) openScenarioFile(path);
   });
-  connect(scenario_, &ScenarioPanel::saveRequested, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save the scenario", QString::fromStdString(base_.name + ".json"),
-                                                      "Scenario files (*.json)");
-    if (!path.isEmpty()) saveScenarioFile(path);
-  });
+  connect(scenario_, &ScenarioPanel::saveRequested, this, &MainWindow::saveScenarioDialog);
   connect(gains_, &GainsPanel::paramsChanged, this, [this] {
     markEdited();
     requestRun();
   });
-  connect(gains_, &GainsPanel::resetRequested, this, [this] {
-    gains_->setParams(base_.params());
-    markEdited();
-    requestRun();
-  });
+  connect(gains_, &GainsPanel::resetRequested, this, &MainWindow::resetGains);
   connect(gains_, &GainsPanel::pinRequested, this, &MainWindow::pinBaseline);
   connect(gains_, &GainsPanel::unpinRequested, this, &MainWindow::unpinBaseline);
   connect(pso_, &PsoPanel::startRequested, this, &MainWindow::startPso);
   connect(pso_, &PsoPanel::stopRequested, this, &MainWindow::stopPso);
   connect(pso_, &PsoPanel::applyRequested, this, &MainWindow::applyBest);
-  connect(pso_, &PsoPanel::settingsChanged, this, [this] { setModified(true); });
+  connect(pso_, &PsoPanel::settingsChanged, this, [this] { markModified(); });
   connect(robot_, &RobotView::timeChanged, this, [this](double t) {
     for (FigureWidget* f : figures_) f->setTimeCursor(t);
   });
-  connect(tuner_, &TuningWorker::progress, this, &MainWindow::onTuningProgress);
+  tuning_throttle_ = new DrawThrottle(kDrawIntervalMs, [this] { drawTuning(); }, this);
+  connect(tuner_, &TuningWorker::progress, tuning_throttle_, &DrawThrottle::request);
   connect(tuner_, &TuningWorker::finished, this, &MainWindow::onTuningFinished);
   connect(tuner_, &TuningWorker::failed, this, [this](const QString& message) {
     pso_->showFailure(message);
     showError("PSO: " + message);
   });
-  draw_timer_.setSingleShot(true);
-  connect(&draw_timer_, &QTimer::timeout, this, &MainWindow::drawTuning);
 
   const QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -179,8 +165,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     // First start: the plots get the middle; the docks take their widths once the window is laid out.
     QTimer::singleShot(0, this, [this] { resizeDocks({gains_dock_, robot_dock_}, {340, 420}, Qt::Horizontal); });
   }
-  if (!loadCase(first_case)) loadCase(builtins_.front().name);
-  setModified(false);
+  if (!loadCase(first_case)) loadCase(doc_.builtins().front().name);
+  doc_.markClean();
+  showModified();
 }
 
 MainWindow::~MainWindow() = default;
@@ -199,15 +186,15 @@ void MainWindow::buildMenus() {
   });
   recent_menu_ = file->addMenu("Open &recent");
   rebuildRecentMenu();
-  action(file, "Save scenario &as…", QKeySequence("Ctrl+Shift+A"), [this] { Q_EMIT scenario_->saveRequested(); });
+  action(file, "Save scenario &as…", QKeySequence("Ctrl+Shift+A"), [this] { saveScenarioDialog(); });
   file->addSeparator();
   action(file, "&Save session", QKeySequence::Save, [this] {
-    QString path = session_path_;
+    QString path = doc_.path();
     if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
     if (!path.isEmpty()) saveSessionFile(path);
   });
   action(file, "Save session as…", QKeySequence::SaveAs, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save the session", session_path_, "Session files (*.json)");
+    const QString path = QFileDialog::getSaveFileName(this, "Save the session", doc_.path(), "Session files (*.json)");
     if (!path.isEmpty()) saveSessionFile(path);
   });
   file->addSeparator();
@@ -219,7 +206,7 @@ void MainWindow::buildMenus() {
   });
   action(file, "Export &time series (CSV)…", QKeySequence("Ctrl+T"), [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Export the run's time series",
-                                                      QString::fromStdString(base_.name + ".csv"), "CSV (*.csv)");
+                                                      QString::fromStdString(doc_.base().name + ".csv"), "CSV (*.csv)");
     if (!path.isEmpty()) exportTimeSeries(path);
   });
   action(file, "Export &PSO history (CSV)…", QKeySequence("Ctrl+H"), [this] {
@@ -232,7 +219,7 @@ void MainWindow::buildMenus() {
   QMenu* run = menuBar()->addMenu("&Run");
   action(run, "&Pin as baseline", QKeySequence("Ctrl+B"), [this] { pinBaseline(); });
   action(run, "&Unpin baseline", QKeySequence("Ctrl+Shift+B"), [this] { unpinBaseline(); });
-  action(run, "&Reset gains", QKeySequence("Ctrl+Shift+R"), [this] { Q_EMIT gains_->resetRequested(); });
+  action(run, "&Reset gains", QKeySequence("Ctrl+Shift+R"), [this] { resetGains(); });
   run->addSeparator();
   action(run, "&Start PSO", QKeySequence("F5"), [this] { startPso(); });
   action(run, "S&top PSO", QKeySequence("Shift+F5"), [this] { stopPso(); });
@@ -280,7 +267,7 @@ void MainWindow::showError(const QString& message) {
 }
 
 Scenario MainWindow::editedScenario() const {
-  Scenario s = scenario_->applyTo(base_);
+  Scenario s = scenario_->applyTo(doc_.base());
   const ControllerParams p = gains_->params();
   s.gains = p.gains;
   s.fractional.lambda = p.fractional.lambda;
@@ -303,14 +290,14 @@ void MainWindow::requestRun() {
 }
 
 void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
-  result_ = result;
-  const auto log = logOf(result_);
+  doc_.setResult(result);
+  const auto log = logOf(doc_.result());
   for (FigureWidget* f : figures_) f->setRun(log);
-  robot_->setRun(log, result_->scenario.robot);
-  gains_->showScores(result_.get(), baseline_.get());
+  robot_->setRun(log, doc_.result()->scenario.robot);
+  gains_->showScores(doc_.result().get(), doc_.baseline().get());
   ++runs_shown_;
-  const RunSummary& r = result_->summary;
-  QString text = QString::fromStdString(result_->scenario.name + " · " + result_->scenario.controllerName()) + " · ";
+  const RunSummary& r = doc_.result()->summary;
+  QString text = QString::fromStdString(doc_.result()->scenario.name + " · " + doc_.result()->scenario.controllerName()) + " · ";
   if (r.status == RunStatus::Ok)
     text += QString("ok · MSE x %1, y %2, θ %3 · ITAE %4")
                 .arg(QString::fromStdString(formatScientific(r.metrics.mse_x)),
@@ -324,9 +311,7 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
 }
 
 void MainWindow::showScenario(const Scenario& scenario, const std::string& case_name) {
-  edited_ = false;
-  base_ = scenario;
-  case_name_ = case_name;
+  doc_.load(scenario, case_name);
   scenario_->setScenario(scenario, case_name);
   gains_->setParams(scenario.params());
   gains_->setController(*scenario.controller);
@@ -335,20 +320,15 @@ void MainWindow::showScenario(const Scenario& scenario, const std::string& case_
   requestRun();
 }
 
-const Scenario* MainWindow::builtin(const std::string& name) const {
-  const auto it = std::find_if(builtins_.begin(), builtins_.end(), [&](const Scenario& s) { return s.name == name; });
-  return it == builtins_.end() ? nullptr : &*it;
-}
-
 bool MainWindow::loadCase(const std::string& name) {
-  const Scenario* scenario = builtin(name);
+  const Scenario* scenario = doc_.builtin(name);
   if (scenario == nullptr) {
     showError(QString::fromStdString("no built-in case named '" + name + "'"));
     return false;
   }
   if (!confirmReplace()) return false;
   showScenario(*scenario, name);
-  setModified(true);
+  markModified();
   return true;
 }
 
@@ -363,7 +343,7 @@ bool MainWindow::guarded(const std::function<void()>& action) {
 }
 
 void MainWindow::requireRun() const {
-  if (!result_) throw std::runtime_error("nothing to export yet: no run has finished");
+  if (!doc_.result()) throw std::runtime_error("nothing to export yet: no run has finished");
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -385,7 +365,7 @@ bool MainWindow::openScenarioFile(const QString& path) {
 bool MainWindow::openScenario(const Scenario& s, const QString& path) {
   if (!confirmReplace()) return false;
   showScenario(s, "");
-  setModified(true);
+  markModified();
   addRecent(path);
   statusBar()->showMessage("opened " + path);
   return true;
@@ -413,40 +393,29 @@ bool MainWindow::openSession(const Session& session, const QString& path) {
   if (!confirmReplace()) return false;
   pso_->setRequest(session.tuning);
   pso_->setCloudAxes(session.cloud);
-  showScenario(session.scenario, builtin(session.scenario.name) ? session.scenario.name : "");
-  baseline_.reset();
+  showScenario(session.scenario, doc_.builtin(session.scenario.name) ? session.scenario.name : "");
+  doc_.setBaseline(nullptr);
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
   if (session.baseline) baseline_sim_->request(*session.baseline);
-  session_path_ = path;
+  doc_.markSaved(path);
+  showModified();
   addRecent(path);
-  setModified(false);
   statusBar()->showMessage("opened the session " + path);
   return true;
 }
 
 bool MainWindow::saveSessionFile(const QString& path) {
-  Session session;
-  session.scenario = editedScenario();
-  if (baseline_) session.baseline = baseline_->scenario;
-  session.tuning = pso_->request();
-  session.cloud = pso_->cloudAxes();
+  const Session session = doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes());
   if (!guarded([&] {
         session.scenario.validate();
         writeFileAtomic(toPath(path), sessionToJson(session).dump(2) + "\n");
       }))
     return false;
-  session_path_ = path;
+  doc_.markSaved(path);
+  showModified();
   addRecent(path);
-  edited_ = false;
-  setModified(false);
   statusBar()->showMessage("saved the session to " + path);
   return true;
-}
-
-CaseResult MainWindow::reportCase() const {
-  CaseResult c = *result_;
-  if (tuning_ && c.scenario.params() == tuning_->best) c.tuning = tuning_;
-  return c;
 }
 
 bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options, const QString& which) {
@@ -456,10 +425,10 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
     std::vector<FigureFile> files;
     {
       OffscreenArena arena(options.render.size.width(), options.render.size.height());
-      files = renderCaseFigures(*result_, options, arena, logOf(baseline_));
+      files = renderCaseFigures(*doc_.result(), options, arena, logOf(doc_.baseline()));
     }
-    if (tuning_) {
-      std::vector<FigureFile> convergence = renderConvergence(*tuning_, options);
+    if (doc_.tuning()) {
+      std::vector<FigureFile> convergence = renderConvergence(*doc_.tuning(), options);
       files.insert(files.end(), convergence.begin(), convergence.end());
     }
     if (which != "all") {
@@ -476,21 +445,8 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
 }
 
 bool MainWindow::exportReport(const QString& path) {
-  const QString suffix = QFileInfo(path).suffix().toLower();
   return guarded([&] {
-    requireRun();
-    const std::vector<CaseResult> cases{reportCase()};
-    std::string text;
-    if (suffix == "json")
-      text = reportJson(cases, version_).dump(2) + "\n";
-    else if (suffix == "md")
-      text = reportMarkdown(cases, version_, {});
-    else if (suffix == "csv")
-      text = reportCsv(cases, version_);
-    else
-      throw std::invalid_argument(path.toStdString() + ": unknown report format '." + suffix.toStdString() +
-                                  "' (use .json, .md or .csv)");
-    writeFileAtomic(toPath(path), text);
+    writeFileAtomic(toPath(path), reportForExtension({doc_.reportCase()}, version_, path));
     statusBar()->showMessage("wrote the report to " + path);
   });
 }
@@ -498,80 +454,40 @@ bool MainWindow::exportReport(const QString& path) {
 bool MainWindow::exportTimeSeries(const QString& path) {
   return guarded([&] {
     requireRun();
-    writeFileAtomic(toPath(path), runCsv(result_->log));
+    writeFileAtomic(toPath(path), runCsv(doc_.result()->log));
     statusBar()->showMessage("wrote the time series to " + path);
   });
 }
 
 bool MainWindow::exportPsoHistory(const QString& path) {
   return guarded([&] {
-    if (!tuning_) throw std::runtime_error("no PSO history yet: run the PSO first (F5)");
-    writeFileAtomic(toPath(path), psoHistoryCsv(*tuning_));
+    if (!doc_.tuning()) throw std::runtime_error("no PSO history yet: run the PSO first (F5)");
+    writeFileAtomic(toPath(path), psoHistoryCsv(*doc_.tuning()));
     statusBar()->showMessage("wrote the PSO history to " + path);
   });
 }
 
 void MainWindow::exportFiguresDialog() {
-  QDialog dialog(this);
-  dialog.setWindowTitle("Export figures");
-  auto* form = new QFormLayout(&dialog);
-  auto* which = new QComboBox(&dialog);
-  which->addItem("all", "all");
-  for (const FigureSpec& spec : runFigures()) which->addItem(spec.title, QString::fromStdString(spec.id));
-  which->addItem("Robot view", "robot");
-  if (tuning_) which->addItem("PSO convergence", "convergence");
-  auto* png = new QCheckBox("PNG", &dialog);
-  auto* svg = new QCheckBox("SVG", &dialog);
-  auto* pdf = new QCheckBox("PDF", &dialog);
-  png->setChecked(true);
-  auto* formats = new QHBoxLayout();
-  for (QCheckBox* c : {png, svg, pdf}) formats->addWidget(c);
-  const auto box = [&dialog](int lo, int hi, int value, const QString& suffix) {
-    auto* b = new QSpinBox(&dialog);
-    b->setRange(lo, hi);
-    b->setValue(value);
-    b->setSuffix(suffix);
-    return b;
-  };
-  auto* width = box(100, 10000, 1200, " px");
-  auto* height = box(100, 10000, 800, " px");
-  auto* dpi = box(50, 1200, 150, " dpi");
-  form->addRow("figure", which);
-  form->addRow("formats", formats);
-  form->addRow("width", width);
-  form->addRow("height", height);
-  form->addRow("resolution", dpi);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  form->addRow(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  ExportFiguresDialog dialog(doc_.tuning() != nullptr, this);
   if (dialog.exec() != QDialog::Accepted) return;
   const QString dir = QFileDialog::getExistingDirectory(this, "Export the figures into");
-  if (dir.isEmpty()) return;
-  FigureOptions options;
-  options.formats.clear();
-  if (png->isChecked()) options.formats.push_back(ImageFormat::Png);
-  if (svg->isChecked()) options.formats.push_back(ImageFormat::Svg);
-  if (pdf->isChecked()) options.formats.push_back(ImageFormat::Pdf);
-  options.render.size = QSize(width->value(), height->value());
-  options.render.dpi = dpi->value();
-  exportFigures(dir, options, which->currentData().toString());
+  if (!dir.isEmpty()) exportFigures(dir, dialog.options(), dialog.figure());
 }
 
 void MainWindow::pinBaseline() {
-  if (!result_) return;
-  baseline_ = result_;
-  for (FigureWidget* f : figures_) f->setBaseline(logOf(baseline_));
-  gains_->showScores(result_.get(), baseline_.get());
-  setModified(true);
+  if (!doc_.result()) return;
+  doc_.setBaseline(doc_.result());
+  for (FigureWidget* f : figures_) f->setBaseline(logOf(doc_.baseline()));
+  gains_->showScores(doc_.result().get(), doc_.baseline().get());
+  markModified();
   statusBar()->showMessage("pinned this run as the baseline: it stays drawn faintly in every plot");
 }
 
 void MainWindow::unpinBaseline() {
-  baseline_.reset();
+  doc_.setBaseline(nullptr);
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
-  gains_->showScores(result_.get(), nullptr);
-  setModified(true);
+  gains_->showScores(doc_.result().get(), nullptr);
+  markModified();
 }
 
 bool MainWindow::startPso() {
@@ -581,16 +497,7 @@ bool MainWindow::startPso() {
   try {
     Scenario current = editedScenario();
     current.validate();
-    job.scenarios.push_back(current);
-    for (const std::string& name : job.request.joint_with) {
-      const Scenario* joint = builtin(name);
-      if (joint == nullptr || name == current.name) continue;
-      Scenario other = *joint;
-      other.controller = current.controller;
-      other.gains = current.gains;
-      other.fractional = current.fractional;
-      job.scenarios.push_back(other);
-    }
+    job.scenarios = doc_.tuningScenarios(current, job.request);
     job.request.tuning.validate();
   } catch (const std::invalid_argument& e) {
     showError(QString("PSO: ") + e.what());
@@ -598,7 +505,7 @@ bool MainWindow::startPso() {
   }
   pso_->setRunning(true);
   pso_dock_->raise();
-  last_draw_.invalidate();
+  tuning_throttle_->reset();
   tuner_->start(std::move(job));
   statusBar()->showMessage("PSO running… (Shift+F5 stops it with the best so far)");
   return true;
@@ -610,51 +517,46 @@ void MainWindow::stopPso() {
   statusBar()->showMessage("stopping the PSO…");
 }
 
-void MainWindow::onTuningProgress() {
-  if (draw_timer_.isActive()) return;  // a draw is due; it takes the newest snapshot
-  const qint64 since = last_draw_.isValid() ? last_draw_.elapsed() : kDrawIntervalMs;
-  if (since >= kDrawIntervalMs)
-    drawTuning();
-  else
-    draw_timer_.start(static_cast<int>(kDrawIntervalMs - since));
-}
-
 void MainWindow::drawTuning() {
-  last_draw_.start();
   pso_->showSnapshot(tuner_->snapshot());
   ++tuning_draws_;
 }
 
 void MainWindow::onTuningFinished(const TuningRecordPtr& record) {
-  draw_timer_.stop();
-  drawTuning();
-  tuning_ = record;
+  tuning_throttle_->flush();
+  doc_.setTuning(record);
   pso_->showFinished(*record);
-  statusBar()->showMessage(pso_->statusLabel()->text() + " · Apply (Ctrl+Return) puts the best gains on the sliders");
+  statusBar()->showMessage(pso_->statusText() + " · Apply (Ctrl+Return) puts the best gains on the sliders");
   Q_EMIT psoFinished();
 }
 
 void MainWindow::applyBest() {
-  if (!tuning_ || tuning_->result.history.empty()) return;
-  ControllerParams best = tuning_->best;
+  if (!doc_.tuning() || doc_.tuning()->result.history.empty()) return;
+  ControllerParams best = doc_.tuning()->best;
   gains_->setParams(best);
   markEdited();
   requestRun();
+}
+
+void MainWindow::resetGains() {
+  gains_->setParams(doc_.base().params());
+  markEdited();
+  requestRun();
+}
+
+void MainWindow::saveScenarioDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, "Save the scenario", QString::fromStdString(doc_.base().name + ".json"),
+                                                    "Scenario files (*.json)");
+  if (!path.isEmpty()) saveScenarioFile(path);
 }
 
 void MainWindow::resetZoom() {
   for (FigureWidget* f : figures_) f->resetZoom();
 }
 
-void MainWindow::setModified(bool modified) {
-  modified_ = modified;
-  setWindowModified(modified);
-}
+void MainWindow::showModified() { setWindowModified(doc_.modified()); }
 
-void MainWindow::updateTitle() {
-  const QString what = case_name_.empty() ? "file: " + QString::fromStdString(base_.name) : QString::fromStdString(case_name_);
-  setWindowTitle("WMR Tuner — " + what + "[*]");
-}
+void MainWindow::updateTitle() { setWindowTitle("WMR Tuner — " + doc_.title() + "[*]"); }
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recent_files").toStringList(); }
 
@@ -686,7 +588,7 @@ bool MainWindow::settleUnsaved(const QString& question) {
                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
-    QString path = session_path_;
+    QString path = doc_.path();
     if (path.isEmpty() && !ask_handler_)
       path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
     return !path.isEmpty() && saveSessionFile(path);
@@ -695,17 +597,22 @@ bool MainWindow::settleUnsaved(const QString& question) {
 }
 
 bool MainWindow::confirmReplace() {
-  return !edited_ || settleUnsaved("The gains or the scenario have changes that are not saved. Save the session before "
+  return !doc_.edited() || settleUnsaved("The gains or the scenario have changes that are not saved. Save the session before "
                                    "loading another?");
 }
 
 void MainWindow::markEdited() {
-  edited_ = true;
-  setModified(true);
+  doc_.markEdited();
+  showModified();
+}
+
+void MainWindow::markModified() {
+  doc_.markModified();
+  showModified();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (modified_ && !settleUnsaved("The session has changes that are not saved. Save them before closing?"))
+  if (doc_.modified() && !settleUnsaved("The session has changes that are not saved. Save them before closing?"))
     return event->ignore();
   tuner_->stop();
   robot_->setPlaying(false);

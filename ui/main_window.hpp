@@ -8,14 +8,12 @@
 #include <string>
 #include <vector>
 
-#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QMessageBox>
-#include <QTimer>
 
-#include "io/report_io.hpp"
+#include "document/session_document.hpp"
 #include "plots/figure_set.hpp"
-#include "io/session_io.hpp"
+#include "workers/draw_throttle.hpp"
 #include "workers/simulation_worker.hpp"
 #include "workers/tuning_worker.hpp"
 
@@ -64,14 +62,17 @@ class MainWindow : public QMainWindow {
   void stopPso();
   void applyBest();
   void resetZoom();
+  /// Back to the gains of the scenario as loaded.
+  void resetGains();
 
   // State, for tests and benchmarks.
-  CaseRunPtr currentResult() const { return result_; }
-  CaseRunPtr baselineResult() const { return baseline_; }
-  TuningRecordPtr tuningRecord() const { return tuning_; }
+  CaseRunPtr currentResult() const { return doc_.result(); }
+  CaseRunPtr baselineResult() const { return doc_.baseline(); }
+  TuningRecordPtr tuningRecord() const { return doc_.tuning(); }
+  const SessionDocument& document() const { return doc_; }
   /// The scenario as the panels edit it (not validated).
   Scenario editedScenario() const;
-  bool isModified() const { return modified_; }
+  bool isModified() const { return doc_.modified(); }
   std::size_t runsShown() const { return runs_shown_; }
   std::size_t tuningDraws() const { return tuning_draws_; }
   GainsPanel* gainsPanel() const { return gains_; }
@@ -97,16 +98,17 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
-  const Scenario* builtin(const std::string& name) const;  ///< the built-in case of that name, or nullptr
   void requestRun();
   void onRunFinished(const CaseRunPtr& result, quint64 generation);
-  void onTuningProgress();
   void drawTuning();
   void onTuningFinished(const TuningRecordPtr& record);
   void showScenario(const Scenario& scenario, const std::string& case_name);
-  void setModified(bool modified);
+  /// The window title's "*" from the document.
+  void showModified();
   /// The user changed the gains or the scenario: what loading another would lose.
   void markEdited();
+  /// Something a session holds changed (PSO settings, baseline).
+  void markModified();
   /// Asks Save / Discard / Cancel; true when it may go on (saved, or discarded).
   bool settleUnsaved(const QString& question);
   /// Before a case, scenario or session replaces the one on screen: asks if it has unsaved edits.
@@ -119,18 +121,10 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void updateTitle();
   void exportFiguresDialog();
-  /// The report's case: the run on screen, with the PSO record when its gains are the best found.
-  CaseResult reportCase() const;
+  void saveScenarioDialog();
 
-  std::vector<Scenario> builtins_;
+  SessionDocument doc_;
   std::string version_;
-  Scenario base_;            ///< as loaded: the fields the panels do not edit, and "reset gains"
-  std::string case_name_;    ///< the built-in case loaded, empty for a file
-  CaseRunPtr result_, baseline_;
-  TuningRecordPtr tuning_;
-  QString session_path_;
-  bool modified_ = false;  ///< anything unsaved (asked about on closing)
-  bool edited_ = false;    ///< unsaved edits of the gains or scenario (asked about before loading another)
   std::size_t runs_shown_ = 0, tuning_draws_ = 0;
 
   ScenarioPanel* scenario_;
@@ -143,8 +137,7 @@ class MainWindow : public QMainWindow {
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline
   TuningWorker* tuner_;
-  QTimer draw_timer_;
-  QElapsedTimer last_draw_;
+  DrawThrottle* tuning_throttle_ = nullptr;  ///< the PSO views redraw at most every kDrawIntervalMs
   std::function<void(const QString&)> error_handler_;
   std::function<QMessageBox::StandardButton(const QString&)> ask_handler_;
 };

@@ -382,6 +382,8 @@ void PsoPanel::showBest(const ControllerParams& best) {
   best_->setToolTip(QString::fromStdString(exact));
 }
 
+QString PsoPanel::statusText() const { return status_->text(); }
+
 std::size_t PsoPanel::cloudPoints() const { return cloud_->points(); }
 QwtPlot* PsoPanel::cloudPlot() const { return cloud_->plot(); }
 

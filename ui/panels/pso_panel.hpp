@@ -55,6 +55,8 @@ class PsoPanel : public QWidget {
   QPushButton* applyButton() const { return apply_; }
   QProgressBar* progressBar() const { return progress_; }
   QLabel* statusLabel() const { return status_; }
+  /// The line under the progress bar (what the last iteration or the run's end said).
+  QString statusText() const;
   QLabel* bestLabel() const { return best_; }
   ConvergenceWidget* convergence() const { return convergence_; }
   QwtPlot* cloudPlot() const;

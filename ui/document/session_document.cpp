@@ -1,0 +1,80 @@
+#include "document/session_document.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <QFileInfo>
+
+namespace wmr::ui {
+
+SessionDocument::SessionDocument(std::vector<Scenario> builtins) : builtins_(std::move(builtins)) {
+  if (builtins_.empty()) throw std::invalid_argument("no built-in scenarios: the six paper cases are needed");
+  base_ = builtins_.front();
+}
+
+std::vector<std::string> SessionDocument::builtinNames() const {
+  std::vector<std::string> names;
+  for (const Scenario& s : builtins_) names.push_back(s.name);
+  return names;
+}
+
+const Scenario* SessionDocument::builtin(const std::string& name) const {
+  const auto it = std::find_if(builtins_.begin(), builtins_.end(), [&](const Scenario& s) { return s.name == name; });
+  return it == builtins_.end() ? nullptr : &*it;
+}
+
+void SessionDocument::load(const Scenario& scenario, std::string case_name) {
+  base_ = scenario;
+  case_name_ = std::move(case_name);
+  edited_ = false;
+}
+
+QString SessionDocument::title() const {
+  return case_name_.empty() ? "file: " + QString::fromStdString(base_.name) : QString::fromStdString(case_name_);
+}
+
+void SessionDocument::markSaved(const QString& path) {
+  path_ = path;
+  modified_ = edited_ = false;
+}
+
+Session SessionDocument::session(const Scenario& edited, const TuningRequest& request,
+                                 const std::array<std::size_t, 2>& cloud) const {
+  Session session;
+  session.scenario = edited;
+  if (baseline_) session.baseline = baseline_->scenario;
+  session.tuning = request;
+  session.cloud = cloud;
+  return session;
+}
+
+CaseResult SessionDocument::reportCase() const {
+  if (!result_) throw std::runtime_error("nothing to export yet: no run has finished");
+  CaseResult c(*result_);
+  if (tuning_ && c.scenario.params() == tuning_->best) c.tuning = tuning_;
+  return c;
+}
+
+std::vector<Scenario> SessionDocument::tuningScenarios(const Scenario& current, const TuningRequest& request) const {
+  std::vector<Scenario> scenarios{current};
+  for (const std::string& name : request.joint_with) {
+    const Scenario* joint = builtin(name);
+    if (joint == nullptr || name == current.name) continue;
+    Scenario other = *joint;
+    other.controller = current.controller;
+    other.setParams(current.params());
+    scenarios.push_back(other);
+  }
+  return scenarios;
+}
+
+std::string reportForExtension(const std::vector<CaseResult>& cases, const std::string& version, const QString& path) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == "json") return reportJson(cases, version).dump(2) + "\n";
+  if (suffix == "md") return reportMarkdown(cases, version, {});
+  if (suffix == "csv") return reportCsv(cases, version);
+  throw std::invalid_argument(path.toStdString() + ": unknown report format '." + suffix.toStdString() +
+                              "' (use .json, .md or .csv)");
+}
+
+}  // namespace wmr::ui

@@ -1,0 +1,88 @@
+#pragma once
+// The window's document: what is loaded (a built-in case or a file), the run on screen, the
+// pinned baseline, the last tuning record, the session file, and what is unsaved. The window
+// shows it and its panels edit it; everything here is plain state and decisions with no widget
+// (so a test can drive it without a window).
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QString>
+
+#include "io/report_io.hpp"
+#include "io/session_io.hpp"
+#include "scenario/case_run.hpp"
+#include "tuning/tuning_run.hpp"
+
+namespace wmr::ui {
+
+using CaseRunPtr = std::shared_ptr<const CaseRun>;
+using TuningRecordPtr = std::shared_ptr<const TuningRecord>;
+
+class SessionDocument {
+ public:
+  /// builtins: the six paper cases, in the menu's order; at least one.
+  explicit SessionDocument(std::vector<Scenario> builtins);
+
+  const std::vector<Scenario>& builtins() const { return builtins_; }
+  std::vector<std::string> builtinNames() const;
+  const Scenario* builtin(const std::string& name) const;  ///< nullptr if there is none of that name
+
+  /// A scenario replaces the one being tuned: its fields the panels do not edit, and what "reset
+  /// gains" goes back to. case_name: the built-in case, or empty for a file. Clears "edited".
+  void load(const Scenario& scenario, std::string case_name);
+  const Scenario& base() const { return base_; }
+  const std::string& caseName() const { return case_name_; }
+  /// "circle-1" or "file: NAME", for the title.
+  QString title() const;
+
+  void setResult(CaseRunPtr result) { result_ = std::move(result); }
+  const CaseRunPtr& result() const { return result_; }
+  void setBaseline(CaseRunPtr baseline) { baseline_ = std::move(baseline); }
+  const CaseRunPtr& baseline() const { return baseline_; }
+  void setTuning(TuningRecordPtr record) { tuning_ = std::move(record); }
+  const TuningRecordPtr& tuning() const { return tuning_; }
+
+  /// Unsaved state: `modified` is anything a session file holds (asked about on closing);
+  /// `edited` is a change of the gains or the scenario (asked about before loading another).
+  bool modified() const { return modified_; }
+  bool edited() const { return edited_; }
+  void markModified() { modified_ = true; }
+  void markEdited() { edited_ = modified_ = true; }
+  /// Loaded or saved as this session file: nothing unsaved.
+  void markSaved(const QString& path);
+  /// A case or scenario file was loaded: unsaved, but nothing edited.
+  void markLoaded() {
+    edited_ = false;
+    modified_ = true;
+  }
+  void markClean() { modified_ = edited_ = false; }
+  const QString& path() const { return path_; }
+
+  /// The session file's content for the scenario as edited and the PSO panel's request.
+  Session session(const Scenario& edited, const TuningRequest& request, const std::array<std::size_t, 2>& cloud) const;
+  /// The report's case: the run on screen, with the tuning record when its gains are the best found.
+  CaseResult reportCase() const;
+  /// The scenarios a PSO run tunes: the current one, then each built-in case of request.joint_with
+  /// (not the current one again) with its own file's settings and the current controller and gains.
+  std::vector<Scenario> tuningScenarios(const Scenario& current, const TuningRequest& request) const;
+
+ private:
+  std::vector<Scenario> builtins_;
+  Scenario base_;
+  std::string case_name_;
+  CaseRunPtr result_, baseline_;
+  TuningRecordPtr tuning_;
+  QString path_;
+  bool modified_ = false;
+  bool edited_ = false;
+};
+
+/// A report's text in the format its file name's extension says: .json, .md or .csv. Throws
+/// std::invalid_argument naming the file and the extension otherwise.
+std::string reportForExtension(const std::vector<CaseResult>& cases, const std::string& version, const QString& path);
+
+}  // namespace wmr::ui
