@@ -167,7 +167,7 @@ int run(QApplication& app) {
 int main(int argc, char** argv) {
   // Only the window needs a display. For --headless (and --help, --version, --list-scenarios),
   // or when there is no display at all, choose Qt's offscreen platform before the application
-  // exists (STACK.md pitfall 9), unless the caller chose one; without a display the window
+  // exists, unless the caller chose one; without a display the window
   // mode then says so in one line instead of aborting.
   bool window_mode = true;
   for (int i = 1; i < argc; ++i)
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     g_no_display = window_mode;
   }
   // The robot view's QOpenGLWidget needs a 3.3 core context, asked for before the application
-  // exists (STACK.md pitfall 8).
+  // exists.
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
   }
   g_default_handler = qInstallMessageHandler(filterQtMessages);
   QApplication app(argc, argv);
-  // One font everywhere, so that figures are the same on every machine (STACK.md pitfall 10).
+  // One font everywhere, so that figures are the same on every machine.
   QApplication::setFont(QFont("DejaVu Sans", 10));
   QApplication::setWindowIcon(QIcon(":/icons/wmr-tuner.svg"));
   QCoreApplication::setApplicationName("wmr-tuner");

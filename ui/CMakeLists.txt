@@ -31,6 +31,6 @@ add_library(wmr_ui STATIC
 # The GUI's QObjects (panels, workers, window) declare signals: moc runs on them.
 set_target_properties(wmr_ui PROPERTIES AUTOMOC ON)
 target_include_directories(wmr_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# No OpenGL::GL here: every GL call goes through the function table (STACK.md pitfall 3).
+# No OpenGL::GL here: every GL call goes through the function table.
 target_link_libraries(wmr_ui PUBLIC wmr_core Qt5::Widgets Qt5::Svg Qwt::Qwt PRIVATE PkgConfig::OSMesa wmr_warnings)
 target_compile_definitions(wmr_ui PUBLIC QT_NO_EMIT)

@@ -7,7 +7,7 @@
 //   v_c = v_r cos e3 + k1 e1,   ω_c = ω_r + k2 v_r e2 + k3 v_r sin e3   eq. (22)
 //   ė1 = ω e2 − v + v_r cos e3,  ė2 = −ω e1 + v_r sin e3,  ė3 = ω_r − ω  eq. (25), actual V
 //   u1 = V̇_c + k4 (V_c − V)                                            eq. (23-24)
-//   V* = ½(e1² + e2²) + (1 − cos e3)/k2   (MODEL.md §4: the paper's eq. (31) is inconsistent)
+//   V* = ½(e1² + e2²) + (1 − cos e3)/k2   (docs/model.md §4: the paper's eq. (31) is inconsistent)
 
 #include <Eigen/Core>
 
@@ -39,7 +39,7 @@ TrackingError trackingError(const ReferenceSample& ref, double x, double y, doub
 BacksteppingOutput backstepping(const Gains& g, const ReferenceSample& ref, double x, double y,
                                 double theta, double v, double omega);
 
-/// The Lyapunov function V* of MODEL.md §4 [m²].
+/// The Lyapunov function V* of docs/model.md §4 [m²].
 double lyapunov(const TrackingError& e, double k2);
 
 }  // namespace wmr

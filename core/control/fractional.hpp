@@ -1,5 +1,5 @@
 #pragma once
-// Fractional calculus for the FOPID of MODEL.md §6: Grünwald-Letnikov with a finite memory,
+// Fractional calculus for the FOPID of docs/model.md §6: Grünwald-Letnikov with a finite memory,
 //   D^α f(t_k) ≈ T0^(−α) Σ_{j=0}^{min(k, m−1)} w_j f(t_(k−j)),  w_0 = 1,  w_j = w_(j−1) (1 − (α + 1)/j),
 // α > 0 a derivative, α < 0 an integral (D^(−λ)); history before t = 0 is zero.
 

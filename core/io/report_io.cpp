@@ -203,7 +203,7 @@ std::string improvement(double ours, double paper) {
 std::string reportMarkdown(const std::vector<CaseResult>& results, const std::string& version,
                            const ReportFigures& figures) {
   std::string md = "# WMR Tuner report\n\nProgram: wmr-tuner " + version +
-                   ". MSE over the controller samples k = 0 … N (MODEL.md §5, §7); improvement = "
+                   ". MSE over the controller samples k = 0 … N (docs/model.md §5, §7); improvement = "
                    "(paper − ours) / paper, positive when ours is smaller.\n";
   std::size_t convergence_index = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {

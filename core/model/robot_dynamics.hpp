@@ -80,7 +80,7 @@ class RobotDynamics {
   double inertia_;    // I [kg·m²]
   double inv_mr_;     // 1/(m r)
   double com_offset_;  // d [m] (m d ω² / m)
-  double md_over_i_;  // m d / I, the yaw coupling of MODEL.md §8 (≈ 31.4 with Table 2)
+  double md_over_i_;  // m d / I, the yaw coupling of docs/model.md §8 (≈ 31.4 with Table 2)
   double l_over_ir_;  // L/(I r)
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Integrators for the plant between two controller samples (MODEL.md §7): the torque is held,
+// Integrators for the plant between two controller samples (docs/model.md §7): the torque is held,
 // so the right-hand side depends on the state only.
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // The per-sample record of a run: one row per controller sample t_k, holding the state *before*
-// τ_k acts (MODEL.md §7) and the command computed from it.
+// τ_k acts (docs/model.md §7) and the command computed from it.
 
 #include <array>
 #include <string_view>
@@ -16,7 +16,7 @@ struct Sample {
   double v, omega;           ///< actual body velocities [m/s, rad/s]
   double v_c, omega_c;       ///< commanded velocities V_c of eq. (22) [m/s, rad/s]
   double tau_r, tau_l;       ///< held wheel torques [N·m] (0 for the kinematic controller)
-  double lyapunov;           ///< V* of MODEL.md §4 [m²]
+  double lyapunov;           ///< V* of docs/model.md §4 [m²]
 };
 
 /// Column names in Sample's order: exactly the CSV header of a run.

@@ -1,5 +1,5 @@
 #pragma once
-// How a run is simulated: duration, controller sample period, plant integrator (MODEL.md §7).
+// How a run is simulated: duration, controller sample period, plant integrator (docs/model.md §7).
 
 #include <cstddef>
 #include <string>

@@ -38,7 +38,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0;
     return d;
   };
-  // Inside a hold the yaw coupling can grow ω by orders of magnitude (MODEL.md §8), so the
+  // Inside a hold the yaw coupling can grow ω by orders of magnitude (docs/model.md §8), so the
   // velocity limits are checked after every RK4 substep, not only at the samples: a run stops
   // before its numbers become meaningless. Returns the time the check failed, if it did.
   const auto out_of_bounds = [&](const PlantState& s) {

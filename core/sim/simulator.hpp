@@ -1,5 +1,5 @@
 #pragma once
-// The sampled-data loop of MODEL.md §7: at t_k = k T0 the controller reads the true state and
+// The sampled-data loop of docs/model.md §7: at t_k = k T0 the controller reads the true state and
 // computes τ_k (or V_c for the kinematic baseline), which is held over [t_k, t_k+1) while the
 // plant is integrated; samples k = 0 … N are logged and scored.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Scores of a run over its samples k = 0 … N (MODEL.md §5 and §7). With e_x = x_r − x,
+// Scores of a run over its samples k = 0 … N (docs/model.md §5 and §7). With e_x = x_r − x,
 // e_y = y_r − y and e3 the wrapped orientation error of eq. (21):
 //   MSE_c  = 1/(N+1) Σ e_c²                        (what the paper reports)
 //   ITAE   = Σ t_k (|e_x| + |e_y| + |e3|) T0       (the paper's objective, rectangle rule)

@@ -48,7 +48,7 @@ ReferenceSample Lemniscate::at(double t) const {
 TrajectoryType lemniscateType() {
   const LemniscateParams d;
   return {"infinity",
-          "the paper's infinity (section 5.2): a lemniscate of Gerono, centre, sizes a and b, one lap per period",
+          "the paper's infinity (sections 5.2-5.3): a lemniscate of Gerono, centre, sizes a and b, one lap per period",
           {{"center_x_m", "centre x", "m", d.center_x_m, ValueRule::Finite},
            {"center_y_m", "centre y", "m", d.center_y_m, ValueRule::Finite},
            {"size_x_m", "size a", "m", d.size_x_m, ValueRule::Positive},

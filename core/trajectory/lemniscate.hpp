@@ -1,5 +1,6 @@
 #pragma once
-// The paper's "infinity" trajectory (section 5.2), a lemniscate of Gerono traced once per period:
+// The paper's "infinity" trajectory (sections 5.2 and 5.3), a lemniscate of Gerono traced once
+// per period:
 //   x_r = c_x + a sin(2πt/P),   y_r = c_y + b sin(4πt/P),
 // θ_r = atan2(ẏ_r, ẋ_r) kept continuous, v_r and ω_r from eq. (19-20) with analytic derivatives.
 // Paper values: centre (0.75, 0), a = b = 0.75 m, P = 50 s; θ_r(0) = atan(2) = 1.1071 rad.

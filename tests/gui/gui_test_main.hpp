@@ -1,6 +1,6 @@
 #pragma once
 // QtTest main for the window tests: the offscreen platform unless QT_QPA_PLATFORM says otherwise
-// (xcb under Xvfb), a 3.3 core default surface format (before the application, STACK.md pitfall 8),
+// (xcb under Xvfb), a 3.3 core default surface format (before the application),
 // the figures' font, and a private settings folder so that no test sees another's layout or
 // recent files.
 

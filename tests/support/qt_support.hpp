@@ -9,7 +9,7 @@ namespace wmr::testing {
 
 /// Before the QApplication exists: Qt's offscreen platform unless QT_QPA_PLATFORM says otherwise
 /// (xcb under Xvfb for the window tests), and a 3.3 core default surface format for the robot
-/// view's QOpenGLWidget (STACK.md pitfall 8).
+/// view's QOpenGLWidget.
 inline void prepareQtApplication() {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   QSurfaceFormat format;

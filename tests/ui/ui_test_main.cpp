@@ -1,6 +1,6 @@
 // GoogleTest main for the UI tests: a QApplication (offscreen unless QT_QPA_PLATFORM says
 // otherwise, e.g. xcb under Xvfb for the window tests), a 3.3 core default surface format for
-// QOpenGLWidget (set before the application, STACK.md pitfall 8), and the figures' font.
+// QOpenGLWidget (set before the application), and the figures' font.
 
 #include <QApplication>
 #include <QFont>

@@ -76,7 +76,7 @@ void ArenaRenderer::render(const std::vector<Vertex>& triangles, const ArenaView
   gl_.ClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);
   gl_.Clear(GL_COLOR_BUFFER_BIT);
   gl_.Enable(GL_BLEND);
-  // Keep destination alpha at 1 so PNGs and widget grabs are opaque (STACK.md pitfall 6).
+  // Keep destination alpha at 1 so PNGs and widget grabs are opaque (blending with glBlendFuncSeparate).
   gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const double m = view.metresPerPixel();
   const double cx = 0.5 * (view.x_min + view.x_max), cy = 0.5 * (view.y_min + view.y_max);

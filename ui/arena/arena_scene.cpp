@@ -49,7 +49,7 @@ class Builder {
     out_.push_back({static_cast<float>(cx), static_cast<float>(cy), c});
   }
 
-  /// A wide segment as two triangles (wide GL lines do not exist in a core profile, pitfall 7).
+  /// A wide segment as two triangles (a core profile refuses glLineWidth > 1).
   void segment(double ax, double ay, double bx, double by, double width, Rgba c) {
     const double dx = bx - ax, dy = by - ay, len = std::hypot(dx, dy);
     if (len == 0) return;

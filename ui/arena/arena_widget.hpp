@@ -1,7 +1,7 @@
 #pragma once
 // The robot view in a window: a QOpenGLWidget drawing through the same ArenaRenderer as the
 // headless OSMesa view, with its entry points from QOpenGLContext::getProcAddress. The application
-// must ask for a 3.3 core default surface format before the QApplication exists (STACK.md pitfall 8).
+// must ask for a 3.3 core default surface format before the QApplication exists.
 
 #include <memory>
 

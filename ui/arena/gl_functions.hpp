@@ -2,7 +2,7 @@
 // The GL entry points the robot view uses, loaded through a resolver: OSMesaGetProcAddress for
 // the headless renderer, QOpenGLContext::getProcAddress in the window. Nothing here links libGL:
 // with Qt in the process, a directly linked gl* call may resolve to libglvnd instead of OSMesa and
-// draw nothing (STACK.md pitfall 3).
+// draw nothing.
 
 #include <functional>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // The robot view without a display: an OSMesa 3.3 core context rendering into memory, read back
-// as a QImage (top row first, STACK.md pitfall 4).
+// as a QImage (top row first: OSMESA_Y_UP is cleared).
 
 #include <memory>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // The Robot view panel: the arena (the same GL 3.3 renderer either in a QOpenGLWidget, or through
-// OSMesa into an image — on the offscreen platform, where QOpenGLWidget has no context, STACK.md
-// and where the window system's GL is a software one), play/pause, speed, and a time
+// OSMesa into an image — on the offscreen platform, where QOpenGLWidget has no context, and where
+// the window system's GL is a software one), play/pause, speed, and a time
 // slider whose time is the time cursor of every plot.
 
 #include <memory>

@@ -78,7 +78,7 @@ double worstLyapunovRise(const std::string& name, double sample_period_s, RunLog
 }
 
 TEST(SimulatorTest, LyapunovFunctionNeverRisesUnderTheKinematicController) {
-  // V̇* = −k1 e1² − (k3/k2) v_r sin² e3 ≤ 0 under perfect velocity tracking (MODEL.md §4). A held
+  // V̇* = −k1 e1² − (k3/k2) v_r sin² e3 ≤ 0 under perfect velocity tracking (docs/model.md §4). A held
   // command satisfies that only up to the hold's own defect, which vanishes like T0³ (the next
   // test), so at T0 = 1 ms any rise is below 1e-10 of V*(0); a wrong sign in eq. (21-22) makes
   // V* rise by order one.
@@ -102,7 +102,7 @@ TEST(SimulatorTest, LyapunovRiseIsTheHoldDefectAndVanishesWithT0) {
 
 TEST(SimulatorTest, DivergingGainsAreReportedDivergedWithTheirTimeAndNoNaN) {
   Scenario s = loadPaperCase("line-1");
-  s.gains.k1 = 5.0;  // 5 · 2.2 m = 11 m/s commanded: the yaw coupling of MODEL.md §8 blows up
+  s.gains.k1 = 5.0;  // 5 · 2.2 m = 11 m/s commanded: the yaw coupling of docs/model.md §8 blows up
   RunLog log;
   const RunSummary r = simulate(s, &log);
   ASSERT_EQ(r.status, RunStatus::Diverged);

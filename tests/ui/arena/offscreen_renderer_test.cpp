@@ -66,7 +66,7 @@ TEST(OffscreenArenaTest, GhostReferenceRobotIsTranslucentAtTheReferencePose) {
   EXPECT_EQ(ghost.red(), ghost.green()) << "a grey blend";
   const auto robot = view.toPixel(2.5, 0.0);
   EXPECT_TRUE(near(image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])), toColour(kRobotColour), 12));
-  EXPECT_EQ(image.pixelColor(0, 0).alpha(), 255) << "opaque output (pitfall 6)";
+  EXPECT_EQ(image.pixelColor(0, 0).alpha(), 255) << "opaque output (destination alpha kept at 1)";
 }
 
 }  // namespace
