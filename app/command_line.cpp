@@ -38,16 +38,9 @@ double parseNonNegative(const QString& flag, const QString& text) {
   return value;
 }
 
-/// "Kp Ki Kd k1 k2 k3 k4 lambda mu"
-std::string parameterNames() {
-  std::string out;
-  for (const ParameterSpec& p : kParameters) out += (out.empty() ? "" : " ") + std::string(p.name);
-  return out;
-}
-
 std::size_t gainIndex(const std::string& flag, const std::string& name) {
   const auto index = parameterIndex(name);
-  if (!index) throwInvalid(flag, "a gain name among " + parameterNames(), "'" + name + "'");
+  if (!index) throwInvalid(flag, "a gain name among " + parameterNameList(" "), "'" + name + "'");
   return *index;
 }
 
@@ -101,7 +94,7 @@ std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& tex
   for (const QString& item : items) {
     const int eq = item.indexOf('=');
     const std::string piece = item.trimmed().toStdString();
-    if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of " + parameterNames(), "'" + piece + "'");
+    if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of " + parameterNameList(" "), "'" + piece + "'");
     const std::string name = item.left(eq).trimmed().toStdString();
     const auto index = std::optional<std::size_t>(gainIndex("--gains", name));
     bool ok = false;

@@ -1,5 +1,6 @@
 #include "control/fractional.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "common/value_check.hpp"
@@ -10,8 +11,13 @@ void FractionalParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
   requireRule(p + ".lambda", ValueRule::FractionalOrder, lambda);
   requireRule(p + ".mu", ValueRule::FractionalOrder, mu);
-  if (memory < 1 || memory > 1000000)
-    throwInvalid(p + ".memory", "a whole number of samples from 1 to 1000000", std::to_string(memory));
+  (void)memoryFrom(static_cast<double>(memory), p + ".memory");
+}
+
+std::size_t FractionalParams::memoryFrom(double samples, std::string_view field) {
+  if (!(samples >= 1.0 && samples <= static_cast<double>(kMaxMemory)) || std::floor(samples) != samples)
+    throwInvalid(field, "a whole number of samples from 1 to " + std::to_string(kMaxMemory), formatNumber(samples));
+  return static_cast<std::size_t>(samples);
 }
 
 std::vector<double> grunwaldLetnikovWeights(double alpha, std::size_t count) {

@@ -14,7 +14,11 @@ namespace wmr {
 struct FractionalParams {
   double lambda = 1.0;        ///< integral order λ in (0, 2) (kParameters' "lambda")
   double mu = 1.0;            ///< derivative order μ in (0, 2) (kParameters' "mu")
-  std::size_t memory = 1000;  ///< samples of history in the sums, 1 … 1e6
+  std::size_t memory = 1000;  ///< samples of history in the sums, 1 … kMaxMemory
+  static constexpr std::size_t kMaxMemory = 1000000;
+  /// A memory length read as a number (from a file): a whole number of samples in 1 … kMaxMemory,
+  /// else std::invalid_argument naming `field`.
+  static std::size_t memoryFrom(double samples, std::string_view field);
   /// Throws std::invalid_argument naming "<prefix>.lambda" etc.
   void validate(std::string_view prefix = "controller.fractional") const;
   bool operator==(const FractionalParams&) const = default;

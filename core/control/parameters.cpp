@@ -2,10 +2,10 @@
 
 namespace wmr {
 
-std::string parameterNameList() {
+std::string parameterNameList(std::string_view separator) {
   std::string out;
   for (const ParameterSpec& p : kParameters) {
-    if (!out.empty()) out += ", ";
+    if (!out.empty()) out += separator;
     out += p.name;
   }
   return out;

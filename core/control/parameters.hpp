@@ -32,11 +32,11 @@ struct ParameterSpec {
 /// The seven gains in the paper's order (section 4), then the FOPID's orders λ and μ. The
 /// default gains are our choice (docs/model.md §4): all six paper cases stay ok with them.
 inline constexpr std::array<ParameterSpec, 9> kParameters = {{
-    {"Kp", "Kp", "-", "PID proportional gain on ē = u1, eq. (36)", 1.0, 0.1, 10.0, ScaleKind::Log,
+    {"Kp", "Kp", "-", "PID proportional gain on ē = u1, eq. (35)", 1.0, 0.1, 10.0, ScaleKind::Log,
      ValueRule::NonNegative},
-    {"Ki", "Ki", "1/s", "PID integral gain on ē = u1, eq. (36)", 0.0, 0.0, 5.0, ScaleKind::Linear,
+    {"Ki", "Ki", "1/s", "PID integral gain on ē = u1, eq. (35)", 0.0, 0.0, 5.0, ScaleKind::Linear,
      ValueRule::NonNegative},
-    {"Kd", "Kd", "s", "PID derivative gain on ē = u1, eq. (36)", 0.0, 0.0, 0.5, ScaleKind::Linear,
+    {"Kd", "Kd", "s", "PID derivative gain on ē = u1, eq. (35)", 0.0, 0.0, 0.5, ScaleKind::Linear,
      ValueRule::NonNegative},
     {"k1", "k1", "1/s", "backstepping gain on e1 (longitudinal error), eq. (22)", 0.3, 0.01, 5.0, ScaleKind::Log,
      ValueRule::Positive},
@@ -59,7 +59,7 @@ constexpr std::optional<std::size_t> parameterIndex(std::string_view name) {
   return std::nullopt;
 }
 
-/// "Kp, Ki, Kd, k1, k2, k3, k4, lambda, mu": for messages that list the names.
-std::string parameterNameList();
+/// "Kp, Ki, Kd, k1, k2, k3, k4, lambda, mu" (with this separator): for messages that list the names.
+std::string parameterNameList(std::string_view separator = ", ");
 
 }  // namespace wmr

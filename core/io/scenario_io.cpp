@@ -12,6 +12,10 @@ namespace wmr {
 
 namespace {
 
+// The fractional orders' keys are their parameter names.
+const std::string kLambdaKey(kParameters[ControllerParams::kLambda].name);
+const std::string kMuKey(kParameters[ControllerParams::kMu].name);
+
 TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry) {
   const std::string type = r.string("type");
   TrajectorySpec spec = TrajectorySpec::defaults(registry.trajectory(type, r.pathOf("type")));
@@ -78,13 +82,10 @@ Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry) 
     for (std::size_t i = 0; i < Gains::kCount; ++i) s.gains[i] = g.number(std::string(kParameters[i].name));
     g.finish();
     if (auto f = r.optionalObject("fractional")) {
-      s.fractional.lambda = f->optionalNumber("lambda").value_or(s.fractional.lambda);
-      s.fractional.mu = f->optionalNumber("mu").value_or(s.fractional.mu);
-      if (const auto memory = f->optionalNumber("memory")) {
-        if (*memory < 1 || *memory > 1e6 || std::floor(*memory) != *memory)
-          throwInvalid(f->pathOf("memory"), "a whole number of samples from 1 to 1000000", formatNumber(*memory));
-        s.fractional.memory = static_cast<std::size_t>(*memory);
-      }
+      s.fractional.lambda = f->optionalNumber(kLambdaKey).value_or(s.fractional.lambda);
+      s.fractional.mu = f->optionalNumber(kMuKey).value_or(s.fractional.mu);
+      if (const auto memory = f->optionalNumber("memory"))
+        s.fractional.memory = FractionalParams::memoryFrom(*memory, f->pathOf("memory"));
       f->finish();
     }
     r.finish();
@@ -141,7 +142,7 @@ nlohmann::json scenarioToJson(const Scenario& s) {
   j["controller"] = {{"name", s.controllerName()}, {"gains", gainsToJson(s.gains)}};
   if (s.controller->fractional || !(s.fractional == FractionalParams{}))
     j["controller"]["fractional"] = {
-        {"lambda", s.fractional.lambda}, {"mu", s.fractional.mu}, {"memory", s.fractional.memory}};
+        {kLambdaKey, s.fractional.lambda}, {kMuKey, s.fractional.mu}, {"memory", s.fractional.memory}};
   if (s.paper_mse) j["paper_mse"] = {{"x", s.paper_mse->x}, {"y", s.paper_mse->y}, {"theta", s.paper_mse->theta}};
   if (s.target_mse)
     j["target_mse"] = {{"x", s.target_mse->x}, {"y", s.target_mse->y}, {"theta", s.target_mse->theta}};

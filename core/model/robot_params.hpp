@@ -10,7 +10,7 @@ struct RobotParams {
   double wheel_radius_m = 0.033;    ///< r [m]
   double com_offset_m = 0.03;       ///< d, centre of mass ahead of the wheel axis [m]
 
-  /// I = I_c + m d², eq. (13) [kg·m²]. docs/model.md, a choice: Table 2's I is I_c, taken literally.
+  /// I = I_c + m d², eq. (13) [kg·m²]. docs/model.md §1, a choice: Table 2's I is I_c, taken literally.
   double inertia() const { return inertia_c_kgm2 + mass_kg * com_offset_m * com_offset_m; }
 
   /// Throws std::invalid_argument naming the first field that is not finite and > 0,

@@ -24,7 +24,7 @@ inline constexpr std::array<std::string_view, 6> kPaperCases = {"circle-1",   "c
                                                                 "infinity-2", "line-1",   "line-2"};
 
 
-/// Initial robot state; the paper's cases start at rest (docs/model.md §7).
+/// Initial robot state; the paper's cases start at rest (docs/model.md §3).
 struct InitialState {
   double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
   double v_mps = 0.0, omega_radps = 0.0;

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's straight line (sections 5.4 and 5.5, eq. 48): from (x0, y0) along the constant heading θ_r at speed
 // v_r, eq. (16-17): x_r = x0 + v_r cos(θ_r) t, y_r = y0 + v_r sin(θ_r) t, ω_r = 0.
-// Paper values: start (1, 2), θ_r = 0.463 rad. docs/model.md, a choice: v_r = 0.1 m/s (the paper gives
+// Paper values: start (1, 2), θ_r = 0.463 rad. docs/model.md §2, a choice: v_r = 0.1 m/s (the paper gives
 // none). The paper prints the direction as (0.894, 0.4475); we read those as cos θ_r, sin θ_r of
 // eq. (16-17) (cos 0.463 = 0.8947, sin 0.463 = 0.4466), so that θ_r is the direction of motion.
 

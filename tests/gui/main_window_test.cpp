@@ -454,6 +454,16 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.psoPanel()->request().pso.inertia_end, 0.4);
     w.psoPanel()->c1Box()->setValue(1.7);
     w.psoPanel()->particlesBox()->setValue(12);
+    {
+      // Options the panel has no box for (a session from another tool, or an older window) are kept.
+      TuningRequest r = w.psoPanel()->request();
+      r.pso.boundary = BoundaryRule::Reflect;
+      r.pso.topology = Topology::Ring;
+      r.pso.velocity_clamp = 0.5;
+      w.psoPanel()->setRequest(r);
+      QCOMPARE(w.psoPanel()->request().pso.velocity_clamp, 0.5);
+      QVERIFY(w.psoPanel()->request().pso.topology == Topology::Ring);
+    }
     const Scenario edited = w.editedScenario();
     const TuningRequest pso = w.psoPanel()->request();
     QTemporaryDir dir;

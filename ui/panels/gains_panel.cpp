@@ -132,7 +132,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
   scores_ = new QTableWidget(4, 3, this);
   scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline"});
   scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE"});
-  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §5); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4");
+  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §7); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4");
   scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   scores_->setFont(QFont("DejaVu Sans", 8));

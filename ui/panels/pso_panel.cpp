@@ -225,7 +225,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
 TuningRequest PsoPanel::request() const {
   TuningRequest r;
   r.preset = kPsoPresets[static_cast<std::size_t>(preset_->currentIndex())].preset;
-  r.pso = PsoOptions::preset(r.preset);
+  r.pso = kept_;  // the options without a box here (velocity clamp, boundary, topology) stay as set
   r.tuning.objective = objectives()[static_cast<std::size_t>(objective_->currentIndex())].name;
   r.pso.particles = static_cast<std::size_t>(particles_->value());
   r.pso.iterations = static_cast<std::size_t>(iterations_->value());
@@ -262,6 +262,7 @@ void PsoPanel::setCloudAxes(const std::array<std::size_t, 2>& axes) {
 }
 
 void PsoPanel::setRequest(const TuningRequest& r) {
+  kept_ = r.pso;
   const PsoOptions& options = r.pso;
   const TuningOptions& s = r.tuning;
   const QSignalBlocker b0(this);

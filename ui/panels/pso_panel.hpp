@@ -93,6 +93,7 @@ class PsoPanel : public QWidget {
   QComboBox *cloud_x_, *cloud_y_;
   CloudWidget* cloud_;
   TuningSnapshot last_;
+  PsoOptions kept_;  ///< the request's options as last set: those the panel has no box for are kept
   std::string current_case_;
   ParameterMask used_ = builtinRegistry().controllers().front()->reads;  ///< by the controller being tuned
 };

@@ -34,7 +34,7 @@ TEST(ScenarioIoTest, ShippedCasesHoldThePapersSetUp) {
   EXPECT_DOUBLE_EQ(c1.paper_mse->x, 1.94786921055269e-3);
 
   const Scenario i2 = loadPaperCase("infinity-2");
-  EXPECT_DOUBLE_EQ(i2.initial.theta_rad, std::numbers::pi / 6);  // docs/model.md, a choice: Table 3's π/6
+  EXPECT_DOUBLE_EQ(i2.initial.theta_rad, std::numbers::pi / 6);  // docs/model.md §3, a choice: Table 3's π/6
   const Scenario l2 = loadPaperCase("line-2");
   EXPECT_EQ(l2.trajectory.typeName(), "line");
   EXPECT_DOUBLE_EQ(l2.simulation.duration_s, 60.0);
