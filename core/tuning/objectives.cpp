@@ -10,7 +10,7 @@ namespace {
 
 std::vector<ObjectiveType> builtinObjectives() {
   return {
-      {"itae", "the paper's: Σ t_k (|e_x| + |e_y| + |e3|) T0", false,
+      {"itae", "the paper's objective, Σ t_k (|e_x| + |e_y| + |e3|) T0", false,
        [](const TrackingMetrics& m, const TargetChannels*) { return m.itae; }},
       {"mse", "MSE x + MSE y + MSE θ", false, [](const TrackingMetrics& m, const TargetChannels*) { return m.mseSum(); }},
       {"iae", "Σ (|e_x| + |e_y| + |e3|) T0", false, [](const TrackingMetrics& m, const TargetChannels*) { return m.iae; }},
