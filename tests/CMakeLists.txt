@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(wmr_core_tests
+  core/common/value_check_test.cpp
   core/control/backstepping_law_test.cpp
   core/control/controller_test.cpp
   core/control/fopid_test.cpp

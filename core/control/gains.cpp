@@ -16,8 +16,10 @@ double& Gains::operator[](std::size_t i) {
     case 3: return k1;
     case 4: return k2;
     case 5: return k3;
-    default: return k4;
+    case 6: return k4;
   }
+  WMR_DEMAND(false);  // unreachable: i < kCount was demanded
+  return k4;
 }
 
 double Gains::operator[](std::size_t i) const { return const_cast<Gains&>(*this)[i]; }

@@ -11,6 +11,8 @@
 #include "plots/figure_widget.hpp"
 #include "plots/run_series.hpp"
 
+#include "common/demand.hpp"
+
 namespace wmr::ui {
 
 namespace {
@@ -34,8 +36,10 @@ std::string comparisonId(ComparisonKind kind) {
   switch (kind) {
     case ComparisonKind::Trajectory: return "compare-trajectory";
     case ComparisonKind::PositionError: return "compare-position-error";
-    default: return "compare-orientation-error";
+    case ComparisonKind::OrientationError: return "compare-orientation-error";
   }
+  WMR_DEMAND(false);
+  return {};
 }
 
 ComparisonWidget::ComparisonWidget(ComparisonKind kind, QWidget* parent) : QWidget(parent), kind_(kind) {

@@ -9,14 +9,18 @@
 #include <qwt_plot_renderer.h>
 #include <qwt_scale_map.h>
 
+#include "common/demand.hpp"
+
 namespace wmr::ui {
 
 std::string formatExtension(ImageFormat format) {
   switch (format) {
     case ImageFormat::Png: return "png";
     case ImageFormat::Svg: return "svg";
-    default: return "pdf";
+    case ImageFormat::Pdf: return "pdf";
   }
+  WMR_DEMAND(false);
+  return {};
 }
 
 namespace {
