@@ -109,6 +109,10 @@ class MainWindowTest : public QObject {
     QCOMPARE(QString::fromStdString(r.scenario.name), QString("circle-1"));
     QCOMPARE(r.scenario.gains.k1, testing::loadPaperCase("circle-1").gains.k1);
     QVERIFY(r.summary.status == RunStatus::Ok);
+    // The particle cloud starts on k1 × k2 (kParameters 3 and 4), and the reference form holds the
+    // circle type's four fields.
+    QVERIFY((w.psoPanel()->cloudAxes() == std::array<std::size_t, 2>{3, 4}));
+    QCOMPARE(w.scenarioPanel()->referenceCount(), std::size_t{4});
     // The window's run is the headless run, bit for bit: the panels hand on the scenario's exact
     // values (20π s stays 20π s although the box shows 62.832).
     const RunSummary headless = testing::simulate(testing::loadPaperCase("circle-1"));

@@ -220,6 +220,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   connect(table_, &QTableWidget::itemChanged, this, &PsoPanel::settingsChanged);
   connect(joint_, &QListWidget::itemChanged, this, &PsoPanel::settingsChanged);
   setRequest(TuningRequest{});
+  setCloudAxes(Session{}.cloud);  // k1 × k2 unless a session says otherwise
 }
 
 TuningRequest PsoPanel::request() const {
