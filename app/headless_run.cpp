@@ -111,7 +111,7 @@ int HeadlessRun::run(std::stop_token stop) {
   const std::vector<Scenario> cases = scenarios();
   checkOutputFolder();
   const int code = cl_.compare.empty() ? report(cases, stop) : compare(cases, stop);
-  if (!stop.stop_requested()) return code;
+  if (!interrupted_) return code;
   progress_ << "wmr-tuner: interrupted; the " << (cl_.compare.empty() ? "report holds the best gains found so far"
                                                                       : "comparison holds the cases finished so far")
             << '\n';
@@ -123,6 +123,7 @@ int HeadlessRun::report(const std::vector<Scenario>& scenarios, std::stop_token 
   if (cl_.tune) {
     // A stop request ends the tuning cleanly: the best gains so far still make a report.
     results = tuneCases(scenarios, cl_.tuning, progress_, progress_is_terminal_, stop);
+    interrupted_ = stop.stop_requested();  // the report holds the best so far; rendering and writing go on
   } else {
     for (const Scenario& s : scenarios) results.emplace_back(runCase(s));
   }
@@ -135,6 +136,7 @@ int HeadlessRun::report(const std::vector<Scenario>& scenarios, std::stop_token 
 int HeadlessRun::compare(const std::vector<Scenario>& scenarios, std::stop_token stop) {
   const std::vector<ComparisonCase> cases = compareControllers(scenarios, cl_.compare, cl_.tune ? &cl_.tuning : nullptr,
                                                                progress_, progress_is_terminal_, stop);
+  interrupted_ = stop.stop_requested();
   std::vector<std::vector<std::string>> embedded;
   const std::vector<ExtraFile> figures =
       cl_.figures.enabled ? renderComparisonFigures(cases, cl_.figures, embedded) : std::vector<ExtraFile>{};

@@ -24,7 +24,8 @@ class HeadlessRun {
   HeadlessRun(const CommandLine& command_line, const ScenarioCatalog& catalog, std::string version,
               std::ostream& table, std::ostream& progress, bool progress_is_terminal);
 
-  /// Runs to the end or to a stop request; returns the exit code.
+  /// Runs to the end; a stop request ends the tuning (or comparison) with what it has, and the
+  /// report of that is still written. Returns the exit code.
   int run(std::stop_token stop);
 
  private:
@@ -39,6 +40,7 @@ class HeadlessRun {
   std::ostream& table_;
   std::ostream& progress_;
   bool progress_is_terminal_;
+  bool interrupted_ = false;  ///< a stop request cut the tuning or the comparison short
 };
 
 }  // namespace wmr

@@ -1,6 +1,8 @@
 # The core: plain C++20 + Eigen + nlohmann_json, no Qt (enforced by linking none). One static
-# library per layer of layers.txt, each linked only to the layers that table puts below it, so
-# that an upward dependency fails to link; wmr_core is all of them.
+# library per layer of layers.txt, each linked only to the layers that table puts below it (so a
+# program or test that links one layer gets no symbol of a layer above it); the include check
+# tests/layering/check_layers.sh is what enforces the table for the code itself. wmr_core is all
+# of them.
 file(STRINGS layers.txt layer_lines REGEX "^[a-z]+:")
 set(WMR_CORE_LAYERS "")
 foreach(line IN LISTS layer_lines)

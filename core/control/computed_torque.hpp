@@ -3,6 +3,7 @@
 // Uses k1 … k4; Kp, Ki, Kd are ignored.
 
 #include "control/controller.hpp"
+#include "control/controller_type.hpp"
 
 namespace wmr {
 
@@ -15,5 +16,8 @@ class ComputedTorque final : public Controller {
   WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                      ControllerState& state) const override;
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+ControllerType computedTorqueType();
 
 }  // namespace wmr

@@ -3,7 +3,7 @@
 // and one-line description (the CLI's help and the window's list), the parameters it reads (the
 // window greys out the others, tuning searches only these), whether it reads the fractional group
 // (λ, μ and the memory: written in scenario files and reports), and its factory. Each controller's
-// source file defines its entry; adding a controller is that file plus one registration line.
+// files define its entry beside its class; adding a controller is that plus one registration line.
 
 #include <functional>
 #include <memory>
@@ -25,12 +25,5 @@ struct ControllerType {
 
 /// A mask from parameter names; WMR_DEMAND on an unknown name (a programming error).
 ParameterMask parameterMask(std::initializer_list<std::string_view> names);
-
-/// The shipped controllers' entries, each defined beside its class.
-ControllerType paperPidType();
-ControllerType velocityPidType();
-ControllerType computedTorqueType();
-ControllerType kinematicType();
-ControllerType fopidType();
 
 }  // namespace wmr

@@ -8,6 +8,7 @@
 
 #include "control/controller.hpp"
 #include "control/fractional.hpp"
+#include "control/controller_type.hpp"
 
 namespace wmr {
 
@@ -33,5 +34,8 @@ class Fopid final : public Controller {
   std::vector<double> integral_weights_;    // order −λ
   std::vector<double> derivative_weights_;  // order μ
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+ControllerType fopidType();
 
 }  // namespace wmr

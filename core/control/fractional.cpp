@@ -11,12 +11,16 @@ void FractionalParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
   requireRule(p + ".lambda", ValueRule::FractionalOrder, lambda);
   requireRule(p + ".mu", ValueRule::FractionalOrder, mu);
-  (void)memoryFrom(static_cast<double>(memory), p + ".memory");
+  if (memory < 1 || memory > kMaxMemory) throwInvalid(p + ".memory", memoryExpected(), std::to_string(memory));
+}
+
+std::string FractionalParams::memoryExpected() {
+  return "a whole number of samples from 1 to " + std::to_string(kMaxMemory);
 }
 
 std::size_t FractionalParams::memoryFrom(double samples, std::string_view field) {
   if (!(samples >= 1.0 && samples <= static_cast<double>(kMaxMemory)) || std::floor(samples) != samples)
-    throwInvalid(field, "a whole number of samples from 1 to " + std::to_string(kMaxMemory), formatNumber(samples));
+    throwInvalid(field, memoryExpected(), formatNumber(samples));
   return static_cast<std::size_t>(samples);
 }
 

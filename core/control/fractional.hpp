@@ -4,6 +4,7 @@
 // α > 0 a derivative, α < 0 an integral (D^(−λ)); history before t = 0 is zero.
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct FractionalParams {
   /// A memory length read as a number (from a file): a whole number of samples in 1 … kMaxMemory,
   /// else std::invalid_argument naming `field`.
   static std::size_t memoryFrom(double samples, std::string_view field);
+  static std::string memoryExpected();  ///< "a whole number of samples from 1 to 1000000"
   /// Throws std::invalid_argument naming "<prefix>.lambda" etc.
   void validate(std::string_view prefix = "controller.fractional") const;
   bool operator==(const FractionalParams&) const = default;

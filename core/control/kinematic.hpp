@@ -4,6 +4,7 @@
 // in this idealisation, so τ is recorded as 0.
 
 #include "control/controller.hpp"
+#include "control/controller_type.hpp"
 
 namespace wmr {
 
@@ -17,5 +18,8 @@ class Kinematic final : public Controller {
   WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                      ControllerState& state) const override;
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+ControllerType kinematicType();
 
 }  // namespace wmr

@@ -5,6 +5,7 @@
 // With Kp = 1, Ki = Kd = 0 it is exactly the computed-torque backstepping controller.
 
 #include "control/controller.hpp"
+#include "control/controller_type.hpp"
 
 namespace wmr {
 
@@ -17,5 +18,8 @@ class PaperPid final : public Controller {
   WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                      ControllerState& state) const override;
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+ControllerType paperPidType();
 
 }  // namespace wmr

@@ -4,6 +4,7 @@
 // k4 is not used: Kp takes its place.
 
 #include "control/controller.hpp"
+#include "control/controller_type.hpp"
 
 namespace wmr {
 
@@ -16,5 +17,8 @@ class VelocityPid final : public Controller {
   WheelTorque torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                      ControllerState& state) const override;
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+ControllerType velocityPidType();
 
 }  // namespace wmr

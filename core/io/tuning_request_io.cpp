@@ -1,12 +1,15 @@
 #include "io/tuning_request_io.hpp"
 
+#include <array>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 #include "scenario/scenario.hpp"
 #include "tuning/objectives.hpp"
+#include "tuning/optimisers.hpp"
 
 namespace wmr {
 
@@ -23,6 +26,30 @@ std::size_t count(JsonObjectReader& r, const std::string& key, double min, doubl
 const nlohmann::json& array(const nlohmann::json* value, const std::string& path) {
   if (value == nullptr || !value->is_array()) throwInvalid(path, "an array", value ? describeJson(*value) : "nothing");
   return *value;
+}
+
+// The names of the options' values, written and read from one table each.
+constexpr std::array<std::pair<BoundaryRule, const char*>, 2> kBoundaryNames = {{{BoundaryRule::Clamp, "clamp"},
+                                                                                  {BoundaryRule::Reflect, "reflect"}}};
+constexpr std::array<std::pair<Topology, const char*>, 2> kTopologyNames = {{{Topology::Global, "global"},
+                                                                              {Topology::Ring, "ring"}}};
+
+template <typename E, std::size_t N>
+const char* nameOf(const std::array<std::pair<E, const char*>, N>& table, E value) {
+  for (const auto& [v, name] : table)
+    if (v == value) return name;
+  WMR_DEMAND(false);
+  return "";
+}
+
+template <typename E, std::size_t N>
+E valueOf(const std::array<std::pair<E, const char*>, N>& table, const std::string& name, const std::string& field) {
+  std::string expected;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (name == table[i].second) return table[i].first;
+    expected += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + table[i].second;
+  }
+  throwInvalid(field, expected, "'" + name + "'");
 }
 
 }  // namespace
@@ -42,8 +69,8 @@ nlohmann::json optimiserOptionsJson(const PsoOptions& o) {
           {"inertia_end", o.inertia_end},
           {"constriction", o.constriction},
           {"velocity_clamp", o.velocity_clamp},
-          {"boundary", o.boundary == BoundaryRule::Clamp ? "clamp" : "reflect"},
-          {"topology", o.topology == Topology::Global ? "global" : "ring"},
+          {"boundary", nameOf(kBoundaryNames, o.boundary)},
+          {"topology", nameOf(kTopologyNames, o.topology)},
           {"stall", o.stall_iterations},
           {"threads", o.threads}};
 }
@@ -64,16 +91,8 @@ void readOptimiserOptions(JsonObjectReader& r, PsoOptions& o) {
   requirePositive(r.pathOf("constriction"), o.constriction);
   o.velocity_clamp = r.optionalNumber("velocity_clamp").value_or(o.velocity_clamp);
   requireNonNegative(r.pathOf("velocity_clamp"), o.velocity_clamp);
-  if (const auto boundary = r.optionalString("boundary")) {
-    if (*boundary != "clamp" && *boundary != "reflect")
-      throwInvalid(r.pathOf("boundary"), "clamp or reflect", "'" + *boundary + "'");
-    o.boundary = *boundary == "clamp" ? BoundaryRule::Clamp : BoundaryRule::Reflect;
-  }
-  if (const auto topology = r.optionalString("topology")) {
-    if (*topology != "global" && *topology != "ring")
-      throwInvalid(r.pathOf("topology"), "global or ring", "'" + *topology + "'");
-    o.topology = *topology == "global" ? Topology::Global : Topology::Ring;
-  }
+  if (const auto boundary = r.optionalString("boundary")) o.boundary = valueOf(kBoundaryNames, *boundary, r.pathOf("boundary"));
+  if (const auto topology = r.optionalString("topology")) o.topology = valueOf(kTopologyNames, *topology, r.pathOf("topology"));
 }
 
 nlohmann::json tuningRequestJson(const TuningRequest& request) {
@@ -85,9 +104,11 @@ nlohmann::json tuningRequestJson(const TuningRequest& request) {
     if (t.mask[i]) tune.push_back(name);
     bounds[name] = {t.bounds.lower[i], t.bounds.upper[i]};
   }
+  j["optimiser"] = request.optimiser;
   j["preset"] = presetName(request.preset);
   j["seed"] = request.seed;
   j["objective"] = t.objective;
+  j["effort_weight"] = t.effort_weight;
   j["tune"] = tune;
   j["bounds"] = bounds;
   j["joint_with"] = request.joint_with;
@@ -96,12 +117,16 @@ nlohmann::json tuningRequestJson(const TuningRequest& request) {
 
 TuningRequest readTuningRequest(JsonObjectReader& r) {
   TuningRequest request;
+  if (const auto optimiser = r.optionalString("optimiser"))
+    request.optimiser = optimiserNamed(*optimiser, r.pathOf("optimiser")).name;
   request.preset = parsePreset(r.string("preset"), r.pathOf("preset"));
   request.pso = PsoOptions::preset(request.preset);
   readOptimiserOptions(r, request.pso);
   request.seed = static_cast<std::uint64_t>(count(r, "seed", 0, 9007199254740992.0));
   TuningOptions& t = request.tuning;
   t.objective = objectiveNamed(r.string("objective"), r.pathOf("objective")).name;
+  t.effort_weight = r.optionalNumber("effort_weight").value_or(t.effort_weight);
+  requireNonNegative(r.pathOf("effort_weight"), t.effort_weight);
   t.mask.fill(false);
   const nlohmann::json& tune = array(r.optionalValue("tune"), r.pathOf("tune"));
   for (std::size_t i = 0; i < tune.size(); ++i) t.mask[parameterAt(tune[i], r.pathOf("tune") + "[" + std::to_string(i) + "]")] = true;

@@ -2,13 +2,14 @@
 // The one JSON form of a tuning request (tuning/tuning_request.hpp): the session file's "pso"
 // object, and — its optimiser options part — the report's "tuning.options":
 //
-//   { "preset": "paper", "seed": 1, "objective": "itae",
+//   { "optimiser"?: "pso", "preset": "paper", "seed": 1, "objective": "itae", "effort_weight"?: 0,
 //     "particles": 50, "iterations": 50, "c1": 1, "c2": 1, "inertia": 1, "inertia_end": 1,
 //     "constriction": 1, "stall": 0, "threads": 0,
 //     "velocity_clamp"?: 0.2, "boundary"?: "clamp"|"reflect", "topology"?: "global"|"ring",
 //     "tune": ["Kp", …], "bounds": { "Kp": [0.1, 10], … }, "joint_with": ["circle-2", …] }
 //
-// Keys marked ? are optional on reading (sessions written before they existed hold none).
+// Keys marked ? are optional on reading (sessions written before they existed hold none); every
+// key is written.
 
 #include <nlohmann/json.hpp>
 

@@ -4,6 +4,14 @@
 #include <stdexcept>
 
 #include "common/value_check.hpp"
+#include "control/computed_torque.hpp"
+#include "control/fopid.hpp"
+#include "control/kinematic.hpp"
+#include "control/paper_pid.hpp"
+#include "control/velocity_pid.hpp"
+#include "trajectory/circle.hpp"
+#include "trajectory/lemniscate.hpp"
+#include "trajectory/line.hpp"
 
 namespace wmr {
 

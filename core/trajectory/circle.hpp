@@ -4,6 +4,7 @@
 // Paper values: centre (1, 0), R = 1 m, P = 20π s (v_r = 0.1 m/s, ω_r = 0.1 rad/s).
 
 #include "trajectory/trajectory.hpp"
+#include "trajectory/trajectory_type.hpp"
 
 namespace wmr {
 
@@ -25,5 +26,8 @@ class Circle final : public Trajectory {
   CircleParams params_;
   double rate_;  // 2π/P [rad/s]
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+TrajectoryType circleType();
 
 }  // namespace wmr

@@ -6,6 +6,7 @@
 // Paper values: centre (0.75, 0), a = b = 0.75 m, P = 50 s; θ_r(0) = atan(2) = 1.1071 rad.
 
 #include "trajectory/trajectory.hpp"
+#include "trajectory/trajectory_type.hpp"
 
 namespace wmr {
 
@@ -28,5 +29,8 @@ class Lemniscate final : public Trajectory {
   LemniscateParams params_;
   double rate_;  // α = 2π/P [rad/s]
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+TrajectoryType lemniscateType();
 
 }  // namespace wmr

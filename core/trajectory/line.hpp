@@ -6,6 +6,7 @@
 // eq. (16-17) (cos 0.463 = 0.8947, sin 0.463 = 0.4466), so that θ_r is the direction of motion.
 
 #include "trajectory/trajectory.hpp"
+#include "trajectory/trajectory_type.hpp"
 
 namespace wmr {
 
@@ -27,5 +28,8 @@ class Line final : public Trajectory {
   LineParams params_;
   double vx_, vy_;  // [m/s]
 };
+
+/// Its registry entry (registered in Registry::builtin()).
+TrajectoryType lineType();
 
 }  // namespace wmr

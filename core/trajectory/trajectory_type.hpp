@@ -52,9 +52,4 @@ struct TrajectorySpec {
   bool operator==(const TrajectorySpec& other) const { return type->name == other.type->name && values == other.values; }
 };
 
-/// The shipped shapes' entries, each defined beside its class.
-TrajectoryType circleType();
-TrajectoryType lemniscateType();
-TrajectoryType lineType();
-
 }  // namespace wmr

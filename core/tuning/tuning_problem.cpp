@@ -48,13 +48,12 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
   options_.validate();
   base_ = {scenarios_.front().gains, scenarios_.front().fractional};
   // Only what the controller reads is searched: a gain it ignores would only dilute the swarm.
+  WMR_DEMAND(scenarios_.front().controller != nullptr);
   const ParameterMask& used = scenarios_.front().controller->reads;
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
     if (options_.mask[i] && used[i]) indices_.push_back(i);
   if (indices_.empty()) throwInvalid("tune-gains", "at least one parameter of the controller", "none");
-  for (const Scenario& s : scenarios_) {
-    cases_.emplace_back(s);
-  }
+  for (const Scenario& s : scenarios_) cases_.emplace_back(s);
   objective_ = &objectiveNamed(options_.objective, "objective");
   if (!objective_->needs_targets) return;
 

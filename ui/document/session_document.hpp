@@ -54,11 +54,6 @@ class SessionDocument {
   void markEdited() { edited_ = modified_ = true; }
   /// Loaded or saved as this session file: nothing unsaved.
   void markSaved(const QString& path);
-  /// A case or scenario file was loaded: unsaved, but nothing edited.
-  void markLoaded() {
-    edited_ = false;
-    modified_ = true;
-  }
   void markClean() { modified_ = edited_ = false; }
   const QString& path() const { return path_; }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/paper_pid.hpp"
 #include "io/report_io.hpp"
 #include "io/scenario_io.hpp"
 #include "io/session_io.hpp"
