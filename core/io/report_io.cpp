@@ -52,8 +52,8 @@ nlohmann::json caseReportJson(const CaseResult& r) {
   j["controller"] = sc.controllerName();
   j["gains"] = gainsToJson(sc.gains);
   if (sc.controller->fractional)
-    j["fractional"] = {{"lambda", sc.fractional.lambda},
-                       {"mu", sc.fractional.mu},
+    j["fractional"] = {{kParameters[ControllerParams::kLambda].name, sc.fractional.lambda},
+                       {kParameters[ControllerParams::kMu].name, sc.fractional.mu},
                        {"method", "grunwald-letnikov"},
                        {"memory_samples", sc.fractional.memory},
                        {"memory_s", static_cast<double>(sc.fractional.memory) * sim.sample_period_s}};
@@ -145,7 +145,9 @@ nlohmann::json tuningJson(const TuningRecord& t) {
     }
     j["targets"] = targets;
   }
-  if (fractionalTuned(t)) j["start_fractional"] = {{"lambda", t.start.fractional.lambda}, {"mu", t.start.fractional.mu}};
+  if (fractionalTuned(t))
+    j["start_fractional"] = {{kParameters[ControllerParams::kLambda].name, t.start.fractional.lambda},
+                             {kParameters[ControllerParams::kMu].name, t.start.fractional.mu}};
   if (!t.result.failure_log.empty()) j["failures"] = t.result.failure_log;
   return j;
 }
@@ -171,13 +173,20 @@ std::string psoHistoryCsv(const TuningRecord& t) {
   return out;
 }
 
-std::string gainsText(const Gains& g) {
+std::string parametersText(const ControllerParams& p, const ParameterMask& which) {
   std::string out;
-  for (std::size_t i = 0; i < Gains::kCount; ++i) {
-    if (i) out += ", ";
-    out += std::string(kParameters[i].name) + " = " + formatNumber(g[i]);
+  for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
+    if (!which[i]) continue;
+    if (!out.empty()) out += ", ";
+    out += std::string(kParameters[i].name) + " = " + formatNumber(p.get(i));
   }
   return out;
+}
+
+std::string gainsText(const Gains& g) {
+  ParameterMask gains{};
+  std::fill_n(gains.begin(), Gains::kCount, true);
+  return parametersText({g, {}}, gains);
 }
 
 nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version) {

@@ -44,6 +44,8 @@ std::string psoHistoryCsv(const TuningRecord& record);
 
 /// "Kp = 1, Ki = 0, …" for reports.
 std::string gainsText(const Gains& gains);
+/// "k1 = 0.3, …, lambda = 1" for the parameters `which` marks, exact (shortest round-trip).
+std::string parametersText(const ControllerParams& params, const ParameterMask& which);
 
 /// The whole report: { program, version, cases: [ … ] }.
 nlohmann::json reportJson(const std::vector<CaseResult>& results, const std::string& version);

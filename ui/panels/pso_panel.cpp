@@ -378,10 +378,7 @@ void PsoPanel::showBest(const ControllerParams& best) {
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i)
     if (used[i]) shown << paramName(i) + " = " + QString::number(best.get(i), 'g', 5);
   best_->setText("best: " + shown.join(", "));
-  std::string exact = gainsText(best.gains);
-  if (used[ControllerParams::kLambda])
-    exact += ", lambda = " + formatNumber(best.fractional.lambda) + ", mu = " + formatNumber(best.fractional.mu);
-  best_->setToolTip(QString::fromStdString(exact));
+  best_->setToolTip(QString::fromStdString(parametersText(best, used)));
 }
 
 QString PsoPanel::statusText() const { return status_->text(); }
