@@ -1,5 +1,7 @@
 #include "io/comparison_io.hpp"
 
+#include "tuning/optimisers.hpp"
+
 #include <array>
 #include <cstdio>
 
@@ -33,9 +35,8 @@ std::string describeController(const CaseResult& r) {
             formatNumber(s.simulation.sample_period_s) + " s";
   text += ")";
   if (r.tuning)
-    text += ", tuned: " + presetName(r.tuning->request.preset) + " " + std::to_string(r.tuning->request.pso.particles) + " × " +
-            std::to_string(r.tuning->request.pso.iterations) + ", seed " + std::to_string(r.tuning->request.seed) + ", " +
-            r.tuning->request.tuning.objective;
+    text += ", tuned: " + optimiserNamed(r.tuning->request.optimiser, "optimiser").budget(r.tuning->request) + ", seed " +
+            std::to_string(r.tuning->request.seed) + ", " + r.tuning->request.tuning.objective;
   return text;
 }
 

@@ -11,6 +11,7 @@
 #include "control/controller.hpp"
 #include "io/scenario_io.hpp"
 #include "io/tuning_request_io.hpp"
+#include "tuning/optimisers.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
@@ -245,12 +246,9 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
           formatNumber(sim.integrator == Integrator::Rk4 ? sim.effectiveStep() : sim.step_s) + " s.\n";
     if (r.tuning && (i == 0 || results[i - 1].tuning != r.tuning)) {
       const TuningRecord& t = *r.tuning;
-      const PsoOptions& o = t.request.pso;
       md += "\nTuning (" + t.label + (t.scenarios.size() > 1 ? ", joint over " + std::to_string(t.scenarios.size()) + " cases" : "") +
-            "): preset " + presetName(t.request.preset) + ", " + std::to_string(o.particles) + " particles × " +
-            std::to_string(o.iterations) + " iterations, c1 = " + formatNumber(o.c1) + ", c2 = " + formatNumber(o.c2) +
-            ", w = " + formatNumber(o.inertia) + (o.inertia_end != o.inertia ? " → " + formatNumber(o.inertia_end) : "") +
-            ", χ = " + formatNumber(o.constriction) + ", seed " + std::to_string(t.request.seed) + ", objective " +
+            "): " + optimiserNamed(t.request.optimiser, "optimiser").settings(t.request) + ", seed " +
+            std::to_string(t.request.seed) + ", objective " +
             t.request.tuning.objective + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
             formatNumber(std::round(t.result.elapsed_s * 1000) / 1000) + " s, status " + statusName(t.result.status) +
             ", best fitness " + fitnessText(t.result.best_fitness) +

@@ -14,6 +14,16 @@ std::vector<OptimiserType> builtinOptimisers() {
          PsoOptions options = request.pso;
          if (request.tuning.seed_with_start_gains) options.initial_points.insert(options.initial_points.begin(), start);
          return std::make_unique<Pso>(std::move(options));
+       },
+       [](const TuningRequest& r) {
+         const PsoOptions& o = r.pso;
+         return "preset " + presetName(r.preset) + ", " + std::to_string(o.particles) + " particles × " +
+                std::to_string(o.iterations) + " iterations, c1 = " + formatNumber(o.c1) + ", c2 = " + formatNumber(o.c2) +
+                ", w = " + formatNumber(o.inertia) + (o.inertia_end != o.inertia ? " → " + formatNumber(o.inertia_end) : "") +
+                ", χ = " + formatNumber(o.constriction);
+       },
+       [](const TuningRequest& r) {
+         return presetName(r.preset) + " " + std::to_string(r.pso.particles) + " × " + std::to_string(r.pso.iterations);
        }},
   };
 }

@@ -18,6 +18,11 @@ struct OptimiserType {
   std::string name;
   std::string description;
   std::function<std::unique_ptr<Optimiser>(const TuningRequest& request, const Point& start)> make;
+  /// The request's options in words, for report.md ("preset paper, 50 particles × 50 iterations,
+  /// c1 = 1, …").
+  std::function<std::string(const TuningRequest&)> settings;
+  /// Its budget in a few words, for compare.md ("paper 50 × 50").
+  std::function<std::string(const TuningRequest&)> budget;
 };
 
 /// Every optimiser, the default first; immutable.

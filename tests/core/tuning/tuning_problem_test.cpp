@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "support/paper_cases.hpp"
+#include "tuning/optimisers.hpp"
 #include "tuning/tuning_run.hpp"
 
 namespace wmr {
@@ -185,6 +186,27 @@ TEST(TuningProblemTest, FitnessTextNeverShowsADivergedRunsScore) {
   EXPECT_EQ(fitnessText(kDivergedScore + 12.5), "diverged");
   EXPECT_EQ(fitnessText(kDivergedScore), "diverged");
   EXPECT_EQ(fitnessText(0.0123), formatScientific(0.0123));
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+TEST(TuningRegistriesTest, EveryObjectiveAndOptimiserEntryIsCompleteAndFoundByItsName) {
+  for (const ObjectiveType& o : objectives()) {
+    EXPECT_FALSE(o.description.empty()) << o.name;
+    EXPECT_TRUE(static_cast<bool>(o.score)) << o.name;
+    EXPECT_EQ(&objectiveNamed(o.name, "objective"), &o);
+  }
+  for (const OptimiserType& o : optimisers()) {
+    EXPECT_TRUE(o.make && o.settings && o.budget) << o.name;
+    EXPECT_EQ(&optimiserNamed(o.name, "optimiser"), &o);
+  }
+  EXPECT_EQ(optimisers().front().budget(TuningRequest{}), "paper 50 × 50");
+  EXPECT_EQ(testing::invalidArgumentMessage([] { (void)optimiserNamed("cma-es", "optimiser"); }),
+            "optimiser: expected one of pso, got 'cma-es'");
 }
 
 }  // namespace
