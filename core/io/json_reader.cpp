@@ -78,16 +78,44 @@ const nlohmann::json* JsonObjectReader::optionalValue(const std::string& key) {
   return it == value_.end() ? nullptr : &*it;
 }
 
+namespace {
+/// Thrown from the parser's callback to stop at the first level past kMaxJsonDepth.
+struct TooDeep {};
+}  // namespace
+
+nlohmann::json parseJsonText(const std::string& text) {
+  // The callback sees every value with its depth before it is stored, so a hostile nesting is
+  // refused at level kMaxJsonDepth + 1, long before recursion in the parser or in a destructor
+  // could exhaust the stack.
+  const nlohmann::json::parser_callback_t guard = [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > static_cast<int>(kMaxJsonDepth)) throw TooDeep{};
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, guard);
+  } catch (const TooDeep&) {
+    throw std::invalid_argument("nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                " levels (the files of this program need fewer than 10)");
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument("not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
   const std::string name = file.string();
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxJsonFileBytes)
+    throw std::invalid_argument(name + ": the " + what + " file is " + std::to_string(size) + " bytes, more than the " +
+                                std::to_string(kMaxJsonFileBytes) + " any of this program's files needs");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::invalid_argument(name + ": cannot open the " + what + " file");
   std::ostringstream text;
   text << in.rdbuf();
   try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument(name + ": not valid JSON (" + std::string(e.what()) + ")");
+    return parseJsonText(text.str());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + ": " + e.what());
   }
 }
 

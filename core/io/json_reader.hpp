@@ -3,6 +3,7 @@
 // "trajectory.period_s: expected a number > 0, got -3"; keys the schema does not know are errors,
 // so a typo never passes silently as a default.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -40,8 +41,16 @@ class JsonObjectReader {
   std::set<std::string> known_;
 };
 
-/// Reads and parses a JSON file; throws std::invalid_argument "FILE: cannot open the WHAT file"
-/// or "FILE: not valid JSON (…)".
+/// Limits on what a JSON reader accepts: scenarios and sessions nest 4 levels and weigh a few KB.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+inline constexpr std::uintmax_t kMaxJsonFileBytes = 16u << 20;  ///< 16 MiB
+
+/// Parses JSON text, refusing more than kMaxJsonDepth levels of nesting; throws
+/// std::invalid_argument "not valid JSON (…)" or "nested deeper than 64 levels …".
+nlohmann::json parseJsonText(const std::string& text);
+
+/// Reads and parses a JSON file (at most kMaxJsonFileBytes); throws std::invalid_argument
+/// "FILE: cannot open the WHAT file", "FILE: not valid JSON (…)" or "FILE: nested deeper …".
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what);
 
 /// A JSON value as it appears in messages (strings quoted, long values cut).

@@ -8,6 +8,7 @@ namespace wmr {
 
 namespace {
 constexpr double kMaxSamples = 1e7;  // 10 million samples × 136 B is a 1.4 GB log: refuse more
+constexpr double kMaxSteps = 1e9;
 }
 
 std::string integratorName(Integrator integrator) {
@@ -35,8 +36,17 @@ void SimulationSettings::validate() const {
                  formatNumber(step_s));
   if (sample_period_s / step_s > 1e6)
     throwInvalid("simulation.step_s", "at most 1e6 steps per sample period", formatNumber(step_s));
+  // A bound on the run's time whatever the values: at most kMaxSteps fixed steps in all (about a
+  // minute at 70 ns a step), and RK45 tolerances within what doubles resolve.
+  if (integrator == Integrator::Rk4 && duration_s / step_s > kMaxSteps)
+    throwInvalid("simulation.step_s", "at most 1e9 integrator steps in the run (duration_s / step_s)",
+                 formatNumber(step_s));
   requirePositive("simulation.rel_tol", tolerance.rel);
   requirePositive("simulation.abs_tol", tolerance.abs);
+  if (integrator == Integrator::Rk45 && tolerance.rel < 1e-13)
+    throwInvalid("simulation.rel_tol", "a number >= 1e-13 (doubles resolve about 1e-16)", formatNumber(tolerance.rel));
+  if (integrator == Integrator::Rk45 && tolerance.abs < 1e-15)
+    throwInvalid("simulation.abs_tol", "a number >= 1e-15", formatNumber(tolerance.abs));
   requirePositive("simulation.divergence.max_position_error_m", limits.max_position_error_m);
   requirePositive("simulation.divergence.max_speed_mps", limits.max_speed_mps);
   requirePositive("simulation.divergence.max_yaw_rate_radps", limits.max_yaw_rate_radps);

@@ -449,4 +449,59 @@ TEST_F(CliTest, CompareNeedsTwoKnownControllers) {
   }
 }
 
+// Hostile input: the classes an independent probe found (issue 11). Each run must end by itself
+// within the `timeout` given (10 s; they take well under one), with 0, 1 (diverged) or 2 (one line
+// naming the problem), never a signal.
+
+TEST_F(CliTest, ANestingOfAHundredThousandArraysIsOneLineNotACrash) {
+  const fs::path file = dir_ / "nested.json";
+  std::ofstream(file) << std::string(100000, '[') << std::string(100000, ']');
+  const Result r = run("--headless --no-figures --scenario '" + file.string() + "' --out '" + (dir_ / "out").string() + "'",
+                       "timeout 10");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("nested deeper than 64 levels"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "report.json"));
+}
+
+TEST_F(CliTest, HugeAndTinyValuesInEveryNumberOfTheShippedScenariosEndPromptly) {
+  // Every numeric leaf of three cases (each trajectory type) set to ±1e308 and 1e-308, figures on:
+  // the robot view's grid and every other extent must stay bounded whatever the coordinates.
+  std::size_t runs = 0;
+  for (const char* name : {"circle-1", "infinity-1", "line-2"}) {
+    const nlohmann::json base = nlohmann::json::parse(slurp(fs::path(WMR_SOURCE_SCENARIO_DIR) / (std::string(name) + ".json")));
+    const nlohmann::json flat = base.flatten();
+    for (const auto& [pointer, value] : flat.items()) {
+      if (!value.is_number()) continue;
+      for (const double hostile : {1e308, -1e308, 1e-308}) {
+        nlohmann::json flat_edit = flat;
+        flat_edit[pointer] = hostile;
+        const fs::path file = dir_ / "hostile.json";
+        std::ofstream(file) << flat_edit.unflatten().dump();
+        const Result r = run("--headless --size 300x200 --scenario '" + file.string() + "' --out '" + (dir_ / "out").string() + "'",
+                             "timeout 10");
+        ++runs;
+        EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << name << " " << pointer << " = " << hostile << ": exit " << r.code;
+        if (r.code == 2) {
+          EXPECT_EQ(lines(r.err), 1u) << name << " " << pointer << ": " << r.err;
+        }
+        if (r.code == 1) {
+          EXPECT_NE(r.out.find("diverged"), std::string::npos) << name << " " << pointer;
+        }
+      }
+    }
+  }
+  EXPECT_GT(runs, 150u);  // the three files hold about 25 numbers each
+}
+
+TEST_F(CliTest, ARunTooLongToBoundIsRefusedBeforeAnythingIsAllocated) {
+  for (const char* args : {"--duration 1e7 --sample-period 0.001", "--duration 1e5 --sample-period 0.1 --step 0.0000001"}) {
+    const Result r = run(std::string("--headless --no-figures --scenario circle-1 ") + args + " --out '" +
+                             (dir_ / "out").string() + "'",
+                         "timeout 10");
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+  }
+}
+
 }  // namespace

@@ -1,5 +1,7 @@
 #include "arena/arena_scene.hpp"
 
+#include <cstdint>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -97,6 +99,13 @@ class Builder {
 
 }  // namespace
 
+double gridStep(double extent_m) {
+  double step = 0.5;  // [m]
+  for (int i = 0; extent_m / step > static_cast<double>(kMaxGridLines) && i < 2000; ++i)
+    step *= (i % 3 == 1) ? 2.5 : 2.0;  // 0.5, 1, 2.5, 5, 10, 25, 50, …
+  return step;
+}
+
 std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotParams& robot, const ArenaView& view) {
   std::vector<Vertex> out;
   if (log.samples.empty()) return out;
@@ -105,13 +114,25 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
   Builder b(out);
   const double px = view.metresPerPixel();
 
-  // Grid every 0.5 m, with the axes darker.
+  // Grid every 0.5 m, with the axes darker; on a larger arena the step grows (1, 2.5, 5 per decade) so that
+  // there are at most kMaxGridLines lines per axis whatever the run's extent, and none at all when
+  // the extent is not a finite number.
   const Rgba grid{0.85f, 0.85f, 0.85f, 1.0f}, axis{0.6f, 0.6f, 0.6f, 1.0f};
-  const double step = 0.5;
-  for (double gx = std::ceil(view.x_min / step) * step; gx <= view.x_max; gx += step)
-    b.segment(gx, view.y_min - 10, gx, view.y_max + 10, 1.5 * px, std::abs(gx) < 1e-9 ? axis : grid);
-  for (double gy = std::ceil(view.y_min / step) * step; gy <= view.y_max; gy += step)
-    b.segment(view.x_min - 10, gy, view.x_max + 10, gy, 1.5 * px, std::abs(gy) < 1e-9 ? axis : grid);
+  const double extent = std::max(view.x_max - view.x_min, view.y_max - view.y_min);
+  if (std::isfinite(extent) && extent > 0.0) {
+    const double step = gridStep(extent);
+    const std::int64_t lines_x = static_cast<std::int64_t>((view.x_max - view.x_min) / step) + 2;
+    const std::int64_t lines_y = static_cast<std::int64_t>((view.y_max - view.y_min) / step) + 2;
+    const double x0 = std::ceil(view.x_min / step) * step, y0 = std::ceil(view.y_min / step) * step;
+    for (std::int64_t i = 0; i < lines_x && x0 + static_cast<double>(i) * step <= view.x_max; ++i) {
+      const double gx = x0 + static_cast<double>(i) * step;
+      b.segment(gx, view.y_min - 10 * step, gx, view.y_max + 10 * step, 1.5 * px, std::abs(gx) < 1e-9 * step ? axis : grid);
+    }
+    for (std::int64_t i = 0; i < lines_y && y0 + static_cast<double>(i) * step <= view.y_max; ++i) {
+      const double gy = y0 + static_cast<double>(i) * step;
+      b.segment(view.x_min - 10 * step, gy, view.x_max + 10 * step, gy, 1.5 * px, std::abs(gy) < 1e-9 * step ? axis : grid);
+    }
+  }
 
   // The whole reference path, then the robot's trail so far.
   const Rgba reference{0.35f, 0.35f, 0.35f, 1.0f}, trail{0.12f, 0.31f, 0.61f, 1.0f};

@@ -42,6 +42,12 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
 
 /// What a viewport of this pixel size shows of sample k (clamped to the run): the fitted view and
 /// its triangles; no run (or an empty one) gives an empty scene.
+/// At most this many grid lines per axis.
+inline constexpr int kMaxGridLines = 60;
+/// The grid's step for an arena `extent_m` wide: 0.5 m, or the first of 1, 2.5, 5, 10, 25, … [m]
+/// that keeps the lines within kMaxGridLines.
+double gridStep(double extent_m);
+
 struct ArenaFrame {
   ArenaView view;
   std::vector<Vertex> triangles;
