@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "arena/offscreen_renderer.hpp"
+#include "common/demand.hpp"
 #include "plots/comparison_widget.hpp"
 #include "plots/figure_set.hpp"
 #include "plots/plot_exporter.hpp"
@@ -17,8 +18,11 @@ namespace {
 ui::FigureOptions figureOptions(const FigureRequest& request) {
   ui::FigureOptions options;
   options.formats.clear();
-  for (const std::string& f : request.formats)
+  for (const std::string& f : request.formats) {
+    // The parser let only these three through.
+    WMR_DEMAND(f == "png" || f == "svg" || f == "pdf");
     options.formats.push_back(f == "png" ? ui::ImageFormat::Png : f == "svg" ? ui::ImageFormat::Svg : ui::ImageFormat::Pdf);
+  }
   options.render.size = QSize(request.width_px, request.height_px);
   options.render.dpi = request.dpi;
   options.frames = request.frames;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "common/demand.hpp"
+
 namespace wmr {
 
 namespace {
@@ -29,6 +31,13 @@ CaseRun runCase(const Scenario& scenario, std::stop_token stop) {
   return result;
 }
 
-std::string statusName(RunStatus status) { return status == RunStatus::Ok ? "ok" : "diverged"; }
+std::string statusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::Ok: return "ok";
+    case RunStatus::Diverged: return "diverged";
+  }
+  WMR_DEMAND(false);
+  return {};
+}
 
 }  // namespace wmr

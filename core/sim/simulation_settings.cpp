@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
@@ -12,7 +13,12 @@ constexpr double kMaxSteps = 1e9;
 }
 
 std::string integratorName(Integrator integrator) {
-  return integrator == Integrator::Rk4 ? "rk4" : "rk45";
+  switch (integrator) {
+    case Integrator::Rk4: return "rk4";
+    case Integrator::Rk45: return "rk45";
+  }
+  WMR_DEMAND(false);
+  return {};
 }
 
 Integrator parseIntegrator(const std::string& name, const std::string& field) {

@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -502,6 +503,54 @@ TEST_F(CliTest, ARunTooLongToBoundIsRefusedBeforeAnythingIsAllocated) {
     EXPECT_EQ(r.code, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
   }
+}
+
+/// True when `file` is complete by its kind: JSON parses, a CSV or Markdown ends its last line, a
+/// PNG ends with its IEND chunk, an SVG closes its root, a PDF ends with %%EOF.
+bool complete(const fs::path& file) {
+  const std::string text = slurp(file);
+  const std::string ext = file.extension().string();
+  if (text.empty()) return false;
+  if (ext == ".json") return nlohmann::json::accept(text);
+  if (ext == ".csv" || ext == ".md") return text.back() == '\n';
+  if (ext == ".png") return text.size() >= 12 && text.compare(text.size() - 8, 4, "IEND") == 0;
+  if (ext == ".svg") return text.find("</svg>") != std::string::npos;
+  if (ext == ".pdf") return text.find("%%EOF") != std::string::npos;
+  return false;
+}
+
+TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesEveryFileWholeOrAbsent) {
+  // 50 SIGKILLs at delays spread over a run's length (the six cases with every figure in three
+  // formats, about 135 files, take about 0.8 s here, the last part of it writing): each file the
+  // program names is either absent or complete;
+  // only its own temporary files (NAME.tmp-PID, never a name it reports) may be left behind.
+  const fs::path out = dir_ / "out";
+  const std::string args = "--headless --format png,svg,pdf --size 400x300 --scenario paper --out '" + out.string() + "'";
+  // How long a whole run takes on this machine, so that the kills spread over it wherever it runs.
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(args).code, 0);
+  const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t killed = 0, checked = 0;
+  for (int i = 0; i < 50; ++i) {
+    fs::remove_all(out);
+    // A fixed spread of moments from 5 % to 105 % of a run, most of them in its second half,
+    // where the files are written.
+    const double fraction = 0.05 + static_cast<double>((i * 37) % 50) / 49.0;
+    const double delay_s = whole_s * (fraction < 0.5 ? fraction : 0.5 + 0.55 * (fraction - 0.5) / 0.55);
+    char prefix[64];
+    std::snprintf(prefix, sizeof prefix, "timeout -s KILL %.3f", delay_s);
+    const Result r = run(args, prefix);
+    if (r.code == 128 + 9 || r.code == 137) ++killed;
+    if (!fs::exists(out)) continue;
+    for (const auto& entry : fs::directory_iterator(out)) {
+      const std::string name = entry.path().filename().string();
+      if (name.find(".tmp-") != std::string::npos) continue;
+      ++checked;
+      EXPECT_TRUE(complete(entry.path())) << "after a kill at " << delay_s << " s: " << name << " is incomplete";
+    }
+  }
+  EXPECT_GE(killed, 20u) << "most runs must really be killed mid-way, or the test proves nothing";
+  EXPECT_GT(checked, 0u) << "some kills must land while files are written";
 }
 
 }  // namespace

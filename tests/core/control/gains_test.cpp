@@ -1,3 +1,4 @@
+#include "control/controller_params.hpp"
 #include "control/gains.hpp"
 
 #include <cmath>
@@ -30,6 +31,23 @@ TEST(GainsTest, ValidationNamesTheGainAndValue) {
   g = Gains{};
   g.Ki = 0.0;  // zero PID gains are fine
   EXPECT_NO_THROW(g.validate());
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+TEST(GainsTest, ABadIndexIsAnInternalErrorNotTheLastGain) {
+  Gains g;
+  EXPECT_THROW((void)g[Gains::kCount], std::logic_error);
+  ControllerParams p;
+  EXPECT_THROW(p.set(ControllerParams::kCount, 1.0), std::logic_error);
+  EXPECT_THROW((void)p.get(ControllerParams::kCount), std::logic_error);
+  p.set(ControllerParams::kMu, 0.7);
+  EXPECT_EQ(p.fractional.mu, 0.7);
+  EXPECT_EQ(p.fractional.lambda, 1.0);  // the neighbour is untouched
 }
 
 }  // namespace
