@@ -6,6 +6,7 @@ project(wmr-tuner VERSION 0.1.0
 option(WMR_BUILD_TESTS "Build the GoogleTest suite and the benchmarks" OFF)
 option(WMR_BUILD_APP "Build the wmr-tuner executable and the UI library (Qt 5, Qwt, OSMesa)" ON)
 option(WMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WMR_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -26,6 +27,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # GCC 12 reports std::string concatenation inside libstdc++ as overlapping memcpy
   # (a false positive, GCC bug 105329); it is not about our code.
   target_compile_options(wmr_warnings INTERFACE -Wno-restrict)
+endif()
+
+if(WMR_FUZZ)
+  # Everything the fuzz targets link is instrumented for coverage and sanitised alike.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 if(WMR_SANITIZE)
@@ -51,6 +58,10 @@ endif()
 if(WMR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(WMR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY share/scenarios/ DESTINATION "${WMR_INSTALL_SCENARIO_DIR}" FILES_MATCHING PATTERN "*.json")

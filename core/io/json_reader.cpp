@@ -96,7 +96,8 @@ nlohmann::json parseJsonText(const std::string& text) {
   } catch (const TooDeep&) {
     throw std::invalid_argument("nested deeper than " + std::to_string(kMaxJsonDepth) +
                                 " levels (the files of this program need fewer than 10)");
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number that overflows a double (1e400): found by fuzzing.
     throw std::invalid_argument("not valid JSON (" + std::string(e.what()) + ")");
   }
 }

@@ -1,5 +1,7 @@
 #include "io/scenario_io.hpp"
 
+#include "io/json_reader.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -144,6 +146,16 @@ TEST(ScenarioIoTest, FileErrorsArePrefixedWithTheFileName) {
             file.string() + ": initial.v_mps: expected a number, got null");
   EXPECT_THROW(loadScenarioFile(dir / "absent.json"), std::invalid_argument);
   std::filesystem::remove_all(dir);
+}
+
+TEST(JsonReaderTest, AnOverflowingNumberOrADeepNestingIsOneClearError) {
+  // Found by fuzzing: nlohmann reports 1e400 as out_of_range, not as a parse error.
+  EXPECT_NE(testing::invalidArgumentMessage([] { (void)parseJsonText(R"({"radius_m": 1e400})"); }).find("not valid JSON"),
+            std::string::npos);
+  EXPECT_EQ(testing::invalidArgumentMessage([] { (void)parseJsonText(std::string(65, '[') + std::string(65, ']')); }),
+            "nested deeper than 64 levels (the files of this program need fewer than 10)");
+  EXPECT_EQ(testing::invalidArgumentMessage([] { (void)parseJsonText(std::string(64, '[') + std::string(64, ']')); }),
+            "(no exception)");
 }
 
 }  // namespace
