@@ -88,7 +88,7 @@ nlohmann::json parseJsonText(const std::string& text) {
   // refused at level kMaxJsonDepth + 1, long before recursion in the parser or in a destructor
   // could exhaust the stack.
   const nlohmann::json::parser_callback_t guard = [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-    if (depth > static_cast<int>(kMaxJsonDepth)) throw TooDeep{};
+    if (depth >= static_cast<int>(kMaxJsonDepth)) throw TooDeep{};  // depth counts from 0
     return true;
   };
   try {
