@@ -14,6 +14,9 @@ namespace wmr {
 
 namespace {
 
+constexpr std::size_t kMaxFrames = 1000;
+constexpr double kMaxFramePixels = 1e9;
+
 double parsePositive(const QString& flag, const QString& text) {
   bool ok = false;
   const double value = text.trimmed().toDouble(&ok);
@@ -272,7 +275,15 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     if (!ok || dpi < 30 || dpi > 1200) throwInvalid("--dpi", "a whole number from 30 to 1200", "'" + parser.value(dpi_opt).toStdString() + "'");
     f.dpi = dpi;
   }
-  if (parser.isSet(frames_opt)) f.frames = parseCount("--frames", parser.value(frames_opt));
+  if (parser.isSet(frames_opt)) {
+    f.frames = parseCount("--frames", parser.value(frames_opt));
+    // Every frame is rendered into memory before the report is written: bound them, and their pixels.
+    const double pixels = static_cast<double>(f.frames) * f.width_px * f.height_px;
+    if (f.frames > kMaxFrames || pixels > kMaxFramePixels)
+      throwInvalid("--frames", "at most " + std::to_string(kMaxFrames) + " frames and 1e9 pixels in all (frames x --size)",
+                   "'" + parser.value(frames_opt).toStdString() + "' at " + std::to_string(f.width_px) + "x" +
+                       std::to_string(f.height_px));
+  }
   cl.session = parser.value(session_opt).toStdString();
   cl.screenshot = parser.value(screenshot_opt).toStdString();
   if (!cl.headless && !cl.help && !cl.version && !cl.list_scenarios) {

@@ -115,6 +115,9 @@ int runWindow(QApplication& app, const wmr::CommandLine& cl, const wmr::Scenario
   if (scenario_file) window.openScenario(*scenario_file, QString::fromStdString(cl.scenarios.front()));
   if (session) window.openSession(*session, QString::fromStdString(cl.session));
   window.show();
+  // After a crash or a kill, the work the last run had not saved is offered back (not in
+  // screenshot mode, which must not ask anything nor touch the recovery file).
+  if (cl.screenshot.empty()) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
   int code = 0;
   if (!cl.screenshot.empty()) {
     window.setDialogHandlers([](const QString& m) { std::fprintf(stderr, "wmr-tuner: %s\n", m.toLocal8Bit().constData()); },

@@ -10,8 +10,8 @@ WMR_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # (Qwt plots, the OSMesa robot view, and a font so that figures have text: without one, offscreen rendering draws no text at all).
 WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev qtbase5-dev libqt5svg5-dev
   libqwt-qt5-dev libosmesa6-dev fonts-dejavu-core)
-# What the tests and benchmarks need on top.
-WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev xvfb xauth)
+# What the tests, benchmarks and fuzz targets need on top.
+WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev xvfb xauth clang-14 libfuzzer-14-dev)
 
 wmr_missing_packages() {
   local pkg

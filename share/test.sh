@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds with tests in build/ (Release) and runs
-# ctest; then builds the core tests with AddressSanitizer + UBSan in build-asan/ and runs them.
+# ctest; then builds the core tests with AddressSanitizer + UBSan in build-asan/ and runs them;
+# then builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs each over its
+# regression inputs and for 6 s from its seed corpus (tests/fuzz/README.md).
 # Exit code non-zero on any failure.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
@@ -18,3 +20,8 @@ wmr_build "$WMR_ROOT/build-asan" wmr_core_tests -DCMAKE_BUILD_TYPE=RelWithDebInf
   -DWMR_BUILD_APP=OFF -DWMR_SANITIZE=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$WMR_ROOT/build-asan" --output-on-failure -j "$(wmr_jobs)" -L core
+
+echo "== libFuzzer targets, ASan + UBSan (build-fuzz/): regression inputs, then 6 s of fuzzing each" >&2
+CC=clang-14 CXX=clang++-14 wmr_build "$WMR_ROOT/build-fuzz" wmr_fuzz_targets -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DWMR_FUZZ=ON -DWMR_BUILD_APP=OFF
+"$WMR_ROOT/tests/fuzz/run.sh" "$WMR_ROOT/build-fuzz" 6

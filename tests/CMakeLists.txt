@@ -73,7 +73,7 @@ if(WMR_BUILD_APP)
              aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
              theReferenceAndTheStartCanBeEdited choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
              closingWithUnsavedChangesAsksFirst loadingAnotherCaseAsksBeforeDroppingEdits
-             closingDuringAPsoRunStopsItPromptly)
+             closingDuringAPsoRunStopsItPromptly anUnsavedSessionSurvivesAKillAndIsRestored)
     add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
     set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                          FAIL_REGULAR_EXPRESSION "SKIP  " TIMEOUT 120)
@@ -93,6 +93,12 @@ if(WMR_BUILD_APP)
                      underXvfbTheWindowShowsPlotsWithDataAndTheRobot)
     set_tests_properties(gui_window_gl_view_under_xvfb PROPERTIES LABELS gui
                          ENVIRONMENT "QT_QPA_PLATFORM=xcb;WMR_ROBOT_VIEW=gl" FAIL_REGULAR_EXPRESSION "SKIP  ")
+    # No lost work, under a real X server: edit, pin, SIGKILL, restart, restore.
+    add_test(NAME gui_recovery_after_a_kill_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:wmr_gui_tests>
+                     anUnsavedSessionSurvivesAKillAndIsRestored)
+    set_tests_properties(gui_recovery_after_a_kill_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                         FAIL_REGULAR_EXPRESSION "SKIP  ")
     add_test(NAME ui_window_under_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:wmr_ui_tests> --gtest_filter=ArenaWidget*)
     set_tests_properties(ui_window_under_xvfb PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=xcb"

@@ -7,6 +7,7 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 add_library(wmr_ui STATIC
   main_window.cpp
   dialogs/export_dialog.cpp
+  document/recovery_file.cpp
   document/session_document.cpp
   panels/gains_panel.cpp
   panels/pso_panel.cpp

@@ -43,6 +43,7 @@ namespace {
 
 constexpr int kDrawIntervalMs = 25;  // the PSO views redraw at most 40 times a second
 constexpr int kMaxRecent = 8;
+constexpr int kRecoveryIntervalMs = 3000;  // unsaved work is at most this old in the recovery file
 
 std::shared_ptr<const RunLog> logOf(const CaseRunPtr& result) {
   return result ? std::shared_ptr<const RunLog>(result, &result->log) : nullptr;
@@ -165,6 +166,11 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     // First start: the plots get the middle; the docks take their widths once the window is laid out.
     QTimer::singleShot(0, this, [this] { resizeDocks({gains_dock_, robot_dock_}, {340, 420}, Qt::Horizontal); });
   }
+  recovery_ = std::make_unique<RecoveryFile>();
+  recovery_timer_ = new QTimer(this);
+  recovery_timer_->setInterval(kRecoveryIntervalMs);
+  connect(recovery_timer_, &QTimer::timeout, this, &MainWindow::updateRecovery);
+  recovery_timer_->start();
   if (!loadCase(first_case)) loadCase(doc_.builtins().front().name);
   doc_.markClean();
   showModified();
@@ -389,15 +395,20 @@ bool MainWindow::openSessionFile(const QString& path) {
   return openSession(session, path);
 }
 
-bool MainWindow::openSession(const Session& session, const QString& path) {
-  if (!confirmReplace()) return false;
+void MainWindow::showSession(const Session& session) {
   pso_->setRequest(session.tuning);
   pso_->setCloudAxes(session.cloud);
   showScenario(session.scenario, doc_.builtin(session.scenario.name) ? session.scenario.name : "");
   doc_.setBaseline(nullptr);
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
   if (session.baseline) baseline_sim_->request(*session.baseline);
+}
+
+bool MainWindow::openSession(const Session& session, const QString& path) {
+  if (!confirmReplace()) return false;
+  showSession(session);
   doc_.markSaved(path);
+  recovery_->remove();
   showModified();
   addRecent(path);
   statusBar()->showMessage("opened the session " + path);
@@ -412,6 +423,7 @@ bool MainWindow::saveSessionFile(const QString& path) {
       }))
     return false;
   doc_.markSaved(path);
+  recovery_->remove();
   showModified();
   addRecent(path);
   statusBar()->showMessage("saved the session to " + path);
@@ -603,12 +615,56 @@ bool MainWindow::confirmReplace() {
 
 void MainWindow::markEdited() {
   doc_.markEdited();
+  ++changes_;
   showModified();
 }
 
 void MainWindow::markModified() {
   doc_.markModified();
+  ++changes_;
   showModified();
+}
+
+void MainWindow::updateRecovery() {
+  if (!doc_.modified()) {
+    if (recovery_->exists()) recovery_->remove();
+    return;
+  }
+  if (changes_ == recovered_changes_ && recovery_->exists()) return;
+  // Building the session's text is the GUI thread's share (well under a millisecond); the file is
+  // written on the recovery file's own thread.
+  recovery_->post(doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes()));
+  recovered_changes_ = changes_;
+}
+
+void MainWindow::saveRecoveryNow() {
+  recovered_changes_ = changes_ + 1;  // force a write
+  updateRecovery();
+  recovery_->flush();
+}
+
+bool MainWindow::offerRecovery() {
+  if (!recovery_->exists()) return false;
+  std::string error;
+  const std::optional<Session> session = recovery_->load(&error);
+  if (!session) {
+    showError(QString::fromStdString("the recovery file of the last session does not read, and is left as it is: " + error));
+    return false;
+  }
+  const QString question = "WMR Tuner did not close properly last time. Restore the unsaved work it left (" +
+                           QString::fromStdString(session->scenario.name) + ")?";
+  const QMessageBox::StandardButton answer =
+      ask_handler_ ? ask_handler_(question)
+                   : QMessageBox::question(this, "WMR Tuner", question, QMessageBox::Yes | QMessageBox::Discard);
+  if (answer != QMessageBox::Yes && answer != QMessageBox::Save) {
+    recovery_->remove();
+    statusBar()->showMessage("discarded the unsaved work of the last session");
+    return false;
+  }
+  showSession(*session);
+  markEdited();  // restored work is unsaved work: it stays in the recovery file until saved
+  statusBar()->showMessage("restored the unsaved work of the last session; save it with Ctrl+S");
+  return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -616,6 +672,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return event->ignore();
   tuner_->stop();
   robot_->setPlaying(false);
+  recovery_timer_->stop();
+  recovery_->remove();  // a clean exit: nothing to recover
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());

@@ -11,6 +11,7 @@
 #include <QMainWindow>
 #include <QMessageBox>
 
+#include "document/recovery_file.hpp"
 #include "document/session_document.hpp"
 #include "plots/figure_set.hpp"
 #include "workers/draw_throttle.hpp"
@@ -84,6 +85,14 @@ class MainWindow : public QMainWindow {
   TuningWorker* tuningWorker() const { return tuner_; }
   QStringList recentFiles() const;
 
+  /// After a crash or a kill: if the last run left a recovery file, asks Restore / Discard and does
+  /// it (restored work stays unsaved). Returns true when work was restored.
+  bool offerRecovery();
+  /// Writes the recovery file now if anything is unsaved (the timer does it every few seconds),
+  /// and waits until it is on disk (tests).
+  void saveRecoveryNow();
+  const RecoveryFile& recoveryFile() const { return *recovery_; }
+
   /// Replaces the message boxes (tests): errors, and the "save the session?" question on close.
   void setDialogHandlers(std::function<void(const QString&)> error,
                          std::function<QMessageBox::StandardButton(const QString&)> ask);
@@ -109,6 +118,11 @@ class MainWindow : public QMainWindow {
   void markEdited();
   /// Something a session holds changed (PSO settings, baseline).
   void markModified();
+  /// The timer's tick: posts the session to the recovery file when it changed and is unsaved,
+  /// removes the file when nothing is unsaved.
+  void updateRecovery();
+  /// What openSession shows of a session (scenario, gains, PSO settings, baseline).
+  void showSession(const Session& session);
   /// Asks Save / Discard / Cancel; true when it may go on (saved, or discarded).
   bool settleUnsaved(const QString& question);
   /// Before a case, scenario or session replaces the one on screen: asks if it has unsaved edits.
@@ -137,7 +151,10 @@ class MainWindow : public QMainWindow {
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline
   TuningWorker* tuner_;
-  DrawThrottle* tuning_throttle_ = nullptr;  ///< the PSO views redraw at most every kDrawIntervalMs
+  DrawThrottle* tuning_throttle_ = nullptr;
+  std::unique_ptr<RecoveryFile> recovery_;
+  QTimer* recovery_timer_ = nullptr;
+  std::uint64_t changes_ = 0, recovered_changes_ = 0;  ///< edits so far, and as of the last recovery write  ///< the PSO views redraw at most every kDrawIntervalMs
   std::function<void(const QString&)> error_handler_;
   std::function<QMessageBox::StandardButton(const QString&)> ask_handler_;
 };

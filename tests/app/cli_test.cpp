@@ -496,7 +496,8 @@ TEST_F(CliTest, HugeAndTinyValuesInEveryNumberOfTheShippedScenariosEndPromptly) 
 }
 
 TEST_F(CliTest, ARunTooLongToBoundIsRefusedBeforeAnythingIsAllocated) {
-  for (const char* args : {"--duration 1e7 --sample-period 0.001", "--duration 1e5 --sample-period 0.1 --step 0.0000001"}) {
+  for (const char* args : {"--duration 1e7 --sample-period 0.001", "--duration 1e5 --sample-period 0.1 --step 0.0000001",
+                           "--frames 1001", "--size 8000x8000 --frames 100"}) {
     const Result r = run(std::string("--headless --no-figures --scenario circle-1 ") + args + " --out '" +
                              (dir_ / "out").string() + "'",
                          "timeout 10");

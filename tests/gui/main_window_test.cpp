@@ -1,7 +1,12 @@
 // The window on the offscreen platform, driven as a user would: sliders, buttons, legend
 // clicks and the file actions (called directly, without their file dialogs).
 
+#include <signal.h>
+
+#include <filesystem>
+
 #include <QComboBox>
+#include <QProcess>
 #include <QSettings>
 #include <QDockWidget>
 #include <QOpenGLWidget>
@@ -100,6 +105,68 @@ class MainWindowTest : public QObject {
       window_->setDialogHandlers([](const QString&) {}, [](const QString&) { return QMessageBox::Discard; });
       window_.reset();
     }
+  }
+
+  /// The process the kill test kills (runs only with WMR_RECOVERY_CHILD set): edits, pins a
+  /// baseline, lets the recovery file be written, says so in a marker file, and waits to be killed.
+  void recoveryChild() {
+    if (qEnvironmentVariableIsEmpty("WMR_RECOVERY_CHILD")) QSKIP("the kill test's child process");
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(w.loadCase("line-1"));
+    w.gainsPanel()->spinBox(3)->setValue(0.777);  // k1
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.777);
+    w.pinBaseline();
+    w.gainsPanel()->spinBox(0)->setValue(2.5);  // Kp
+    QTRY_COMPARE(w.currentResult()->scenario.gains.Kp, 2.5);
+    w.psoPanel()->seedBox()->setValue(42);
+    w.saveRecoveryNow();
+    QVERIFY(w.recoveryFile().exists());
+    QFile marker(qEnvironmentVariable("WMR_RECOVERY_CHILD"));
+    QVERIFY(marker.open(QIODevice::WriteOnly));
+    marker.close();
+    testing::waitFor([] { return false; }, 60000);  // killed long before this ends
+  }
+
+  void anUnsavedSessionSurvivesAKillAndIsRestored() {
+    QTemporaryDir dir;
+    const QString data = dir.path() + "/data", ready = dir.path() + "/ready";
+    QProcess child;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("WMR_TEST_DATA_HOME", data);
+    env.insert("WMR_RECOVERY_CHILD", ready);
+    child.setProcessEnvironment(env);
+    child.start(QCoreApplication::applicationFilePath(), {"recoveryChild"});
+    QVERIFY(child.waitForStarted());
+    QVERIFY(testing::waitFor([&] { return QFile::exists(ready); }, 60000));
+    ::kill(static_cast<pid_t>(child.processId()), SIGKILL);  // no chance to clean up
+    QVERIFY(child.waitForFinished(10000));
+    QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+
+    const QByteArray data_home = qgetenv("XDG_DATA_HOME");
+    qputenv("XDG_DATA_HOME", data.toLocal8Bit());
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(w.recoveryFile().exists());
+    answer_ = QMessageBox::Yes;  // Restore
+    QVERIFY(w.offerRecovery());
+    QVERIFY(questions_.last().contains("did not close properly"));
+    // The state that was on screen when the process was killed.
+    QTRY_COMPARE(w.currentResult()->scenario.gains.Kp, 2.5);
+    QCOMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("line-1"));
+    QCOMPARE(w.currentResult()->scenario.gains.k1, 0.777);
+    QTRY_VERIFY(w.baselineResult() != nullptr);
+    QCOMPARE(w.baselineResult()->scenario.gains.k1, 0.777);
+    QCOMPARE(w.baselineResult()->scenario.gains.Kp, 1.0);
+    QCOMPARE(w.psoPanel()->request().seed, std::uint64_t{42});
+    QVERIFY(w.isModified());  // restored work is still unsaved
+    // A clean exit removes the recovery file; Discard drops it without restoring.
+    const std::filesystem::path file = w.recoveryFile().path();
+    QVERIFY(file.string().rfind(data.toStdString(), 0) == 0);  // under the XDG data folder
+    answer_ = QMessageBox::Discard;
+    QVERIFY(w.close());
+    QVERIFY(!std::filesystem::exists(file));
+    qputenv("XDG_DATA_HOME", data_home);
   }
 
   void opensWithCircleOneSimulatedWithTheDefaultGains() {
