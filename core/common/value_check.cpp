@@ -24,6 +24,15 @@ std::string formatScientific(double value) {
   return buffer.data();
 }
 
+std::string alternatives(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
 void throwInvalid(std::string_view field, std::string_view expected, std::string_view got) {
   std::string message(field);
   message += ": expected ";

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace wmr {
 
@@ -13,6 +14,9 @@ std::string formatNumber(double value);
 
 /// Four significant decimals in scientific notation ("1.9479e-03"), as the tables print MSE.
 std::string formatScientific(double value);
+
+/// "a, b or c": the choices a message lists.
+std::string alternatives(const std::vector<std::string>& names);
 
 /// "FIELD: expected WHAT, got VALUE" as std::invalid_argument.
 [[noreturn]] void throwInvalid(std::string_view field, std::string_view expected, std::string_view got);

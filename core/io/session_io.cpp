@@ -18,9 +18,7 @@ constexpr int kVersion = 1;
 
 Scenario scenarioAt(const nlohmann::json& json, const std::string& path, const Registry& registry) {
   try {
-    Scenario s = scenarioFromJson(json, registry);
-    s.validate();
-    return s;
+    return scenarioFromJson(json, registry);  // validated by the reader
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + "." + e.what());
   }

@@ -44,12 +44,12 @@ const char* nameOf(const std::array<std::pair<E, const char*>, N>& table, E valu
 
 template <typename E, std::size_t N>
 E valueOf(const std::array<std::pair<E, const char*>, N>& table, const std::string& name, const std::string& field) {
-  std::string expected;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (name == table[i].second) return table[i].first;
-    expected += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + table[i].second;
+  std::vector<std::string> names;
+  for (const auto& [value, value_name] : table) {
+    if (name == value_name) return value;
+    names.emplace_back(value_name);
   }
-  throwInvalid(field, expected, "'" + name + "'");
+  throwInvalid(field, alternatives(names), "'" + name + "'");
 }
 
 }  // namespace

@@ -19,12 +19,12 @@ std::string presetName(PsoPreset preset) {
 }
 
 PsoPreset parsePreset(const std::string& name, const std::string& field) {
-  std::string expected;
-  for (std::size_t i = 0; i < kPsoPresets.size(); ++i) {
-    if (kPsoPresets[i].name == name) return kPsoPresets[i].preset;
-    expected += (i == 0 ? "" : i + 1 == kPsoPresets.size() ? " or " : ", ") + std::string(kPsoPresets[i].name);
+  std::vector<std::string> names;
+  for (const PsoPresetEntry& e : kPsoPresets) {
+    if (e.name == name) return e.preset;
+    names.emplace_back(e.name);
   }
-  throwInvalid(field, expected, "'" + name + "'");
+  throwInvalid(field, alternatives(names), "'" + name + "'");
 }
 
 PsoOptions PsoOptions::preset(PsoPreset preset) {

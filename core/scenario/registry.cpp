@@ -59,12 +59,9 @@ std::shared_ptr<const ControllerType> Registry::controller(std::string_view name
 
 std::shared_ptr<const TrajectoryType> Registry::trajectory(std::string_view name, std::string_view field) const {
   if (auto found = findEntry(trajectories_, name)) return found;
-  std::string expected;
-  for (std::size_t i = 0; i < trajectories_.size(); ++i) {
-    if (i) expected += i + 1 == trajectories_.size() ? " or " : ", ";
-    expected += trajectories_[i]->name;
-  }
-  throwInvalid(field, expected, "\"" + std::string(name) + "\"");
+  std::vector<std::string> names;
+  for (const auto& t : trajectories_) names.push_back(t->name);
+  throwInvalid(field, alternatives(names), "\"" + std::string(name) + "\"");
 }
 
 std::string Registry::controllerNames(std::string_view separator) const {

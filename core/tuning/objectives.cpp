@@ -37,13 +37,9 @@ const std::vector<ObjectiveType>& objectives() {
 }
 
 std::string objectiveNames() {
-  const auto& all = objectives();
-  std::string out;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (i) out += i + 1 == all.size() ? " or " : ", ";
-    out += all[i].name;
-  }
-  return out;
+  std::vector<std::string> names;
+  for (const ObjectiveType& o : objectives()) names.push_back(o.name);
+  return alternatives(names);
 }
 
 const ObjectiveType& objectiveNamed(std::string_view name, std::string_view field) {
