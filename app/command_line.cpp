@@ -197,9 +197,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   RunOverrides& o = cl.overrides;
   if (parser.isSet(controller_opt)) {
     const std::string name = parser.value(controller_opt).toStdString();
-    if (!std::any_of(registry.controllers().begin(), registry.controllers().end(), [&](const auto& c) { return c->name == name; }))
-      throwInvalid("--controller", "one of " + registry.controllerNames(), "'" + name + "'");
-    o.controller = name;
+    o.controller = registry.findController(name);
+    if (!o.controller) throwInvalid("--controller", "one of " + registry.controllerNames(), "'" + name + "'");
   }
   if (parser.isSet(gains_opt)) o.gains = parseGainList(parser.value(gains_opt).toStdString());
   if (parser.isSet(duration_opt)) o.duration_s = parsePositive("--duration", parser.value(duration_opt));
@@ -236,7 +235,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(compare_opt)) {
     for (const QString& item : parser.value(compare_opt).split(',', Qt::SkipEmptyParts)) {
       const std::string name = item.trimmed().toStdString();
-      if (!std::any_of(registry.controllers().begin(), registry.controllers().end(), [&](const auto& c) { return c->name == name; }))
+      if (!registry.findController(name))
         throwInvalid("--compare", "controllers among " + registry.controllerNames(), "'" + name + "'");
       if (std::find(cl.compare.begin(), cl.compare.end(), name) != cl.compare.end())
         throwInvalid("--compare", "each controller once", "'" + name + "' twice");

@@ -1,12 +1,14 @@
 #pragma once
 // The command line of wmr-tuner, parsed by QCommandLineParser into plain settings.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <QStringList>
 
+#include "control/controller_type.hpp"
 #include "control/gains.hpp"
 #include "optim/pso.hpp"
 #include "sim/simulation_settings.hpp"
@@ -16,7 +18,7 @@ namespace wmr {
 
 /// Overrides given on the command line; unset ones keep each scenario's value.
 struct RunOverrides {
-  std::optional<std::string> controller;
+  std::shared_ptr<const ControllerType> controller;  ///< --controller, looked up in the registry
   std::vector<std::pair<std::size_t, double>> gains;  ///< (index in ControllerParams, value)
   std::optional<double> duration_s;
   std::optional<double> sample_period_s;

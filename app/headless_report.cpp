@@ -13,7 +13,7 @@ namespace wmr {
 namespace fs = std::filesystem;
 
 void applyOverrides(Scenario& s, const RunOverrides& o) {
-  if (o.controller) s.controller = builtinRegistry().controller(*o.controller, "--controller");
+  if (o.controller) s.controller = o.controller;
   ControllerParams params{s.gains, s.fractional};
   for (const auto& [index, value] : o.gains) params.set(index, value);
   s.gains = params.gains;

@@ -52,8 +52,12 @@ std::shared_ptr<const T> findEntry(const std::vector<std::shared_ptr<const T>>& 
 void Registry::add(ControllerType type) { addEntry(controllers_, std::move(type), "controller"); }
 void Registry::add(TrajectoryType type) { addEntry(trajectories_, std::move(type), "trajectory type"); }
 
+std::shared_ptr<const ControllerType> Registry::findController(std::string_view name) const {
+  return findEntry(controllers_, name);
+}
+
 std::shared_ptr<const ControllerType> Registry::controller(std::string_view name, std::string_view field) const {
-  if (auto found = findEntry(controllers_, name)) return found;
+  if (auto found = findController(name)) return found;
   throwInvalid(field, "one of " + controllerNames(" "), "'" + std::string(name) + "'");
 }
 

@@ -26,6 +26,8 @@ class Registry {
   void add(ControllerType type);
   void add(TrajectoryType type);
 
+  /// By name, or nullptr.
+  std::shared_ptr<const ControllerType> findController(std::string_view name) const;
   /// By name; throws std::invalid_argument "FIELD: expected one of …, got 'NAME'".
   std::shared_ptr<const ControllerType> controller(std::string_view name, std::string_view field = "controller.name") const;
   /// By name; throws std::invalid_argument "FIELD: expected circle, infinity or line, got "NAME"".
