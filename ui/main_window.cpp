@@ -169,7 +169,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   recovery_ = std::make_unique<RecoveryFile>();
   recovery_timer_ = new QTimer(this);
   recovery_timer_->setInterval(kRecoveryIntervalMs);
-  connect(recovery_timer_, &QTimer::timeout, this, &MainWindow::updateRecovery);
+  connect(recovery_timer_, &QTimer::timeout, this, [this] { updateRecovery(false); });
   recovery_timer_->start();
   if (!loadCase(first_case)) loadCase(doc_.builtins().front().name);
   doc_.markClean();
@@ -625,12 +625,12 @@ void MainWindow::markModified() {
   showModified();
 }
 
-void MainWindow::updateRecovery() {
+void MainWindow::updateRecovery(bool force) {
   if (!doc_.modified()) {
     if (recovery_->exists()) recovery_->remove();
     return;
   }
-  if (changes_ == recovered_changes_ && recovery_->exists()) return;
+  if (!force && changes_ == recovered_changes_ && recovery_->exists()) return;
   // Building the session's text is the GUI thread's share (well under a millisecond); the file is
   // written on the recovery file's own thread.
   recovery_->post(doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes()));
@@ -638,8 +638,7 @@ void MainWindow::updateRecovery() {
 }
 
 void MainWindow::saveRecoveryNow() {
-  recovered_changes_ = changes_ + 1;  // force a write
-  updateRecovery();
+  updateRecovery(true);
   recovery_->flush();
 }
 

@@ -118,9 +118,9 @@ class MainWindow : public QMainWindow {
   void markEdited();
   /// Something a session holds changed (PSO settings, baseline).
   void markModified();
-  /// The timer's tick: posts the session to the recovery file when it changed and is unsaved,
-  /// removes the file when nothing is unsaved.
-  void updateRecovery();
+  /// The timer's tick: posts the session to the recovery file when it is unsaved and changed
+  /// (or always, with `force`), removes the file when nothing is unsaved.
+  void updateRecovery(bool force);
   /// What openSession shows of a session (scenario, gains, PSO settings, baseline).
   void showSession(const Session& session);
   /// Asks Save / Discard / Cancel; true when it may go on (saved, or discarded).
