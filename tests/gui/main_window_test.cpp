@@ -566,7 +566,7 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(w.currentResult() != nullptr);
     w.robotView()->timeSlider()->setValue(200);
     QTest::qWait(300);
-    const QImage shot = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QImage shot = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
     if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) shot.save(QString(dir) + "/window.png");
     QVERIFY(shot.width() >= 800 && shot.height() >= 500);
     // Not blank: a drawn window has many colours.
@@ -600,6 +600,14 @@ class MainWindowTest : public QObject {
     const QRect area(arena->mapTo(&w, QPoint(0, 0)), arena->size());
     const QColor robot = QColor::fromRgbF(kRobotColour.r, kRobotColour.g, kRobotColour.b);
     QVERIFY(countNear(area, robot, 40) > 20);
+    // Still there after the window (and so the view) is resized: the OSMesa view once went blank
+    // here, its new context's objects deleted by the old context's teardown.
+    const QSize before = arena->size();
+    w.resize(1200, 820);
+    QTRY_VERIFY(arena->size() != before);
+    QTest::qWait(200);
+    shot = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QVERIFY(countNear(QRect(arena->mapTo(&w, QPoint(0, 0)), arena->size()), robot, 40) > 20);
 
     // The PSO tab during a run: the particle cloud is drawn in its blue inside the plot.
     w.psoPanel()->particlesBox()->setValue(30);

@@ -15,6 +15,10 @@ struct OffscreenArena::Impl {
   std::vector<unsigned char> pixels;
   GlFunctions gl;
   std::unique_ptr<ArenaRenderer> renderer;
+
+  /// Every GL call acts on the thread's current context, and another arena (a resized view makes
+  /// a new one before the old one goes) may have made its own current since: so first this one.
+  void makeCurrent() { OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, width, height); }
 };
 
 OffscreenArena::OffscreenArena(int width_px, int height_px) : impl_(std::make_unique<Impl>()) {
@@ -38,12 +42,15 @@ OffscreenArena::OffscreenArena(int width_px, int height_px) : impl_(std::make_un
 }
 
 OffscreenArena::~OffscreenArena() {
+  // The renderer deletes its buffers and program by name: in this context, not in the current one
+  // (where the same names belong to another arena's objects).
+  if (impl_->context != nullptr) impl_->makeCurrent();
   impl_->renderer.reset();
   if (impl_->context != nullptr) OSMesaDestroyContext(impl_->context);
 }
 
 QImage OffscreenArena::render(const std::vector<Vertex>& triangles, const ArenaView& view) {
-  OSMesaMakeCurrent(impl_->context, impl_->pixels.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height);
+  impl_->makeCurrent();
   ArenaView v = view;
   v.width_px = impl_->width;
   v.height_px = impl_->height;
@@ -53,6 +60,7 @@ QImage OffscreenArena::render(const std::vector<Vertex>& triangles, const ArenaV
 }
 
 std::string OffscreenArena::rendererName() const {
+  impl_->makeCurrent();
   const auto* name = impl_->gl.GetString(GL_RENDERER);
   return name != nullptr ? reinterpret_cast<const char*>(name) : "";
 }

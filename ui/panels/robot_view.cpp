@@ -29,6 +29,7 @@ ImageArena::~ImageArena() = default;
 void ImageArena::draw() {
   const QSize size = this->size().expandedTo(QSize(16, 16));
   if (!arena_ || arena_size_ != size) {
+    arena_.reset();  // the old context and its pixels go first: a resize never holds two
     arena_ = std::make_unique<OffscreenArena>(size.width(), size.height());
     arena_size_ = size;
   }

@@ -1,5 +1,7 @@
 #include "arena/offscreen_renderer.hpp"
 
+#include <memory>
+
 #include <QImage>
 #include <gtest/gtest.h>
 
@@ -67,6 +69,27 @@ TEST(OffscreenArenaTest, GhostReferenceRobotIsTranslucentAtTheReferencePose) {
   const auto robot = view.toPixel(2.5, 0.0);
   EXPECT_TRUE(near(image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])), toColour(kRobotColour), 12));
   EXPECT_EQ(image.pixelColor(0, 0).alpha(), 255) << "opaque output (destination alpha kept at 1)";
+}
+
+// A resized robot view makes a new arena while the old one still exists, then drops the old one.
+// That used to delete the old renderer's GL objects with the new context current: the same names,
+// so the new arena lost its program and buffers and the view went blank after any resize.
+TEST(OffscreenArenaTest, AnArenaMadeBeforeTheOldOneIsDroppedStillDraws) {
+  RunLog log;
+  const Scenario s = testing::loadPaperCase("circle-1");
+  testing::simulate(s, &log);
+  auto old_arena = std::make_unique<OffscreenArena>(320, 240);
+  const ArenaView old_view = ArenaView::fitting(log, 320, 240);
+  (void)old_arena->render(buildArena(log, 0, s.robot, old_view), old_view);
+  OffscreenArena arena(400, 300);
+  old_arena.reset();
+  const ArenaView view = ArenaView::fitting(log, 400, 300);
+  const QImage image = arena.render(buildArena(log, 0, s.robot, view), view);
+  const auto robot = view.toPixel(2.5, 0.0);
+  EXPECT_TRUE(near(image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])), toColour(kRobotColour), 12))
+      << image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])).name().toStdString();
+  EXPECT_TRUE(near(image.pixelColor(2, 2), toColour(kBackground), 3));
+  EXPECT_FALSE(arena.rendererName().empty());
 }
 
 }  // namespace
