@@ -7,6 +7,7 @@ option(WMR_BUILD_TESTS "Build the GoogleTest suite and the benchmarks" OFF)
 option(WMR_BUILD_APP "Build the wmr-tuner executable and the UI library (Qt 5, Qwt, OSMesa)" ON)
 option(WMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WMR_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
+option(WMR_TSAN "Build with ThreadSanitizer (the tests that start threads: tests/tsan/README.md)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -40,6 +41,14 @@ if(WMR_SANITIZE)
   # call it are instrumented alike.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(WMR_TSAN)
+  if(WMR_SANITIZE OR WMR_FUZZ)
+    message(FATAL_ERROR "WMR_TSAN cannot be combined with WMR_SANITIZE or WMR_FUZZ (TSan excludes ASan)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -2,7 +2,8 @@
 # The whole test suite: installs what is missing, builds with tests in build/ (Release) and runs
 # ctest; then builds the core tests with AddressSanitizer + UBSan in build-asan/ and runs them;
 # then builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs each over its
-# regression inputs and for 6 s from its seed corpus (tests/fuzz/README.md).
+# regression inputs and for 6 s from its seed corpus (tests/fuzz/README.md); then builds the tests
+# that start threads with ThreadSanitizer in build-tsan/ and runs them (tests/tsan/README.md).
 # Exit code non-zero on any failure.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
@@ -25,3 +26,8 @@ echo "== libFuzzer targets, ASan + UBSan (build-fuzz/): regression inputs, then 
 CC=clang-14 CXX=clang++-14 wmr_build "$WMR_ROOT/build-fuzz" wmr_fuzz_targets -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DWMR_FUZZ=ON -DWMR_BUILD_APP=OFF
 "$WMR_ROOT/tests/fuzz/run.sh" "$WMR_ROOT/build-fuzz" 6
+
+echo "== ThreadSanitizer build of the tests that start threads (build-tsan/): zero reports" >&2
+wmr_build "$WMR_ROOT/build-tsan" wmr_tsan_tests -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWMR_BUILD_TESTS=ON -DWMR_TSAN=ON
+TSAN_OPTIONS="suppressions=$WMR_ROOT/tests/tsan/suppressions.txt:halt_on_error=0:exitcode=66:second_deadlock_stack=1" \
+  ctest --test-dir "$WMR_ROOT/build-tsan" --output-on-failure -j "$(wmr_jobs)"

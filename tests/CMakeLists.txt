@@ -32,7 +32,12 @@ add_test(NAME core_layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_l
 add_test(NAME core_layering_self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh --self-test)
 set_tests_properties(core_layering core_layering_self_test PROPERTIES LABELS core)
 
-if(WMR_BUILD_APP)
+# In a ThreadSanitizer tree (WMR_TSAN) only the tests that start threads are registered: the core,
+# the UI and the window tests (offscreen), and the canary that shows the step can fail
+# (tests/tsan/README.md). The command-line tests run wmr-tuner as a child process, whose only
+# threads are the core's parallel PSO (covered by the core tests); the Xvfb window tests are left
+# out because Qt's xcb platform has threads of its own (see the README).
+if(WMR_BUILD_APP AND NOT WMR_TSAN)
   add_executable(wmr_app_tests app/cli_test.cpp)
   target_link_libraries(wmr_app_tests PRIVATE wmr_core GTest::gtest_main wmr_warnings)
   target_compile_definitions(wmr_app_tests PRIVATE
@@ -43,7 +48,9 @@ if(WMR_BUILD_APP)
   # Behaviour kept to the byte across refactors: reports, CSVs, PSO histories and comparisons.
   add_test(NAME golden_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:wmr-tuner>)
   set_tests_properties(golden_outputs PROPERTIES LABELS app)
+endif()
 
+if(WMR_BUILD_APP)
   add_executable(wmr_ui_tests
     ui/ui_test_main.cpp
     ui/arena/arena_widget_test.cpp
@@ -81,7 +88,7 @@ if(WMR_BUILD_APP)
 
   # The window paths under a real X server.
   find_program(XVFB_RUN xvfb-run)
-  if(XVFB_RUN)
+  if(XVFB_RUN AND NOT WMR_TSAN)
     add_test(NAME gui_window_under_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:wmr_gui_tests>
                      underXvfbTheWindowShowsPlotsWithDataAndTheRobot)
@@ -106,7 +113,24 @@ if(WMR_BUILD_APP)
   endif()
 endif()
 
+if(WMR_TSAN)
+  if(NOT WMR_BUILD_APP)
+    message(FATAL_ERROR "WMR_TSAN needs WMR_BUILD_APP (its tests are mostly the UI's threads)")
+  endif()
+  add_executable(tsan_canary tsan/tsan_canary.cpp)
+  target_link_libraries(tsan_canary PRIVATE wmr_ui)
+  foreach(mode plain-race queued-lambda)
+    add_test(NAME tsan_canary_reports_${mode} COMMAND tsan_canary ${mode})
+    set_tests_properties(tsan_canary_reports_${mode} PROPERTIES LABELS tsan ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                         PASS_REGULAR_EXPRESSION "WARNING: ThreadSanitizer: data race")
+  endforeach()
+  add_test(NAME tsan_canary_thread_wake_is_clean COMMAND tsan_canary thread-wake)
+  set_tests_properties(tsan_canary_thread_wake_is_clean PROPERTIES LABELS tsan ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       PASS_REGULAR_EXPRESSION "sum 499500" FAIL_REGULAR_EXPRESSION "ThreadSanitizer")
+  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests tsan_canary)
+endif()
+
 find_package(benchmark QUIET)
-if(benchmark_FOUND AND NOT WMR_SANITIZE)
+if(benchmark_FOUND AND NOT WMR_SANITIZE AND NOT WMR_TSAN)
   add_subdirectory(benchmarks)
 endif()

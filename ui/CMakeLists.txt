@@ -14,6 +14,7 @@ add_library(wmr_ui STATIC
   panels/robot_view.cpp
   panels/scenario_panel.cpp
   workers/simulation_worker.cpp
+  workers/thread_wake.cpp
   workers/draw_throttle.cpp
   workers/tuning_worker.cpp
   arena/arena_display.cpp

@@ -1,12 +1,11 @@
 #include "workers/simulation_worker.hpp"
 
-#include <QMetaObject>
-
 namespace wmr::ui {
 
 SimulationWorker::SimulationWorker(QObject* parent)
     : QObject(parent), thread_([this](std::stop_token stop) { loop(stop); }) {
   qRegisterMetaType<CaseRunPtr>();
+  connect(&wake_gui_, &ThreadWake::woken, this, &SimulationWorker::takeDeliveries);
 }
 
 SimulationWorker::~SimulationWorker() {
@@ -53,40 +52,51 @@ void SimulationWorker::loop(std::stop_token stop) {
     }
     started_.fetch_add(1);
     const std::uint64_t generation = job.first;
-    CaseRunPtr result;
-    QString error;
+    Delivery delivery{generation, nullptr, {}};
     try {
-      result = std::make_shared<const CaseRun>(runCase(job.second, job_stop));
+      delivery.result = std::make_shared<const CaseRun>(runCase(job.second, job_stop));
     } catch (const std::bad_alloc&) {
-      error = "not enough memory for this run's log (" + QString::number(job.second.simulation.sampleCount() + 1) +
-              " samples): shorten the duration or lengthen T0";
+      delivery.error = "not enough memory for this run's log (" +
+                       std::to_string(job.second.simulation.sampleCount() + 1) +
+                       " samples): shorten the duration or lengthen T0";
     } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
+      delivery.error = e.what();
     }
     {
       const std::lock_guard lock(mutex_);
       running_ = false;
     }
-    if (!result) {
-      // Never lost and never fatal: the window says why and keeps the last run on screen.
-      QMetaObject::invokeMethod(
-          this, [this, error, generation] { Q_EMIT failed(error, generation); }, Qt::QueuedConnection);
-      continue;
-    }
-    if (generation != latest_.load() || result->summary.cancelled) {
+    // A failure is never lost and never fatal: the window says why and keeps the last run on screen.
+    if (delivery.result && (generation != latest_.load() || delivery.result->summary.cancelled)) {
       dropped_.fetch_add(1);
       continue;
     }
-    // Delivered on the GUI thread; checked again there, since a request may have come meanwhile.
-    QMetaObject::invokeMethod(
-        this,
-        [this, result = std::move(result), generation] {
-          if (generation == latest_.load())
-            Q_EMIT finished(result, generation);
-          else
-            dropped_.fetch_add(1);
-        },
-        Qt::QueuedConnection);
+    deliver(std::move(delivery));
+  }
+}
+
+void SimulationWorker::deliver(Delivery delivery) {
+  {
+    const std::lock_guard lock(mutex_);
+    mailbox_.push_back(std::move(delivery));
+  }
+  wake_gui_.post();
+}
+
+void SimulationWorker::takeDeliveries() {
+  std::vector<Delivery> deliveries;
+  {
+    const std::lock_guard lock(mutex_);
+    deliveries.swap(mailbox_);
+  }
+  for (Delivery& d : deliveries) {
+    if (!d.result) {
+      Q_EMIT failed(QString::fromStdString(d.error), d.generation);
+    } else if (d.generation == latest_.load()) {  // checked again: a request may have come meanwhile
+      Q_EMIT finished(std::move(d.result), d.generation);
+    } else {
+      dropped_.fetch_add(1);
+    }
   }
 }
 

@@ -2,7 +2,8 @@
 // Re-simulation off the GUI thread, latest wins: a request replaces any request that has not
 // started, stops the run in flight (within 256 samples), and a result whose request has been
 // superseded is dropped, never shown. So a slider dragged across a long case never waits for
-// outdated runs.
+// outdated runs. Results reach the GUI thread through a mailbox under the worker's mutex and a
+// ThreadWake (the worker thread never calls into Qt: tests/tsan/README.md).
 
 #include <atomic>
 #include <condition_variable>
@@ -11,12 +12,15 @@
 #include <mutex>
 #include <optional>
 #include <stop_token>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <QObject>
 #include <QString>
 
 #include "scenario/case_run.hpp"
+#include "workers/thread_wake.hpp"
 
 namespace wmr::ui {
 
@@ -45,13 +49,23 @@ class SimulationWorker : public QObject {
   void failed(QString message, quint64 generation);
 
  private:
+  /// What a run left for the GUI thread: a result, or why there is none.
+  struct Delivery {
+    std::uint64_t generation = 0;
+    CaseRunPtr result;  ///< null when the run failed
+    std::string error;
+  };
   void loop(std::stop_token stop);
+  void deliver(Delivery delivery);  ///< worker thread: into the mailbox, then wakes the GUI thread
+  void takeDeliveries();            ///< GUI thread: empties the mailbox and emits
 
   mutable std::mutex mutex_;
   std::condition_variable_any wake_;
   std::optional<std::pair<std::uint64_t, Scenario>> pending_;
   bool running_ = false;
   std::stop_source running_stop_;  ///< of the run in flight (guarded by mutex_)
+  std::vector<Delivery> mailbox_;  ///< guarded by mutex_
+  ThreadWake wake_gui_;
   std::atomic<std::uint64_t> latest_{0};
   std::atomic<std::size_t> started_{0}, dropped_{0};
   std::jthread thread_;  // last: joins before the members above go

@@ -1,12 +1,14 @@
 #include "workers/tuning_worker.hpp"
 
 #include <exception>
-
-#include <QMetaObject>
+#include <utility>
 
 namespace wmr::ui {
 
-TuningWorker::TuningWorker(QObject* parent) : QObject(parent) { qRegisterMetaType<TuningRecordPtr>(); }
+TuningWorker::TuningWorker(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<TuningRecordPtr>();
+  connect(&wake_gui_, &ThreadWake::woken, this, &TuningWorker::takeNews);
+}
 
 TuningWorker::~TuningWorker() {
   thread_.request_stop();
@@ -20,11 +22,13 @@ bool TuningWorker::start(TuningJob job) {
     const std::lock_guard lock(mutex_);
     snapshot_ = TuningSnapshot{};
     snapshot_.total_iterations = job.request.pso.iterations;
+    notified_ = progress_due_ = false;
+    outcome_.reset();
   }
-  notified_.store(false);
   Q_EMIT started();
   thread_ = std::jthread([this, job = std::move(job)](std::stop_token stop) {
     const auto observer = [this](const TuningProgress& p) {
+      bool wake = false;
       {
         const std::lock_guard lock(mutex_);
         TuningSnapshot& s = snapshot_;
@@ -46,38 +50,47 @@ bool TuningWorker::start(TuningJob job) {
         light.evaluations = p.iteration.evaluations;
         light.elapsed_s = p.iteration.elapsed_s;
         s.history.push_back(std::move(light));
+        if (!notified_) wake = notified_ = progress_due_ = true;
       }
-      if (!notified_.exchange(true)) QMetaObject::invokeMethod(this, [this] { Q_EMIT progress(); }, Qt::QueuedConnection);
+      if (wake) wake_gui_.post();
     };
+    Outcome outcome;
     try {
-      auto record = std::make_shared<const TuningRecord>(
-          tuneGains(job.scenarios, job.request, observer, stop));
-      QMetaObject::invokeMethod(
-          this,
-          [this, record] {
-            running_.store(false);
-            Q_EMIT finished(record);
-          },
-          Qt::QueuedConnection);
+      outcome.record = std::make_shared<const TuningRecord>(tuneGains(job.scenarios, job.request, observer, stop));
     } catch (const std::exception& e) {
-      const QString message = QString::fromStdString(e.what());
-      QMetaObject::invokeMethod(
-          this,
-          [this, message] {
-            running_.store(false);
-            Q_EMIT failed(message);
-          },
-          Qt::QueuedConnection);
+      outcome.error = e.what();
     }
+    {
+      const std::lock_guard lock(mutex_);
+      outcome_ = std::move(outcome);
+    }
+    wake_gui_.post();
   });
   return true;
+}
+
+void TuningWorker::takeNews() {
+  bool progress_due = false;
+  std::optional<Outcome> outcome;
+  {
+    const std::lock_guard lock(mutex_);
+    progress_due = std::exchange(progress_due_, false);
+    outcome.swap(outcome_);
+  }
+  if (progress_due) Q_EMIT progress();
+  if (!outcome) return;
+  running_.store(false);
+  if (outcome->record)
+    Q_EMIT finished(std::move(outcome->record));
+  else
+    Q_EMIT failed(QString::fromStdString(outcome->error));
 }
 
 void TuningWorker::stop() { thread_.request_stop(); }
 
 TuningSnapshot TuningWorker::snapshot() const {
-  notified_.store(false);
   const std::lock_guard lock(mutex_);
+  notified_ = false;
   return snapshot_;
 }
 

@@ -2,11 +2,14 @@
 // The PSO off the GUI thread. The tuning thread writes the latest progress into a snapshot under
 // a mutex and posts at most one "progress" notification at a time; the GUI takes the snapshot
 // when it draws, so a fast swarm never floods the event loop. stop() returns at once; the run
-// ends within one simulation and then reports "finished" with its best so far.
+// ends within one simulation and then reports "finished" with its best so far. The record (or
+// the failure) goes through the same mutex, and a ThreadWake wakes the GUI thread: the tuning
+// thread never calls into Qt (tests/tsan/README.md).
 
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,6 +18,7 @@
 #include <QString>
 
 #include "tuning/tuning_run.hpp"
+#include "workers/thread_wake.hpp"
 
 namespace wmr::ui {
 
@@ -62,11 +66,21 @@ class TuningWorker : public QObject {
   void failed(QString message);
 
  private:
+  /// How a run ended: its record, or why there is none.
+  struct Outcome {
+    TuningRecordPtr record;  ///< null when the run failed
+    std::string error;
+  };
+  void takeNews();  ///< GUI thread, when woken: emits progress, then finished or failed
+
   mutable std::mutex mutex_;
-  TuningSnapshot snapshot_;
+  TuningSnapshot snapshot_;        ///< guarded by mutex_
+  mutable bool notified_ = false;  ///< a progress was posted and snapshot() not yet taken (mutex_)
+  bool progress_due_ = false;      ///< a progress is to be emitted when woken (mutex_)
+  std::optional<Outcome> outcome_;  ///< guarded by mutex_
   std::atomic<bool> running_{false};
-  mutable std::atomic<bool> notified_{false};
-  std::jthread thread_;
+  ThreadWake wake_gui_;
+  std::jthread thread_;  // last: joins before the members above go
 };
 
 }  // namespace wmr::ui

@@ -1,18 +1,67 @@
 // The two workers on their own: latest wins, and the PSO in the window gives the headless result.
 
+#include <algorithm>
+#include <mutex>
+#include <thread>
+#include <vector>
+
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QThread>
 #include <gtest/gtest.h>
 
 #include "support/paper_cases.hpp"
 #include "support/qt_support.hpp"
 #include "workers/simulation_worker.hpp"
+#include "workers/thread_wake.hpp"
 #include "workers/tuning_worker.hpp"
 
 namespace wmr::ui {
 namespace {
 
 using testing::waitFor;
+
+// The hand-over both workers use: data into a mailbox under a std::mutex, then post(); the owner
+// is woken on its own thread, once for a burst of posts, and finds everything in the mailbox.
+TEST(ThreadWakeTest, PostsFromOtherThreadsArriveOnTheOwnersThreadCoalescedAndComplete) {
+  ThreadWake wake;
+  std::mutex mutex;
+  std::vector<int> mailbox, received;
+  int woken = 0;
+  bool on_owner_thread = true;
+  QObject::connect(&wake, &ThreadWake::woken, [&] {
+    ++woken;
+    on_owner_thread = on_owner_thread && QThread::currentThread() == QCoreApplication::instance()->thread();
+    const std::lock_guard lock(mutex);
+    received.insert(received.end(), mailbox.begin(), mailbox.end());
+    mailbox.clear();
+  });
+  constexpr int kThreads = 4, kPosts = 500;
+  {
+    std::vector<std::jthread> threads;
+    for (int t = 0; t < kThreads; ++t)
+      threads.emplace_back([&, t] {
+        for (int i = 0; i < kPosts; ++i) {
+          {
+            const std::lock_guard lock(mutex);
+            mailbox.push_back(t * kPosts + i);
+          }
+          wake.post();
+        }
+      });
+  }  // all posted before the owner's event loop runs at all
+  ASSERT_TRUE(waitFor([&] { return woken > 0; }));
+  QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  EXPECT_EQ(woken, 1) << "2000 posts made while the owner was busy wake it once";
+  EXPECT_TRUE(on_owner_thread);
+  ASSERT_EQ(received.size(), static_cast<std::size_t>(kThreads * kPosts));
+  std::vector<bool> seen(kThreads * kPosts, false);
+  for (const int v : received) seen[static_cast<std::size_t>(v)] = true;
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), true), kThreads * kPosts);
+  // A later post wakes it again.
+  wake.post();
+  ASSERT_TRUE(waitFor([&] { return woken == 2; }));
+}
 
 TEST(SimulationWorkerTest, OnlyTheLatestRequestIsDeliveredAndItIsTheHeadlessRun) {
   SimulationWorker worker;
