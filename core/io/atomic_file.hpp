@@ -8,7 +8,8 @@
 namespace wmr {
 
 /// Writes content to file atomically. Throws std::runtime_error "FILE: cannot write (reason)"
-/// and leaves no temporary file behind on failure.
+/// and leaves no temporary file behind on failure. A FILE.tmp-PID that a writer killed midway
+/// left (its PID no longer running) is removed on the next write of the same file.
 void writeFileAtomic(const std::filesystem::path& file, const std::string& content);
 
 }  // namespace wmr

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "support/paper_cases.hpp"
 
@@ -79,6 +81,33 @@ TEST(ReportIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
   EXPECT_EQ(content, "second");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
   EXPECT_THROW(writeFileAtomic(dir / "missing" / "b.txt", "x"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+// A writer killed between the temporary file and the rename leaves FILE.tmp-PID; the next write of
+// FILE removes it once that PID is gone, and leaves a live writer's and other files' temporaries.
+TEST(ReportIoTest, AWriteRemovesTheTemporaryOfAKilledWriterOfTheSameFileOnly) {
+  const auto dir = std::filesystem::temp_directory_path() / "wmr_report_io_stale_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const pid_t dead = ::fork();
+  ASSERT_GE(dead, 0);
+  if (dead == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);  // reaped: its PID names no process now
+  const auto touch = [&](const std::string& name) { std::ofstream(dir / name) << "half"; };
+  const std::string stale = "a.json.tmp-" + std::to_string(dead);
+  const std::string live = "a.json.tmp-" + std::to_string(::getppid());  // the test's parent runs
+  const std::string other = "b.json.tmp-" + std::to_string(dead);
+  touch(stale);
+  touch(live);
+  touch(other);
+  touch("a.json.tmp-12x");
+  writeFileAtomic(dir / "a.json", "{}");
+  EXPECT_FALSE(std::filesystem::exists(dir / stale));
+  EXPECT_TRUE(std::filesystem::exists(dir / live));
+  EXPECT_TRUE(std::filesystem::exists(dir / other)) << "another file's temporary is not this write's business";
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.json.tmp-12x"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.json"));
   std::filesystem::remove_all(dir);
 }
 
