@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/vector_state.hpp"
+
 namespace wmr {
 
 Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
@@ -11,6 +13,7 @@ Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
 }
 
 RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_token stop) const {
+  clearUpperVectorState();  // this thread may have inherited a creator's dirty vector state
   using namespace state_index;
   const std::size_t n = settings_.sampleCount();
   const double t0 = settings_.sample_period_s;

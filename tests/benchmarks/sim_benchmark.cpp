@@ -78,6 +78,54 @@ void BM_PaperPsoCircleOne(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperPsoCircleOne)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Leaves the upper halves of the vector registers dirty, as Qt's and Mesa's drawing code leave the
+// GUI thread (common/vector_state.hpp): a 256-bit write to ymm8 (caller-saved) and no vzeroupper.
+// Top-level assembly, so that no compiler adds the vzeroupper it would add to an AVX function.
+#if defined(__x86_64__)
+extern "C" void wmr_bench_dirty_upper_vector_state();
+asm(".text\n"
+    ".globl wmr_bench_dirty_upper_vector_state\n"
+    ".type wmr_bench_dirty_upper_vector_state, @function\n"
+    "wmr_bench_dirty_upper_vector_state:\n"
+    "  vcmptrueps %ymm8, %ymm8, %ymm8\n"
+    "  ret\n"
+    ".size wmr_bench_dirty_upper_vector_state, .-wmr_bench_dirty_upper_vector_state\n");
+bool dirtyUpperVectorState() {
+  if (!__builtin_cpu_supports("avx")) return false;
+  wmr_bench_dirty_upper_vector_state();
+  return true;
+}
+#else
+bool dirtyUpperVectorState() { return false; }
+#endif
+
+/// The simulator and the bare loop after 256-bit code left the vector state dirty: the simulator
+/// clears it when a run starts, the bare loop does not and shows what that costs.
+void BM_AfterDirtyVectorState(benchmark::State& state) {
+  const bool simulator = state.range(0) == 1;
+  const Scenario s = circleOne(kDefaultStep);
+  const RobotDynamics model(s.robot);
+  const auto trajectory = s.trajectory.make();
+  const auto controller = makeController(s.controllerName(), s.gains, model);
+  const Simulator sim(*trajectory, *controller, s.simulation);
+  RunLog log;
+  const Gains& g = s.gains;
+  for (auto _ : state) {
+    if (!dirtyUpperVectorState()) {
+      state.SkipWithError("no AVX on this CPU: nothing to measure");
+      break;
+    }
+    if (simulator) {
+      const RunSummary r = sim.run(s.initial.toPlantState(), &log);
+      benchmark::DoNotOptimize(r.metrics.mse_x);
+    } else {
+      const bench::BareResult r = bench::bareCircleOne(g.Kp, g.Ki, g.Kd, g.k1, g.k2, g.k3, g.k4, s.simulation.substeps());
+      benchmark::DoNotOptimize(r.mse_x);
+    }
+  }
+}
+BENCHMARK(BM_AfterDirtyVectorState)->Arg(0)->Arg(1)->ArgName("simulator")->Unit(benchmark::kMillisecond);
+
 /// The comparison is only fair if both compute the same thing: check before timing.
 bool bareLoopMatchesSimulator() {
   for (const double step : {0.01, 0.001}) {
