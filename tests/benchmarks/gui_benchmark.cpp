@@ -152,6 +152,11 @@ int main(int argc, char** argv) {
   w.resize(1400, 900);
   w.show();
   if (!waitFor([&] { return w.currentResult() != nullptr; }, 10000)) return 1;
+  // Let the first paint of the whole window (and the robot view's GL context) happen before the
+  // first measured move: a user cannot move a slider before the window is drawn.
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 300) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
   std::printf("platform %s\n", QGuiApplication::platformName().toLocal8Bit().constData());
   int rc = benchSlider(w, 0.1, quick ? 10 : 200);
   rc |= benchSlider(w, 0.01, quick ? 5 : 100);

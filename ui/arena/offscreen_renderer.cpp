@@ -21,9 +21,18 @@ struct OffscreenArena::Impl {
   void makeCurrent() { OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, width, height); }
 };
 
-OffscreenArena::OffscreenArena(int width_px, int height_px) : impl_(std::make_unique<Impl>()) {
+namespace {
+
+void checkSize(int width_px, int height_px) {
   if (width_px < 1 || height_px < 1 || width_px > 16384 || height_px > 16384)
-    throw std::runtime_error("robot view: size out of range");
+    throw std::runtime_error("robot view: size out of range (" + std::to_string(width_px) + "×" +
+                             std::to_string(height_px) + " px; 1 to 16384 each)");
+}
+
+}  // namespace
+
+OffscreenArena::OffscreenArena(int width_px, int height_px) : impl_(std::make_unique<Impl>()) {
+  checkSize(width_px, height_px);
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
@@ -40,6 +49,23 @@ OffscreenArena::OffscreenArena(int width_px, int height_px) : impl_(std::make_un
   impl_->gl.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
   impl_->renderer = std::make_unique<ArenaRenderer>(impl_->gl);
 }
+
+void OffscreenArena::resize(int width_px, int height_px) {
+  checkSize(width_px, height_px);
+  if (width_px == impl_->width && height_px == impl_->height) return;
+  std::vector<unsigned char> pixels(static_cast<std::size_t>(width_px) * height_px * 4, 0);
+  if (!OSMesaMakeCurrent(impl_->context, pixels.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
+    impl_->makeCurrent();  // back on the old buffer, which is still there
+    throw std::runtime_error("robot view: OSMesaMakeCurrent failed for the new size");
+  }
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+  impl_->pixels = std::move(pixels);  // the vector's buffer moves: the context keeps pointing at it
+  impl_->width = width_px;
+  impl_->height = height_px;
+}
+
+int OffscreenArena::width() const { return impl_->width; }
+int OffscreenArena::height() const { return impl_->height; }
 
 OffscreenArena::~OffscreenArena() {
   // The renderer deletes its buffers and program by name: in this context, not in the current one

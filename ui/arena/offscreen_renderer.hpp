@@ -19,6 +19,12 @@ class OffscreenArena {
   OffscreenArena(const OffscreenArena&) = delete;
   OffscreenArena& operator=(const OffscreenArena&) = delete;
 
+  /// Draws into a buffer of a new size, keeping the context (and its compiled shaders): a resize
+  /// costs an allocation, not a new context. Throws std::runtime_error as the constructor does.
+  void resize(int width_px, int height_px);
+  int width() const;
+  int height() const;
+
   QImage render(const std::vector<Vertex>& triangles, const ArenaView& view);
   /// GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string rendererName() const;

@@ -28,11 +28,12 @@ ImageArena::~ImageArena() = default;
 
 void ImageArena::draw() {
   const QSize size = this->size().expandedTo(QSize(16, 16));
-  if (!arena_ || arena_size_ != size) {
-    arena_.reset();  // the old context and its pixels go first: a resize never holds two
+  if (!arena_) {
     arena_ = std::make_unique<OffscreenArena>(size.width(), size.height());
-    arena_size_ = size;
+  } else if (arena_size_ != size) {
+    arena_->resize(size.width(), size.height());  // same context: a drag of the dock stays smooth
   }
+  arena_size_ = size;
   const ArenaFrame scene = frame(size.width(), size.height());
   frame_ = arena_->render(scene.triangles, scene.view);
 }

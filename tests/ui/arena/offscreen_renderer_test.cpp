@@ -1,6 +1,7 @@
 #include "arena/offscreen_renderer.hpp"
 
 #include <memory>
+#include <stdexcept>
 
 #include <QImage>
 #include <gtest/gtest.h>
@@ -90,6 +91,28 @@ TEST(OffscreenArenaTest, AnArenaMadeBeforeTheOldOneIsDroppedStillDraws) {
       << image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])).name().toStdString();
   EXPECT_TRUE(near(image.pixelColor(2, 2), toColour(kBackground), 3));
   EXPECT_FALSE(arena.rendererName().empty());
+}
+
+// A resize keeps the context and draws the same scene at the new size, growing and shrinking.
+TEST(OffscreenArenaTest, AResizedArenaDrawsAtItsNewSize) {
+  RunLog log;
+  const Scenario s = testing::loadPaperCase("circle-1");
+  testing::simulate(s, &log);
+  OffscreenArena arena(200, 150);
+  for (const QSize size : {QSize(640, 400), QSize(120, 300), QSize(120, 300)}) {
+    arena.resize(size.width(), size.height());
+    EXPECT_EQ(arena.width(), size.width());
+    EXPECT_EQ(arena.height(), size.height());
+    const ArenaView view = ArenaView::fitting(log, size.width(), size.height());
+    const QImage image = arena.render(buildArena(log, 0, s.robot, view), view);
+    ASSERT_EQ(image.size(), size);
+    const auto robot = view.toPixel(2.5, 0.0);
+    EXPECT_TRUE(near(image.pixelColor(static_cast<int>(robot[0]), static_cast<int>(robot[1])), toColour(kRobotColour), 12))
+        << size.width() << "x" << size.height();
+    EXPECT_TRUE(near(image.pixelColor(size.width() - 2, size.height() - 2), toColour(kBackground), 3));
+  }
+  EXPECT_THROW(arena.resize(0, 10), std::runtime_error);
+  EXPECT_EQ(arena.width(), 120) << "a refused size leaves the arena as it was";
 }
 
 }  // namespace
