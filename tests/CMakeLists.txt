@@ -67,6 +67,12 @@ if(WMR_BUILD_APP)
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   # The window (QtTest): each test function is a ctest test of its own.
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+  # A skipped window test fails (QtTest prints "SKIP  "); under TSan, so does any report in the
+  # output, the recovery test's SIGKILLed child's included (it never reaches TSan's exit code).
+  set(gui_fail_regex "SKIP  ")
+  if(WMR_TSAN)
+    list(APPEND gui_fail_regex "WARNING: ThreadSanitizer")
+  endif()
   add_executable(wmr_gui_tests gui/main_window_test.cpp support/paper_cases.cpp)
   set_target_properties(wmr_gui_tests PROPERTIES AUTOMOC ON)
   target_include_directories(wmr_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -83,7 +89,7 @@ if(WMR_BUILD_APP)
              closingDuringAPsoRunStopsItPromptly anUnsavedSessionSurvivesAKillAndIsRestored)
     add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
     set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-                         FAIL_REGULAR_EXPRESSION "SKIP  " TIMEOUT 120)
+                         FAIL_REGULAR_EXPRESSION "${gui_fail_regex}" TIMEOUT 120)
   endforeach()
 
   # The window paths under a real X server.

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -15,21 +16,29 @@ namespace wmr {
 
 namespace {
 
-/// Removes FILE.tmp-PID files that a killed writer of the same file left, when PID is no longer a
-/// process. A live PID (the writer still at work, or a reused number) is left alone; so is every
-/// other name. Failures are ignored: this only tidies.
+/// Removes FILE.tmp-PID files that a killed writer of the same file left: a regular file, its PID
+/// no longer a process here, and untouched for ten minutes (a writer in another PID namespace or
+/// on another host of a network file system looks dead to kill(), but it would not leave its
+/// temporary idle that long). Anything else is left alone; failures are ignored: this only tidies.
 void removeStaleTemporaries(const std::filesystem::path& file) {
+  constexpr auto kIdle = std::chrono::minutes(10);
   const std::string prefix = file.filename().string() + ".tmp-";
   std::error_code ec;
   const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  const auto now = std::filesystem::file_time_type::clock::now();
   for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    pid_t pid = 0;
     const char* first = name.data() + prefix.size();
     const char* last = name.data() + name.size();
+    if (*first == '0') continue;  // getpid() never writes a leading zero
+    pid_t pid = 0;
     const auto [end_of_number, parse_error] = std::from_chars(first, last, pid);
     if (parse_error != std::errc() || end_of_number != last || pid <= 0 || pid == ::getpid()) continue;
+    std::error_code stat_error;
+    if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(it->path(), stat_error))) continue;
+    const auto modified = std::filesystem::last_write_time(it->path(), stat_error);
+    if (stat_error || now - modified < kIdle) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
     std::error_code remove_error;
     std::filesystem::remove(it->path(), remove_error);

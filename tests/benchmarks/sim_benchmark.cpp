@@ -83,13 +83,14 @@ BENCHMARK(BM_PaperPsoCircleOne)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchm
 // Top-level assembly, so that no compiler adds the vzeroupper it would add to an AVX function.
 #if defined(__x86_64__)
 extern "C" void wmr_bench_dirty_upper_vector_state();
-asm(".text\n"
+asm(".pushsection .text\n"
     ".globl wmr_bench_dirty_upper_vector_state\n"
     ".type wmr_bench_dirty_upper_vector_state, @function\n"
     "wmr_bench_dirty_upper_vector_state:\n"
     "  vcmptrueps %ymm8, %ymm8, %ymm8\n"
     "  ret\n"
-    ".size wmr_bench_dirty_upper_vector_state, .-wmr_bench_dirty_upper_vector_state\n");
+    ".size wmr_bench_dirty_upper_vector_state, .-wmr_bench_dirty_upper_vector_state\n"
+    ".popsection\n");
 bool dirtyUpperVectorState() {
   if (!__builtin_cpu_supports("avx")) return false;
   wmr_bench_dirty_upper_vector_state();

@@ -136,6 +136,8 @@ class MainWindowTest : public QObject {
     env.insert("WMR_TEST_DATA_HOME", data);
     env.insert("WMR_RECOVERY_CHILD", ready);
     child.setProcessEnvironment(env);
+    // The child's diagnostics (ThreadSanitizer's reports in a TSan build) reach the test's output.
+    child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     child.start(QCoreApplication::applicationFilePath(), {"recoveryChild"});
     QVERIFY(child.waitForStarted());
     QVERIFY(testing::waitFor([&] { return QFile::exists(ready); }, 60000));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include <QComboBox>
 #include <QGuiApplication>
@@ -39,9 +40,20 @@ void ImageArena::draw() {
 }
 
 void ImageArena::paintEvent(QPaintEvent*) {
-  draw();
+  QString failure;
+  try {
+    draw();
+  } catch (const std::exception& e) {
+    // An exception must not leave a paint event (Qt does not allow it): say why in the view.
+    failure = QString::fromStdString(e.what());
+  }
   QPainter painter(this);
-  painter.drawImage(QPoint(0, 0), frame_);
+  if (failure.isEmpty()) {
+    painter.drawImage(QPoint(0, 0), frame_);
+    return;
+  }
+  painter.fillRect(rect(), palette().window());
+  painter.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignCenter | Qt::TextWordWrap, failure);
 }
 
 RobotViewBackend chooseRobotViewBackend() {

@@ -1,5 +1,6 @@
 #include "io/report_io.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -84,31 +85,47 @@ TEST(ReportIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
   std::filesystem::remove_all(dir);
 }
 
-// A writer killed between the temporary file and the rename leaves FILE.tmp-PID; the next write of
-// FILE removes it once that PID is gone, and leaves a live writer's and other files' temporaries.
-TEST(ReportIoTest, AWriteRemovesTheTemporaryOfAKilledWriterOfTheSameFileOnly) {
-  const auto dir = std::filesystem::temp_directory_path() / "wmr_report_io_stale_test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+// A writer killed between the temporary file and the rename leaves FILE.tmp-PID; a later write of
+// FILE removes it once it is ten minutes idle and that PID is gone, and leaves everything else.
+TEST(ReportIoTest, AWriteRemovesOnlyTheIdleTemporaryOfADeadWriterOfTheSameFile) {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / "wmr_report_io_stale_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
   const pid_t dead = ::fork();
   ASSERT_GE(dead, 0);
   if (dead == 0) ::_exit(0);
   ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);  // reaped: its PID names no process now
-  const auto touch = [&](const std::string& name) { std::ofstream(dir / name) << "half"; };
-  const std::string stale = "a.json.tmp-" + std::to_string(dead);
+  const auto old_time = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  const auto make = [&](const std::string& name, bool idle) {
+    std::ofstream(dir / name) << "half";
+    if (idle) fs::last_write_time(dir / name, old_time);
+  };
+  const std::string dead_pid = std::to_string(dead);
+  const std::string stale = "a.json.tmp-" + dead_pid;
   const std::string live = "a.json.tmp-" + std::to_string(::getppid());  // the test's parent runs
-  const std::string other = "b.json.tmp-" + std::to_string(dead);
-  touch(stale);
-  touch(live);
-  touch(other);
-  touch("a.json.tmp-12x");
+  const std::string other = "b.json.tmp-" + dead_pid;
+  const std::string padded = "a.json.tmp-0" + dead_pid;
+  make(stale, true);
+  make(live, true);
+  make(other, true);
+  make(padded, true);
+  make("a.json.tmp-12x", true);
+  fs::create_directory(dir / ("a.json.tmp-" + std::to_string(dead + 1000000)));  // not a file
+  // A temporary being written right now by a writer that kill() cannot see (another PID
+  // namespace) is fresh: it stays whatever its PID says.
+  const std::string fresh = "a.json.tmp-" + std::to_string(dead + 2000000);
+  make(fresh, false);
   writeFileAtomic(dir / "a.json", "{}");
-  EXPECT_FALSE(std::filesystem::exists(dir / stale));
-  EXPECT_TRUE(std::filesystem::exists(dir / live));
-  EXPECT_TRUE(std::filesystem::exists(dir / other)) << "another file's temporary is not this write's business";
-  EXPECT_TRUE(std::filesystem::exists(dir / "a.json.tmp-12x"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "a.json"));
-  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(fs::exists(dir / stale));
+  EXPECT_TRUE(fs::exists(dir / live));
+  EXPECT_TRUE(fs::exists(dir / other)) << "another file's temporary is not this write's business";
+  EXPECT_TRUE(fs::exists(dir / padded));
+  EXPECT_TRUE(fs::exists(dir / "a.json.tmp-12x"));
+  EXPECT_TRUE(fs::is_directory(dir / ("a.json.tmp-" + std::to_string(dead + 1000000))));
+  EXPECT_TRUE(fs::exists(dir / fresh));
+  EXPECT_TRUE(fs::exists(dir / "a.json"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "arena/arena_scene.hpp"
+#include "panels/robot_view.hpp"
 #include "support/paper_cases.hpp"
 
 namespace wmr::ui {
@@ -113,6 +114,26 @@ TEST(OffscreenArenaTest, AResizedArenaDrawsAtItsNewSize) {
   }
   EXPECT_THROW(arena.resize(0, 10), std::runtime_error);
   EXPECT_EQ(arena.width(), 120) << "a refused size leaves the arena as it was";
+}
+
+// A view OSMesa cannot draw (here wider than its 16384 px) says why instead of throwing out of
+// its paint event, and draws again once the size is back in range.
+TEST(ImageArenaTest, AViewTooWideToDrawSaysSoAndRecovers) {
+  RunLog log;
+  const Scenario s = testing::loadPaperCase("circle-1");
+  testing::simulate(s, &log);
+  ImageArena view;
+  view.setRun(std::make_shared<const RunLog>(log), s.robot);
+  view.resize(300, 200);
+  const QImage good = view.grab().toImage();
+  EXPECT_FALSE(view.lastFrame().isNull());
+  view.resize(17000, 200);
+  const QImage refused = view.grab().toImage();  // must not throw
+  EXPECT_EQ(refused.width(), 17000);
+  EXPECT_EQ(refused.pixelColor(5, 5), view.palette().window().color()) << "the message, not a stale frame";
+  view.resize(300, 200);
+  const QImage again = view.grab().toImage();
+  EXPECT_EQ(again, good);
 }
 
 }  // namespace
