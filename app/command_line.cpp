@@ -137,6 +137,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       "S");
   const QCommandLineOption integrator_opt("integrator", "Plant integrator: rk4 (default) or rk45.", "NAME");
   const QCommandLineOption out_opt("out", "Output folder for the reports, CSVs and figures (default ./out).", "DIR");
+  const QCommandLineOption set_opt(
+      "set", "Set any key of the scenarios before running, as in a scenario file: e.g. robot.mass_kg=0.8, "
+             "simulation.integrator=rk45 (VALUE is JSON; a bare word is a string). Repeatable; applied in order, "
+             "before the dedicated flags (--gains, --duration, ...).", "KEY.PATH=VALUE");
   const QCommandLineOption list_opt("list-scenarios", "List the built-in scenarios and exit.");
   const QCommandLineOption tune_opt("tune", "Tune the gains by PSO before the report (each scenario on its own, or --joint).");
   QString presets;
@@ -177,7 +181,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption screenshot_opt(
       "screenshot", "Window: save a PNG of the window once the first run is drawn, then exit.", "FILE");
   parser.addOptions({session_opt, screenshot_opt});
-  parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, controller_opt, gains_opt, duration_opt,
+  parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, set_opt, controller_opt, gains_opt, duration_opt,
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
                      mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
@@ -195,6 +199,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   cl.list_scenarios = parser.isSet(list_opt);
   for (const QString& s : parser.values(scenario_opt)) cl.scenarios.push_back(s.toStdString());
   RunOverrides& o = cl.overrides;
+  for (const QString& text : parser.values(set_opt)) o.settings.push_back(parseScenarioSetting(text.toStdString()));
   if (parser.isSet(controller_opt)) {
     const std::string name = parser.value(controller_opt).toStdString();
     o.controller = registry.findController(name);
@@ -288,8 +293,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (!cl.headless && !cl.help && !cl.version && !cl.list_scenarios) {
     // The window takes one scenario or a session; everything else is the headless report's.
     for (const auto* opt : {&tune_opt, &out_opt, &format_opt, &size_opt, &dpi_opt, &frames_opt, &no_figures_opt,
-                            &compare_opt, &controller_opt, &gains_opt, &duration_opt, &period_opt, &step_opt,
-                            &integrator_opt})
+                            &compare_opt, &set_opt, &controller_opt, &gains_opt, &duration_opt, &period_opt,
+                            &step_opt, &integrator_opt})
       if (parser.isSet(*opt))
         throwInvalid("--" + opt->names().front().toStdString(), "--headless with it (the window sets it in its panels)",
                      "no --headless");

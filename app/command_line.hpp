@@ -10,6 +10,7 @@
 
 #include "control/controller_type.hpp"
 #include "control/gains.hpp"
+#include "io/scenario_io.hpp"
 #include "optim/pso.hpp"
 #include "sim/simulation_settings.hpp"
 #include "tuning/tuning_request.hpp"
@@ -18,6 +19,7 @@ namespace wmr {
 
 /// Overrides given on the command line; unset ones keep each scenario's value.
 struct RunOverrides {
+  std::vector<ScenarioSetting> settings;              ///< --set, in order, applied first
   std::shared_ptr<const ControllerType> controller;  ///< --controller, looked up in the registry
   std::vector<std::pair<std::size_t, double>> gains;  ///< (index in ControllerParams, value)
   std::optional<double> duration_s;

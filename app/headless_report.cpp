@@ -13,6 +13,11 @@ namespace wmr {
 namespace fs = std::filesystem;
 
 void applyOverrides(Scenario& s, const RunOverrides& o) {
+  try {
+    s = applyScenarioSettings(s, o.settings);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(s.name + ": " + e.what());
+  }
   if (o.controller) s.controller = o.controller;
   ControllerParams params{s.gains, s.fractional};
   for (const auto& [index, value] : o.gains) params.set(index, value);

@@ -81,6 +81,9 @@ nlohmann::json caseReportJson(const CaseResult& r) {
   }
   j["paper_mse"] = sc.paper_mse ? channels(sc.paper_mse->x, sc.paper_mse->y, sc.paper_mse->theta) : nlohmann::json();
   if (r.tuning) j["tuning"] = tuningJson(*r.tuning);
+  // Every setting that produced these numbers (robot, reference, start, timing, controller, the
+  // gains as run), as a scenario file holds them: `--scenario` re-runs it as it stands.
+  j["scenario"] = scenarioToJson(sc);
   return j;
 }
 

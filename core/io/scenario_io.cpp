@@ -1,5 +1,6 @@
 #include "io/scenario_io.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -156,6 +157,75 @@ Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& reg
     return scenarioFromJson(json, registry);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(name + ": " + e.what());
+  }
+}
+
+namespace {
+
+constexpr std::size_t kMaxSettingDepth = 8;
+
+bool isKey(const std::string& key) {
+  if (key.empty() || key.size() > 64) return false;
+  for (const char c : key)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+}  // namespace
+
+ScenarioSetting parseScenarioSetting(const std::string& text) {
+  const auto refuse = [&](const std::string& why) {
+    return std::invalid_argument("--set: expected KEY.PATH=VALUE (e.g. robot.mass_kg=0.8): " + why + ", got '" +
+                                 (text.size() > 80 ? text.substr(0, 80) + "…" : text) + "'");
+  };
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos) throw refuse("no '='");
+  ScenarioSetting setting;
+  setting.text = text;
+  const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', begin);
+    const std::string key = path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
+    if (!isKey(key)) throw refuse("each key of KEY.PATH is letters, digits and '_'");
+    setting.path.push_back(key);
+    if (setting.path.size() > kMaxSettingDepth) throw refuse("at most " + std::to_string(kMaxSettingDepth) + " levels");
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  if (value.empty()) throw refuse("an empty VALUE");
+  try {
+    setting.value = parseJsonText(value);
+  } catch (const std::invalid_argument&) {
+    setting.value = value;  // a bare word (rk45, fopid) or anything else that is not JSON
+  }
+  return setting;
+}
+
+Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<ScenarioSetting>& settings,
+                               const Registry& registry) {
+  if (settings.empty()) return scenario;
+  nlohmann::json j = scenarioToJson(scenario);
+  std::string applied;
+  for (const ScenarioSetting& setting : settings) {
+    applied += (applied.empty() ? "--set " : ", --set ") + setting.text;
+    nlohmann::json* node = &j;
+    std::string where;
+    for (std::size_t i = 0; i + 1 < setting.path.size(); ++i) {
+      where += (where.empty() ? "" : ".") + setting.path[i];
+      nlohmann::json& child = (*node)[setting.path[i]];
+      if (child.is_null()) child = nlohmann::json::object();  // a new object: the reader judges its key
+      if (!child.is_object())
+        throw std::invalid_argument("--set " + setting.text + ": " + where + " is " + describeJson(child) +
+                                    ", not an object with keys");
+      node = &child;
+    }
+    (*node)[setting.path.back()] = setting.value;
+  }
+  try {
+    return scenarioFromJson(j, registry);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(applied + ": " + e.what());
   }
 }
 

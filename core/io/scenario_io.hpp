@@ -22,6 +22,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -39,5 +40,24 @@ nlohmann::json scenarioToJson(const Scenario& scenario);
 
 /// Reads and checks a file; errors are prefixed with the file name: "FILE: key.path: …".
 Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry = builtinRegistry());
+
+/// One `KEY.PATH=VALUE` setting of any scenario key (the command line's --set), e.g.
+/// robot.mass_kg=0.8, simulation.integrator=rk45, or trajectory={"type":"line",…} for a whole
+/// object. VALUE is read as JSON; text that is not JSON (a bare word) is a string.
+struct ScenarioSetting {
+  std::vector<std::string> path;  ///< e.g. {"robot", "mass_kg"}: keys of the scenario file
+  nlohmann::json value;
+  std::string text;  ///< as given, for messages
+};
+
+/// Throws std::invalid_argument naming what is wrong: no '=', an empty or malformed KEY.PATH (keys
+/// of letters, digits and '_', at most 8 levels), an empty VALUE.
+ScenarioSetting parseScenarioSetting(const std::string& text);
+
+/// The scenario with the settings applied in order, then read back through the strict scenario
+/// reader, so an unknown key, a wrong type or a value out of range is refused exactly as in a
+/// file: std::invalid_argument "--set robot.mas_kg=1: robot.mas_kg: unknown key (…)".
+Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<ScenarioSetting>& settings,
+                               const Registry& registry = builtinRegistry());
 
 }  // namespace wmr

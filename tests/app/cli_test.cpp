@@ -146,6 +146,49 @@ TEST_F(CliTest, OverridesReachTheReport) {
   EXPECT_DOUBLE_EQ(c["step_s"].get<double>(), 0.0166666666666666667);  // largest T0/n ≤ 0.02
 }
 
+// --set reaches every case, before the dedicated flags; the report carries the scenario as run,
+// and that scenario re-runs to the same numbers.
+TEST_F(CliTest, SetChangesAnyScenarioKeyAndTheReportHoldsTheScenarioAsRun) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --no-figures --scenario circle-1 --scenario line-1 --set initial.x_m=0.5 "
+                       "--set simulation.integrator=rk45 --set controller.gains.k1=0.2 --gains k1=0.4 "
+                       "--out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  ASSERT_EQ(report["cases"].size(), 2u);
+  for (const nlohmann::json& c : report["cases"]) {
+    EXPECT_EQ(c["scenario"]["initial"]["x_m"].get<double>(), 0.5) << c["name"];
+    EXPECT_EQ(c["integrator"], "rk45");
+    EXPECT_EQ(c["gains"]["k1"].get<double>(), 0.4) << "the dedicated flag comes after --set";
+    EXPECT_EQ(c["scenario"]["controller"]["gains"]["k1"].get<double>(), 0.4);
+  }
+  // The first case's scenario, saved as a file, gives the same numbers.
+  { std::ofstream(dir_ / "again.json") << report["cases"][0]["scenario"].dump(2); }
+  const fs::path again = dir_ / "again";
+  const Result r2 = run("--headless --no-figures --scenario '" + (dir_ / "again.json").string() + "' --out '" + again.string() + "'");
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const nlohmann::json c2 = nlohmann::json::parse(slurp(again / "report.json"))["cases"][0];
+  EXPECT_EQ(c2["mse"], report["cases"][0]["mse"]);
+  EXPECT_EQ(c2["itae"], report["cases"][0]["itae"]);
+}
+
+TEST_F(CliTest, ABadSetIsOneLineNamingTheCaseTheSettingAndTheKey) {
+  const fs::path out = dir_ / "out";
+  for (const auto& [set, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"robot.mas_kg=1", "circle-1: --set robot.mas_kg=1: robot.mas_kg: unknown key"},
+           {"simulation.duration_s=-5", "circle-1: --set simulation.duration_s=-5: simulation.duration_s: expected a number > 0, got -5"},
+           {"robot.mass_kg", "--set: expected KEY.PATH=VALUE (e.g. robot.mass_kg=0.8): no '='"}}) {
+    const Result r = run("--headless --scenario circle-1 --set '" + set + "' --out '" + out.string() + "'");
+    EXPECT_EQ(r.code, 2) << set;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "report.json"));
+  }
+  const Result window = run("--scenario circle-1 --set robot.mass_kg=0.8");
+  EXPECT_EQ(window.code, 2);
+  EXPECT_NE(window.err.find("--set: expected --headless with it"), std::string::npos) << window.err;
+}
+
 TEST_F(CliTest, DivergedCaseIsReportedAsDivergedWithExitOne) {
   const fs::path out = dir_ / "out";
   const Result r = run("--headless --scenario line-1 --gains k1=5 --out '" + out.string() + "'");

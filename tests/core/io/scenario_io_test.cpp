@@ -158,5 +158,55 @@ TEST(JsonReaderTest, AnOverflowingNumberOrADeepNestingIsOneClearError) {
             "(no exception)");
 }
 
+// --set KEY.PATH=VALUE: any key of the scenario file, through the same strict reader.
+TEST(ScenarioIoTest, SettingsChangeExactlyTheKeysTheyNameAndReadBackStrictly) {
+  const Scenario base = loadPaperCase("circle-1");
+  const Scenario s = applyScenarioSettings(
+      base, {parseScenarioSetting("robot.mass_kg=0.8"), parseScenarioSetting("simulation.integrator=rk45"),
+             parseScenarioSetting("controller.gains.k1=2.5"), parseScenarioSetting("name=\"heavier\""),
+             parseScenarioSetting("robot.mass_kg=0.9")});  // in order: the last one wins
+  EXPECT_EQ(s.robot.mass_kg, 0.9);
+  EXPECT_EQ(s.simulation.integrator, Integrator::Rk45);
+  EXPECT_EQ(s.gains.k1, 2.5);
+  EXPECT_EQ(s.name, "heavier");
+  // Everything else as it was.
+  Scenario expected = base;
+  expected.robot.mass_kg = 0.9;
+  expected.simulation.integrator = Integrator::Rk45;
+  expected.gains.k1 = 2.5;
+  expected.name = "heavier";
+  EXPECT_EQ(scenarioToJson(s), scenarioToJson(expected));
+  // A whole object as JSON.
+  const Scenario line = applyScenarioSettings(
+      base, {parseScenarioSetting(R"(trajectory={"type":"line","start_x_m":0,"start_y_m":0,"heading_rad":0,"speed_mps":0.2})")});
+  EXPECT_EQ(line.trajectory.typeName(), "line");
+  EXPECT_EQ(applyScenarioSettings(base, {}).robot.mass_kg, base.robot.mass_kg);
+}
+
+TEST(ScenarioIoTest, ABadSettingIsOneMessageNamingTheSettingAndTheKey) {
+  const Scenario base = loadPaperCase("circle-1");
+  const auto applyError = [&](const std::string& text) {
+    return testing::invalidArgumentMessage([&] { applyScenarioSettings(base, {parseScenarioSetting(text)}); });
+  };
+  EXPECT_EQ(applyError("robot.mas_kg=1"),
+            "--set robot.mas_kg=1: robot.mas_kg: unknown key (expected one of com_offset_m, half_track_m, "
+            "inertia_c_kgm2, mass_kg, wheel_radius_m)");
+  EXPECT_EQ(applyError("robot.mass_kg=-1"), "--set robot.mass_kg=-1: robot.mass_kg: expected a number > 0, got -1");
+  EXPECT_EQ(applyError("robot.mass_kg=heavy"), "--set robot.mass_kg=heavy: robot.mass_kg: expected a number, got \"heavy\"");
+  EXPECT_EQ(applyError("trajectory.radius_m=1e400"),
+            "--set trajectory.radius_m=1e400: trajectory.radius_m: expected a number, got \"1e400\"");
+  EXPECT_EQ(applyError("robot.mass_kg.x=1"), "--set robot.mass_kg.x=1: robot.mass_kg is 0.65, not an object with keys");
+  EXPECT_NE(applyError("plant.robot.mass_kg=1").find("plant: unknown key"), std::string::npos) << applyError("plant.robot.mass_kg=1");
+  const auto parseError = [](const std::string& text) {
+    return testing::invalidArgumentMessage([&] { parseScenarioSetting(text); });
+  };
+  EXPECT_EQ(parseError("robot.mass_kg"), "--set: expected KEY.PATH=VALUE (e.g. robot.mass_kg=0.8): no '=', got 'robot.mass_kg'");
+  EXPECT_NE(parseError("=1").find("letters, digits and '_'"), std::string::npos);
+  EXPECT_NE(parseError("robot..mass_kg=1").find("letters, digits and '_'"), std::string::npos);
+  EXPECT_NE(parseError("robot.mass kg=1").find("letters, digits and '_'"), std::string::npos);
+  EXPECT_NE(parseError("robot.mass_kg=").find("an empty VALUE"), std::string::npos);
+  EXPECT_NE(parseError("a.b.c.d.e.f.g.h.i=1").find("at most 8 levels"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace wmr
