@@ -94,11 +94,16 @@ HeadlessRun::HeadlessRun(const CommandLine& command_line, const ScenarioCatalog&
 std::vector<Scenario> HeadlessRun::scenarios() const {
   std::vector<Scenario> scenarios;
   const std::vector<std::string> requested = cl_.scenarios.empty() ? std::vector<std::string>{"paper"} : cl_.scenarios;
-  std::set<std::string> names;
+  std::set<std::string> names, renamed;
   for (const std::string& r : requested) {
     for (Scenario& s : catalog_.resolve(r)) {
       if (!names.insert(s.name).second) throw std::invalid_argument("--scenario: the case '" + s.name + "' is given twice");
+      const std::string given = s.name;
       applyOverrides(s, cl_.overrides);
+      // Names are file names (NAME.csv, NAME-trajectory.png): two cases of one name would overwrite each other.
+      if (!renamed.insert(s.name).second)
+        throw std::invalid_argument("--set: two cases would both be named '" + s.name + "' (" + given +
+                                    " among them), and would write the same files");
       scenarios.push_back(std::move(s));
     }
   }

@@ -652,9 +652,15 @@ bool MainWindow::offerRecovery() {
   }
   const QString question = "WMR Tuner did not close properly last time. Restore the unsaved work it left (" +
                            QString::fromStdString(session->scenario.name) + ")?";
-  const QMessageBox::StandardButton answer =
-      ask_handler_ ? ask_handler_(question)
-                   : QMessageBox::question(this, "WMR Tuner", question, QMessageBox::Yes | QMessageBox::Discard);
+  QMessageBox::StandardButton answer = QMessageBox::Discard;
+  if (ask_handler_) {
+    answer = ask_handler_(question);
+  } else {
+    QMessageBox box(QMessageBox::Question, "WMR Tuner", question, QMessageBox::Yes | QMessageBox::Discard, this);
+    box.button(QMessageBox::Yes)->setText("Restore");
+    box.setDefaultButton(QMessageBox::Yes);
+    answer = static_cast<QMessageBox::StandardButton>(box.exec());
+  }
   if (answer != QMessageBox::Yes && answer != QMessageBox::Save) {
     recovery_->remove();
     statusBar()->showMessage("discarded the unsaved work of the last session");

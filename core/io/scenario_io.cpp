@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -196,19 +197,32 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
   if (value.empty()) throw refuse("an empty VALUE");
   try {
     setting.value = parseJsonText(value);
-  } catch (const std::invalid_argument&) {
-    setting.value = value;  // a bare word (rk45, fopid) or anything else that is not JSON
+    return setting;
+  } catch (const std::invalid_argument& e) {
+    const char first = value.front();
+    if (first == '{' || first == '[' || first == '"')  // meant as JSON: say where it is wrong
+      throw std::invalid_argument("--set " + path + ": the VALUE is " + e.what());
+    if (std::isdigit(static_cast<unsigned char>(first)) || first == '-' || first == '+' || first == '.') {
+      // A number JSON does not spell (.5, +0.5, 5.) is still a number, as --gains takes it.
+      char* end = nullptr;
+      const double number = std::strtod(value.c_str(), &end);
+      if (end != value.c_str() + value.size())
+        throw std::invalid_argument("--set " + path + ": expected a number, got '" + value + "'");
+      if (!std::isfinite(number))
+        throw std::invalid_argument("--set " + path + ": expected a finite number, got '" + value + "'");
+      setting.value = number;
+      return setting;
+    }
+    setting.value = value;  // a bare word: rk45, fopid, a name
+    return setting;
   }
-  return setting;
 }
 
 Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<ScenarioSetting>& settings,
                                const Registry& registry) {
   if (settings.empty()) return scenario;
   nlohmann::json j = scenarioToJson(scenario);
-  std::string applied;
   for (const ScenarioSetting& setting : settings) {
-    applied += (applied.empty() ? "--set " : ", --set ") + setting.text;
     nlohmann::json* node = &j;
     std::string where;
     for (std::size_t i = 0; i + 1 < setting.path.size(); ++i) {
@@ -220,12 +234,32 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
                                     ", not an object with keys");
       node = &child;
     }
-    (*node)[setting.path.back()] = setting.value;
+    if (setting.value.is_null())
+      node->erase(setting.path.back());  // null removes a key: an optional one takes its default
+    else
+      (*node)[setting.path.back()] = setting.value;
   }
   try {
     return scenarioFromJson(j, registry);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(applied + ": " + e.what());
+    // Name the setting behind the error: the last one on the key path the reader names (or above
+    // or below it); all of them if none is.
+    const std::string message = e.what();
+    const std::string key = message.substr(0, message.find(':'));
+    const auto related = [&](const ScenarioSetting& setting) {
+      std::string dotted;
+      for (const std::string& k : setting.path) dotted += (dotted.empty() ? "" : ".") + k;
+      const auto under = [](const std::string& a, const std::string& b) {
+        return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '.');
+      };
+      return under(key, dotted) || under(dotted, key);
+    };
+    std::string named;
+    for (auto it = settings.rbegin(); it != settings.rend() && named.empty(); ++it)
+      if (related(*it)) named = "--set " + it->text;
+    if (named.empty())
+      for (const ScenarioSetting& setting : settings) named += (named.empty() ? "--set " : ", --set ") + setting.text;
+    throw std::invalid_argument(named + ": " + message);
   }
 }
 

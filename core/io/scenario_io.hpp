@@ -43,7 +43,8 @@ Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& reg
 
 /// One `KEY.PATH=VALUE` setting of any scenario key (the command line's --set), e.g.
 /// robot.mass_kg=0.8, simulation.integrator=rk45, or trajectory={"type":"line",…} for a whole
-/// object. VALUE is read as JSON; text that is not JSON (a bare word) is a string.
+/// object. VALUE is read as JSON; a number JSON does not spell (.5, +1, 5.) is a number too, a
+/// bare word is a string, and null removes the key (an optional one then takes its default).
 struct ScenarioSetting {
   std::vector<std::string> path;  ///< e.g. {"robot", "mass_kg"}: keys of the scenario file
   nlohmann::json value;
@@ -51,12 +52,14 @@ struct ScenarioSetting {
 };
 
 /// Throws std::invalid_argument naming what is wrong: no '=', an empty or malformed KEY.PATH (keys
-/// of letters, digits and '_', at most 8 levels), an empty VALUE.
+/// of letters, digits and '_', at most 8 levels), an empty VALUE, JSON that does not parse (a VALUE
+/// starting with {, [ or "), a number that does not parse or is not finite.
 ScenarioSetting parseScenarioSetting(const std::string& text);
 
 /// The scenario with the settings applied in order, then read back through the strict scenario
 /// reader, so an unknown key, a wrong type or a value out of range is refused exactly as in a
-/// file: std::invalid_argument "--set robot.mas_kg=1: robot.mas_kg: unknown key (…)".
+/// file: std::invalid_argument "--set robot.mas_kg=1: robot.mas_kg: unknown key (…)", naming the
+/// last setting on the key the reader names (all of them when none is on it).
 Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<ScenarioSetting>& settings,
                                const Registry& registry = builtinRegistry());
 

@@ -184,6 +184,12 @@ TEST_F(CliTest, ABadSetIsOneLineNamingTheCaseTheSettingAndTheKey) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out / "report.json"));
   }
+  // Names are file names: a --set that gives two cases one name would make them overwrite each other.
+  const Result same = run("--headless --scenario circle-1 --scenario circle-2 --set name=same --out '" + out.string() + "'");
+  EXPECT_EQ(same.code, 2);
+  EXPECT_EQ(lines(same.err), 1u) << same.err;
+  EXPECT_NE(same.err.find("two cases would both be named 'same'"), std::string::npos) << same.err;
+  EXPECT_FALSE(fs::exists(out));
   const Result window = run("--scenario circle-1 --set robot.mass_kg=0.8");
   EXPECT_EQ(window.code, 2);
   EXPECT_NE(window.err.find("--set: expected --headless with it"), std::string::npos) << window.err;

@@ -193,8 +193,6 @@ TEST(ScenarioIoTest, ABadSettingIsOneMessageNamingTheSettingAndTheKey) {
             "inertia_c_kgm2, mass_kg, wheel_radius_m)");
   EXPECT_EQ(applyError("robot.mass_kg=-1"), "--set robot.mass_kg=-1: robot.mass_kg: expected a number > 0, got -1");
   EXPECT_EQ(applyError("robot.mass_kg=heavy"), "--set robot.mass_kg=heavy: robot.mass_kg: expected a number, got \"heavy\"");
-  EXPECT_EQ(applyError("trajectory.radius_m=1e400"),
-            "--set trajectory.radius_m=1e400: trajectory.radius_m: expected a number, got \"1e400\"");
   EXPECT_EQ(applyError("robot.mass_kg.x=1"), "--set robot.mass_kg.x=1: robot.mass_kg is 0.65, not an object with keys");
   EXPECT_NE(applyError("plant.robot.mass_kg=1").find("plant: unknown key"), std::string::npos) << applyError("plant.robot.mass_kg=1");
   const auto parseError = [](const std::string& text) {
@@ -206,6 +204,31 @@ TEST(ScenarioIoTest, ABadSettingIsOneMessageNamingTheSettingAndTheKey) {
   EXPECT_NE(parseError("robot.mass kg=1").find("letters, digits and '_'"), std::string::npos);
   EXPECT_NE(parseError("robot.mass_kg=").find("an empty VALUE"), std::string::npos);
   EXPECT_NE(parseError("a.b.c.d.e.f.g.h.i=1").find("at most 8 levels"), std::string::npos);
+  EXPECT_EQ(parseError("trajectory.radius_m=1e400"), "--set trajectory.radius_m: expected a finite number, got '1e400'");
+  EXPECT_EQ(parseError("controller.gains.k1=5x"), "--set controller.gains.k1: expected a number, got '5x'");
+  EXPECT_EQ(parseError(R"(trajectory={"type":"line",start_x_m:1})").rfind("--set trajectory: the VALUE is not valid JSON", 0), 0u)
+      << parseError(R"(trajectory={"type":"line",start_x_m:1})");
+  // Of several settings, the message names the last one on the key at fault.
+  const std::string several = testing::invalidArgumentMessage([&] {
+    applyScenarioSettings(base, {parseScenarioSetting("robot.mass_kg=0.8"), parseScenarioSetting("robot.mass_kg=x"),
+                                 parseScenarioSetting("robot.half_track_m=0.1")});
+  });
+  EXPECT_EQ(several, "--set robot.mass_kg=x: robot.mass_kg: expected a number, got \"x\"");
+}
+
+// Numbers as --gains takes them, and null to remove an optional key.
+TEST(ScenarioIoTest, SettingsTakeLooseNumbersAndNullRemovesAKey) {
+  EXPECT_EQ(parseScenarioSetting("controller.gains.k1=.5").value, 0.5);
+  EXPECT_EQ(parseScenarioSetting("controller.gains.k1=+0.5").value, 0.5);
+  EXPECT_EQ(parseScenarioSetting("controller.gains.k1=5.").value, 5.0);
+  EXPECT_EQ(parseScenarioSetting("controller.gains.k1=-2e-3").value, -2e-3);
+  EXPECT_EQ(parseScenarioSetting("simulation.integrator=rk45").value, "rk45");
+  const Scenario base = loadPaperCase("circle-1");
+  ASSERT_TRUE(base.paper_mse.has_value());
+  const Scenario without = applyScenarioSettings(base, {parseScenarioSetting("paper_mse=null")});
+  EXPECT_FALSE(without.paper_mse.has_value()) << "no comparison with the paper for a changed case";
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { applyScenarioSettings(base, {parseScenarioSetting("robot.mass_kg=null")}); }),
+            "--set robot.mass_kg=null: robot.mass_kg: missing (expected a number)");
 }
 
 }  // namespace
