@@ -75,7 +75,7 @@ nlohmann::json caseReportJson(const CaseResult& r) {
     j["itae"] = m.itae;
     j["iae"] = m.iae;
     j["ise"] = m.ise;
-    j["control_effort"] = m.control_effort;
+    j["control_effort"] = std::isfinite(m.control_effort) ? nlohmann::json(m.control_effort) : nlohmann::json();
   } else {
     for (const char* key : {"mse", "max_abs_error", "itae", "iae", "ise", "control_effort"}) j[key] = nullptr;
   }
@@ -241,8 +241,10 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
       md += std::string("| ") + names[c] + " | " + (ok ? sci(ours[c]) : "diverged") + " | " +
             (sc.paper_mse ? sci(paper) : "–") + " | " + (ok && sc.paper_mse ? improvement(ours[c], paper) : "–") + " |\n";
     }
-    if (ok) md += "\nITAE " + sci(m.itae) + ", IAE " + sci(m.iae) + ", ISE " + sci(m.ise) + ", control effort " +
-                  sci(m.control_effort) + " N²·m²·s.\n";
+    // A score beyond a double (the control effort of a robot of 1e300 kg) is said, never "inf".
+    const auto score = [](double v) { return std::isfinite(v) ? sci(v) : std::string("overflow (beyond a double)"); };
+    if (ok) md += "\nITAE " + score(m.itae) + ", IAE " + score(m.iae) + ", ISE " + score(m.ise) + ", control effort " +
+                  score(m.control_effort) + " N²·m²·s.\n";
     md += "\nSettings: trajectory " + sc.trajectory.typeName() + ", controller " + sc.controllerName() + ", gains " +
           gainsText(sc.gains) + "; duration " + formatNumber(sim.duration_s) + " s, T0 " +
           formatNumber(sim.sample_period_s) + " s, integrator " + integratorName(sim.integrator) + ", step " +
@@ -277,7 +279,7 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
     const SimulationSettings& sim = sc.simulation;
     const bool ok = r.summary.status == RunStatus::Ok;
     const TrackingMetrics& m = r.summary.metrics;
-    const auto score = [&](double v) { return ok ? formatNumber(v) : std::string(); };
+    const auto score = [&](double v) { return ok && std::isfinite(v) ? formatNumber(v) : std::string(); };
     const auto paper = [&](double v) { return sc.paper_mse ? formatNumber(v) : std::string(); };
     std::vector<std::string> cells = {sc.name, sc.trajectory.typeName(), sc.controllerName(), statusName(r.summary.status),
                                       r.summary.diverged_at_s ? formatNumber(*r.summary.diverged_at_s) : "",

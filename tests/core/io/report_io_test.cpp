@@ -1,6 +1,7 @@
 #include "io/report_io.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -67,6 +68,25 @@ TEST(ReportIoTest, DivergedCaseHasNullScoresAndNoNaNAnywhere) {
   const std::string text = j.dump() + runCsv(r.log);
   EXPECT_EQ(text.find("nan"), std::string::npos);
   EXPECT_EQ(text.find("inf"), std::string::npos);
+}
+
+// A score beyond a double (the control effort of a 1e300 kg robot: τ² overflows) is null in the
+// JSON, an empty cell in the CSV and said in words in the Markdown, never "inf".
+TEST(ReportIoTest, AScoreBeyondADoubleIsNeverPrintedAsInf) {
+  Scenario s = loadPaperCase("circle-1");
+  s.robot.mass_kg = 1e300;
+  const CaseResult r = reportedRun(s);
+  ASSERT_EQ(r.summary.status, RunStatus::Ok);
+  ASSERT_FALSE(std::isfinite(r.summary.metrics.control_effort)) << "the premise: τ² overflowed";
+  EXPECT_TRUE(caseReportJson(r)["control_effort"].is_null());
+  EXPECT_TRUE(caseReportJson(r)["mse"]["x"].is_number());
+  const std::string md = reportMarkdown({r}, "test", ReportFigures{});
+  const std::string csv = reportCsv({r}, "test");
+  EXPECT_NE(md.find("control effort overflow (beyond a double)"), std::string::npos) << md;
+  for (const std::string& text : {md, csv, caseReportJson(r).dump()}) {
+    EXPECT_EQ(text.find("inf"), std::string::npos) << text;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  }
 }
 
 TEST(ReportIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
