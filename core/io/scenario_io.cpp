@@ -176,11 +176,11 @@ bool isKey(const std::string& key) {
 
 ScenarioSetting parseScenarioSetting(const std::string& text) {
   const auto refuse = [&](const std::string& why) {
-    return std::invalid_argument("--set: expected KEY.PATH=VALUE (e.g. robot.mass_kg=0.8): " + why + ", got '" +
-                                 (text.size() > 80 ? text.substr(0, 80) + "…" : text) + "'");
+    throwInvalid("--set", "KEY.PATH=VALUE (e.g. robot.mass_kg=0.8): " + why,
+                 "'" + (text.size() > 80 ? text.substr(0, 80) + "…" : text) + "'");
   };
   const std::size_t eq = text.find('=');
-  if (eq == std::string::npos) throw refuse("no '='");
+  if (eq == std::string::npos) refuse("no '='");
   ScenarioSetting setting;
   setting.text = text;
   const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
@@ -188,13 +188,13 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
   while (true) {
     const std::size_t dot = path.find('.', begin);
     const std::string key = path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
-    if (!isKey(key)) throw refuse("each key of KEY.PATH is letters, digits and '_'");
+    if (!isKey(key)) refuse("each key of KEY.PATH is letters, digits and '_'");
     setting.path.push_back(key);
-    if (setting.path.size() > kMaxSettingDepth) throw refuse("at most " + std::to_string(kMaxSettingDepth) + " levels");
+    if (setting.path.size() > kMaxSettingDepth) refuse("at most " + std::to_string(kMaxSettingDepth) + " levels");
     if (dot == std::string::npos) break;
     begin = dot + 1;
   }
-  if (value.empty()) throw refuse("an empty VALUE");
+  if (value.empty()) refuse("an empty VALUE");
   try {
     setting.value = parseJsonText(value);
     return setting;
@@ -206,10 +206,8 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
       // A number JSON does not spell (.5, +0.5, 5.) is still a number, as --gains takes it.
       char* end = nullptr;
       const double number = std::strtod(value.c_str(), &end);
-      if (end != value.c_str() + value.size())
-        throw std::invalid_argument("--set " + path + ": expected a number, got '" + value + "'");
-      if (!std::isfinite(number))
-        throw std::invalid_argument("--set " + path + ": expected a finite number, got '" + value + "'");
+      if (end != value.c_str() + value.size()) throwInvalid("--set " + path, "a number", "'" + value + "'");
+      if (!std::isfinite(number)) throwInvalid("--set " + path, "a finite number", "'" + value + "'");
       setting.value = number;
       return setting;
     }
@@ -247,8 +245,7 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
     const std::string message = e.what();
     const std::string key = message.substr(0, message.find(':'));
     const auto related = [&](const ScenarioSetting& setting) {
-      std::string dotted;
-      for (const std::string& k : setting.path) dotted += (dotted.empty() ? "" : ".") + k;
+      const std::string dotted = setting.text.substr(0, setting.text.find('='));  // KEY.PATH as given
       const auto under = [](const std::string& a, const std::string& b) {
         return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '.');
       };

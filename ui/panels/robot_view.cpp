@@ -29,12 +29,10 @@ ImageArena::~ImageArena() = default;
 
 void ImageArena::draw() {
   const QSize size = this->size().expandedTo(QSize(16, 16));
-  if (!arena_) {
+  if (!arena_)
     arena_ = std::make_unique<OffscreenArena>(size.width(), size.height());
-  } else if (arena_size_ != size) {
-    arena_->resize(size.width(), size.height());  // same context: a drag of the dock stays smooth
-  }
-  arena_size_ = size;
+  else
+    arena_->resize(size.width(), size.height());  // same context (a drag of the dock stays smooth); same size: nothing
   const ArenaFrame scene = frame(size.width(), size.height());
   frame_ = arena_->render(scene.triangles, scene.view);
 }

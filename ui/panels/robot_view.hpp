@@ -40,7 +40,6 @@ class ImageArena : public QWidget, public ArenaDisplay {
  private:
   void draw();
   std::unique_ptr<OffscreenArena> arena_;
-  QSize arena_size_;
   QImage frame_;
 };
 
