@@ -1,5 +1,6 @@
 #include "headless_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 #include <stdexcept>
@@ -91,9 +92,16 @@ std::string padded(const std::string& s, std::size_t width) {
 
 std::string reportTable(const std::vector<CaseResult>& results) {
   std::string out;
-  const std::vector<std::pair<std::string, std::size_t>> columns = {
+  std::vector<std::pair<std::string, std::size_t>> columns = {
       {"case", 28},  {"controller", 16}, {"status", 20},  {"MSE x", 12},      {"MSE y", 12},
       {"MSE theta", 12}, {"paper x", 12}, {"paper y", 12}, {"paper theta", 11}};
+  // With the drives' limits on (docs/model.md §10) the fraction of samples in saturation follows.
+  const bool limited = std::any_of(results.begin(), results.end(),
+                                   [](const CaseResult& r) { return r.scenario.plant.actuator.has_value(); });
+  if (limited) {
+    columns.back().second = 12;
+    columns.emplace_back("saturated", 9);
+  }
   for (const auto& [title, width] : columns) out += padded(title, width);
   while (!out.empty() && out.back() == ' ') out.pop_back();
   out += '\n';
@@ -107,7 +115,7 @@ std::string reportTable(const std::vector<CaseResult>& results) {
       status += buf;
     }
     const auto& p = r.scenario.paper_mse;
-    const std::vector<std::string> cells = {
+    std::vector<std::string> cells = {
         r.scenario.name,
         r.scenario.controllerName(),
         status,
@@ -117,6 +125,11 @@ std::string reportTable(const std::vector<CaseResult>& results) {
         p ? formatScientific(p->x) : "-",
         p ? formatScientific(p->y) : "-",
         p ? formatScientific(p->theta) : "-"};
+    if (limited) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * r.summary.saturationFraction());
+      cells.push_back(r.scenario.plant.actuator ? buf : "-");
+    }
     for (std::size_t i = 0; i < cells.size(); ++i) out += padded(cells[i], columns[i].second);
     while (!out.empty() && out.back() == ' ') out.pop_back();
     out += '\n';
@@ -165,7 +178,7 @@ int writeComparisonReport(const std::vector<ComparisonCase>& cases, const fs::pa
   int code = 0;
   for (const ComparisonCase& c : cases)
     for (const CaseResult& r : c.runs) {
-      files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log));
+      files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log, r.scenario.plant.any()));
       if (r.tuning) files.emplace_back(out_dir / (r.tuning->label + "-pso.csv"), psoHistoryCsv(*r.tuning));
       if (r.summary.status != RunStatus::Ok) code = 1;
     }
@@ -188,7 +201,7 @@ int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& 
                         std::ostream& table, const std::vector<ExtraFile>& extra, const ReportFigures& figures) {
   // Everything is computed before the first file is written; each file is written atomically.
   std::vector<std::pair<fs::path, std::string>> files;
-  for (const CaseResult& r : results) files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log));
+  for (const CaseResult& r : results) files.emplace_back(out_dir / (r.scenario.name + ".csv"), runCsv(r.log, r.scenario.plant.any()));
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& t = results[i].tuning;
     if (t && (i == 0 || results[i - 1].tuning != t))

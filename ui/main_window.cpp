@@ -466,7 +466,7 @@ bool MainWindow::exportReport(const QString& path) {
 bool MainWindow::exportTimeSeries(const QString& path) {
   return guarded([&] {
     requireRun();
-    writeFileAtomic(toPath(path), runCsv(doc_.result()->log));
+    writeFileAtomic(toPath(path), runCsv(doc_.result()->log, doc_.result()->scenario.plant.any()));
     statusBar()->showMessage("wrote the time series to " + path);
   });
 }

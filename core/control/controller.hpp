@@ -31,6 +31,7 @@ struct PidState final : ControllerState {
   Eigen::Vector2d integral = Eigen::Vector2d::Zero();  ///< I_k = I_(k−1) + T0 ē_k
   Eigen::Vector2d previous = Eigen::Vector2d::Zero();  ///< ē_(k−1)
   bool has_previous = false;                           ///< false at k = 0, so D_0 = 0
+  Eigen::Vector2d integral_before = Eigen::Vector2d::Zero();  ///< I_(k−1), restored by anti-windup
 };
 
 /// One sample's command, held over [t_k, t_k+1).
@@ -54,6 +55,11 @@ class Controller {
   /// must come from this controller's makeState().
   ControlCommand compute(const ReferenceSample& ref, const PlantState& plant, double sample_period_s,
                          ControllerState& state) const;
+
+  /// The drive clamped this sample's torque (docs/model.md §10): anti-windup by conditional
+  /// integration, the PID's integral keeps its value from before this sample. Controllers without
+  /// an integral (and the FOPID, whose fractional integral is a window of past inputs) ignore it.
+  virtual void onSaturated(ControllerState& state) const;
 
   const Gains& gains() const { return gains_; }
   const RobotDynamics& model() const { return model_; }

@@ -16,13 +16,16 @@
 
 namespace wmr {
 
-std::string runCsv(const RunLog& log) {
+std::string runCsv(const RunLog& log, bool plant_columns) {
   std::string out;
-  out.reserve(32 + log.samples.size() * kSampleColumns.size() * 20);
+  const std::size_t columns = kSampleColumns.size() + (plant_columns ? kPlantColumns.size() : 0);
+  out.reserve(32 + log.samples.size() * columns * 20);
   for (std::size_t i = 0; i < kSampleColumns.size(); ++i) {
     if (i) out += ',';
     out += kSampleColumns[i];
   }
+  if (plant_columns)
+    for (const std::string_view column : kPlantColumns) (out += ',') += column;
   out += '\n';
   for (const Sample& s : log.samples) {
     const auto values = sampleValues(s);
@@ -30,6 +33,8 @@ std::string runCsv(const RunLog& log) {
       if (i) out += ',';
       out += formatNumber(values[i]);
     }
+    if (plant_columns)
+      for (const double v : plantValues(s)) (out += ',') += formatNumber(v);
     out += '\n';
   }
   return out;
@@ -78,6 +83,11 @@ nlohmann::json caseReportJson(const CaseResult& r) {
     j["control_effort"] = std::isfinite(m.control_effort) ? nlohmann::json(m.control_effort) : nlohmann::json();
   } else {
     for (const char* key : {"mse", "max_abs_error", "itae", "iae", "ise", "control_effort"}) j[key] = nullptr;
+  }
+  if (sc.plant.any()) {
+    // docs/model.md §10: which effects made these numbers (their settings are under "scenario").
+    j["plant_effects"] = plantEffectNames(sc.plant);
+    if (sc.plant.actuator) j["saturation_fraction"] = r.summary.saturationFraction();
   }
   j["paper_mse"] = sc.paper_mse ? channels(sc.paper_mse->x, sc.paper_mse->y, sc.paper_mse->theta) : nlohmann::json();
   if (r.tuning) j["tuning"] = tuningJson(*r.tuning);
@@ -245,6 +255,13 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
     const auto score = [](double v) { return std::isfinite(v) ? sci(v) : std::string("overflow (beyond a double)"); };
     if (ok) md += "\nITAE " + score(m.itae) + ", IAE " + score(m.iae) + ", ISE " + score(m.ise) + ", control effort " +
                   score(m.control_effort) + " N²·m²·s.\n";
+    if (sc.plant.any()) {
+      md += "\nPlant: " + plantSettingsText(sc.plant) + ".";
+      if (sc.plant.actuator)
+        md += " In saturation " + formatNumber(std::round(r.summary.saturationFraction() * 10000) / 100) +
+              " % of the samples" + (ok ? "" : " (until it diverged)") + ".";
+      md += "\n";
+    }
     md += "\nSettings: trajectory " + sc.trajectory.typeName() + ", controller " + sc.controllerName() + ", gains " +
           gainsText(sc.gains) + "; duration " + formatNumber(sim.duration_s) + " s, T0 " +
           formatNumber(sim.sample_period_s) + " s, integrator " + integratorName(sim.integrator) + ", step " +
@@ -270,10 +287,14 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
 }
 
 std::string reportCsv(const std::vector<CaseResult>& results, const std::string& version) {
+  // Two columns more when a case ran on a plant with effects (docs/model.md §10).
+  const bool plant_columns =
+      std::any_of(results.begin(), results.end(), [](const CaseResult& r) { return r.scenario.plant.any(); });
   std::string out =
       "case,trajectory,controller,status,diverged_at_s,mse_x,mse_y,mse_theta,paper_mse_x,paper_mse_y,paper_mse_theta,"
       "itae,iae,ise,control_effort,Kp,Ki,Kd,k1,k2,k3,k4,duration_s,sample_period_s,integrator,step_s,tuned,preset,"
-      "particles,iterations,seed,objective,version\n";
+      "particles,iterations,seed,objective,";
+  out += plant_columns ? "plant_effects,saturation_fraction,version\n" : "version\n";
   for (const CaseResult& r : results) {
     const Scenario& sc = r.scenario;
     const SimulationSettings& sim = sc.simulation;
@@ -298,6 +319,12 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
                                  r.tuning->request.tuning.objective});
     } else {
       cells.insert(cells.end(), {"no", "", "", "", "", ""});
+    }
+    if (plant_columns) {
+      std::string names;
+      for (const std::string& e : plantEffectNames(sc.plant)) names += (names.empty() ? "" : ";") + e;
+      cells.push_back(names);
+      cells.push_back(sc.plant.actuator ? formatNumber(r.summary.saturationFraction()) : "");
     }
     cells.push_back(version);
     for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];

@@ -27,7 +27,7 @@ struct CaseResult : CaseRun {
 
 /// CSV with the header t,x,y,theta,…,lyapunov and one row per logged sample, every number in
 /// the shortest text that reads back to the same double.
-std::string runCsv(const RunLog& log);
+std::string runCsv(const RunLog& log, bool plant_columns = false);
 
 /// The report object of one case. A diverged case has status "diverged", its time in
 /// diverged_at_s, and null in place of every score: a diverged run is never a number.

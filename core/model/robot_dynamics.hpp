@@ -21,10 +21,12 @@ using Pose = Eigen::Vector3d;        ///< q = [x [m], y [m], θ [rad]]
 using BodyVelocity = Eigen::Vector2d;  ///< V = [v [m/s], ω [rad/s]]
 using WheelTorque = Eigen::Vector2d;   ///< τ = [τ_r, τ_l] [N·m], eq. (12)
 
-/// Plant state [x, y, θ, v, ω]: pose of C and body velocities.
-using PlantState = Eigen::Matrix<double, 5, 1>;
+/// Plant state [x, y, θ, v, ω, s]: pose of C, body velocities and s = ∫v dt, the distance rolled
+/// along the heading [m] (with θ it gives the wheel angles an encoder counts, docs/model.md §10;
+/// nothing feeds back from it, so the first five components are those of the paper's model).
+using PlantState = Eigen::Matrix<double, 6, 1>;
 namespace state_index {
-inline constexpr int kX = 0, kY = 1, kTheta = 2, kV = 3, kOmega = 4;
+inline constexpr int kX = 0, kY = 1, kTheta = 2, kV = 3, kOmega = 4, kDistance = 5;
 }
 
 /// The reduced matrices of eq. (14) at one state.
@@ -72,6 +74,7 @@ class RobotDynamics {
     d[state_index::kTheta] = w;
     d[state_index::kV] = (tau[0] + tau[1]) * inv_mr_ - com_offset_ * w * w;
     d[state_index::kOmega] = (tau[0] - tau[1]) * l_over_ir_ + md_over_i_ * v * w;
+    d[state_index::kDistance] = v;
     return d;
   }
 

@@ -14,8 +14,9 @@ struct RobotParams {
   double inertia() const { return inertia_c_kgm2 + mass_kg * com_offset_m * com_offset_m; }
 
   /// Throws std::invalid_argument naming the first field that is not finite and > 0,
-  /// e.g. "robot.mass_kg: expected a number > 0, got -1".
-  void validate() const;
+  /// e.g. "robot.mass_kg: expected a number > 0, got -1" (PREFIX.mass_kg for another prefix).
+  void validate(const char* prefix = "robot") const;
+  bool operator==(const RobotParams&) const = default;
 };
 
 }  // namespace wmr

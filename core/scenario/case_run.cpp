@@ -14,12 +14,14 @@ Scenario validated(Scenario scenario) {
 }  // namespace
 
 CaseAssembly::CaseAssembly(Scenario scenario)
-    : scenario_(validated(std::move(scenario))), model_(scenario_.robot), trajectory_(scenario_.trajectory.make()) {}
+    : scenario_(validated(std::move(scenario))), model_(scenario_.robot),
+      plant_(scenario_.robot, scenario_.plant, scenario_.simulation.duration_s),
+      trajectory_(scenario_.trajectory.make()) {}
 
 RunSummary CaseAssembly::run(const ControllerParams& params, RunLog* log, std::stop_token stop) const {
   const Scenario& s = scenario_;
   const auto controller = s.controller->make(params, model_);
-  const Simulator simulator(*trajectory_, *controller, s.simulation);
+  const Simulator simulator(*trajectory_, *controller, s.simulation, plant_);
   return simulator.run(s.initial.toPlantState(), log, std::move(stop));
 }
 

@@ -36,7 +36,8 @@ class CaseAssembly {
 
  private:
   Scenario scenario_;
-  RobotDynamics model_;
+  RobotDynamics model_;  // the nominal robot, the controller's model
+  Plant plant_;          // the simulated robot
   std::unique_ptr<Trajectory> trajectory_;
 };
 

@@ -7,10 +7,12 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "control/controller_params.hpp"
 #include "control/fractional.hpp"
 #include "control/gains.hpp"
+#include "model/plant_settings.hpp"
 #include "model/robot_dynamics.hpp"
 #include "model/robot_params.hpp"
 #include "scenario/registry.hpp"
@@ -39,7 +41,8 @@ struct ChannelValues {
 struct Scenario {
   std::string name;
   std::string description;
-  RobotParams robot;
+  RobotParams robot;   ///< the nominal robot: the controller's model, and the plant's unless plant.robot
+  PlantSettings plant;  ///< how the simulated robot differs from the ideal one (docs/model.md §10)
   TrajectorySpec trajectory = TrajectorySpec::defaults(builtinRegistry().trajectories().front());
   InitialState initial;
   SimulationSettings simulation;
@@ -59,5 +62,12 @@ struct Scenario {
   /// Checks every part (throws std::invalid_argument naming the field).
   void validate() const;
 };
+
+/// The effects of a plant that are on, in the order of docs/model.md §10: "model error", "friction",
+/// "disturbance", "actuator limits", "sensing"; empty for the paper's ideal robot.
+std::vector<std::string> plantEffectNames(const PlantSettings& plant);
+/// One line of the plant's settings for reports, e.g. "friction b 0.0001 N·m·s/rad, c 0.002 N·m,
+/// ε 0.01 rad/s; actuator limits τ_max 0.2 N·m, φ̇₀ 30 rad/s; seed 1"; "" when ideal.
+std::string plantSettingsText(const PlantSettings& plant);
 
 }  // namespace wmr

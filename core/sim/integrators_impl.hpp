@@ -10,7 +10,7 @@ inline DormandPrince::DormandPrince(const AdaptiveTolerance& tol, double initial
     : tol_(tol), proposal_(initial_step_s) {}
 
 template <class Rhs>
-bool DormandPrince::integrate(const Rhs& f, PlantState& y, double span) {
+bool DormandPrince::integrateAt(const Rhs& f, PlantState& y, double t_start, double span) {
   // Dormand & Prince (1980) coefficients.
   constexpr double a21 = 1.0 / 5.0;
   constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
@@ -28,7 +28,9 @@ bool DormandPrince::integrate(const Rhs& f, PlantState& y, double span) {
 
   const double min_step = span * 1e-12;
   double t = 0.0;
-  PlantState k1 = f(y);
+  constexpr double c2 = 1.0 / 5.0, c3 = 3.0 / 10.0, c4 = 4.0 / 5.0, c5 = 8.0 / 9.0;
+  constexpr int kMeasured = 5;  // x, y, θ, v, ω: the distance rolled is left out of the error
+  PlantState k1 = f(t_start, y);
   ++evaluations_;
   while (t < span) {
     const bool clipped = proposal_ >= span - t;
@@ -37,18 +39,19 @@ bool DormandPrince::integrate(const Rhs& f, PlantState& y, double span) {
     const bool last = (span - t - h) <= 1e-9 * span;
     if (last) h = span - t;
 
-    const PlantState k2 = f(y + h * (a21 * k1));
-    const PlantState k3 = f(y + h * (a31 * k1 + a32 * k2));
-    const PlantState k4 = f(y + h * (a41 * k1 + a42 * k2 + a43 * k3));
-    const PlantState k5 = f(y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
-    const PlantState k6 = f(y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
+    const double ts = t_start + t;
+    const PlantState k2 = f(ts + c2 * h, y + h * (a21 * k1));
+    const PlantState k3 = f(ts + c3 * h, y + h * (a31 * k1 + a32 * k2));
+    const PlantState k4 = f(ts + c4 * h, y + h * (a41 * k1 + a42 * k2 + a43 * k3));
+    const PlantState k5 = f(ts + c5 * h, y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
+    const PlantState k6 = f(ts + h, y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
     const PlantState y_new = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
-    const PlantState k7 = f(y_new);  // first stage of the next step (FSAL)
+    const PlantState k7 = f(ts + h, y_new);  // first stage of the next step (FSAL)
     evaluations_ += 6;
 
     const PlantState err = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
     double err_norm = 0.0;
-    for (int i = 0; i < err.size(); ++i) {
+    for (int i = 0; i < kMeasured; ++i) {
       const double scale = tol_.abs + tol_.rel * std::max(std::abs(y[i]), std::abs(y_new[i]));
       err_norm = std::max(err_norm, std::abs(err[i]) / scale);
     }

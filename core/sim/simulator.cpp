@@ -1,15 +1,25 @@
 #include "sim/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/vector_state.hpp"
+#include "sim/sensor.hpp"
 
 namespace wmr {
 
 Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
                      const SimulationSettings& settings)
-    : trajectory_(trajectory), controller_(controller), settings_(settings) {
+    : trajectory_(trajectory), controller_(controller), settings_(settings),
+      owned_plant_(std::make_shared<const Plant>(controller.model().params())), plant_(owned_plant_.get()) {
   settings_.validate();
+}
+
+Simulator::Simulator(const Trajectory& trajectory, const Controller& controller, const SimulationSettings& settings,
+                     const Plant& plant)
+    : trajectory_(trajectory), controller_(controller), settings_(settings), plant_(&plant) {
+  settings_.validate();
+  plant.settings().validateFor(settings_.duration_s, settings_.sample_period_s);
 }
 
 RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_token stop) const {
@@ -18,11 +28,16 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   const std::size_t n = settings_.sampleCount();
   const double t0 = settings_.sample_period_s;
   const std::size_t substeps = settings_.substeps();
-  const double h = t0 / static_cast<double>(substeps);
   const DivergenceLimits& limits = settings_.limits;
-  const RobotDynamics& model = controller_.model();
+  const Plant& plant = *plant_;
   const bool velocity_actuated = controller_.actuation() == Actuation::Velocity;
   const double k2 = controller_.gains().k2;
+  const std::optional<SensingParams>& sensing = plant.settings().sensing;
+  // docs/model.md §10: τ_k acts from t_k + delay; before that the previous command still does.
+  const double delay = sensing ? sensing->delay_s : 0.0;
+  Sensor sensor(sensing ? &*sensing : nullptr, plant.settings().seed, controller_.model().params(),
+                plant.dynamics().params(), initial, t0);
+  const bool friction = plant.hasForces() && plant.settings().friction;
 
   if (log != nullptr) {
     log->samples.clear();
@@ -33,12 +48,12 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   const std::unique_ptr<ControllerState> memory = controller_.makeState();
   DormandPrince adaptive(settings_.tolerance, settings_.step_s);
   PlantState state = initial;
-  WheelTorque tau = WheelTorque::Zero();
+  WheelTorque tau = WheelTorque::Zero();  // the torque acting on the plant now
 
-  const auto torque_rhs = [&](const PlantState& s) { return model.derivative(s, tau); };
-  const auto kinematic_rhs = [](const PlantState& s) {
+  const auto torque_rhs = [&](double t, const PlantState& s) { return plant.derivative(t, s, tau); };
+  const auto kinematic_rhs = [](double, const PlantState& s) {
     PlantState d;
-    d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0;
+    d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0, s[kV];
     return d;
   };
   // Inside a hold the yaw coupling can grow ω by orders of magnitude (docs/model.md §8), so the
@@ -48,17 +63,42 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     return !s.allFinite() || std::abs(s[kV]) > limits.max_speed_mps ||
            std::abs(s[kOmega]) > limits.max_yaw_rate_radps;
   };
-  const auto advance = [&](const auto& rhs, double t_start) -> std::optional<double> {
+  // Integrates [t_start, t_start + span): a whole period takes the settings' n substeps, a part of
+  // one (the two sides of a delay) the fewest of at most step_s.
+  const auto advance = [&](const auto& rhs, double t_start, double span, bool stiff) -> std::optional<double> {
+    if (span <= 0.0) return std::nullopt;
     if (settings_.integrator == Integrator::Rk45) {
-      if (!adaptive.integrate(rhs, state, t0) || out_of_bounds(state)) return t_start + t0;
+      if (!adaptive.integrateAt(rhs, state, t_start, span) || out_of_bounds(state)) return t_start + span;
       return std::nullopt;
     }
-    for (std::size_t j = 0; j < substeps; ++j) {
-      state = rk4Step(rhs, state, h);
-      summary.rhs_evaluations += 4;
+    const std::size_t steps =
+        span == t0 ? substeps : static_cast<std::size_t>(std::max(1.0, std::ceil(span / settings_.step_s - 1e-9)));
+    const double h = span / static_cast<double>(steps);
+    for (std::size_t j = 0; j < steps; ++j) {
+      const double t = t_start + static_cast<double>(j) * h;
+      if (stiff) {
+        // Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): split
+        // the substep into pieces short enough for RK4 there.
+        const PlantState rate = rhs(t, state);
+        const std::size_t pieces = plant.frictionPieces(state, rate, h);
+        if (pieces == 1) {
+          state = rk4StepFrom(rhs, t, state, rate, h);
+          summary.rhs_evaluations += 4;
+        } else {
+          const double piece = h / static_cast<double>(pieces);
+          summary.rhs_evaluations += 1 + 4 * pieces;
+          for (std::size_t p = 0; p < pieces; ++p) state = rk4StepAt(rhs, t + static_cast<double>(p) * piece, state, piece);
+        }
+      } else {
+        state = rk4StepAt(rhs, t, state, h);
+        summary.rhs_evaluations += 4;
+      }
       if (out_of_bounds(state)) return t_start + static_cast<double>(j + 1) * h;
     }
     return std::nullopt;
+  };
+  const auto integrate = [&](double t_start, double span) {
+    return velocity_actuated ? advance(kinematic_rhs, t_start, span, false) : advance(torque_rhs, t_start, span, friction);
   };
   const auto diverge = [&](double t) {
     summary.status = RunStatus::Diverged;
@@ -73,41 +113,70 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     // t_k from k, not by accumulation, so that sample times carry no drift.
     const double t = static_cast<double>(k) * t0;
     const ReferenceSample ref = trajectory_.at(t);
-    const ControlCommand cmd = controller_.compute(ref, state, t0, *memory);
+    const PlantState measured = sensor.measure(k, state);
+    const ControlCommand cmd = controller_.compute(ref, measured, t0, *memory);
     if (!cmd.tau.allFinite() || !cmd.velocity.allFinite()) {
       diverge(t);
       break;
     }
+    // The scores are the true state's, whatever the controller read.
+    const TrackingError error =
+        sensor.active() ? trackingError(ref, state[kX], state[kY], state[kTheta]) : cmd.law.error;
 
     Sample sample{t,
                   state[kX], state[kY], state[kTheta],
                   ref.x, ref.y, ref.theta,
-                  cmd.law.error.e1, cmd.law.error.e2, cmd.law.error.e3,
+                  error.e1, error.e2, error.e3,
                   state[kV], state[kOmega],
                   cmd.velocity[0], cmd.velocity[1],
                   cmd.tau[0], cmd.tau[1],
-                  lyapunov(cmd.law.error, k2)};
+                  lyapunov(error, k2),
+                  measured[kX], measured[kY], measured[kTheta],
+                  measured[kV], measured[kOmega],
+                  cmd.tau[0], cmd.tau[1]};
+    const bool out = std::abs(ref.x - state[kX]) > limits.max_position_error_m ||
+                     std::abs(ref.y - state[kY]) > limits.max_position_error_m ||
+                     std::abs(state[kV]) > limits.max_speed_mps || std::abs(state[kOmega]) > limits.max_yaw_rate_radps;
+
+    std::optional<double> failed_at;
+    WheelTorque applied = cmd.tau;
+    if (!velocity_actuated) {
+      // Until t_k + delay the previous torque acts; the drive then clamps τ_k at the wheel speeds
+      // of that instant (docs/model.md §10).
+      const PlantState at_sample = state;
+      if (!out && k < n && delay > 0.0) failed_at = integrate(t, delay);
+      bool clamped = false;
+      applied = plant.saturate(cmd.tau, failed_at ? at_sample : state, clamped);
+      if (clamped) {
+        ++summary.saturated_samples;
+        controller_.onSaturated(*memory);  // anti-windup
+      }
+      sample.tau_r = applied[0];
+      sample.tau_l = applied[1];
+    } else if (!out && k < n && delay > 0.0) {
+      failed_at = integrate(t, delay);  // the robot keeps its velocities until V_c is set
+    }
     if (log != nullptr) log->samples.push_back(sample);
     metrics.add(sample);
     ++summary.samples;
 
-    if (std::abs(ref.x - state[kX]) > limits.max_position_error_m ||
-        std::abs(ref.y - state[kY]) > limits.max_position_error_m ||
-        std::abs(state[kV]) > limits.max_speed_mps || std::abs(state[kOmega]) > limits.max_yaw_rate_radps) {
+    if (out) {
       diverge(t);
+      break;
+    }
+    if (failed_at) {
+      diverge(*failed_at);
       break;
     }
     if (k == n) break;  // the last sample is scored, not integrated past
 
-    std::optional<double> failed_at;
     if (velocity_actuated) {
       state[kV] = cmd.velocity[0];
       state[kOmega] = cmd.velocity[1];
-      failed_at = advance(kinematic_rhs, t);
     } else {
-      tau = cmd.tau;
-      failed_at = advance(torque_rhs, t);
+      tau = applied;
     }
+    failed_at = integrate(t + delay, t0 - delay);
     if (failed_at) {
       diverge(*failed_at);
       break;

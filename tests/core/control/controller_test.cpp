@@ -76,9 +76,9 @@ TEST(ControllerTest, PidMemoryFollowsTheDiscreteRulesOfTheModelsSection7) {
   const Eigen::Vector2d u1 = ct->compute(ref, s, T0, unused).law.u1;
   // I_0 = T0 u1 → u2 = Ki T0 u1; the torque is the computed torque of that acceleration.
   const ControlCommand first = pid->compute(ref, s, T0, memory);
-  EXPECT_LT((first.tau - model.computedTorque(s.tail<2>(), 2.0 * T0 * u1)).norm(), 1e-15);
+  EXPECT_LT((first.tau - model.computedTorque(s.segment<2>(state_index::kV), 2.0 * T0 * u1)).norm(), 1e-15);
   const ControlCommand second = pid->compute(ref, s, T0, memory);  // I_1 = 2 T0 u1
-  EXPECT_LT((second.tau - model.computedTorque(s.tail<2>(), 2.0 * 2 * T0 * u1)).norm(), 1e-15);
+  EXPECT_LT((second.tau - model.computedTorque(s.segment<2>(state_index::kV), 2.0 * 2 * T0 * u1)).norm(), 1e-15);
 
   // Derivative: D_0 = 0, then (ē_1 − ē_0)/T0.
   g.Ki = 0.0;
@@ -91,7 +91,7 @@ TEST(ControllerTest, PidMemoryFollowsTheDiscreteRulesOfTheModelsSection7) {
   moved.x = 0.6;  // ē changes by k4 k1 · 0.1
   const Eigen::Vector2d u1b = ct->compute(moved, s, T0, unused).law.u1;
   const ControlCommand d1 = pd->compute(moved, s, T0, dm);
-  EXPECT_LT((d1.tau - model.computedTorque(s.tail<2>(), (u1b - u1) / T0)).norm(), 1e-13);
+  EXPECT_LT((d1.tau - model.computedTorque(s.segment<2>(state_index::kV), (u1b - u1) / T0)).norm(), 1e-13);
 }
 
 TEST(ControllerTest, OneDescriptionServesManyRunsBecauseMemoryIsPerRun) {

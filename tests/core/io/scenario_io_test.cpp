@@ -194,7 +194,14 @@ TEST(ScenarioIoTest, ABadSettingIsOneMessageNamingTheSettingAndTheKey) {
   EXPECT_EQ(applyError("robot.mass_kg=-1"), "--set robot.mass_kg=-1: robot.mass_kg: expected a number > 0, got -1");
   EXPECT_EQ(applyError("robot.mass_kg=heavy"), "--set robot.mass_kg=heavy: robot.mass_kg: expected a number, got \"heavy\"");
   EXPECT_EQ(applyError("robot.mass_kg.x=1"), "--set robot.mass_kg.x=1: robot.mass_kg is 0.65, not an object with keys");
-  EXPECT_NE(applyError("plant.robot.mass_kg=1").find("plant: unknown key"), std::string::npos) << applyError("plant.robot.mass_kg=1");
+  EXPECT_NE(applyError("plan.robot.mass_kg=1").find("plan: unknown key"), std::string::npos) << applyError("plan.robot.mass_kg=1");
+  EXPECT_EQ(applyError("plant.robot.mass=1"),
+            "--set plant.robot.mass=1: plant.robot.mass: unknown key (expected one of com_offset_m, half_track_m, "
+            "inertia_c_kgm2, mass_kg, wheel_radius_m)");
+  EXPECT_EQ(applyError("plant.robot.mass_kg=0"),
+            "--set plant.robot.mass_kg=0: plant.robot.mass_kg: expected a number > 0, got 0");
+  EXPECT_EQ(applyError("plant.sensing.delay_s=0.2"),
+            "--set plant.sensing.delay_s=0.2: plant.sensing.delay_s: expected at most one sample period, 0.1 s, got 0.2");
   const auto parseError = [](const std::string& text) {
     return testing::invalidArgumentMessage([&] { parseScenarioSetting(text); });
   };

@@ -58,8 +58,8 @@ TEST_F(RobotDynamicsTest, ClosedFormAccelerationSolvesTheReducedModelFromTheFull
     const Eigen::Vector2d expected = red.m_bar.inverse() * (red.b_bar * tau - red.v_bar * V);
     EXPECT_LT((model.acceleration(V, tau) - expected).norm(), 1e-9 * (1 + expected.norm()));
     PlantState s;
-    s << q, V;
-    EXPECT_LT((model.derivative(s, tau).tail<2>() - expected).norm(), 1e-9 * (1 + expected.norm()));
+    s << q, V, 0.0;
+    EXPECT_LT((model.derivative(s, tau).segment<2>(state_index::kV) - expected).norm(), 1e-9 * (1 + expected.norm()));
     const Eigen::Vector3d q_dot = RobotDynamics::kinematicMatrix(q) * V;
     EXPECT_LT((model.derivative(s, tau).head<3>() - q_dot).norm(), 1e-15);
   }

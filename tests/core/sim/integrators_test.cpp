@@ -16,7 +16,7 @@ struct Plant {
 
 PlantState start() {
   PlantState s;
-  s << 0.3, -0.2, 0.5, 0.15, 0.4;
+  s << 0.3, -0.2, 0.5, 0.15, 0.4, 0.0;
   return s;
 }
 
