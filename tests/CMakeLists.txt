@@ -10,11 +10,13 @@ add_executable(wmr_core_tests
   core/io/report_io_test.cpp
   core/io/scenario_io_test.cpp
   core/io/session_io_test.cpp
+  core/model/plant_test.cpp
   core/model/robot_dynamics_test.cpp
   core/optim/pso_test.cpp
   core/scenario/registry_test.cpp
   core/sim/default_step_test.cpp
   core/sim/integrators_test.cpp
+  core/sim/plant_effects_test.cpp
   core/sim/simulator_test.cpp
   core/sim/tracking_metrics_test.cpp
   core/trajectory/trajectory_test.cpp

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include <Eigen/LU>
+
 #include "common/random.hpp"
 #include "common/value_check.hpp"
 
@@ -13,8 +15,14 @@ namespace wmr {
 namespace {
 // The random streams of one plant seed: one per disturbance channel (the sensors use 11 … 15).
 constexpr std::uint64_t kForceStream = 1, kTorqueStream = 2;
-constexpr double kPieceStiffness = 0.5;   // h λ per RK4 piece where friction is stiff
-constexpr std::size_t kMaxPieces = 10000;
+constexpr double kStiff = 0.5;  // h λ beyond which RK4 does not take the friction
+
+// Ψ with Ψ' = τ_f: b w²/2 + c ε log cosh(w/ε), log cosh computed without overflow.
+double frictionPotential(const FrictionParams& f, double w) {
+  const double x = std::abs(w) / f.smoothing_radps;
+  const double log_cosh = x + std::log1p(std::exp(-2.0 * x)) - std::numbers::ln2;
+  return 0.5 * f.viscous_Nms * w * w + f.coulomb_Nm * f.smoothing_radps * log_cosh;
+}
 }  // namespace
 
 DisturbanceSignal::DisturbanceSignal(const DisturbanceProfile& profile, std::uint64_t seed, std::uint64_t stream,
@@ -58,6 +66,9 @@ Plant::Plant(const RobotParams& nominal, const PlantSettings& settings, double d
   inv_i_ = 1.0 / p.inertia();
   const double r2 = p.wheel_radius_m * p.wheel_radius_m;
   stiffness_gain_ = std::max(2.0 / (p.mass_kg * r2), 2.0 * p.half_track_m * p.half_track_m / (p.inertia() * r2));
+  // φ̈_r,l = (v̇ ± L ω̇)/r with v̇ = −(τ_r + τ_l)/(m r), ω̇ = −L (τ_r − τ_l)/(I r).
+  const double a = 1.0 / (p.mass_kg * r2), b = p.half_track_m * p.half_track_m / (p.inertia() * r2);
+  wheel_mobility_ << a + b, a - b, a - b, a + b;
   friction_ = settings_.friction && (settings_.friction->viscous_Nms > 0.0 || settings_.friction->coulomb_Nm > 0.0);
   if (settings_.disturbance) {
     force_ = DisturbanceSignal(settings_.disturbance->force_N, settings_.seed, kForceStream, duration_s);
@@ -86,8 +97,8 @@ Eigen::Vector2d Plant::disturbance(double t) const {
   return {force_.at(t), torque_.at(t)};
 }
 
-PlantState Plant::forcedDerivative(double t, const PlantState& s, const WheelTorque& tau) const {
-  const WheelTorque net = friction_ ? WheelTorque(tau - friction(wheelSpeeds(s))) : tau;
+PlantState Plant::forcedDerivative(double t, const PlantState& s, const WheelTorque& tau, bool with_friction) const {
+  const WheelTorque net = with_friction ? WheelTorque(tau - friction(wheelSpeeds(s))) : tau;
   PlantState d = dynamics_.derivative(s, net);
   if (disturbed_) {
     // M̄ V̇ = … − Sᵀτ_d with M̄ = diag(m, I), eq. (14).
@@ -136,8 +147,8 @@ double Plant::stiffnessAt(double wheel_speed) const {
   return stiffness_gain_ * (f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech);
 }
 
-std::size_t Plant::frictionPieces(const PlantState& s, const PlantState& rate, double h) const {
-  if (!friction_) return 1;
+bool Plant::frictionStiff(const PlantState& s, const PlantState& rate, double h) const {
+  if (!friction_) return false;
   const RobotParams& p = dynamics_.params();
   const WheelSpeeds now = wheelSpeeds(s);
   const double lw_rate = p.half_track_m * rate[state_index::kOmega];
@@ -151,8 +162,51 @@ std::size_t Plant::frictionPieces(const PlantState& s, const PlantState& rate, d
     else
       lambda = std::max({lambda, stiffnessAt(a), stiffnessAt(b)});
   }
-  const double pieces = std::ceil(h * lambda / kPieceStiffness);
-  return pieces <= 1.0 ? 1 : std::min(kMaxPieces, static_cast<std::size_t>(pieces));
+  return h * lambda > kStiff;
+}
+
+void Plant::frictionImplicitStep(PlantState& s, double h) const {
+  if (!friction_) return;
+  const FrictionParams& f = *settings_.friction;
+  const RobotParams& p = dynamics_.params();
+  // In wheel speeds w the step solves w − w0 + h A τ_f(w) = 0. With A symmetric positive definite
+  // that is the gradient of Φ(w) = ½ (w − w0)ᵀ A⁻¹ (w − w0) + h Σ Ψ(w_i), strictly convex: Newton's
+  // direction with halving until Φ decreases converges to its one minimiser.
+  const WheelSpeeds w0 = wheelSpeeds(s);
+  const Eigen::Matrix2d a_inv = wheel_mobility_.inverse();
+  const auto phi = [&](const WheelSpeeds& w) {
+    const WheelSpeeds d = w - w0;
+    return 0.5 * d.dot(a_inv * d) + h * (frictionPotential(f, w[0]) + frictionPotential(f, w[1]));
+  };
+  WheelSpeeds w = w0;
+  double value = phi(w);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const WheelTorque tau = friction(w);
+    const WheelSpeeds gradient = a_inv * (w - w0) + h * tau;
+    Eigen::Matrix2d hessian = a_inv;
+    for (int i = 0; i < 2; ++i) {
+      const double x = std::abs(w[i]) / f.smoothing_radps;
+      const double sech = x > 40.0 ? 0.0 : 1.0 / std::cosh(x);
+      hessian(i, i) += h * (f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech);
+    }
+    const WheelSpeeds step = -(hessian.inverse() * gradient);
+    double scale = 1.0;
+    WheelSpeeds next = w + step;
+    double next_value = phi(next);
+    while (next_value > value && scale > 1e-12) {
+      scale *= 0.5;
+      next = w + scale * step;
+      next_value = phi(next);
+    }
+    const bool converged = (next - w).norm() <= 1e-13 * (1.0 + w0.norm());
+    if (!(next_value <= value)) break;  // no decrease left: w is the minimiser to rounding
+    w = next;
+    value = next_value;
+    if (converged) break;
+  }
+  // Back to body velocities: v = r (w_r + w_l)/2, ω = r (w_r − w_l)/(2L).
+  s[state_index::kV] = p.wheel_radius_m * (w[0] + w[1]) / 2.0;
+  s[state_index::kOmega] = p.wheel_radius_m * (w[0] - w[1]) / (2.0 * p.half_track_m);
 }
 
 }  // namespace wmr

@@ -56,7 +56,13 @@ class Plant {
   ///   M̄ V̇ + V̄ V + Sᵀτ_d = B̄ (τ − τ_f(φ̇))   with the plant's M̄, V̄, B̄.
   PlantState derivative(double t, const PlantState& s, const WheelTorque& tau) const {
     if (!hasForces()) return dynamics_.derivative(s, tau);
-    return forcedDerivative(t, s, tau);
+    return forcedDerivative(t, s, tau, friction_);
+  }
+  /// The same without the friction: the part an RK4 step takes when the friction is stepped
+  /// implicitly (docs/model.md §10).
+  PlantState derivativeWithoutFriction(double t, const PlantState& s, const WheelTorque& tau) const {
+    if (!disturbed_) return dynamics_.derivative(s, tau);
+    return forcedDerivative(t, s, tau, false);
   }
 
   /// The drive's torque range at wheel speed φ̇ [N·m] (±∞ without limits).
@@ -65,13 +71,17 @@ class Plant {
   /// whether either wheel was.
   WheelTorque saturate(const WheelTorque& command, const PlantState& s, bool& clamped) const;
 
-  /// RK4 pieces a substep of h from s needs so that the friction's stiffness stays resolved:
-  /// 1 away from zero wheel speed, up to h λ_max / 0.5 where a wheel may pass through zero
-  /// (docs/model.md §10). `rate` is the state's derivative at s.
-  std::size_t frictionPieces(const PlantState& s, const PlantState& rate, double h) const;
+  /// Whether a substep of h from s is too stiff for RK4 (docs/model.md §10): a wheel within the
+  /// tanh's width of zero speed, or passing through zero on the Euler guess s + h·rate, where the
+  /// friction's stiffness λ makes h λ > 0.5. `rate` is the state's derivative at s.
+  bool frictionStiff(const PlantState& s, const PlantState& rate, double h) const;
+  /// Backward Euler of the friction alone over h, V⁺ = V − h M̄⁻¹B̄ τ_f(φ̇(V⁺)): the minimiser of a
+  /// strictly convex function of the wheel speeds, found by Newton's method with backtracking.
+  /// Stable for any ε and h; a wheel that should stick stays at (nearly) zero speed.
+  void frictionImplicitStep(PlantState& s, double h) const;
 
  private:
-  PlantState forcedDerivative(double t, const PlantState& s, const WheelTorque& tau) const;
+  PlantState forcedDerivative(double t, const PlantState& s, const WheelTorque& tau, bool with_friction) const;
   double stiffnessAt(double wheel_speed) const;
 
   PlantSettings settings_;
@@ -80,6 +90,7 @@ class Plant {
   DisturbanceSignal force_, torque_;
   double inv_m_ = 0.0, inv_i_ = 0.0;
   double stiffness_gain_ = 0.0;  // max(2/(m r²), 2L²/(I r²)): body-rate stiffness per N·m·s/rad
+  Eigen::Matrix2d wheel_mobility_;  // A: wheel accelerations per wheel torque, [a+b, a−b; a−b, a+b]
 };
 
 }  // namespace wmr

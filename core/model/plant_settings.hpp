@@ -17,7 +17,7 @@ namespace wmr {
 struct FrictionParams {
   double viscous_Nms = 0.0;        ///< b [N·m·s/rad] ≥ 0
   double coulomb_Nm = 0.0;         ///< c [N·m] ≥ 0
-  double smoothing_radps = 0.01;   ///< ε [rad/s] > 0: the width of the tanh around φ̇ = 0
+  double smoothing_radps = 1e-5;   ///< ε [rad/s] > 0: the width of the tanh around φ̇ = 0 (§10 says why 1e-5)
   void validate(const std::string& path) const;
   bool operator==(const FrictionParams&) const = default;
 };

@@ -8,6 +8,13 @@
 
 namespace wmr {
 
+namespace {
+// Where the friction is stiff a substep is split into Strang pieces of at most 0.1 ms (docs/model.md
+// §10): with 1 ms pieces the MSE of the six cases moves by up to 2e-6 against 0.01 ms ones, with
+// 0.1 ms by 5e-7; such substeps are a few percent of a run.
+constexpr double kStiffPiece_s = 1e-4;
+}  // namespace
+
 Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
                      const SimulationSettings& settings)
     : trajectory_(trajectory), controller_(controller), settings_(settings),
@@ -51,6 +58,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   WheelTorque tau = WheelTorque::Zero();  // the torque acting on the plant now
 
   const auto torque_rhs = [&](double t, const PlantState& s) { return plant.derivative(t, s, tau); };
+  const auto smooth_rhs = [&](double t, const PlantState& s) { return plant.derivativeWithoutFriction(t, s, tau); };
   const auto kinematic_rhs = [](double, const PlantState& s) {
     PlantState d;
     d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0, s[kV];
@@ -77,17 +85,23 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     for (std::size_t j = 0; j < steps; ++j) {
       const double t = t_start + static_cast<double>(j) * h;
       if (stiff) {
-        // Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): split
-        // the substep into pieces short enough for RK4 there.
+        // Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): there
+        // the substep is split (Strang): half the rest by RK4, the friction by backward Euler,
+        // the other half by RK4.
         const PlantState rate = rhs(t, state);
-        const std::size_t pieces = plant.frictionPieces(state, rate, h);
-        if (pieces == 1) {
+        if (!plant.frictionStiff(state, rate, h)) {
           state = rk4StepFrom(rhs, t, state, rate, h);
           summary.rhs_evaluations += 4;
         } else {
+          const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(h / kStiffPiece_s - 1e-9)));
           const double piece = h / static_cast<double>(pieces);
-          summary.rhs_evaluations += 1 + 4 * pieces;
-          for (std::size_t p = 0; p < pieces; ++p) state = rk4StepAt(rhs, t + static_cast<double>(p) * piece, state, piece);
+          for (std::size_t p = 0; p < pieces; ++p) {
+            const double tp = t + static_cast<double>(p) * piece;
+            state = rk4StepAt(smooth_rhs, tp, state, 0.5 * piece);
+            plant.frictionImplicitStep(state, piece);
+            state = rk4StepAt(smooth_rhs, tp + 0.5 * piece, state, 0.5 * piece);
+          }
+          summary.rhs_evaluations += 1 + 8 * pieces;
         }
       } else {
         state = rk4StepAt(rhs, t, state, h);

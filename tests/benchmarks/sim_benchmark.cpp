@@ -9,7 +9,9 @@
 
 #include "bare_loop.hpp"
 #include "scenario/registry.hpp"
+#include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
+#include "scenario/case_run.hpp"
 #include "sim/simulator.hpp"
 #include "tuning/tuning_run.hpp"
 
@@ -45,6 +47,27 @@ void BM_SimulatorCircleOne(benchmark::State& state) {
   setCounters(state, s.simulation.sampleCount() * s.simulation.substeps());
 }
 BENCHMARK(BM_SimulatorCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(benchmark::kMillisecond);
+
+// docs/model.md §10: circle-1 through the case assembly on the ideal plant (0), with friction only
+// (1), and with every effect of share/plants/realistic.json (2): the bound is (2) ≤ 2 × (0).
+void BM_PlantEffectsCircleOne(benchmark::State& state) {
+  Scenario s = circleOne(kDefaultStep);
+  if (state.range(0) > 0) {
+    nlohmann::json plant = readJsonFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/../plants/realistic.json", "plant");
+    if (state.range(0) == 1) plant = {{"friction", plant["friction"]}};
+    s = applyScenarioSettings(s, {ScenarioSetting{{"plant"}, plant, "plant=realistic.json"}});
+  }
+  const CaseAssembly assembly(s);
+  RunLog log;
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    const RunSummary r = assembly.run(s.params(), &log);
+    evaluations = r.rhs_evaluations;
+    benchmark::DoNotOptimize(r.metrics.mse_x);
+  }
+  state.counters["rhs_evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_PlantEffectsCircleOne)->Arg(0)->Arg(1)->Arg(2)->ArgName("plant")->Unit(benchmark::kMillisecond);
 
 void BM_BareLoopCircleOne(benchmark::State& state) {
   const std::size_t substeps = static_cast<std::size_t>(100 / state.range(0));

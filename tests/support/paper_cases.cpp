@@ -16,7 +16,8 @@ RunSummary simulate(const Scenario& scenario, RunLog* log, const std::string& co
   const auto trajectory = scenario.trajectory.make();
   const auto ctrl =
       makeController(controller.empty() ? scenario.controllerName() : controller, scenario.gains, model, scenario.fractional);
-  const Simulator sim(*trajectory, *ctrl, scenario.simulation);
+  const Plant plant(scenario.robot, scenario.plant, scenario.simulation.duration_s);
+  const Simulator sim(*trajectory, *ctrl, scenario.simulation, plant);
   return sim.run(scenario.initial.toPlantState(), log);
 }
 

@@ -18,7 +18,7 @@ inline const std::vector<std::string> kPaperCaseNames(kPaperCases.begin(), kPape
 /// Loads share/scenarios/NAME.json from the source tree.
 Scenario loadPaperCase(const std::string& name);
 
-/// Runs a scenario with its own controller (optionally another one by name) and returns the summary.
+/// Runs a scenario on its plant with its own controller (optionally another one by name) and returns the summary.
 RunSummary simulate(const Scenario& scenario, RunLog* log = nullptr, const std::string& controller = "");
 
 /// A PSO tuning request with these options and seed, the rest the defaults.
