@@ -20,40 +20,33 @@ constexpr double kStiff = 0.5;  // h λ beyond which RK4 does not take the frict
 // Ψ with Ψ' = τ_f: b w²/2 + c ε log cosh(w/ε), log cosh computed without overflow.
 double frictionPotential(const FrictionParams& f, double w) {
   const double x = std::abs(w) / f.smoothing_radps;
-  const double log_cosh = x + std::log1p(std::exp(-2.0 * x)) - std::numbers::ln2;
+  // log cosh x = x − ln 2 + log1p(e^(−2x)); the last term is below 1e-17 x beyond x = 20.
+  const double log_cosh = x - std::numbers::ln2 + (x > 20.0 ? 0.0 : std::log1p(std::exp(-2.0 * x)));
   return 0.5 * f.viscous_Nms * w * w + f.coulomb_Nm * f.smoothing_radps * log_cosh;
 }
+
 }  // namespace
 
 DisturbanceSignal::DisturbanceSignal(const DisturbanceProfile& profile, std::uint64_t seed, std::uint64_t stream,
                                      double duration_s)
-    : profile_(profile) {
+    : constant_(profile.constant) {
   active_ = profile.constant != 0.0 || profile.step || profile.sine || profile.noise;
+  if (profile.step) {
+    step_at_ = profile.step->at_s;
+    step_value_ = profile.step->value;
+  }
+  if (profile.sine) {
+    sine_amplitude_ = profile.sine->amplitude;
+    sine_rate_ = 2.0 * std::numbers::pi * profile.sine->frequency_hz;
+    sine_phase_ = profile.sine->phase_rad;
+  }
   if (profile.noise && profile.noise->std > 0.0) {
+    noise_std_ = profile.noise->std;
     knot_rate_ = 2.0 * profile.noise->bandwidth_hz;
     const std::size_t count = noiseKnotCount(*profile.noise, duration_s);
     knots_.resize(count);
     for (std::size_t j = 0; j < count; ++j) knots_[j] = standardNormal(seed, stream, j);
   }
-}
-
-double DisturbanceSignal::at(double t) const {
-  double value = profile_.constant;
-  if (profile_.step && t >= profile_.step->at_s) value += profile_.step->value;
-  if (profile_.sine)
-    value += profile_.sine->amplitude *
-             std::sin(2.0 * std::numbers::pi * profile_.sine->frequency_hz * t + profile_.sine->phase_rad);
-  if (!knots_.empty()) {
-    // Between knots j and j+1 a smoothstep s(w) = w²(3 − 2w) blends the two N(0, 1) values, divided
-    // by the blend's own deviation √((1−s)² + s²) so that every instant is N(0, std²).
-    const double u = std::max(0.0, t * knot_rate_);
-    const std::size_t j = std::min(static_cast<std::size_t>(u), knots_.size() - 2);
-    const double w = std::clamp(u - static_cast<double>(j), 0.0, 1.0);
-    const double s = w * w * (3.0 - 2.0 * w);
-    const double blend = (1.0 - s) * knots_[j] + s * knots_[j + 1];
-    value += profile_.noise->std * blend / std::sqrt((1.0 - s) * (1.0 - s) + s * s);
-  }
-  return value;
 }
 
 Plant::Plant(const RobotParams& robot) : Plant(robot, PlantSettings{}, 0.0) {}
@@ -70,42 +63,26 @@ Plant::Plant(const RobotParams& nominal, const PlantSettings& settings, double d
   const double a = 1.0 / (p.mass_kg * r2), b = p.half_track_m * p.half_track_m / (p.inertia() * r2);
   wheel_mobility_ << a + b, a - b, a - b, a + b;
   friction_ = settings_.friction && (settings_.friction->viscous_Nms > 0.0 || settings_.friction->coulomb_Nm > 0.0);
+  half_track_ = p.half_track_m;
+  inv_r_ = 1.0 / p.wheel_radius_m;
+  if (friction_) {
+    viscous_ = settings_.friction->viscous_Nms;
+    coulomb_ = settings_.friction->coulomb_Nm;
+    inv_eps_ = 1.0 / settings_.friction->smoothing_radps;
+    viscous_stiffness_ = stiffness_gain_ * viscous_;
+    far_speed_ = 40.0 * settings_.friction->smoothing_radps * p.wheel_radius_m;
+  }
   if (settings_.disturbance) {
     force_ = DisturbanceSignal(settings_.disturbance->force_N, settings_.seed, kForceStream, duration_s);
     torque_ = DisturbanceSignal(settings_.disturbance->torque_Nm, settings_.seed, kTorqueStream, duration_s);
     disturbed_ = force_.active() || torque_.active();
+    shared_blend_ = force_.knotRate() == torque_.knotRate();  // also when neither has noise
   }
-}
-
-WheelSpeeds Plant::wheelSpeeds(const PlantState& s) const {
-  const RobotParams& p = dynamics_.params();
-  const double v = s[state_index::kV], lw = p.half_track_m * s[state_index::kOmega];
-  return {(v + lw) / p.wheel_radius_m, (v - lw) / p.wheel_radius_m};
-}
-
-WheelTorque Plant::friction(const WheelSpeeds& speed) const {
-  if (!friction_) return WheelTorque::Zero();
-  const FrictionParams& f = *settings_.friction;
-  WheelTorque tau;
-  for (int i = 0; i < 2; ++i)
-    tau[i] = f.viscous_Nms * speed[i] + f.coulomb_Nm * std::tanh(speed[i] / f.smoothing_radps);
-  return tau;
 }
 
 Eigen::Vector2d Plant::disturbance(double t) const {
   if (!disturbed_) return Eigen::Vector2d::Zero();
   return {force_.at(t), torque_.at(t)};
-}
-
-PlantState Plant::forcedDerivative(double t, const PlantState& s, const WheelTorque& tau, bool with_friction) const {
-  const WheelTorque net = with_friction ? WheelTorque(tau - friction(wheelSpeeds(s))) : tau;
-  PlantState d = dynamics_.derivative(s, net);
-  if (disturbed_) {
-    // M̄ V̇ = … − Sᵀτ_d with M̄ = diag(m, I), eq. (14).
-    d[state_index::kV] -= force_.at(t) * inv_m_;
-    d[state_index::kOmega] -= torque_.at(t) * inv_i_;
-  }
-  return d;
 }
 
 std::pair<double, double> Plant::torqueRange(double wheel_speed) const {
@@ -147,8 +124,7 @@ double Plant::stiffnessAt(double wheel_speed) const {
   return stiffness_gain_ * (f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech);
 }
 
-bool Plant::frictionStiff(const PlantState& s, const PlantState& rate, double h) const {
-  if (!friction_) return false;
+bool Plant::frictionStiffNearZero(const PlantState& s, const PlantState& rate, double h) const {
   const RobotParams& p = dynamics_.params();
   const WheelSpeeds now = wheelSpeeds(s);
   const double lw_rate = p.half_track_m * rate[state_index::kOmega];
@@ -165,6 +141,45 @@ bool Plant::frictionStiff(const PlantState& s, const PlantState& rate, double h)
   return h * lambda > kStiff;
 }
 
+WheelSpeeds Plant::coulombGuess(const WheelSpeeds& w0, const Eigen::Matrix2d& a_inv, double h) const {
+  // The same step with exact Coulomb friction, c sign(w) in place of c tanh(w/ε): its optimality
+  // condition M w + h c σ = A⁻¹ w0, M = A⁻¹ + h b, σ_i = sign(w_i) or, for a wheel that sticks
+  // (w_i = 0), any σ_i in [−1, 1]. Each wheel slips forwards, backwards or sticks: of the nine
+  // cases the one consistent with its signs is the solution. The tanh step's solution is within
+  // ε of it, so Newton's method starts there (a stuck wheel at w = ε atanh σ).
+  const FrictionParams& f = *settings_.friction;
+  const Eigen::Matrix2d m = a_inv + h * f.viscous_Nms * Eigen::Matrix2d::Identity();
+  const WheelSpeeds rhs = a_inv * w0;
+  const double hc = h * f.coulomb_Nm;
+  if (hc <= 0.0) return m.inverse() * rhs;
+  for (int right = -1; right <= 1; ++right) {
+    for (int left = -1; left <= 1; ++left) {
+      const int sigma[2] = {right, left};
+      Eigen::Matrix2d q;
+      WheelSpeeds b = rhs;
+      for (int i = 0; i < 2; ++i) {
+        if (sigma[i] != 0) {
+          q.col(i) = m.col(i);  // unknown w_i
+          b[i] -= hc * sigma[i];
+        } else {
+          q.col(i) = hc * Eigen::Vector2d::Unit(i);  // unknown σ_i, w_i = 0
+        }
+      }
+      const double det = q.determinant();
+      if (!(std::abs(det) > 0.0)) continue;
+      const WheelSpeeds z = q.inverse() * b;
+      bool consistent = true;
+      for (int i = 0; i < 2; ++i) consistent = consistent && (sigma[i] != 0 ? z[i] * sigma[i] > 0.0 : std::abs(z[i]) <= 1.0);
+      if (!consistent) continue;
+      WheelSpeeds w;
+      for (int i = 0; i < 2; ++i)
+        w[i] = sigma[i] != 0 ? z[i] : f.smoothing_radps * std::atanh(std::clamp(z[i], -1.0 + 1e-15, 1.0 - 1e-15));
+      return w;
+    }
+  }
+  return w0;
+}
+
 void Plant::frictionImplicitStep(PlantState& s, double h) const {
   if (!friction_) return;
   const FrictionParams& f = *settings_.friction;
@@ -178,8 +193,12 @@ void Plant::frictionImplicitStep(PlantState& s, double h) const {
     const WheelSpeeds d = w - w0;
     return 0.5 * d.dot(a_inv * d) + h * (frictionPotential(f, w[0]) + frictionPotential(f, w[1]));
   };
-  WheelSpeeds w = w0;
+  WheelSpeeds w = coulombGuess(w0, a_inv, h);
   double value = phi(w);
+  if (const double at_start = phi(w0); at_start < value) {  // never start worse than w0
+    w = w0;
+    value = at_start;
+  }
   for (int iteration = 0; iteration < 100; ++iteration) {
     const WheelTorque tau = friction(w);
     const WheelSpeeds gradient = a_inv * (w - w0) + h * tau;

@@ -35,8 +35,8 @@ struct DisturbanceProfile {
     double phase_rad = 0.0;
     bool operator==(const Sine&) const = default;
   };
-  /// Gaussian values N(0, std²) at knots 1/(2 bandwidth) s apart, joined by a normalised smoothstep
-  /// so that every instant is N(0, std²) too; drawn from plant.seed, independent of the step.
+  /// Gaussian values N(0, std²) at knots 1/(2 bandwidth) s apart, joined by weights on the unit
+  /// circle so that every instant is N(0, std²) too; drawn from plant.seed, independent of the step.
   struct Noise {
     double std = 0.0;             ///< ≥ 0
     double bandwidth_hz = 1.0;    ///< > 0, ≤ kMaxNoiseBandwidthHz

@@ -77,6 +77,20 @@ class RobotDynamics {
     d[state_index::kDistance] = v;
     return d;
   }
+  /// The same for wheel torques τ_r, τ_l with extra body accelerations added [m/s², rad/s²]: the
+  /// plant's friction and disturbance (model/plant.hpp), in scalars so that nothing is stored as
+  /// scalars and read back as packets in the inner loop.
+  PlantState derivative(const PlantState& s, double tau_r, double tau_l, double accel_v, double accel_omega) const {
+    const double v = s[state_index::kV], w = s[state_index::kOmega], th = s[state_index::kTheta];
+    PlantState d;
+    d[state_index::kX] = v * std::cos(th);
+    d[state_index::kY] = v * std::sin(th);
+    d[state_index::kTheta] = w;
+    d[state_index::kV] = (tau_r + tau_l) * inv_mr_ - com_offset_ * w * w + accel_v;
+    d[state_index::kOmega] = (tau_r - tau_l) * l_over_ir_ + md_over_i_ * v * w + accel_omega;
+    d[state_index::kDistance] = v;
+    return d;
+  }
 
  private:
   RobotParams params_;

@@ -44,7 +44,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   const double delay = sensing ? sensing->delay_s : 0.0;
   Sensor sensor(sensing ? &*sensing : nullptr, plant.settings().seed, controller_.model().params(),
                 plant.dynamics().params(), initial, t0);
-  const bool friction = plant.hasForces() && plant.settings().friction;
+  const bool friction = plant.hasFriction();
 
   if (log != nullptr) {
     log->samples.clear();
@@ -57,8 +57,13 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   PlantState state = initial;
   WheelTorque tau = WheelTorque::Zero();  // the torque acting on the plant now
 
-  const auto torque_rhs = [&](double t, const PlantState& s) { return plant.derivative(t, s, tau); };
-  const auto smooth_rhs = [&](double t, const PlantState& s) { return plant.derivativeWithoutFriction(t, s, tau); };
+  // The paper's plant gets a right-hand side of its own: through Plant::derivative's branch the
+  // returned state is copied through memory, which stalls (measured: 0.86 ms against 0.43 ms).
+  const RobotDynamics& dynamics = plant.dynamics();
+  const auto ideal_rhs = [&](double, const PlantState& s) { return dynamics.derivative(s, tau); };
+  // With friction or disturbance (docs/model.md §10).
+  const auto forced_rhs = [&](double t, const PlantState& s) { return plant.forcedDerivative(t, s, tau, true); };
+  const auto smooth_rhs = [&](double t, const PlantState& s) { return plant.forcedDerivative(t, s, tau, false); };
   const auto kinematic_rhs = [](double, const PlantState& s) {
     PlantState d;
     d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0, s[kV];
@@ -73,46 +78,99 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   };
   // Integrates [t_start, t_start + span): a whole period takes the settings' n substeps, a part of
   // one (the two sides of a delay) the fewest of at most step_s.
-  const auto advance = [&](const auto& rhs, double t_start, double span, bool stiff) -> std::optional<double> {
+  const auto steps_for = [&](double span) {
+    return span == t0 ? substeps : static_cast<std::size_t>(std::max(1.0, std::ceil(span / settings_.step_s - 1e-9)));
+  };
+  const auto advance = [&](const auto& rhs, double t_start, double span) -> std::optional<double> {
     if (span <= 0.0) return std::nullopt;
     if (settings_.integrator == Integrator::Rk45) {
       if (!adaptive.integrateAt(rhs, state, t_start, span) || out_of_bounds(state)) return t_start + span;
       return std::nullopt;
     }
-    const std::size_t steps =
-        span == t0 ? substeps : static_cast<std::size_t>(std::max(1.0, std::ceil(span / settings_.step_s - 1e-9)));
+    const std::size_t steps = steps_for(span);
     const double h = span / static_cast<double>(steps);
     for (std::size_t j = 0; j < steps; ++j) {
-      const double t = t_start + static_cast<double>(j) * h;
-      if (stiff) {
-        // Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): there
-        // the substep is split (Strang): half the rest by RK4, the friction by backward Euler,
-        // the other half by RK4.
-        const PlantState rate = rhs(t, state);
-        if (!plant.frictionStiff(state, rate, h)) {
-          state = rk4StepFrom(rhs, t, state, rate, h);
-          summary.rhs_evaluations += 4;
-        } else {
-          const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(h / kStiffPiece_s - 1e-9)));
-          const double piece = h / static_cast<double>(pieces);
-          for (std::size_t p = 0; p < pieces; ++p) {
-            const double tp = t + static_cast<double>(p) * piece;
-            state = rk4StepAt(smooth_rhs, tp, state, 0.5 * piece);
-            plant.frictionImplicitStep(state, piece);
-            state = rk4StepAt(smooth_rhs, tp + 0.5 * piece, state, 0.5 * piece);
-          }
-          summary.rhs_evaluations += 1 + 8 * pieces;
-        }
-      } else {
-        state = rk4StepAt(rhs, t, state, h);
-        summary.rhs_evaluations += 4;
-      }
+      state = rk4StepAt(rhs, t_start + static_cast<double>(j) * h, state, h);
+      summary.rhs_evaluations += 4;
       if (out_of_bounds(state)) return t_start + static_cast<double>(j + 1) * h;
     }
     return std::nullopt;
   };
+  // Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): such a
+  // substep is cut into pieces of at most kStiffPiece_s; a piece still stiff on its own is split
+  // (Strang): half the rest by RK4, the friction by backward Euler, the other half by RK4.
+  const auto stiff_substep = [&](double t, double h) {
+    const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(h / kStiffPiece_s - 1e-9)));
+    const double piece = h / static_cast<double>(pieces);
+    for (std::size_t p = 0; p < pieces; ++p) {
+      const double tp = t + static_cast<double>(p) * piece;
+      const PlantState rate = forced_rhs(tp, state);
+      if (!plant.frictionStiff(state, rate, piece)) {
+        state = rk4StepFrom(forced_rhs, tp, state, rate, piece);
+        summary.rhs_evaluations += 4;
+      } else {
+        state = rk4StepAt(smooth_rhs, tp, state, 0.5 * piece);
+        plant.frictionImplicitStep(state, piece);
+        state = rk4StepAt(smooth_rhs, tp + 0.5 * piece, state, 0.5 * piece);
+        summary.rhs_evaluations += 9;
+      }
+    }
+  };
+  // RK4 on the plant with forces. The disturbance depends on time only, so it is taken once per
+  // stage time, t, t + h/2 and t + h (the next substep's t), not once per stage.
+  double last_end_t = std::nan("");
+  Eigen::Vector2d last_end_accel = Eigen::Vector2d::Zero();
+  const auto advance_forced = [&](double t_start, double span) -> std::optional<double> {
+    if (span <= 0.0) return std::nullopt;
+    if (settings_.integrator == Integrator::Rk45) return advance(forced_rhs, t_start, span);
+    const std::size_t steps = steps_for(span);
+    const double h = span / static_cast<double>(steps);
+    const auto f = [&](const PlantState& y, const Eigen::Vector2d& d) {
+      return plant.forcedDerivative(y, tau, true, d[0], d[1]);
+    };
+    // A segment starting where the last one ended (the two sides of a delay, the next sample)
+    // reuses its end value: the two times differ by rounding at most.
+    Eigen::Vector2d d0 = std::abs(t_start - last_end_t) <= 1e-12 * (1.0 + t_start)
+                             ? last_end_accel
+                             : plant.disturbanceAcceleration(t_start);
+    for (std::size_t j = 0; j < steps; ++j) {
+      const double t = t_start + static_cast<double>(j) * h, t_end = t_start + static_cast<double>(j + 1) * h;
+      const Eigen::Vector2d d1 = plant.disturbanceAcceleration(t_end);
+      const PlantState k1 = f(state, d0);
+      if (friction && plant.frictionStiff(state, k1, h)) {
+        stiff_substep(t, h);
+        summary.rhs_evaluations += 1;
+      } else if (friction && plant.slipping(state, k1, h)) {
+        // The usual case: the Coulomb part is constant over the substep (the same numbers as
+        // tanh's ±1 gives, up to the order of the additions).
+        const WheelTorque net = plant.lessCoulomb(state, tau);
+        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h);
+        const auto g = [&](const PlantState& y, const Eigen::Vector2d& d) {
+          return plant.slippingDerivative(y, net, d[0], d[1]);
+        };
+        const PlantState k2 = g(state + (0.5 * h) * k1, dh);
+        const PlantState k3 = g(state + (0.5 * h) * k2, dh);
+        const PlantState k4 = g(state + h * k3, d1);
+        state = state + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        summary.rhs_evaluations += 4;
+      } else {
+        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h);
+        const PlantState k2 = f(state + (0.5 * h) * k1, dh);
+        const PlantState k3 = f(state + (0.5 * h) * k2, dh);
+        const PlantState k4 = f(state + h * k3, d1);
+        state = state + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);  // as rk4StepFrom
+        summary.rhs_evaluations += 4;
+      }
+      d0 = d1;
+      if (out_of_bounds(state)) return t_end;
+    }
+    last_end_t = t_start + static_cast<double>(steps) * h;
+    last_end_accel = d0;
+    return std::nullopt;
+  };
   const auto integrate = [&](double t_start, double span) {
-    return velocity_actuated ? advance(kinematic_rhs, t_start, span, false) : advance(torque_rhs, t_start, span, friction);
+    if (velocity_actuated) return advance(kinematic_rhs, t_start, span);
+    return plant.hasForces() ? advance_forced(t_start, span) : advance(ideal_rhs, t_start, span);
   };
   const auto diverge = [&](double t) {
     summary.status = RunStatus::Diverged;

@@ -48,13 +48,15 @@ void BM_SimulatorCircleOne(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulatorCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(benchmark::kMillisecond);
 
-// docs/model.md §10: circle-1 through the case assembly on the ideal plant (0), with friction only
-// (1), and with every effect of share/plants/realistic.json (2): the bound is (2) ≤ 2 × (0).
+// docs/model.md §10: circle-1 through the case assembly on the ideal plant (0), with every effect
+// of share/plants/realistic.json (1), and with each of them alone (2 model error, 3 friction,
+// 4 disturbance, 5 actuator limits, 6 sensing): the bound is (1) ≤ 2 × (0).
 void BM_PlantEffectsCircleOne(benchmark::State& state) {
   Scenario s = circleOne(kDefaultStep);
   if (state.range(0) > 0) {
     nlohmann::json plant = readJsonFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/../plants/realistic.json", "plant");
-    if (state.range(0) == 1) plant = {{"friction", plant["friction"]}};
+    static const char* const kParts[] = {"robot", "friction", "disturbance", "actuator", "sensing"};
+    if (state.range(0) >= 2) plant = {{kParts[state.range(0) - 2], plant[kParts[state.range(0) - 2]]}};
     s = applyScenarioSettings(s, {ScenarioSetting{{"plant"}, plant, "plant=realistic.json"}});
   }
   const CaseAssembly assembly(s);
@@ -67,7 +69,7 @@ void BM_PlantEffectsCircleOne(benchmark::State& state) {
   }
   state.counters["rhs_evaluations"] = static_cast<double>(evaluations);
 }
-BENCHMARK(BM_PlantEffectsCircleOne)->Arg(0)->Arg(1)->Arg(2)->ArgName("plant")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlantEffectsCircleOne)->DenseRange(0, 6)->ArgName("plant")->Unit(benchmark::kMillisecond);
 
 void BM_BareLoopCircleOne(benchmark::State& state) {
   const std::size_t substeps = static_cast<std::size_t>(100 / state.range(0));
