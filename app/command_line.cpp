@@ -176,12 +176,16 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                  "paper's Table 3); with --tune each is tuned with the same budget and seed.", "LIST");
   const QCommandLineOption joint_opt("joint", "With --tune: one gain set for all given scenarios (sum of their scores).");
   // Not "--session": QGuiApplication takes -session/--session (X11 session management) out of the arguments.
+  const QCommandLineOption plant_opt(
+      "plant", "The simulated robot of every scenario (docs/model.md §10): realistic (friction, disturbance, drive "
+               "limits, sensor noise, delay and model error at the README's levels), ideal (none), or a JSON file "
+               "holding a plant object. Applied before --set.", "NAME|FILE");
   const QCommandLineOption session_opt("session-file",
                                        "Window: open this session file (scenario, gains, PSO settings, baseline).", "FILE");
   const QCommandLineOption screenshot_opt(
       "screenshot", "Window: save a PNG of the window once the first run is drawn, then exit.", "FILE");
   parser.addOptions({session_opt, screenshot_opt});
-  parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, set_opt, controller_opt, gains_opt, duration_opt,
+  parser.addOptions({help_opt, version_opt, headless_opt, scenario_opt, plant_opt, set_opt, controller_opt, gains_opt, duration_opt,
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
                      mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
@@ -199,6 +203,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   cl.list_scenarios = parser.isSet(list_opt);
   for (const QString& s : parser.values(scenario_opt)) cl.scenarios.push_back(s.toStdString());
   RunOverrides& o = cl.overrides;
+  if (parser.values(plant_opt).size() > 1) throwInvalid("--plant", "one plant", "several");
+  if (parser.isSet(plant_opt)) o.settings.push_back(plantSetting(parser.value(plant_opt).toStdString()));
   for (const QString& text : parser.values(set_opt)) o.settings.push_back(parseScenarioSetting(text.toStdString()));
   if (parser.isSet(controller_opt)) {
     const std::string name = parser.value(controller_opt).toStdString();
@@ -293,7 +299,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (!cl.headless && !cl.help && !cl.version && !cl.list_scenarios) {
     // The window takes one scenario or a session; everything else is the headless report's.
     for (const auto* opt : {&tune_opt, &out_opt, &format_opt, &size_opt, &dpi_opt, &frames_opt, &no_figures_opt,
-                            &compare_opt, &set_opt, &controller_opt, &gains_opt, &duration_opt, &period_opt,
+                            &compare_opt, &set_opt, &plant_opt, &controller_opt, &gains_opt, &duration_opt, &period_opt,
                             &step_opt, &integrator_opt})
       if (parser.isSet(*opt))
         throwInvalid("--" + opt->names().front().toStdString(), "--headless with it (the window sets it in its panels)",

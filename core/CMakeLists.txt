@@ -21,6 +21,13 @@ foreach(line IN LISTS layer_lines)
   list(APPEND WMR_CORE_LAYERS wmr_${layer})
 endforeach()
 
+# share/plants/realistic.json, the plant of docs/model.md §10 with plausible levels, compiled in so
+# that the program and the window have it without a file beside them (one source: the JSON file).
+file(READ "${PROJECT_SOURCE_DIR}/share/plants/realistic.json" WMR_REALISTIC_PLANT_JSON)
+configure_file(io/builtin_plants.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_plants.cpp" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/share/plants/realistic.json")
+target_sources(wmr_io PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_plants.cpp")
+
 find_package(Threads REQUIRED)
 target_link_libraries(wmr_optim PUBLIC Threads::Threads)
 

@@ -344,6 +344,30 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
   }
 }
 
+ScenarioSetting plantSetting(const std::string& name_or_file) {
+  ScenarioSetting setting;
+  setting.path = {"plant"};
+  setting.text = name_or_file;
+  setting.flag = "--plant";
+  if (name_or_file == "realistic") {
+    setting.value = parseJsonText(realisticPlantJson());
+  } else if (name_or_file == "ideal") {
+    setting.value = nullptr;
+  } else {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(name_or_file, ec))
+      throwInvalid("--plant", "realistic, ideal or a JSON file holding a plant object", "'" + name_or_file + "'");
+    try {
+      setting.value = readJsonFile(name_or_file, "plant");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--plant: ") + e.what());
+    }
+    if (!setting.value.is_object())
+      throwInvalid("--plant " + name_or_file, "a JSON object (the scenario's \"plant\")", describeJson(setting.value));
+  }
+  return setting;
+}
+
 Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<ScenarioSetting>& settings,
                                const Registry& registry) {
   if (settings.empty()) return scenario;
@@ -356,7 +380,7 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
       nlohmann::json& child = (*node)[setting.path[i]];
       if (child.is_null()) child = nlohmann::json::object();  // a new object: the reader judges its key
       if (!child.is_object())
-        throw std::invalid_argument("--set " + setting.text + ": " + where + " is " + describeJson(child) +
+        throw std::invalid_argument(setting.flag + " " + setting.text + ": " + where + " is " + describeJson(child) +
                                     ", not an object with keys");
       node = &child;
     }
@@ -373,7 +397,8 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
     const std::string message = e.what();
     const std::string key = message.substr(0, message.find(':'));
     const auto related = [&](const ScenarioSetting& setting) {
-      const std::string dotted = setting.text.substr(0, setting.text.find('='));  // KEY.PATH as given
+      std::string dotted;  // KEY.PATH
+      for (const std::string& key : setting.path) dotted += (dotted.empty() ? "" : ".") + key;
       const auto under = [](const std::string& a, const std::string& b) {
         return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '.');
       };
@@ -381,9 +406,9 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
     };
     std::string named;
     for (auto it = settings.rbegin(); it != settings.rend() && named.empty(); ++it)
-      if (related(*it)) named = "--set " + it->text;
+      if (related(*it)) named = it->flag + " " + it->text;
     if (named.empty())
-      for (const ScenarioSetting& setting : settings) named += (named.empty() ? "--set " : ", --set ") + setting.text;
+      for (const ScenarioSetting& setting : settings) named += (named.empty() ? "" : ", ") + setting.flag + " " + setting.text;
     throw std::invalid_argument(named + ": " + message);
   }
 }

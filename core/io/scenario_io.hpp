@@ -45,10 +45,19 @@ Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& reg
 /// robot.mass_kg=0.8, simulation.integrator=rk45, or trajectory={"type":"line",…} for a whole
 /// object. VALUE is read as JSON; a number JSON does not spell (.5, +1, 5.) is a number too, a
 /// bare word is a string, and null removes the key (an optional one then takes its default).
+/// share/plants/realistic.json as compiled in: a `plant` object with the plausible levels of
+/// docs/model.md §10 (the README says where each comes from).
+const char* realisticPlantJson();
+/// --plant's argument as a setting of the key "plant": "realistic" (the built-in), "ideal" (none:
+/// removes the scenario's plant) or a JSON file holding a plant object. Throws naming --plant.
+struct ScenarioSetting;
+ScenarioSetting plantSetting(const std::string& name_or_file);
+
 struct ScenarioSetting {
   std::vector<std::string> path;  ///< e.g. {"robot", "mass_kg"}: keys of the scenario file
   nlohmann::json value;
   std::string text;  ///< as given, for messages
+  std::string flag = "--set";  ///< the option it came from, for messages ("--set", "--plant")
 };
 
 /// Throws std::invalid_argument naming what is wrong: no '=', an empty or malformed KEY.PATH (keys

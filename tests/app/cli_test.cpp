@@ -172,6 +172,66 @@ TEST_F(CliTest, SetChangesAnyScenarioKeyAndTheReportHoldsTheScenarioAsRun) {
   EXPECT_EQ(c2["itae"], report["cases"][0]["itae"]);
 }
 
+// --plant realistic puts the compiled-in share/plants/realistic.json under every case; the reports
+// then name the effects, carry the saturation score and the CSVs the measured and commanded columns.
+TEST_F(CliTest, PlantRealisticReachesEveryCaseAndTheReportsSayWhatItDid) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --no-figures --scenario line-2 --scenario circle-1 --plant realistic "
+                       "--set plant.actuator.max_torque_Nm=0.001 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("saturated"), std::string::npos) << r.out;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  const nlohmann::json realistic = nlohmann::json::parse(slurp(fs::path(WMR_SOURCE_SCENARIO_DIR) / ".." / "plants" / "realistic.json"));
+  for (const nlohmann::json& c : report["cases"]) {
+    EXPECT_EQ(c["plant_effects"], nlohmann::json({"model error", "friction", "disturbance", "actuator limits", "sensing"}));
+    EXPECT_GT(c["saturation_fraction"].get<double>(), 0.0) << c["name"];
+    EXPECT_LE(c["saturation_fraction"].get<double>(), 1.0) << c["name"];
+    EXPECT_EQ(c["scenario"]["plant"]["actuator"]["max_torque_Nm"].get<double>(), 0.001) << "--set after --plant";
+    EXPECT_EQ(c["scenario"]["plant"]["friction"]["coulomb_Nm"], realistic["friction"]["coulomb_Nm"]);
+    EXPECT_EQ(c["scenario"]["plant"]["sensing"]["delay_s"], realistic["sensing"]["delay_s"]);
+  }
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("Plant: model error"), std::string::npos);
+  EXPECT_NE(md.find("In saturation"), std::string::npos);
+  const std::string summary = slurp(out / "report.csv");
+  EXPECT_NE(summary.find("plant_effects,saturation_fraction,version"), std::string::npos);
+  const std::string csv = slurp(out / "line-2.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,x,y,theta,x_r,y_r,theta_r,e1,e2,e3,v,omega,v_c,omega_c,tau_r,tau_l,lyapunov,"
+            "x_meas,y_meas,theta_meas,v_meas,omega_meas,tau_r_cmd,tau_l_cmd");
+  // The scenario as run re-runs to the same numbers (noise and all: the seed is in it).
+  { std::ofstream(dir_ / "again.json") << report["cases"][0]["scenario"].dump(2); }
+  const fs::path again = dir_ / "again";
+  const Result r2 = run("--headless --no-figures --scenario '" + (dir_ / "again.json").string() + "' --out '" + again.string() + "'");
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(again / "report.json"))["cases"][0]["mse"], report["cases"][0]["mse"]);
+  // Without effects, no extra column or key.
+  const Result ideal = run("--headless --no-figures --scenario circle-1 --plant ideal --out '" + again.string() + "'");
+  ASSERT_EQ(ideal.code, 0) << ideal.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(again / "report.json"))["cases"][0].count("plant_effects"), 0u);
+}
+
+TEST_F(CliTest, ABadPlantIsOneLineNamingTheFlagAndTheKey) {
+  const fs::path out = dir_ / "out";
+  { std::ofstream(dir_ / "neg.json") << R"({"friction": {"coulomb_Nm": -1}})"; }
+  { std::ofstream(dir_ / "list.json") << "[1, 2]"; }
+  for (const auto& [arg, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"nosuch", "--plant: expected realistic, ideal or a JSON file holding a plant object, got 'nosuch'"},
+           {(dir_ / "neg.json").string(), "plant.friction.coulomb_Nm: expected a number >= 0, got -1"},
+           {(dir_ / "list.json").string(), "expected a JSON object"}}) {
+    const Result r = run("--headless --scenario circle-1 --plant '" + arg + "' --out '" + out.string() + "'");
+    EXPECT_EQ(r.code, 2) << arg;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "report.json"));
+  }
+  const Result delay = run("--headless --scenario circle-1 --plant realistic --set plant.sensing.delay_s=0.5 --out '" +
+                           out.string() + "'");
+  EXPECT_EQ(delay.code, 2);
+  EXPECT_NE(delay.err.find("plant.sensing.delay_s: expected at most one sample period, 0.1 s, got 0.5"), std::string::npos)
+      << delay.err;
+}
+
 TEST_F(CliTest, ABadSetIsOneLineNamingTheCaseTheSettingAndTheKey) {
   const fs::path out = dir_ / "out";
   for (const auto& [set, expected] : std::vector<std::pair<std::string, std::string>>{
