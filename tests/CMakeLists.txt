@@ -88,7 +88,8 @@ if(WMR_BUILD_APP)
              aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
              theReferenceAndTheStartCanBeEdited choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
              closingWithUnsavedChangesAsksFirst loadingAnotherCaseAsksBeforeDroppingEdits
-             closingDuringAPsoRunStopsItPromptly anUnsavedSessionSurvivesAKillAndIsRestored)
+             closingDuringAPsoRunStopsItPromptly anUnsavedSessionSurvivesAKillAndIsRestored
+             thePlantPanelSwitchesEffectsAndTheFiguresShowThem)
     add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
     set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                          FAIL_REGULAR_EXPRESSION "${gui_fail_regex}" TIMEOUT 120)

@@ -12,6 +12,7 @@ add_library(wmr_ui STATIC
   panels/gains_panel.cpp
   panels/pso_panel.cpp
   panels/robot_view.cpp
+  panels/plant_panel.cpp
   panels/scenario_panel.cpp
   workers/simulation_worker.cpp
   workers/thread_wake.cpp

@@ -34,6 +34,7 @@
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
+#include "panels/plant_panel.hpp"
 #include "panels/scenario_panel.hpp"
 #include "plots/figure_widget.hpp"
 
@@ -99,13 +100,16 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   };
   scenario_ = new ScenarioPanel(doc_.builtinNames(), this);
   gains_ = new GainsPanel(this);
+  plant_ = new PlantPanel(this);
   pso_ = new PsoPanel(doc_.builtinNames(), this);
   robot_ = new RobotView(this);
   scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
   gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea, true);
+  plant_dock_ = dock("Plant", "dock-plant", plant_, Qt::LeftDockWidgetArea, true);
   robot_dock_ = dock("Robot view", "dock-robot", robot_, Qt::RightDockWidgetArea);
   pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea);
   tabifyDockWidget(scenario_dock_, gains_dock_);
+  tabifyDockWidget(gains_dock_, plant_dock_);
   tabifyDockWidget(robot_dock_, pso_dock_);
   gains_dock_->raise();
   robot_dock_->raise();
@@ -127,6 +131,10 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     const std::shared_ptr<const ControllerType> controller = scenario_->controller();
     gains_->setController(*controller);
     pso_->setContext(*controller, doc_.caseName());
+    markEdited();
+    requestRun();
+  });
+  connect(plant_, &PlantPanel::edited, this, [this] {
     markEdited();
     requestRun();
   });
@@ -235,7 +243,7 @@ void MainWindow::buildMenus() {
   action(view, "&Reset zoom", QKeySequence("Ctrl+0"), [this] { resetZoom(); });
   action(view, "&Play / pause", QKeySequence("Space"), [this] { robot_->setPlaying(!robot_->isPlaying()); });
   view->addSeparator();
-  for (QDockWidget* d : {scenario_dock_, gains_dock_, robot_dock_, pso_dock_}) view->addAction(d->toggleViewAction());
+  for (QDockWidget* d : {scenario_dock_, gains_dock_, plant_dock_, robot_dock_, pso_dock_}) view->addAction(d->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu("&Help");
   action(help, "&Mouse and keys", QKeySequence::HelpContents, [this] {
@@ -274,6 +282,7 @@ void MainWindow::showError(const QString& message) {
 
 Scenario MainWindow::editedScenario() const {
   Scenario s = scenario_->applyTo(doc_.base());
+  s.plant = plant_->plant();
   const ControllerParams p = gains_->params();
   s.gains = p.gains;
   s.fractional.lambda = p.fractional.lambda;
@@ -298,7 +307,10 @@ void MainWindow::requestRun() {
 void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   doc_.setResult(result);
   const auto log = logOf(doc_.result());
-  for (FigureWidget* f : figures_) f->setRun(log);
+  for (FigureWidget* f : figures_) {
+    f->setPlant(doc_.result()->scenario.plant);
+    f->setRun(log);
+  }
   robot_->setRun(log, doc_.result()->scenario.robot);
   gains_->showScores(doc_.result().get(), doc_.baseline().get());
   ++runs_shown_;
@@ -319,6 +331,7 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
 void MainWindow::showScenario(const Scenario& scenario, const std::string& case_name) {
   doc_.load(scenario, case_name);
   scenario_->setScenario(scenario, case_name);
+  plant_->setPlant(scenario.plant, scenario.robot);
   gains_->setParams(scenario.params());
   gains_->setController(*scenario.controller);
   pso_->setContext(*scenario.controller, case_name);

@@ -25,6 +25,7 @@ namespace wmr::ui {
 
 class FigureWidget;
 class GainsPanel;
+class PlantPanel;
 class PsoPanel;
 class RobotView;
 class ScenarioPanel;
@@ -78,6 +79,7 @@ class MainWindow : public QMainWindow {
   std::size_t tuningDraws() const { return tuning_draws_; }
   GainsPanel* gainsPanel() const { return gains_; }
   ScenarioPanel* scenarioPanel() const { return scenario_; }
+  PlantPanel* plantPanel() const { return plant_; }
   PsoPanel* psoPanel() const { return pso_; }
   RobotView* robotView() const { return robot_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
@@ -142,11 +144,12 @@ class MainWindow : public QMainWindow {
   std::size_t runs_shown_ = 0, tuning_draws_ = 0;
 
   ScenarioPanel* scenario_;
+  PlantPanel* plant_;
   GainsPanel* gains_;
   PsoPanel* pso_;
   RobotView* robot_;
   std::vector<FigureWidget*> figures_;
-  QDockWidget *scenario_dock_, *gains_dock_, *pso_dock_, *robot_dock_;
+  QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline

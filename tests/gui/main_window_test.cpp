@@ -16,6 +16,7 @@
 #include <QStatusBar>
 #include <QWheelEvent>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QFile>
 #include <QImage>
 #include <QLabel>
@@ -39,6 +40,7 @@
 #include "gui_test_main.hpp"
 #include "main_window.hpp"
 #include "panels/gains_panel.hpp"
+#include "panels/plant_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
 #include "panels/scenario_panel.hpp"
@@ -498,6 +500,54 @@ class MainWindowTest : public QObject {
     w.loadCase("infinity-1");
     QTRY_VERIFY(w.currentResult()->scenario.trajectory.typeName() == "infinity");
     QCOMPARE(w.scenarioPanel()->referenceCount(), std::size_t{5});
+  }
+
+  void thePlantPanelSwitchesEffectsAndTheFiguresShowThem() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    PlantPanel* plant = w.plantPanel();
+    QVERIFY(!w.currentResult()->scenario.plant.any());
+    QCOMPARE(w.gainsPanel()->scores()->item(4, 0)->text(), QString("–"));
+    // Realistic: every effect on at share/plants/realistic.json's levels, simulated at once.
+    plant->realisticButton()->click();
+    QTRY_VERIFY(w.currentResult()->scenario.plant.any());
+    const PlantSettings& on = w.currentResult()->scenario.plant;
+    QVERIFY(on.robot && on.friction && on.disturbance && on.actuator && on.sensing);
+    QCOMPARE(on.friction->coulomb_Nm, 0.002);
+    QCOMPARE(on.robot->mass_kg, 0.78);
+    QCOMPARE(on.robot->half_track_m, 0.105);  // a key the file leaves out: the nominal's
+    QVERIFY(w.gainsPanel()->scores()->item(4, 0)->text().endsWith("%"));
+    // The torque plot draws the drive's bounds and the commanded torques; the trajectory the measured pose.
+    const auto titles = [&](const char* id) {
+      QStringList out;
+      for (FigureWidget* f : w.figures())
+        if (f->spec().id == id)
+          for (QwtPlotCurve* c : curvesOf(f)) out << c->title().text();
+      return out;
+    };
+    QVERIFY(titles("torque").contains("drive limit ±τ_max"));
+    QVERIFY(titles("torque").contains("τ_r commanded"));
+    QVERIFY(titles("trajectory").contains("robot (measured)"));
+    for (FigureWidget* f : w.figures())
+      if (f->spec().id == "torque")
+        for (QwtPlotCurve* c : curvesOf(f))
+          if (c->title().text() == "drive limit ±τ_max") QCOMPARE(c->sample(0).y(), 0.2);
+    // One effect off, one number changed: each reaches the next run.
+    plant->group(PlantPanel::kFriction)->setChecked(false);
+    QTRY_VERIFY(!w.currentResult()->scenario.plant.friction);
+    plant->box("actuator.max_torque_Nm")->setValue(0.05);
+    QTRY_COMPARE(w.currentResult()->scenario.plant.actuator->max_torque_Nm, 0.05);
+    // A delay beyond T0 is refused inline, naming the key; the last valid run stays.
+    const CaseRunPtr before = w.currentResult();
+    plant->box("sensing.delay_s")->setValue(0.5);
+    QTRY_VERIFY(w.statusBar()->currentMessage().contains("plant.sensing.delay_s"));
+    QCOMPARE(w.currentResult(), before);
+    plant->box("sensing.delay_s")->setValue(0.02);
+    // Ideal: back to the paper's robot, the plain figures.
+    plant->idealButton()->click();
+    QTRY_VERIFY(!w.currentResult()->scenario.plant.any());
+    QTRY_VERIFY(!titles("torque").contains("drive limit ±τ_max"));
+    QVERIFY(!titles("trajectory").contains("robot (measured)"));
   }
 
   void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {

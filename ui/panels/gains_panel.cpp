@@ -129,10 +129,10 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
   connect(pin_, &QPushButton::clicked, this, &GainsPanel::pinRequested);
   connect(unpin_, &QPushButton::clicked, this, &GainsPanel::unpinRequested);
 
-  scores_ = new QTableWidget(4, 3, this);
+  scores_ = new QTableWidget(5, 3, this);
   scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline"});
-  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE"});
-  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §7); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4");
+  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE", "saturated"});
+  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §7); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4; saturated: the share of samples whose torque the drive's limits clamped (with the Plant panel's actuator limits on, docs/model.md §10)");
   scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   scores_->setFont(QFont("DejaVu Sans", 8));
@@ -193,6 +193,15 @@ void GainsPanel::showScores(const CaseRun* run, const CaseRun* baseline) {
     }
     set(r, 1, paper);
   }
+  // The share of samples in saturation, where the plant has drive limits ("–" where it has none).
+  const auto saturation = [](const CaseRun* r) -> QString {
+    if (r == nullptr || !r->scenario.plant.actuator) return "–";
+    return QString::number(100.0 * r->summary.saturationFraction(), 'f', 1) + " %" +
+           (r->summary.status == RunStatus::Ok ? "" : " (diverged)");
+  };
+  set(4, 0, saturation(run));
+  set(4, 1, "–");
+  set(4, 2, saturation(baseline));
   unpin_->setEnabled(baseline != nullptr);
 }
 

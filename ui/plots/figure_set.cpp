@@ -19,6 +19,7 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
   auto log = std::make_shared<const RunLog>(result.log);
   for (const FigureSpec& spec : runFigures()) {
     FigureWidget widget(spec);
+    widget.setPlant(result.scenario.plant);
     widget.setRun(log);
     if (baseline) widget.setBaseline(baseline);
     widget.prepareFor(options.render.logicalSize());

@@ -118,7 +118,8 @@ FigureWidget::FigureWidget(const FigureSpec& spec, QWidget* parent) : QWidget(pa
 FigureWidget::~FigureWidget() = default;
 
 void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
-  const bool same_items = log_ && log && !run_curves_.empty();
+  const bool same_items = log_ && log && !run_curves_.empty() && !plant_changed_;
+  plant_changed_ = false;
   log_ = std::move(log);
   if (!same_items) return rebuild();
   // The fast path of a slider move: the same curves get the new run's data; no item or legend
@@ -136,6 +137,16 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
 void FigureWidget::setBaseline(std::shared_ptr<const RunLog> log) {
   baseline_ = std::move(log);
   rebuild();
+}
+
+void FigureWidget::setPlant(const PlantSettings& plant) {
+  const std::optional<double> limit =
+      plant.actuator ? std::optional<double>(plant.actuator->max_torque_Nm) : std::nullopt;
+  const bool measured = plant.sensing && (plant.sensing->noise_x_m > 0.0 || plant.sensing->noise_y_m > 0.0);
+  // Other items than the last run's: the next setRun builds them anew.
+  if (limit != torque_limit_ || measured != measured_pose_) plant_changed_ = true;
+  torque_limit_ = limit;
+  measured_pose_ = measured;
 }
 
 void FigureWidget::rebuild() {
@@ -175,11 +186,43 @@ void FigureWidget::rebuild() {
         start_markers_[0] = marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
         start_markers_[1] = marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
       }
+      if (!ghost && measured_pose_) {
+        // What the controller saw: the noisy positions, as dots under the true path.
+        QwtPlotCurve* measured = addCurve(plot_, "robot (measured)",
+                                          new RunSeries(log, sample_value::xMeasured, sample_value::yMeasured),
+                                          QColor(31, 78, 156, 110), Qt::NoPen);
+        measured->setStyle(QwtPlotCurve::Dots);
+        measured->setPen(QPen(QColor(31, 78, 156, 110), 3.0));
+        measured->setZ(measured->z() - 1);
+        run_curves_.push_back({measured, sample_value::xMeasured, sample_value::yMeasured});
+      }
     } else {
       for (const CurveSpec& c : spec_.curves) {
         QwtPlotCurve* curve = addCurve(plot_, titleOf(c), new RunSeries(log, time, c.y), colourOf(c), c.style,
                                        c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
         if (!ghost) run_curves_.push_back({curve, time, c.y});
+      }
+      if (!ghost && torque_limit_ && spec_.id == "torque" && !log->samples.empty()) {
+        // The drives' bounds as curves over the run (so that the axis always shows them) and what
+        // the controller asked for where they clamped it.
+        const double t0 = log->samples.front().t, t1 = log->samples.back().t;
+        for (const double sign : {1.0, -1.0}) {
+          auto* bound = new QwtPlotCurve(sign > 0 ? "drive limit ±τ_max" : "−τ_max");
+          bound->setSamples(QVector<QPointF>{{t0, sign * *torque_limit_}, {t1, sign * *torque_limit_}});
+          bound->setPen(QPen(QColor(190, 30, 30), 1.5, Qt::DotLine));
+          bound->setItemAttribute(QwtPlotItem::Legend, sign > 0);
+          bound->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+          bound->attach(plot_);
+        }
+        const SampleValue commanded[2] = {sample_value::tauRCommanded, sample_value::tauLCommanded};
+        const char* names[2] = {"τ_r commanded", "τ_l commanded"};
+        const QColor colours[2] = {QColor(31, 78, 156, 100), QColor(230, 120, 20, 100)};
+        for (int i = 0; i < 2; ++i) {
+          QwtPlotCurve* c = addCurve(plot_, names[i], new RunSeries(log, time, commanded[i]), colours[i], Qt::DotLine);
+          c->setPen(QPen(colours[i], 1.0, Qt::DotLine));
+          c->setZ(c->z() - 1);
+          run_curves_.push_back({c, time, commanded[i]});
+        }
       }
     }
   }

@@ -14,6 +14,7 @@
 #include <QString>
 #include <QWidget>
 
+#include "model/plant_settings.hpp"
 #include "optim/pso.hpp"
 #include "plots/run_series.hpp"
 
@@ -59,6 +60,9 @@ class FigureWidget : public QWidget {
   QwtPlot* plot() const { return plot_; }
   /// Shows a run (replacing the previous one). A pinned baseline and hidden curves stay.
   void setRun(std::shared_ptr<const RunLog> log);
+  /// The plant the next setRun's log ran on (docs/model.md §10): with drive limits the torque plot
+  /// draws ±τ_max and the commanded torques, with pose noise the trajectory the measured positions.
+  void setPlant(const PlantSettings& plant);
   /// A second run drawn as faint "ghost" curves under the current one (none: nullptr).
   void setBaseline(std::shared_ptr<const RunLog> log);
   /// The time cursor: a vertical line with the curves' values at t (the trajectory marks the
@@ -97,6 +101,9 @@ class FigureWidget : public QWidget {
   FigureSpec spec_;
   QwtPlot* plot_;
   std::shared_ptr<const RunLog> log_, baseline_;
+  std::optional<double> torque_limit_;  ///< τ_max of the plant's drives [N·m]
+  bool measured_pose_ = false;          ///< the plant's sensors add noise to x or y
+  bool plant_changed_ = false;          ///< since the last setRun: rebuild the items
   struct RunCurve {
     QwtPlotCurve* curve;
     SampleValue x, y;

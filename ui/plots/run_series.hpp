@@ -33,6 +33,10 @@ inline double omegaCmd(const Sample& s) { return s.omega_c; }
 inline double tauR(const Sample& s) { return s.tau_r; }
 inline double tauL(const Sample& s) { return s.tau_l; }
 inline double lyapunov(const Sample& s) { return s.lyapunov; }
+inline double xMeasured(const Sample& s) { return s.x_meas; }
+inline double yMeasured(const Sample& s) { return s.y_meas; }
+inline double tauRCommanded(const Sample& s) { return s.tau_r_cmd; }
+inline double tauLCommanded(const Sample& s) { return s.tau_l_cmd; }
 }  // namespace sample_value
 
 class RunSeries final : public QwtSeriesData<QPointF> {

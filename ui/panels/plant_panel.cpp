@@ -1,0 +1,308 @@
+#include "panels/plant_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "io/json_reader.hpp"
+#include "io/scenario_io.hpp"
+#include "scenario/scenario.hpp"
+
+namespace wmr::ui {
+
+namespace {
+
+/// The built-in realistic plant, every part filled (its own robot's missing keys are the nominal's).
+PlantSettings realisticLevels() {
+  Scenario s;
+  s.name = "realistic";
+  return applyScenarioSettings(s, {plantSetting("realistic")}).plant;
+}
+
+/// A box shows its value rounded to its decimals: while the user has not changed it, keep the
+/// exact value it was given.
+double exactOr(const QDoubleSpinBox* box, double exact) {
+  const double scale = std::pow(10.0, box->decimals());
+  const double shown = std::round(exact * scale) / scale;
+  return std::abs(box->value() - shown) <= 1e-12 * std::max(1.0, std::abs(shown)) ? exact : box->value();
+}
+
+DisturbanceProfile& channel(PlantSettings& p, bool torque) {
+  if (!p.disturbance) p.disturbance = DisturbanceParams{};
+  return torque ? p.disturbance->torque_Nm : p.disturbance->force_N;
+}
+const DisturbanceProfile& channel(const PlantSettings& p, bool torque) {
+  static const DisturbanceProfile none;
+  if (!p.disturbance) return none;
+  return torque ? p.disturbance->torque_Nm : p.disturbance->force_N;
+}
+
+}  // namespace
+
+PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(realisticLevels()) {
+  auto* layout = new QVBoxLayout(this);
+  auto* intro = new QLabel("The simulated robot: each effect checked is on (docs/model.md §10). The controller "
+                           "keeps the nominal model of the Scenario panel.", this);
+  intro->setWordWrap(true);
+  intro->setStyleSheet("color: grey");
+  layout->addWidget(intro);
+  auto* buttons = new QHBoxLayout();
+  realistic_ = new QPushButton("Realistic", this);
+  realistic_->setToolTip("Every effect on, at the README's levels for this robot (share/plants/realistic.json)");
+  ideal_ = new QPushButton("Ideal", this);
+  ideal_->setToolTip("Every effect off: the paper's robot");
+  buttons->addWidget(realistic_);
+  buttons->addWidget(ideal_);
+  buttons->addStretch(1);
+  layout->addLayout(buttons);
+
+  const char* titles[kGroups] = {"Model error (the plant's own robot)", "Wheel friction", "Disturbance Sᵀτ_d",
+                                 "Drive limits", "Sensing"};
+  const char* tips[kGroups] = {
+      "The plant's mass, inertia and geometry; the controller's computed torque keeps the nominal ones",
+      "Per wheel: τ_f = b φ̇ + c tanh(φ̇/ε), F(q̇) of eq. (1)",
+      "Per channel, the sum of a constant, a step, a sine and band-limited noise (0 leaves a part out); "
+      "positive values push backwards / turn clockwise, as eq. (14) writes τ_d",
+      "A torque-controlled gear motor per wheel: |τ| ≤ τ_max and, with a no-load speed, the voltage limit's line "
+      "τ ≤ τ_max (1 − φ̇/φ̇₀); the PID's integral stops while the torque is clamped",
+      "What the controller reads: Gaussian noise on the pose and velocities, wheel speeds from quantised encoders "
+      "(0: exact), and a delay before the torque acts; the scores use the true state"};
+  for (int g = 0; g < kGroups; ++g) {
+    groups_[g] = new QGroupBox(titles[g], this);
+    groups_[g]->setCheckable(true);
+    groups_[g]->setChecked(false);
+    groups_[g]->setToolTip(tips[g]);
+    groups_[g]->setLayout(new QFormLayout());
+    layout->addWidget(groups_[g]);
+    connect(groups_[g], &QGroupBox::toggled, this, [this] { Q_EMIT edited(); });
+  }
+
+  using P = PlantSettings;
+  const auto robot = [](double RobotParams::*field) {
+    return std::make_pair([field](const P& p) { return p.robot ? (*p.robot).*field : 0.0; },
+                          [field](P& p, double v) {
+                            if (!p.robot) p.robot = RobotParams{};
+                            (*p.robot).*field = v;
+                          });
+  };
+  const auto addRobot = [&](const char* key, const char* label, const char* unit, double max, int decimals,
+                            double RobotParams::*field) {
+    const auto [get, set] = robot(field);
+    addField(kModelError, QString("robot.") + key, label, unit, max, decimals, get, set, "plant.robot." + QString(key));
+  };
+  addRobot("mass_kg", "Mass m", " kg", 100, 4, &RobotParams::mass_kg);
+  addRobot("inertia_c_kgm2", "Inertia I_c", " kg·m²", 10, 8, &RobotParams::inertia_c_kgm2);
+  addRobot("half_track_m", "Half track L", " m", 10, 4, &RobotParams::half_track_m);
+  addRobot("wheel_radius_m", "Wheel radius r", " m", 10, 4, &RobotParams::wheel_radius_m);
+  addRobot("com_offset_m", "Offset d", " m", 10, 4, &RobotParams::com_offset_m);
+
+  const auto friction = [](double FrictionParams::*field) {
+    return std::make_pair([field](const P& p) { return p.friction ? (*p.friction).*field : 0.0; },
+                          [field](P& p, double v) {
+                            if (!p.friction) p.friction = FrictionParams{};
+                            (*p.friction).*field = v;
+                          });
+  };
+  {
+    auto [g1, s1] = friction(&FrictionParams::viscous_Nms);
+    addField(kFriction, "friction.viscous_Nms", "Viscous b", " N·m·s/rad", 10, 6, g1, s1, "plant.friction.viscous_Nms");
+    auto [g2, s2] = friction(&FrictionParams::coulomb_Nm);
+    addField(kFriction, "friction.coulomb_Nm", "Coulomb c", " N·m", 10, 5, g2, s2, "plant.friction.coulomb_Nm");
+    auto [g3, s3] = friction(&FrictionParams::smoothing_radps);
+    addField(kFriction, "friction.smoothing_radps", "Width ε", " rad/s", 10, 7, g3, s3,
+             "plant.friction.smoothing_radps: the tanh's width; 1e-5 by default (docs/model.md §10)");
+  }
+
+  for (const bool torque : {false, true}) {
+    const QString name = torque ? "torque_Nm" : "force_N";
+    const QString unit = torque ? " N·m" : " N";
+    const QString what = torque ? "Torque" : "Force";
+    const QString base = "disturbance." + name;
+    addField(kDisturbance, base + ".constant", what + " constant", unit, 100, 4,
+             [torque](const P& p) { return channel(p, torque).constant; },
+             [torque](P& p, double v) { channel(p, torque).constant = v; }, "plant." + base + ".constant");
+    addField(kDisturbance, base + ".step.value", what + " step", unit, 100, 4,
+             [torque](const P& p) { return channel(p, torque).step ? channel(p, torque).step->value : 0.0; },
+             [torque](P& p, double v) {
+               auto& c = channel(p, torque);
+               if (v == 0.0) return c.step.reset();
+               if (!c.step) c.step = DisturbanceProfile::Step{};
+               c.step->value = v;
+             },
+             "plant." + base + ".step.value (0: no step)");
+    addField(kDisturbance, base + ".step.at_s", what + " step at", " s", 1e6, 2,
+             [torque](const P& p) { return channel(p, torque).step ? channel(p, torque).step->at_s : 0.0; },
+             [torque](P& p, double v) {
+               if (auto& c = channel(p, torque); c.step) c.step->at_s = v;
+             },
+             "plant." + base + ".step.at_s");
+    addField(kDisturbance, base + ".sine.amplitude", what + " sine", unit, 100, 4,
+             [torque](const P& p) { return channel(p, torque).sine ? channel(p, torque).sine->amplitude : 0.0; },
+             [torque](P& p, double v) {
+               auto& c = channel(p, torque);
+               if (v == 0.0) return c.sine.reset();
+               if (!c.sine) c.sine = DisturbanceProfile::Sine{0.0, 0.5, 0.0};
+               c.sine->amplitude = v;
+             },
+             "plant." + base + ".sine.amplitude (0: no sine)");
+    addField(kDisturbance, base + ".sine.frequency_hz", what + " sine at", " Hz", 1000, 3,
+             [torque](const P& p) { return channel(p, torque).sine ? channel(p, torque).sine->frequency_hz : 0.5; },
+             [torque](P& p, double v) {
+               if (auto& c = channel(p, torque); c.sine) c.sine->frequency_hz = v;
+             },
+             "plant." + base + ".sine.frequency_hz");
+    addField(kDisturbance, base + ".noise.std", what + " noise σ", unit, 100, 5,
+             [torque](const P& p) { return channel(p, torque).noise ? channel(p, torque).noise->std : 0.0; },
+             [torque](P& p, double v) {
+               auto& c = channel(p, torque);
+               if (v == 0.0) return c.noise.reset();
+               if (!c.noise) c.noise = DisturbanceProfile::Noise{};
+               c.noise->std = v;
+             },
+             "plant." + base + ".noise.std (0: no noise)");
+    addField(kDisturbance, base + ".noise.bandwidth_hz", what + " noise below", " Hz", kMaxNoiseBandwidthHz, 3,
+             [torque](const P& p) { return channel(p, torque).noise ? channel(p, torque).noise->bandwidth_hz : 1.0; },
+             [torque](P& p, double v) {
+               if (auto& c = channel(p, torque); c.noise) c.noise->bandwidth_hz = v;
+             },
+             "plant." + base + ".noise.bandwidth_hz");
+  }
+
+  addField(kActuator, "actuator.max_torque_Nm", "Max torque τ_max", " N·m", 1e3, 4,
+           [](const P& p) { return p.actuator ? p.actuator->max_torque_Nm : 0.0; },
+           [](P& p, double v) {
+             if (!p.actuator) p.actuator = ActuatorLimits{};
+             p.actuator->max_torque_Nm = v;
+           },
+           "plant.actuator.max_torque_Nm: the stall torque at the wheel");
+  addField(kActuator, "actuator.no_load_speed_radps", "No-load speed φ̇₀", " rad/s", 1e4, 2,
+           [](const P& p) { return p.actuator && p.actuator->no_load_speed_radps ? *p.actuator->no_load_speed_radps : 0.0; },
+           [](P& p, double v) {
+             if (!p.actuator) p.actuator = ActuatorLimits{};
+             p.actuator->no_load_speed_radps = v > 0.0 ? std::optional<double>(v) : std::nullopt;
+           },
+           "plant.actuator.no_load_speed_radps at the wheel (0: no speed limit)");
+
+  const auto sensing = [](double SensingParams::*field) {
+    return std::make_pair([field](const P& p) { return p.sensing ? (*p.sensing).*field : 0.0; },
+                          [field](P& p, double v) {
+                            if (!p.sensing) p.sensing = SensingParams{};
+                            (*p.sensing).*field = v;
+                          });
+  };
+  const std::tuple<const char*, const char*, const char*, int, double SensingParams::*> noises[] = {
+      {"x_m", "Noise σ x", " m", 4, &SensingParams::noise_x_m},
+      {"y_m", "Noise σ y", " m", 4, &SensingParams::noise_y_m},
+      {"theta_rad", "Noise σ θ", " rad", 4, &SensingParams::noise_theta_rad},
+      {"v_mps", "Noise σ v", " m/s", 4, &SensingParams::noise_v_mps},
+      {"omega_radps", "Noise σ ω", " rad/s", 4, &SensingParams::noise_omega_radps}};
+  for (const auto& [key, label, unit, decimals, field] : noises) {
+    auto [g, s] = sensing(field);
+    addField(kSensing, QString("sensing.noise.") + key, label, unit, 10, decimals, g, s, QString("plant.sensing.noise.") + key);
+  }
+  addField(kSensing, "sensing.encoder_counts_per_rev", "Encoder counts", " /rev", kMaxEncoderCounts, 0,
+           [](const P& p) { return p.sensing && p.sensing->encoder_counts_per_rev ? *p.sensing->encoder_counts_per_rev : 0.0; },
+           [](P& p, double v) {
+             if (!p.sensing) p.sensing = SensingParams{};
+             p.sensing->encoder_counts_per_rev = v > 0.0 ? std::optional<double>(v) : std::nullopt;
+           },
+           "plant.sensing.encoder_counts_per_rev per wheel revolution (0: the exact velocities)");
+  {
+    auto [g, s] = sensing(&SensingParams::delay_s);
+    addField(kSensing, "sensing.delay_s", "Delay", " s", 10, 4, g, s, "plant.sensing.delay_s: 0 … T0");
+  }
+
+  auto* seed_row = new QFormLayout();
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, 2147483647);
+  seed_->setToolTip("plant.seed: the seed of the disturbance's and the sensors' noise (the same seed, the same run)");
+  seed_row->addRow("Noise seed", seed_);
+  layout->addLayout(seed_row);
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { Q_EMIT edited(); });
+  layout->addStretch(1);
+
+  connect(realistic_, &QPushButton::clicked, this, [this] {
+    show(realistic_levels_, std::vector<bool>(kGroups, true));
+    Q_EMIT edited();
+  });
+  connect(ideal_, &QPushButton::clicked, this, [this] {
+    for (QGroupBox* g : groups_) {
+      const QSignalBlocker block(g);
+      g->setChecked(false);
+    }
+    Q_EMIT edited();
+  });
+}
+
+void PlantPanel::addField(Group g, const QString& key, const QString& label, const QString& unit, double max,
+                          int decimals, std::function<double(const PlantSettings&)> get,
+                          std::function<void(PlantSettings&, double)> set, const QString& tip) {
+  auto* box = new QDoubleSpinBox(groups_[g]);
+  box->setRange(0.0, max);  // 0 lets the plant's own checks say what is wrong
+  box->setDecimals(decimals);
+  box->setSuffix(unit);
+  box->setKeyboardTracking(false);
+  box->setToolTip(tip);
+  box->setObjectName("plant." + key);
+  static_cast<QFormLayout*>(groups_[g]->layout())->addRow(label, box);
+  connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { Q_EMIT edited(); });
+  fields_.push_back({key, box, std::move(get), std::move(set)});
+}
+
+QDoubleSpinBox* PlantPanel::box(const QString& key) const {
+  for (const Field& f : fields_)
+    if (f.key == key) return f.box;
+  return nullptr;
+}
+
+void PlantPanel::show(const PlantSettings& values, const std::vector<bool>& on) {
+  shown_ = values;
+  for (const Field& f : fields_) {
+    const QSignalBlocker block(f.box);
+    f.box->setValue(f.get(shown_));
+  }
+  for (int g = 0; g < kGroups; ++g) {
+    const QSignalBlocker block(groups_[g]);
+    groups_[g]->setChecked(on[g]);
+  }
+  const QSignalBlocker block(seed_);
+  seed_->setValue(static_cast<int>(std::min<std::uint64_t>(values.seed, 2147483647u)));
+}
+
+void PlantPanel::setPlant(const PlantSettings& plant, const RobotParams& nominal) {
+  // The groups that are off show what they would start with: the nominal robot, the realistic levels.
+  PlantSettings values = plant;
+  if (!values.robot) values.robot = nominal;
+  if (!values.friction) values.friction = realistic_levels_.friction;
+  if (!values.disturbance) values.disturbance = realistic_levels_.disturbance;
+  if (!values.actuator) values.actuator = realistic_levels_.actuator;
+  if (!values.sensing) values.sensing = realistic_levels_.sensing;
+  show(values, {plant.robot.has_value(), plant.friction.has_value(), plant.disturbance.has_value(),
+                plant.actuator.has_value(), plant.sensing.has_value()});
+}
+
+PlantSettings PlantPanel::plant() const {
+  PlantSettings values = shown_;
+  for (const Field& f : fields_) f.set(values, exactOr(f.box, f.get(shown_)));
+  PlantSettings p;
+  if (groups_[kModelError]->isChecked()) p.robot = values.robot;
+  if (groups_[kFriction]->isChecked()) p.friction = values.friction;
+  if (groups_[kDisturbance]->isChecked()) p.disturbance = values.disturbance ? values.disturbance : DisturbanceParams{};
+  if (groups_[kActuator]->isChecked()) p.actuator = values.actuator;
+  if (groups_[kSensing]->isChecked()) p.sensing = values.sensing;
+  p.seed = seed_->value() == static_cast<int>(std::min<std::uint64_t>(shown_.seed, 2147483647u))
+               ? shown_.seed
+               : static_cast<std::uint64_t>(seed_->value());
+  return p;
+}
+
+}  // namespace wmr::ui
