@@ -194,14 +194,23 @@ void Plant::frictionImplicitStep(PlantState& s, double h) const {
     return 0.5 * d.dot(a_inv * d) + h * (frictionPotential(f, w[0]) + frictionPotential(f, w[1]));
   };
   WheelSpeeds w = coulombGuess(w0, a_inv, h);
-  double value = phi(w);
-  if (const double at_start = phi(w0); at_start < value) {  // never start worse than w0
-    w = w0;
-    value = at_start;
+  const auto back = [&](const WheelSpeeds& speeds) {
+    // v = r (w_r + w_l)/2, ω = r (w_r − w_l)/(2L).
+    s[state_index::kV] = p.wheel_radius_m * (speeds[0] + speeds[1]) / 2.0;
+    s[state_index::kOmega] = p.wheel_radius_m * (speeds[0] - speeds[1]) / (2.0 * p.half_track_m);
+  };
+  // Usually the guess already solves the tanh step to rounding (a slipping wheel's tanh is ±1, a
+  // stuck one's is σ by construction): then Newton's method is not needed.
+  {
+    const WheelSpeeds residual = a_inv * (w - w0) + h * friction(w);
+    const double scale = (a_inv * w0).norm() + h * f.coulomb_Nm + h * f.viscous_Nms * w0.norm();
+    if (residual.norm() <= 1e-9 * scale) return back(w);
   }
+  // Newton's method. A full step that shrinks the residual is taken as it is (the usual case from
+  // the guess: quadratic convergence); otherwise Φ decides, halving the step until it falls.
+  const auto residual = [&](const WheelSpeeds& speeds) -> WheelSpeeds { return a_inv * (speeds - w0) + h * friction(speeds); };
+  WheelSpeeds gradient = residual(w);
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const WheelTorque tau = friction(w);
-    const WheelSpeeds gradient = a_inv * (w - w0) + h * tau;
     Eigen::Matrix2d hessian = a_inv;
     for (int i = 0; i < 2; ++i) {
       const double x = std::abs(w[i]) / f.smoothing_radps;
@@ -209,18 +218,22 @@ void Plant::frictionImplicitStep(PlantState& s, double h) const {
       hessian(i, i) += h * (f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech);
     }
     const WheelSpeeds step = -(hessian.inverse() * gradient);
-    double scale = 1.0;
     WheelSpeeds next = w + step;
-    double next_value = phi(next);
-    while (next_value > value && scale > 1e-12) {
-      scale *= 0.5;
-      next = w + scale * step;
-      next_value = phi(next);
+    WheelSpeeds next_gradient = residual(next);
+    if (!(next_gradient.norm() < gradient.norm())) {
+      const double value = phi(w);
+      double scale = 1.0, next_value = phi(next);
+      while (next_value > value && scale > 1e-12) {
+        scale *= 0.5;
+        next = w + scale * step;
+        next_value = phi(next);
+      }
+      if (!(next_value <= value)) break;  // no decrease left: w is the minimiser to rounding
+      next_gradient = residual(next);
     }
     const bool converged = (next - w).norm() <= 1e-13 * (1.0 + w0.norm());
-    if (!(next_value <= value)) break;  // no decrease left: w is the minimiser to rounding
     w = next;
-    value = next_value;
+    gradient = next_gradient;
     if (converged) break;
   }
   // Back to body velocities: v = r (w_r + w_l)/2, ω = r (w_r − w_l)/(2L).
