@@ -206,12 +206,18 @@ void FigureWidget::rebuild() {
         // The drives' bounds as curves over the run (so that the axis always shows them) and what
         // the controller asked for where they clamped it.
         const double t0 = log->samples.front().t, t1 = log->samples.back().t;
+        // The bounds widen the axis only where the torques come near them (a quarter of τ_max):
+        // far below, they would flatten the torques into a line; the legend and the scores still say.
+        double peak = 0.0;
+        for (const Sample& k : log->samples)
+          peak = std::max({peak, std::abs(k.tau_r), std::abs(k.tau_l), std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
         for (const double sign : {1.0, -1.0}) {
           auto* bound = new QwtPlotCurve(sign > 0 ? "drive limit ±τ_max" : "−τ_max");
           bound->setSamples(QVector<QPointF>{{t0, sign * *torque_limit_}, {t1, sign * *torque_limit_}});
           bound->setPen(QPen(QColor(190, 30, 30), 1.5, Qt::DotLine));
           bound->setItemAttribute(QwtPlotItem::Legend, sign > 0);
           bound->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+          bound->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * *torque_limit_);
           bound->attach(plot_);
         }
         const SampleValue commanded[2] = {sample_value::tauRCommanded, sample_value::tauLCommanded};
