@@ -57,6 +57,38 @@ TEST(ScenarioIoTest, JsonRoundTripKeepsEveryValue) {
   EXPECT_EQ(b.gains, a.gains);
 }
 
+// docs/model.md §10: the plant object reads with its defaults, writes back whole and reads again to
+// the same scenario; plant.robot's missing keys are the nominal robot's; an empty plant is none.
+TEST(ScenarioIoTest, ThePlantRoundTripsWithItsDefaults) {
+  nlohmann::json j = scenarioToJson(testing::loadPaperCase("circle-1"));
+  j["plant"] = nlohmann::json::parse(realisticPlantJson());
+  j["plant"]["disturbance"]["torque_Nm"]["sine"] = {{"amplitude", 0.002}, {"frequency_hz", 0.5}};
+  const Scenario s = scenarioFromJson(j);
+  ASSERT_TRUE(s.plant.robot && s.plant.friction && s.plant.disturbance && s.plant.actuator && s.plant.sensing);
+  EXPECT_EQ(s.plant.robot->mass_kg, 0.78);
+  EXPECT_EQ(s.plant.robot->half_track_m, s.robot.half_track_m);  // left out: the nominal's
+  EXPECT_EQ(s.plant.friction->smoothing_radps, FrictionParams{}.smoothing_radps);  // left out: the default
+  EXPECT_EQ(s.plant.disturbance->torque_Nm.sine->phase_rad, 0.0);
+  EXPECT_EQ(s.plant.disturbance->force_N.noise->bandwidth_hz, 2.0);
+  EXPECT_EQ(*s.plant.sensing->encoder_counts_per_rev, 1200.0);
+  const nlohmann::json written = scenarioToJson(s);
+  EXPECT_EQ(scenarioFromJson(written).plant, s.plant);
+  EXPECT_EQ(scenarioToJson(scenarioFromJson(written)), written);
+  // An empty plant, or none, is the ideal robot, written without the key.
+  j["plant"] = nlohmann::json::object();
+  EXPECT_FALSE(scenarioFromJson(j).plant.any());
+  EXPECT_FALSE(scenarioToJson(scenarioFromJson(j)).contains("plant"));
+  // Strict like every part: an unknown key and a value out of range name their path.
+  j["plant"] = {{"friction", {{"coulomb", 1}}}};
+  EXPECT_NE(testing::invalidArgumentMessage([&] { scenarioFromJson(j); }).find("plant.friction.coulomb: unknown key"),
+            std::string::npos);
+  j["plant"] = {{"sensing", {{"encoder_counts_per_rev", 0.5}}}};
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { scenarioFromJson(j); }),
+            "plant.sensing.encoder_counts_per_rev: expected a whole number 1 … 1e9, got 0.5");
+  j["plant"] = {{"seed", -1}};
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { scenarioFromJson(j); }), "plant.seed: expected a whole number 0 … 2^53, got -1");
+}
+
 TEST(ScenarioIoTest, OutOfRangeValueNamesTheKeyPath) {
   json j = validScenario();
   j["trajectory"]["period_s"] = -3;
