@@ -177,8 +177,11 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     summary.diverged_at_s = t;
   };
 
+  // A sample on a plant with friction can cost a hundred times more (its stiff pieces): the stop
+  // request is looked at every 16 samples there, every 256 elsewhere.
+  const std::size_t stop_mask = friction ? 15u : 255u;
   for (std::size_t k = 0; k <= n; ++k) {
-    if ((k & 255u) == 255u && stop.stop_requested()) {
+    if ((k & stop_mask) == stop_mask && stop.stop_requested()) {
       summary.cancelled = true;
       break;
     }

@@ -47,7 +47,7 @@ class Simulator {
 
   /// Simulates from the initial state. If log is given it is cleared, reserved for all N + 1
   /// samples up front (no allocation while stepping) and filled. A stop request ends the run
-  /// within 256 samples with `cancelled` set (the GUI drops a run a newer one has made outdated).
+  /// within 256 samples (16 on a plant with friction) with `cancelled` set (the GUI drops a run a newer one has made outdated).
   RunSummary run(const PlantState& initial, RunLog* log = nullptr, std::stop_token stop = {}) const;
 
   const SimulationSettings& settings() const { return settings_; }
