@@ -15,6 +15,7 @@
 
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
+#include "panels/exact_value.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wmr::ui {
@@ -26,14 +27,6 @@ PlantSettings realisticLevels() {
   Scenario s;
   s.name = "realistic";
   return applyScenarioSettings(s, {plantSetting("realistic")}).plant;
-}
-
-/// A box shows its value rounded to its decimals: while the user has not changed it, keep the
-/// exact value it was given.
-double exactOr(const QDoubleSpinBox* box, double exact) {
-  const double scale = std::pow(10.0, box->decimals());
-  const double shown = std::round(exact * scale) / scale;
-  return std::abs(box->value() - shown) <= 1e-12 * std::max(1.0, std::abs(shown)) ? exact : box->value();
 }
 
 DisturbanceProfile& channel(PlantSettings& p, bool torque) {

@@ -14,6 +14,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "panels/exact_value.hpp"
 #include "scenario/registry.hpp"
 
 namespace wmr::ui {
@@ -176,16 +177,6 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
   initial_y_->setValue(s.initial.y_m);
   initial_theta_->setValue(s.initial.theta_rad);
 }
-
-namespace {
-/// A box shows its value rounded to its decimals: while the user has not changed it, keep the
-/// exact value it was given (the paper's 20π s must stay 20π s).
-double exactOr(const QDoubleSpinBox* box, double exact) {
-  const double scale = std::pow(10.0, box->decimals());
-  const double shown = std::round(exact * scale) / scale;
-  return std::abs(box->value() - shown) <= 1e-12 * std::max(1.0, std::abs(shown)) ? exact : box->value();
-}
-}  // namespace
 
 Scenario ScenarioPanel::applyTo(Scenario s) const {
   s.controller = controller();
