@@ -398,7 +398,7 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
     const std::string key = message.substr(0, message.find(':'));
     const auto related = [&](const ScenarioSetting& setting) {
       std::string dotted;  // KEY.PATH
-      for (const std::string& key : setting.path) dotted += (dotted.empty() ? "" : ".") + key;
+      for (const std::string& part : setting.path) dotted += (dotted.empty() ? "" : ".") + part;
       const auto under = [](const std::string& a, const std::string& b) {
         return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '.');
       };

@@ -80,11 +80,6 @@ Plant::Plant(const RobotParams& nominal, const PlantSettings& settings, double d
   }
 }
 
-Eigen::Vector2d Plant::disturbance(double t) const {
-  if (!disturbed_) return Eigen::Vector2d::Zero();
-  return {force_.at(t), torque_.at(t)};
-}
-
 std::pair<double, double> Plant::torqueRange(double wheel_speed) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (!settings_.actuator) return {-kInf, kInf};
@@ -117,12 +112,14 @@ WheelTorque Plant::saturate(const WheelTorque& command, const PlantState& s, boo
   return tau;
 }
 
-double Plant::stiffnessAt(double wheel_speed) const {
+double Plant::frictionSlope(double wheel_speed) const {
   const FrictionParams& f = *settings_.friction;
   const double x = std::abs(wheel_speed) / f.smoothing_radps;
   const double sech = x > 40.0 ? 0.0 : 1.0 / std::cosh(x);
-  return stiffness_gain_ * (f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech);
+  return f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech;
 }
+
+double Plant::stiffnessAt(double wheel_speed) const { return stiffness_gain_ * frictionSlope(wheel_speed); }
 
 bool Plant::frictionStiffNearZero(const PlantState& s, const PlantState& rate, double h) const {
   const RobotParams& p = dynamics_.params();
@@ -194,38 +191,31 @@ void Plant::frictionImplicitStep(PlantState& s, double h) const {
     return 0.5 * d.dot(a_inv * d) + h * (frictionPotential(f, w[0]) + frictionPotential(f, w[1]));
   };
   WheelSpeeds w = coulombGuess(w0, a_inv, h);
-  const auto back = [&](const WheelSpeeds& speeds) {
+  const auto back = [&](const WheelSpeeds& speeds) {  // to body velocities:
     // v = r (w_r + w_l)/2, ω = r (w_r − w_l)/(2L).
     s[state_index::kV] = p.wheel_radius_m * (speeds[0] + speeds[1]) / 2.0;
     s[state_index::kOmega] = p.wheel_radius_m * (speeds[0] - speeds[1]) / (2.0 * p.half_track_m);
   };
   // Usually the guess already solves the tanh step to rounding (a slipping wheel's tanh is ±1, a
   // stuck one's is σ by construction): then Newton's method is not needed.
-  {
-    const WheelSpeeds residual = a_inv * (w - w0) + h * friction(w);
-    const double scale = (a_inv * w0).norm() + h * f.coulomb_Nm + h * f.viscous_Nms * w0.norm();
-    if (residual.norm() <= 1e-9 * scale) return back(w);
-  }
-  // Newton's method. A full step that shrinks the residual is taken as it is (the usual case from
-  // the guess: quadratic convergence); otherwise Φ decides, halving the step until it falls.
   const auto residual = [&](const WheelSpeeds& speeds) -> WheelSpeeds { return a_inv * (speeds - w0) + h * friction(speeds); };
   WheelSpeeds gradient = residual(w);
+  const double scale = (a_inv * w0).norm() + h * f.coulomb_Nm + h * f.viscous_Nms * w0.norm();
+  if (gradient.norm() <= 1e-9 * scale) return back(w);
+  // Newton's method. A full step that shrinks the residual is taken as it is (the usual case from
+  // the guess: quadratic convergence); otherwise Φ decides, halving the step until it falls.
   for (int iteration = 0; iteration < 100; ++iteration) {
     Eigen::Matrix2d hessian = a_inv;
-    for (int i = 0; i < 2; ++i) {
-      const double x = std::abs(w[i]) / f.smoothing_radps;
-      const double sech = x > 40.0 ? 0.0 : 1.0 / std::cosh(x);
-      hessian(i, i) += h * (f.viscous_Nms + f.coulomb_Nm / f.smoothing_radps * sech * sech);
-    }
+    for (int i = 0; i < 2; ++i) hessian(i, i) += h * frictionSlope(w[i]);
     const WheelSpeeds step = -(hessian.inverse() * gradient);
     WheelSpeeds next = w + step;
     WheelSpeeds next_gradient = residual(next);
     if (!(next_gradient.norm() < gradient.norm())) {
       const double value = phi(w);
-      double scale = 1.0, next_value = phi(next);
-      while (next_value > value && scale > 1e-12) {
-        scale *= 0.5;
-        next = w + scale * step;
+      double fraction = 1.0, next_value = phi(next);
+      while (next_value > value && fraction > 1e-12) {
+        fraction *= 0.5;
+        next = w + fraction * step;
         next_value = phi(next);
       }
       if (!(next_value <= value)) break;  // no decrease left: w is the minimiser to rounding
@@ -236,9 +226,7 @@ void Plant::frictionImplicitStep(PlantState& s, double h) const {
     gradient = next_gradient;
     if (converged) break;
   }
-  // Back to body velocities: v = r (w_r + w_l)/2, ω = r (w_r − w_l)/(2L).
-  s[state_index::kV] = p.wheel_radius_m * (w[0] + w[1]) / 2.0;
-  s[state_index::kOmega] = p.wheel_radius_m * (w[0] - w[1]) / (2.0 * p.half_track_m);
+  back(w);
 }
 
 }  // namespace wmr

@@ -94,8 +94,13 @@ class Plant {
     const double x = speed * inv_eps_;
     return viscous_ * speed + coulomb_ * (std::abs(x) > 20.0 ? std::copysign(1.0, x) : std::tanh(x));
   }
-  /// [Sᵀτ_d]: force along the heading [N] and torque [N·m] at time t.
-  Eigen::Vector2d disturbance(double t) const;
+  /// [Sᵀτ_d]: force along the heading [N] and torque [N·m] at time t (zero without one). The
+  /// channels share one knot blend when their noise has one knot rate.
+  Eigen::Vector2d disturbance(double t) const {
+    if (!disturbed_) return Eigen::Vector2d::Zero();
+    const DisturbanceSignal::Blend blend = force_.blend(t);
+    return {force_.at(t, blend), shared_blend_ ? torque_.at(t, blend) : torque_.at(t)};
+  }
 
   /// The state's rate under held drive torques τ at time t:
   ///   M̄ V̇ + V̄ V + Sᵀτ_d = B̄ (τ − τ_f(φ̇))   with the plant's M̄, V̄, B̄.
@@ -124,9 +129,8 @@ class Plant {
   /// −M̄⁻¹ Sᵀτ_d at time t: the disturbance's body accelerations [m/s², rad/s²] (zero without one).
   Eigen::Vector2d disturbanceAcceleration(double t) const {
     if (!disturbed_) return Eigen::Vector2d::Zero();
-    const DisturbanceSignal::Blend blend = force_.blend(t);
-    const double torque = shared_blend_ ? torque_.at(t, blend) : torque_.at(t);
-    return {-force_.at(t, blend) * inv_m_, -torque * inv_i_};  // M̄ V̇ = … − Sᵀτ_d, eq. (14)
+    const Eigen::Vector2d d = disturbance(t);
+    return {-d[0] * inv_m_, -d[1] * inv_i_};  // M̄ V̇ = … − Sᵀτ_d, eq. (14)
   }
   bool disturbed() const { return disturbed_; }
   PlantState derivativeWithoutFriction(double t, const PlantState& s, const WheelTorque& tau) const {
@@ -177,6 +181,8 @@ class Plant {
 
  private:
   double stiffnessAt(double wheel_speed) const;
+  /// dτ_f/dφ̇ = b + (c/ε) sech²(φ̇/ε) [N·m·s/rad] (friction on).
+  double frictionSlope(double wheel_speed) const;
   WheelSpeeds coulombGuess(const WheelSpeeds& w0, const Eigen::Matrix2d& a_inv, double h) const;
   bool frictionStiffNearZero(const PlantState& s, const PlantState& rate, double h) const;
 

@@ -140,25 +140,21 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
       if (friction && plant.frictionStiff(state, k1, h)) {
         stiff_substep(t, h);
         summary.rhs_evaluations += 1;
-      } else if (friction && plant.slipping(state, k1, h)) {
-        // The usual case: the Coulomb part is constant over the substep (the same numbers as
-        // tanh's ±1 gives, up to the order of the additions).
-        const WheelTorque net = plant.lessCoulomb(state, tau);
-        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h);
-        const auto g = [&](const PlantState& y, const Eigen::Vector2d& d) {
-          return plant.slippingDerivative(y, net, d[0], d[1]);
-        };
-        const PlantState k2 = g(state + (0.5 * h) * k1, dh);
-        const PlantState k3 = g(state + (0.5 * h) * k2, dh);
-        const PlantState k4 = g(state + h * k3, d1);
-        state = state + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-        summary.rhs_evaluations += 4;
       } else {
+        // RK4's later stages are at t + h/2 (twice) and t + h: each takes its disturbance here.
         const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h);
-        const PlantState k2 = f(state + (0.5 * h) * k1, dh);
-        const PlantState k3 = f(state + (0.5 * h) * k2, dh);
-        const PlantState k4 = f(state + h * k3, d1);
-        state = state + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);  // as rk4StepFrom
+        const auto at = [&](double stage) -> const Eigen::Vector2d& { return stage == t + h ? d1 : dh; };
+        if (friction && plant.slipping(state, k1, h)) {
+          // The usual case: the Coulomb part is constant over the substep (the same numbers as
+          // tanh's ±1 gives, up to the order of the additions).
+          const WheelTorque net = plant.lessCoulomb(state, tau);
+          state = rk4StepFrom([&](double stage, const PlantState& y) {
+            const Eigen::Vector2d& d = at(stage);
+            return plant.slippingDerivative(y, net, d[0], d[1]);
+          }, t, state, k1, h);
+        } else {
+          state = rk4StepFrom([&](double stage, const PlantState& y) { return f(y, at(stage)); }, t, state, k1, h);
+        }
         summary.rhs_evaluations += 4;
       }
       d0 = d1;
