@@ -537,6 +537,15 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(!w.currentResult()->scenario.plant.friction);
     plant->box("actuator.max_torque_Nm")->setValue(0.05);
     QTRY_COMPARE(w.currentResult()->scenario.plant.actuator->max_torque_Nm, 0.05);
+    // A part of a disturbance channel is there while its first number is not 0, with its second.
+    plant->box("disturbance.torque_Nm.sine.amplitude")->setValue(0.003);
+    QTRY_VERIFY(w.currentResult()->scenario.plant.disturbance->torque_Nm.sine.has_value());
+    QCOMPARE(w.currentResult()->scenario.plant.disturbance->torque_Nm.sine->amplitude, 0.003);
+    QCOMPARE(w.currentResult()->scenario.plant.disturbance->torque_Nm.sine->frequency_hz, 0.5);
+    plant->box("disturbance.torque_Nm.sine.frequency_hz")->setValue(2.0);
+    QTRY_COMPARE(w.currentResult()->scenario.plant.disturbance->torque_Nm.sine->frequency_hz, 2.0);
+    plant->box("disturbance.force_N.step.value")->setValue(0.0);
+    QTRY_VERIFY(!w.currentResult()->scenario.plant.disturbance->force_N.step.has_value());
     // A delay beyond T0 is refused inline, naming the key; the last valid run stays.
     const CaseRunPtr before = w.currentResult();
     plant->box("sensing.delay_s")->setValue(0.5);

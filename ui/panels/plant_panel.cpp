@@ -123,51 +123,45 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
     addField(kDisturbance, base + ".constant", what + " constant", unit, 100, 4,
              [torque](const P& p) { return channel(p, torque).constant; },
              [torque](P& p, double v) { channel(p, torque).constant = v; }, "plant." + base + ".constant");
-    addField(kDisturbance, base + ".step.value", what + " step", unit, 100, 4,
-             [torque](const P& p) { return channel(p, torque).step ? channel(p, torque).step->value : 0.0; },
-             [torque](P& p, double v) {
-               auto& c = channel(p, torque);
-               if (v == 0.0) return c.step.reset();
-               if (!c.step) c.step = DisturbanceProfile::Step{};
-               c.step->value = v;
-             },
-             "plant." + base + ".step.value (0: no step)");
-    addField(kDisturbance, base + ".step.at_s", what + " step at", " s", 1e6, 2,
-             [torque](const P& p) { return channel(p, torque).step ? channel(p, torque).step->at_s : 0.0; },
-             [torque](P& p, double v) {
-               if (auto& c = channel(p, torque); c.step) c.step->at_s = v;
-             },
-             "plant." + base + ".step.at_s");
-    addField(kDisturbance, base + ".sine.amplitude", what + " sine", unit, 100, 4,
-             [torque](const P& p) { return channel(p, torque).sine ? channel(p, torque).sine->amplitude : 0.0; },
-             [torque](P& p, double v) {
-               auto& c = channel(p, torque);
-               if (v == 0.0) return c.sine.reset();
-               if (!c.sine) c.sine = DisturbanceProfile::Sine{0.0, 0.5, 0.0};
-               c.sine->amplitude = v;
-             },
-             "plant." + base + ".sine.amplitude (0: no sine)");
-    addField(kDisturbance, base + ".sine.frequency_hz", what + " sine at", " Hz", 1000, 3,
-             [torque](const P& p) { return channel(p, torque).sine ? channel(p, torque).sine->frequency_hz : 0.5; },
-             [torque](P& p, double v) {
-               if (auto& c = channel(p, torque); c.sine) c.sine->frequency_hz = v;
-             },
-             "plant." + base + ".sine.frequency_hz");
-    addField(kDisturbance, base + ".noise.std", what + " noise σ", unit, 100, 5,
-             [torque](const P& p) { return channel(p, torque).noise ? channel(p, torque).noise->std : 0.0; },
-             [torque](P& p, double v) {
-               auto& c = channel(p, torque);
-               if (v == 0.0) return c.noise.reset();
-               if (!c.noise) c.noise = DisturbanceProfile::Noise{};
-               c.noise->std = v;
-             },
-             "plant." + base + ".noise.std (0: no noise)");
-    addField(kDisturbance, base + ".noise.bandwidth_hz", what + " noise below", " Hz", kMaxNoiseBandwidthHz, 3,
-             [torque](const P& p) { return channel(p, torque).noise ? channel(p, torque).noise->bandwidth_hz : 1.0; },
-             [torque](P& p, double v) {
-               if (auto& c = channel(p, torque); c.noise) c.noise->bandwidth_hz = v;
-             },
-             "plant." + base + ".noise.bandwidth_hz");
+    // A part of the channel (step, sine, noise): present while its first number is not 0, made
+    // from `fresh` when it becomes so; the second number is the part's (shown as `fresh`'s when absent).
+    struct Number {
+      const char* key;
+      const char* label;
+      QString unit;
+      double max;
+      int decimals;
+    };
+    const auto addPart = [&]<class Part>(const char* part_key, std::optional<Part> DisturbanceProfile::*part, Part fresh,
+                                         double Part::*first, const Number& a, double Part::*second, const Number& b) {
+      const QString key = base + "." + part_key + ".";
+      const auto value = [torque, part, fresh](double Part::*field) {
+        return [torque, part, fresh, field](const P& p) {
+          const std::optional<Part>& present = channel(p, torque).*part;
+          return (present ? *present : fresh).*field;
+        };
+      };
+      addField(kDisturbance, key + a.key, what + a.label, a.unit, a.max, a.decimals, value(first),
+               [torque, part, fresh, first](P& p, double v) {
+                 std::optional<Part>& present = channel(p, torque).*part;
+                 if (v == 0.0) return present.reset();
+                 if (!present) present = fresh;
+                 (*present).*first = v;
+               },
+               "plant." + key + a.key + " (0: no " + part_key + ")");
+      addField(kDisturbance, key + b.key, what + b.label, b.unit, b.max, b.decimals, value(second),
+               [torque, part, second](P& p, double v) {
+                 if (std::optional<Part>& present = channel(p, torque).*part) (*present).*second = v;
+               },
+               "plant." + key + b.key);
+    };
+    using Profile = DisturbanceProfile;
+    addPart("step", &Profile::step, Profile::Step{}, &Profile::Step::value, {"value", " step", unit, 100, 4},
+            &Profile::Step::at_s, {"at_s", " step at", " s", 1e6, 2});
+    addPart("sine", &Profile::sine, Profile::Sine{0.0, 0.5, 0.0}, &Profile::Sine::amplitude,
+            {"amplitude", " sine", unit, 100, 4}, &Profile::Sine::frequency_hz, {"frequency_hz", " sine at", " Hz", 1000, 3});
+    addPart("noise", &Profile::noise, Profile::Noise{}, &Profile::Noise::std, {"std", " noise σ", unit, 100, 5},
+            &Profile::Noise::bandwidth_hz, {"bandwidth_hz", " noise below", " Hz", kMaxNoiseBandwidthHz, 3});
   }
 
   addField(kActuator, "actuator.max_torque_Nm", "Max torque τ_max", " N·m", 1e3, 4,
