@@ -132,7 +132,6 @@ class Plant {
     const Eigen::Vector2d d = disturbance(t);
     return {-d[0] * inv_m_, -d[1] * inv_i_};  // M̄ V̇ = … − Sᵀτ_d, eq. (14)
   }
-  bool disturbed() const { return disturbed_; }
   PlantState derivativeWithoutFriction(double t, const PlantState& s, const WheelTorque& tau) const {
     return forcedDerivative(t, s, tau, false);
   }

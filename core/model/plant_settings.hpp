@@ -82,9 +82,6 @@ struct SensingParams {
   std::optional<double> encoder_counts_per_rev;  ///< counts per wheel revolution, a whole number ≥ 1
   double delay_s = 0.0;  ///< sample-to-actuation delay [s], 0 … T0
   void validate(const std::string& path) const;
-  bool noisy() const {
-    return noise_x_m > 0 || noise_y_m > 0 || noise_theta_rad > 0 || noise_v_mps > 0 || noise_omega_radps > 0;
-  }
   bool operator==(const SensingParams&) const = default;
 };
 

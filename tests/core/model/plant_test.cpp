@@ -144,7 +144,8 @@ TEST(PlantTest, NoiseIsGaussianWithItsDeviationAtEveryInstantAndFixedBySeed) {
     sum += v;
     sum2 += v * v;
   }
-  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  const double count = static_cast<double>(n);
+  const double mean = sum / count, sd = std::sqrt(sum2 / count - mean * mean);
   EXPECT_NEAR(mean, 0.0, 4 * 0.02 / std::sqrt(40000.0));
   EXPECT_NEAR(sd, 0.02, 0.02 * 0.03);
   // Band-limited: values a small fraction of a knot apart are close (a continuous signal).

@@ -67,7 +67,7 @@ TEST(PlantEffectsTest, AConstantDisturbanceLeavesTheHandDerivedOffsetUnderPAndNo
 }
 
 TEST(PlantEffectsTest, TheDrivesLimitHoldsInEverySampleAndItsTimeIsScored) {
-  for (const std::string& name : {"line-1", "line-2", "circle-1"}) {
+  for (const std::string name : {"line-1", "line-2", "circle-1"}) {
     Scenario s = loadPaperCase(name);
     s.plant.actuator = ActuatorLimits{0.004, 20.0};
     const Plant plant(s.robot, s.plant, s.simulation.duration_s);
