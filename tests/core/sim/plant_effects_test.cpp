@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/backstepping_law.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
 #include "model/plant.hpp"
@@ -135,7 +136,15 @@ TEST(PlantEffectsTest, SensorNoiseHasItsStatisticsAndTheScoresUseTheTrueState) {
   EXPECT_NEAR(std::sqrt(st / n), 0.02, 0.02 * 0.03);
   EXPECT_NEAR(std::sqrt(sv / n), 0.005, 0.005 * 0.03);
   EXPECT_NEAR(cross / n / (0.01 * 0.02), 0.0, 4 / std::sqrt(n));  // independent channels
-  // The scores are the true state's: the log's errors and MSE from x, not x_meas.
+  // The scores are the true state's: the log's errors e1 … e3 (and so MSE θ) from x, y, θ, not
+  // from what the controller read, and MSE x from x, not x_meas.
+  for (const Sample& k : log.samples) {
+    ReferenceSample ref;
+    ref.x = k.x_r, ref.y = k.y_r, ref.theta = k.theta_r;
+    const TrackingError truth = trackingError(ref, k.x, k.y, k.theta);
+    ASSERT_EQ(k.e3, truth.e3) << k.t;
+    ASSERT_EQ(k.e1, truth.e1) << k.t;
+  }
   const TrackingMetrics from_log = computeMetrics(log, s.simulation.sample_period_s);
   EXPECT_EQ(from_log.mse_x, r.metrics.mse_x);
   double true_sq = 0;
