@@ -29,6 +29,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE
 target_sources(wmr_io PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_plants.cpp")
 
 find_package(Threads REQUIRED)
+# Sobol points and the normal quantile (header-only Boost: Debian's libboost-dev).
+find_package(Boost 1.71 REQUIRED)
+target_link_libraries(wmr_uncertainty PRIVATE Boost::headers)
 target_link_libraries(wmr_optim PUBLIC Threads::Threads)
 
 add_library(wmr_core INTERFACE)

@@ -14,6 +14,8 @@ add_executable(wmr_core_tests
   core/model/robot_dynamics_test.cpp
   core/optim/pso_test.cpp
   core/scenario/registry_test.cpp
+  core/study/study_test.cpp
+  core/uncertainty/uncertainty_test.cpp
   core/sim/default_step_test.cpp
   core/sim/integrators_test.cpp
   core/sim/plant_effects_test.cpp

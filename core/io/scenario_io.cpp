@@ -1,5 +1,6 @@
 #include "io/scenario_io.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -162,7 +163,128 @@ nlohmann::json plantJson(const PlantSettings& p) {
   return j;
 }
 
+Distribution readDistribution(JsonObjectReader& r) {
+  Distribution d;
+  const int kinds = int(r.has("uniform")) + int(r.has("relative")) + int(r.has("normal"));
+  if (kinds != 1)
+    throwInvalid(r.path(), "exactly one of \"uniform\": [lower, upper], \"relative\": fraction or \"normal\": sigma",
+                 std::to_string(kinds) + " of them");
+  if (const nlohmann::json* range = r.optionalValue("uniform")) {
+    d.kind = Distribution::Kind::Uniform;
+    if (!range->is_array() || range->size() != 2 || !(*range)[0].is_number() || !(*range)[1].is_number())
+      throwInvalid(r.pathOf("uniform"), "[lower, upper], two numbers", describeJson(*range));
+    d.lower = (*range)[0].get<double>();
+    d.upper = (*range)[1].get<double>();
+  } else if (const auto fraction = r.optionalNumber("relative")) {
+    d.kind = Distribution::Kind::Relative;
+    d.fraction = *fraction;
+  } else {
+    d.kind = Distribution::Kind::Normal;
+    d.sigma = r.number("normal");
+    d.mean = r.optionalNumber("mean");
+    d.lower = r.optionalNumber("lower");
+    d.upper = r.optionalNumber("upper");
+  }
+  return d;
+}
+
+// docs/model.md §11.
+UncertaintySettings readUncertainty(JsonObjectReader r) {
+  UncertaintySettings u;
+  if (const auto samples = r.optionalNumber("samples")) {
+    if (*samples < 1 || *samples > static_cast<double>(kMaxSamples) || *samples != std::floor(*samples))
+      throwInvalid(r.pathOf("samples"), "a whole number 1 … " + std::to_string(kMaxSamples), formatNumber(*samples));
+    u.samples = static_cast<std::size_t>(*samples);
+  }
+  if (const auto seed = r.optionalNumber("seed")) {
+    if (*seed < 0 || *seed >= kMaxSeed || *seed != std::floor(*seed))
+      throwInvalid(r.pathOf("seed"), "a whole number 0 … 2^53", formatNumber(*seed));
+    u.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (const auto sampling = r.optionalString("sampling")) u.sampling = parseSamplingMethod(*sampling, r.pathOf("sampling"));
+  const nlohmann::json* list = r.optionalValue("parameters");
+  if (!list) throwInvalid(r.pathOf("parameters"), "a list of {\"key\": …, and a distribution}", "none");
+  if (!list->is_array()) throwInvalid(r.pathOf("parameters"), "a list", describeJson(*list));
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    JsonObjectReader p((*list)[i], r.pathOf("parameters") + "[" + std::to_string(i) + "]");
+    UncertainParameter parameter;
+    parameter.key = p.string("key");
+    parameter.distribution = readDistribution(p);
+    p.finish();
+    u.parameters.push_back(std::move(parameter));
+  }
+  r.finish();
+  return u;
+}
+
+nlohmann::json uncertaintyJson(const UncertaintySettings& u) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const UncertainParameter& p : u.parameters) {
+    nlohmann::json j = {{"key", p.key}};
+    const Distribution& d = p.distribution;
+    switch (d.kind) {
+      case Distribution::Kind::Uniform: j["uniform"] = {*d.lower, *d.upper}; break;
+      case Distribution::Kind::Relative: j["relative"] = d.fraction; break;
+      case Distribution::Kind::Normal:
+        j["normal"] = d.sigma;
+        if (d.mean) j["mean"] = *d.mean;
+        if (d.lower) j["lower"] = *d.lower;
+        if (d.upper) j["upper"] = *d.upper;
+        break;
+    }
+    list.push_back(std::move(j));
+  }
+  return {{"samples", u.samples}, {"seed", u.seed}, {"sampling", samplingName(u.sampling)}, {"parameters", list}};
+}
+
 }  // namespace
+
+const std::vector<std::string>& uncertainRoots() {
+  static const std::vector<std::string> roots = {"robot", "plant", "trajectory", "initial"};
+  return roots;
+}
+
+std::optional<double> scenarioNumberAt(const nlohmann::json& scenario, const std::string& key) {
+  const nlohmann::json* node = &scenario;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(part)) {
+      // plant.robot.KEY left out is the nominal robot's (docs/model.md §10).
+      if (key.rfind("plant.robot.", 0) == 0) return scenarioNumberAt(scenario, key.substr(6));
+      return std::nullopt;
+    }
+    node = &(*node)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!node->is_number()) return std::nullopt;
+  return node->get<double>();
+}
+
+void setScenarioNumber(nlohmann::json& scenario, const std::string& key, double value) {
+  nlohmann::json* node = &scenario;
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos; start = dot + 1, dot = key.find('.', start)) {
+    nlohmann::json& child = (*node)[key.substr(start, dot - start)];
+    if (child.is_null()) child = nlohmann::json::object();  // plant.robot when the plant has none
+    node = &child;
+  }
+  (*node)[key.substr(start)] = value;
+}
+
+void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty) {
+  for (const UncertainParameter& p : uncertainty.parameters) {
+    const std::string path = "uncertainty.parameters." + p.key;
+    const std::string root = p.key.substr(0, p.key.find('.'));
+    if (std::find(uncertainRoots().begin(), uncertainRoots().end(), root) == uncertainRoots().end())
+      throwInvalid(path, "a number under robot, plant, trajectory or initial (the timing and the gains are not sampled)",
+                   "'" + p.key + "'");
+    if (!scenarioNumberAt(scenario, p.key))
+      throwInvalid(path, "a number this scenario sets (set its object first, e.g. plant.friction)", "'" + p.key + "'");
+  }
+}
 
 Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry) {
   JsonObjectReader top(json, "");
@@ -235,8 +357,10 @@ Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry) 
   };
   s.paper_mse = channels("paper_mse");
   s.target_mse = channels("target_mse");
+  if (auto u = top.optionalObject("uncertainty")) s.uncertainty = readUncertainty(*u);
   top.finish();
   s.validate();
+  if (s.uncertainty) checkUncertainKeys(scenarioToJson(s), *s.uncertainty);
   return s;
 }
 
@@ -276,6 +400,7 @@ nlohmann::json scenarioToJson(const Scenario& s) {
   if (s.paper_mse) j["paper_mse"] = {{"x", s.paper_mse->x}, {"y", s.paper_mse->y}, {"theta", s.paper_mse->theta}};
   if (s.target_mse)
     j["target_mse"] = {{"x", s.target_mse->x}, {"y", s.target_mse->y}, {"theta", s.target_mse->theta}};
+  if (s.uncertainty) j["uncertainty"] = uncertaintyJson(*s.uncertainty);
   return j;
 }
 

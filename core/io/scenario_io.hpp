@@ -15,12 +15,20 @@
 //   "controller": { "name": a registered controller, "gains": { "Kp", "Ki", "Kd", "k1", "k2", "k3", "k4" },
 //                   "fractional"?: { "lambda"?, "mu"?, "memory"? } },       (defaults 1, 1, 1000;
 //                 written for a controller that reads them, or when they differ from the defaults)
-//   "paper_mse"?: { "x", "y", "theta" }
+//   "paper_mse"?: { "x", "y", "theta" }, "target_mse"?: { "x", "y", "theta" },
+//   "plant"?: { … docs/model.md §10 … },
+//   "uncertainty"?: { "samples"?: 64, "seed"?: 1, "sampling"?: "sobol"|"lhs"|"random",
+//                     "parameters": [ { "key": "plant.robot.mass_kg", "relative": 0.2 },
+//                                     { "key": …, "uniform": [lower, upper] },
+//                                     { "key": …, "normal": sigma, "mean"?, "lower"?, "upper"? } ] }
+//                 (docs/model.md §11; a key is a number the scenario sets under robot, plant,
+//                 trajectory or initial; plant.robot.KEY also when only robot.KEY is set)
 // }
 // Keys marked ? are optional (documented defaults); every other key is required, and unknown keys
 // are errors.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +45,16 @@ nlohmann::json gainsToJson(const Gains& gains);
 /// Throws std::invalid_argument "key.path: …" on any schema or range error.
 Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry = builtinRegistry());
 nlohmann::json scenarioToJson(const Scenario& scenario);
+
+/// The roots of the keys an uncertainty may name: robot, plant, trajectory, initial.
+const std::vector<std::string>& uncertainRoots();
+/// The number at KEY.PATH of a scenario's JSON (plant.robot.KEY falls back to robot.KEY, the value
+/// a plant without its own robot has); nullopt when there is none.
+std::optional<double> scenarioNumberAt(const nlohmann::json& scenario, const std::string& key);
+/// Sets the number at KEY.PATH, creating the objects on the way (for plant.robot).
+void setScenarioNumber(nlohmann::json& scenario, const std::string& key, double value);
+/// Throws naming "uncertainty.parameters.KEY" for a key that is not a number of the scenario.
+void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty);
 
 /// Reads and checks a file; errors are prefixed with the file name: "FILE: key.path: …".
 Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry = builtinRegistry());

@@ -109,6 +109,10 @@ nlohmann::json tuningRequestJson(const TuningRequest& request) {
   j["seed"] = request.seed;
   j["objective"] = t.objective;
   j["effort_weight"] = t.effort_weight;
+  if (t.robust.on()) {  // written only when on: a nominal request's JSON is as before robust tuning existed
+    j["robust"] = robustText(t.robust);
+    j["samples"] = t.robust.samples;
+  }
   j["tune"] = tune;
   j["bounds"] = bounds;
   j["joint_with"] = request.joint_with;
@@ -127,6 +131,12 @@ TuningRequest readTuningRequest(JsonObjectReader& r) {
   t.objective = objectiveNamed(r.string("objective"), r.pathOf("objective")).name;
   t.effort_weight = r.optionalNumber("effort_weight").value_or(t.effort_weight);
   requireNonNegative(r.pathOf("effort_weight"), t.effort_weight);
+  if (const auto robust = r.optionalString("robust")) parseRobust(*robust, r.pathOf("robust"), t.robust);
+  if (const auto samples = r.optionalNumber("samples")) {
+    if (*samples < 1 || *samples > static_cast<double>(kMaxRobustSamples) || *samples != std::floor(*samples))
+      throwInvalid(r.pathOf("samples"), "a whole number 1 … " + std::to_string(kMaxRobustSamples), formatNumber(*samples));
+    t.robust.samples = static_cast<std::size_t>(*samples);
+  }
   t.mask.fill(false);
   const nlohmann::json& tune = array(r.optionalValue("tune"), r.pathOf("tune"));
   for (std::size_t i = 0; i < tune.size(); ++i) t.mask[parameterAt(tune[i], r.pathOf("tune") + "[" + std::to_string(i) + "]")] = true;

@@ -3,6 +3,7 @@
 // object, and — its optimiser options part — the report's "tuning.options":
 //
 //   { "optimiser"?: "pso", "preset": "paper", "seed": 1, "objective": "itae", "effort_weight"?: 0,
+//     "robust"?: "nominal"|"mean"|"worst"|"cvar:0.9", "samples"?: 16,   (written only when not nominal)
 //     "particles": 50, "iterations": 50, "c1": 1, "c2": 1, "inertia": 1, "inertia_end": 1,
 //     "constriction": 1, "stall": 0, "threads": 0,
 //     "velocity_clamp"?: 0.2, "boundary"?: "clamp"|"reflect", "topology"?: "global"|"ring",

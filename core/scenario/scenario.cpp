@@ -35,6 +35,7 @@ void Scenario::validate() const {
     requireNonNegative("paper_mse.y", paper_mse->y);
     requireNonNegative("paper_mse.theta", paper_mse->theta);
   }
+  if (uncertainty) uncertainty->validate();
   if (target_mse) {
     requirePositive("target_mse.x", target_mse->x);
     requirePositive("target_mse.y", target_mse->y);

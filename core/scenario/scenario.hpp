@@ -18,6 +18,7 @@
 #include "scenario/registry.hpp"
 #include "sim/simulation_settings.hpp"
 #include "trajectory/trajectory_type.hpp"
+#include "uncertainty/uncertainty.hpp"
 
 namespace wmr {
 
@@ -51,6 +52,9 @@ struct Scenario {
   FractionalParams fractional;  ///< fopid only: λ, μ and the Grünwald-Letnikov memory
   std::optional<ChannelValues> paper_mse;
   std::optional<ChannelValues> target_mse;  ///< what --objective target aims at (default: paper_mse)
+  /// The settings not known exactly, and how populations of them are drawn (docs/model.md §11);
+  /// a run of the scenario itself is the nominal one and ignores it.
+  std::optional<UncertaintySettings> uncertainty;
 
   const std::string& controllerName() const { return controller->name; }
   ControllerParams params() const { return {gains, fractional}; }

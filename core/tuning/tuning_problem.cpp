@@ -32,6 +32,7 @@ void TuningOptions::validate() const {
   if (std::none_of(mask.begin(), mask.end(), [](bool b) { return b; }))
     throwInvalid("tune-gains", "at least one gain to tune", "none");
   requireNonNegative("effort_weight", effort_weight);
+  robust.validate();
   (void)objectiveNamed(objective, "objective");
 }
 
@@ -42,7 +43,8 @@ double objectiveScore(const ObjectiveType& objective, const RunSummary& run, dou
   return objective.score(run.metrics, target) + effort_weight * run.metrics.control_effort;
 }
 
-TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options)
+TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options,
+                             const std::vector<std::vector<Scenario>>& populations)
     : scenarios_(std::move(scenarios)), options_(options) {
   if (scenarios_.empty()) throw std::invalid_argument("tuning: expected at least one scenario, got none");
   options_.validate();
@@ -54,6 +56,16 @@ TuningProblem::TuningProblem(std::vector<Scenario> scenarios, const TuningOption
     if (options_.mask[i] && used[i]) indices_.push_back(i);
   if (indices_.empty()) throwInvalid("tune-gains", "at least one parameter of the controller", "none");
   for (const Scenario& s : scenarios_) cases_.emplace_back(s);
+  if (options_.robust.on()) {
+    if (populations.size() != scenarios_.size())
+      throw std::invalid_argument("robust: expected sampled robots for each of the " + std::to_string(scenarios_.size()) +
+                                  " cases, got " + std::to_string(populations.size()));
+    for (std::size_t k = 0; k < populations.size(); ++k) {
+      if (populations[k].empty()) throw std::invalid_argument(scenarios_[k].name + ": robust: no sampled robots");
+      samples_.emplace_back();
+      for (const Scenario& s : populations[k]) samples_.back().emplace_back(s);
+    }
+  }
   objective_ = &objectiveNamed(options_.objective, "objective");
   if (!objective_->needs_targets) return;
 
@@ -112,7 +124,16 @@ double TuningProblem::caseScore(std::size_t k, const RunSummary& run) const {
 double TuningProblem::fitness(std::span<const double> x) const {
   const ControllerParams g = paramsFor(x);
   double total = 0.0;
-  for (std::size_t k = 0; k < scenarios_.size(); ++k) total += caseScore(k, cases_[k].run(g));
+  if (samples_.empty()) {
+    for (std::size_t k = 0; k < scenarios_.size(); ++k) total += caseScore(k, cases_[k].run(g));
+    return total;
+  }
+  std::vector<double> scores;
+  for (std::size_t k = 0; k < scenarios_.size(); ++k) {
+    scores.clear();
+    for (const CaseAssembly& sample : samples_[k]) scores.push_back(caseScore(k, sample.run(g)));
+    total += aggregateScores(options_.robust, scores);
+  }
   return total;
 }
 

@@ -27,6 +27,7 @@
 #include "scenario/scenario.hpp"
 #include "optim/problem.hpp"
 #include "tuning/objectives.hpp"
+#include "tuning/robust.hpp"
 #include "sim/simulator.hpp"
 
 namespace wmr {
@@ -59,6 +60,7 @@ struct TuningOptions {
   std::string objective = objectives().front().name;  ///< a name of objectives()
   double effort_weight = 0.0;  ///< weight on Σ(τ_r² + τ_l²) T0
   bool seed_with_start_gains = true;  ///< put the base gains into the initial swarm
+  RobustOptions robust;  ///< on: each case scored on K sampled robots (tuning/robust.hpp)
   void validate() const;
   bool operator==(const TuningOptions&) const = default;
 };
@@ -68,8 +70,11 @@ class TuningProblem final : public Problem {
   /// The base parameters (and those not tuned) are the first scenario's; only the parameters its
   /// controller reads are tuned. Throws
   /// std::invalid_argument for invalid options, or for --objective target on a scenario with
-  /// neither target_mse nor paper_mse.
-  TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options);
+  /// neither target_mse nor paper_mse. With options.robust on, populations[k] holds case k's
+  /// sampled robots (study/population.hpp builds them), scored for every evaluation; the targets
+  /// and floors stay the nominal scenario's.
+  TuningProblem(std::vector<Scenario> scenarios, const TuningOptions& options,
+                const std::vector<std::vector<Scenario>>& populations = {});
 
   std::size_t dimension() const override { return indices_.size(); }
   Bounds bounds() const override;
@@ -87,10 +92,13 @@ class TuningProblem final : public Problem {
 
   /// The score of one case's run under this problem's objective.
   double caseScore(std::size_t case_index, const RunSummary& run) const;
+  /// Robust: the sampled robots case k is scored on (the same for every evaluation).
+  std::size_t sampleCount(std::size_t case_index) const { return samples_.empty() ? 0 : samples_[case_index].size(); }
 
  private:
   std::vector<Scenario> scenarios_;
   std::vector<CaseAssembly> cases_;  ///< one per scenario: its model and reference, built once
+  std::vector<std::vector<CaseAssembly>> samples_;  ///< robust: per scenario, its sampled robots
   TuningOptions options_;
   const ObjectiveType* objective_ = nullptr;  ///< an entry of objectives()
   ControllerParams base_;

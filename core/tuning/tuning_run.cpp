@@ -6,9 +6,10 @@
 namespace wmr {
 
 TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningRequest& request,
-                       const TuningObserver& observer, std::stop_token stop) {
+                       const TuningObserver& observer, std::stop_token stop,
+                       const std::vector<std::vector<Scenario>>& populations) {
   const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
-  const TuningProblem problem(scenarios, request.tuning);
+  const TuningProblem problem(scenarios, request.tuning, populations);
   TuningRecord record;
   record.label = scenarios.size() == 1 ? scenarios.front().name : "joint";
   for (const Scenario& s : scenarios) record.scenarios.push_back(s.name);

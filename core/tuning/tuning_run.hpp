@@ -39,7 +39,9 @@ using TuningObserver = std::function<void(const TuningProgress&)>;
 /// Tunes the gains on the scenarios (jointly, if several) with the request's optimiser. The
 /// observer is called after every iteration, on the calling thread. Throws
 /// std::invalid_argument for invalid options.
+/// With request.tuning.robust on, populations[k] are case k's sampled robots (TuningProblem).
 TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningRequest& request,
-                       const TuningObserver& observer = {}, std::stop_token stop = {});
+                       const TuningObserver& observer = {}, std::stop_token stop = {},
+                       const std::vector<std::vector<Scenario>>& populations = {});
 
 }  // namespace wmr
