@@ -180,6 +180,25 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       "plant", "The simulated robot of every scenario (docs/model.md §10): realistic (friction, disturbance, drive "
                "limits, sensor noise, delay and model error at the README's levels), ideal (none), or a JSON file "
                "holding a plant object. Applied before --set.", "NAME|FILE");
+  const QCommandLineOption uncertainty_opt(
+      "uncertainty", "The uncertainty of every scenario (docs/model.md §11): realistic (mass and inertia ±20 %, wheel "
+                     "radius ±3 %, the start pose within 1 cm and 0.02 rad), none, or a JSON file holding an "
+                     "uncertainty object. Applied after --plant, before --uncertain and --set.", "NAME|FILE");
+  const QCommandLineOption uncertain_opt(
+      "uncertain", "An uncertain setting, e.g. plant.robot.mass_kg=relative:0.2, plant.friction.coulomb_Nm="
+                   "uniform:0.001:0.003 or initial.theta_rad=normal:0.05[:LO:HI] (centred on the nominal value); "
+                   "repeat it for several. Together they replace the scenario's list.", "KEY=DIST");
+  const QCommandLineOption sampling_opt("sampling", "How populations are drawn: sobol (default), lhs or random.", "NAME");
+  const QCommandLineOption monte_carlo_opt(
+      "monte-carlo", "Also simulate each case's gains on N robots sampled from its uncertainty: monte-carlo.md/.json, "
+                     "<case>-mc.csv and band figures.", "N");
+  const QCommandLineOption robust_opt(
+      "robust", "With --tune: tune against K sampled robots (--samples) by their mean, worst or cvar:LEVEL "
+                "(the mean of the worst 1 − LEVEL); also tunes on the nominal robot and compares both on a fresh "
+                "population (robust.md).", "MODE");
+  const QCommandLineOption samples_opt("samples", "With --robust: K, the sampled robots each evaluation scores (default 16).", "K");
+  const QCommandLineOption validation_opt(
+      "validation-samples", "With --robust: the size of the fresh population both gain sets are checked on (default 1000).", "N");
   const QCommandLineOption session_opt("session-file",
                                        "Window: open this session file (scenario, gains, PSO settings, baseline).", "FILE");
   const QCommandLineOption screenshot_opt(
@@ -189,7 +208,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                      period_opt, step_opt, integrator_opt, out_opt, list_opt, tune_opt, preset_opt, particles_opt,
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
                      mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
-                     no_figures_opt, compare_opt});
+                     no_figures_opt, compare_opt, uncertainty_opt, uncertain_opt, sampling_opt, monte_carlo_opt,
+                     robust_opt, samples_opt, validation_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -205,6 +225,19 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   RunOverrides& o = cl.overrides;
   if (parser.values(plant_opt).size() > 1) throwInvalid("--plant", "one plant", "several");
   if (parser.isSet(plant_opt)) o.settings.push_back(plantSetting(parser.value(plant_opt).toStdString()));
+  if (parser.values(uncertainty_opt).size() > 1) throwInvalid("--uncertainty", "one uncertainty", "several");
+  if (parser.isSet(uncertainty_opt))
+    o.settings.push_back(uncertaintySetting(parser.value(uncertainty_opt).toStdString()));
+  if (parser.isSet(uncertain_opt)) {
+    std::vector<std::string> items;
+    for (const QString& item : parser.values(uncertain_opt)) items.push_back(item.toStdString());
+    o.settings.push_back(uncertainParametersSetting(items));
+  }
+  if (parser.isSet(sampling_opt)) {
+    const std::string name = parser.value(sampling_opt).toStdString();
+    (void)parseSamplingMethod(name, "--sampling");
+    o.settings.push_back({{"uncertainty", "sampling"}, name, name, "--sampling"});
+  }
   for (const QString& text : parser.values(set_opt)) o.settings.push_back(parseScenarioSetting(text.toStdString()));
   if (parser.isSet(controller_opt)) {
     const std::string name = parser.value(controller_opt).toStdString();
@@ -239,8 +272,30 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(bounds_opt)) parseGainBounds(parser.value(bounds_opt).toStdString(), t.tuning.bounds);
   if (parser.isSet(stall_opt)) t.pso.stall_iterations = parseCount("--stall", parser.value(stall_opt));
   t.joint = parser.isSet(joint_opt);
+  if (parser.isSet(robust_opt)) parseRobust(parser.value(robust_opt).toStdString(), "--robust", t.tuning.robust);
+  if (parser.isSet(samples_opt)) {
+    t.tuning.robust.samples = parseCount("--samples", parser.value(samples_opt));
+    if (t.tuning.robust.samples > kMaxRobustSamples)
+      throwInvalid("--samples", "a whole number 1 … " + std::to_string(kMaxRobustSamples),
+                   "'" + parser.value(samples_opt).toStdString() + "'");
+    if (!t.tuning.robust.on()) throwInvalid("--samples", "--robust with it", "no --robust");
+  }
+  if (parser.isSet(validation_opt)) {
+    cl.validation_samples = parseCount("--validation-samples", parser.value(validation_opt));
+    if (cl.validation_samples > kMaxSamples)
+      throwInvalid("--validation-samples", "a whole number 1 … " + std::to_string(kMaxSamples),
+                   "'" + parser.value(validation_opt).toStdString() + "'");
+    if (!t.tuning.robust.on()) throwInvalid("--validation-samples", "--robust with it", "no --robust");
+  }
+  if (parser.isSet(monte_carlo_opt)) {
+    cl.monte_carlo = parseCount("--monte-carlo", parser.value(monte_carlo_opt));
+    if (cl.monte_carlo > kMaxSamples)
+      throwInvalid("--monte-carlo", "a whole number 1 … " + std::to_string(kMaxSamples),
+                   "'" + parser.value(monte_carlo_opt).toStdString() + "'");
+  }
   for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
-                          &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt})
+                          &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt,
+                          &robust_opt})
     if (!cl.tune && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
   if (parser.isSet(compare_opt)) {
@@ -256,6 +311,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       throwInvalid("--compare", "at least two controllers, e.g. paper-pid,fopid", "'" + parser.value(compare_opt).toStdString() + "'");
     if (parser.isSet(controller_opt)) throwInvalid("--compare", "no --controller with it", "--controller");
     if (t.joint) throwInvalid("--compare", "no --joint with it", "--joint");
+    if (cl.monte_carlo) throwInvalid("--compare", "no --monte-carlo with it", "--monte-carlo");
+    if (t.tuning.robust.on()) throwInvalid("--compare", "no --robust with it", "--robust");
   }
   FigureRequest& f = cl.figures;
   f.enabled = !parser.isSet(no_figures_opt);
@@ -300,7 +357,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     // The window takes one scenario or a session; everything else is the headless report's.
     for (const auto* opt : {&tune_opt, &out_opt, &format_opt, &size_opt, &dpi_opt, &frames_opt, &no_figures_opt,
                             &compare_opt, &set_opt, &plant_opt, &controller_opt, &gains_opt, &duration_opt, &period_opt,
-                            &step_opt, &integrator_opt})
+                            &step_opt, &integrator_opt, &uncertainty_opt, &uncertain_opt, &sampling_opt, &monte_carlo_opt,
+                            &robust_opt, &samples_opt, &validation_opt})
       if (parser.isSet(*opt))
         throwInvalid("--" + opt->names().front().toStdString(), "--headless with it (the window sets it in its panels)",
                      "no --headless");

@@ -49,6 +49,8 @@ struct CommandLine {
   bool tune = false;    ///< --tune
   TuningRequest tuning;  ///< its options (--preset, --particles, …, --joint)
   FigureRequest figures;
+  std::size_t monte_carlo = 0;            ///< --monte-carlo N: samples per case (0: none)
+  std::size_t validation_samples = 1000;  ///< --validation-samples: the fresh population of --robust
   std::string out_dir = "out";
   std::string session;     ///< --session-file: a session file to open in the window
   std::string screenshot;  ///< --screenshot: save the window as PNG after the first run, then exit

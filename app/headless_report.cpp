@@ -8,6 +8,7 @@
 #include "control/controller.hpp"
 #include "common/value_check.hpp"
 #include "sim/simulator.hpp"
+#include "study/robust_tuning.hpp"
 
 namespace wmr {
 
@@ -71,7 +72,7 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
   for (const std::vector<Scenario>& group : groups) {
     if (stop.stop_requested()) break;
     auto record = std::make_shared<const TuningRecord>(
-        tuneGains(group, request, observer, stop));
+        tuneUnderUncertainty(group, request, observer, stop));
     if (progress_is_terminal && record->result.status != OptimiserStatus::Completed) progress << '\n';
     for (Scenario s : group) {
       s.gains = record->best.gains;
@@ -207,17 +208,29 @@ int writeHeadlessReport(const std::vector<CaseResult>& results, const fs::path& 
     if (t && (i == 0 || results[i - 1].tuning != t))
       files.emplace_back(out_dir / (t->label + "-pso.csv"), psoHistoryCsv(*t));
   }
-  const std::size_t csv_count = files.size();
+  std::size_t csv_count = files.size();
   for (const ExtraFile& e : extra) files.emplace_back(out_dir / e.name, e.content);
   files.emplace_back(out_dir / "report.csv", reportCsv(results, version));
   files.emplace_back(out_dir / "report.md", reportMarkdown(results, version, figures));
   files.emplace_back(out_dir / "report.json", reportJson(results, version).dump(2) + "\n");
   writeOutputs(out_dir, files);
 
+  // The extra files are figures, and for --monte-carlo and --robust their reports and CSVs.
+  std::size_t figure_count = 0;
+  std::string others;
+  for (const ExtraFile& e : extra) {
+    const std::string ext = fs::path(e.name).extension().string();
+    if (ext == ".png" || ext == ".svg" || ext == ".pdf")
+      ++figure_count;
+    else if (ext == ".csv")
+      ++csv_count;
+    else
+      others += e.name + ", ";
+  }
   table << reportTable(results);
-  table << "wrote " << (out_dir / "report.json").string() << ", report.md, report.csv, " << csv_count
-        << " CSV file" << (csv_count == 1 ? "" : "s") << " and " << extra.size() << " figure"
-        << (extra.size() == 1 ? "" : "s") << '\n';
+  table << "wrote " << (out_dir / "report.json").string() << ", report.md, report.csv, " << others << csv_count
+        << " CSV file" << (csv_count == 1 ? "" : "s") << " and " << figure_count << " figure"
+        << (figure_count == 1 ? "" : "s") << '\n';
   for (const CaseResult& r : results)
     if (r.summary.status != RunStatus::Ok) return 1;
   return 0;

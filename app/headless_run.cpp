@@ -10,6 +10,8 @@
 #include "plots/comparison_widget.hpp"
 #include "plots/figure_set.hpp"
 #include "plots/plot_exporter.hpp"
+#include "study/monte_carlo.hpp"
+#include "study/population.hpp"
 
 namespace wmr {
 
@@ -128,18 +130,113 @@ int HeadlessRun::run(std::stop_token stop) {
 }
 
 int HeadlessRun::report(const std::vector<Scenario>& scenarios, std::stop_token stop) {
+  // Uncertainty is checked before minutes of tuning: a case without one, or a sample that is no
+  // valid robot, is one line now.
+  if (cl_.monte_carlo || cl_.tuning.tuning.robust.on())
+    for (const Scenario& s : scenarios) {
+      if (!s.uncertainty)
+        throw std::invalid_argument(std::string(cl_.monte_carlo ? "--monte-carlo" : "--robust") + ": the case " + s.name +
+                                    " has no uncertainty to sample (the scenario's \"uncertainty\", --uncertainty or --uncertain)");
+      (void)samplePopulation(s, std::max<std::size_t>({cl_.monte_carlo, cl_.tuning.tuning.robust.samples, 1}),
+                             s.uncertainty->seed);
+    }
   std::vector<CaseResult> results;
+  std::vector<RobustValidation> validation;
   if (cl_.tune) {
     // A stop request ends the tuning cleanly: the best gains so far still make a report.
+    if (cl_.tuning.tuning.robust.on())
+      progress_ << "tuning against " << cl_.tuning.tuning.robust.samples << " sampled robots ("
+                << robustText(cl_.tuning.tuning.robust) << ")\n";
     results = tuneCases(scenarios, cl_.tuning, progress_, progress_is_terminal_, stop);
+    if (cl_.tuning.tuning.robust.on() && !stop.stop_requested()) validation = validateRobust(scenarios, results, stop);
     interrupted_ = stop.stop_requested();  // the report holds the best so far; rendering and writing go on
   } else {
     for (const Scenario& s : scenarios) results.emplace_back(runCase(s));
   }
   ReportFigures embedded;
-  const std::vector<ExtraFile> figures =
+  std::vector<ExtraFile> files =
       cl_.figures.enabled ? renderFigures(results, cl_.figures, embedded) : std::vector<ExtraFile>{};
-  return writeHeadlessReport(results, cl_.out_dir, version_, table_, figures, embedded);
+  if (!validation.empty()) {
+    files.push_back({"robust.json", robustJson(validation, version_).dump(2) + "\n"});
+    files.push_back({"robust.md", robustMarkdown(validation, version_)});
+  }
+  std::string mc_table;
+  if (cl_.monte_carlo && !interrupted_) mc_table = monteCarlo(results, files, stop);
+  const int code = writeHeadlessReport(results, cl_.out_dir, version_, table_, files, embedded);
+  if (!mc_table.empty()) table_ << "\n" << mc_table;
+  if (!validation.empty()) table_ << "\n" << robustTable(validation);
+  return code;
+}
+
+std::vector<RobustValidation> HeadlessRun::validateRobust(const std::vector<Scenario>& scenarios,
+                                                          const std::vector<CaseResult>& robust, std::stop_token stop) {
+  TuningRequest nominal_request = cl_.tuning;
+  nominal_request.tuning.robust = RobustOptions{};
+  progress_ << "tuning on the nominal robot, for comparison\n";
+  const std::vector<CaseResult> nominal = tuneCases(scenarios, nominal_request, progress_, progress_is_terminal_, stop);
+  std::vector<RobustValidation> out;
+  if (stop.stop_requested() || nominal.size() != robust.size()) return out;
+  MonteCarloOptions options;
+  options.threads = cl_.tuning.pso.threads;
+  options.band = false;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
+    // A fresh population: another seed than the K robots the tuning scored.
+    const std::uint64_t seed = s.uncertainty->seed + 1;
+    progress_ << s.name << ": both gain sets on " << cl_.validation_samples << " fresh sampled robots\n";
+    const Population fresh = samplePopulation(s, cl_.validation_samples, seed);
+    RobustValidation v;
+    v.name = s.name;
+    v.nominal_record = nominal[i].tuning;
+    v.robust_record = robust[i].tuning;
+    for (const bool is_robust : {false, true}) {
+      const CaseResult& r = is_robust ? robust[i] : nominal[i];
+      MonteCarloCase& c = is_robust ? v.robust : v.nominal;
+      c.scenario = r.scenario;
+      c.nominal = r.summary;
+      c.seed = seed;
+      c.result = runMonteCarlo(fresh, r.scenario.params(), options, stop);
+    }
+    if (stop.stop_requested()) break;
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::string HeadlessRun::monteCarlo(const std::vector<CaseResult>& results, std::vector<ExtraFile>& files,
+                                    std::stop_token stop) {
+  std::vector<MonteCarloCase> cases;
+  MonteCarloOptions options;
+  options.threads = cl_.tuning.pso.threads;
+  options.band = cl_.figures.enabled;
+  options.kept_runs = cl_.figures.enabled ? 32 : 0;
+  for (const CaseResult& r : results) {
+    if (stop.stop_requested()) break;
+    const Population population = samplePopulation(r.scenario, cl_.monte_carlo, r.scenario.uncertainty->seed);
+    MonteCarloCase c;
+    c.scenario = r.scenario;
+    c.nominal = r.summary;
+    c.seed = population.seed;
+    c.result = runMonteCarlo(population, r.scenario.params(), options, stop);
+    if (c.result.cancelled) break;
+    files.push_back({r.scenario.name + "-mc.csv", monteCarloCsv(c.result)});
+    cases.push_back(std::move(c));
+  }
+  if (cases.empty()) return {};
+  std::vector<std::vector<std::string>> embedded;
+  if (cl_.figures.enabled) {
+    const ui::FigureOptions options_fig = figureOptions(cl_.figures);
+    for (const MonteCarloCase& c : cases) {
+      embedded.emplace_back();
+      for (ui::FigureFile& f : ui::renderMonteCarloFigures(c, options_fig)) {
+        if (f.format == options_fig.formats.front()) embedded.back().push_back(f.name);
+        files.push_back({std::move(f.name), f.bytes.toStdString()});
+      }
+    }
+  }
+  files.push_back({"monte-carlo.json", monteCarloJson(cases, version_).dump(2) + "\n"});
+  files.push_back({"monte-carlo.md", monteCarloMarkdown(cases, version_, embedded)});
+  return monteCarloTable(cases);
 }
 
 int HeadlessRun::compare(const std::vector<Scenario>& scenarios, std::stop_token stop) {

@@ -15,6 +15,7 @@
 #include "command_line.hpp"
 #include "headless_report.hpp"
 #include "scenario_catalog.hpp"
+#include "study/study_report.hpp"
 
 namespace wmr {
 
@@ -33,6 +34,12 @@ class HeadlessRun {
   void checkOutputFolder() const;           ///< fails now on an unwritable folder, not after minutes of tuning
   int report(const std::vector<Scenario>& scenarios, std::stop_token stop);
   int compare(const std::vector<Scenario>& scenarios, std::stop_token stop);
+  /// --robust: the same tuning on the nominal robot, then both gain sets on a fresh population.
+  std::vector<RobustValidation> validateRobust(const std::vector<Scenario>& scenarios,
+                                               const std::vector<CaseResult>& robust, std::stop_token stop);
+  /// --monte-carlo: each result's gains on its population; the files (reports, CSVs, figures) are
+  /// added to `files`; returns the table to print.
+  std::string monteCarlo(const std::vector<CaseResult>& results, std::vector<ExtraFile>& files, std::stop_token stop);
 
   const CommandLine& cl_;
   const ScenarioCatalog& catalog_;

@@ -24,8 +24,11 @@ endforeach()
 # share/plants/realistic.json, the plant of docs/model.md §10 with plausible levels, compiled in so
 # that the program and the window have it without a file beside them (one source: the JSON file).
 file(READ "${PROJECT_SOURCE_DIR}/share/plants/realistic.json" WMR_REALISTIC_PLANT_JSON)
+# And share/uncertainty/realistic.json, the uncertainty of docs/model.md §11 (the README's study).
+file(READ "${PROJECT_SOURCE_DIR}/share/uncertainty/realistic.json" WMR_REALISTIC_UNCERTAINTY_JSON)
 configure_file(io/builtin_plants.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_plants.cpp" @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/share/plants/realistic.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/share/plants/realistic.json"
+             "${PROJECT_SOURCE_DIR}/share/uncertainty/realistic.json")
 target_sources(wmr_io PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_plants.cpp")
 
 find_package(Threads REQUIRED)

@@ -217,6 +217,8 @@ UncertaintySettings readUncertainty(JsonObjectReader r) {
   return u;
 }
 
+}  // namespace
+
 nlohmann::json uncertaintyJson(const UncertaintySettings& u) {
   nlohmann::json list = nlohmann::json::array();
   for (const UncertainParameter& p : u.parameters) {
@@ -236,8 +238,6 @@ nlohmann::json uncertaintyJson(const UncertaintySettings& u) {
   }
   return {{"samples", u.samples}, {"seed", u.seed}, {"sampling", samplingName(u.sampling)}, {"parameters", list}};
 }
-
-}  // namespace
 
 const std::vector<std::string>& uncertainRoots() {
   static const std::vector<std::string> roots = {"robot", "plant", "trajectory", "initial"};
@@ -469,26 +469,79 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
   }
 }
 
-ScenarioSetting plantSetting(const std::string& name_or_file) {
+namespace {
+
+/// A flag whose argument is a built-in object by name, "none" of it, or a JSON file holding one.
+ScenarioSetting builtinOrFile(const std::string& key, const std::string& flag, const std::string& name_or_file,
+                              const char* builtin_json, const std::string& none_name) {
   ScenarioSetting setting;
-  setting.path = {"plant"};
+  setting.path = {key};
   setting.text = name_or_file;
-  setting.flag = "--plant";
+  setting.flag = flag;
   if (name_or_file == "realistic") {
-    setting.value = parseJsonText(realisticPlantJson());
-  } else if (name_or_file == "ideal") {
+    setting.value = parseJsonText(builtin_json);
+  } else if (name_or_file == none_name) {
     setting.value = nullptr;
   } else {
+    const std::string expected = "realistic, " + none_name + " or a JSON file holding a " + key + " object";
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(name_or_file, ec))
-      throwInvalid("--plant", "realistic, ideal or a JSON file holding a plant object", "'" + name_or_file + "'");
+    if (!std::filesystem::is_regular_file(name_or_file, ec)) throwInvalid(flag, expected, "'" + name_or_file + "'");
     try {
-      setting.value = readJsonFile(name_or_file, "plant");
+      setting.value = readJsonFile(name_or_file, key);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--plant: ") + e.what());
+      throw std::invalid_argument(flag + ": " + e.what());
     }
     if (!setting.value.is_object())
-      throwInvalid("--plant " + name_or_file, "a JSON object (the scenario's \"plant\")", describeJson(setting.value));
+      throwInvalid(flag + " " + name_or_file, "a JSON object (the scenario's \"" + key + "\")", describeJson(setting.value));
+  }
+  return setting;
+}
+
+}  // namespace
+
+ScenarioSetting plantSetting(const std::string& name_or_file) {
+  return builtinOrFile("plant", "--plant", name_or_file, realisticPlantJson(), "ideal");
+}
+
+ScenarioSetting uncertaintySetting(const std::string& name_or_file) {
+  return builtinOrFile("uncertainty", "--uncertainty", name_or_file, realisticUncertaintyJson(), "none");
+}
+
+ScenarioSetting uncertainParametersSetting(const std::vector<std::string>& items) {
+  ScenarioSetting setting;
+  setting.path = {"uncertainty", "parameters"};
+  setting.flag = "--uncertain";
+  setting.value = nlohmann::json::array();
+  for (const std::string& item : items) {
+    setting.text += (setting.text.empty() ? "" : " --uncertain ") + item;
+    const std::size_t eq = item.find('=');
+    const std::string expected = "KEY=relative:F, KEY=uniform:LO:HI or KEY=normal:SIGMA[:LO:HI]";
+    if (eq == std::string::npos || eq == 0) throwInvalid("--uncertain", expected, "'" + item + "'");
+    nlohmann::json p = {{"key", item.substr(0, eq)}};
+    std::vector<std::string> parts;
+    std::stringstream rest(item.substr(eq + 1));
+    for (std::string part; std::getline(rest, part, ':');) parts.push_back(part);
+    const auto number = [&](const std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+        throwInvalid("--uncertain " + item, "numbers in " + expected, "'" + text + "'");
+      return v;
+    };
+    if (parts.size() == 2 && parts[0] == "relative") {
+      p["relative"] = number(parts[1]);
+    } else if (parts.size() == 3 && parts[0] == "uniform") {
+      p["uniform"] = {number(parts[1]), number(parts[2])};
+    } else if ((parts.size() == 2 || parts.size() == 4) && parts[0] == "normal") {
+      p["normal"] = number(parts[1]);
+      if (parts.size() == 4) {
+        if (!parts[2].empty()) p["lower"] = number(parts[2]);
+        if (!parts[3].empty()) p["upper"] = number(parts[3]);
+      }
+    } else {
+      throwInvalid("--uncertain", expected, "'" + item + "'");
+    }
+    setting.value.push_back(std::move(p));
   }
   return setting;
 }

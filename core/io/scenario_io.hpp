@@ -46,6 +46,8 @@ nlohmann::json gainsToJson(const Gains& gains);
 Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry = builtinRegistry());
 nlohmann::json scenarioToJson(const Scenario& scenario);
 
+/// The scenario file's "uncertainty" object.
+nlohmann::json uncertaintyJson(const UncertaintySettings& uncertainty);
 /// The roots of the keys an uncertainty may name: robot, plant, trajectory, initial.
 const std::vector<std::string>& uncertainRoots();
 /// The number at KEY.PATH of a scenario's JSON (plant.robot.KEY falls back to robot.KEY, the value
@@ -70,6 +72,15 @@ const char* realisticPlantJson();
 /// removes the scenario's plant) or a JSON file holding a plant object. Throws naming --plant.
 struct ScenarioSetting;
 ScenarioSetting plantSetting(const std::string& name_or_file);
+/// share/uncertainty/realistic.json as compiled in (docs/model.md §11, the README's study).
+const char* realisticUncertaintyJson();
+/// --uncertainty's argument as a setting of the key "uncertainty": "realistic", "none" (removes
+/// it) or a JSON file holding an uncertainty object. Throws naming --uncertainty.
+ScenarioSetting uncertaintySetting(const std::string& name_or_file);
+/// The --uncertain KEY=DIST items as one setting of uncertainty.parameters (they replace the
+/// scenario's list): DIST is relative:F, uniform:LO:HI or normal:SIGMA[:LO:HI] (the normal
+/// centred on the nominal value, LO or HI may be empty). Throws naming --uncertain and the item.
+ScenarioSetting uncertainParametersSetting(const std::vector<std::string>& items);
 
 struct ScenarioSetting {
   std::vector<std::string> path;  ///< e.g. {"robot", "mass_kg"}: keys of the scenario file

@@ -16,8 +16,8 @@ double bandValue(const Sample& s, BandSignal signal) {
     case BandSignal::X: return s.x;
     case BandSignal::Y: return s.y;
     case BandSignal::Theta: return s.theta;
-    case BandSignal::E1: return s.e1;
-    case BandSignal::E2: return s.e2;
+    case BandSignal::ErrorX: return s.x_r - s.x;
+    case BandSignal::ErrorY: return s.y_r - s.y;
     case BandSignal::E3: return s.e3;
     case BandSignal::V: return s.v;
     case BandSignal::Omega: return s.omega;

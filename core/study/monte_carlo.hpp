@@ -18,11 +18,12 @@
 
 namespace wmr {
 
-/// The signals a band is drawn for.
-enum class BandSignal : std::size_t { X, Y, Theta, E1, E2, E3, V, Omega, TauR, TauL };
+/// The signals a band is drawn for: the pose, the world-frame position errors x_r − x and y_r − y
+/// and e3 (what the error figures show), the velocities and the torques.
+enum class BandSignal : std::size_t { X, Y, Theta, ErrorX, ErrorY, E3, V, Omega, TauR, TauL };
 inline constexpr std::size_t kBandSignalCount = 10;
 inline constexpr std::array<std::string_view, kBandSignalCount> kBandSignalNames = {
-    "x", "y", "theta", "e1", "e2", "e3", "v", "omega", "tau_r", "tau_l"};
+    "x", "y", "theta", "error_x", "error_y", "e3", "v", "omega", "tau_r", "tau_l"};
 double bandValue(const Sample& s, BandSignal signal);
 
 /// Per band time: the 5th, 50th and 95th percentiles over the runs that have not diverged by then.

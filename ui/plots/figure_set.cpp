@@ -42,6 +42,33 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
   return files;
 }
 
+std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const FigureOptions& options) {
+  std::vector<FigureFile> files;
+  const std::string& name = mc.scenario.name;
+  // The nominal run drawn over the band: simulated again here, with its log.
+  auto log = std::make_shared<const RunLog>(runCase(mc.scenario).log);
+  auto result = std::make_shared<const MonteCarloResult>(mc.result);
+  for (const FigureSpec& spec : runFigures()) {
+    if (spec.id != "trajectory" && spec.id != "position-error" && spec.id != "orientation-error") continue;
+    FigureWidget widget(spec);
+    widget.setPlant(mc.scenario.plant);
+    widget.setUncertainty(result);
+    widget.setRun(log);
+    widget.prepareFor(options.render.logicalSize());
+    for (const ImageFormat f : options.formats)
+      files.push_back({name + "-mc-" + spec.id + "." + formatExtension(f), renderPlot(*widget.plot(), f, options.render),
+                       "mc-" + spec.id, f});
+  }
+  DistributionWidget distribution;
+  distribution.setResult(mc.result);
+  distribution.resize(options.render.logicalSize().toSize());
+  distribution.plot()->replot();
+  for (const ImageFormat f : options.formats)
+    files.push_back({name + "-mc-distribution." + formatExtension(f), renderPlot(*distribution.plot(), f, options.render),
+                     "mc-distribution", f});
+  return files;
+}
+
 std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options) {
   ConvergenceWidget widget;
   widget.setHistory(record.result.history, kDivergedScore, QString::fromStdString(record.request.tuning.objective));

@@ -11,6 +11,7 @@
 
 #include "io/report_io.hpp"
 #include "plots/plot_exporter.hpp"
+#include "study/study_report.hpp"
 
 namespace wmr::ui {
 
@@ -34,6 +35,10 @@ struct FigureFile {
 /// A baseline run, when given, is drawn as ghost curves under the case's own (the GUI's pinned run).
 std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOptions& options, OffscreenArena& arena,
                                           std::shared_ptr<const RunLog> baseline = nullptr);
+
+/// A Monte Carlo evaluation's figures: "<case>-mc-trajectory", "-mc-position-error",
+/// "-mc-orientation-error" (the nominal run over the population's band) and "-mc-distribution".
+std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const FigureOptions& options);
 
 /// "<label>-convergence.<ext>".
 std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options);

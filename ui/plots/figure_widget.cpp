@@ -19,6 +19,8 @@
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_histogram.h>
 #include <qwt_plot_layout.h>
 #include <qwt_plot_marker.h>
 #include <qwt_scale_engine.h>
@@ -88,17 +90,21 @@ const std::vector<FigureSpec>& runFigures() {
       {"trajectory", "Trajectory", "x [m]", "y [m]", "",
        {{"reference", nullptr, kBlack, Qt::DashLine}, {"robot", nullptr, kBlue, Qt::SolidLine}}, true},
       {"position-error", "Position tracking error", "t [s]", "error [m]", "",
-       {{"x_r − x", errorX, kBlue, Qt::SolidLine}, {"y_r − y", errorY, kOrange, Qt::DashLine}}, false},
+       {{"x_r − x", errorX, kBlue, Qt::SolidLine, false, BandSignal::ErrorX},
+        {"y_r − y", errorY, kOrange, Qt::DashLine, false, BandSignal::ErrorY}},
+       false},
       {"orientation-error", "Orientation error", "t [s]", "e3 [rad]", "",
-       {{"e3 = θ_r − θ", errorTheta, kBlue, Qt::SolidLine}}, false},
+       {{"e3 = θ_r − θ", errorTheta, kBlue, Qt::SolidLine, false, BandSignal::E3}}, false},
       {"velocity", "Linear and angular velocity", "t [s]", "v [m/s]", "ω [rad/s]",
-       {{"v", sample_value::v, kBlue, Qt::SolidLine},
+       {{"v", sample_value::v, kBlue, Qt::SolidLine, false, BandSignal::V},
         {"v_c (commanded)", vCmd, kBlue, Qt::DashLine},
-        {"ω", omega, kOrange, Qt::SolidLine, true},
+        {"ω", omega, kOrange, Qt::SolidLine, true, BandSignal::Omega},
         {"ω_c (commanded)", omegaCmd, kOrange, Qt::DashLine, true}},
        false},
       {"torque", "Wheel torques", "t [s]", "τ [N·m]", "",
-       {{"τ_r (right)", tauR, kBlue, Qt::SolidLine}, {"τ_l (left)", tauL, kOrange, Qt::DashLine}}, false},
+       {{"τ_r (right)", tauR, kBlue, Qt::SolidLine, false, BandSignal::TauR},
+        {"τ_l (left)", tauL, kOrange, Qt::DashLine, false, BandSignal::TauL}},
+       false},
       {"lyapunov", "Lyapunov function V*", "t [s]", "V* [m²]", "", {{"V*", lyapunov, kBlack, Qt::SolidLine}}, false},
   };
   return figures;
@@ -149,13 +155,93 @@ void FigureWidget::setPlant(const PlantSettings& plant) {
   measured_pose_ = measured;
 }
 
+void FigureWidget::setUncertainty(std::shared_ptr<const MonteCarloResult> result) {
+  uncertainty_ = std::move(result);
+  rebuild();
+}
+
+namespace {
+/// Qwt makes an item's legend entry when it is attached; this takes it out again where `shown` is false.
+void showInLegend(QwtPlot* plot, QwtPlotItem* item, bool shown) {
+  if (shown) return;
+  item->detach();
+  item->setItemAttribute(QwtPlotItem::Legend, false);
+  item->attach(plot);
+}
+}  // namespace
+
+void FigureWidget::addUncertaintyItems() {
+  if (!uncertainty_ || uncertainty_->band.empty()) return;
+  const MonteCarloResult& mc = *uncertainty_;
+  const Band& band = mc.band;
+  const QString robots = QString::number(mc.size()) + " sampled robots";
+  if (spec_.trajectory) {
+    // A band has no natural shape in the plane: the kept runs, faint, and the path of the
+    // per-time medians of x and y.
+    bool first = true;
+    for (const RunLog& log : mc.kept) {
+      if (log.samples.empty()) continue;
+      auto copy = std::make_shared<const RunLog>(log);
+      QwtPlotCurve* c = addCurve(plot_, first ? QString("%1 of %2").arg(mc.kept.size()).arg(robots) : QString("sampled robot"),
+                                 new RunSeries(copy, sample_value::x, sample_value::y), QColor(31, 78, 156, 40), Qt::SolidLine);
+      showInLegend(plot_, c, first);
+      c->setZ(c->z() - 2);
+      first = false;
+    }
+    QVector<QPointF> median;
+    const auto& mx = band.mid(BandSignal::X);
+    const auto& my = band.mid(BandSignal::Y);
+    for (std::size_t k = 0; k < band.t.size(); ++k) median.append({mx[k], my[k]});
+    QwtPlotCurve* m = addCurve(plot_, "median of " + robots, new QwtPointSeriesData(median), QColor(20, 120, 60), Qt::DotLine);
+    m->setPen(QPen(QColor(20, 120, 60), 1.5, Qt::DotLine));
+    m->setZ(m->z() - 1);
+    return;
+  }
+  bool first = true;
+  for (const CurveSpec& c : spec_.curves) {
+    if (!c.band) continue;
+    const auto& lo = band.low(*c.band);
+    const auto& mid = band.mid(*c.band);
+    const auto& hi = band.high(*c.band);
+    QVector<QwtIntervalSample> interval;
+    QVector<QPointF> median;
+    for (std::size_t k = 0; k < band.t.size(); ++k) {
+      interval.append(QwtIntervalSample(band.t[k], lo[k], hi[k]));
+      median.append({band.t[k], mid[k]});
+    }
+    const int axis = c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft;
+    QColor fill = c.color;
+    fill.setAlpha(55);
+    auto* area = new QwtPlotIntervalCurve(c.title + " p5–p95");
+    area->setSamples(interval);
+    area->setPen(QPen(Qt::NoPen));
+    area->setBrush(fill);
+    area->setStyle(QwtPlotIntervalCurve::Tube);
+    area->setYAxis(axis);
+    area->setZ(5);
+    area->setItemAttribute(QwtPlotItem::Legend, first);
+    if (first) area->setTitle("p5–p95 of " + robots);
+    area->attach(plot_);
+    QColor line = c.color;
+    line.setAlpha(170);
+    QwtPlotCurve* m = addCurve(plot_, c.title + " median", new QwtPointSeriesData(median), line, Qt::DotLine, axis);
+    m->setPen(QPen(line, 1.2, Qt::DotLine));
+    m->setZ(6);
+    if (first) m->setTitle("median");
+    showInLegend(plot_, m, first);
+    first = false;
+  }
+}
+
 void FigureWidget::rebuild() {
+  plot_->detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
   run_curves_.clear();
   cursor_ = {};
   start_markers_ = {nullptr, nullptr};
+  addUncertaintyItems();
   // The baseline first, so that the current run is drawn over its ghost.
   for (const bool ghost : {true, false}) {
     const std::shared_ptr<const RunLog>& log = ghost ? baseline_ : log_;
@@ -429,6 +515,9 @@ QRectF FigureWidget::dataBounds() const {
   QRectF bounds;
   for (const RunLog* log : {log_.get(), baseline_.get()})
     if (log && !log->samples.empty()) bounds = bounds.isNull() ? pathBounds(*log) : bounds.united(pathBounds(*log));
+  if (uncertainty_)
+    for (const RunLog& log : uncertainty_->kept)
+      if (!log.samples.empty()) bounds = bounds.isNull() ? pathBounds(log) : bounds.united(pathBounds(log));
   return bounds;
 }
 
@@ -499,6 +588,92 @@ void FigureWidget::prepareFor(const QSizeF& logical_size) {
     if (!bounds.isNull()) fitEqualScales(*plot_, bounds, logical_size);
   }
   plot_->replot();
+}
+
+DistributionWidget::DistributionWidget(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  plot_ = new QwtPlot(this);
+  layout->addWidget(plot_);
+  styleFigure(plot_);
+  plot_->setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine());
+  title_ = "MSE over the sampled robots";
+  setTexts(plot_, title_, "MSE [m² for x and y, rad² for θ]", "robots", "", true);
+}
+
+DistributionWidget::~DistributionWidget() = default;
+
+void DistributionWidget::setResult(const MonteCarloResult& result) {
+  plot_->detachItems(QwtPlotItem::Rtti_PlotHistogram, true);
+  plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
+  plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
+  const std::size_t ok = result.size() - result.diverged;
+  title_ = QString("MSE over %1 sampled robots").arg(result.size());
+  if (result.diverged > 0) title_ += QString(" (%1 diverged, not shown)").arg(result.diverged);
+  plot_->setTitle(plot_->legend() ? title_ : QString());
+  double lo = 0.0, hi = 0.0;
+  for (const RunSummary& r : result.runs) {
+    if (r.status != RunStatus::Ok) continue;
+    for (const double v : {r.metrics.mse_x, r.metrics.mse_y, r.metrics.mse_theta})
+      if (v > 0.0) {
+        lo = lo == 0.0 ? v : std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+  }
+  if (ok == 0 || lo <= 0.0) {
+    auto* label = new QwtPlotTextLabel();
+    label->setText(QwtText(ok == 0 ? "every run diverged" : "every MSE is 0"));
+    label->attach(plot_);
+    plot_->replot();
+    return;
+  }
+  // 40 bins, equal in log MSE, from just below the least value to just above the largest.
+  const double a = std::log10(lo) - 0.05, b = std::log10(hi) + 0.05;
+  constexpr int kBins = 40;
+  const std::pair<QString, std::pair<QColor, double TrackingMetrics::*>> channels[] = {
+      {"MSE x", {kBlue, &TrackingMetrics::mse_x}},
+      {"MSE y", {kOrange, &TrackingMetrics::mse_y}},
+      {"MSE θ", {QColor(20, 120, 60), &TrackingMetrics::mse_theta}}};
+  const std::optional<ScoreDistribution>* p95s[] = {&result.mse_x, &result.mse_y, &result.mse_theta};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto& [name, style] = channels[c];
+    std::vector<double> counts(kBins, 0.0);
+    for (const RunSummary& r : result.runs) {
+      if (r.status != RunStatus::Ok) continue;
+      const double v = r.metrics.*(style.second);
+      if (!(v > 0.0)) continue;
+      const int bin = std::clamp(static_cast<int>((std::log10(v) - a) / (b - a) * kBins), 0, kBins - 1);
+      counts[static_cast<std::size_t>(bin)] += 1.0;
+    }
+    QVector<QwtIntervalSample> bins;
+    for (int k = 0; k < kBins; ++k)
+      bins.append(QwtIntervalSample(counts[static_cast<std::size_t>(k)], std::pow(10.0, a + (b - a) * k / kBins),
+                                    std::pow(10.0, a + (b - a) * (k + 1) / kBins)));
+    QColor fill = style.first;
+    fill.setAlpha(110);
+    auto* h = new QwtPlotHistogram(name);
+    h->setSamples(bins);
+    h->setBrush(fill);
+    h->setPen(QPen(style.first, 1.0));
+    h->setStyle(QwtPlotHistogram::Columns);
+    h->attach(plot_);
+    if (*p95s[c]) {
+      auto* m = new QwtPlotMarker(name + " p95");
+      m->setLineStyle(QwtPlotMarker::VLine);
+      m->setLinePen(QPen(style.first, 1.5, Qt::DashLine));
+      m->setXValue((*p95s[c])->p95);
+      m->setItemAttribute(QwtPlotItem::Legend, c == 0);
+      if (c == 0) m->setTitle("p95 of each");
+      m->attach(plot_);
+    }
+  }
+  plot_->setAxisAutoScale(QwtPlot::xBottom, true);
+  plot_->setAxisAutoScale(QwtPlot::yLeft, true);
+  plot_->replot();
+}
+
+void DistributionWidget::setTextVisible(bool visible) {
+  setTexts(plot_, title_, "MSE [m² for x and y, rad² for θ]", "robots", "", visible);
 }
 
 ConvergenceWidget::ConvergenceWidget(QWidget* parent) : QWidget(parent) {

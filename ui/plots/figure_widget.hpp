@@ -17,6 +17,7 @@
 #include "model/plant_settings.hpp"
 #include "optim/pso.hpp"
 #include "plots/run_series.hpp"
+#include "study/monte_carlo.hpp"
 
 class QwtPlot;
 class QwtPlotCurve;
@@ -37,6 +38,7 @@ struct CurveSpec {
   QColor color;
   Qt::PenStyle style = Qt::SolidLine;
   bool right_axis = false;
+  std::optional<BandSignal> band = std::nullopt;  ///< the Monte Carlo band drawn behind it, if any
 };
 
 /// A figure over a run: the trajectory (x-y) or a quantity against time.
@@ -65,6 +67,11 @@ class FigureWidget : public QWidget {
   void setPlant(const PlantSettings& plant);
   /// A second run drawn as faint "ghost" curves under the current one (none: nullptr).
   void setBaseline(std::shared_ptr<const RunLog> log);
+  /// A Monte Carlo evaluation drawn behind the run (none: nullptr): on time plots the p5–p95 band
+  /// and the median of each curve that has one; on the trajectory the kept runs, faint, and the
+  /// median path.
+  void setUncertainty(std::shared_ptr<const MonteCarloResult> result);
+  bool hasUncertainty() const { return uncertainty_ != nullptr; }
   /// The time cursor: a vertical line with the curves' values at t (the trajectory marks the
   /// robot and the reference at t); nullopt removes it.
   void setTimeCursor(std::optional<double> t_s);
@@ -101,6 +108,8 @@ class FigureWidget : public QWidget {
   FigureSpec spec_;
   QwtPlot* plot_;
   std::shared_ptr<const RunLog> log_, baseline_;
+  std::shared_ptr<const MonteCarloResult> uncertainty_;
+  void addUncertaintyItems();  ///< the band items, behind the runs
   std::optional<double> torque_limit_;  ///< τ_max of the plant's drives [N·m]
   bool measured_pose_ = false;          ///< the plant's sensors add noise to x or y
   bool plant_changed_ = false;          ///< since the last setRun: rebuild the items
@@ -123,6 +132,21 @@ class FigureWidget : public QWidget {
   QwtPlotZoomer* right_zoomer_ = nullptr;  ///< two-axis plots: zooms the right axis along
   bool user_view_ = false;
   bool interactive_ = false;
+};
+
+/// A Monte Carlo evaluation's scores: histograms of MSE x, y and θ over the runs that did not
+/// diverge (logarithmic bins), each channel's p95 marked.
+class DistributionWidget : public QWidget {
+ public:
+  explicit DistributionWidget(QWidget* parent = nullptr);
+  ~DistributionWidget() override;
+  void setResult(const MonteCarloResult& result);
+  QwtPlot* plot() const { return plot_; }
+  void setTextVisible(bool visible);
+
+ private:
+  QwtPlot* plot_;
+  QString title_;
 };
 
 /// The PSO convergence figure (the paper's Fig. 4): best and mean fitness per iteration, log scale.

@@ -158,11 +158,11 @@ TEST(MonteCarloTest, ScoreDistributionsAndBandsAreTheHandComputedPercentiles) {
   ASSERT_EQ(r.band.t.size(), r.kept.front().samples.size());
   for (const std::size_t k : {std::size_t{5}, std::size_t{77}, r.band.t.size() - 1}) {
     std::vector<double> e1;
-    for (const RunLog& log : r.kept) e1.push_back(log.samples[k].e1);
+    for (const RunLog& log : r.kept) e1.push_back(log.samples[k].x_r - log.samples[k].x);
     std::sort(e1.begin(), e1.end());
-    EXPECT_DOUBLE_EQ(r.band.low(BandSignal::E1)[k], sortedQuantile(e1, 0.05)) << k;
-    EXPECT_DOUBLE_EQ(r.band.mid(BandSignal::E1)[k], sortedQuantile(e1, 0.5)) << k;
-    EXPECT_DOUBLE_EQ(r.band.high(BandSignal::E1)[k], sortedQuantile(e1, 0.95)) << k;
+    EXPECT_DOUBLE_EQ(r.band.low(BandSignal::ErrorX)[k], sortedQuantile(e1, 0.05)) << k;
+    EXPECT_DOUBLE_EQ(r.band.mid(BandSignal::ErrorX)[k], sortedQuantile(e1, 0.5)) << k;
+    EXPECT_DOUBLE_EQ(r.band.high(BandSignal::ErrorX)[k], sortedQuantile(e1, 0.95)) << k;
     EXPECT_EQ(r.band.alive[k], 20u);
   }
   std::vector<double> mse;
@@ -180,7 +180,7 @@ TEST(MonteCarloTest, ABandCentredOnTheNominalRobotContainsTheNominalRun) {
   // every sample to one side of the nominal value; the slack allows for that second-order term:
   // 1 % of the band's widest spread.
   std::size_t wide = 0;
-  for (const BandSignal sig : {BandSignal::X, BandSignal::Y, BandSignal::E1, BandSignal::E2, BandSignal::E3}) {
+  for (const BandSignal sig : {BandSignal::X, BandSignal::Y, BandSignal::ErrorX, BandSignal::ErrorY, BandSignal::E3}) {
     double widest = 0.0;
     for (std::size_t k = 0; k < r.band.t.size(); ++k) widest = std::max(widest, r.band.high(sig)[k] - r.band.low(sig)[k]);
     for (std::size_t k = 0; k < nominal.samples.size(); ++k) {
