@@ -13,6 +13,7 @@ add_library(wmr_ui STATIC
   panels/pso_panel.cpp
   panels/robot_view.cpp
   panels/plant_panel.cpp
+  panels/uncertainty_panel.cpp
   panels/scenario_panel.cpp
   workers/simulation_worker.cpp
   workers/thread_wake.cpp

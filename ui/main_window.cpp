@@ -35,6 +35,7 @@
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
 #include "panels/plant_panel.hpp"
+#include "panels/uncertainty_panel.hpp"
 #include "panels/scenario_panel.hpp"
 #include "plots/figure_widget.hpp"
 
@@ -101,15 +102,18 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   scenario_ = new ScenarioPanel(doc_.builtinNames(), this);
   gains_ = new GainsPanel(this);
   plant_ = new PlantPanel(this);
+  uncertainty_ = new UncertaintyPanel(this);
   pso_ = new PsoPanel(doc_.builtinNames(), this);
   robot_ = new RobotView(this);
   scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
   gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea, true);
   plant_dock_ = dock("Plant", "dock-plant", plant_, Qt::LeftDockWidgetArea, true);
+  uncertainty_dock_ = dock("Uncertainty", "dock-uncertainty", uncertainty_, Qt::LeftDockWidgetArea, true);
   robot_dock_ = dock("Robot view", "dock-robot", robot_, Qt::RightDockWidgetArea);
   pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea);
   tabifyDockWidget(scenario_dock_, gains_dock_);
   tabifyDockWidget(gains_dock_, plant_dock_);
+  tabifyDockWidget(plant_dock_, uncertainty_dock_);
   tabifyDockWidget(robot_dock_, pso_dock_);
   gains_dock_->raise();
   robot_dock_->raise();
@@ -137,6 +141,18 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(plant_, &PlantPanel::edited, this, [this] {
     markEdited();
     requestRun();
+  });
+  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] {
+    markEdited();
+    requestRun();
+  });
+  connect(sim_, &SimulationWorker::bandFinished, this, &MainWindow::onBandFinished);
+  connect(sim_, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {
+    uncertainty_->showError("not sampled: " + message);
+    uncertainty_->showStatus({});
+    gains_->showPopulation(nullptr, false);
+    for (FigureWidget* f : figures_)
+      if (f->hasUncertainty()) f->setUncertainty(nullptr);
   });
   connect(scenario_, &ScenarioPanel::caseChosen, this, [this](const QString& name) {
     if (!loadCase(name.toStdString())) scenario_->revertCaseChoice();
@@ -243,7 +259,8 @@ void MainWindow::buildMenus() {
   action(view, "&Reset zoom", QKeySequence("Ctrl+0"), [this] { resetZoom(); });
   action(view, "&Play / pause", QKeySequence("Space"), [this] { robot_->setPlaying(!robot_->isPlaying()); });
   view->addSeparator();
-  for (QDockWidget* d : {scenario_dock_, gains_dock_, plant_dock_, robot_dock_, pso_dock_}) view->addAction(d->toggleViewAction());
+  for (QDockWidget* d : {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, robot_dock_, pso_dock_})
+    view->addAction(d->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu("&Help");
   action(help, "&Mouse and keys", QKeySequence::HelpContents, [this] {
@@ -283,6 +300,7 @@ void MainWindow::showError(const QString& message) {
 Scenario MainWindow::editedScenario() const {
   Scenario s = scenario_->applyTo(doc_.base());
   s.plant = plant_->plant();
+  s.uncertainty = uncertainty_->uncertainty();
   const ControllerParams p = gains_->params();
   s.gains = p.gains;
   s.fractional.lambda = p.fractional.lambda;
@@ -291,8 +309,25 @@ Scenario MainWindow::editedScenario() const {
 }
 
 void MainWindow::requestRun() {
-  const Scenario s = editedScenario();
+  Scenario s;
   try {
+    s = editedScenario();
+  } catch (const std::invalid_argument& e) {  // a number of the Uncertainty panel that does not parse
+    uncertainty_->showError(QString::fromStdString(e.what()));
+    statusBar()->showMessage(QString("not simulated: ") + e.what());
+    return;
+  }
+  try {
+    if (s.uncertainty) {
+      try {
+        s.uncertainty->validate();
+        checkUncertainKeys(scenarioToJson(s), *s.uncertainty);
+      } catch (const std::invalid_argument& e) {
+        uncertainty_->showError(QString::fromStdString(e.what()));
+        throw;
+      }
+    }
+    uncertainty_->showError({});
     s.validate();
   } catch (const std::invalid_argument& e) {
     // Inline, not a dialog: the user is typing; the plots keep the last valid run.
@@ -313,6 +348,16 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   }
   robot_->setRun(log, doc_.result()->scenario.robot);
   gains_->showScores(doc_.result().get(), doc_.baseline().get());
+  if (const auto& u = doc_.result()->scenario.uncertainty) {
+    // The population follows on the worker; the band on screen stays until the new one is drawn.
+    gains_->showPopulation(nullptr, true);
+    uncertainty_->showStatus(QString("simulating %1 sampled robots …").arg(u->samples));
+  } else {
+    gains_->showPopulation(nullptr, false);
+    uncertainty_->showStatus({});
+    for (FigureWidget* f : figures_)
+      if (f->hasUncertainty()) f->setUncertainty(nullptr);
+  }
   ++runs_shown_;
   const RunSummary& r = doc_.result()->summary;
   QString text = QString::fromStdString(doc_.result()->scenario.name + " · " + doc_.result()->scenario.controllerName()) + " · ";
@@ -328,10 +373,27 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   Q_EMIT runShown(generation);
 }
 
+void MainWindow::onBandFinished(const MonteCarloPtr& result, quint64 generation) {
+  for (FigureWidget* f : figures_) f->setUncertainty(result);
+  gains_->showPopulation(result.get(), false);
+  QString text = QString("%1 sampled robots: %2 diverged (%3 %)")
+                     .arg(result->size())
+                     .arg(result->diverged)
+                     .arg(100.0 * result->divergenceRate(), 0, 'f', 1);
+  if (result->mse_theta)
+    text += QString(" · MSE θ median %1, p95 %2")
+                .arg(QString::fromStdString(formatScientific(result->mse_theta->median)),
+                     QString::fromStdString(formatScientific(result->mse_theta->p95)));
+  uncertainty_->showStatus(text);
+  ++bands_shown_;
+  Q_EMIT bandShown(generation);
+}
+
 void MainWindow::showScenario(const Scenario& scenario, const std::string& case_name) {
   doc_.load(scenario, case_name);
   scenario_->setScenario(scenario, case_name);
   plant_->setPlant(scenario.plant, scenario.robot);
+  uncertainty_->setScenario(scenario);
   gains_->setParams(scenario.params());
   gains_->setController(*scenario.controller);
   pso_->setContext(*scenario.controller, case_name);

@@ -26,6 +26,7 @@ namespace wmr::ui {
 class FigureWidget;
 class GainsPanel;
 class PlantPanel;
+class UncertaintyPanel;
 class PsoPanel;
 class RobotView;
 class ScenarioPanel;
@@ -76,10 +77,13 @@ class MainWindow : public QMainWindow {
   Scenario editedScenario() const;
   bool isModified() const { return doc_.modified(); }
   std::size_t runsShown() const { return runs_shown_; }
+  /// Populations drawn as bands (the Uncertainty panel on).
+  std::size_t bandsShown() const { return bands_shown_; }
   std::size_t tuningDraws() const { return tuning_draws_; }
   GainsPanel* gainsPanel() const { return gains_; }
   ScenarioPanel* scenarioPanel() const { return scenario_; }
   PlantPanel* plantPanel() const { return plant_; }
+  UncertaintyPanel* uncertaintyPanel() const { return uncertainty_; }
   PsoPanel* psoPanel() const { return pso_; }
   RobotView* robotView() const { return robot_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
@@ -102,6 +106,8 @@ class MainWindow : public QMainWindow {
  Q_SIGNALS:
   /// A run is on screen (every plot replotted).
   void runShown(quint64 generation);
+  /// The latest run's population has been drawn.
+  void bandShown(quint64 generation);
   void psoFinished();
 
  protected:
@@ -111,6 +117,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void requestRun();
   void onRunFinished(const CaseRunPtr& result, quint64 generation);
+  void onBandFinished(const MonteCarloPtr& result, quint64 generation);
   void drawTuning();
   void onTuningFinished(const TuningRecordPtr& record);
   void showScenario(const Scenario& scenario, const std::string& case_name);
@@ -141,15 +148,16 @@ class MainWindow : public QMainWindow {
 
   SessionDocument doc_;
   std::string version_;
-  std::size_t runs_shown_ = 0, tuning_draws_ = 0;
+  std::size_t runs_shown_ = 0, tuning_draws_ = 0, bands_shown_ = 0;
 
   ScenarioPanel* scenario_;
   PlantPanel* plant_;
+  UncertaintyPanel* uncertainty_;
   GainsPanel* gains_;
   PsoPanel* pso_;
   RobotView* robot_;
   std::vector<FigureWidget*> figures_;
-  QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *pso_dock_, *robot_dock_;
+  QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *uncertainty_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -239,6 +240,12 @@ nlohmann::json uncertaintyJson(const UncertaintySettings& u) {
   return {{"samples", u.samples}, {"seed", u.seed}, {"sampling", samplingName(u.sampling)}, {"parameters", list}};
 }
 
+UncertaintySettings uncertaintyFromJson(const nlohmann::json& json) {
+  UncertaintySettings u = readUncertainty(JsonObjectReader(json, "uncertainty"));
+  u.validate();
+  return u;
+}
+
 const std::vector<std::string>& uncertainRoots() {
   static const std::vector<std::string> roots = {"robot", "plant", "trajectory", "initial"};
   return roots;
@@ -274,6 +281,25 @@ void setScenarioNumber(nlohmann::json& scenario, const std::string& key, double 
   (*node)[key.substr(start)] = value;
 }
 
+std::vector<std::string> uncertainKeys(const Scenario& scenario) {
+  nlohmann::json j = scenarioToJson(scenario);
+  if (!j.contains("plant") || !j["plant"].contains("robot")) j["plant"]["robot"] = j["robot"];
+  std::vector<std::string> keys;
+  const std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& node,
+                                                                                  const std::string& path) {
+    if (node.is_number()) {
+      if (path != "plant.seed") keys.push_back(path);  // a seed is no physical quantity
+      return;
+    }
+    if (!node.is_object()) return;
+    for (auto it = node.begin(); it != node.end(); ++it) walk(it.value(), path + "." + it.key());
+  };
+  for (const std::string& root : uncertainRoots())
+    if (j.contains(root))
+      for (auto it = j[root].begin(); it != j[root].end(); ++it) walk(it.value(), root + "." + it.key());
+  return keys;
+}
+
 void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty) {
   for (const UncertainParameter& p : uncertainty.parameters) {
     const std::string path = "uncertainty.parameters." + p.key;
@@ -281,6 +307,8 @@ void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySetting
     if (std::find(uncertainRoots().begin(), uncertainRoots().end(), root) == uncertainRoots().end())
       throwInvalid(path, "a number under robot, plant, trajectory or initial (the timing and the gains are not sampled)",
                    "'" + p.key + "'");
+    if (p.key == "plant.seed")
+      throwInvalid(path, "a physical quantity (each sample draws its own noise seed)", "'plant.seed'");
     if (!scenarioNumberAt(scenario, p.key))
       throwInvalid(path, "a number this scenario sets (set its object first, e.g. plant.friction)", "'" + p.key + "'");
   }

@@ -46,8 +46,10 @@ nlohmann::json gainsToJson(const Gains& gains);
 Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry = builtinRegistry());
 nlohmann::json scenarioToJson(const Scenario& scenario);
 
-/// The scenario file's "uncertainty" object.
+/// The scenario file's "uncertainty" object, and back (errors name "uncertainty.…"; the keys are
+/// checked against a scenario only by scenarioFromJson).
 nlohmann::json uncertaintyJson(const UncertaintySettings& uncertainty);
+UncertaintySettings uncertaintyFromJson(const nlohmann::json& json);
 /// The roots of the keys an uncertainty may name: robot, plant, trajectory, initial.
 const std::vector<std::string>& uncertainRoots();
 /// The number at KEY.PATH of a scenario's JSON (plant.robot.KEY falls back to robot.KEY, the value
@@ -55,6 +57,9 @@ const std::vector<std::string>& uncertainRoots();
 std::optional<double> scenarioNumberAt(const nlohmann::json& scenario, const std::string& key);
 /// Sets the number at KEY.PATH, creating the objects on the way (for plant.robot).
 void setScenarioNumber(nlohmann::json& scenario, const std::string& key, double value);
+/// Every key an uncertainty may name in this scenario, in the file's order of objects: the numbers
+/// under robot, plant, trajectory and initial, and plant.robot.* (also when the plant has no robot).
+std::vector<std::string> uncertainKeys(const Scenario& scenario);
 /// Throws naming "uncertainty.parameters.KEY" for a key that is not a number of the scenario.
 void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty);
 

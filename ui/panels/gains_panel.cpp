@@ -129,10 +129,10 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
   connect(pin_, &QPushButton::clicked, this, &GainsPanel::pinRequested);
   connect(unpin_, &QPushButton::clicked, this, &GainsPanel::unpinRequested);
 
-  scores_ = new QTableWidget(5, 3, this);
-  scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline"});
-  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE", "saturated"});
-  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §7); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4; saturated: the share of samples whose torque the drive's limits clamped (with the Plant panel's actuator limits on, docs/model.md §10)");
+  scores_ = new QTableWidget(6, 4, this);
+  scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline", "p95"});
+  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE", "saturated", "diverged"});
+  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §7); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4; saturated: the share of samples whose torque the drive's limits clamped (with the Plant panel's actuator limits on, docs/model.md §10); p95 sampled: the 95th percentile over the Uncertainty panel's robots that did not diverge, and the share of them that diverged (docs/model.md §11)");
   scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   scores_->setFont(QFont("DejaVu Sans", 8));
@@ -141,6 +141,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(scores_);
   layout->addStretch(1);
   showScores(nullptr, nullptr);
+  showPopulation(nullptr, false);
 }
 
 void GainsPanel::setParams(const ControllerParams& params) {
@@ -203,6 +204,32 @@ void GainsPanel::showScores(const CaseRun* run, const CaseRun* baseline) {
   set(4, 1, "–");
   set(4, 2, saturation(baseline));
   unpin_->setEnabled(baseline != nullptr);
+  for (int c = 0; c < 3; ++c) set(5, c, c == 0 && run ? (run->summary.status == RunStatus::Ok ? "no" : "yes") : "–");
+}
+
+void GainsPanel::showPopulation(const MonteCarloResult* mc, bool pending) {
+  const auto set = [this](int r, const QString& text) {
+    auto* item = new QTableWidgetItem(text);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    scores_->setItem(r, 3, item);
+  };
+  const QString none = pending ? "…" : "–";
+  const std::optional<ScoreDistribution>* rows[] = {mc ? &mc->mse_x : nullptr, mc ? &mc->mse_y : nullptr,
+                                                    mc ? &mc->mse_theta : nullptr, mc ? &mc->itae : nullptr};
+  for (int r = 0; r < 4; ++r) {
+    if (!mc) {
+      set(r, none);
+      continue;
+    }
+    set(r, *rows[r] ? QString::number((*rows[r])->p95, 'e', 2) : QString("all diverged"));
+  }
+  set(4, mc && mc->saturation ? QString::number(100.0 * mc->saturation->p95, 'f', 1) + " %" : none);
+  set(5, mc ? QString::number(100.0 * mc->divergenceRate(), 'f', 1) + " %" : none);
+  if (mc) {
+    scores_->item(5, 3)->setToolTip(QString("%1 of %2 sampled robots diverged").arg(mc->diverged).arg(mc->size()));
+    if (mc->diverged > 0) scores_->item(5, 3)->setForeground(QColor(170, 30, 30));
+  }
+  scores_->setHorizontalHeaderItem(3, new QTableWidgetItem(mc ? QString("p95 (%1)").arg(mc->size()) : QString("p95")));
 }
 
 }  // namespace wmr::ui

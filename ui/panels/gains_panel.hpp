@@ -11,6 +11,7 @@
 #include "control/controller_params.hpp"
 #include "control/controller_type.hpp"
 #include "scenario/case_run.hpp"
+#include "study/monte_carlo.hpp"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -46,6 +47,9 @@ class GainsPanel : public QWidget {
   void setController(const ControllerType& controller);
   /// The scores of the run on screen (nullptr: none yet), the paper's and the baseline's.
   void showScores(const CaseRun* run, const CaseRun* baseline);
+  /// The last column: the population's p95 of each score and its divergence rate; none: "–", or
+  /// "…" while `pending` (the population is being simulated).
+  void showPopulation(const MonteCarloResult* mc, bool pending);
 
   QSlider* slider(std::size_t i) const { return rows_[i].slider; }
   QDoubleSpinBox* spinBox(std::size_t i) const { return rows_[i].spin; }

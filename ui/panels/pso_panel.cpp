@@ -105,6 +105,21 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   grid->addWidget(constriction_, 5, 1);
   grid->addWidget(new QLabel("stall stop"), 5, 2);
   grid->addWidget(stall_, 5, 3);
+  robust_ = new QComboBox(options);
+  robust_->addItems({"nominal", "mean", "worst", "cvar"});
+  robust_->setToolTip("nominal: the scenario's own robot; mean, worst, cvar: each gain set scored on K robots sampled "
+                      "from the Uncertainty panel's settings (the same K for every evaluation): their mean score, "
+                      "the worst, or the mean of the worst 1 − α (docs/model.md §11)");
+  level_ = coefficient(0.999, "α of cvar: the mean of the worst (1 − α) K scores");
+  level_->setDecimals(3);
+  samples_ = spin(1, static_cast<int>(kMaxRobustSamples), "K: the sampled robots each evaluation simulates (K times the work)");
+  grid->addWidget(new QLabel("robust"), 6, 0);
+  grid->addWidget(robust_, 6, 1);
+  grid->addWidget(new QLabel("K · α"), 6, 2);
+  auto* k_alpha = new QHBoxLayout();
+  k_alpha->addWidget(samples_);
+  k_alpha->addWidget(level_);
+  grid->addLayout(k_alpha, 6, 3);
   layout->addWidget(options);
 
   auto* middle = new QHBoxLayout();
@@ -201,6 +216,12 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   connect(stop_, &QPushButton::clicked, this, &PsoPanel::stopRequested);
   connect(apply_, &QPushButton::clicked, this, &PsoPanel::applyRequested);
   connect(objective_, qOverload<int>(&QComboBox::currentIndexChanged), this, &PsoPanel::settingsChanged);
+  connect(robust_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    level_->setEnabled(robust_->currentText() == "cvar" && robust_->isEnabled());
+    samples_->setEnabled(robust_->currentText() != "nominal" && robust_->isEnabled());
+    Q_EMIT settingsChanged();
+  });
+  connect(level_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   connect(preset_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
     // A preset is a set of coefficients: choosing one puts them in the boxes, to edit from there.
     TuningRequest r = request();
@@ -215,7 +236,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
       redrawCloud();
       Q_EMIT settingsChanged();
     });
-  for (QSpinBox* box : {particles_, iterations_, seed_, threads_, stall_})
+  for (QSpinBox* box : {particles_, iterations_, seed_, threads_, stall_, samples_})
     connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   connect(table_, &QTableWidget::itemChanged, this, &PsoPanel::settingsChanged);
   connect(joint_, &QListWidget::itemChanged, this, &PsoPanel::settingsChanged);
@@ -238,6 +259,13 @@ TuningRequest PsoPanel::request() const {
   r.pso.inertia_end = inertia_end_->value();
   r.pso.constriction = constriction_->value();
   r.pso.stall_iterations = static_cast<std::size_t>(stall_->value());
+  const QString robust = robust_->currentText();
+  r.tuning.robust.mode = robust == "mean"    ? RobustMode::Mean
+                         : robust == "worst" ? RobustMode::Worst
+                         : robust == "cvar"  ? RobustMode::Cvar
+                                             : RobustMode::Nominal;
+  r.tuning.robust.level = level_->value();
+  r.tuning.robust.samples = static_cast<std::size_t>(samples_->value());
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     r.tuning.mask[i] = table_->item(static_cast<int>(i), 0)->checkState() == Qt::Checked;
     r.tuning.bounds.lower[i] = lower_[i]->value();
@@ -270,7 +298,7 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
                                                      joint_, cloud_x_, cloud_y_, c1_, c2_, inertia_, inertia_end_,
-                                                     constriction_, stall_})
+                                                     constriction_, stall_, robust_, level_, samples_})
     blockers.push_back(std::make_unique<QSignalBlocker>(o));
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     blockers.push_back(std::make_unique<QSignalBlocker>(lower_[i]));
@@ -288,6 +316,12 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   inertia_end_->setValue(options.inertia_end);
   constriction_->setValue(options.constriction);
   stall_->setValue(static_cast<int>(options.stall_iterations));
+  const RobustOptions& ro = s.robust;
+  robust_->setCurrentIndex(ro.mode == RobustMode::Mean ? 1 : ro.mode == RobustMode::Worst ? 2 : ro.mode == RobustMode::Cvar ? 3 : 0);
+  level_->setValue(ro.level);
+  samples_->setValue(static_cast<int>(ro.samples));
+  level_->setEnabled(ro.mode == RobustMode::Cvar && robust_->isEnabled());
+  samples_->setEnabled(ro.on() && robust_->isEnabled());
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     table_->item(static_cast<int>(i), 0)->setCheckState(s.mask[i] ? Qt::Checked : Qt::Unchecked);
     lower_[i]->setValue(s.bounds.lower[i]);
@@ -320,8 +354,10 @@ void PsoPanel::setRunning(bool running) {
   start_->setEnabled(!running);
   stop_->setEnabled(running);
   for (QWidget* w : std::initializer_list<QWidget*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
-                                                     joint_, c1_, c2_, inertia_, inertia_end_, constriction_, stall_})
+                                                     joint_, c1_, c2_, inertia_, inertia_end_, constriction_, stall_, robust_})
     w->setEnabled(!running);
+  level_->setEnabled(!running && robust_->currentText() == "cvar");
+  samples_->setEnabled(!running && robust_->currentText() != "nominal");
   if (running) {
     apply_->setEnabled(false);
     progress_->setRange(0, iterations_->value());

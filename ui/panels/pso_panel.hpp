@@ -38,6 +38,8 @@ class PsoPanel : public QWidget {
 
   /// The tuning request the boxes describe, and back.
   TuningRequest request() const;
+  QComboBox* robustBox() const { return robust_; }
+  QSpinBox* robustSamplesBox() const { return samples_; }
   void setRequest(const TuningRequest& request);
   /// The particle cloud's two axes (kParameters indices).
   std::array<std::size_t, 2> cloudAxes() const;
@@ -82,6 +84,9 @@ class PsoPanel : public QWidget {
   QSpinBox *particles_, *iterations_, *seed_, *threads_, *stall_;
   QDoubleSpinBox *c1_, *c2_, *inertia_, *inertia_end_, *constriction_;
   QComboBox* objective_;
+  QComboBox* robust_;       ///< nominal, mean, worst, cvar (docs/model.md §11)
+  QDoubleSpinBox* level_;   ///< cvar's α
+  QSpinBox* samples_;       ///< K
   QTableWidget* table_;
   std::array<QDoubleSpinBox*, ControllerParams::kCount> lower_{}, upper_{};
   QListWidget* joint_;

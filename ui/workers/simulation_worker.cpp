@@ -1,10 +1,13 @@
 #include "workers/simulation_worker.hpp"
 
+#include "study/population.hpp"
+
 namespace wmr::ui {
 
 SimulationWorker::SimulationWorker(QObject* parent)
     : QObject(parent), thread_([this](std::stop_token stop) { loop(stop); }) {
   qRegisterMetaType<CaseRunPtr>();
+  qRegisterMetaType<MonteCarloPtr>();
   connect(&wake_gui_, &ThreadWake::woken, this, &SimulationWorker::takeDeliveries);
 }
 
@@ -62,17 +65,39 @@ void SimulationWorker::loop(std::stop_token stop) {
     } catch (const std::exception& e) {
       delivery.error = e.what();
     }
+    // A failure is never lost and never fatal: the window says why and keeps the last run on screen.
+    const bool outdated = delivery.result && (generation != latest_.load() || delivery.result->summary.cancelled);
+    const bool population = delivery.result && !outdated && job.second.uncertainty.has_value();
+    if (outdated)
+      dropped_.fetch_add(1);
+    else
+      deliver(std::move(delivery));
+    if (population) runPopulation(job.second, generation, job_stop);
     {
       const std::lock_guard lock(mutex_);
       running_ = false;
     }
-    // A failure is never lost and never fatal: the window says why and keeps the last run on screen.
-    if (delivery.result && (generation != latest_.load() || delivery.result->summary.cancelled)) {
-      dropped_.fetch_add(1);
-      continue;
-    }
-    deliver(std::move(delivery));
   }
+}
+
+void SimulationWorker::runPopulation(const Scenario& scenario, std::uint64_t generation, std::stop_token stop) {
+  Delivery delivery{generation, nullptr, {}, true, nullptr};
+  try {
+    MonteCarloOptions options;
+    options.threads = 0;  // every core: the GUI thread only draws
+    options.kept_runs = 16;
+    auto result = std::make_shared<MonteCarloResult>(runMonteCarlo(samplePopulation(scenario), scenario.params(), options, stop));
+    if (result->cancelled || generation != latest_.load()) {
+      dropped_.fetch_add(1);
+      return;
+    }
+    delivery.population = std::move(result);
+  } catch (const std::bad_alloc&) {
+    delivery.error = "not enough memory for the population's runs: fewer robots, a shorter duration or a longer T0";
+  } catch (const std::exception& e) {
+    delivery.error = e.what();
+  }
+  deliver(std::move(delivery));
 }
 
 void SimulationWorker::deliver(Delivery delivery) {
@@ -90,6 +115,17 @@ void SimulationWorker::takeDeliveries() {
     deliveries.swap(mailbox_);
   }
   for (Delivery& d : deliveries) {
+    if (d.band) {
+      if (d.generation != latest_.load()) {
+        dropped_.fetch_add(1);
+      } else if (!d.population) {
+        Q_EMIT bandFailed(QString::fromStdString(d.error), d.generation);
+      } else {
+        bands_.fetch_add(1);
+        Q_EMIT bandFinished(std::move(d.population), d.generation);
+      }
+      continue;
+    }
     if (!d.result) {
       Q_EMIT failed(QString::fromStdString(d.error), d.generation);
     } else if (d.generation == latest_.load()) {  // checked again: a request may have come meanwhile

@@ -1,5 +1,7 @@
 #pragma once
-// Re-simulation off the GUI thread, latest wins: a request replaces any request that has not
+// Re-simulation off the GUI thread, latest wins (a scenario with an uncertainty is followed, on the
+// same request, by its population's run on every core: the nominal result first, the band as soon
+// as it is ready, both dropped once a newer request comes): a request replaces any request that has not
 // started, stops the run in flight (within 256 samples), and a result whose request has been
 // superseded is dropped, never shown. So a slider dragged across a long case never waits for
 // outdated runs. Results reach the GUI thread through a mailbox under the worker's mutex and a
@@ -20,11 +22,13 @@
 #include <QString>
 
 #include "scenario/case_run.hpp"
+#include "study/monte_carlo.hpp"
 #include "workers/thread_wake.hpp"
 
 namespace wmr::ui {
 
 using CaseRunPtr = std::shared_ptr<const CaseRun>;
+using MonteCarloPtr = std::shared_ptr<const MonteCarloResult>;
 
 class SimulationWorker : public QObject {
   Q_OBJECT
@@ -39,6 +43,8 @@ class SimulationWorker : public QObject {
   /// Runs started, and results dropped because a newer request came (for tests and benchmarks).
   std::size_t runsStarted() const { return started_.load(); }
   std::size_t resultsDropped() const { return dropped_.load(); }
+  /// Populations delivered (for tests and benchmarks).
+  std::size_t bandsDelivered() const { return bands_.load(); }
   /// True while a request is waiting or running.
   bool busy() const;
 
@@ -47,6 +53,10 @@ class SimulationWorker : public QObject {
   void finished(wmr::ui::CaseRunPtr result, quint64 generation);
   /// A run that could not be made (out of memory, or an exception of the model).
   void failed(QString message, quint64 generation);
+  /// The population of the latest request's uncertainty, simulated with its gains (docs/model.md §11).
+  void bandFinished(wmr::ui::MonteCarloPtr result, quint64 generation);
+  /// Its population could not be drawn or run (a sample that is no valid robot).
+  void bandFailed(QString message, quint64 generation);
 
  private:
   /// What a run left for the GUI thread: a result, or why there is none.
@@ -54,7 +64,11 @@ class SimulationWorker : public QObject {
     std::uint64_t generation = 0;
     CaseRunPtr result;  ///< null when the run failed
     std::string error;
+    bool band = false;   ///< the population's delivery
+    MonteCarloPtr population = nullptr;  ///< band: null when it failed
   };
+  /// The population's run after the nominal one; false when a newer request stopped it.
+  void runPopulation(const Scenario& scenario, std::uint64_t generation, std::stop_token stop);
   void loop(std::stop_token stop);
   void deliver(Delivery delivery);  ///< worker thread: into the mailbox, then wakes the GUI thread
   void takeDeliveries();            ///< GUI thread: empties the mailbox and emits
@@ -67,10 +81,11 @@ class SimulationWorker : public QObject {
   std::vector<Delivery> mailbox_;  ///< guarded by mutex_
   ThreadWake wake_gui_;
   std::atomic<std::uint64_t> latest_{0};
-  std::atomic<std::size_t> started_{0}, dropped_{0};
+  std::atomic<std::size_t> started_{0}, dropped_{0}, bands_{0};
   std::jthread thread_;  // last: joins before the members above go
 };
 
 }  // namespace wmr::ui
 
 Q_DECLARE_METATYPE(wmr::ui::CaseRunPtr)
+Q_DECLARE_METATYPE(wmr::ui::MonteCarloPtr)

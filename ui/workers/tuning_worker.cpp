@@ -3,6 +3,8 @@
 #include <exception>
 #include <utility>
 
+#include "study/robust_tuning.hpp"
+
 namespace wmr::ui {
 
 TuningWorker::TuningWorker(QObject* parent) : QObject(parent) {
@@ -56,7 +58,8 @@ bool TuningWorker::start(TuningJob job) {
     };
     Outcome outcome;
     try {
-      outcome.record = std::make_shared<const TuningRecord>(tuneGains(job.scenarios, job.request, observer, stop));
+      outcome.record =
+          std::make_shared<const TuningRecord>(tuneUnderUncertainty(job.scenarios, job.request, observer, stop));
     } catch (const std::exception& e) {
       outcome.error = e.what();
     }

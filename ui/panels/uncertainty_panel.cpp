@@ -1,0 +1,271 @@
+#include "panels/uncertainty_panel.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "common/value_check.hpp"
+#include "io/json_reader.hpp"
+#include "io/scenario_io.hpp"
+
+namespace wmr::ui {
+
+namespace {
+
+enum Column { kKey, kKind, kValues, kColumns };
+const QStringList kKinds = {"relative", "uniform", "normal"};
+
+QString numberText(double v) { return QString::fromStdString(formatNumber(v)); }
+
+}  // namespace
+
+UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("uncertainty-panel");
+  auto* layout = new QVBoxLayout(this);
+  group_ = new QGroupBox("Sample uncertain robots", this);
+  group_->setCheckable(true);
+  group_->setChecked(false);
+  group_->setToolTip("On: every run is followed by the same gains on robots sampled from these distributions; the "
+                     "plots draw the p5–p95 band of those runs behind the curves (docs/model.md §11)");
+  auto* inner = new QVBoxLayout(group_);
+  auto* form = new QFormLayout();
+  samples_ = new QSpinBox(group_);
+  samples_->setRange(1, 1000);
+  samples_->setValue(64);
+  samples_->setToolTip("How many robots are sampled: each setting or gain change re-simulates all of them");
+  seed_ = new QSpinBox(group_);
+  seed_->setRange(0, 1'000'000'000);
+  seed_->setValue(1);
+  seed_->setToolTip("The same seed draws the same robots (and their noise); another seed, another population");
+  sampling_ = new QComboBox(group_);
+  sampling_->addItems({"sobol", "lhs", "random"});
+  sampling_->setToolTip("sobol: low-discrepancy points (Boost.Random), shifted by the seed; lhs: Latin hypercube; "
+                        "random: independent values");
+  form->addRow("robots", samples_);
+  form->addRow("seed", seed_);
+  form->addRow("sampling", sampling_);
+  inner->addLayout(form);
+
+  table_ = new QTableWidget(0, kColumns, group_);
+  table_->setObjectName("uncertainty-table");
+  table_->setHorizontalHeaderLabels({"setting", "distribution", "values"});
+  table_->horizontalHeader()->setSectionResizeMode(kKey, QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(kKind, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(kValues, QHeaderView::Interactive);
+  table_->setColumnWidth(kValues, 90);
+  table_->verticalHeader()->setVisible(false);
+  table_->setMinimumHeight(150);
+  table_->setFont(QFont("DejaVu Sans", 8));
+  inner->addWidget(table_);
+  auto* hint = new QLabel("values — relative: ± fraction of the nominal value (0.2) · uniform: lower upper "
+                          "(0.001 0.003) · normal: σ around the nominal value, optionally lower upper to truncate "
+                          "(0.05 or 0.05 -0.1 0.1)", group_);
+  hint->setWordWrap(true);
+  hint->setStyleSheet("color: #555;");
+  inner->addWidget(hint);
+  auto* buttons = new QHBoxLayout();
+  add_ = new QPushButton("Add", this);
+  add_->setToolTip("Another uncertain setting (the plant's mass, ±20 %, to start with)");
+  remove_ = new QPushButton("Remove", this);
+  remove_->setToolTip("Remove the selected setting");
+  realistic_ = new QPushButton("Realistic", this);
+  realistic_->setToolTip("The README's study: mass and inertia ±20 %, wheel radius ±3 %, the start pose within 1 cm "
+                         "and 0.02 rad (share/uncertainty/realistic.json)");
+  buttons->addWidget(add_);
+  buttons->addWidget(remove_);
+  buttons->addWidget(realistic_);
+  layout->addWidget(group_);
+  layout->addLayout(buttons);  // outside the group: they work (and switch it on) while it is off
+  error_ = new QLabel(group_);
+  error_->setObjectName("uncertainty-error");
+  error_->setWordWrap(true);
+  error_->setStyleSheet("color: #a01010;");
+  error_->hide();
+  inner->addWidget(error_);
+  status_ = new QLabel(group_);
+  status_->setObjectName("uncertainty-status");
+  status_->setWordWrap(true);
+  inner->addWidget(status_);
+  layout->addStretch(1);
+
+  const auto changed = [this] {
+    if (!showing_) Q_EMIT edited();
+  };
+  connect(group_, &QGroupBox::toggled, this, changed);
+  connect(samples_, qOverload<int>(&QSpinBox::valueChanged), this, changed);
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, changed);
+  connect(sampling_, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
+  connect(table_, &QTableWidget::itemChanged, this, changed);
+  connect(add_, &QPushButton::clicked, this, [this] {
+    UncertainParameter p{"plant.robot.mass_kg", {}};
+    p.distribution.fraction = 0.2;
+    {
+      const QSignalBlocker block(table_);
+      addRow(p);
+    }
+    const QSignalBlocker block(group_);
+    group_->setChecked(true);
+    if (!showing_) Q_EMIT edited();
+  });
+  connect(remove_, &QPushButton::clicked, this, [this] {
+    const int row = table_->currentRow() >= 0 ? table_->currentRow() : table_->rowCount() - 1;
+    if (row < 0) return;
+    table_->removeRow(row);
+    if (!showing_) Q_EMIT edited();
+  });
+  connect(realistic_, &QPushButton::clicked, this, [this] {
+    show(uncertaintyFromJson(parseJsonText(realisticUncertaintyJson())));
+    group_->setChecked(true);
+    Q_EMIT edited();
+  });
+}
+
+void UncertaintyPanel::setScenario(const Scenario& scenario) {
+  keys_ = uncertainKeys(scenario);
+  show(scenario.uncertainty);
+}
+
+void UncertaintyPanel::show(const std::optional<UncertaintySettings>& u) {
+  showing_ = true;
+  const QSignalBlocker block(table_);
+  table_->setRowCount(0);
+  group_->setChecked(u.has_value());
+  if (u) {
+    samples_->setValue(static_cast<int>(std::min<std::size_t>(u->samples, static_cast<std::size_t>(samples_->maximum()))));
+    seed_->setValue(static_cast<int>(std::min<std::uint64_t>(u->seed, static_cast<std::uint64_t>(seed_->maximum()))));
+    sampling_->setCurrentText(QString::fromStdString(std::string(samplingName(u->sampling))));
+    for (const UncertainParameter& p : u->parameters) addRow(p);
+  }
+  showing_ = false;
+}
+
+void UncertaintyPanel::addRow(const UncertainParameter& p) {
+  const int row = table_->rowCount();
+  table_->insertRow(row);
+  auto* key = new QComboBox(table_);
+  key->setEditable(true);
+  for (const std::string& k : keys_) key->addItem(QString::fromStdString(k));
+  key->setCurrentText(QString::fromStdString(p.key));
+  key->setToolTip("A number of the scenario; plant.robot.* is the simulated robot alone (the controller keeps the "
+                  "nominal model), robot.* changes both");
+  table_->setCellWidget(row, kKey, key);
+  auto* kind = new QComboBox(table_);
+  kind->addItems(kKinds);
+  const Distribution& d = p.distribution;
+  kind->setCurrentIndex(d.kind == Distribution::Kind::Relative ? 0 : d.kind == Distribution::Kind::Uniform ? 1 : 2);
+  table_->setCellWidget(row, kKind, kind);
+  QString values;
+  switch (d.kind) {
+    case Distribution::Kind::Relative: values = numberText(d.fraction); break;
+    case Distribution::Kind::Uniform: values = numberText(*d.lower) + " " + numberText(*d.upper); break;
+    case Distribution::Kind::Normal:
+      values = numberText(d.sigma);
+      if (d.lower || d.upper)
+        values += " " + (d.lower ? numberText(*d.lower) : QString("-inf")) + " " + (d.upper ? numberText(*d.upper) : QString("inf"));
+      break;
+  }
+  table_->setItem(row, kValues, new QTableWidgetItem(values));
+  relabel(row);
+  const auto changed = [this] {
+    if (!showing_) Q_EMIT edited();
+  };
+  connect(key, &QComboBox::currentTextChanged, this, changed);
+  connect(kind, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, kind, changed] {
+    for (int r = 0; r < table_->rowCount(); ++r)
+      if (table_->cellWidget(r, kKind) == kind) relabel(r);
+    changed();
+  });
+}
+
+void UncertaintyPanel::relabel(int row) {
+  const QString kind = static_cast<QComboBox*>(table_->cellWidget(row, kKind))->currentText();
+  const QString tip = kind == "relative" ? "± fraction of the nominal value: 0.2 is ±20 %"
+                      : kind == "uniform" ? "lower upper, e.g. 0.001 0.003"
+                                          : "σ (the mean is the nominal value), optionally followed by lower upper to "
+                                            "truncate (-inf or inf for none): 0.05, or 0.05 -0.1 0.1";
+  const QSignalBlocker block(table_);
+  if (QTableWidgetItem* item = table_->item(row, kValues)) item->setToolTip(tip);
+}
+
+void UncertaintyPanel::setRow(int row, const QString& key, const QString& kind, const QString& values) {
+  {
+    const QSignalBlocker block(table_);
+    showing_ = true;
+    if (row >= table_->rowCount()) addRow({key.toStdString(), {}});
+    static_cast<QComboBox*>(table_->cellWidget(row, kKey))->setCurrentText(key);
+    static_cast<QComboBox*>(table_->cellWidget(row, kKind))->setCurrentText(kind);
+    table_->item(row, kValues)->setText(values);
+    showing_ = false;
+  }
+  Q_EMIT edited();
+}
+
+std::optional<UncertaintySettings> UncertaintyPanel::uncertainty() const {
+  if (!group_->isChecked() || table_->rowCount() == 0) return std::nullopt;
+  UncertaintySettings u;
+  u.samples = static_cast<std::size_t>(samples_->value());
+  u.seed = static_cast<std::uint64_t>(seed_->value());
+  u.sampling = parseSamplingMethod(sampling_->currentText().toStdString(), "sampling");
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    UncertainParameter p;
+    p.key = static_cast<QComboBox*>(table_->cellWidget(r, kKey))->currentText().trimmed().toStdString();
+    const QString kind = static_cast<QComboBox*>(table_->cellWidget(r, kKind))->currentText();
+    const QString text = table_->item(r, kValues) ? table_->item(r, kValues)->text().trimmed() : QString();
+    const std::string where = "uncertainty row " + std::to_string(r + 1) + " (" + p.key + ")";
+    std::vector<double> numbers;
+    for (const QString& part : text.split(QRegularExpression("[\\s,;]+"), Qt::SkipEmptyParts)) {
+      bool ok = false;
+      double v = part.toDouble(&ok);
+      if (part == "inf" || part == "+inf") v = HUGE_VAL, ok = true;
+      if (part == "-inf") v = -HUGE_VAL, ok = true;
+      if (!ok || std::isnan(v)) throwInvalid(where, "numbers", "'" + part.toStdString() + "'");
+      numbers.push_back(v);
+    }
+    const auto finite = [&](double v) {
+      if (!std::isfinite(v)) throwInvalid(where, "a finite number", "'" + text.toStdString() + "'");
+      return v;
+    };
+    Distribution& d = p.distribution;
+    if (kind == "relative") {
+      if (numbers.size() != 1) throwInvalid(where, "one number, the ± fraction (0.2)", "'" + text.toStdString() + "'");
+      d.kind = Distribution::Kind::Relative;
+      d.fraction = finite(numbers[0]);
+    } else if (kind == "uniform") {
+      if (numbers.size() != 2) throwInvalid(where, "two numbers, lower upper", "'" + text.toStdString() + "'");
+      d.kind = Distribution::Kind::Uniform;
+      d.lower = finite(numbers[0]);
+      d.upper = finite(numbers[1]);
+    } else {
+      if (numbers.size() != 1 && numbers.size() != 3)
+        throwInvalid(where, "σ, or σ lower upper", "'" + text.toStdString() + "'");
+      d.kind = Distribution::Kind::Normal;
+      d.sigma = finite(numbers[0]);
+      if (numbers.size() == 3) {
+        if (std::isfinite(numbers[1])) d.lower = numbers[1];
+        if (std::isfinite(numbers[2])) d.upper = numbers[2];
+      }
+    }
+    u.parameters.push_back(std::move(p));
+  }
+  return u;
+}
+
+void UncertaintyPanel::showError(const QString& message) {
+  error_->setText(message);
+  error_->setVisible(!message.isEmpty());
+}
+
+void UncertaintyPanel::showStatus(const QString& message) { status_->setText(message); }
+
+}  // namespace wmr::ui
