@@ -33,6 +33,7 @@
 #include <qwt_legend_label.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_intervalcurve.h>
 
 #include <fstream>
 #include <sstream>
@@ -41,6 +42,7 @@
 #include "main_window.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/plant_panel.hpp"
+#include "panels/uncertainty_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
 #include "panels/scenario_panel.hpp"
@@ -557,6 +559,72 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(!w.currentResult()->scenario.plant.any());
     QTRY_VERIFY(!titles("torque").contains("drive limit ±τ_max"));
     QVERIFY(!titles("trajectory").contains("robot (measured)"));
+  }
+
+  void theUncertaintyPanelDrawsTheBandOfItsPopulationAndTunesAgainstIt() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    UncertaintyPanel* u = w.uncertaintyPanel();
+    const auto bands = [&](const char* id) {
+      for (FigureWidget* f : w.figures())
+        if (f->spec().id == id) return static_cast<std::size_t>(f->plot()->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size());
+      return std::size_t{0};
+    };
+    QCOMPARE(bands("position-error"), std::size_t{0});
+    QCOMPARE(w.gainsPanel()->scores()->item(0, 3)->text(), QString("–"));
+    // Realistic: six uncertain settings, 64 robots, the band drawn after the nominal run.
+    QSignalSpy shown(&w, &MainWindow::bandShown);
+    u->realisticButton()->click();
+    QVERIFY(shown.wait(20000));
+    QVERIFY(w.currentResult()->scenario.uncertainty.has_value());
+    QCOMPARE(w.currentResult()->scenario.uncertainty->parameters.size(), std::size_t{6});
+    QCOMPARE(bands("position-error"), std::size_t{2});  // x_r − x and y_r − y
+    QCOMPARE(bands("orientation-error"), std::size_t{1});
+    QCOMPARE(bands("lyapunov"), std::size_t{0});
+    const QString p95 = w.gainsPanel()->scores()->item(2, 3)->text();
+    bool ok = false;
+    const double p95_theta = p95.toDouble(&ok);
+    QVERIFY2(ok, qPrintable(p95));
+    QVERIFY(p95_theta >= w.currentResult()->summary.metrics.mse_theta * 0.5);
+    QCOMPARE(w.gainsPanel()->scores()->item(5, 3)->text(), QString("0.0 %"));
+    // A gain change: the nominal run, then the band of the same gains.
+    const std::size_t before = w.bandsShown();
+    w.gainsPanel()->spinBox(kK1)->setValue(0.6);
+    QTRY_VERIFY_WITH_TIMEOUT(w.bandsShown() > before, 20000);
+    QCOMPARE(w.currentResult()->scenario.gains.k1, 0.6);
+    // Fewer robots, and one setting of the user's own.
+    u->samplesBox()->setValue(16);
+    u->setRow(0, "plant.robot.mass_kg", "uniform", "0.5 0.7");
+    QTRY_VERIFY_WITH_TIMEOUT(w.gainsPanel()->scores()->horizontalHeaderItem(3)->text() == "p95 (16)", 20000);
+    QCOMPARE(w.currentResult()->scenario.uncertainty->parameters[0].distribution.kind, Distribution::Kind::Uniform);
+    // Bad values are one line in the panel, naming the row; the last valid run stays.
+    const CaseRunPtr last = w.currentResult();
+    u->setRow(0, "plant.robot.mass_kg", "uniform", "0.5");
+    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("row 1 (plant.robot.mass_kg)"));
+    QCOMPARE(w.currentResult(), last);
+    u->setRow(0, "robot.mas_kg", "relative", "0.1");
+    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("uncertainty.parameters.robot.mas_kg"));
+    u->setRow(0, "plant.robot.mass_kg", "relative", "0.2");
+    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->isHidden());
+    // Robust tuning from the PSO panel: K robots of this uncertainty, the swarm as usual.
+    PsoPanel* pso = w.psoPanel();
+    pso->particlesBox()->setValue(6);
+    pso->iterationsBox()->setValue(3);
+    pso->robustBox()->setCurrentText("worst");
+    pso->robustSamplesBox()->setValue(4);
+    QSignalSpy finished(&w, &MainWindow::psoFinished);
+    pso->startButton()->click();
+    QVERIFY(finished.wait(60000));
+    const TuningRecordPtr record = w.tuningRecord();
+    QVERIFY(record != nullptr);
+    QVERIFY(record->request.tuning.robust.mode == RobustMode::Worst);
+    QCOMPARE(record->request.tuning.robust.samples, std::size_t{4});
+    QCOMPARE(record->result.history.size(), std::size_t{3});
+    // Off: the plain figures again.
+    u->group()->setChecked(false);
+    QTRY_COMPARE(bands("position-error"), std::size_t{0});
+    QVERIFY(!w.currentResult()->scenario.uncertainty.has_value());
+    QCOMPARE(w.gainsPanel()->scores()->item(0, 3)->text(), QString("–"));
   }
 
   void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {
