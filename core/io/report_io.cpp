@@ -141,6 +141,10 @@ nlohmann::json tuningJson(const TuningRecord& t) {
       {"wall_time_s", t.result.elapsed_s},
       {"best_fitness", fitnessJson(t.result.best_fitness)},
   };
+  if (to.robust.on()) {  // robust tuning only: nominal reports stay as they were
+    j["robust"] = robustText(to.robust);
+    j["robust_samples"] = to.robust.samples;
+  }
   if (!t.targets.empty()) {
     nlohmann::json targets = nlohmann::json::array();
     static constexpr std::array<const char*, 3> kChannels = {"x", "y", "theta"};
@@ -270,8 +274,11 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
       const TuningRecord& t = *r.tuning;
       md += "\nTuning (" + t.label + (t.scenarios.size() > 1 ? ", joint over " + std::to_string(t.scenarios.size()) + " cases" : "") +
             "): " + optimiserNamed(t.request.optimiser, "optimiser").settings(t.request) + ", seed " +
-            std::to_string(t.request.seed) + ", objective " +
-            t.request.tuning.objective + "; " + std::to_string(t.result.evaluations) + " evaluations in " +
+            std::to_string(t.request.seed) + ", objective " + t.request.tuning.objective +
+            (t.request.tuning.robust.on() ? " (" + robustText(t.request.tuning.robust) + " over " +
+                                                std::to_string(t.request.tuning.robust.samples) + " sampled robots)"
+                                          : std::string()) +
+            "; " + std::to_string(t.result.evaluations) + " evaluations in " +
             formatNumber(std::round(t.result.elapsed_s * 1000) / 1000) + " s, status " + statusName(t.result.status) +
             ", best fitness " + fitnessText(t.result.best_fitness) +
             "; start gains " + gainsText(t.start.gains) + ".\n";

@@ -2,12 +2,14 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -209,6 +211,104 @@ TEST_F(CliTest, PlantRealisticReachesEveryCaseAndTheReportsSayWhatItDid) {
   const Result ideal = run("--headless --no-figures --scenario circle-1 --plant ideal --out '" + again.string() + "'");
   ASSERT_EQ(ideal.code, 0) << ideal.err;
   EXPECT_EQ(nlohmann::json::parse(slurp(again / "report.json"))["cases"][0].count("plant_effects"), 0u);
+}
+
+// --monte-carlo N: each case's gains on N sampled robots; the reports' numbers are the per-sample
+// CSV's, and the same command gives the same files.
+TEST_F(CliTest, MonteCarloWritesItsReportsCsvAndFiguresAndIsDeterministic) {
+  const fs::path out = dir_ / "out";
+  const std::string args = "--headless --scenario circle-1 --uncertainty realistic --uncertain "
+                           "plant.robot.mass_kg=uniform:0.3:1.2 --uncertain initial.theta_rad=normal:0.05:-0.1:0.1 "
+                           "--sampling lhs --monte-carlo 40 --size 400x300 --dpi 60 --out '";
+  const Result r = run(args + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("monte carlo"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("monte-carlo.json, monte-carlo.md, 2 CSV files and 11 figures"), std::string::npos) << r.out;
+  for (const char* f : {"circle-1-mc-trajectory.png", "circle-1-mc-position-error.png", "circle-1-mc-orientation-error.png",
+                        "circle-1-mc-distribution.png", "monte-carlo.md"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const nlohmann::json mc = nlohmann::json::parse(slurp(out / "monte-carlo.json"));
+  const nlohmann::json& c = mc["cases"][0];
+  EXPECT_EQ(c["samples"], 40);
+  EXPECT_EQ(c["uncertainty"]["sampling"], "lhs");
+  ASSERT_EQ(c["uncertainty"]["parameters"].size(), 2u) << "--uncertain replaces the list";
+  // The CSV holds every sample; the p95 in the report is the one of its column.
+  const std::string csv = slurp(out / "circle-1-mc.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "sample,plant.robot.mass_kg,initial.theta_rad,status,diverged_at_s,mse_x,mse_y,mse_theta,itae,saturation");
+  EXPECT_EQ(lines(csv), 41u);
+  std::vector<double> theta;
+  std::istringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);
+  while (std::getline(rows, row)) {
+    std::vector<std::string> cells;
+    std::stringstream cs(row);
+    for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+    const double mass = std::stod(cells[1]), angle = std::stod(cells[2]);
+    EXPECT_GE(mass, 0.3);
+    EXPECT_LE(mass, 1.2);
+    EXPECT_GE(angle, -0.1);
+    EXPECT_LE(angle, 0.1);
+    if (cells[3] == "ok") theta.push_back(std::stod(cells[7]));
+  }
+  ASSERT_FALSE(theta.empty());
+  std::sort(theta.begin(), theta.end());
+  const double h = 0.95 * static_cast<double>(theta.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(h);
+  const double p95 = theta[lo] + (h - static_cast<double>(lo)) * (theta[std::min(lo + 1, theta.size() - 1)] - theta[lo]);
+  EXPECT_NEAR(c["scores"]["mse_theta"]["p95"].get<double>(), p95, 1e-12 * p95);
+  EXPECT_EQ(c["diverged"].get<std::size_t>() + theta.size(), 40u);
+  // The same command, the same numbers (at another thread count too).
+  const fs::path again = dir_ / "again";
+  ASSERT_EQ(run(args + again.string() + "' --no-figures").code, 0);
+  EXPECT_EQ(slurp(again / "circle-1-mc.csv"), csv);
+}
+
+TEST_F(CliTest, RobustTuningComparesBothGainSetsOnAFreshPopulation) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --no-figures --scenario circle-1 --uncertainty realistic --tune --particles 6 "
+                       "--iterations 3 --robust cvar:0.5 --samples 4 --validation-samples 30 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("tuning against 4 sampled robots (cvar:0.5)"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("robust.json, robust.md"), std::string::npos) << r.out;
+  const nlohmann::json robust = nlohmann::json::parse(slurp(out / "robust.json"));
+  const nlohmann::json& c = robust["cases"][0];
+  EXPECT_EQ(c["nominal_tuned"]["samples"], 30);
+  EXPECT_EQ(c["robust_tuned"]["samples"], 30);
+  EXPECT_EQ(c["robust_tuned"]["uncertainty"]["seed"], 2) << "a fresh population: another seed than the tuning's";
+  EXPECT_EQ(c["robust_tuned"]["tuning"]["robust"], "cvar:0.5");
+  EXPECT_EQ(c["robust_tuned"]["tuning"]["robust_samples"], 4);
+  EXPECT_EQ(c["nominal_tuned"]["tuning"].count("robust"), 0u);
+  // The report's case is the robust-tuned one.
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["cases"][0]["gains"], c["robust_tuned"]["gains"]);
+  EXPECT_NE(slurp(out / "robust.md").find("| fresh population: p95 MSE θ |"), std::string::npos);
+}
+
+TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
+  const fs::path out = dir_ / "out";
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"--monte-carlo 10", "--monte-carlo: the case circle-1 has no uncertainty to sample"},
+           {"--monte-carlo 0", "--monte-carlo: expected"},
+           {"--uncertain robot.mass_kg=relative", "--uncertain: expected KEY=relative:F"},
+           {"--uncertain robot.mass_kg=uniform:1:x", "--uncertain robot.mass_kg=uniform:1:x: expected numbers"},
+           {"--uncertain robot.mas_kg=relative:0.1", "uncertainty.parameters.robot.mas_kg: expected a number this scenario sets"},
+           {"--uncertain plant.friction.coulomb_Nm=relative:0.1", "(set its object first, e.g. plant.friction)"},
+           {"--uncertain robot.mass_kg=normal:2 --monte-carlo 50", "circle-1: uncertainty sample"},
+           {"--uncertainty nosuch", "--uncertainty: expected realistic, none or a JSON file holding a uncertainty object"},
+           {"--sampling halton", "--sampling: expected sobol, lhs or random, got 'halton'"},
+           {"--robust mean", "--robust: expected --tune with it"},
+           {"--tune --robust median", "--robust: expected nominal, mean, worst or cvar:LEVEL"},
+           {"--tune --robust mean --samples 5", "--robust: the case circle-1 has no uncertainty"},
+           {"--tune --samples 5", "--samples: expected --robust with it"},
+           {"--uncertainty realistic --set uncertainty.samples=0", "uncertainty.samples: expected a whole number 1"}}) {
+    const Result r = run("--headless --no-figures --scenario circle-1 " + args + " --out '" + out.string() + "'");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out / "report.json")) << args;
+  }
 }
 
 TEST_F(CliTest, ABadPlantIsOneLineNamingTheFlagAndTheKey) {
