@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 #include "common/demand.hpp"
@@ -33,6 +34,18 @@ double sortedQuantile(const std::vector<double>& sorted, double q) {
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+double selectedQuantile(std::vector<double>& values, double q) {
+  WMR_DEMAND(!values.empty());
+  const double h = q * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const auto at = values.begin() + static_cast<std::ptrdiff_t>(lo);
+  std::nth_element(values.begin(), at, values.end());
+  const double low = *at;
+  if (lo + 1 >= values.size()) return low;
+  const double high = *std::min_element(at + 1, values.end());  // the next order statistic
+  return low + (h - static_cast<double>(lo)) * (high - low);
 }
 
 ScoreDistribution distributionOf(std::vector<double> values) {
@@ -71,23 +84,29 @@ MonteCarloResult runMonteCarlo(const Population& population, const ControllerPar
   if (options.band)
     while (n * ((times + stride - 1) / stride) * kBandSignalCount > options.max_band_values) ++stride;
   const std::size_t band_times = options.band ? (times + stride - 1) / stride : 0;
-  // [signal][time][sample], NaN where the run had ended (diverged) before that time.
-  std::vector<double> values(options.band ? kBandSignalCount * band_times * n : 0,
-                            std::numeric_limits<double>::quiet_NaN());
+  // [sample][signal][time]: each run writes its own contiguous block; a diverged run's block ends
+  // at its length (the times after it are not read).
+  const std::size_t block = kBandSignalCount * band_times;
+  std::unique_ptr<double[]> values(options.band ? new double[n * block] : nullptr);
+  std::vector<std::size_t> lengths(n, 0);
   const std::size_t kept = std::min(options.kept_runs, n);
   result.kept.resize(kept);
 
   parallelFor(n, options.threads, [&](std::size_t i) {
     if (stop.stop_requested()) return;
     const CaseAssembly assembly(population.scenarios[i]);
-    RunLog log;
+    // One log per thread, reused from run to run: its storage is reserved once, not per sample.
+    thread_local RunLog log;
     result.runs[i] = assembly.run(params, options.band || i < kept ? &log : nullptr, stop);
-    if (options.band)
-      for (std::size_t k = 0; k < band_times && k * stride < log.samples.size(); ++k)
+    if (options.band) {
+      double* mine = &values[i * block];
+      std::size_t k = 0;
+      for (; k < band_times && k * stride < log.samples.size(); ++k)
         for (std::size_t s = 0; s < kBandSignalCount; ++s)
-          values[(s * band_times + k) * n + i] =
-              bandValue(log.samples[k * stride], static_cast<BandSignal>(s));
-    if (i < kept) result.kept[i] = std::move(log);
+          mine[s * band_times + k] = bandValue(log.samples[k * stride], static_cast<BandSignal>(s));
+      lengths[i] = k;
+    }
+    if (i < kept) result.kept[i] = log;
   });
   result.cancelled = stop.stop_requested() ||
                      std::any_of(result.runs.begin(), result.runs.end(), [](const RunSummary& r) { return r.cancelled; });
@@ -114,29 +133,47 @@ MonteCarloResult runMonteCarlo(const Population& population, const ControllerPar
   }
 
   if (options.band) {
+    // Per time and signal, three order statistics by selection (not a sort): O(N) each. The
+    // times are independent, so they are shared out among the threads too.
     Band& band = result.band;
-    std::vector<double> column;
-    column.reserve(n);
-    for (std::size_t k = 0; k < band_times; ++k) {
-      band.t.push_back(static_cast<double>(k * stride) * sim.sample_period_s);
-      std::size_t alive = 0;
+    std::vector<std::size_t> alive(band_times, 0);
+    for (std::size_t s = 0; s < kBandSignalCount; ++s) {
+      band.p5[s].assign(band_times, 0.0);
+      band.median[s].assign(band_times, 0.0);
+      band.p95[s].assign(band_times, 0.0);
+    }
+    // Times in tiles of 8 (one cache line of each run's row), so the gather reads whole lines.
+    constexpr std::size_t kTile = 8;
+    const std::size_t tiles = (band_times + kTile - 1) / kTile;
+    parallelFor(tiles, options.threads, [&](std::size_t tile) {
+      const std::size_t k0 = tile * kTile, k1 = std::min(band_times, k0 + kTile);
+      std::array<std::vector<double>, kTile> columns;
+      for (auto& c : columns) c.reserve(n);
       for (std::size_t s = 0; s < kBandSignalCount; ++s) {
-        column.clear();
-        const double* row = &values[(s * band_times + k) * n];
-        for (std::size_t i = 0; i < n; ++i)
-          if (!std::isnan(row[i])) column.push_back(row[i]);
-        alive = column.size();
-        if (column.empty()) break;
-        std::sort(column.begin(), column.end());
-        band.p5[s].push_back(sortedQuantile(column, 0.05));
-        band.median[s].push_back(sortedQuantile(column, 0.5));
-        band.p95[s].push_back(sortedQuantile(column, 0.95));
+        for (auto& c : columns) c.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+          const double* row = &values[i * block + s * band_times];
+          for (std::size_t k = k0; k < std::min(k1, lengths[i]); ++k) columns[k - k0].push_back(row[k]);
+        }
+        for (std::size_t k = k0; k < k1; ++k) {
+          std::vector<double>& column = columns[k - k0];
+          alive[k] = column.size();
+          if (column.empty()) continue;
+          band.p5[s][k] = selectedQuantile(column, 0.05);
+          band.median[s][k] = selectedQuantile(column, 0.5);
+          band.p95[s][k] = selectedQuantile(column, 0.95);
+        }
       }
-      if (alive == 0) {  // every run had diverged: the band ends here
-        band.t.pop_back();
-        break;
-      }
-      band.alive.push_back(alive);
+    });
+    // The band ends where every run had diverged.
+    std::size_t end = 0;
+    while (end < band_times && alive[end] > 0) ++end;
+    for (std::size_t k = 0; k < end; ++k) band.t.push_back(static_cast<double>(k * stride) * sim.sample_period_s);
+    band.alive.assign(alive.begin(), alive.begin() + static_cast<std::ptrdiff_t>(end));
+    for (std::size_t s = 0; s < kBandSignalCount; ++s) {
+      band.p5[s].resize(end);
+      band.median[s].resize(end);
+      band.p95[s].resize(end);
     }
   }
   return result;

@@ -46,6 +46,8 @@ struct ScoreDistribution {
 ScoreDistribution distributionOf(std::vector<double> values);
 /// The q-quantile (0 ≤ q ≤ 1) of sorted values by the same rule.
 double sortedQuantile(const std::vector<double>& sorted, double q);
+/// The same of unsorted values, by selection (reorders them).
+double selectedQuantile(std::vector<double>& values, double q);
 
 struct MonteCarloOptions {
   std::size_t threads = 0;    ///< 0: every core

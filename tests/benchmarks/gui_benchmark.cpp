@@ -5,7 +5,10 @@
 //      replot), for circle-1 (20π s) at T0 = 0.1 s and at T0 = 0.01 s;
 //   2. during the paper's PSO run (50 × 50): the longest gap between two turns of the GUI event
 //      loop (a 1 ms timer's ticks), and how often the convergence plot was redrawn;
-//   3. Stop → idle: from the Stop click to MainWindow::psoFinished.
+//   3. Stop → idle: from the Stop click to MainWindow::psoFinished;
+//   4. with the Uncertainty panel on (64 robots, share/uncertainty/realistic.json): slider → the
+//      nominal run shown (runShown) and → the population's band drawn in every plot (bandShown,
+//      emitted after the plots have repainted with the band), at T0 = 0.1 s.
 // Prints medians, p95 and maxima. --quick runs few repetitions (the ctest smoke run).
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 
 #include <QApplication>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QElapsedTimer>
 #include <QFont>
 #include <QPushButton>
@@ -28,6 +32,7 @@
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
+#include "panels/uncertainty_panel.hpp"
 #include "support/paper_cases.hpp"
 #include "support/qt_support.hpp"
 
@@ -68,6 +73,32 @@ int benchSlider(MainWindow& w, double sample_period, int moves) {
   std::printf("slider -> 6 plots replotted, circle-1 20pi s, T0 = %g s (%zu samples), %d moves: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
               sample_period, samples, moves, s.median, s.p95, s.max);
   slider->setValue(base);
+  return 0;
+}
+
+int benchBand(MainWindow& w, int moves) {
+  w.uncertaintyPanel()->realisticButton()->click();
+  if (!waitFor([&] { return w.bandsShown() > 0; }, 20000)) return 1;
+  QSlider* slider = w.gainsPanel()->slider(3);  // k1
+  const int base = slider->value();
+  std::vector<double> nominal_ms, band_ms;
+  QElapsedTimer clock;
+  for (int i = 0; i < moves; ++i) {
+    const std::size_t runs = w.runsShown(), bands = w.bandsShown();
+    clock.start();
+    slider->setValue(base + (i % 2 ? 40 : -40) + (i % 7));
+    if (!waitFor([&] { return w.runsShown() > runs; }, 10000)) return 1;
+    nominal_ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    if (!waitFor([&] { return w.bandsShown() > bands; }, 20000)) return 1;
+    band_ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    QCoreApplication::processEvents();
+  }
+  const Stats n = stats(nominal_ms), b = stats(band_ms);
+  std::printf("slider -> band of 64 sampled robots drawn, circle-1 T0 = 0.1 s, %d moves: nominal run shown median %.2f ms, "
+              "p95 %.2f ms; band drawn median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+              moves, n.median, n.p95, b.median, b.p95, b.max);
+  slider->setValue(base);
+  w.uncertaintyPanel()->group()->setChecked(false);
   return 0;
 }
 
@@ -163,5 +194,6 @@ int main(int argc, char** argv) {
   w.scenarioPanel()->samplePeriodBox()->setValue(0.1);
   rc |= benchPso(w, quick ? 1 : 5);
   rc |= benchStop(w, quick ? 2 : 10);
+  rc |= benchBand(w, quick ? 5 : 100);
   return rc;
 }

@@ -14,6 +14,9 @@
 #include "scenario/case_run.hpp"
 #include "sim/simulator.hpp"
 #include "tuning/tuning_run.hpp"
+#include "study/monte_carlo.hpp"
+#include "study/population.hpp"
+#include "study/robust_tuning.hpp"
 
 namespace {
 
@@ -102,6 +105,57 @@ void BM_PaperPsoCircleOne(benchmark::State& state) {
       static_cast<double>(evaluations) / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_PaperPsoCircleOne)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// docs/model.md §11: circle-1's mass and inertia known within ±20 % (the plant's own, so the
+/// controller keeps the nominal model); N sampled robots drawn and simulated on 2 threads, bands
+/// included: the issue's bound is N = 1000 within 1.5 × 1000 × BM_SimulatorCircleOne / 2.
+Scenario uncertainCircleOne() {
+  Scenario s = circleOne(kDefaultStep);
+  return applyScenarioSettings(
+      s, {parseScenarioSetting(R"(uncertainty={"samples": 1000, "parameters": [{"key": "plant.robot.mass_kg", "relative": 0.2},)"
+                               R"({"key": "plant.robot.inertia_c_kgm2", "relative": 0.2}]})")});
+}
+
+void BM_MonteCarloCircleOne(benchmark::State& state) {
+  const Scenario s = uncertainCircleOne();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  MonteCarloOptions options;
+  options.threads = 2;
+  options.band = state.range(1) != 0;
+  for (auto _ : state) {
+    const MonteCarloResult r = runMonteCarlo(samplePopulation(s, n, 1), s.params(), options);
+    benchmark::DoNotOptimize(r.mse_x);
+  }
+  state.counters["samples"] = static_cast<double>(n);
+}
+BENCHMARK(BM_MonteCarloCircleOne)
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->ArgNames({"samples", "band"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// Drawing the population alone (scenario JSON in and out per sample).
+void BM_SamplePopulation(benchmark::State& state) {
+  const Scenario s = uncertainCircleOne();
+  for (auto _ : state) benchmark::DoNotOptimize(samplePopulation(s, 1000, 1).size());
+}
+BENCHMARK(BM_SamplePopulation)->Unit(benchmark::kMillisecond);
+
+/// Robust tuning with K = 16 sampled robots on the paper's budget (50 × 50), 2 threads: the
+/// issue's bound is within 1.5 × 16 × BM_PaperPsoCircleOne/threads:2.
+void BM_RobustPsoCircleOne(benchmark::State& state) {
+  const Scenario s = uncertainCircleOne();
+  TuningRequest request;
+  request.pso.threads = 2;
+  request.tuning.robust.mode = RobustMode::Cvar;
+  request.tuning.robust.samples = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state) {
+    const TuningRecord r = tuneUnderUncertainty({s}, request);
+    benchmark::DoNotOptimize(r.result.best_fitness);
+  }
+}
+BENCHMARK(BM_RobustPsoCircleOne)->Arg(16)->ArgName("K")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Leaves the upper halves of the vector registers dirty, as Qt's and Mesa's drawing code leave the
 // GUI thread (common/vector_state.hpp): a 256-bit write to ymm8 (caller-saved) and no vzeroupper.
