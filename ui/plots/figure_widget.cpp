@@ -156,8 +156,14 @@ void FigureWidget::setPlant(const PlantSettings& plant) {
 }
 
 void FigureWidget::setUncertainty(std::shared_ptr<const MonteCarloResult> result) {
+  // The fast path of a slider move with the Uncertainty panel on: a population of the same size
+  // gets its data put into the same items; no item or legend entry is made or destroyed.
+  const bool same_items = uncertainty_ && result && band_items_.built && result->size() == uncertainty_->size() &&
+                          result->kept.size() == uncertainty_->kept.size() && !result->band.empty();
   uncertainty_ = std::move(result);
-  rebuild();
+  if (!same_items) return rebuild();
+  updateUncertaintyData();
+  autoscale();
 }
 
 namespace {
@@ -171,65 +177,81 @@ void showInLegend(QwtPlot* plot, QwtPlotItem* item, bool shown) {
 }  // namespace
 
 void FigureWidget::addUncertaintyItems() {
+  band_items_ = {};
   if (!uncertainty_ || uncertainty_->band.empty()) return;
   const MonteCarloResult& mc = *uncertainty_;
-  const Band& band = mc.band;
   const QString robots = QString::number(mc.size()) + " sampled robots";
   if (spec_.trajectory) {
     // A band has no natural shape in the plane: the kept runs, faint, and the path of the
     // per-time medians of x and y.
-    bool first = true;
-    for (const RunLog& log : mc.kept) {
-      if (log.samples.empty()) continue;
-      auto copy = std::make_shared<const RunLog>(log);
-      QwtPlotCurve* c = addCurve(plot_, first ? QString("%1 of %2").arg(mc.kept.size()).arg(robots) : QString("sampled robot"),
-                                 new RunSeries(copy, sample_value::x, sample_value::y), QColor(31, 78, 156, 40), Qt::SolidLine);
-      showInLegend(plot_, c, first);
+    for (std::size_t i = 0; i < mc.kept.size(); ++i) {
+      QwtPlotCurve* c = addCurve(plot_, i == 0 ? QString("%1 of %2").arg(mc.kept.size()).arg(robots) : QString("sampled robot"),
+                                 new QwtPointSeriesData(), QColor(31, 78, 156, 40), Qt::SolidLine);
+      showInLegend(plot_, c, i == 0);
       c->setZ(c->z() - 2);
+      band_items_.kept.push_back(c);
+    }
+    QwtPlotCurve* m = addCurve(plot_, "median of " + robots, new QwtPointSeriesData(), QColor(20, 120, 60), Qt::DotLine);
+    m->setPen(QPen(QColor(20, 120, 60), 1.5, Qt::DotLine));
+    m->setZ(m->z() - 1);
+    band_items_.median_path = m;
+  } else {
+    bool first = true;
+    for (const CurveSpec& c : spec_.curves) {
+      if (!c.band) continue;
+      const int axis = c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft;
+      QColor fill = c.color;
+      fill.setAlpha(55);
+      auto* area = new QwtPlotIntervalCurve(first ? "p5–p95 of " + robots : c.title + " p5–p95");
+      area->setPen(QPen(Qt::NoPen));
+      area->setBrush(fill);
+      area->setStyle(QwtPlotIntervalCurve::Tube);
+      area->setYAxis(axis);
+      area->setZ(5);
+      area->setItemAttribute(QwtPlotItem::Legend, first);
+      area->attach(plot_);
+      QColor line = c.color;
+      line.setAlpha(170);
+      QwtPlotCurve* m = addCurve(plot_, first ? QString("median") : c.title + " median", new QwtPointSeriesData(), line,
+                                 Qt::DotLine, axis);
+      m->setPen(QPen(line, 1.2, Qt::DotLine));
+      m->setZ(6);
+      showInLegend(plot_, m, first);
+      band_items_.bands.push_back({*c.band, area, m});
       first = false;
     }
+  }
+  band_items_.built = true;
+  updateUncertaintyData();
+}
+
+void FigureWidget::updateUncertaintyData() {
+  const MonteCarloResult& mc = *uncertainty_;
+  const Band& band = mc.band;
+  for (std::size_t i = 0; i < band_items_.kept.size() && i < mc.kept.size(); ++i)
+    band_items_.kept[i]->setData(new RunSeries(std::make_shared<const RunLog>(mc.kept[i]), sample_value::x, sample_value::y));
+  if (band_items_.median_path) {
     QVector<QPointF> median;
+    median.reserve(static_cast<int>(band.t.size()));
     const auto& mx = band.mid(BandSignal::X);
     const auto& my = band.mid(BandSignal::Y);
     for (std::size_t k = 0; k < band.t.size(); ++k) median.append({mx[k], my[k]});
-    QwtPlotCurve* m = addCurve(plot_, "median of " + robots, new QwtPointSeriesData(median), QColor(20, 120, 60), Qt::DotLine);
-    m->setPen(QPen(QColor(20, 120, 60), 1.5, Qt::DotLine));
-    m->setZ(m->z() - 1);
-    return;
+    band_items_.median_path->setSamples(median);
   }
-  bool first = true;
-  for (const CurveSpec& c : spec_.curves) {
-    if (!c.band) continue;
-    const auto& lo = band.low(*c.band);
-    const auto& mid = band.mid(*c.band);
-    const auto& hi = band.high(*c.band);
+  for (const BandItems::Signal& b : band_items_.bands) {
+    const auto& lo = band.low(b.signal);
+    const auto& mid = band.mid(b.signal);
+    const auto& hi = band.high(b.signal);
     QVector<QwtIntervalSample> interval;
     QVector<QPointF> median;
+    interval.reserve(static_cast<int>(band.t.size()));
+    median.reserve(static_cast<int>(band.t.size()));
     for (std::size_t k = 0; k < band.t.size(); ++k) {
       interval.append(QwtIntervalSample(band.t[k], lo[k], hi[k]));
       median.append({band.t[k], mid[k]});
     }
-    const int axis = c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft;
-    QColor fill = c.color;
-    fill.setAlpha(55);
-    auto* area = new QwtPlotIntervalCurve(c.title + " p5–p95");
-    area->setSamples(interval);
-    area->setPen(QPen(Qt::NoPen));
-    area->setBrush(fill);
-    area->setStyle(QwtPlotIntervalCurve::Tube);
-    area->setYAxis(axis);
-    area->setZ(5);
-    area->setItemAttribute(QwtPlotItem::Legend, first);
-    if (first) area->setTitle("p5–p95 of " + robots);
-    area->attach(plot_);
-    QColor line = c.color;
-    line.setAlpha(170);
-    QwtPlotCurve* m = addCurve(plot_, c.title + " median", new QwtPointSeriesData(median), line, Qt::DotLine, axis);
-    m->setPen(QPen(line, 1.2, Qt::DotLine));
-    m->setZ(6);
-    if (first) m->setTitle("median");
-    showInLegend(plot_, m, first);
-    first = false;
+    b.area->setSamples(interval);
+    b.median->setSamples(median);
   }
 }
 

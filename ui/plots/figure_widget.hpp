@@ -21,6 +21,7 @@
 
 class QwtPlot;
 class QwtPlotCurve;
+class QwtPlotIntervalCurve;
 class QwtPlotItem;
 class QwtPlotMarker;
 template <typename T>
@@ -109,7 +110,20 @@ class FigureWidget : public QWidget {
   QwtPlot* plot_;
   std::shared_ptr<const RunLog> log_, baseline_;
   std::shared_ptr<const MonteCarloResult> uncertainty_;
-  void addUncertaintyItems();  ///< the band items, behind the runs
+  void addUncertaintyItems();     ///< the band items, behind the runs (from rebuild)
+  void updateUncertaintyData();   ///< puts uncertainty_'s data into them
+  struct BandItems {
+    bool built = false;
+    std::vector<QwtPlotCurve*> kept;         ///< trajectory: the kept runs
+    QwtPlotCurve* median_path = nullptr;     ///< trajectory: the medians' path
+    struct Signal {
+      BandSignal signal;
+      QwtPlotIntervalCurve* area;
+      QwtPlotCurve* median;
+    };
+    std::vector<Signal> bands;  ///< time plots
+  };
+  BandItems band_items_;  ///< owned by the plot
   std::optional<double> torque_limit_;  ///< τ_max of the plant's drives [N·m]
   bool measured_pose_ = false;          ///< the plant's sensors add noise to x or y
   bool plant_changed_ = false;          ///< since the last setRun: rebuild the items
