@@ -150,6 +150,8 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(sim_, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {
     uncertainty_->showError("not sampled: " + message);
     uncertainty_->showStatus({});
+    uncertainty_->showDistribution(nullptr);
+    band_ = nullptr;
     gains_->showPopulation(nullptr, false);
     for (FigureWidget* f : figures_)
       if (f->hasUncertainty()) f->setUncertainty(nullptr);
@@ -341,6 +343,7 @@ void MainWindow::requestRun() {
 
 void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   doc_.setResult(result);
+  run_generation_ = generation;
   const auto log = logOf(doc_.result());
   for (FigureWidget* f : figures_) {
     f->setPlant(doc_.result()->scenario.plant);
@@ -355,6 +358,8 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   } else {
     gains_->showPopulation(nullptr, false);
     uncertainty_->showStatus({});
+    uncertainty_->showDistribution(nullptr);
+    band_ = nullptr;
     for (FigureWidget* f : figures_)
       if (f->hasUncertainty()) f->setUncertainty(nullptr);
   }
@@ -374,7 +379,10 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
 }
 
 void MainWindow::onBandFinished(const MonteCarloPtr& result, quint64 generation) {
+  band_ = result;
+  band_generation_ = generation;
   for (FigureWidget* f : figures_) f->setUncertainty(result);
+  uncertainty_->showDistribution(result.get());
   gains_->showPopulation(result.get(), false);
   QString text = QString("%1 sampled robots: %2 diverged (%3 %)")
                      .arg(result->size())
@@ -517,6 +525,16 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
     if (doc_.tuning()) {
       std::vector<FigureFile> convergence = renderConvergence(*doc_.tuning(), options);
       files.insert(files.end(), convergence.begin(), convergence.end());
+    }
+    if (const MonteCarloPtr band = currentBand(); band && doc_.result()->scenario.uncertainty) {
+      // The population drawn on screen, as the headless --monte-carlo figures draw it.
+      MonteCarloCase mc;
+      mc.scenario = doc_.result()->scenario;
+      mc.nominal = doc_.result()->summary;
+      mc.result = *band;
+      mc.seed = doc_.result()->scenario.uncertainty->seed;
+      std::vector<FigureFile> more = renderMonteCarloFigures(mc, options);
+      files.insert(files.end(), more.begin(), more.end());
     }
     if (which != "all") {
       const std::string figure = which.toStdString();

@@ -79,6 +79,8 @@ class MainWindow : public QMainWindow {
   std::size_t runsShown() const { return runs_shown_; }
   /// Populations drawn as bands (the Uncertainty panel on).
   std::size_t bandsShown() const { return bands_shown_; }
+  /// The population drawn as bands, when it is the current run's (else null).
+  MonteCarloPtr currentBand() const { return band_generation_ == run_generation_ ? band_ : nullptr; }
   std::size_t tuningDraws() const { return tuning_draws_; }
   GainsPanel* gainsPanel() const { return gains_; }
   ScenarioPanel* scenarioPanel() const { return scenario_; }
@@ -149,6 +151,8 @@ class MainWindow : public QMainWindow {
   SessionDocument doc_;
   std::string version_;
   std::size_t runs_shown_ = 0, tuning_draws_ = 0, bands_shown_ = 0;
+  MonteCarloPtr band_;                      ///< the population drawn, if any
+  quint64 band_generation_ = 0, run_generation_ = 0;  ///< whose runs: the band is the run's when equal
 
   ScenarioPanel* scenario_;
   PlantPanel* plant_;

@@ -587,6 +587,17 @@ class MainWindowTest : public QObject {
     QVERIFY2(ok, qPrintable(p95));
     QVERIFY(p95_theta >= w.currentResult()->summary.metrics.mse_theta * 0.5);
     QCOMPARE(w.gainsPanel()->scores()->item(5, 3)->text(), QString("0.0 %"));
+    QVERIFY(u->distribution()->isVisible() || !u->isVisible());
+    QVERIFY(!u->distribution()->plot()->itemList(QwtPlotItem::Rtti_PlotHistogram).empty());
+    {
+      // Export writes the population's figures beside the run's, as the headless --monte-carlo does.
+      QTemporaryDir dir;
+      FigureOptions options;
+      options.render.size = QSize(400, 300);
+      QVERIFY(w.exportFigures(dir.path(), options));
+      for (const char* f : {"circle-1-mc-trajectory.png", "circle-1-mc-position-error.png", "circle-1-mc-distribution.png"})
+        QVERIFY2(QFile::exists(dir.path() + "/" + f), f);
+    }
     // A gain change: the nominal run, then the band of the same gains.
     const std::size_t before = w.bandsShown();
     w.gainsPanel()->spinBox(kK1)->setValue(0.6);

@@ -18,6 +18,7 @@
 #include "common/value_check.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
+#include "plots/figure_widget.hpp"
 
 namespace wmr::ui {
 
@@ -97,6 +98,12 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   status_->setObjectName("uncertainty-status");
   status_->setWordWrap(true);
   inner->addWidget(status_);
+  distribution_ = new DistributionWidget(this);
+  distribution_->setObjectName("uncertainty-distribution");
+  distribution_->setMinimumHeight(220);
+  useScreenFonts(*distribution_->plot());
+  distribution_->hide();
+  layout->addWidget(distribution_);
   layout->addStretch(1);
 
   const auto changed = [this] {
@@ -267,5 +274,10 @@ void UncertaintyPanel::showError(const QString& message) {
 }
 
 void UncertaintyPanel::showStatus(const QString& message) { status_->setText(message); }
+
+void UncertaintyPanel::showDistribution(const MonteCarloResult* result) {
+  distribution_->setVisible(result != nullptr);
+  if (result) distribution_->setResult(*result);
+}
 
 }  // namespace wmr::ui

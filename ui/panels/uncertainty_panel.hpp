@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include "scenario/scenario.hpp"
+#include "study/monte_carlo.hpp"
 
 class QComboBox;
 class QGroupBox;
@@ -20,6 +21,8 @@ class QSpinBox;
 class QTableWidget;
 
 namespace wmr::ui {
+
+class DistributionWidget;
 
 class UncertaintyPanel : public QWidget {
   Q_OBJECT
@@ -36,6 +39,9 @@ class UncertaintyPanel : public QWidget {
   void showError(const QString& message);
   /// "computing 64 robots …", "64 robots: 2 diverged", …
   void showStatus(const QString& message);
+  /// The population's MSE histograms (none: hidden).
+  void showDistribution(const MonteCarloResult* result);
+  DistributionWidget* distribution() const { return distribution_; }
 
   QGroupBox* group() const { return group_; }
   QTableWidget* table() const { return table_; }
@@ -64,6 +70,7 @@ class UncertaintyPanel : public QWidget {
   QPushButton* realistic_ = nullptr;
   QLabel* error_ = nullptr;
   QLabel* status_ = nullptr;
+  DistributionWidget* distribution_ = nullptr;
   std::vector<std::string> keys_;
   bool showing_ = false;  ///< true while show() fills the widgets: no edited()
 };
