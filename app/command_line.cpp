@@ -25,11 +25,11 @@ double parsePositive(const QString& flag, const QString& text) {
   return value;
 }
 
-std::size_t parseCount(const QString& flag, const QString& text) {
+std::size_t parseCount(const QString& flag, const QString& text, std::size_t most = 1000000) {
   bool ok = false;
   const qlonglong value = text.trimmed().toLongLong(&ok);
-  if (!ok || value < 1 || value > 1000000)
-    throwInvalid(flag.toStdString(), "a whole number from 1 to 1000000", "'" + text.toStdString() + "'");
+  if (!ok || value < 1 || static_cast<unsigned long long>(value) > most)
+    throwInvalid(flag.toStdString(), "a whole number from 1 to " + std::to_string(most), "'" + text.toStdString() + "'");
   return static_cast<std::size_t>(value);
 }
 
@@ -274,25 +274,14 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   t.joint = parser.isSet(joint_opt);
   if (parser.isSet(robust_opt)) parseRobust(parser.value(robust_opt).toStdString(), "--robust", t.tuning.robust);
   if (parser.isSet(samples_opt)) {
-    t.tuning.robust.samples = parseCount("--samples", parser.value(samples_opt));
-    if (t.tuning.robust.samples > kMaxRobustSamples)
-      throwInvalid("--samples", "a whole number 1 … " + std::to_string(kMaxRobustSamples),
-                   "'" + parser.value(samples_opt).toStdString() + "'");
+    t.tuning.robust.samples = parseCount("--samples", parser.value(samples_opt), kMaxRobustSamples);
     if (!t.tuning.robust.on()) throwInvalid("--samples", "--robust with it", "no --robust");
   }
   if (parser.isSet(validation_opt)) {
-    cl.validation_samples = parseCount("--validation-samples", parser.value(validation_opt));
-    if (cl.validation_samples > kMaxSamples)
-      throwInvalid("--validation-samples", "a whole number 1 … " + std::to_string(kMaxSamples),
-                   "'" + parser.value(validation_opt).toStdString() + "'");
+    cl.validation_samples = parseCount("--validation-samples", parser.value(validation_opt), kMaxSamples);
     if (!t.tuning.robust.on()) throwInvalid("--validation-samples", "--robust with it", "no --robust");
   }
-  if (parser.isSet(monte_carlo_opt)) {
-    cl.monte_carlo = parseCount("--monte-carlo", parser.value(monte_carlo_opt));
-    if (cl.monte_carlo > kMaxSamples)
-      throwInvalid("--monte-carlo", "a whole number 1 … " + std::to_string(kMaxSamples),
-                   "'" + parser.value(monte_carlo_opt).toStdString() + "'");
-  }
+  if (parser.isSet(monte_carlo_opt)) cl.monte_carlo = parseCount("--monte-carlo", parser.value(monte_carlo_opt), kMaxSamples);
   for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
                           &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt,
                           &robust_opt})
