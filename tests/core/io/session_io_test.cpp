@@ -50,6 +50,28 @@ TEST(SessionIoTest, RoundTripsEveryField) {
   EXPECT_EQ(back.tuning.seed, 99u);
 }
 
+// The uncertainty (in the scenario) and a robust request (in "pso") come back as saved; a nominal
+// request writes no robust keys, so sessions of before stay byte-identical (the test below).
+TEST(SessionIoTest, RoundTripsTheUncertaintyAndARobustRequest) {
+  Session s = sample();
+  nlohmann::json j = scenarioToJson(s.scenario);
+  j["uncertainty"] = nlohmann::json::parse(realisticUncertaintyJson());
+  j["uncertainty"]["sampling"] = "lhs";
+  s.scenario = scenarioFromJson(j);
+  s.tuning.tuning.robust.mode = RobustMode::Cvar;
+  s.tuning.tuning.robust.level = 0.75;
+  s.tuning.tuning.robust.samples = 8;
+  const nlohmann::json saved = sessionToJson(s);
+  EXPECT_EQ(saved["pso"]["robust"], "cvar:0.75");
+  EXPECT_EQ(saved["pso"]["samples"], 8);
+  const Session back = sessionFromJson(nlohmann::json::parse(saved.dump()));
+  ASSERT_TRUE(back.scenario.uncertainty.has_value());
+  EXPECT_EQ(*back.scenario.uncertainty, *s.scenario.uncertainty);
+  EXPECT_EQ(back.scenario.uncertainty->sampling, SamplingMethod::LatinHypercube);
+  EXPECT_TRUE(back.tuning == s.tuning);
+  EXPECT_EQ(sessionToJson(sample()).at("pso").count("robust"), 0u);
+}
+
 TEST(SessionIoTest, NoBaselineIsNull) {
   Session s = sample();
   s.baseline.reset();
