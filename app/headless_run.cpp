@@ -137,8 +137,12 @@ int HeadlessRun::report(const std::vector<Scenario>& scenarios, std::stop_token 
       if (!s.uncertainty)
         throw std::invalid_argument(std::string(cl_.monte_carlo ? "--monte-carlo" : "--robust") + ": the case " + s.name +
                                     " has no uncertainty to sample (the scenario's \"uncertainty\", --uncertainty or --uncertain)");
-      (void)samplePopulation(s, std::max<std::size_t>({cl_.monte_carlo, cl_.tuning.tuning.robust.samples, 1}),
-                             s.uncertainty->seed);
+      // Every population the run will draw, drawn once now (their scenarios are then dropped).
+      if (cl_.monte_carlo) (void)samplePopulation(s, cl_.monte_carlo, s.uncertainty->seed);
+      if (cl_.tuning.tuning.robust.on()) {
+        (void)samplePopulation(s, cl_.tuning.tuning.robust.samples, s.uncertainty->seed);
+        (void)samplePopulation(s, cl_.validation_samples, s.uncertainty->seed + 1);
+      }
     }
   std::vector<CaseResult> results;
   std::vector<RobustValidation> validation;
@@ -216,6 +220,7 @@ std::string HeadlessRun::monteCarlo(const std::vector<CaseResult>& results, std:
     MonteCarloCase c;
     c.scenario = r.scenario;
     c.nominal = r.summary;
+    c.log = std::make_shared<const RunLog>(r.log);
     c.seed = population.seed;
     c.result = runMonteCarlo(population, r.scenario.params(), options, stop);
     if (c.result.cancelled) break;

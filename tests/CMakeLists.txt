@@ -61,6 +61,7 @@ if(WMR_BUILD_APP)
     ui/arena/offscreen_renderer_test.cpp
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
+    ui/panels/uncertainty_panel_test.cpp
     ui/plots/figure_widget_test.cpp
     ui/workers/workers_test.cpp
     support/paper_cases.cpp)

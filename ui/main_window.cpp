@@ -484,7 +484,12 @@ void MainWindow::showSession(const Session& session) {
   showScenario(session.scenario, doc_.builtin(session.scenario.name) ? session.scenario.name : "");
   doc_.setBaseline(nullptr);
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
-  if (session.baseline) baseline_sim_->request(*session.baseline);
+  if (session.baseline) {
+    // The baseline is one run: its population would only compete with the live band.
+    Scenario baseline = *session.baseline;
+    baseline.uncertainty.reset();
+    baseline_sim_->request(std::move(baseline));
+  }
 }
 
 bool MainWindow::openSession(const Session& session, const QString& path) {
@@ -531,6 +536,7 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
       MonteCarloCase mc;
       mc.scenario = doc_.result()->scenario;
       mc.nominal = doc_.result()->summary;
+      mc.log = logOf(doc_.result());
       mc.result = *band;
       mc.seed = doc_.result()->scenario.uncertainty->seed;
       std::vector<FigureFile> more = renderMonteCarloFigures(mc, options);
@@ -602,6 +608,7 @@ bool MainWindow::startPso() {
   try {
     Scenario current = editedScenario();
     current.validate();
+    if (current.uncertainty) checkUncertainKeys(scenarioToJson(current), *current.uncertainty);
     job.scenarios = doc_.tuningScenarios(current, job.request);
     job.request.tuning.validate();
   } catch (const std::invalid_argument& e) {

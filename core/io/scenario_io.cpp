@@ -546,9 +546,14 @@ ScenarioSetting uncertainParametersSetting(const std::vector<std::string>& items
     const std::string expected = "KEY=relative:F, KEY=uniform:LO:HI or KEY=normal:SIGMA[:LO:HI]";
     if (eq == std::string::npos || eq == 0) throwInvalid("--uncertain", expected, "'" + item + "'");
     nlohmann::json p = {{"key", item.substr(0, eq)}};
-    std::vector<std::string> parts;
-    std::stringstream rest(item.substr(eq + 1));
-    for (std::string part; std::getline(rest, part, ':');) parts.push_back(part);
+    std::vector<std::string> parts;  // empty fields kept: normal:0.02:-0.05: has no upper bound
+    const std::string rest = item.substr(eq + 1);
+    for (std::size_t start = 0;;) {
+      const std::size_t colon = rest.find(':', start);
+      parts.push_back(rest.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+      if (colon == std::string::npos) break;
+      start = colon + 1;
+    }
     const auto number = [&](const std::string& text) {
       char* end = nullptr;
       const double v = std::strtod(text.c_str(), &end);

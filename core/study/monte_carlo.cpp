@@ -82,21 +82,22 @@ MonteCarloResult runMonteCarlo(const Population& population, const ControllerPar
   const std::size_t times = sim.sampleCount() + 1;
   std::size_t stride = 1;
   if (options.band)
-    while (n * ((times + stride - 1) / stride) * kBandSignalCount > options.max_band_values) ++stride;
+    while (stride < times && n * ((times + stride - 1) / stride) * kBandSignalCount > options.max_band_values) ++stride;
   const std::size_t band_times = options.band ? (times + stride - 1) / stride : 0;
   // [sample][signal][time]: each run writes its own contiguous block; a diverged run's block ends
   // at its length (the times after it are not read).
   const std::size_t block = kBandSignalCount * band_times;
   std::unique_ptr<double[]> values(options.band ? new double[n * block] : nullptr);
   std::vector<std::size_t> lengths(n, 0);
-  const std::size_t kept = std::min(options.kept_runs, n);
+  // Kept logs are whole runs: as many as fit in max_band_values doubles too.
+  const std::size_t per_log = times * sizeof(Sample) / sizeof(double);
+  const std::size_t kept = std::min({options.kept_runs, n, options.max_band_values / std::max<std::size_t>(per_log, 1)});
   result.kept.resize(kept);
 
   parallelFor(n, options.threads, [&](std::size_t i) {
     if (stop.stop_requested()) return;
     const CaseAssembly assembly(population.scenarios[i]);
-    // One log per thread, reused from run to run: its storage is reserved once, not per sample.
-    thread_local RunLog log;
+    RunLog log;  // freed after each run: a thread holds at most one run's log
     result.runs[i] = assembly.run(params, options.band || i < kept ? &log : nullptr, stop);
     if (options.band) {
       double* mine = &values[i * block];
@@ -106,7 +107,7 @@ MonteCarloResult runMonteCarlo(const Population& population, const ControllerPar
           mine[s * band_times + k] = bandValue(log.samples[k * stride], static_cast<BandSignal>(s));
       lengths[i] = k;
     }
-    if (i < kept) result.kept[i] = log;
+    if (i < kept) result.kept[i] = std::move(log);
   });
   result.cancelled = stop.stop_requested() ||
                      std::any_of(result.runs.begin(), result.runs.end(), [](const RunSummary& r) { return r.cancelled; });

@@ -54,7 +54,8 @@ struct MonteCarloOptions {
   bool band = true;           ///< compute the bands (keeps each run's band signals while it runs)
   std::size_t kept_runs = 0;  ///< keep the logs of the first this many samples (faint curves)
   /// The band holds every sample time unless N × times × signals exceeds this many values; then
-  /// every k-th time (k the least that fits), so memory stays bounded.
+  /// every k-th time (k the least that fits), so memory stays bounded. The kept runs are cut to
+  /// as many whole logs as fit in as many values. Each thread holds one run's log while it runs.
   std::size_t max_band_values = 32'000'000;  // 256 MB
 };
 

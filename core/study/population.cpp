@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "common/demand.hpp"
 #include "common/value_check.hpp"
 #include "io/scenario_io.hpp"
 
@@ -18,12 +17,22 @@ Population samplePopulation(const Scenario& scenario, std::size_t count, std::ui
   population.seed = seed;
   nlohmann::json nominal = scenarioToJson(scenario);
   nominal.erase("uncertainty");
+  // Checked when a scenario is read; checked again for one built in code (the window's panels).
+  checkUncertainKeys(nominal, u);
   std::vector<double> centre;
+  // robot.KEY changes the controller's model and the simulated robot alike: where the plant has
+  // a robot of its own whose KEY is the nominal one (a key its file left out, or set equal), that
+  // KEY follows the sample too.
+  std::vector<bool> follows;
   for (const UncertainParameter& p : u.parameters) {
     population.keys.push_back(p.key);
-    const std::optional<double> value = scenarioNumberAt(nominal, p.key);
-    WMR_DEMAND(value.has_value());  // checked when the scenario was read
-    centre.push_back(*value);
+    centre.push_back(*scenarioNumberAt(nominal, p.key));
+    bool plant_follows = false;
+    if (p.key.rfind("robot.", 0) == 0 && nominal.contains("plant") && nominal["plant"].contains("robot")) {
+      const std::optional<double> own = scenarioNumberAt(nominal, "plant." + p.key);
+      plant_follows = own && *own == centre.back();
+    }
+    follows.push_back(plant_follows);
   }
   const std::vector<std::vector<double>> unit = unitSamples(u.sampling, u.parameters.size(), count, seed);
   population.values.resize(count);
@@ -34,6 +43,7 @@ Population samplePopulation(const Scenario& scenario, std::size_t count, std::ui
       const double value = u.parameters[k].distribution.valueAt(unit[i][k], centre[k]);
       population.values[i].push_back(value);
       setScenarioNumber(j, u.parameters[k].key, value);
+      if (follows[k]) setScenarioNumber(j, "plant." + u.parameters[k].key, value);
     }
     if (j.contains("plant")) j["plant"]["seed"] = sampleNoiseSeed(seed, i);
     try {

@@ -3,6 +3,7 @@
 // monte-carlo.json/.md, <case>-mc.csv, robust.json/.md. A score over a population that had no run
 // left (all diverged) is null in JSON and "diverged" in text: never a number.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ namespace wmr {
 struct MonteCarloCase {
   Scenario scenario;         ///< the nominal scenario, with the gains evaluated and its uncertainty
   RunSummary nominal;        ///< the gains on the nominal robot
+  std::shared_ptr<const RunLog> log;  ///< its log, for figures (may be null)
   MonteCarloResult result;   ///< on the population
   std::uint64_t seed = 0;    ///< the population's
 };

@@ -35,6 +35,14 @@ double normalQuantile(double p) {
   return -std::numbers::sqrt2 * boost::math::erfc_inv(2.0 * p);
 }
 
+/// Q(z) = 1 − Φ(z), accurate far above the mean.
+double upperTail(double z) { return 0.5 * std::erfc(z / std::numbers::sqrt2); }
+/// Q⁻¹(q) for q ∈ (0, 1).
+double upperTailQuantile(double q) {
+  q = std::clamp(q, std::numeric_limits<double>::min(), 1.0 - 0x1.0p-53);
+  return std::numbers::sqrt2 * boost::math::erfc_inv(2.0 * q);
+}
+
 /// Into the open interval (0, 1), where every inverse CDF is finite.
 double open(double u) { return std::clamp(u, 0x1.0p-54, 1.0 - 0x1.0p-53); }
 
@@ -73,9 +81,19 @@ double Distribution::valueAt(double u, double nominal) const {
       const double m = mean.value_or(nominal);
       // Truncation by inverse transform: the quantile u of the normal restricted to [lower, upper]
       // is Φ⁻¹(Φ(α) + u (Φ(β) − Φ(α))), α and β the bounds in standard units.
-      const double pa = lower ? normalCdf((*lower - m) / sigma) : 0.0;
-      const double pb = upper ? normalCdf((*upper - m) / sigma) : 1.0;
-      double value = m + sigma * normalQuantile(pa + u * (pb - pa));
+      // Above the mean the upper-tail probabilities Q(z) = 1 − Φ(z) are the accurate ones (Φ
+      // rounds to 1 from about 8σ on): there the same quantile is Q⁻¹(Q(α) − u (Q(α) − Q(β))).
+      const double za = lower ? (*lower - m) / sigma : -HUGE_VAL;
+      const double zb = upper ? (*upper - m) / sigma : HUGE_VAL;
+      double value;
+      if (za > 0.0) {
+        const double qa = upperTail(za), qb = upper ? upperTail(zb) : 0.0;
+        value = m + sigma * upperTailQuantile(qa - u * (qa - qb));
+      } else {
+        const double pa = lower ? normalCdf(za) : 0.0;
+        const double pb = upper ? normalCdf(zb) : 1.0;
+        value = m + sigma * normalQuantile(pa + u * (pb - pa));
+      }
       if (lower) value = std::max(value, *lower);  // rounding in a far tail
       if (upper) value = std::min(value, *upper);
       return value;

@@ -218,7 +218,8 @@ TEST_F(CliTest, PlantRealisticReachesEveryCaseAndTheReportsSayWhatItDid) {
 TEST_F(CliTest, MonteCarloWritesItsReportsCsvAndFiguresAndIsDeterministic) {
   const fs::path out = dir_ / "out";
   const std::string args = "--headless --scenario circle-1 --uncertainty realistic --uncertain "
-                           "plant.robot.mass_kg=uniform:0.3:1.2 --uncertain initial.theta_rad=normal:0.05:-0.1:0.1 "
+                           "plant.robot.mass_kg=uniform:0.3:1.2 --uncertain initial.theta_rad=normal:0.05:-0.1: "
+                           "--uncertain initial.x_m=normal:0.01::2.51 "
                            "--sampling lhs --monte-carlo 40 --size 400x300 --dpi 60 --out '";
   const Result r = run(args + out.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -231,11 +232,14 @@ TEST_F(CliTest, MonteCarloWritesItsReportsCsvAndFiguresAndIsDeterministic) {
   const nlohmann::json& c = mc["cases"][0];
   EXPECT_EQ(c["samples"], 40);
   EXPECT_EQ(c["uncertainty"]["sampling"], "lhs");
-  ASSERT_EQ(c["uncertainty"]["parameters"].size(), 2u) << "--uncertain replaces the list";
+  ASSERT_EQ(c["uncertainty"]["parameters"].size(), 3u) << "--uncertain replaces the list";
+  EXPECT_EQ(c["uncertainty"]["parameters"][1].count("upper"), 0u) << "an empty HI: no upper bound";
+  EXPECT_EQ(c["uncertainty"]["parameters"][2].count("lower"), 0u) << "an empty LO: no lower bound";
   // The CSV holds every sample; the p95 in the report is the one of its column.
   const std::string csv = slurp(out / "circle-1-mc.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "sample,plant.robot.mass_kg,initial.theta_rad,status,diverged_at_s,mse_x,mse_y,mse_theta,itae,saturation");
+            "sample,plant.robot.mass_kg,initial.theta_rad,initial.x_m,status,diverged_at_s,mse_x,mse_y,mse_theta,itae,"
+            "saturation");
   EXPECT_EQ(lines(csv), 41u);
   std::vector<double> theta;
   std::istringstream rows(csv);
@@ -245,12 +249,12 @@ TEST_F(CliTest, MonteCarloWritesItsReportsCsvAndFiguresAndIsDeterministic) {
     std::vector<std::string> cells;
     std::stringstream cs(row);
     for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
-    const double mass = std::stod(cells[1]), angle = std::stod(cells[2]);
+    const double mass = std::stod(cells[1]), angle = std::stod(cells[2]), x = std::stod(cells[3]);
     EXPECT_GE(mass, 0.3);
     EXPECT_LE(mass, 1.2);
     EXPECT_GE(angle, -0.1);
-    EXPECT_LE(angle, 0.1);
-    if (cells[3] == "ok") theta.push_back(std::stod(cells[7]));
+    EXPECT_LE(x, 2.51);
+    if (cells[4] == "ok") theta.push_back(std::stod(cells[8]));
   }
   ASSERT_FALSE(theta.empty());
   std::sort(theta.begin(), theta.end());

@@ -1,6 +1,7 @@
 #include "panels/uncertainty_panel.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <QComboBox>
@@ -42,11 +43,12 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   auto* inner = new QVBoxLayout(group_);
   auto* form = new QFormLayout();
   samples_ = new QSpinBox(group_);
-  samples_->setRange(1, 1000);
+  samples_->setRange(1, static_cast<int>(kMaxSamples));
   samples_->setValue(64);
-  samples_->setToolTip("How many robots are sampled: each setting or gain change re-simulates all of them");
+  samples_->setToolTip("How many robots are sampled: each setting or gain change re-simulates all of them (64 take "
+                       "about as long as 32 single runs on two cores)");
   seed_ = new QSpinBox(group_);
-  seed_->setRange(0, 1'000'000'000);
+  seed_->setRange(0, std::numeric_limits<int>::max());
   seed_->setValue(1);
   seed_->setToolTip("The same seed draws the same robots (and their noise); another seed, another population");
   sampling_ = new QComboBox(group_);
@@ -147,8 +149,11 @@ void UncertaintyPanel::show(const std::optional<UncertaintySettings>& u) {
   showing_ = true;
   const QSignalBlocker block(table_);
   table_->setRowCount(0);
+  originals_.clear();
+  shown_ = u;
   group_->setChecked(u.has_value());
   if (u) {
+    // A value a box cannot hold is shown clamped and handed on exactly while the box is untouched.
     samples_->setValue(static_cast<int>(std::min<std::size_t>(u->samples, static_cast<std::size_t>(samples_->maximum()))));
     seed_->setValue(static_cast<int>(std::min<std::uint64_t>(u->seed, static_cast<std::uint64_t>(seed_->maximum()))));
     sampling_->setCurrentText(QString::fromStdString(std::string(samplingName(u->sampling))));
@@ -182,7 +187,13 @@ void UncertaintyPanel::addRow(const UncertainParameter& p) {
         values += " " + (d.lower ? numberText(*d.lower) : QString("-inf")) + " " + (d.upper ? numberText(*d.upper) : QString("inf"));
       break;
   }
-  table_->setItem(row, kValues, new QTableWidgetItem(values));
+  auto* item = new QTableWidgetItem(values);
+  // The distribution as read (a normal's mean has no column): handed on exactly while the row
+  // still shows it.
+  item->setData(Qt::UserRole, values);
+  item->setData(Qt::UserRole + 1, static_cast<int>(originals_.size()));
+  originals_.push_back(p);
+  table_->setItem(row, kValues, item);
   relabel(row);
   const auto changed = [this] {
     if (!showing_) Q_EMIT edited();
@@ -223,12 +234,30 @@ std::optional<UncertaintySettings> UncertaintyPanel::uncertainty() const {
   UncertaintySettings u;
   u.samples = static_cast<std::size_t>(samples_->value());
   u.seed = static_cast<std::uint64_t>(seed_->value());
+  if (shown_) {
+    if (static_cast<std::size_t>(samples_->value()) == std::min<std::size_t>(shown_->samples, static_cast<std::size_t>(samples_->maximum())))
+      u.samples = shown_->samples;
+    if (static_cast<std::uint64_t>(seed_->value()) == std::min<std::uint64_t>(shown_->seed, static_cast<std::uint64_t>(seed_->maximum())))
+      u.seed = shown_->seed;
+  }
   u.sampling = parseSamplingMethod(sampling_->currentText().toStdString(), "sampling");
   for (int r = 0; r < table_->rowCount(); ++r) {
     UncertainParameter p;
     p.key = static_cast<QComboBox*>(table_->cellWidget(r, kKey))->currentText().trimmed().toStdString();
     const QString kind = static_cast<QComboBox*>(table_->cellWidget(r, kKind))->currentText();
-    const QString text = table_->item(r, kValues) ? table_->item(r, kValues)->text().trimmed() : QString();
+    const QTableWidgetItem* item = table_->item(r, kValues);
+    const QString text = item ? item->text().trimmed() : QString();
+    if (item && item->data(Qt::UserRole).toString() == text) {
+      const UncertainParameter& original = originals_[static_cast<std::size_t>(item->data(Qt::UserRole + 1).toInt())];
+      const int shown_kind = original.distribution.kind == Distribution::Kind::Relative  ? 0
+                             : original.distribution.kind == Distribution::Kind::Uniform ? 1
+                                                                                          : 2;
+      if (original.key == p.key && kKinds[shown_kind] == kind) {
+        p.distribution = original.distribution;
+        u.parameters.push_back(std::move(p));
+        continue;
+      }
+    }
     const std::string where = "uncertainty row " + std::to_string(r + 1) + " (" + p.key + ")";
     std::vector<double> numbers;
     for (const QString& part : text.split(QRegularExpression("[\\s,;]+"), Qt::SkipEmptyParts)) {

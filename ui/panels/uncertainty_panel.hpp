@@ -72,6 +72,8 @@ class UncertaintyPanel : public QWidget {
   QLabel* status_ = nullptr;
   DistributionWidget* distribution_ = nullptr;
   std::vector<std::string> keys_;
+  std::optional<UncertaintySettings> shown_;  ///< as the scenario had it
+  std::vector<UncertainParameter> originals_;  ///< per row made, the distribution it showed
   bool showing_ = false;  ///< true while show() fills the widgets: no edited()
 };
 

@@ -45,8 +45,8 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
 std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const FigureOptions& options) {
   std::vector<FigureFile> files;
   const std::string& name = mc.scenario.name;
-  // The nominal run drawn over the band: simulated again here, with its log.
-  auto log = std::make_shared<const RunLog>(runCase(mc.scenario).log);
+  // The nominal run drawn over the band (simulated here only when the caller has no log of it).
+  const std::shared_ptr<const RunLog> log = mc.log ? mc.log : std::make_shared<const RunLog>(runCase(mc.scenario).log);
   auto result = std::make_shared<const MonteCarloResult>(mc.result);
   for (const FigureSpec& spec : runFigures()) {
     if (spec.id != "trajectory" && spec.id != "position-error" && spec.id != "orientation-error") continue;

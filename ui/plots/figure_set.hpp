@@ -37,7 +37,8 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
                                           std::shared_ptr<const RunLog> baseline = nullptr);
 
 /// A Monte Carlo evaluation's figures: "<case>-mc-trajectory", "-mc-position-error",
-/// "-mc-orientation-error" (the nominal run over the population's band) and "-mc-distribution".
+/// "-mc-orientation-error" (the nominal run, mc.log, over the population's band) and
+/// "-mc-distribution".
 std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const FigureOptions& options);
 
 /// "<label>-convergence.<ext>".

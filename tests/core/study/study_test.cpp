@@ -103,6 +103,22 @@ TEST(PopulationTest, EachSampleCarriesItsValuesItsOwnNoiseSeedAndNoUncertainty) 
   EXPECT_NE(samplePopulation(s, 16, 4).values, p.values);
 }
 
+TEST(PopulationTest, SamplingRobotKeyMovesThePlantsOwnRobotWhereItHasTheNominalValue) {
+  Scenario s = loadPaperCase("circle-1");
+  s.plant.robot = s.robot;
+  s.plant.robot->mass_kg = 0.78;  // its own mass; the half track is the nominal one
+  s = withUncertainty(s, R"({"samples": 8, "parameters": [{"key": "robot.half_track_m", "relative": 0.1},
+                                                          {"key": "robot.mass_kg", "relative": 0.1}]})");
+  const Population p = samplePopulation(s);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Scenario& q = p.scenarios[i];
+    EXPECT_EQ(q.robot.half_track_m, p.values[i][0]);
+    EXPECT_EQ(q.plant.robot->half_track_m, p.values[i][0]) << "follows the nominal robot";
+    EXPECT_EQ(q.robot.mass_kg, p.values[i][1]);
+    EXPECT_EQ(q.plant.robot->mass_kg, 0.78) << "a value of its own stays";
+  }
+}
+
 TEST(PopulationTest, ASampleThatIsNoValidRobotIsReportedWithItsValues) {
   const Scenario s = withUncertainty(loadPaperCase("circle-1"),
                                      R"({"parameters": [{"key": "robot.mass_kg", "normal": 5.0}]})");

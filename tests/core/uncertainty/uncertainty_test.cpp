@@ -125,6 +125,17 @@ TEST(DistributionTest, NormalMarginalsHaveTheirMeanAndSpreadAndTruncationKeepsTh
     EXPECT_GE(x, last);
     last = x;
   }
+  // Far above the mean, where Φ rounds to 1: the truncated standard normal on [9, 12] is nearly an
+  // exponential of rate 9 from 9 (Mills' ratio), so its median is about 9 + ln 2 / 9 = 9.077.
+  Distribution far;
+  far.kind = Distribution::Kind::Normal;
+  far.sigma = 1.0;
+  far.mean = 0.0;
+  far.lower = 9.0;
+  far.upper = 12.0;
+  EXPECT_NEAR(far.valueAt(0.5, 0.0), 9.0 + std::log(2.0) / 9.0, 0.003);
+  EXPECT_GT(far.valueAt(0.01, 0.0), 9.0);
+  EXPECT_LT(far.valueAt(0.99, 0.0), 9.6);
   // A truncation far in the tail still keeps its bounds.
   Distribution tail = normal;
   tail.lower = 50.0;
