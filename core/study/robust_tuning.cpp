@@ -9,8 +9,9 @@ std::vector<std::vector<Scenario>> robustPopulations(const std::vector<Scenario>
   if (!robust.on()) return populations;
   for (const Scenario& s : scenarios) {
     if (!s.uncertainty)
-      throw std::invalid_argument("--robust " + robustText(robust) + ": the case " + s.name +
-                                  " has no uncertainty to sample (the scenario's \"uncertainty\", --uncertainty or --uncertain)");
+      throw std::invalid_argument("robust tuning (" + robustText(robust) + "): the case " + s.name +
+                                  " has no uncertainty to sample (the scenario's \"uncertainty\": the Uncertainty "
+                                  "panel, --uncertainty or --uncertain)");
     populations.push_back(samplePopulation(s, robust.samples, s.uncertainty->seed).scenarios);
   }
   return populations;

@@ -218,6 +218,9 @@ std::string robustMarkdown(const std::vector<RobustValidation>& cases, const std
       md += "Robust objective: " + robustText(v.robust_record->request.tuning.robust) + " over " +
             std::to_string(v.robust_record->request.tuning.robust.samples) + " sampled robots (" +
             v.robust_record->request.tuning.objective + "). Fresh population: " + populationText(r) + ".\n\n";
+    if (r.result.size() < 1000)
+      md += "Note: a fresh population of " + std::to_string(r.result.size()) +
+            " robots; below 1 000 its p95 is itself uncertain (--validation-samples).\n\n";
     md += "| | nominal-tuned | robust-tuned |\n|---|---|---|\n";
     md += "| gains | " + gainsText(n.scenario.gains) + " | " + gainsText(r.scenario.gains) + " |\n";
     md += "| nominal robot: MSE x | " + nominalCell(n.nominal, &TrackingMetrics::mse_x) + " | " +
