@@ -1,18 +1,20 @@
 // The window's responsiveness, measured on the real MainWindow (offscreen platform unless
 // QT_QPA_PLATFORM says otherwise, e.g. xcb under xvfb-run):
-//   1. slider → every plot replotted: from QSlider::setValue to MainWindow::runShown, which is
-//      emitted after the six plots have repainted (Qwt repaints a canvas synchronously on
-//      replot), for circle-1 (20π s) at T0 = 0.1 s and at T0 = 0.01 s;
+//   1. slider → every plot replotted: from QSlider::setValue to MainWindow::runShown and the paint
+//      events it left delivered (Qwt's replot schedules a canvas's paint), for circle-1 (20π s)
+//      at T0 = 0.1 s and at T0 = 0.01 s;
 //   2. during the paper's PSO run (50 × 50): the longest gap between two turns of the GUI event
 //      loop (a 1 ms timer's ticks), and how often the convergence plot was redrawn;
 //   3. Stop → idle: from the Stop click to MainWindow::psoFinished;
 //   4. with the Uncertainty panel on (64 robots, share/uncertainty/realistic.json): slider → the
 //      nominal run shown (runShown) and → the population's band drawn in every plot (bandShown,
 //      emitted after the plots have repainted with the band), at T0 = 0.1 s.
-// Prints medians, p95 and maxima. --quick runs few repetitions (the ctest smoke run).
+// Prints medians, p95 and maxima. --quick runs few repetitions (the ctest smoke run); --band runs
+// measure 4 alone (WMR_BENCH_EVERY=1 prints every move).
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -52,6 +54,10 @@ Stats stats(std::vector<double> v) {
   return {at(0.5), at(0.95), v.back()};
 }
 
+/// Qwt's replot() only schedules the canvases' paint (QWidget::update): the paint events the
+/// window has posted are delivered here, so that a time includes the pixels, not just the data.
+void paintNow() { QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents); }
+
 int benchSlider(MainWindow& w, double sample_period, int moves) {
   w.scenarioPanel()->samplePeriodBox()->setValue(sample_period);
   if (!waitFor([&] { return w.currentResult() && w.currentResult()->scenario.simulation.sample_period_s == sample_period; }, 10000))
@@ -66,6 +72,7 @@ int benchSlider(MainWindow& w, double sample_period, int moves) {
     clock.start();
     slider->setValue(base + (i % 2 ? 40 : -40) + (i % 7));
     if (!waitFor([&] { return w.runsShown() > shown; }, 10000)) return 1;
+    paintNow();
     ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
     QCoreApplication::processEvents();
   }
@@ -88,12 +95,18 @@ int benchBand(MainWindow& w, int moves) {
     clock.start();
     slider->setValue(base + (i % 2 ? 40 : -40) + (i % 7));
     if (!waitFor([&] { return w.runsShown() > runs; }, 10000)) return 1;
+    paintNow();
     nominal_ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
     if (!waitFor([&] { return w.bandsShown() > bands; }, 20000)) return 1;
+    paintNow();
     band_ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
     QCoreApplication::processEvents();
   }
   const Stats n = stats(nominal_ms), b = stats(band_ms);
+  if (std::getenv("WMR_BENCH_EVERY")) {
+    for (std::size_t i = 0; i < band_ms.size(); ++i)
+      std::printf("  move %zu: nominal %.1f, band drawn %.1f ms\n", i, nominal_ms[i], band_ms[i]);
+  }
   std::printf("slider -> band of 64 sampled robots drawn, circle-1 T0 = 0.1 s, %d moves: nominal run shown median %.2f ms, "
               "p95 %.2f ms; band drawn median %.2f ms, p95 %.2f ms, max %.2f ms\n",
               moves, n.median, n.p95, b.median, b.p95, b.max);
@@ -170,6 +183,7 @@ int benchStop(MainWindow& w, int runs) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool band_only = argc > 1 && std::strcmp(argv[1], "--band") == 0;  // measure 4 alone
   testing::prepareQtApplication();
   QTemporaryDir config;
   qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
@@ -189,6 +203,7 @@ int main(int argc, char** argv) {
   settle.start();
   while (settle.elapsed() < 300) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
   std::printf("platform %s\n", QGuiApplication::platformName().toLocal8Bit().constData());
+  if (band_only) return benchBand(w, 100);
   int rc = benchSlider(w, 0.1, quick ? 10 : 200);
   rc |= benchSlider(w, 0.01, quick ? 5 : 100);
   w.scenarioPanel()->samplePeriodBox()->setValue(0.1);

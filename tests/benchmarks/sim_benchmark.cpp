@@ -131,6 +131,7 @@ void BM_MonteCarloCircleOne(benchmark::State& state) {
 BENCHMARK(BM_MonteCarloCircleOne)
     ->Args({1000, 1})
     ->Args({1000, 0})
+    ->Args({64, 1})
     ->ArgNames({"samples", "band"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

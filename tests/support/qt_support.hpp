@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 namespace wmr::testing {
 
@@ -18,14 +19,18 @@ inline void prepareQtApplication() {
   QSurfaceFormat::setDefaultFormat(format);
 }
 
-/// Runs the event loop until pred() holds; false after timeout_ms (a guard against a hang).
+/// Runs the event loop until pred() holds; false after timeout_ms (a guard against a hang). The
+/// loop sleeps between events, as the window's own does (a busy loop here would take a core from
+/// the workers it waits for); a 5 ms timer wakes it to look at pred() and the clock.
 template <class Pred>
 bool waitFor(Pred pred, int timeout_ms = 20000) {
   QElapsedTimer clock;
   clock.start();
+  QTimer tick;
+  tick.start(5);
   while (!pred()) {
     if (clock.elapsed() > timeout_ms) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
   }
   return true;
 }

@@ -229,7 +229,8 @@ void FigureWidget::updateUncertaintyData() {
   const MonteCarloResult& mc = *uncertainty_;
   const Band& band = mc.band;
   for (std::size_t i = 0; i < band_items_.kept.size() && i < mc.kept.size(); ++i)
-    band_items_.kept[i]->setData(new RunSeries(std::make_shared<const RunLog>(mc.kept[i]), sample_value::x, sample_value::y));
+    band_items_.kept[i]->setData(  // shares the result's log (aliasing), no copy
+        new RunSeries(std::shared_ptr<const RunLog>(uncertainty_, &mc.kept[i]), sample_value::x, sample_value::y));
   if (band_items_.median_path) {
     QVector<QPointF> median;
     median.reserve(static_cast<int>(band.t.size()));
