@@ -613,13 +613,20 @@ void FigureWidget::prepareFor(const QSizeF& logical_size) {
   plot_->replot();
 }
 
-DistributionWidget::DistributionWidget(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QVBoxLayout(this);
+namespace {
+/// A styled plot filling `owner`, with a logarithmic scale on `log_axis`.
+QwtPlot* addLogPlot(QWidget* owner, int log_axis) {
+  auto* layout = new QVBoxLayout(owner);
   layout->setContentsMargins(0, 0, 0, 0);
-  plot_ = new QwtPlot(this);
-  layout->addWidget(plot_);
-  styleFigure(plot_);
-  plot_->setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine());
+  auto* plot = new QwtPlot(owner);
+  layout->addWidget(plot);
+  styleFigure(plot);
+  plot->setAxisScaleEngine(log_axis, new QwtLogScaleEngine());
+  return plot;
+}
+}  // namespace
+
+DistributionWidget::DistributionWidget(QWidget* parent) : QWidget(parent), plot_(addLogPlot(this, QwtPlot::xBottom)) {
   title_ = "MSE over the sampled robots";
   setTexts(plot_, title_, "MSE [m² for x and y, rad² for θ]", "robots", "", true);
 }
@@ -699,13 +706,7 @@ void DistributionWidget::setTextVisible(bool visible) {
   setTexts(plot_, title_, "MSE [m² for x and y, rad² for θ]", "robots", "", visible);
 }
 
-ConvergenceWidget::ConvergenceWidget(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  plot_ = new QwtPlot(this);
-  layout->addWidget(plot_);
-  styleFigure(plot_);
-  plot_->setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine());
+ConvergenceWidget::ConvergenceWidget(QWidget* parent) : QWidget(parent), plot_(addLogPlot(this, QwtPlot::yLeft)) {
   setTexts(plot_, "PSO convergence", "iteration", "fitness", "", true);
 }
 
