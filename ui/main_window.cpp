@@ -302,7 +302,9 @@ void MainWindow::showError(const QString& message) {
 Scenario MainWindow::editedScenario() const {
   Scenario s = scenario_->applyTo(doc_.base());
   s.plant = plant_->plant();
-  s.uncertainty = uncertainty_->uncertainty();
+  // The last uncertainty the panel held that was valid for the scenario: a row being typed, or a
+  // key the scenario lacks, never reaches a run, a session or the recovery file.
+  s.uncertainty = valid_uncertainty_;
   const ControllerParams p = gains_->params();
   s.gains = p.gains;
   s.fractional.lambda = p.fractional.lambda;
@@ -311,25 +313,26 @@ Scenario MainWindow::editedScenario() const {
 }
 
 void MainWindow::requestRun() {
-  Scenario s;
+  Scenario s = editedScenario();
+  // The Uncertainty panel as it is now: taken on when it parses and fits this scenario, else
+  // named under its table (the run and the files keep the last valid one).
   try {
-    s = editedScenario();
-  } catch (const std::invalid_argument& e) {  // a number of the Uncertainty panel that does not parse
+    std::optional<UncertaintySettings> u = uncertainty_->uncertainty();
+    if (u) {
+      u->validate();
+      Scenario probe = s;
+      probe.uncertainty = u;
+      checkUncertainKeys(scenarioToJson(probe), *u);
+    }
+    uncertainty_->showError({});
+    valid_uncertainty_ = u;
+    s.uncertainty = std::move(u);
+  } catch (const std::invalid_argument& e) {
     uncertainty_->showError(QString::fromStdString(e.what()));
     statusBar()->showMessage(QString("not simulated: ") + e.what());
     return;
   }
   try {
-    if (s.uncertainty) {
-      try {
-        s.uncertainty->validate();
-        checkUncertainKeys(scenarioToJson(s), *s.uncertainty);
-      } catch (const std::invalid_argument& e) {
-        uncertainty_->showError(QString::fromStdString(e.what()));
-        throw;
-      }
-    }
-    uncertainty_->showError({});
     s.validate();
   } catch (const std::invalid_argument& e) {
     // Inline, not a dialog: the user is typing; the plots keep the last valid run.
@@ -402,6 +405,7 @@ void MainWindow::showScenario(const Scenario& scenario, const std::string& case_
   scenario_->setScenario(scenario, case_name);
   plant_->setPlant(scenario.plant, scenario.robot);
   uncertainty_->setScenario(scenario);
+  valid_uncertainty_ = scenario.uncertainty;
   gains_->setParams(scenario.params());
   gains_->setController(*scenario.controller);
   pso_->setContext(*scenario.controller, case_name);

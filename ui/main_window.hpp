@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -152,6 +153,7 @@ class MainWindow : public QMainWindow {
   std::string version_;
   std::size_t runs_shown_ = 0, tuning_draws_ = 0, bands_shown_ = 0;
   MonteCarloPtr band_;                      ///< the population drawn, if any
+  std::optional<UncertaintySettings> valid_uncertainty_;  ///< the panel's last valid uncertainty
   quint64 band_generation_ = 0, run_generation_ = 0;  ///< whose runs: the band is the run's when equal
 
   ScenarioPanel* scenario_;

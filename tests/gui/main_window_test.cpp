@@ -40,6 +40,7 @@
 
 #include "gui_test_main.hpp"
 #include "main_window.hpp"
+#include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/plant_panel.hpp"
 #include "panels/uncertainty_panel.hpp"
@@ -615,6 +616,23 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.currentResult(), last);
     u->setRow(0, "robot.mas_kg", "relative", "0.1");
     QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("uncertainty.parameters.robot.mas_kg"));
+    // Switching a row's distribution before its values fit it (as a user does), a duplicate key:
+    // named, never thrown out of an event handler; a session saved meanwhile holds the last valid
+    // uncertainty and opens again.
+    static_cast<QComboBox*>(u->table()->cellWidget(0, 1))->setCurrentText("uniform");
+    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("two numbers, lower upper"));
+    u->table()->item(0, 2)->setText("abc");
+    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("'abc'"));
+    u->setRow(0, "plant.robot.inertia_c_kgm2", "relative", "0.1");
+    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("one distribution per key"));
+    {
+      QTemporaryDir dir;
+      const QString path = dir.path() + "/mid-edit.json";
+      QVERIFY(w.saveSessionFile(path));
+      const Session saved = loadSessionFile(path.toStdString());  // the strict reader: it opens
+      QVERIFY(saved.scenario.uncertainty.has_value());
+      QCOMPARE(saved.scenario.uncertainty->parameters[0].distribution.kind, Distribution::Kind::Uniform);
+    }
     u->setRow(0, "plant.robot.mass_kg", "relative", "0.2");
     QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->isHidden());
     // Robust tuning from the PSO panel: K robots of this uncertainty, the swarm as usual.

@@ -216,12 +216,21 @@ void GainsPanel::showPopulation(const MonteCarloResult* mc, bool pending) {
   const QString none = pending ? "…" : "–";
   const std::optional<ScoreDistribution>* rows[] = {mc ? &mc->mse_x : nullptr, mc ? &mc->mse_y : nullptr,
                                                     mc ? &mc->mse_theta : nullptr, mc ? &mc->itae : nullptr};
+  // More than 5 % of the robots lost: the 95th percentile over all of them is a diverged run, so
+  // the column says so rather than show the p95 of those that survived.
+  const bool lost = mc && mc->divergenceRate() > 0.05;
   for (int r = 0; r < 4; ++r) {
     if (!mc) {
       set(r, none);
       continue;
     }
-    set(r, *rows[r] ? QString::number((*rows[r])->p95, 'e', 2) : QString("all diverged"));
+    set(r, lost || !*rows[r] ? QString("diverged") : QString::number((*rows[r])->p95, 'e', 2));
+    if (lost) {
+      scores_->item(r, 3)->setForeground(QColor(170, 30, 30));
+      scores_->item(r, 3)->setToolTip(QString("more than 5 % of the robots diverged; the p95 of the %1 that did not is %2")
+                                          .arg(mc->size() - mc->diverged)
+                                          .arg(*rows[r] ? QString::number((*rows[r])->p95, 'e', 3) : QString("–")));
+    }
   }
   set(4, mc && mc->saturation ? QString::number(100.0 * mc->saturation->p95, 'f', 1) + " %" : none);
   set(5, mc ? QString::number(100.0 * mc->divergenceRate(), 'f', 1) + " %" : none);

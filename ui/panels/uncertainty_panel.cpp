@@ -69,6 +69,9 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   table_->setColumnWidth(kValues, 90);
   table_->verticalHeader()->setVisible(false);
   table_->setMinimumHeight(150);
+  // The table scrolls sideways rather than widening the dock (a long key or a new row would).
+  table_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustIgnored);
   table_->setFont(QFont("DejaVu Sans", 8));
   inner->addWidget(table_);
   auto* hint = new QLabel("values — relative: ± fraction of the nominal value (0.2) · uniform: lower upper "
@@ -123,6 +126,8 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
       const QSignalBlocker block(table_);
       addRow(p);
     }
+    table_->scrollToBottom();
+    table_->setCurrentCell(table_->rowCount() - 1, kValues);
     const QSignalBlocker block(group_);
     group_->setChecked(true);
     if (!showing_) Q_EMIT edited();
@@ -168,12 +173,20 @@ void UncertaintyPanel::addRow(const UncertainParameter& p) {
   auto* key = new QComboBox(table_);
   key->setEditable(true);
   for (const std::string& k : keys_) key->addItem(QString::fromStdString(k));
+  key->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  key->setMinimumContentsLength(8);
   key->setCurrentText(QString::fromStdString(p.key));
-  key->setToolTip("A number of the scenario; plant.robot.* is the simulated robot alone (the controller keeps the "
-                  "nominal model), robot.* changes both");
+  const auto tip = [key] {
+    key->setToolTip(key->currentText() + "\n\nA number of the scenario; plant.robot.* is the simulated robot alone (the "
+                    "controller keeps the nominal model, and a plant without its own robot starts from the nominal "
+                    "values), robot.* changes both");
+  };
+  tip();
+  connect(key, &QComboBox::currentTextChanged, this, tip);
   table_->setCellWidget(row, kKey, key);
   auto* kind = new QComboBox(table_);
   kind->addItems(kKinds);
+  kind->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   const Distribution& d = p.distribution;
   kind->setCurrentIndex(d.kind == Distribution::Kind::Relative ? 0 : d.kind == Distribution::Kind::Uniform ? 1 : 2);
   table_->setCellWidget(row, kKind, kind);
