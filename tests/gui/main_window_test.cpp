@@ -566,6 +566,8 @@ class MainWindowTest : public QObject {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     UncertaintyPanel* u = w.uncertaintyPanel();
+    // The label breaks key paths after their dots with zero-width spaces.
+    const auto errorText = [u] { return u->findChild<QLabel*>("uncertainty-error")->text().remove(QChar(0x200B)); };
     const auto bands = [&](const char* id) {
       for (FigureWidget* f : w.figures())
         if (f->spec().id == id) return static_cast<std::size_t>(f->plot()->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size());
@@ -612,19 +614,19 @@ class MainWindowTest : public QObject {
     // Bad values are one line in the panel, naming the row; the last valid run stays.
     const CaseRunPtr last = w.currentResult();
     u->setRow(0, "plant.robot.mass_kg", "uniform", "0.5");
-    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("row 1 (plant.robot.mass_kg)"));
+    QTRY_VERIFY(errorText().contains("row 1 (plant.robot.mass_kg)"));
     QCOMPARE(w.currentResult(), last);
     u->setRow(0, "robot.mas_kg", "relative", "0.1");
-    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("uncertainty.parameters.robot.mas_kg"));
+    QTRY_VERIFY(errorText().contains("uncertainty.parameters.robot.mas_kg"));
     // Switching a row's distribution before its values fit it (as a user does), a duplicate key:
     // named, never thrown out of an event handler; a session saved meanwhile holds the last valid
     // uncertainty and opens again.
     static_cast<QComboBox*>(u->table()->cellWidget(0, 1))->setCurrentText("uniform");
-    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("two numbers, lower upper"));
+    QTRY_VERIFY(errorText().contains("two numbers, lower upper"));
     u->table()->item(0, 2)->setText("abc");
-    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("'abc'"));
+    QTRY_VERIFY(errorText().contains("'abc'"));
     u->setRow(0, "plant.robot.inertia_c_kgm2", "relative", "0.1");
-    QTRY_VERIFY(u->findChild<QLabel*>("uncertainty-error")->text().contains("one distribution per key"));
+    QTRY_VERIFY(errorText().contains("one distribution per key"));
     {
       QTemporaryDir dir;
       const QString path = dir.path() + "/mid-edit.json";

@@ -82,7 +82,7 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   inner->addWidget(hint);
   auto* buttons = new QHBoxLayout();
   add_ = new QPushButton("Add", this);
-  add_->setToolTip("Another uncertain setting (the plant's mass, ±20 %, to start with)");
+  add_->setToolTip("Another uncertain setting: the plant's mass, or the first number no row has yet, ±20 % to start with");
   remove_ = new QPushButton("Remove", this);
   remove_->setToolTip("Remove the selected setting");
   realistic_ = new QPushButton("Realistic", this);
@@ -97,6 +97,7 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   error_->setObjectName("uncertainty-error");
   error_->setWordWrap(true);
   error_->setStyleSheet("color: #a01010;");
+  error_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   error_->hide();
   inner->addWidget(error_);
   status_ = new QLabel(group_);
@@ -120,7 +121,20 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   connect(sampling_, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
   connect(table_, &QTableWidget::itemChanged, this, changed);
   connect(add_, &QPushButton::clicked, this, [this] {
-    UncertainParameter p{"plant.robot.mass_kg", {}};
+    // The plant's mass first, then the first key no row has yet.
+    std::vector<std::string> candidates{"plant.robot.mass_kg"};
+    candidates.insert(candidates.end(), keys_.begin(), keys_.end());
+    std::string key = candidates.front();
+    for (const std::string& k : candidates) {
+      bool used = false;
+      for (int r = 0; r < table_->rowCount(); ++r)
+        used = used || static_cast<QComboBox*>(table_->cellWidget(r, kKey))->currentText().toStdString() == k;
+      if (!used) {
+        key = k;
+        break;
+      }
+    }
+    UncertainParameter p{key, {}};
     p.distribution.fraction = 0.2;
     {
       const QSignalBlocker block(table_);
@@ -311,7 +325,11 @@ std::optional<UncertaintySettings> UncertaintyPanel::uncertainty() const {
 }
 
 void UncertaintyPanel::showError(const QString& message) {
-  error_->setText(message);
+  // A key path is one long word: let it break after its dots, so that the label never widens
+  // the dock.
+  QString breakable = message;
+  breakable.replace('.', QString(".") + QChar(0x200B));
+  error_->setText(breakable);
   error_->setVisible(!message.isEmpty());
 }
 
