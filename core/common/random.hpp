@@ -11,6 +11,10 @@
 
 namespace wmr {
 
+/// 2^53: every seed below it is a whole number a double (and so a JSON file) holds exactly; the
+/// bound of plant.seed and uncertainty.seed.
+inline constexpr double kMaxSeed = 9007199254740992.0;
+
 /// SplitMix64's finaliser: a bijection of 64-bit words with good avalanche.
 constexpr std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;

@@ -51,6 +51,15 @@ std::optional<double> JsonObjectReader::optionalNumber(const std::string& key) {
   return number(key);
 }
 
+std::optional<std::uint64_t> JsonObjectReader::optionalWholeNumber(const std::string& key, std::uint64_t lowest,
+                                                                   std::uint64_t highest, const std::string& expected) {
+  const std::optional<double> v = optionalNumber(key);
+  if (!v) return std::nullopt;
+  if (*v < static_cast<double>(lowest) || *v > static_cast<double>(highest) || *v != std::floor(*v))
+    throwInvalid(pathOf(key), expected, formatNumber(*v));
+  return static_cast<std::uint64_t>(*v);
+}
+
 std::string JsonObjectReader::string(const std::string& key) {
   const nlohmann::json& v = get(key, "a string");
   if (!v.is_string()) throwInvalid(pathOf(key), "a string", describeJson(v));

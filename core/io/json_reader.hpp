@@ -20,6 +20,9 @@ class JsonObjectReader {
 
   double number(const std::string& key);                 ///< required, finite
   std::optional<double> optionalNumber(const std::string& key);
+  /// Optional, a whole number in [lowest, highest]; else throws "<path>: expected <expected>, got V".
+  std::optional<std::uint64_t> optionalWholeNumber(const std::string& key, std::uint64_t lowest, std::uint64_t highest,
+                                                   const std::string& expected);
   std::string string(const std::string& key);            ///< required, non-empty
   std::optional<std::string> optionalString(const std::string& key);
   JsonObjectReader object(const std::string& key);       ///< required

@@ -16,6 +16,9 @@ namespace wmr {
 
 namespace {
 
+// The largest whole seed below kMaxSeed (2^53 − 1: a double holds it exactly).
+constexpr std::uint64_t kHighestSeed = static_cast<std::uint64_t>(kMaxSeed) - 1;
+
 // The fractional orders' keys are their parameter names.
 const std::string kLambdaKey(kParameters[ControllerParams::kLambda].name);
 const std::string kMuKey(kParameters[ControllerParams::kMu].name);
@@ -118,11 +121,7 @@ PlantSettings readPlant(JsonObjectReader r, const RobotParams& nominal) {
     sn->finish();
     p.sensing = sp;
   }
-  if (const auto seed = r.optionalNumber("seed")) {
-    if (*seed < 0 || *seed >= kMaxSeed || *seed != std::floor(*seed))
-      throwInvalid(r.pathOf("seed"), "a whole number 0 … 2^53", formatNumber(*seed));
-    p.seed = static_cast<std::uint64_t>(*seed);
-  }
+  if (const auto seed = r.optionalWholeNumber("seed", 0, kHighestSeed, "a whole number 0 … 2^53")) p.seed = *seed;
   r.finish();
   return p;
 }
@@ -192,16 +191,9 @@ Distribution readDistribution(JsonObjectReader& r) {
 // docs/model.md §11.
 UncertaintySettings readUncertainty(JsonObjectReader r) {
   UncertaintySettings u;
-  if (const auto samples = r.optionalNumber("samples")) {
-    if (*samples < 1 || *samples > static_cast<double>(kMaxSamples) || *samples != std::floor(*samples))
-      throwInvalid(r.pathOf("samples"), "a whole number 1 … " + std::to_string(kMaxSamples), formatNumber(*samples));
+  if (const auto samples = r.optionalWholeNumber("samples", 1, kMaxSamples, "a whole number 1 … " + std::to_string(kMaxSamples)))
     u.samples = static_cast<std::size_t>(*samples);
-  }
-  if (const auto seed = r.optionalNumber("seed")) {
-    if (*seed < 0 || *seed >= kMaxSeed || *seed != std::floor(*seed))
-      throwInvalid(r.pathOf("seed"), "a whole number 0 … 2^53", formatNumber(*seed));
-    u.seed = static_cast<std::uint64_t>(*seed);
-  }
+  if (const auto seed = r.optionalWholeNumber("seed", 0, kHighestSeed, "a whole number 0 … 2^53")) u.seed = *seed;
   if (const auto sampling = r.optionalString("sampling")) u.sampling = parseSamplingMethod(*sampling, r.pathOf("sampling"));
   const nlohmann::json* list = r.optionalValue("parameters");
   if (!list) throwInvalid(r.pathOf("parameters"), "a list of {\"key\": …, and a distribution}", "none");

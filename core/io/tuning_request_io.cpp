@@ -132,11 +132,9 @@ TuningRequest readTuningRequest(JsonObjectReader& r) {
   t.effort_weight = r.optionalNumber("effort_weight").value_or(t.effort_weight);
   requireNonNegative(r.pathOf("effort_weight"), t.effort_weight);
   if (const auto robust = r.optionalString("robust")) parseRobust(*robust, r.pathOf("robust"), t.robust);
-  if (const auto samples = r.optionalNumber("samples")) {
-    if (*samples < 1 || *samples > static_cast<double>(kMaxRobustSamples) || *samples != std::floor(*samples))
-      throwInvalid(r.pathOf("samples"), "a whole number 1 … " + std::to_string(kMaxRobustSamples), formatNumber(*samples));
+  if (const auto samples =
+          r.optionalWholeNumber("samples", 1, kMaxRobustSamples, "a whole number 1 … " + std::to_string(kMaxRobustSamples)))
     t.robust.samples = static_cast<std::size_t>(*samples);
-  }
   t.mask.fill(false);
   const nlohmann::json& tune = array(r.optionalValue("tune"), r.pathOf("tune"));
   for (std::size_t i = 0; i < tune.size(); ++i) t.mask[parameterAt(tune[i], r.pathOf("tune") + "[" + std::to_string(i) + "]")] = true;

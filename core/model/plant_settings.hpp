@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "common/random.hpp"
 #include "model/robot_params.hpp"
 
 namespace wmr {
@@ -86,7 +87,6 @@ struct SensingParams {
 };
 
 inline constexpr double kMaxEncoderCounts = 1e9;
-inline constexpr double kMaxSeed = 9007199254740992.0;  ///< 2^53: every whole number below is exact
 
 /// scenario.plant: each effect present is on.
 struct PlantSettings {

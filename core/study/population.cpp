@@ -57,8 +57,8 @@ Population samplePopulation(const Scenario& scenario, std::size_t count, std::ui
 }
 
 Population samplePopulation(const Scenario& scenario) {
-  if (!scenario.uncertainty) return samplePopulation(scenario, 1, 0);  // throws: nothing to sample
-  return samplePopulation(scenario, scenario.uncertainty->samples, scenario.uncertainty->seed);
+  const std::optional<UncertaintySettings>& u = scenario.uncertainty;  // none: the call below says so
+  return samplePopulation(scenario, u ? u->samples : 1, u ? u->seed : 0);
 }
 
 std::string sampleText(const Population& population, std::size_t sample) {

@@ -17,8 +17,6 @@ namespace wmr {
 
 namespace {
 
-constexpr double kMaxSeedValue = 9007199254740992.0;  // 2^53, as plant.seed
-
 // The streams of counterWord() each use of randomness draws from (docs/model.md §11); the plant's
 // own noise streams are 1 … 15, under a sample's own seed.
 constexpr std::uint64_t kShiftStream = 0x5000;       // + dimension: Sobol's shift
@@ -131,7 +129,7 @@ void UncertaintySettings::validate() const {
   }
   if (samples < 1 || samples > kMaxSamples)
     throwInvalid("uncertainty.samples", "a whole number 1 … " + std::to_string(kMaxSamples), std::to_string(samples));
-  if (!(static_cast<double>(seed) < kMaxSeedValue))
+  if (!(static_cast<double>(seed) < kMaxSeed))
     throwInvalid("uncertainty.seed", "a whole number below 2^53", std::to_string(seed));
 }
 

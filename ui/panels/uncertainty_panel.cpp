@@ -27,6 +27,10 @@ namespace {
 
 enum Column { kKey, kKind, kValues, kColumns };
 const QStringList kKinds = {"relative", "uniform", "normal"};
+/// A distribution's entry in kKinds (the distribution column's combo box).
+int kindIndex(Distribution::Kind kind) {
+  return kind == Distribution::Kind::Relative ? 0 : kind == Distribution::Kind::Uniform ? 1 : 2;
+}
 
 QString numberText(double v) { return QString::fromStdString(formatNumber(v)); }
 
@@ -202,7 +206,7 @@ void UncertaintyPanel::addRow(const UncertainParameter& p) {
   kind->addItems(kKinds);
   kind->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   const Distribution& d = p.distribution;
-  kind->setCurrentIndex(d.kind == Distribution::Kind::Relative ? 0 : d.kind == Distribution::Kind::Uniform ? 1 : 2);
+  kind->setCurrentIndex(kindIndex(d.kind));
   table_->setCellWidget(row, kKind, kind);
   QString values;
   switch (d.kind) {
@@ -276,10 +280,7 @@ std::optional<UncertaintySettings> UncertaintyPanel::uncertainty() const {
     const QString text = item ? item->text().trimmed() : QString();
     if (item && item->data(Qt::UserRole).toString() == text) {
       const UncertainParameter& original = originals_[static_cast<std::size_t>(item->data(Qt::UserRole + 1).toInt())];
-      const int shown_kind = original.distribution.kind == Distribution::Kind::Relative  ? 0
-                             : original.distribution.kind == Distribution::Kind::Uniform ? 1
-                                                                                          : 2;
-      if (original.key == p.key && kKinds[shown_kind] == kind) {
+      if (original.key == p.key && kKinds[kindIndex(original.distribution.kind)] == kind) {
         p.distribution = original.distribution;
         u.parameters.push_back(std::move(p));
         continue;
