@@ -8,6 +8,7 @@
 
 #include "scenario/registry.hpp"
 #include "tuning/objectives.hpp"
+#include "tuning/optimisers.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
@@ -164,6 +165,22 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption effort_opt("effort-weight", "Weight of the control effort added to the objective (default 0).", "W");
   const QCommandLineOption mask_opt("tune-gains", "Gains to tune, e.g. k1,k2,k3,k4 (default: all seven).", "LIST");
   const QCommandLineOption bounds_opt("bounds", "Search bounds, e.g. k1=0.1:20,Kp=0.5:2 (others: the defaults).", "LIST");
+  QString optimiser_help;
+  for (const OptimiserType& o : optimisers())
+    optimiser_help += (optimiser_help.isEmpty() ? "" : "; ") + QString::fromStdString(o.name) +
+                      (optimiser_help.isEmpty() ? " (default)" : "") + ": " + QString::fromStdString(o.description);
+  const QCommandLineOption optimizer_opt("optimizer", "With --tune: the optimiser, " + optimiser_help + ".", "NAME");
+  const QCommandLineOption optimizer_option_opt(
+      "optimizer-option", "With --optimizer other than pso: one of its options, e.g. members=12, evaluations=2500, "
+                          "sigma0=0.3 (README: every optimiser's options). Repeatable.", "KEY=VALUE");
+  QString polish_help;
+  for (const PolishMethod& m : polishMethods())
+    polish_help += (polish_help.isEmpty() ? "" : ", ") + QString::fromStdString(m.name);
+  const QCommandLineOption polish_opt(
+      "polish", "With --tune: polish the optimiser's best point with a local method on the last share of the same "
+                "budget: " + polish_help + " (default none).", "NAME");
+  const QCommandLineOption polish_share_opt("polish-share", "With --polish: its share of the budget, in [0, 1) (default 0.2).", "S");
+  const QCommandLineOption polish_step_opt("polish-step", "With --polish: its first step, as a fraction of each range (default 0.05).", "S");
   const QCommandLineOption stall_opt("stall", "Stop a tuning run after N iterations without a relative improvement "
                                               "of 1e-6 of the best fitness (default: off).", "N");
   const QCommandLineOption format_opt("format", "Figure formats, e.g. png,svg,pdf (default png).", "LIST");
@@ -209,7 +226,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                      iterations_opt, c1_opt, c2_opt, inertia_opt, seed_opt, threads_opt, objective_opt, effort_opt,
                      mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
                      no_figures_opt, compare_opt, uncertainty_opt, uncertain_opt, sampling_opt, monte_carlo_opt,
-                     robust_opt, samples_opt, validation_opt});
+                     robust_opt, samples_opt, validation_opt, optimizer_opt, optimizer_option_opt, polish_opt,
+                     polish_share_opt, polish_step_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -271,6 +289,40 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(mask_opt)) t.tuning.mask = parseGainMask(parser.value(mask_opt).toStdString());
   if (parser.isSet(bounds_opt)) parseGainBounds(parser.value(bounds_opt).toStdString(), t.tuning.bounds);
   if (parser.isSet(stall_opt)) t.pso.stall_iterations = parseCount("--stall", parser.value(stall_opt));
+  if (parser.values(optimizer_opt).size() > 1) throwInvalid("--optimizer", "one optimiser", "several");
+  if (parser.isSet(optimizer_opt))
+    t.optimiser = optimiserNamed(parser.value(optimizer_opt).trimmed().toStdString(), "--optimizer").name;
+  const OptimiserType& optimiser_type = optimiserNamed(t.optimiser, "--optimizer");
+  for (const QString& item : parser.values(optimizer_option_opt)) {
+    const int eq = item.indexOf('=');
+    if (optimiser_type.options.empty())
+      throwInvalid("--optimizer-option", "--optimizer other than pso with it (pso has its own flags)", "'" + item.toStdString() + "'");
+    if (eq <= 0) throwInvalid("--optimizer-option", "KEY=VALUE", "'" + item.toStdString() + "'");
+    const std::string key = item.left(eq).trimmed().toStdString();
+    bool ok = false;
+    const double value = item.mid(eq + 1).trimmed().toDouble(&ok);
+    if (!ok) throwInvalid("--optimizer-option " + key, "a number", "'" + item.mid(eq + 1).trimmed().toStdString() + "'");
+    t.optimiser_options[key] = value;
+    validateOptions(optimiser_type.options, t.optimiser_options, "--optimizer-option");
+  }
+  if (t.optimiser != "pso")
+    for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &stall_opt})
+      if (parser.isSet(*opt))
+        throwInvalid("--" + opt->names().front().toStdString(), "--optimizer pso with it (a PSO setting)",
+                     "--optimizer " + t.optimiser);
+  if (parser.isSet(polish_opt))
+    t.polish.method = polishMethodNamed(parser.value(polish_opt).trimmed().toStdString(), "--polish").name;
+  if (parser.isSet(polish_share_opt)) {
+    t.polish.share = parseNonNegative("--polish-share", parser.value(polish_share_opt));
+    if (t.polish.share >= 1.0) throwInvalid("--polish-share", "a fraction in [0, 1)", "'" + parser.value(polish_share_opt).toStdString() + "'");
+  }
+  if (parser.isSet(polish_step_opt)) {
+    t.polish.initial_step = parsePositive("--polish-step", parser.value(polish_step_opt));
+    if (t.polish.initial_step > 1.0) throwInvalid("--polish-step", "a fraction in (0, 1]", "'" + parser.value(polish_step_opt).toStdString() + "'");
+  }
+  for (const auto* opt : {&polish_share_opt, &polish_step_opt})
+    if (parser.isSet(*opt) && !t.polish.on())
+      throwInvalid("--" + opt->names().front().toStdString(), "--polish with it", "no --polish");
   t.joint = parser.isSet(joint_opt);
   if (parser.isSet(robust_opt)) parseRobust(parser.value(robust_opt).toStdString(), "--robust", t.tuning.robust);
   if (parser.isSet(samples_opt)) {
@@ -284,7 +336,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(monte_carlo_opt)) cl.monte_carlo = parseCount("--monte-carlo", parser.value(monte_carlo_opt), kMaxSamples);
   for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
                           &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt,
-                          &robust_opt})
+                          &robust_opt, &optimizer_opt, &optimizer_option_opt, &polish_opt})
     if (!cl.tune && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
   if (parser.isSet(compare_opt)) {

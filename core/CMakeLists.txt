@@ -36,6 +36,17 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.71 REQUIRED)
 target_link_libraries(wmr_uncertainty PRIVATE Boost::headers)
 target_link_libraries(wmr_optim PUBLIC Threads::Threads)
+# The optimisers beside our PSO: pagmo2 (CMA-ES, xNES, DE, SaDE, DE1220, its PSO) and NLopt's local
+# methods for the polish (Debian's libpagmo-dev and libnlopt-cxx-dev). No -march=native anywhere: a
+# translation unit that includes pagmo's headers must lay out its Eigen members as Debian's
+# libpagmo does.
+find_package(pagmo REQUIRED)
+# NLopt's C++ build (libnlopt_cxx, whose nlopt.hpp throws exceptions) rather than its CMake
+# packages: Debian ships two under the same package name, and find_package picks either.
+find_library(WMR_NLOPT_CXX nlopt_cxx REQUIRED)
+find_path(WMR_NLOPT_INCLUDE nlopt.hpp REQUIRED)
+target_include_directories(wmr_optim SYSTEM PRIVATE ${WMR_NLOPT_INCLUDE})
+target_link_libraries(wmr_optim PRIVATE Pagmo::pagmo ${WMR_NLOPT_CXX})
 
 add_library(wmr_core INTERFACE)
 target_link_libraries(wmr_core INTERFACE ${WMR_CORE_LAYERS})

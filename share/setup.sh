@@ -8,7 +8,7 @@ WMR_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # What a Release build needs on a bare Debian 12: the core, the headless app and its figures
 # (Qwt plots, the OSMesa robot view, and a font so that figures have text: without one, offscreen rendering draws no text at all).
-WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev libboost-dev qtbase5-dev libqt5svg5-dev
+WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev libboost-dev libpagmo-dev libnlopt-cxx-dev qtbase5-dev libqt5svg5-dev
   libqwt-qt5-dev libosmesa6-dev fonts-dejavu-core)
 # What the tests, benchmarks and fuzz targets need on top.
 WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev xvfb xauth clang-14 libfuzzer-14-dev)

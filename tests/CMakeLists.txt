@@ -12,6 +12,7 @@ add_executable(wmr_core_tests
   core/io/session_io_test.cpp
   core/model/plant_test.cpp
   core/model/robot_dynamics_test.cpp
+  core/optim/pagmo_optimiser_test.cpp
   core/optim/pso_test.cpp
   core/scenario/registry_test.cpp
   core/study/study_test.cpp
@@ -61,6 +62,7 @@ if(WMR_BUILD_APP)
     ui/arena/offscreen_renderer_test.cpp
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
+    ui/panels/pso_panel_test.cpp
     ui/panels/uncertainty_panel_test.cpp
     ui/plots/figure_widget_test.cpp
     ui/workers/workers_test.cpp

@@ -35,7 +35,7 @@ std::string describeController(const CaseResult& r) {
             formatNumber(s.simulation.sample_period_s) + " s";
   text += ")";
   if (r.tuning)
-    text += ", tuned: " + optimiserNamed(r.tuning->request.optimiser, "optimiser").budget(r.tuning->request) + ", seed " +
+    text += ", tuned: " + budgetText(r.tuning->request) + ", seed " +
             std::to_string(r.tuning->request.seed) + ", " + r.tuning->request.tuning.objective;
   return text;
 }

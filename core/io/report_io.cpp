@@ -127,7 +127,7 @@ nlohmann::json tuningJson(const TuningRecord& t) {
       {"joint", t.scenarios.size() > 1},
       {"optimiser", t.request.optimiser},
       {"preset", presetName(t.request.preset)},
-      {"options", optimiserOptionsJson(t.request.pso)},
+      {"options", t.request.optimiser == "pso" ? optimiserOptionsJson(t.request.pso) : nlohmann::json(resolvedOptions(t.request))},
       {"seed", t.request.seed},
       {"objective", to.objective},
       {"effort_weight", to.effort_weight},
@@ -141,6 +141,11 @@ nlohmann::json tuningJson(const TuningRecord& t) {
       {"wall_time_s", t.result.elapsed_s},
       {"best_fitness", fitnessJson(t.result.best_fitness)},
   };
+  if (t.request.polish.on()) {  // with a polish only: reports of the paper's PSO stay as they were
+    j["polish"] = t.request.polish.method;
+    j["polish_share"] = t.request.polish.share;
+    j["polish_step"] = t.request.polish.initial_step;
+  }
   if (to.robust.on()) {  // robust tuning only: nominal reports stay as they were
     j["robust"] = robustText(to.robust);
     j["robust_samples"] = to.robust.samples;
@@ -273,7 +278,7 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
     if (r.tuning && (i == 0 || results[i - 1].tuning != r.tuning)) {
       const TuningRecord& t = *r.tuning;
       md += "\nTuning (" + t.label + (t.scenarios.size() > 1 ? ", joint over " + std::to_string(t.scenarios.size()) + " cases" : "") +
-            "): " + optimiserNamed(t.request.optimiser, "optimiser").settings(t.request) + ", seed " +
+            "): " + settingsText(t.request) + ", seed " +
             std::to_string(t.request.seed) + ", objective " + t.request.tuning.objective +
             (t.request.tuning.robust.on() ? " (" + robustText(t.request.tuning.robust) + " over " +
                                                 std::to_string(t.request.tuning.robust.samples) + " sampled robots)"

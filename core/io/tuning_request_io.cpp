@@ -113,6 +113,13 @@ nlohmann::json tuningRequestJson(const TuningRequest& request) {
     j["robust"] = robustText(t.robust);
     j["samples"] = t.robust.samples;
   }
+  // Written only when asked for: a request of the paper's PSO without a polish is as before.
+  if (!request.optimiser_options.empty()) j["optimiser_options"] = request.optimiser_options;
+  if (request.polish.on()) {
+    j["polish"] = request.polish.method;
+    j["polish_share"] = request.polish.share;
+    j["polish_step"] = request.polish.initial_step;
+  }
   j["tune"] = tune;
   j["bounds"] = bounds;
   j["joint_with"] = request.joint_with;
@@ -135,6 +142,22 @@ TuningRequest readTuningRequest(JsonObjectReader& r) {
   if (const auto samples =
           r.optionalWholeNumber("samples", 1, kMaxRobustSamples, "a whole number 1 … " + std::to_string(kMaxRobustSamples)))
     t.robust.samples = static_cast<std::size_t>(*samples);
+  if (r.optionalValue("optimiser_options") != nullptr) {
+    JsonObjectReader options = r.object("optimiser_options");
+    const OptimiserType& type = optimiserNamed(request.optimiser, r.pathOf("optimiser"));
+    for (const OptionSpec& spec : type.options)
+      if (const auto v = options.optionalNumber(spec.name)) request.optimiser_options[spec.name] = *v;
+    options.finish();
+    validateOptions(type.options, request.optimiser_options, r.pathOf("optimiser_options"));
+  }
+  if (const auto polish = r.optionalString("polish")) request.polish.method = polishMethodNamed(*polish, r.pathOf("polish")).name;
+  request.polish.share = r.optionalNumber("polish_share").value_or(request.polish.share);
+  request.polish.initial_step = r.optionalNumber("polish_step").value_or(request.polish.initial_step);
+  try {
+    validateOptimiserChoice(request);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(r.path().empty() ? std::string(e.what()) : r.path() + "." + e.what());
+  }
   t.mask.fill(false);
   const nlohmann::json& tune = array(r.optionalValue("tune"), r.pathOf("tune"));
   for (std::size_t i = 0; i < tune.size(); ++i) t.mask[parameterAt(tune[i], r.pathOf("tune") + "[" + std::to_string(i) + "]")] = true;

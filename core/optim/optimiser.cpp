@@ -48,6 +48,7 @@ bool BatchEvaluator::operator()(const std::vector<Point>& points, std::vector<do
     }
     out[i] = f;
     done[i] = 1;
+    ++evaluated_;
   });
   return std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
 }

@@ -5,6 +5,7 @@
 // iteration, which is all the tuning record, the window, the reports and the -pso.csv writer
 // know of an optimiser. PSO (optim/pso.hpp) is one implementation.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -77,6 +78,8 @@ class BatchEvaluator {
   /// Evaluates every point into out; false if a stop was requested before all were done.
   bool operator()(const std::vector<Point>& points, std::vector<double>& out);
   std::size_t failed() const { return failed_; }
+  /// Fitness evaluations done so far, those of a batch a stop cut short included.
+  std::size_t evaluated() const { return evaluated_.load(); }
   std::vector<std::string> takeLog() { return std::move(log_); }
 
  private:
@@ -84,6 +87,7 @@ class BatchEvaluator {
   std::size_t threads_;
   std::stop_token stop_;
   std::size_t failed_ = 0;
+  std::atomic<std::size_t> evaluated_{0};
   std::vector<std::string> log_;
   std::mutex log_mutex_;
 };

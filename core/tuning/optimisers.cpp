@@ -1,32 +1,110 @@
 #include "tuning/optimisers.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/value_check.hpp"
+#include "optim/pagmo_optimiser.hpp"
+#include "optim/polish.hpp"
 #include "optim/pso.hpp"
 
 namespace wmr {
 
 namespace {
 
-std::vector<OptimiserType> builtinOptimisers() {
-  return {
-      {"pso", "particle swarm, eq. (40-41): the paper's optimiser, with its presets",
-       [](const TuningRequest& request, const Point& start) -> std::unique_ptr<Optimiser> {
-         PsoOptions options = request.pso;
-         if (request.tuning.seed_with_start_gains) options.initial_points.insert(options.initial_points.begin(), start);
-         return std::make_unique<Pso>(std::move(options));
-       },
-       [](const TuningRequest& r) {
-         const PsoOptions& o = r.pso;
-         return "preset " + presetName(r.preset) + ", " + std::to_string(o.particles) + " particles × " +
-                std::to_string(o.iterations) + " iterations, c1 = " + formatNumber(o.c1) + ", c2 = " + formatNumber(o.c2) +
-                ", w = " + formatNumber(o.inertia) + (o.inertia_end != o.inertia ? " → " + formatNumber(o.inertia_end) : "") +
-                ", χ = " + formatNumber(o.constriction);
-       },
-       [](const TuningRequest& r) {
-         return presetName(r.preset) + " " + std::to_string(r.pso.particles) + " × " + std::to_string(r.pso.iterations);
-       }},
-  };
+constexpr double kMaxEvaluations = 10000000;  // the largest budget a request may plan
+
+OptimiserType psoType() {
+  return {"pso", "particle swarm, eq. (40-41): the paper's optimiser, with its presets",
+          {},
+          [](const TuningRequest& r) { return r.pso.particles * r.pso.iterations; },
+          [](const TuningRequest& request, const Point& start, std::size_t cap) -> std::unique_ptr<Optimiser> {
+            PsoOptions options = request.pso;
+            if (options.particles > 0)  // 0 is refused by the swarm's own check when it runs
+              options.iterations = std::max<std::size_t>(1, std::min(options.iterations, cap / options.particles));
+            if (request.tuning.seed_with_start_gains) options.initial_points.insert(options.initial_points.begin(), start);
+            return std::make_unique<Pso>(std::move(options));
+          },
+          [](const TuningRequest& r) {
+            const PsoOptions& o = r.pso;
+            return "preset " + presetName(r.preset) + ", " + std::to_string(o.particles) + " particles × " +
+                   std::to_string(o.iterations) + " iterations, c1 = " + formatNumber(o.c1) + ", c2 = " + formatNumber(o.c2) +
+                   ", w = " + formatNumber(o.inertia) + (o.inertia_end != o.inertia ? " → " + formatNumber(o.inertia_end) : "") +
+                   ", χ = " + formatNumber(o.constriction);
+          },
+          [](const TuningRequest& r) {
+            return presetName(r.preset) + " " + std::to_string(r.pso.particles) + " × " + std::to_string(r.pso.iterations);
+          },
+          [](const TuningRequest& r) { return r.pso.particles; }};
 }
+
+// A pagmo algorithm's options: its population and budget, then its own.
+std::vector<OptionSpec> pagmoOptions(const PagmoAlgorithmEntry& e) {
+  std::vector<OptionSpec> specs = {
+      {"members", "population size" + std::string(e.name == "cmaes" ? " (CMA-ES's lambda)" : ""),
+       static_cast<double>(e.default_members), static_cast<double>(e.min_members), 100000, true},
+      {"evaluations", "simulations in all, the initial population's included", 2500, 1, kMaxEvaluations, true}};
+  specs.insert(specs.end(), e.parameters.begin(), e.parameters.end());
+  return specs;
+}
+
+std::size_t option(const OptimiserType& type, const TuningRequest& r, const char* name) {
+  return static_cast<std::size_t>(optionValue(type.options, r.optimiser_options, name));
+}
+
+OptimiserType pagmoType(const PagmoAlgorithmEntry& e) {
+  OptimiserType t;
+  t.name = e.name;
+  t.description = e.description;
+  t.options = pagmoOptions(e);
+  const std::string name = e.name;
+  // The budget in whole generations: members × (generations + 1) ≤ evaluations.
+  const auto generations = [name](const TuningRequest& r, std::size_t cap) {
+    const std::size_t members = option(optimiserNamed(name, "optimiser"), r, "members");
+    return cap / members >= 1 ? cap / members - 1 : 0;
+  };
+  t.evaluations = [name, generations](const TuningRequest& r) {
+    const OptimiserType& self = optimiserNamed(name, "optimiser");
+    return option(self, r, "members") * (generations(r, option(self, r, "evaluations")) + 1);
+  };
+  t.make = [name, generations](const TuningRequest& r, const Point& start, std::size_t cap) -> std::unique_ptr<Optimiser> {
+    const OptimiserType& self = optimiserNamed(name, "optimiser");
+    PagmoOptions o;
+    o.algorithm = name;
+    o.members = option(self, r, "members");
+    o.generations = generations(r, cap);
+    for (const auto& [key, value] : r.optimiser_options)
+      if (key != "members" && key != "evaluations") o.parameters[key] = value;
+    o.threads = r.pso.threads;
+    if (r.tuning.seed_with_start_gains) o.initial_points.push_back(start);
+    return std::make_unique<PagmoOptimiser>(std::move(o));
+  };
+  t.settings = [name, generations](const TuningRequest& r) {
+    const OptimiserType& self = optimiserNamed(name, "optimiser");
+    const std::size_t members = option(self, r, "members");
+    std::string text = name + ", " + std::to_string(members) + " members × " +
+                       std::to_string(generations(r, option(self, r, "evaluations")) + 1) + " generations";
+    for (const OptionSpec& s : self.options)
+      if (s.name != "members" && s.name != "evaluations")
+        text += ", " + s.name + " = " + formatNumber(optionValue(self.options, r.optimiser_options, s.name));
+    return text;
+  };
+  t.budget = [name, generations](const TuningRequest& r) {
+    const OptimiserType& self = optimiserNamed(name, "optimiser");
+    return name + " " + std::to_string(option(self, r, "members")) + " × " +
+           std::to_string(generations(r, option(self, r, "evaluations")) + 1);
+  };
+  t.generation_size = [name](const TuningRequest& r) { return option(optimiserNamed(name, "optimiser"), r, "members"); };
+  return t;
+}
+
+std::vector<OptimiserType> builtinOptimisers() {
+  std::vector<OptimiserType> all = {psoType()};
+  for (const PagmoAlgorithmEntry& e : pagmoAlgorithms()) all.push_back(pagmoType(e));
+  return all;
+}
+
+std::string percent(double share) { return formatNumber(std::round(share * 1000.0) / 10.0) + " %"; }
 
 }  // namespace
 
@@ -36,12 +114,78 @@ const std::vector<OptimiserType>& optimisers() {
 }
 
 const OptimiserType& optimiserNamed(std::string_view name, std::string_view field) {
-  std::string names;
+  std::vector<std::string> names;
   for (const OptimiserType& o : optimisers()) {
     if (o.name == name) return o;
-    names += (names.empty() ? "" : " ") + o.name;
+    names.push_back(o.name);
   }
-  throwInvalid(field, "one of " + names, "'" + std::string(name) + "'");
+  throwInvalid(field, "one of " + alternatives(names), "'" + std::string(name) + "'");
+}
+
+void validateOptimiserChoice(const TuningRequest& request) {
+  const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
+  validateOptions(type.options, request.optimiser_options, "optimiser_options");
+  if (!type.options.empty() && option(type, request, "evaluations") < option(type, request, "members"))
+    throwInvalid("optimiser_options.evaluations", "at least the members (" + std::to_string(option(type, request, "members")) + ")",
+                 std::to_string(option(type, request, "evaluations")));
+  request.polish.validate();
+}
+
+namespace {
+
+// The request's optimiser cut to its share, and the simulations left to the polish: the global
+// stage plans whole generations, the polish has the rest of the budget.
+std::pair<std::unique_ptr<Optimiser>, std::size_t> stages(const TuningRequest& request, const Point& start) {
+  validateOptimiserChoice(request);
+  const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
+  const std::size_t budget = type.evaluations(request);
+  if (!request.polish.on()) return {type.make(request, start, budget), 0};
+  std::unique_ptr<Optimiser> global = type.make(request, start, budget - request.polish.evaluations(budget));
+  const std::size_t global_evaluations = type.generation_size(request) * global->plannedIterations();
+  return {std::move(global), budget > global_evaluations ? budget - global_evaluations : 0};
+}
+
+}  // namespace
+
+std::unique_ptr<Optimiser> makeOptimiser(const TuningRequest& request, const Point& start) {
+  auto [global, polish] = stages(request, start);
+  if (!request.polish.on()) return std::move(global);
+  return std::make_unique<Polished>(std::move(global), request.polish, polish,
+                                    optimiserNamed(request.optimiser, "optimiser").generation_size(request));
+}
+
+std::string methodText(const TuningRequest& request) {
+  std::string text = request.optimiser == "pso" ? "pso " + presetName(request.preset) : request.optimiser;
+  if (request.polish.on()) text += " + " + request.polish.method + " (" + percent(request.polish.share) + ")";
+  return text;
+}
+
+}  // namespace wmr
+
+namespace wmr {
+
+std::string settingsText(const TuningRequest& request) {
+  const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
+  if (!request.polish.on()) return type.settings(request);
+  const auto [global, polish] = stages(request, Point(request.tuning.bounds.lower.size(), 0.0));
+  TuningRequest cut = request;  // the global stage as it runs: its share of the budget
+  if (request.optimiser == "pso") cut.pso.iterations = global->plannedIterations();
+  else cut.optimiser_options["evaluations"] = static_cast<double>(type.evaluations(request) - polish);
+  return type.settings(cut) + ", then " + request.polish.method + " on the last " + std::to_string(polish) +
+         " simulations (" + percent(request.polish.share) + " of " + std::to_string(type.evaluations(request)) +
+         "), first step " + formatNumber(request.polish.initial_step) + " of each range";
+}
+
+std::string budgetText(const TuningRequest& request) {
+  const std::string text = optimiserNamed(request.optimiser, "optimiser").budget(request);
+  return request.polish.on() ? text + " + " + request.polish.method + " " + percent(request.polish.share) : text;
+}
+
+OptionValues resolvedOptions(const TuningRequest& request) {
+  const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
+  OptionValues all;
+  for (const OptionSpec& s : type.options) all[s.name] = optionValue(type.options, request.optimiser_options, s.name);
+  return all;
 }
 
 }  // namespace wmr

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "optim/option_spec.hpp"
+#include "optim/polish.hpp"
 #include "optim/pso.hpp"
 #include "tuning/tuning_problem.hpp"
 
@@ -15,7 +17,10 @@ namespace wmr {
 struct TuningRequest {
   std::string optimiser = "pso";  ///< a name of optimisers() (tuning/optimisers.hpp)
   PsoPreset preset = PsoPreset::Paper;
-  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);  ///< the preset's unless edited
+  PsoOptions pso = PsoOptions::preset(PsoPreset::Paper);  ///< the preset's unless edited; pso.threads serves every optimiser
+  /// Another optimiser's options (its registry entry's `options`), those not given at their defaults.
+  OptionValues optimiser_options;
+  PolishOptions polish;  ///< a local polish after the optimiser, on a share of the same budget
   std::uint64_t seed = 1;         ///< the same seed gives the same result at any thread count
   TuningOptions tuning;           ///< parameters, bounds, objective, effort weight
   bool joint = false;             ///< command line: all given scenarios tuned as one problem

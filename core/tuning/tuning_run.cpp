@@ -8,7 +8,7 @@ namespace wmr {
 TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningRequest& request,
                        const TuningObserver& observer, std::stop_token stop,
                        const std::vector<std::vector<Scenario>>& populations) {
-  const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
+  validateOptimiserChoice(request);
   const TuningProblem problem(scenarios, request.tuning, populations);
   TuningRecord record;
   record.label = scenarios.size() == 1 ? scenarios.front().name : "joint";
@@ -18,7 +18,7 @@ TuningRecord tuneGains(const std::vector<Scenario>& scenarios, const TuningReque
   record.tuned = problem.tunedIndices();
   record.start = problem.baseParams();
   record.targets = problem.targets();
-  const std::unique_ptr<Optimiser> optimiser = type.make(record.request, problem.pointFor(record.start));
+  const std::unique_ptr<Optimiser> optimiser = makeOptimiser(record.request, problem.pointFor(record.start));
   record.planned_iterations = optimiser->plannedIterations();
   record.result = optimiser->run(
       problem, request.seed,

@@ -6,6 +6,15 @@ target_compile_definitions(wmr_benchmarks PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR
 add_test(NAME benchmarks_smoke COMMAND wmr_benchmarks --benchmark_min_time=0.01)
 set_tests_properties(benchmarks_smoke PROPERTIES LABELS benchmark)
 
+# The optimiser protocol (tests/benchmarks/README.md): methods × cases × seeds, a Markdown table.
+add_executable(wmr_optimiser_protocol optimiser_protocol.cpp)
+target_link_libraries(wmr_optimiser_protocol PRIVATE wmr_core wmr_warnings)
+target_compile_definitions(wmr_optimiser_protocol PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+# A smoke run in the suite: two seeds of a small budget, every kind of method.
+add_test(NAME optimiser_protocol_smoke
+         COMMAND wmr_optimiser_protocol --cases circle-1 --seeds 2 --budget 100 pso cmaes de+bobyqa:0.3)
+set_tests_properties(optimiser_protocol_smoke PROPERTIES LABELS benchmark)
+
 if(WMR_BUILD_APP)
   # The window's responsiveness (slider → replot, GUI-thread gaps during the PSO, Stop → idle).
   add_executable(wmr_gui_benchmark gui_benchmark.cpp ../support/paper_cases.cpp)

@@ -338,6 +338,38 @@ class MainWindowTest : public QObject {
     QCOMPARE(velocity->plot()->axisInterval(QwtPlot::yRight).width(), right);
   }
 
+  void anotherOptimiserWithAPolishTunesInTheWindowAndIsSeenGenerationByGeneration() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    PsoPanel* pso = w.psoPanel();
+    pso->optimiserBox()->setCurrentText("cmaes");
+    QCOMPARE(pso->startButton()->text(), QString("Start cmaes"));
+    QVERIFY(!pso->particlesBox()->isEnabled());  // the swarm's boxes are pso's
+    QCOMPARE(pso->optionBoxes().size(), std::size_t{3});  // members, evaluations, sigma0
+    pso->optionBoxes()[1]->setValue(200);  // evaluations
+    pso->polishBox()->setCurrentText("neldermead");
+    pso->polishShareBox()->setValue(0.25);
+    QSignalSpy finished(&w, &MainWindow::psoFinished);
+    pso->startButton()->click();
+    QVERIFY(finished.wait(20000));
+    const TuningRecordPtr record = w.tuningRecord();
+    QVERIFY(record != nullptr);
+    QCOMPARE(record->request.optimiser, std::string("cmaes"));
+    QCOMPARE(record->request.polish.method, std::string("neldermead"));
+    // 150 simulations of CMA-ES (15 generations of 10), then 50 of the polish in chunks of 10.
+    QCOMPARE(record->result.evaluations, std::size_t{200});
+    QCOMPARE(record->result.history.size(), std::size_t{15 + 5});
+    QCOMPARE(pso->progressBar()->value(), 20);
+    QCOMPARE(pso->cloudPoints(), std::size_t{10});
+    QVERIFY(pso->statusText().contains("200 evaluations"));
+    QVERIFY(static_cast<QwtPlotCurve*>(pso->convergence()->plot()->itemList(QwtPlotItem::Rtti_PlotCurve).front())->dataSize() > 0);
+    // Back to pso: its boxes again, and the request is the paper's optimiser without options.
+    pso->optimiserBox()->setCurrentText("pso");
+    QVERIFY(pso->particlesBox()->isEnabled());
+    QVERIFY(pso->optionBoxes().empty());
+    QVERIFY(pso->request().optimiser_options.empty());
+  }
+
   void startAndStopThePsoUpdateTheProgressAndTheBestGains() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);

@@ -24,6 +24,7 @@
 #include <qwt_text.h>
 
 #include "io/report_io.hpp"
+#include "tuning/optimisers.hpp"
 #include "common/value_check.hpp"
 #include "plots/figure_widget.hpp"
 
@@ -37,6 +38,39 @@ QString fitnessLabel(double f) { return QString::fromStdString(fitnessText(f)); 
 
 PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
+
+  auto* choice = new QHBoxLayout();
+  optimiser_ = new QComboBox(this);
+  QStringList optimiser_tips;
+  for (const OptimiserType& o : optimisers()) {
+    optimiser_->addItem(QString::fromStdString(o.name));
+    optimiser_tips << QString::fromStdString(o.name + ": " + o.description);
+  }
+  optimiser_->setToolTip("The optimiser (README: Optimisers)\n" + optimiser_tips.join("\n"));
+  polish_ = new QComboBox(this);
+  QStringList polish_tips;
+  for (const PolishMethod& m : polishMethods()) {
+    polish_->addItem(QString::fromStdString(m.name));
+    polish_tips << QString::fromStdString(m.name + ": " + m.description);
+  }
+  polish_->setToolTip("A local polish of the optimiser's best point on the last share of the same budget\n" +
+                      polish_tips.join("\n"));
+  polish_share_ = new QDoubleSpinBox(this);
+  polish_share_->setRange(0.0, 0.95);
+  polish_share_->setDecimals(2);
+  polish_share_->setSingleStep(0.05);
+  polish_share_->setToolTip("The polish's share of the budget (the optimiser has the rest)");
+  choice->addWidget(new QLabel("optimiser"));
+  choice->addWidget(optimiser_, 1);
+  choice->addWidget(new QLabel("polish"));
+  choice->addWidget(polish_, 1);
+  choice->addWidget(new QLabel("share"));
+  choice->addWidget(polish_share_);
+  layout->addLayout(choice);
+  options_group_ = new QGroupBox(this);
+  options_form_ = new QFormLayout(options_group_);
+  options_group_->setVisible(false);
+  layout->addWidget(options_group_);
 
   auto* options = new QGroupBox("Swarm", this);
   auto* grid = new QGridLayout(options);
@@ -212,6 +246,15 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   best->addWidget(apply_);
   layout->addLayout(best);
 
+  connect(optimiser_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    showOptimiserOptions({});
+    Q_EMIT settingsChanged();
+  });
+  connect(polish_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    enableForOptimiser(running_);
+    Q_EMIT settingsChanged();
+  });
+  connect(polish_share_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   connect(start_, &QPushButton::clicked, this, &PsoPanel::startRequested);
   connect(stop_, &QPushButton::clicked, this, &PsoPanel::stopRequested);
   connect(apply_, &QPushButton::clicked, this, &PsoPanel::applyRequested);
@@ -246,6 +289,14 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
 
 TuningRequest PsoPanel::request() const {
   TuningRequest r;
+  r.optimiser = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())].name;
+  const OptimiserType& type = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())];
+  for (std::size_t k = 0; k < option_boxes_.size() && k < type.options.size(); ++k)
+    if (option_boxes_[k]->value() != type.options[k].default_value)  // only what differs, as the files keep it
+      r.optimiser_options[type.options[k].name] = option_boxes_[k]->value();
+  r.polish.method = polishMethods()[static_cast<std::size_t>(polish_->currentIndex())].name;
+  r.polish.share = polish_share_->value();
+  r.polish.initial_step = polish_step_;
   r.preset = kPsoPresets[static_cast<std::size_t>(preset_->currentIndex())].preset;
   r.pso = kept_;  // the options without a box here (velocity clamp, boundary, topology) stay as set
   r.tuning.objective = objectives()[static_cast<std::size_t>(objective_->currentIndex())].name;
@@ -298,8 +349,14 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
                                                      joint_, cloud_x_, cloud_y_, c1_, c2_, inertia_, inertia_end_,
-                                                     constriction_, stall_, robust_, level_, samples_})
+                                                     constriction_, stall_, robust_, level_, samples_, optimiser_,
+                                                     polish_, polish_share_})
     blockers.push_back(std::make_unique<QSignalBlocker>(o));
+  optimiser_->setCurrentText(QString::fromStdString(r.optimiser));
+  polish_->setCurrentText(QString::fromStdString(r.polish.method));
+  polish_share_->setValue(r.polish.share);
+  polish_step_ = r.polish.initial_step;
+  showOptimiserOptions(r.optimiser_options);
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     blockers.push_back(std::make_unique<QSignalBlocker>(lower_[i]));
     blockers.push_back(std::make_unique<QSignalBlocker>(upper_[i]));
@@ -350,12 +407,47 @@ void PsoPanel::setContext(const ControllerType& controller, const std::string& c
   for (int i = 0; i < joint_->count(); ++i) joint_->item(i)->setHidden(joint_->item(i)->text().toStdString() == current_case);
 }
 
+void PsoPanel::showOptimiserOptions(const OptionValues& values) {
+  for (QDoubleSpinBox* box : option_boxes_) delete box;
+  option_boxes_.clear();
+  while (options_form_->rowCount() > 0) options_form_->removeRow(0);
+  const OptimiserType& type = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())];
+  for (const OptionSpec& spec : type.options) {
+    auto* box = new QDoubleSpinBox(options_group_);
+    box->setRange(spec.lower, spec.upper);
+    box->setDecimals(spec.integer ? 0 : 4);
+    box->setSingleStep(spec.integer ? 1.0 : 0.05);
+    box->setValue(optionValue(type.options, values, spec.name));
+    box->setToolTip(QString::fromStdString(spec.description));
+    connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
+    options_form_->addRow(QString::fromStdString(spec.name), box);
+    option_boxes_.push_back(box);
+  }
+  options_group_->setTitle(QString::fromStdString(type.name + " options"));
+  options_group_->setVisible(!type.options.empty());
+  enableForOptimiser(running_);
+}
+
+void PsoPanel::enableForOptimiser(bool running) {
+  // The swarm's boxes are pso's options; another optimiser has its own group above them.
+  const bool pso = optimiser_->currentText() == "pso";
+  for (QWidget* w : std::initializer_list<QWidget*>{preset_, particles_, iterations_, c1_, c2_, inertia_, inertia_end_,
+                                                     constriction_, stall_})
+    w->setEnabled(!running && pso);
+  for (QDoubleSpinBox* box : option_boxes_) box->setEnabled(!running);
+  optimiser_->setEnabled(!running);
+  polish_->setEnabled(!running);
+  polish_share_->setEnabled(!running && polish_->currentText() != "none");
+  start_->setText(pso ? "Start PSO" : "Start " + optimiser_->currentText());
+}
+
 void PsoPanel::setRunning(bool running) {
+  running_ = running;
   start_->setEnabled(!running);
   stop_->setEnabled(running);
-  for (QWidget* w : std::initializer_list<QWidget*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
-                                                     joint_, c1_, c2_, inertia_, inertia_end_, constriction_, stall_, robust_})
+  for (QWidget* w : std::initializer_list<QWidget*>{objective_, seed_, threads_, table_, joint_, robust_})
     w->setEnabled(!running);
+  enableForOptimiser(running);
   level_->setEnabled(!running && robust_->currentText() == "cvar");
   samples_->setEnabled(!running && robust_->currentText() != "nominal");
   if (running) {

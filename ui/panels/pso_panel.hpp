@@ -15,6 +15,8 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -69,6 +71,11 @@ class PsoPanel : public QWidget {
   QSpinBox* seedBox() const { return seed_; }
   QComboBox* presetBox() const { return preset_; }
   QDoubleSpinBox* c1Box() const { return c1_; }
+  QComboBox* optimiserBox() const { return optimiser_; }
+  QComboBox* polishBox() const { return polish_; }
+  QDoubleSpinBox* polishShareBox() const { return polish_share_; }
+  /// The chosen optimiser's option boxes (its registry entry's options, in order); none for pso.
+  const std::vector<QDoubleSpinBox*>& optionBoxes() const { return option_boxes_; }
 
  Q_SIGNALS:
   void startRequested();
@@ -79,7 +86,19 @@ class PsoPanel : public QWidget {
  private:
   void redrawCloud();
   void showBest(const ControllerParams& best);
+  /// Builds the option boxes of the chosen optimiser with these values (the rest at defaults) and
+  /// enables the swarm's boxes only for pso.
+  void showOptimiserOptions(const OptionValues& values);
+  void enableForOptimiser(bool running);
 
+  QComboBox* optimiser_;     ///< optimisers(): pso, cmaes, …
+  QComboBox* polish_;        ///< polishMethods(): none, bobyqa, …
+  QDoubleSpinBox* polish_share_;
+  double polish_step_ = PolishOptions{}.initial_step;  ///< no box: kept as the request set it
+  QGroupBox* options_group_;  ///< the chosen optimiser's own options
+  QFormLayout* options_form_;
+  std::vector<QDoubleSpinBox*> option_boxes_;
+  bool running_ = false;
   QComboBox* preset_;
   QSpinBox *particles_, *iterations_, *seed_, *threads_, *stall_;
   QDoubleSpinBox *c1_, *c2_, *inertia_, *inertia_end_, *constriction_;

@@ -201,12 +201,75 @@ TEST(TuningRegistriesTest, EveryObjectiveAndOptimiserEntryIsCompleteAndFoundByIt
     EXPECT_EQ(&objectiveNamed(o.name, "objective"), &o);
   }
   for (const OptimiserType& o : optimisers()) {
-    EXPECT_TRUE(o.make && o.settings && o.budget) << o.name;
+    EXPECT_TRUE(o.make && o.settings && o.budget && o.evaluations && o.generation_size) << o.name;
+    EXPECT_FALSE(o.description.empty()) << o.name;
     EXPECT_EQ(&optimiserNamed(o.name, "optimiser"), &o);
+    TuningRequest r;
+    r.optimiser = o.name;
+    EXPECT_EQ(o.evaluations(r), 2500u) << o.name << ": every default spends the paper's budget";
   }
   EXPECT_EQ(optimisers().front().budget(TuningRequest{}), "paper 50 × 50");
   EXPECT_EQ(testing::invalidArgumentMessage([] { (void)optimiserNamed("cma-es", "optimiser"); }),
-            "optimiser: expected one of pso, got 'cma-es'");
+            "optimiser: expected one of pso, cmaes, xnes, de, sade, de1220 or pagmo-pso, got 'cma-es'");
+}
+
+TEST(TuningRegistriesTest, APolishTakesItsShareOfTheSameBudgetInWholeGenerations) {
+  TuningRequest r;
+  EXPECT_EQ(settingsText(r), optimisers().front().settings(r));  // no polish: as before
+  EXPECT_EQ(budgetText(r), "paper 50 × 50");
+  EXPECT_EQ(methodText(r), "pso paper");
+  r.polish.method = "bobyqa";
+  r.polish.share = 0.2;
+  const std::unique_ptr<Optimiser> hybrid = makeOptimiser(r, Point(7, 1.0));
+  EXPECT_EQ(hybrid->name(), "pso+bobyqa");
+  EXPECT_EQ(hybrid->plannedIterations(), 40u + 10u);  // 40 × 50 swarm, then 500 polished 50 at a time
+  EXPECT_NE(settingsText(r).find("50 particles × 40 iterations"), std::string::npos) << settingsText(r);
+  EXPECT_NE(settingsText(r).find("then bobyqa on the last 500 simulations (20 % of 2500)"), std::string::npos);
+  EXPECT_EQ(budgetText(r), "paper 50 × 50 + bobyqa 20 %");
+  // CMA-ES of 12 members plans 208 whole generations (2496 simulations); 80 % of that is 1997, so
+  // 166 generations (1992) and the polish has the other 504, reported 12 at a time (42 records).
+  r.optimiser = "cmaes";
+  r.optimiser_options = {{"members", 12}};
+  EXPECT_EQ(makeOptimiser(r, Point(7, 1.0))->plannedIterations(), 166u + 42u);
+  EXPECT_NE(settingsText(r).find("cmaes, 12 members × 166 generations, sigma0 = 0.5, then bobyqa on the last 504 "
+                                 "simulations (20 % of 2496)"),
+            std::string::npos)
+      << settingsText(r);
+  EXPECT_EQ(methodText(r), "cmaes + bobyqa (20 %)");
+  EXPECT_EQ(resolvedOptions(r), (OptionValues{{"evaluations", 2500}, {"members", 12}, {"sigma0", 0.5}}));
+  r.optimiser_options = {{"sigma", 0.5}};
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { validateOptimiserChoice(r); }),
+            "optimiser_options: expected one of members, evaluations or sigma0, got 'sigma'");
+  r.optimiser_options = {{"members", 20}, {"evaluations", 10}};
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { validateOptimiserChoice(r); }),
+            "optimiser_options.evaluations: expected at least the members (20), got 10");
+}
+
+TEST(TuningRegistriesTest, EveryOptimiserTunesACaseTheSameWithOneOrTwoThreadsWithinItsBudget) {
+  const Scenario s = testing::loadPaperCase("circle-1");
+  for (const OptimiserType& o : optimisers()) {
+    TuningRequest r;
+    r.optimiser = o.name;
+    if (o.name == "pso") {
+      r.pso.particles = 10;
+      r.pso.iterations = 6;
+    } else {
+      r.optimiser_options = {{"members", 10}, {"evaluations", 60}};
+    }
+    r.polish.method = "neldermead";
+    r.polish.share = 0.3;
+    r.pso.threads = 1;
+    const TuningRecord one = tuneGains({s}, r);
+    r.pso.threads = 2;
+    const TuningRecord two = tuneGains({s}, r);
+    EXPECT_EQ(one.result.evaluations, 60u) << o.name;
+    EXPECT_EQ(one.best, two.best) << o.name;
+    EXPECT_EQ(one.result.best_fitness, two.result.best_fitness) << o.name;
+    EXPECT_EQ(one.best_history, two.best_history) << o.name;
+    EXPECT_EQ(one.result.history.size(), one.planned_iterations) << o.name;
+    // The scenario's gains open the first population: nothing tuned scores worse than them.
+    EXPECT_EQ(one.result.history.front().positions.front(), TuningProblem({s}, r.tuning).pointFor(one.start)) << o.name;
+  }
 }
 
 }  // namespace

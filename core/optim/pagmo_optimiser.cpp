@@ -1,0 +1,277 @@
+#include "optim/pagmo_optimiser.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/de.hpp>
+#include <pagmo/algorithms/de1220.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include "common/value_check.hpp"
+#include "optim/parallel_for.hpp"
+
+namespace wmr {
+
+namespace {
+
+// Every option a pagmo algorithm takes here is a number; the constructor's other arguments are
+// fixed: one generation per evolve() call, memory on, ftol = xtol = 0, bounds forced.
+pagmo::algorithm makeAlgorithm(const PagmoAlgorithmEntry& entry, const OptionValues& values, unsigned seed) {
+  const auto v = [&](const char* name) { return optionValue(entry.parameters, values, name); };
+  const auto u = [&](const char* name) { return static_cast<unsigned>(v(name)); };
+  if (entry.name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1u, -1, -1, -1, -1, v("sigma0"), 0.0, 0.0, true, true, seed)};
+  if (entry.name == "xnes") return pagmo::algorithm{pagmo::xnes(1u, -1, -1, -1, v("sigma0"), 0.0, 0.0, true, true, seed)};
+  if (entry.name == "de") return pagmo::algorithm{pagmo::de(1u, v("F"), v("CR"), u("variant"), 0.0, 0.0, seed)};
+  if (entry.name == "sade")
+    return pagmo::algorithm{pagmo::sade(1u, u("variant"), u("variant_adptv"), 0.0, 0.0, true, seed)};
+  if (entry.name == "de1220") {
+    return pagmo::algorithm{
+        pagmo::de1220(1u, pagmo::de1220_statics<void>::allowed_variants, u("variant_adptv"), 0.0, 0.0, true, seed)};
+  }
+  // pagmo-pso
+  return pagmo::algorithm{pagmo::pso_gen(1u, v("omega"), v("eta1"), v("eta2"), v("max_vel"), u("variant"),
+                                         u("neighb_type"), u("neighb_param"), true, seed)};
+}
+
+std::vector<PagmoAlgorithmEntry> builtinAlgorithms() {
+  return {
+      {"cmaes", "pagmo's CMA-ES (Hansen): covariance matrix adaptation, bounds forced", 10, 5,
+       {{"sigma0", "initial step size, as a fraction of each range", 0.5, 1e-6, 1.0, false}}},
+      {"xnes", "pagmo's xNES (Glasmachers et al.): exponential natural evolution strategy, bounds forced", 10, 5,
+       {{"sigma0", "initial step size, as a fraction of each range (-1: pagmo's automatic choice)", -1.0, -1.0, 1.0,
+         false}}},
+      {"de", "pagmo's differential evolution (Storn & Price)", 25, 7,
+       {{"F", "weight of the difference vector", 0.8, 0.0, 2.0, false},
+        {"CR", "crossover probability", 0.9, 0.0, 1.0, false},
+        {"variant", "mutation variant, 1 to 10 (2: rand/1/exp)", 2, 1, 10, true}}},
+      {"sade", "pagmo's self-adaptive DE (jDE, or iDE with variant_adptv 2)", 25, 7,
+       {{"variant", "mutation variant, 1 to 18 (2: rand/1/exp)", 2, 1, 18, true},
+        {"variant_adptv", "adaptation of F and CR: 1 jDE, 2 iDE", 1, 1, 2, true}}},
+      {"de1220", "pagmo's DE 1220: self-adaptive F, CR and mutation variant", 25, 7,
+       {{"variant_adptv", "adaptation of F and CR: 1 jDE, 2 iDE", 1, 1, 2, true}}},
+      {"pagmo-pso", "pagmo's particle swarm (pso_gen), e.g. variant 5: constriction with a ring of 4", 50, 2,
+       {{"omega", "inertia weight, or the constriction factor for variants 5 and 6", 0.7298, 0.0, 1.0, false},
+        {"eta1", "cognitive coefficient", 2.05, 0.0, 4.0, false},
+        {"eta2", "social coefficient", 2.05, 0.0, 4.0, false},
+        {"max_vel", "velocity clamp, as a fraction of each range", 0.5, 0.0, 1.0, false},
+        {"variant", "velocity update, 1 to 6 (5: constriction factor)", 5, 1, 6, true},
+        {"neighb_type", "neighbourhood: 1 global, 2 ring, 3 von Neumann, 4 random", 2, 1, 4, true},
+        {"neighb_param", "neighbours (ring and random)", 4, 1, 1000, true}}},
+  };
+}
+
+// What the two passes of a generation share: pagmo copies the problem into every population, so
+// the problem holds this by pointer.
+struct Exchange {
+  bool recording = false;
+  std::vector<Point> asked;          // recording: the points the generation asks for, in order
+  std::map<Point, double> answers;   // replay: what the batch simulated
+  std::vector<Point> positions;      // replay: the points the generation evaluated, in order
+  std::vector<double> fitness;
+  BatchEvaluator* evaluate = nullptr;  // for a point that was not recorded
+  std::size_t misses = 0;
+  std::size_t dimension = 0;
+  Bounds bounds;
+};
+
+struct StopRequested {};
+
+// The problem pagmo sees. pagmo wants a default-constructible, copyable user problem.
+struct PagmoProblem {
+  std::shared_ptr<Exchange> exchange;
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    Exchange& e = *exchange;
+    if (e.recording) {
+      e.asked.push_back(x);
+      return {0.0};
+    }
+    double f = 0.0;
+    if (const auto it = e.answers.find(x); it != e.answers.end()) {
+      f = it->second;
+    } else {
+      std::vector<double> out;
+      if (!(*e.evaluate)({x}, out)) throw StopRequested{};
+      f = out.front();
+      ++e.misses;
+    }
+    e.positions.push_back(x);
+    e.fitness.push_back(f);
+    return {f};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {exchange->bounds.lower, exchange->bounds.upper};
+  }
+};
+
+unsigned pagmoSeed(std::uint64_t seed) {
+  // splitmix64's finaliser, folded to pagmo's 32-bit seed: neighbouring seeds give unrelated streams.
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<unsigned>(z ^ (z >> 32));
+}
+
+}  // namespace
+
+const std::vector<PagmoAlgorithmEntry>& pagmoAlgorithms() {
+  static const std::vector<PagmoAlgorithmEntry> all = builtinAlgorithms();  // immutable after initialisation
+  return all;
+}
+
+const PagmoAlgorithmEntry& pagmoAlgorithmNamed(std::string_view name, std::string_view field) {
+  std::vector<std::string> names;
+  for (const PagmoAlgorithmEntry& e : pagmoAlgorithms()) {
+    if (e.name == name) return e;
+    names.push_back(e.name);
+  }
+  throwInvalid(field, "one of " + alternatives(names), "'" + std::string(name) + "'");
+}
+
+void PagmoOptions::validate(const Bounds& bounds) const {
+  const PagmoAlgorithmEntry& entry = pagmoAlgorithmNamed(algorithm, "optimiser");
+  if (members < entry.min_members || members > 100000)
+    throwInvalid(algorithm + ".members", "a whole number from " + std::to_string(entry.min_members) + " to 100000",
+                 std::to_string(members));
+  if (generations > 10000000) throwInvalid(algorithm + ".generations", "at most 10000000", std::to_string(generations));
+  validateOptions(entry.parameters, parameters, algorithm);
+  if (bounds.lower.size() != bounds.upper.size() || bounds.lower.empty())
+    throwInvalid(algorithm + ".bounds", "lower and upper of the problem's dimension", std::to_string(bounds.lower.size()));
+  for (std::size_t d = 0; d < bounds.lower.size(); ++d) {
+    const std::string field = algorithm + ".bounds[" + std::to_string(d) + "]";
+    requireFinite(field + ".lower", bounds.lower[d]);
+    requireFinite(field + ".upper", bounds.upper[d]);
+    if (!(bounds.lower[d] < bounds.upper[d]))
+      throwInvalid(field, "lower < upper", formatNumber(bounds.lower[d]) + " >= " + formatNumber(bounds.upper[d]));
+  }
+  for (std::size_t p = 0; p < initial_points.size(); ++p) {
+    const std::string field = algorithm + ".initial_points[" + std::to_string(p) + "]";
+    if (initial_points[p].size() != bounds.lower.size())
+      throwInvalid(field, std::to_string(bounds.lower.size()) + " values", std::to_string(initial_points[p].size()));
+    for (double v : initial_points[p]) requireFinite(field, v);
+  }
+}
+
+std::vector<Point> initialPopulation(const Bounds& bounds, std::size_t members, const std::vector<Point>& initial_points,
+                                     std::uint64_t seed) {
+  const std::size_t dim = bounds.lower.size();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point> x(members, Point(dim));
+  for (std::size_t i = 0; i < members; ++i)
+    for (std::size_t d = 0; d < dim; ++d) {
+      const double r = unit(rng);
+      x[i][d] = i < initial_points.size() ? std::clamp(initial_points[i][d], bounds.lower[d], bounds.upper[d])
+                                          : bounds.lower[d] + r * (bounds.upper[d] - bounds.lower[d]);
+    }
+  return x;
+}
+
+PagmoOptimiser::PagmoOptimiser(PagmoOptions options) : options_(std::move(options)) {}
+
+OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, const IterationObserver& observer,
+                                    std::stop_token stop) const {
+  const Bounds bounds = problem.bounds();
+  const std::size_t dim = problem.dimension();
+  if (bounds.lower.size() != dim || bounds.upper.size() != dim)
+    throw std::invalid_argument(options_.algorithm + ".bounds: expected " + std::to_string(dim) +
+                                " values per side, got " + std::to_string(bounds.lower.size()));
+  options_.validate(bounds);
+  const PagmoAlgorithmEntry& entry = pagmoAlgorithmNamed(options_.algorithm, "optimiser");
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const double infeasible = problem.infeasibleFrom();
+  BatchEvaluator evaluate(problem, resolveThreadCount(options_.threads), stop);
+  OptimiserResult result;
+  Point best;
+  double best_fitness = std::numeric_limits<double>::infinity();
+  const auto finish = [&](OptimiserStatus status) {
+    result.status = status;
+    result.evaluations = evaluate.evaluated();  // a batch a stop cut short included
+    result.best = best;
+    result.best_fitness = best_fitness;
+    result.failed_evaluations = evaluate.failed();
+    result.failure_log = evaluate.takeLog();
+    result.elapsed_s = elapsed();
+    return result;
+  };
+  const auto record = [&](const std::vector<Point>& x, const std::vector<double>& f, std::size_t simulated) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (best.empty() || f[i] < best_fitness) {
+        best = x[i];
+        best_fitness = f[i];
+      }
+    result.evaluations += simulated;
+    OptimiserIteration it = makeIteration(result.history.size() + 1, x, f, best, best_fitness, bounds, infeasible);
+    it.evaluations = result.evaluations;
+    it.elapsed_s = elapsed();
+    result.history.push_back(std::move(it));
+    if (observer) observer(result.history.back());
+  };
+
+  std::vector<Point> x = initialPopulation(bounds, options_.members, options_.initial_points, seed);
+  std::vector<double> f;
+  if (!evaluate(x, f)) return finish(OptimiserStatus::Cancelled);
+  record(x, f, x.size());
+
+  const auto exchange = std::make_shared<Exchange>();
+  exchange->evaluate = &evaluate;
+  exchange->dimension = dim;
+  exchange->bounds = bounds;
+  const unsigned pagmo_seed = pagmoSeed(seed);
+  pagmo::population pop{pagmo::problem{PagmoProblem{exchange}}, 0u, pagmo_seed};
+  for (std::size_t i = 0; i < x.size(); ++i) pop.push_back(x[i], {f[i]});
+  pagmo::algorithm algorithm = makeAlgorithm(entry, options_.parameters, pagmo_seed);
+  const std::size_t budget = options_.evaluations();
+
+  for (std::size_t g = 1; g <= options_.generations; ++g) {
+    if (stop.stop_requested()) return finish(OptimiserStatus::Cancelled);
+    // Pass 1: which points does this generation ask for?
+    exchange->recording = true;
+    exchange->asked.clear();
+    try {
+      pagmo::algorithm rehearsal = algorithm;
+      pagmo::population copy = pop;
+      (void)rehearsal.evolve(copy);
+    } catch (const std::exception&) {
+      // The real pass below raises the same error; a rehearsal only gathers points.
+    }
+    exchange->recording = false;
+    if (exchange->asked.empty() || exchange->asked.size() > budget - result.evaluations) break;
+    // Simulate them in parallel, each into its own slot.
+    std::vector<double> answers;
+    if (!evaluate(exchange->asked, answers)) return finish(OptimiserStatus::Cancelled);
+    exchange->answers.clear();
+    for (std::size_t i = 0; i < answers.size(); ++i) exchange->answers.emplace(exchange->asked[i], answers[i]);
+    // Pass 2: the generation itself, answered from the batch.
+    exchange->positions.clear();
+    exchange->fitness.clear();
+    const std::size_t misses_before = exchange->misses;
+    try {
+      pop = algorithm.evolve(pop);
+    } catch (const StopRequested&) {
+      return finish(OptimiserStatus::Cancelled);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(options_.algorithm + ": " + e.what());
+    }
+    // Every simulated point counts, a recorded one the generation did not ask for included.
+    record(exchange->positions, exchange->fitness, exchange->asked.size() + (exchange->misses - misses_before));
+  }
+  return finish(OptimiserStatus::Completed);
+}
+
+}  // namespace wmr
