@@ -154,6 +154,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption iterations_opt("iterations", "Iterations, the first evaluation included (preset: 50).", "N");
   const QCommandLineOption c1_opt("c1", "Cognitive coefficient (preset).", "C");
   const QCommandLineOption c2_opt("c2", "Social coefficient (preset).", "C");
+  const QCommandLineOption clamp_opt("velocity-clamp", "PSO velocity clamp, a fraction of each range (default 0.2; 0: off).", "F");
   const QCommandLineOption inertia_opt("inertia", "Constant inertia weight w (overrides the preset's schedule).", "W");
   const QCommandLineOption seed_opt("seed", "Random seed (default 1): the same seed gives the same result.", "N");
   const QCommandLineOption threads_opt("threads", "Worker threads (default: all cores).", "N");
@@ -227,7 +228,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                      mask_opt, bounds_opt, stall_opt, joint_opt, format_opt, size_opt, dpi_opt, frames_opt,
                      no_figures_opt, compare_opt, uncertainty_opt, uncertain_opt, sampling_opt, monte_carlo_opt,
                      robust_opt, samples_opt, validation_opt, optimizer_opt, optimizer_option_opt, polish_opt,
-                     polish_share_opt, polish_step_opt});
+                     polish_share_opt, polish_step_opt, clamp_opt});
 
   if (!parser.parse(arguments)) throw std::invalid_argument(parser.errorText().toStdString());
   if (!parser.positionalArguments().isEmpty())
@@ -276,6 +277,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(iterations_opt)) t.pso.iterations = parseCount("--iterations", parser.value(iterations_opt));
   if (parser.isSet(c1_opt)) t.pso.c1 = parseNonNegative("--c1", parser.value(c1_opt));
   if (parser.isSet(c2_opt)) t.pso.c2 = parseNonNegative("--c2", parser.value(c2_opt));
+  if (parser.isSet(clamp_opt)) t.pso.velocity_clamp = parseNonNegative("--velocity-clamp", parser.value(clamp_opt));
   if (parser.isSet(inertia_opt)) t.pso.inertia = t.pso.inertia_end = parseNonNegative("--inertia", parser.value(inertia_opt));
   if (parser.isSet(seed_opt)) {
     bool ok = false;
@@ -303,10 +305,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     const double value = item.mid(eq + 1).trimmed().toDouble(&ok);
     if (!ok) throwInvalid("--optimizer-option " + key, "a number", "'" + item.mid(eq + 1).trimmed().toStdString() + "'");
     t.optimiser_options[key] = value;
-    validateOptions(optimiser_type.options, t.optimiser_options, "--optimizer-option");
+    validateOptions(optimiser_type.options, t.optimiser_options, "--optimizer-option", " ");
   }
   if (t.optimiser != "pso")
-    for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &stall_opt})
+    for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &stall_opt, &clamp_opt})
       if (parser.isSet(*opt))
         throwInvalid("--" + opt->names().front().toStdString(), "--optimizer pso with it (a PSO setting)",
                      "--optimizer " + t.optimiser);
@@ -334,7 +336,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     if (!t.tuning.robust.on()) throwInvalid("--validation-samples", "--robust with it", "no --robust");
   }
   if (parser.isSet(monte_carlo_opt)) cl.monte_carlo = parseCount("--monte-carlo", parser.value(monte_carlo_opt), kMaxSamples);
-  for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &seed_opt,
+  for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &clamp_opt, &seed_opt,
                           &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt,
                           &robust_opt, &optimizer_opt, &optimizer_option_opt, &polish_opt})
     if (!cl.tune && parser.isSet(*opt))

@@ -15,7 +15,8 @@ double optionValue(const std::vector<OptionSpec>& specs, const OptionValues& val
   return 0.0;
 }
 
-void validateOptions(const std::vector<OptionSpec>& specs, const OptionValues& values, const std::string& field) {
+void validateOptions(const std::vector<OptionSpec>& specs, const OptionValues& values, const std::string& field,
+                     const std::string& separator) {
   for (const auto& [name, value] : values) {
     const OptionSpec* spec = nullptr;
     std::vector<std::string> names;
@@ -25,8 +26,11 @@ void validateOptions(const std::vector<OptionSpec>& specs, const OptionValues& v
     }
     if (!spec)
       throwInvalid(field, names.empty() ? std::string("no options") : "one of " + alternatives(names), "'" + name + "'");
-    const std::string where = field + "." + name;
-    const std::string range = formatNumber(spec->lower) + " to " + formatNumber(spec->upper);
+    const std::string where = field + separator + name;
+    const auto bound = [&](double v) {
+      return spec->integer ? std::to_string(static_cast<long long>(v)) : formatNumber(v);
+    };
+    const std::string range = bound(spec->lower) + " to " + bound(spec->upper);
     if (!std::isfinite(value) || value < spec->lower || value > spec->upper)
       throwInvalid(where, (spec->integer ? "a whole number from " : "a number from ") + range, formatNumber(value));
     if (spec->integer && value != std::floor(value))

@@ -26,6 +26,8 @@ double optionValue(const std::vector<OptionSpec>& specs, const OptionValues& val
 
 /// Throws std::invalid_argument "FIELD.NAME: expected …, got VALUE" for an option that is not in
 /// specs, outside its range, or not whole where it must be.
-void validateOptions(const std::vector<OptionSpec>& specs, const OptionValues& values, const std::string& field);
+/// The option's field is FIELD + separator + NAME ("optimiser_options.sigma0", "--optimizer-option sigma0").
+void validateOptions(const std::vector<OptionSpec>& specs, const OptionValues& values, const std::string& field,
+                     const std::string& separator = ".");
 
 }  // namespace wmr

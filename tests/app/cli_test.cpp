@@ -315,6 +315,55 @@ TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
   }
 }
 
+TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
+  const fs::path out = dir_ / "out";
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"--optimizer cmaes", "--optimizer: expected --tune with it"},
+           {"--tune --optimizer cma-es", "--optimizer: expected one of pso, cmaes, xnes, de, sade, de1220 or pagmo-pso, got 'cma-es'"},
+           {"--tune --optimizer-option sigma0=0.3", "--optimizer-option: expected --optimizer other than pso with it"},
+           {"--tune --optimizer cmaes --optimizer-option sigma=0.3", "--optimizer-option: expected one of members, evaluations or sigma0, got 'sigma'"},
+           {"--tune --optimizer cmaes --optimizer-option sigma0=nan", "--optimizer-option sigma0: expected a number from 1e-06 to 1, got nan"},
+           {"--tune --optimizer cmaes --optimizer-option sigma0=2", "--optimizer-option sigma0: expected a number from 1e-06 to 1, got 2"},
+           {"--tune --optimizer de --optimizer-option members=3", "--optimizer-option members: expected a whole number from 7 to 100000, got 3"},
+           {"--tune --optimizer cmaes --optimizer-option sigma0", "--optimizer-option: expected KEY=VALUE"},
+           {"--tune --optimizer cmaes --particles 20", "--particles: expected --optimizer pso with it (a PSO setting)"},
+           {"--tune --polish praxis", "--polish: expected none, bobyqa, neldermead, sbplx or cobyla, got 'praxis'"},
+           {"--tune --polish-share 0.3", "--polish-share: expected --polish with it"},
+           {"--tune --polish bobyqa --polish-share 1", "--polish-share: expected a fraction in [0, 1)"},
+           {"--tune --polish bobyqa --polish-step 0", "--polish-step: expected a number > 0"},
+           {"--tune --velocity-clamp -1", "--velocity-clamp: expected a number >= 0"}}) {
+    const Result r = run("--headless --no-figures --scenario circle-1 " + args + " --out '" + out.string() + "'");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out / "report.json")) << args;
+  }
+}
+
+TEST_F(CliTest, AnotherOptimiserWithAPolishIsInTheReportAndItsRequestReadsBack) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --no-figures --scenario circle-1 --tune --optimizer de --optimizer-option members=10 "
+                       "--optimizer-option evaluations=100 --polish neldermead --polish-share 0.3 --threads 2 --out '" +
+                       out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  const nlohmann::json& t = report["cases"][0]["tuning"];
+  EXPECT_EQ(t["optimiser"], "de");
+  EXPECT_EQ(t["options"]["members"], 10);
+  EXPECT_EQ(t["options"]["evaluations"], 100);
+  EXPECT_EQ(t["options"]["F"], 0.8);  // the defaults are written out
+  EXPECT_EQ(t["polish"], "neldermead");
+  EXPECT_EQ(t["polish_share"], 0.3);
+  EXPECT_EQ(t["evaluations"], 100);  // 70 of DE (7 generations of 10), 30 polished
+  EXPECT_EQ(t["iterations_done"], 7 + 3);
+  std::ifstream md(out / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("de, 10 members × 7 generations, F = 0.8, CR = 0.9, variant = 2, then neldermead on the last 30 "
+                      "simulations (30 % of 100)"),
+            std::string::npos)
+      << text;
+}
+
 TEST_F(CliTest, ABadPlantIsOneLineNamingTheFlagAndTheKey) {
   const fs::path out = dir_ / "out";
   { std::ofstream(dir_ / "neg.json") << R"({"friction": {"coulomb_Nm": -1}})"; }

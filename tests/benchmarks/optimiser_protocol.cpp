@@ -1,8 +1,8 @@
 // The optimiser protocol of tests/benchmarks/README.md: each method tunes each case from its
 // scenario's gains with the ITAE objective, the protocol's bounds and the same budget, for seeds
-// 1 … N; a method's score is the median of the final ITAE values, with min and max beside it.
+// first … first + N − 1 (1 … 10 by default); a method's score is the median of the final ITAE values, with min and max beside it.
 //
-//   build/tests/benchmarks/wmr_optimiser_protocol [--cases circle-1,infinity-1,line-2] [--seeds 10]
+//   build/tests/benchmarks/wmr_optimiser_protocol [--cases circle-1,infinity-1,line-2] [--seeds 10] [--first-seed 1]
 //       [--budget 2500] [--threads 0] [--runs] METHOD...
 //
 // A METHOD is NAME[:KEY=VALUE,...][+POLISH[:SHARE]], NAME a registered optimiser: "pso" (its KEYs:
@@ -123,7 +123,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> cases = {"circle-1", "infinity-1", "line-2"}, methods;
-  std::size_t seeds = 10, budget = 2500, threads = 0;
+  std::size_t seeds = 10, first_seed = 1, budget = 2500, threads = 0;
   bool print_runs = false;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -134,13 +134,15 @@ int main(int argc, char** argv) {
       };
       if (a == "--cases") cases = split(next(), ',');
       else if (a == "--seeds") seeds = static_cast<std::size_t>(number(next(), a));
+      else if (a == "--first-seed") first_seed = static_cast<std::size_t>(number(next(), a));
       else if (a == "--budget") budget = static_cast<std::size_t>(number(next(), a));
       else if (a == "--threads") threads = static_cast<std::size_t>(number(next(), a));
       else if (a == "--runs") print_runs = true;
-      else if (a.rfind("--", 0) == 0) throwInvalid("arguments", "--cases, --seeds, --budget, --threads, --runs or a method", "'" + a + "'");
+      else if (a.rfind("--", 0) == 0) throwInvalid("arguments", "--cases, --seeds, --first-seed, --budget, --threads, --runs or a method", "'" + a + "'");
       else methods.push_back(a);
     }
-    if (methods.empty()) methods = {"pso", "pso:preset=linear-inertia", "cmaes", "cmaes+bobyqa"};
+    if (methods.empty()) methods = {"pso", "pso:preset=linear-inertia", "pso:preset=constriction", "cmaes", "xnes", "de",
+                                    "sade", "de1220", "pagmo-pso", "pso:preset=linear-inertia,clamp=0.5+neldermead:0.3"};
     if (seeds < 1 || seeds > 1000) throwInvalid("--seeds", "1 to 1000", std::to_string(seeds));
     if (budget < 10) throwInvalid("--budget", "at least 10", std::to_string(budget));
     for (const std::string& m : methods) (void)methodRequest(m, budget, threads);
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
     for (const std::string& method : methods) {
       const TuningRequest base = methodRequest(method, budget, threads);
       Runs runs;
-      for (std::size_t seed = 1; seed <= seeds; ++seed) {
+      for (std::size_t seed = first_seed; seed < first_seed + seeds; ++seed) {
         TuningRequest r = base;
         r.seed = seed;
         const auto t0 = std::chrono::steady_clock::now();

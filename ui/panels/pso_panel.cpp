@@ -1,5 +1,7 @@
 #include "panels/pso_panel.hpp"
 
+#include <cmath>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -139,6 +141,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   grid->addWidget(constriction_, 5, 1);
   grid->addWidget(new QLabel("stall stop"), 5, 2);
   grid->addWidget(stall_, 5, 3);
+  clamp_ = coefficient(1.0, "velocity clamp: |v| at most this fraction of each range (0: off; docs/model.md §5)");
+  grid->addWidget(new QLabel("v clamp"), 7, 0);
+  grid->addWidget(clamp_, 7, 1);
   robust_ = new QComboBox(options);
   robust_->addItems({"nominal", "mean", "worst", "cvar"});
   robust_->setToolTip("nominal: the scenario's own robot; mean, worst, cvar: each gain set scored on K robots sampled "
@@ -272,7 +277,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
     setRequest(r);
     Q_EMIT settingsChanged();
   });
-  for (QDoubleSpinBox* box : {c1_, c2_, inertia_, inertia_end_, constriction_})
+  for (QDoubleSpinBox* box : {c1_, c2_, inertia_, inertia_end_, constriction_, clamp_})
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   for (QComboBox* box : {cloud_x_, cloud_y_})
     connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
@@ -309,6 +314,7 @@ TuningRequest PsoPanel::request() const {
   r.pso.inertia = inertia_->value();
   r.pso.inertia_end = inertia_end_->value();
   r.pso.constriction = constriction_->value();
+  if (clamp_->value() != std::round(kept_.velocity_clamp * 1e4) / 1e4) r.pso.velocity_clamp = clamp_->value();
   r.pso.stall_iterations = static_cast<std::size_t>(stall_->value());
   const QString robust = robust_->currentText();
   r.tuning.robust.mode = robust == "mean"    ? RobustMode::Mean
@@ -349,7 +355,7 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   std::vector<std::unique_ptr<QSignalBlocker>> blockers;
   for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
                                                      joint_, cloud_x_, cloud_y_, c1_, c2_, inertia_, inertia_end_,
-                                                     constriction_, stall_, robust_, level_, samples_, optimiser_,
+                                                     constriction_, clamp_, stall_, robust_, level_, samples_, optimiser_,
                                                      polish_, polish_share_})
     blockers.push_back(std::make_unique<QSignalBlocker>(o));
   optimiser_->setCurrentText(QString::fromStdString(r.optimiser));
@@ -372,6 +378,7 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   inertia_->setValue(options.inertia);
   inertia_end_->setValue(options.inertia_end);
   constriction_->setValue(options.constriction);
+  clamp_->setValue(options.velocity_clamp);
   stall_->setValue(static_cast<int>(options.stall_iterations));
   const RobustOptions& ro = s.robust;
   robust_->setCurrentIndex(ro.mode == RobustMode::Mean ? 1 : ro.mode == RobustMode::Worst ? 2 : ro.mode == RobustMode::Cvar ? 3 : 0);
@@ -432,7 +439,7 @@ void PsoPanel::enableForOptimiser(bool running) {
   // The swarm's boxes are pso's options; another optimiser has its own group above them.
   const bool pso = optimiser_->currentText() == "pso";
   for (QWidget* w : std::initializer_list<QWidget*>{preset_, particles_, iterations_, c1_, c2_, inertia_, inertia_end_,
-                                                     constriction_, stall_})
+                                                     constriction_, clamp_, stall_})
     w->setEnabled(!running && pso);
   for (QDoubleSpinBox* box : option_boxes_) box->setEnabled(!running);
   optimiser_->setEnabled(!running);

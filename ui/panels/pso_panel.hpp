@@ -71,6 +71,7 @@ class PsoPanel : public QWidget {
   QSpinBox* seedBox() const { return seed_; }
   QComboBox* presetBox() const { return preset_; }
   QDoubleSpinBox* c1Box() const { return c1_; }
+  QDoubleSpinBox* velocityClampBox() const { return clamp_; }
   QComboBox* optimiserBox() const { return optimiser_; }
   QComboBox* polishBox() const { return polish_; }
   QDoubleSpinBox* polishShareBox() const { return polish_share_; }
@@ -101,7 +102,7 @@ class PsoPanel : public QWidget {
   bool running_ = false;
   QComboBox* preset_;
   QSpinBox *particles_, *iterations_, *seed_, *threads_, *stall_;
-  QDoubleSpinBox *c1_, *c2_, *inertia_, *inertia_end_, *constriction_;
+  QDoubleSpinBox *c1_, *c2_, *inertia_, *inertia_end_, *constriction_, *clamp_;
   QComboBox* objective_;
   QComboBox* robust_;       ///< nominal, mean, worst, cvar (docs/model.md §11)
   QDoubleSpinBox* level_;   ///< cvar's α

@@ -72,6 +72,36 @@ TEST(SessionIoTest, RoundTripsTheUncertaintyAndARobustRequest) {
   EXPECT_EQ(sessionToJson(sample()).at("pso").count("robust"), 0u);
 }
 
+TEST(SessionIoTest, RoundTripsAnotherOptimiserItsOptionsAndAPolish) {
+  Session s = sample();
+  s.tuning.optimiser = "sade";
+  s.tuning.optimiser_options = {{"members", 30}, {"variant", 7}};
+  s.tuning.polish.method = "cobyla";
+  s.tuning.polish.share = 0.15;
+  s.tuning.polish.initial_step = 0.1;
+  const nlohmann::json saved = sessionToJson(s);
+  EXPECT_EQ(saved["pso"]["optimiser_options"]["variant"], 7);
+  EXPECT_EQ(saved["pso"]["polish"], "cobyla");
+  const Session back = sessionFromJson(nlohmann::json::parse(saved.dump()));
+  EXPECT_TRUE(back.tuning == s.tuning);
+  // The paper's PSO without a polish writes none of these keys.
+  for (const char* key : {"optimiser_options", "polish", "polish_share", "polish_step"})
+    EXPECT_EQ(sessionToJson(sample()).at("pso").count(key), 0u) << key;
+  const auto message = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = saved;
+    edit(j);
+    return testing::invalidArgumentMessage([&] { (void)sessionFromJson(j); });
+  };
+  EXPECT_EQ(message([](auto& j) { j["pso"]["optimiser_options"]["F"] = 0.5; }), "pso.optimiser_options.F: unknown key (expected one of evaluations, members, variant, variant_adptv)");
+  EXPECT_EQ(message([](auto& j) { j["pso"]["optimiser_options"]["variant"] = 19; }),
+            "pso.optimiser_options.variant: expected a whole number from 1 to 18, got 19");
+  EXPECT_EQ(message([](auto& j) { j["pso"]["polish"] = "praxis"; }),
+            "pso.polish: expected none, bobyqa, neldermead, sbplx or cobyla, got 'praxis'");
+  EXPECT_EQ(message([](auto& j) { j["pso"]["polish_share"] = -0.1; }),
+            "pso.polish_share: expected a fraction of the budget in [0, 1), got -0.1");
+  EXPECT_EQ(message([](auto& j) { j["pso"]["optimiser"] = "nope"; }).substr(0, 34), "pso.optimiser: expected one of pso");
+}
+
 TEST(SessionIoTest, NoBaselineIsNull) {
   Session s = sample();
   s.baseline.reset();
