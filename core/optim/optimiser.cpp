@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/demand.hpp"
+#include "common/value_check.hpp"
 #include "optim/parallel_for.hpp"
 
 namespace wmr {
@@ -51,6 +52,24 @@ bool BatchEvaluator::operator()(const std::vector<Point>& points, std::vector<do
     ++evaluated_;
   });
   return std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
+}
+
+void validateBoxAndPoints(const Bounds& bounds, const std::vector<Point>& initial_points, const std::string& prefix) {
+  if (bounds.lower.size() != bounds.upper.size() || bounds.lower.empty())
+    throwInvalid(prefix + ".bounds", "lower and upper of the problem's dimension", std::to_string(bounds.lower.size()));
+  for (std::size_t d = 0; d < bounds.lower.size(); ++d) {
+    const std::string field = prefix + ".bounds[" + std::to_string(d) + "]";
+    requireFinite(field + ".lower", bounds.lower[d]);
+    requireFinite(field + ".upper", bounds.upper[d]);
+    if (!(bounds.lower[d] < bounds.upper[d]))
+      throwInvalid(field, "lower < upper", formatNumber(bounds.lower[d]) + " >= " + formatNumber(bounds.upper[d]));
+  }
+  for (std::size_t p = 0; p < initial_points.size(); ++p) {
+    const std::string field = prefix + ".initial_points[" + std::to_string(p) + "]";
+    if (initial_points[p].size() != bounds.lower.size())
+      throwInvalid(field, std::to_string(bounds.lower.size()) + " values", std::to_string(initial_points[p].size()));
+    for (double v : initial_points[p]) requireFinite(field, v);
+  }
 }
 
 namespace {

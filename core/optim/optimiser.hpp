@@ -92,6 +92,10 @@ class BatchEvaluator {
   std::mutex log_mutex_;
 };
 
+/// Throws std::invalid_argument naming "<prefix>.bounds[d]" or "<prefix>.initial_points[p]" unless
+/// the box is finite and non-empty in every dimension and each point has its dimension and is finite.
+void validateBoxAndPoints(const Bounds& bounds, const std::vector<Point>& initial_points, const std::string& prefix);
+
 /// The generic record of an iteration: positions and fitness, the best so far, the mean over
 /// feasible members (fitness below infeasible_from) and the diversity within the bounds.
 OptimiserIteration makeIteration(std::size_t iteration, const std::vector<Point>& positions,

@@ -148,21 +148,7 @@ void PagmoOptions::validate(const Bounds& bounds) const {
                  std::to_string(members));
   if (generations > 10000000) throwInvalid(algorithm + ".generations", "at most 10000000", std::to_string(generations));
   validateOptions(entry.parameters, parameters, algorithm);
-  if (bounds.lower.size() != bounds.upper.size() || bounds.lower.empty())
-    throwInvalid(algorithm + ".bounds", "lower and upper of the problem's dimension", std::to_string(bounds.lower.size()));
-  for (std::size_t d = 0; d < bounds.lower.size(); ++d) {
-    const std::string field = algorithm + ".bounds[" + std::to_string(d) + "]";
-    requireFinite(field + ".lower", bounds.lower[d]);
-    requireFinite(field + ".upper", bounds.upper[d]);
-    if (!(bounds.lower[d] < bounds.upper[d]))
-      throwInvalid(field, "lower < upper", formatNumber(bounds.lower[d]) + " >= " + formatNumber(bounds.upper[d]));
-  }
-  for (std::size_t p = 0; p < initial_points.size(); ++p) {
-    const std::string field = algorithm + ".initial_points[" + std::to_string(p) + "]";
-    if (initial_points[p].size() != bounds.lower.size())
-      throwInvalid(field, std::to_string(bounds.lower.size()) + " values", std::to_string(initial_points[p].size()));
-    for (double v : initial_points[p]) requireFinite(field, v);
-  }
+  validateBoxAndPoints(bounds, initial_points, algorithm);
 }
 
 std::vector<Point> initialPopulation(const Bounds& bounds, std::size_t members, const std::vector<Point>& initial_points,

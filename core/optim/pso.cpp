@@ -54,21 +54,7 @@ void PsoOptions::validate(const Bounds& bounds) const {
   requireNonNegative("pso.stall_tolerance", stall_tolerance);
   if (topology == Topology::Ring && ring_neighbours < 1)
     throwInvalid("pso.ring_neighbours", "at least 1", std::to_string(ring_neighbours));
-  if (bounds.lower.size() != bounds.upper.size() || bounds.lower.empty())
-    throwInvalid("pso.bounds", "lower and upper of the problem's dimension", std::to_string(bounds.lower.size()));
-  for (std::size_t d = 0; d < bounds.lower.size(); ++d) {
-    const std::string field = "pso.bounds[" + std::to_string(d) + "]";
-    requireFinite(field + ".lower", bounds.lower[d]);
-    requireFinite(field + ".upper", bounds.upper[d]);
-    if (!(bounds.lower[d] < bounds.upper[d]))
-      throwInvalid(field, "lower < upper", formatNumber(bounds.lower[d]) + " >= " + formatNumber(bounds.upper[d]));
-  }
-  for (std::size_t p = 0; p < initial_points.size(); ++p) {
-    if (initial_points[p].size() != bounds.lower.size())
-      throwInvalid("pso.initial_points[" + std::to_string(p) + "]", std::to_string(bounds.lower.size()) + " values",
-                   std::to_string(initial_points[p].size()));
-    for (double v : initial_points[p]) requireFinite("pso.initial_points[" + std::to_string(p) + "]", v);
-  }
+  validateBoxAndPoints(bounds, initial_points, "pso");
 }
 
 Pso::Pso(PsoOptions options) : options_(std::move(options)) {}
