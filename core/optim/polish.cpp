@@ -137,20 +137,27 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
   std::vector<double> step(dim);
   for (std::size_t d = 0; d < dim; ++d) step[d] = options_.initial_step * (bounds.upper[d] - bounds.lower[d]);
   opt.set_initial_step(step);
-  opt.set_maxeval(static_cast<int>(evaluations_));
   opt.set_min_objective(
       [](const std::vector<double>& x, std::vector<double>&, void* data) {
         return (*static_cast<Context*>(data)->objective)(x);
       },
       &context);
-  std::vector<double> x = result.best;
-  for (std::size_t d = 0; d < dim; ++d) x[d] = std::clamp(x[d], bounds.lower[d], bounds.upper[d]);
-  double fx = 0.0;
-  try {
-    (void)opt.optimize(x, fx);
-  } catch (const std::exception&) {
-    // A forced stop (budget, or a stop request) or NLopt giving up on round-off: the best point
-    // found so far stands either way.
+  // A local method that converges (or gives up on round-off) before its budget is spent starts
+  // again from the best point with its first step, until the budget is spent: the polish's share
+  // is spent as planned, and a simplex that collapsed early gets a fresh one.
+  while (!cancelled && spent < evaluations_) {
+    const std::size_t before = spent;
+    opt.set_maxeval(static_cast<int>(evaluations_ - spent));
+    std::vector<double> x = result.best;
+    for (std::size_t d = 0; d < dim; ++d) x[d] = std::clamp(x[d], bounds.lower[d], bounds.upper[d]);
+    double fx = 0.0;
+    try {
+      (void)opt.optimize(x, fx);
+    } catch (const std::exception&) {
+      // A forced stop (the budget, or a stop request) or NLopt giving up on round-off: the best
+      // point found so far stands either way.
+    }
+    if (spent == before) break;  // a method that can make no step from here
   }
   flush();
   result.failed_evaluations += evaluate.failed();

@@ -4,7 +4,8 @@
 // (docs/model.md §12). The polish is deterministic (only NLopt's derivative-free local methods
 // that draw no random numbers), observable (one iteration record per `chunk` simulations,
 // numbered on from the global stage's) and stoppable within one simulation. Its simulations run
-// one after another on the calling thread: each depends on the last.
+// one after another on the calling thread: each depends on the last. A method that converges
+// before its budget is spent restarts from the best point, so the share is spent as planned.
 
 #include <cstddef>
 #include <memory>

@@ -362,6 +362,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(pso->progressBar()->value(), 20);
     QCOMPARE(pso->cloudPoints(), std::size_t{10});
     QVERIFY(pso->statusText().contains("200 evaluations"));
+    QCOMPARE(pso->convergence()->plot()->title().text(), QString("cmaes convergence"));
     QVERIFY(static_cast<QwtPlotCurve*>(pso->convergence()->plot()->itemList(QwtPlotItem::Rtti_PlotCurve).front())->dataSize() > 0);
     // Back to pso: its boxes again, and the request is the paper's optimiser without options.
     pso->optimiserBox()->setCurrentText("pso");

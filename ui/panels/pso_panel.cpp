@@ -462,6 +462,7 @@ void PsoPanel::setRunning(bool running) {
     progress_->setRange(0, iterations_->value());
     progress_->setValue(0);
     status_->setText("starting…");
+    convergence_->setOptimiser(optimiser_->currentText().toStdString());
     convergence_->setHistory({}, kDivergedScore, objective_->currentText());
     last_ = TuningSnapshot{};
     redrawCloud();

@@ -71,6 +71,7 @@ std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const 
 
 std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options) {
   ConvergenceWidget widget;
+  widget.setOptimiser(record.request.optimiser);
   widget.setHistory(record.result.history, kDivergedScore, QString::fromStdString(record.request.tuning.objective));
   widget.resize(options.render.logicalSize().toSize());
   widget.plot()->replot();

@@ -722,7 +722,7 @@ void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& histor
     if (it.mean_fitness && *it.mean_fitness > 0) mean.append({i, *it.mean_fitness});
   }
   addCurve(plot_, "best", new QwtPointSeriesData(best), kBlue, Qt::SolidLine);
-  addCurve(plot_, "mean of the swarm", new QwtPointSeriesData(mean), kOrange, Qt::DashLine);
+  addCurve(plot_, mean_label_, new QwtPointSeriesData(mean), kOrange, Qt::DashLine);
   y_title_ = "fitness (" + objective + ")";
   QwtText title = plot_->axisTitle(QwtPlot::yLeft);  // keeps its font
   title.setText(y_title_);
@@ -730,8 +730,18 @@ void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& histor
   plot_->replot();
 }
 
+void ConvergenceWidget::setOptimiser(const std::string& name) {
+  const bool pso = name == "pso";
+  title_ = pso ? QString("PSO convergence") : QString::fromStdString(name) + " convergence";
+  mean_label_ = pso ? "mean of the swarm" : "mean of the population";
+  QwtText title = plot_->title();  // keeps its font
+  if (title.isEmpty()) return;       // texts hidden (setTextVisible(false)) stay hidden
+  title.setText(title_);
+  plot_->setTitle(title);
+}
+
 void ConvergenceWidget::setTextVisible(bool visible) {
-  setTexts(plot_, "PSO convergence", "iteration", y_title_, "", visible);
+  setTexts(plot_, title_, "iteration", y_title_, "", visible);
 }
 
 QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,

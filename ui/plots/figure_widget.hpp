@@ -171,11 +171,16 @@ class ConvergenceWidget : public QWidget {
   QwtPlot* plot() const { return plot_; }
   /// iterations' best and mean fitness; values at or above infeasible_from (diverged) are left out.
   void setHistory(const std::vector<OptimiserIteration>& history, double infeasible_from, const QString& objective);
+  /// The optimiser the history comes from (a name of optimisers()): "PSO convergence" and "mean of
+  /// the swarm" for pso, "cmaes convergence" and "mean of the population" for another.
+  void setOptimiser(const std::string& name);
   void setTextVisible(bool visible);
 
  private:
   QwtPlot* plot_;
   QString y_title_ = "fitness";
+  QString title_ = "PSO convergence";
+  QString mean_label_ = "mean of the swarm";
 };
 
 /// The optimiser's members on two of the tuned parameters inside their search box, the best so

@@ -223,7 +223,7 @@ TEST(PolishTest, BobyqaPolishesTheSwarmsBestWithinItsBudgetAndIsObservedChunkByC
   // The swarm's part is the swarm alone, to the bit; the polish only improves on it.
   for (std::size_t k = 0; k < alone.history.size(); ++k) EXPECT_EQ(r.history[k].positions, alone.history[k].positions);
   EXPECT_LT(r.best_fitness, alone.best_fitness * 1e-3);
-  EXPECT_LE(r.evaluations, 200u + 300u);
+  EXPECT_EQ(r.evaluations, 200u + 300u);  // the whole share, restarts included
   EXPECT_EQ(problem.calls.load(), r.evaluations);
   EXPECT_EQ(r.history.back().evaluations, r.evaluations);
   EXPECT_EQ(r.best_fitness, r.history.back().global_best_fitness);
@@ -231,7 +231,7 @@ TEST(PolishTest, BobyqaPolishesTheSwarmsBestWithinItsBudgetAndIsObservedChunkByC
   EXPECT_TRUE(sameRun(r, hybrid.run(problem, 5)));
 }
 
-TEST(PolishTest, EveryMethodSpendsNoMoreThanItsShareAndKeepsTheBetterPoint) {
+TEST(PolishTest, EveryMethodSpendsItsShareExactlyAndKeepsTheBetterPoint) {
   for (const PolishMethod& m : polishMethods()) {
     if (m.name == "none") continue;
     const CountingRosenbrock problem(3);
@@ -242,11 +242,27 @@ TEST(PolishTest, EveryMethodSpendsNoMoreThanItsShareAndKeepsTheBetterPoint) {
     const OptimiserResult before = PagmoOptimiser(global).run(problem, 2);
     problem.calls = 0;
     const OptimiserResult r = Polished(std::make_unique<PagmoOptimiser>(global), polish, 40, 10).run(problem, 2);
-    EXPECT_LE(r.evaluations, before.evaluations + 40) << m.name;
-    EXPECT_GT(r.evaluations, before.evaluations) << m.name;
+    EXPECT_EQ(r.evaluations, before.evaluations + 40) << m.name;
     EXPECT_EQ(problem.calls.load(), r.evaluations) << m.name;
     EXPECT_LE(r.best_fitness, before.best_fitness) << m.name;
   }
+}
+
+TEST(PolishTest, AMethodThatConvergesEarlyStartsAgainUntilItsShareIsSpent) {
+  // A bowl that a simplex solves to round-off in far fewer than 2000 simulations.
+  struct Bowl : Problem {
+    std::size_t dimension() const override { return 2; }
+    Bounds bounds() const override { return {{-1.0, -1.0}, {1.0, 1.0}}; }
+    double fitness(std::span<const double> x) const override { return x[0] * x[0] + 2 * x[1] * x[1]; }
+  };
+  PagmoOptions global;
+  global.generations = 1;
+  PolishOptions polish;
+  polish.method = "bobyqa";
+  const OptimiserResult r = Polished(std::make_unique<PagmoOptimiser>(global), polish, 2000, 10).run(Bowl(), 1);
+  EXPECT_LT(r.best_fitness, 1e-12);
+  EXPECT_EQ(r.evaluations, 20u + 2000u);  // one pass converges in a few dozen: the restarts spend the rest
+  EXPECT_EQ(r.status, OptimiserStatus::Completed);
 }
 
 TEST(PolishTest, AStopDuringThePolishEndsItWithinOneSimulation) {
