@@ -36,7 +36,7 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.71 REQUIRED)
 target_link_libraries(wmr_uncertainty PRIVATE Boost::headers)
 target_link_libraries(wmr_optim PUBLIC Threads::Threads)
-# The optimisers beside our PSO: pagmo2 (CMA-ES, xNES, DE, SaDE, DE1220, its PSO) and NLopt's local
+# The optimisers beside our PSO: pagmo2 (CMA-ES, DE, SaDE, its PSO) and NLopt's local
 # methods for the polish (Debian's libpagmo-dev and libnlopt-cxx-dev). No -march=native anywhere: a
 # translation unit that includes pagmo's headers must lay out its Eigen members as Debian's
 # libpagmo does.

@@ -12,10 +12,8 @@
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/algorithms/de.hpp>
-#include <pagmo/algorithms/de1220.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/algorithms/sade.hpp>
-#include <pagmo/algorithms/xnes.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
@@ -26,20 +24,17 @@ namespace wmr {
 
 namespace {
 
-// Every option a pagmo algorithm takes here is a number; the constructor's other arguments are
-// fixed: one generation per evolve() call, memory on, ftol = xtol = 0, bounds forced.
+// The algorithms that earned their place on the protocol (README; xNES and DE1220 were measured
+// and left out). Every option a pagmo algorithm takes here is a number; the constructor's other
+// arguments are fixed: one generation per evolve() call, memory on, ftol = xtol = 0, bounds forced.
 pagmo::algorithm makeAlgorithm(const PagmoAlgorithmEntry& entry, const OptionValues& values, unsigned seed) {
   const auto v = [&](const char* name) { return optionValue(entry.parameters, values, name); };
   const auto u = [&](const char* name) { return static_cast<unsigned>(v(name)); };
-  if (entry.name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1u, -1, -1, -1, -1, v("sigma0"), 0.0, 0.0, true, true, seed)};
-  if (entry.name == "xnes") return pagmo::algorithm{pagmo::xnes(1u, -1, -1, -1, v("sigma0"), 0.0, 0.0, true, true, seed)};
+  if (entry.name == "cmaes")
+    return pagmo::algorithm{pagmo::cmaes(1u, -1, -1, -1, -1, v("sigma0"), 0.0, 0.0, true, true, seed)};
   if (entry.name == "de") return pagmo::algorithm{pagmo::de(1u, v("F"), v("CR"), u("variant"), 0.0, 0.0, seed)};
   if (entry.name == "sade")
     return pagmo::algorithm{pagmo::sade(1u, u("variant"), u("variant_adptv"), 0.0, 0.0, true, seed)};
-  if (entry.name == "de1220") {
-    return pagmo::algorithm{
-        pagmo::de1220(1u, pagmo::de1220_statics<void>::allowed_variants, u("variant_adptv"), 0.0, 0.0, true, seed)};
-  }
   // pagmo-pso
   return pagmo::algorithm{pagmo::pso_gen(1u, v("omega"), v("eta1"), v("eta2"), v("max_vel"), u("variant"),
                                          u("neighb_type"), u("neighb_param"), true, seed)};
@@ -49,9 +44,6 @@ std::vector<PagmoAlgorithmEntry> builtinAlgorithms() {
   return {
       {"cmaes", "pagmo's CMA-ES (Hansen): covariance matrix adaptation, bounds forced", 10, 5,
        {{"sigma0", "initial step size, as a fraction of each range", 0.5, 1e-6, 1.0, false}}},
-      {"xnes", "pagmo's xNES (Glasmachers et al.): exponential natural evolution strategy, bounds forced", 10, 5,
-       {{"sigma0", "initial step size, as a fraction of each range (-1: pagmo's automatic choice)", -1.0, -1.0, 1.0,
-         false}}},
       {"de", "pagmo's differential evolution (Storn & Price)", 25, 7,
        {{"F", "weight of the difference vector", 0.8, 0.0, 2.0, false},
         {"CR", "crossover probability", 0.9, 0.0, 1.0, false},
@@ -59,8 +51,6 @@ std::vector<PagmoAlgorithmEntry> builtinAlgorithms() {
       {"sade", "pagmo's self-adaptive DE (jDE, or iDE with variant_adptv 2)", 25, 7,
        {{"variant", "mutation variant, 1 to 18 (2: rand/1/exp)", 2, 1, 18, true},
         {"variant_adptv", "adaptation of F and CR: 1 jDE, 2 iDE", 1, 1, 2, true}}},
-      {"de1220", "pagmo's DE 1220: self-adaptive F, CR and mutation variant", 25, 7,
-       {{"variant_adptv", "adaptation of F and CR: 1 jDE, 2 iDE", 1, 1, 2, true}}},
       {"pagmo-pso", "pagmo's particle swarm (pso_gen), e.g. variant 5: constriction with a ring of 4", 50, 2,
        {{"omega", "inertia weight, or the constriction factor for variants 5 and 6", 0.7298, 0.0, 1.0, false},
         {"eta1", "cognitive coefficient", 2.05, 0.0, 4.0, false},

@@ -1,5 +1,5 @@
 #pragma once
-// pagmo2's population-based optimisers (CMA-ES, xNES, DE, SaDE, DE1220, pagmo's own PSO) under
+// pagmo2's population-based optimisers (CMA-ES, DE, SaDE and pagmo's own PSO) under
 // our Optimiser contract (optim/optimiser.hpp): the observer sees every generation, a stop request
 // ends the run within one simulation, every simulation counts against the budget, and the same
 // seed gives the same result at any thread count.
@@ -18,7 +18,7 @@
 // The initial population is ours: the given initial points (clamped into the box) first, the rest
 // uniform in the box from a generator seeded by the run's seed; it is simulated in parallel and
 // handed to pagmo with its fitness. pagmo's run-time seed is derived from the same seed.
-// CMA-ES and xNES run with bounds forced (points outside the box are clamped onto it) and every
+// CMA-ES runs with bounds forced (points outside the box are clamped onto it) and every
 // algorithm with its own stopping tests off (ftol = xtol = 0): the budget alone ends a run.
 
 #include <cstddef>
@@ -33,7 +33,7 @@
 namespace wmr {
 
 struct PagmoAlgorithmEntry {
-  std::string name;          ///< "cmaes", "xnes", "de", "sade", "de1220", "pagmo-pso"
+  std::string name;          ///< "cmaes", "de", "sade", "pagmo-pso"
   std::string description;   ///< one line
   std::size_t default_members = 0;
   std::size_t min_members = 0;  ///< what the algorithm needs

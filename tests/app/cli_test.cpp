@@ -319,7 +319,7 @@ TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
   const fs::path out = dir_ / "out";
   for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
            {"--optimizer cmaes", "--optimizer: expected --tune with it"},
-           {"--tune --optimizer cma-es", "--optimizer: expected one of pso, cmaes, xnes, de, sade, de1220 or pagmo-pso, got 'cma-es'"},
+           {"--tune --optimizer cma-es", "--optimizer: expected one of pso, cmaes, de, sade or pagmo-pso, got 'cma-es'"},
            {"--tune --optimizer-option sigma0=0.3", "--optimizer-option: expected --optimizer other than pso with it"},
            {"--tune --optimizer cmaes --optimizer-option sigma=0.3", "--optimizer-option: expected one of members, evaluations or sigma0, got 'sigma'"},
            {"--tune --optimizer cmaes --optimizer-option sigma0=nan", "--optimizer-option sigma0: expected a number from 1e-06 to 1, got nan"},

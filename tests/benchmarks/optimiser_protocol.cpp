@@ -141,8 +141,8 @@ int main(int argc, char** argv) {
       else if (a.rfind("--", 0) == 0) throwInvalid("arguments", "--cases, --seeds, --first-seed, --budget, --threads, --runs or a method", "'" + a + "'");
       else methods.push_back(a);
     }
-    if (methods.empty()) methods = {"pso", "pso:preset=linear-inertia", "pso:preset=constriction", "cmaes", "xnes", "de",
-                                    "sade", "de1220", "pagmo-pso", "pso:preset=linear-inertia,clamp=0.5+neldermead:0.3"};
+    if (methods.empty()) methods = {"pso", "pso:preset=linear-inertia", "pso:preset=constriction", "cmaes", "de",
+                                    "sade", "pagmo-pso", "pso:preset=linear-inertia,clamp=0.5+neldermead:0.3"};
     if (seeds < 1 || seeds > 1000) throwInvalid("--seeds", "1 to 1000", std::to_string(seeds));
     if (budget < 10) throwInvalid("--budget", "at least 10", std::to_string(budget));
     for (const std::string& m : methods) (void)methodRequest(m, budget, threads);

@@ -123,12 +123,12 @@ TEST_P(EveryAlgorithm, TheInitialPointOpensThePopulation) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Pagmo, EveryAlgorithm,
-                         ::testing::Values("cmaes", "xnes", "de", "sade", "de1220", "pagmo-pso"));
+                         ::testing::Values("cmaes", "de", "sade", "pagmo-pso"));
 
 TEST(PagmoOptimiserTest, TheRegistryListsTheIssuesAlgorithms) {
   std::vector<std::string> names;
   for (const PagmoAlgorithmEntry& e : pagmoAlgorithms()) names.push_back(e.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"cmaes", "xnes", "de", "sade", "de1220", "pagmo-pso"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"cmaes", "de", "sade", "pagmo-pso"}));
 }
 
 TEST(PagmoOptimiserTest, CmaesAndDeFindTheMinimumOfASmoothBowl) {
@@ -171,7 +171,7 @@ TEST(PagmoOptimiserTest, InvalidOptionsThrowBeforeAnythingRunsNamingTheOption) {
   EXPECT_EQ(message(o), "de.variant: expected a whole number from 1 to 10, got 2.5");
   o = {};
   o.algorithm = "cma-es";
-  EXPECT_EQ(message(o), "optimiser: expected one of cmaes, xnes, de, sade, de1220 or pagmo-pso, got 'cma-es'");
+  EXPECT_EQ(message(o), "optimiser: expected one of cmaes, de, sade or pagmo-pso, got 'cma-es'");
   o = {};
   o.initial_points = {{1.0, NAN, 0.0}};
   EXPECT_EQ(message(o), "cmaes.initial_points[0]: expected a finite number, got nan");

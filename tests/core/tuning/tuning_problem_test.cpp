@@ -210,7 +210,7 @@ TEST(TuningRegistriesTest, EveryObjectiveAndOptimiserEntryIsCompleteAndFoundByIt
   }
   EXPECT_EQ(optimisers().front().budget(TuningRequest{}), "paper 50 × 50");
   EXPECT_EQ(testing::invalidArgumentMessage([] { (void)optimiserNamed("cma-es", "optimiser"); }),
-            "optimiser: expected one of pso, cmaes, xnes, de, sade, de1220 or pagmo-pso, got 'cma-es'");
+            "optimiser: expected one of pso, cmaes, de, sade or pagmo-pso, got 'cma-es'");
 }
 
 TEST(TuningRegistriesTest, APolishTakesItsShareOfTheSameBudgetInWholeGenerations) {
