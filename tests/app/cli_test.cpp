@@ -364,6 +364,22 @@ TEST_F(CliTest, AnotherOptimiserWithAPolishIsInTheReportAndItsRequestReadsBack) 
       << text;
 }
 
+TEST_F(CliTest, CompareTunesEveryControllerWithTheChosenOptimiserAndBudget) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --no-figures --scenario circle-1 --compare paper-pid,computed-torque --tune "
+                       "--optimizer cmaes --optimizer-option evaluations=40 --polish bobyqa --polish-share 0.25 --out '" +
+                       out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json cmp = nlohmann::json::parse(slurp(out / "compare.json"));
+  for (const auto& run : cmp["cases"][0]["runs"]) {
+    EXPECT_EQ(run["tuning"]["optimiser"], "cmaes");
+    EXPECT_EQ(run["tuning"]["polish"], "bobyqa");
+    EXPECT_EQ(run["tuning"]["evaluations"], 40);
+  }
+  EXPECT_NE(slurp(out / "compare.md").find("tuned: cmaes 10 × 4 + bobyqa 25 %, seed 1, itae"), std::string::npos)
+      << slurp(out / "compare.md");
+}
+
 TEST_F(CliTest, ABadPlantIsOneLineNamingTheFlagAndTheKey) {
   const fs::path out = dir_ / "out";
   { std::ofstream(dir_ / "neg.json") << R"({"friction": {"coulomb_Nm": -1}})"; }
