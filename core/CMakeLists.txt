@@ -47,6 +47,11 @@ find_library(WMR_NLOPT_CXX nlopt_cxx REQUIRED)
 find_path(WMR_NLOPT_INCLUDE nlopt.hpp REQUIRED)
 target_include_directories(wmr_optim SYSTEM PRIVATE ${WMR_NLOPT_INCLUDE})
 target_link_libraries(wmr_optim PRIVATE Pagmo::pagmo ${WMR_NLOPT_CXX})
+# pagmo's CMA-ES holds Eigen vectors that are copied in our translation unit and freed in
+# libpagmo (or the other way round), so both must use the same allocator. Eigen switches to its
+# own over-allocating one under AddressSanitizer (its malloc is 16-byte aligned all the same),
+# which libpagmo's free() then rejects: keep plain malloc for the file that includes pagmo.
+set_source_files_properties(optim/pagmo_optimiser.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 add_library(wmr_core INTERFACE)
 target_link_libraries(wmr_core INTERFACE ${WMR_CORE_LAYERS})
