@@ -253,8 +253,8 @@ void MainWindow::buildMenus() {
   action(run, "&Unpin baseline", QKeySequence("Ctrl+Shift+B"), [this] { unpinBaseline(); });
   action(run, "&Reset gains", QKeySequence("Ctrl+Shift+R"), [this] { resetGains(); });
   run->addSeparator();
-  action(run, "&Start PSO", QKeySequence("F5"), [this] { startPso(); });
-  action(run, "S&top PSO", QKeySequence("Shift+F5"), [this] { stopPso(); });
+  action(run, "&Start tuning", QKeySequence("F5"), [this] { startPso(); });
+  action(run, "S&top tuning", QKeySequence("Shift+F5"), [this] { stopPso(); });
   action(run, "&Apply best gains", QKeySequence("Ctrl+Return"), [this] { applyBest(); });
 
   QMenu* view = menuBar()->addMenu("&View");

@@ -459,7 +459,8 @@ void PsoPanel::setRunning(bool running) {
   samples_->setEnabled(!running && robust_->currentText() != "nominal");
   if (running) {
     apply_->setEnabled(false);
-    progress_->setRange(0, iterations_->value());
+    // pso plans its iterations; another optimiser's count comes with the first generation.
+    progress_->setRange(0, optimiser_->currentText() == "pso" ? iterations_->value() : 1);
     progress_->setValue(0);
     status_->setText("starting…");
     convergence_->setOptimiser(optimiser_->currentText().toStdString());
