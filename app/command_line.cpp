@@ -314,17 +314,27 @@ CommandLine parseCommandLine(const QStringList& arguments) {
                      "--optimizer " + t.optimiser);
   if (parser.isSet(polish_opt))
     t.polish.method = polishMethodNamed(parser.value(polish_opt).trimmed().toStdString(), "--polish").name;
-  if (parser.isSet(polish_share_opt)) {
-    t.polish.share = parseNonNegative("--polish-share", parser.value(polish_share_opt));
-    if (t.polish.share >= 1.0) throwInvalid("--polish-share", "a fraction in [0, 1)", "'" + parser.value(polish_share_opt).toStdString() + "'");
-  }
-  if (parser.isSet(polish_step_opt)) {
-    t.polish.initial_step = parsePositive("--polish-step", parser.value(polish_step_opt));
-    if (t.polish.initial_step > 1.0) throwInvalid("--polish-step", "a fraction in (0, 1]", "'" + parser.value(polish_step_opt).toStdString() + "'");
-  }
+  if (parser.isSet(polish_share_opt)) t.polish.share = parseNonNegative("--polish-share", parser.value(polish_share_opt));
+  if (parser.isSet(polish_step_opt)) t.polish.initial_step = parsePositive("--polish-step", parser.value(polish_step_opt));
   for (const auto* opt : {&polish_share_opt, &polish_step_opt})
     if (parser.isSet(*opt) && !t.polish.on())
       throwInvalid("--" + opt->names().front().toStdString(), "--polish with it", "no --polish");
+  // The registry's checks (ranges, the budget against the members, the polish), named as flags.
+  try {
+    validateOptimiserChoice(t);
+  } catch (const std::invalid_argument& e) {
+    std::string m = e.what();
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"optimiser_options.", "--optimizer-option "},
+                                   {"optimiser_options:", "--optimizer-option:"},
+                                   {"polish_share:", "--polish-share:"},
+                                   {"polish_step:", "--polish-step:"},
+                                   {"polish:", "--polish:"}})
+      if (m.rfind(from, 0) == 0) {
+        m = to + m.substr(from.size());
+        break;
+      }
+    throw std::invalid_argument(m);
+  }
   t.joint = parser.isSet(joint_opt);
   if (parser.isSet(robust_opt)) parseRobust(parser.value(robust_opt).toStdString(), "--robust", t.tuning.robust);
   if (parser.isSet(samples_opt)) {

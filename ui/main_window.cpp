@@ -1,5 +1,7 @@
 #include "main_window.hpp"
 
+#include "tuning/optimisers.hpp"
+
 #include "dialogs/export_dialog.hpp"
 
 #include <algorithm>
@@ -615,22 +617,24 @@ bool MainWindow::startPso() {
     if (current.uncertainty) checkUncertainKeys(scenarioToJson(current), *current.uncertainty);
     job.scenarios = doc_.tuningScenarios(current, job.request);
     job.request.tuning.validate();
+    validateOptimiserChoice(job.request);  // refused here, the last run's results stay on screen
   } catch (const std::invalid_argument& e) {
-    showError(QString("PSO: ") + e.what());
+    showError(QString("Tuning: ") + e.what());
     return false;
   }
   pso_->setRunning(true);
   pso_dock_->raise();
   tuning_throttle_->reset();
+  const QString method = QString::fromStdString(methodText(job.request));
   tuner_->start(std::move(job));
-  statusBar()->showMessage("PSO running… (Shift+F5 stops it with the best so far)");
+  statusBar()->showMessage(method + " running… (Shift+F5 stops it with the best so far)");
   return true;
 }
 
 void MainWindow::stopPso() {
   if (!tuner_->isRunning()) return;
   tuner_->stop();
-  statusBar()->showMessage("stopping the PSO…");
+  statusBar()->showMessage("stopping the tuning…");
 }
 
 void MainWindow::drawTuning() {

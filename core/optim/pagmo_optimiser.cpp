@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -26,18 +27,31 @@ namespace {
 
 // The algorithms that earned their place on the protocol (README; xNES and DE1220 were measured
 // and left out). Every option a pagmo algorithm takes here is a number; the constructor's other
-// arguments are fixed: one generation per evolve() call, memory on, ftol = xtol = 0, bounds forced.
-pagmo::algorithm makeAlgorithm(const PagmoAlgorithmEntry& entry, const OptionValues& values, unsigned seed) {
+// arguments are fixed: ftol = xtol = 0, bounds forced, and one generation per evolve() call with
+// memory on, except pagmo-pso: pso_gen restarts its particles from their personal bests at every
+// call, so it runs all its generations in one call and hands each generation's swarm to a batch
+// evaluator (pagmo's bfe) of ours. SaDE runs jDE only: pagmo 2.18's iDE resets the best member's
+// F and CR at every call and changes the others' within a generation.
+pagmo::algorithm makeAlgorithm(const PagmoAlgorithmEntry& entry, const OptionValues& values, unsigned seed,
+                               unsigned generations) {
   const auto v = [&](const char* name) { return optionValue(entry.parameters, values, name); };
   const auto u = [&](const char* name) { return static_cast<unsigned>(v(name)); };
   if (entry.name == "cmaes")
     return pagmo::algorithm{pagmo::cmaes(1u, -1, -1, -1, -1, v("sigma0"), 0.0, 0.0, true, true, seed)};
   if (entry.name == "de") return pagmo::algorithm{pagmo::de(1u, v("F"), v("CR"), u("variant"), 0.0, 0.0, seed)};
-  if (entry.name == "sade")
-    return pagmo::algorithm{pagmo::sade(1u, u("variant"), u("variant_adptv"), 0.0, 0.0, true, seed)};
-  // pagmo-pso
-  return pagmo::algorithm{pagmo::pso_gen(1u, v("omega"), v("eta1"), v("eta2"), v("max_vel"), u("variant"),
-                                         u("neighb_type"), u("neighb_param"), true, seed)};
+  if (entry.name == "sade") return pagmo::algorithm{pagmo::sade(1u, u("variant"), 1u, 0.0, 0.0, true, seed)};
+  return pagmo::algorithm{pagmo::pso_gen(generations, v("omega"), v("eta1"), v("eta2"), v("max_vel"), u("variant"),
+                                         u("neighb_type"), u("neighb_param"), false, seed)};
+}
+
+// pagmo's errors read "function: …\nwhere: …\nwhat: TEXT"; the message is TEXT, on one line.
+std::string pagmoMessage(const std::exception& e) {
+  std::string text = e.what();
+  if (const auto what = text.find("what: "); what != std::string::npos) text = text.substr(what + 6);
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
 }
 
 std::vector<PagmoAlgorithmEntry> builtinAlgorithms() {
@@ -45,20 +59,19 @@ std::vector<PagmoAlgorithmEntry> builtinAlgorithms() {
       {"cmaes", "pagmo's CMA-ES (Hansen): covariance matrix adaptation, bounds forced", 10, 5,
        {{"sigma0", "initial step size, as a fraction of each range", 0.5, 1e-6, 1.0, false}}},
       {"de", "pagmo's differential evolution (Storn & Price)", 25, 7,
-       {{"F", "weight of the difference vector", 0.8, 0.0, 2.0, false},
+       {{"F", "weight of the difference vector", 0.8, 0.0, 1.0, false},
         {"CR", "crossover probability", 0.9, 0.0, 1.0, false},
         {"variant", "mutation variant, 1 to 10 (2: rand/1/exp)", 2, 1, 10, true}}},
-      {"sade", "pagmo's self-adaptive DE (jDE, or iDE with variant_adptv 2)", 25, 7,
-       {{"variant", "mutation variant, 1 to 18 (2: rand/1/exp)", 2, 1, 18, true},
-        {"variant_adptv", "adaptation of F and CR: 1 jDE, 2 iDE", 1, 1, 2, true}}},
+      {"sade", "pagmo's self-adaptive DE (jDE: F and CR adapted per member)", 25, 7,
+       {{"variant", "mutation variant, 1 to 18 (2: rand/1/exp)", 2, 1, 18, true}}},
       {"pagmo-pso", "pagmo's particle swarm (pso_gen), e.g. variant 5: constriction with a ring of 4", 50, 2,
        {{"omega", "inertia weight, or the constriction factor for variants 5 and 6", 0.7298, 0.0, 1.0, false},
         {"eta1", "cognitive coefficient", 2.05, 0.0, 4.0, false},
         {"eta2", "social coefficient", 2.05, 0.0, 4.0, false},
-        {"max_vel", "velocity clamp, as a fraction of each range", 0.5, 0.0, 1.0, false},
+        {"max_vel", "velocity clamp, as a fraction of each range", 0.5, 0.001, 1.0, false},
         {"variant", "velocity update, 1 to 6 (5: constriction factor)", 5, 1, 6, true},
         {"neighb_type", "neighbourhood: 1 global, 2 ring, 3 von Neumann, 4 random", 2, 1, 4, true},
-        {"neighb_param", "neighbours (ring and random)", 4, 1, 1000, true}}},
+        {"neighb_param", "neighbours (ring and random), fewer than the members", 4, 1, 1000, true}}},
   };
 }
 
@@ -71,12 +84,14 @@ struct Exchange {
   std::vector<Point> positions;      // replay: the points the generation evaluated, in order
   std::vector<double> fitness;
   BatchEvaluator* evaluate = nullptr;  // for a point that was not recorded
+  std::size_t budget = 0;              // simulations in all: a miss beyond it ends the run
   std::size_t misses = 0;
   std::size_t dimension = 0;
   Bounds bounds;
 };
 
 struct StopRequested {};
+struct BudgetSpent {};
 
 // The problem pagmo sees. pagmo wants a default-constructible, copyable user problem.
 struct PagmoProblem {
@@ -92,6 +107,7 @@ struct PagmoProblem {
     if (const auto it = e.answers.find(x); it != e.answers.end()) {
       f = it->second;
     } else {
+      if (e.evaluate->evaluated() >= e.budget) throw BudgetSpent{};
       std::vector<double> out;
       if (!(*e.evaluate)({x}, out)) throw StopRequested{};
       f = out.front();
@@ -104,6 +120,14 @@ struct PagmoProblem {
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {exchange->bounds.lower, exchange->bounds.upper};
   }
+};
+
+// pagmo's batch fitness evaluator (bfe), for an algorithm that evolves all its generations in one
+// call: each call is one generation's points, answered by `call`. Default-constructible and
+// copyable, as pagmo wants.
+struct PagmoBatch {
+  std::shared_ptr<std::function<pagmo::vector_double(const pagmo::vector_double&)>> call;
+  pagmo::vector_double operator()(const pagmo::problem&, const pagmo::vector_double& dvs) const { return (*call)(dvs); }
 };
 
 unsigned pagmoSeed(std::uint64_t seed) {
@@ -131,13 +155,21 @@ const PagmoAlgorithmEntry& pagmoAlgorithmNamed(std::string_view name, std::strin
   throwInvalid(field, "one of " + alternatives(names), "'" + std::string(name) + "'");
 }
 
-void PagmoOptions::validate(const Bounds& bounds) const {
+void validatePagmoParameters(const std::string& algorithm, std::size_t members, const OptionValues& parameters) {
   const PagmoAlgorithmEntry& entry = pagmoAlgorithmNamed(algorithm, "optimiser");
   if (members < entry.min_members || members > 100000)
     throwInvalid(algorithm + ".members", "a whole number from " + std::to_string(entry.min_members) + " to 100000",
                  std::to_string(members));
-  if (generations > 10000000) throwInvalid(algorithm + ".generations", "at most 10000000", std::to_string(generations));
   validateOptions(entry.parameters, parameters, algorithm);
+  // pagmo's ring and random neighbourhoods index past the swarm with more neighbours than members.
+  if (algorithm == "pagmo-pso" && optionValue(entry.parameters, parameters, "neighb_param") >= static_cast<double>(members))
+    throwInvalid(algorithm + ".neighb_param", "fewer than the members (" + std::to_string(members) + ")",
+                 formatNumber(optionValue(entry.parameters, parameters, "neighb_param")));
+}
+
+void PagmoOptions::validate(const Bounds& bounds) const {
+  validatePagmoParameters(algorithm, members, parameters);
+  if (generations > 10000000) throwInvalid(algorithm + ".generations", "at most 10000000", std::to_string(generations));
   validateBoxAndPoints(bounds, initial_points, algorithm);
 }
 
@@ -201,51 +233,115 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
 
   std::vector<Point> x = initialPopulation(bounds, options_.members, options_.initial_points, seed);
   std::vector<double> f;
-  if (!evaluate(x, f)) return finish(OptimiserStatus::Cancelled);
+  if (!evaluate(x, f)) {
+    // The members simulated before the stop count and may hold the best so far.
+    std::vector<Point> done_x;
+    std::vector<double> done_f;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (f[i] < std::numeric_limits<double>::infinity()) {
+        done_x.push_back(x[i]);
+        done_f.push_back(f[i]);
+      }
+    if (!done_x.empty()) record(done_x, done_f, 0);
+    return finish(OptimiserStatus::Cancelled);
+  }
   record(x, f, x.size());
 
+  const std::size_t budget = options_.evaluations();
   const auto exchange = std::make_shared<Exchange>();
   exchange->evaluate = &evaluate;
+  exchange->budget = budget;
   exchange->dimension = dim;
   exchange->bounds = bounds;
   const unsigned pagmo_seed = pagmoSeed(seed);
   pagmo::population pop{pagmo::problem{PagmoProblem{exchange}}, 0u, pagmo_seed};
   for (std::size_t i = 0; i < x.size(); ++i) pop.push_back(x[i], {f[i]});
-  pagmo::algorithm algorithm = makeAlgorithm(entry, options_.parameters, pagmo_seed);
-  const std::size_t budget = options_.evaluations();
+  if (options_.generations == 0) return finish(OptimiserStatus::Completed);
+  pagmo::algorithm algorithm;
+  try {
+    algorithm = makeAlgorithm(entry, options_.parameters, pagmo_seed, static_cast<unsigned>(options_.generations));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(options_.algorithm + ": " + pagmoMessage(e));
+  }
+  // The partial generation a stop or the budget cut short still counts, and may hold the best.
+  const auto cut = [&](OptimiserStatus status) {
+    if (!exchange->positions.empty()) record(exchange->positions, exchange->fitness, 0);
+    return finish(status);
+  };
 
+  if (entry.name == "pagmo-pso") {
+    // All generations in one evolve() call; each generation's swarm comes through our evaluator.
+    auto call = std::make_shared<std::function<pagmo::vector_double(const pagmo::vector_double&)>>(
+        [&](const pagmo::vector_double& dvs) {
+          if (stop.stop_requested()) throw StopRequested{};
+          std::vector<Point> points(dvs.size() / dim);
+          for (std::size_t i = 0; i < points.size(); ++i)
+            points[i].assign(dvs.begin() + static_cast<std::ptrdiff_t>(i * dim),
+                             dvs.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
+          if (evaluate.evaluated() + points.size() > budget) throw BudgetSpent{};
+          std::vector<double> values;
+          if (!evaluate(points, values)) {
+            exchange->positions = points;
+            exchange->fitness = values;
+            throw StopRequested{};
+          }
+          record(points, values, points.size());
+          return pagmo::vector_double(values.begin(), values.end());
+        });
+    pagmo::algorithm batch = algorithm;
+    batch.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{PagmoBatch{call}});
+    try {
+      (void)batch.evolve(pop);
+    } catch (const StopRequested&) {
+      return cut(OptimiserStatus::Cancelled);
+    } catch (const BudgetSpent&) {
+      return finish(OptimiserStatus::Completed);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
+    }
+    return finish(OptimiserStatus::Completed);
+  }
+
+  bool rehearse = true;  // until a generation asks for a point its rehearsal did not
   for (std::size_t g = 1; g <= options_.generations; ++g) {
     if (stop.stop_requested()) return finish(OptimiserStatus::Cancelled);
-    // Pass 1: which points does this generation ask for?
-    exchange->recording = true;
-    exchange->asked.clear();
-    try {
-      pagmo::algorithm rehearsal = algorithm;
-      pagmo::population copy = pop;
-      (void)rehearsal.evolve(copy);
-    } catch (const std::exception&) {
-      // The real pass below raises the same error; a rehearsal only gathers points.
-    }
-    exchange->recording = false;
-    if (exchange->asked.empty() || exchange->asked.size() > budget - result.evaluations) break;
-    // Simulate them in parallel, each into its own slot.
-    std::vector<double> answers;
-    if (!evaluate(exchange->asked, answers)) return finish(OptimiserStatus::Cancelled);
     exchange->answers.clear();
-    for (std::size_t i = 0; i < answers.size(); ++i) exchange->answers.emplace(exchange->asked[i], answers[i]);
-    // Pass 2: the generation itself, answered from the batch.
+    exchange->asked.clear();
+    if (rehearse) {
+      // Pass 1: which points does this generation ask for?
+      exchange->recording = true;
+      try {
+        pagmo::algorithm rehearsal = algorithm;
+        pagmo::population copy = pop;
+        (void)rehearsal.evolve(copy);
+      } catch (const std::exception&) {
+        // A rehearsal only gathers points: an error of the algorithm comes again in pass 2.
+      }
+      exchange->recording = false;
+      if (evaluate.evaluated() + exchange->asked.size() > budget) break;
+      // Simulate them in parallel, each into its own slot.
+      std::vector<double> answers;
+      if (!evaluate(exchange->asked, answers)) return finish(OptimiserStatus::Cancelled);
+      for (std::size_t i = 0; i < answers.size(); ++i) exchange->answers.emplace(exchange->asked[i], answers[i]);
+    }
+    // Pass 2: the generation itself, answered from the batch (a point not in it is simulated here).
     exchange->positions.clear();
     exchange->fitness.clear();
     const std::size_t misses_before = exchange->misses;
     try {
       pop = algorithm.evolve(pop);
     } catch (const StopRequested&) {
-      return finish(OptimiserStatus::Cancelled);
+      return cut(OptimiserStatus::Cancelled);
+    } catch (const BudgetSpent&) {
+      return cut(OptimiserStatus::Completed);
     } catch (const std::exception& e) {
-      throw std::runtime_error(options_.algorithm + ": " + e.what());
+      throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
     }
     // Every simulated point counts, a recorded one the generation did not ask for included.
     record(exchange->positions, exchange->fitness, exchange->asked.size() + (exchange->misses - misses_before));
+    // An algorithm whose points depend on the generation's own results is simulated one point at a
+    // time from here on: rehearsing it would only waste simulations.
+    if (exchange->misses != misses_before) rehearse = false;
   }
   return finish(OptimiserStatus::Completed);
 }

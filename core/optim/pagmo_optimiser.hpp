@@ -44,6 +44,9 @@ struct PagmoAlgorithmEntry {
 const std::vector<PagmoAlgorithmEntry>& pagmoAlgorithms();
 /// Throws std::invalid_argument "FIELD: expected one of …, got 'NAME'".
 const PagmoAlgorithmEntry& pagmoAlgorithmNamed(std::string_view name, std::string_view field);
+/// The algorithm's members and options, alone and together (pagmo-pso's neighb_param below the
+/// members); throws std::invalid_argument naming "ALGORITHM.OPTION".
+void validatePagmoParameters(const std::string& algorithm, std::size_t members, const OptionValues& parameters);
 
 struct PagmoOptions {
   std::string algorithm = "cmaes";

@@ -1,6 +1,8 @@
 #include "optim/polish.hpp"
 
 #include <chrono>
+#include <climits>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -55,8 +57,9 @@ void PolishOptions::validate() const {
   (void)polishMethodNamed(method, "polish");
   if (!std::isfinite(share) || share < 0.0 || share >= 1.0)
     throwInvalid("polish_share", "a fraction of the budget in [0, 1)", formatNumber(share));
-  if (!std::isfinite(initial_step) || initial_step <= 0.0 || initial_step > 1.0)
-    throwInvalid("polish_step", "a fraction of each range in (0, 1]", formatNumber(initial_step));
+  // BOBYQA refuses a first step of half the range or more; no method needs one.
+  if (!std::isfinite(initial_step) || initial_step <= 0.0 || initial_step >= 0.5)
+    throwInvalid("polish_step", "a fraction of each range in (0, 0.5)", formatNumber(initial_step));
 }
 
 std::size_t PolishOptions::evaluations(std::size_t budget) const {
@@ -90,6 +93,7 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
   std::vector<double> chunk_f;
   bool cancelled = false;
   std::size_t spent = 0;
+  std::exception_ptr failure;  // an exception of the problem's bounds or the observer, for the caller
 
   const auto flush = [&] {
     if (chunk_x.empty()) return;
@@ -122,7 +126,14 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
     }
     chunk_x.push_back(x);
     chunk_f.push_back(f);
-    if (chunk_x.size() == chunk_) flush();
+    if (chunk_x.size() == chunk_) {
+      try {
+        flush();
+      } catch (...) {  // NLopt would turn it into "nlopt failure": keep it and stop the polish
+        failure = std::current_exception();
+        throw nlopt::forced_stop();
+      }
+    }
     // The local methods need finite values; a failed simulation is the worst there is.
     return std::isfinite(f) ? f : std::numeric_limits<double>::max();
   };
@@ -147,16 +158,18 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
   // is spent as planned, and a simplex that collapsed early gets a fresh one.
   while (!cancelled && spent < evaluations_) {
     const std::size_t before = spent;
-    opt.set_maxeval(static_cast<int>(evaluations_ - spent));
+    opt.set_maxeval(static_cast<int>(std::min<std::size_t>(evaluations_ - spent, INT_MAX)));
     std::vector<double> x = result.best;
     for (std::size_t d = 0; d < dim; ++d) x[d] = std::clamp(x[d], bounds.lower[d], bounds.upper[d]);
     double fx = 0.0;
     try {
       (void)opt.optimize(x, fx);
-    } catch (const std::exception&) {
-      // A forced stop (the budget, or a stop request) or NLopt giving up on round-off: the best
-      // point found so far stands either way.
+    } catch (const nlopt::forced_stop&) {
+      // The budget, a stop request or an observer's exception (rethrown below).
+    } catch (const nlopt::roundoff_limited&) {
+      // NLopt gave up on round-off: the best point so far stands, and the loop starts again.
     }
+    if (failure) std::rethrow_exception(failure);
     if (spent == before) break;  // a method that can make no step from here
   }
   flush();

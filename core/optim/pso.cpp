@@ -181,6 +181,7 @@ OptimiserResult Pso::run(const Problem& problem, std::uint64_t seed, const Itera
 
   result.best = p_best[g_index];
   result.best_fitness = p_fit[g_index];
+  result.evaluations = evaluate.evaluated();  // an iteration a stop cut short included
   result.failed_evaluations = evaluate.failed();
   result.failure_log = evaluate.takeLog();
   result.elapsed_s = elapsed();

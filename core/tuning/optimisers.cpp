@@ -128,6 +128,12 @@ void validateOptimiserChoice(const TuningRequest& request) {
   if (!type.options.empty() && option(type, request, "evaluations") < option(type, request, "members"))
     throwInvalid("optimiser_options.evaluations", "at least the members (" + std::to_string(option(type, request, "members")) + ")",
                  std::to_string(option(type, request, "evaluations")));
+  if (!type.options.empty()) {  // a pagmo algorithm: its options together
+    OptionValues own = request.optimiser_options;
+    own.erase("members");
+    own.erase("evaluations");
+    validatePagmoParameters(type.name, option(type, request, "members"), own);
+  }
   request.polish.validate();
 }
 

@@ -329,8 +329,13 @@ TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
            {"--tune --optimizer cmaes --particles 20", "--particles: expected --optimizer pso with it (a PSO setting)"},
            {"--tune --polish praxis", "--polish: expected none, bobyqa, neldermead, sbplx or cobyla, got 'praxis'"},
            {"--tune --polish-share 0.3", "--polish-share: expected --polish with it"},
-           {"--tune --polish bobyqa --polish-share 1", "--polish-share: expected a fraction in [0, 1)"},
+           {"--tune --polish bobyqa --polish-share 1", "--polish-share: expected a fraction of the budget in [0, 1), got 1"},
            {"--tune --polish bobyqa --polish-step 0", "--polish-step: expected a number > 0"},
+           {"--tune --polish bobyqa --polish-step 0.5", "--polish-step: expected a fraction of each range in (0, 0.5), got 0.5"},
+           {"--tune --optimizer cmaes --optimizer-option evaluations=4", "--optimizer-option evaluations: expected at least the members (10), got 4"},
+           {"--tune --optimizer de --optimizer-option F=1.5", "--optimizer-option F: expected a number from 0 to 1, got 1.5"},
+           {"--tune --optimizer pagmo-pso --optimizer-option members=10 --optimizer-option neighb_param=22",
+            "pagmo-pso.neighb_param: expected fewer than the members (10), got 22"},
            {"--tune --velocity-clamp -1", "--velocity-clamp: expected a number >= 0"}}) {
     const Result r = run("--headless --no-figures --scenario circle-1 " + args + " --out '" + out.string() + "'");
     EXPECT_EQ(r.code, 2) << args;

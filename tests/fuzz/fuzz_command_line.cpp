@@ -13,6 +13,7 @@
 #include <QStringList>
 
 #include "command_line.hpp"
+#include "tuning/optimisers.hpp"
 #include "headless_report.hpp"
 #include "io/scenario_io.hpp"
 
@@ -39,7 +40,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const wmr::CommandLine cl = wmr::parseCommandLine(args);
     wmr::Scenario s = g_case;
     wmr::applyOverrides(s, cl.overrides);
-    if (cl.tune) cl.tuning.tuning.validate();
+    if (cl.tune) {
+      cl.tuning.tuning.validate();
+      wmr::validateOptimiserChoice(cl.tuning);
+      (void)wmr::makeOptimiser(cl.tuning, wmr::Point(7, 1.0));  // the budget split, nothing run
+    }
   } catch (const std::invalid_argument&) {
   }
   return 0;

@@ -58,8 +58,8 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   polish_->setToolTip("A local polish of the optimiser's best point on the last share of the same budget\n" +
                       polish_tips.join("\n"));
   polish_share_ = new QDoubleSpinBox(this);
-  polish_share_->setRange(0.0, 0.95);
-  polish_share_->setDecimals(2);
+  polish_share_->setDecimals(3);  // before the range: a range is rounded to the decimals
+  polish_share_->setRange(0.0, 0.999);
   polish_share_->setSingleStep(0.05);
   polish_share_->setToolTip("The polish's share of the budget (the optimiser has the rest)");
   choice->addWidget(new QLabel("optimiser"));
@@ -70,7 +70,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   choice->addWidget(polish_share_);
   layout->addLayout(choice);
   options_group_ = new QGroupBox(this);
-  options_form_ = new QFormLayout(options_group_);
+  options_form_ = new QGridLayout(options_group_);  // three options a row, so the dock stays short
+  options_form_->setContentsMargins(6, 2, 6, 2);
+  options_form_->setVerticalSpacing(2);
   options_group_->setVisible(false);
   layout->addWidget(options_group_);
 
@@ -252,7 +254,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   layout->addLayout(best);
 
   connect(optimiser_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
-    showOptimiserOptions({});
+    // Each optimiser keeps the options edited for it while another is chosen.
+    edited_options_[shown_optimiser_] = shownOptions();
+    showOptimiserOptions(edited_options_[optimiser_->currentText().toStdString()]);
     Q_EMIT settingsChanged();
   });
   connect(polish_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
@@ -295,12 +299,10 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
 TuningRequest PsoPanel::request() const {
   TuningRequest r;
   r.optimiser = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())].name;
-  const OptimiserType& type = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())];
-  for (std::size_t k = 0; k < option_boxes_.size() && k < type.options.size(); ++k)
-    if (option_boxes_[k]->value() != type.options[k].default_value)  // only what differs, as the files keep it
-      r.optimiser_options[type.options[k].name] = option_boxes_[k]->value();
+  r.optimiser_options = shownOptions();
   r.polish.method = polishMethods()[static_cast<std::size_t>(polish_->currentIndex())].name;
-  r.polish.share = polish_share_->value();
+  // The share as the request set it while the box shows it rounded; the box's value once edited.
+  r.polish.share = polish_share_->value() == std::round(given_share_ * 1000.0) / 1000.0 ? given_share_ : polish_share_->value();
   r.polish.initial_step = polish_step_;
   r.preset = kPsoPresets[static_cast<std::size_t>(preset_->currentIndex())].preset;
   r.pso = kept_;  // the options without a box here (velocity clamp, boundary, topology) stay as set
@@ -361,7 +363,9 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   optimiser_->setCurrentText(QString::fromStdString(r.optimiser));
   polish_->setCurrentText(QString::fromStdString(r.polish.method));
   polish_share_->setValue(r.polish.share);
+  given_share_ = r.polish.share;
   polish_step_ = r.polish.initial_step;
+  edited_options_.clear();
   showOptimiserOptions(r.optimiser_options);
   for (std::size_t i = 0; i < ControllerParams::kCount; ++i) {
     blockers.push_back(std::make_unique<QSignalBlocker>(lower_[i]));
@@ -414,20 +418,49 @@ void PsoPanel::setContext(const ControllerType& controller, const std::string& c
   for (int i = 0; i < joint_->count(); ++i) joint_->item(i)->setHidden(joint_->item(i)->text().toStdString() == current_case);
 }
 
+OptionValues PsoPanel::shownOptions() const {
+  // Only what differs from the defaults, as the files keep it; a value the box shows rounded
+  // stays as it was given until the box is edited.
+  OptionValues out;
+  const OptimiserType& type = optimiserNamed(shown_optimiser_, "optimiser");
+  for (std::size_t k = 0; k < option_boxes_.size() && k < type.options.size(); ++k) {
+    const OptionSpec& spec = type.options[k];
+    const auto given = shown_values_.find(spec.name);
+    const double value = given != shown_values_.end() && option_boxes_[k]->value() == option_boxes_[k]->valueFromText(
+                                                                                       option_boxes_[k]->textFromValue(given->second))
+                             ? given->second
+                             : option_boxes_[k]->value();
+    if (value != spec.default_value) out[spec.name] = value;
+  }
+  return out;
+}
+
 void PsoPanel::showOptimiserOptions(const OptionValues& values) {
   for (QDoubleSpinBox* box : option_boxes_) delete box;
   option_boxes_.clear();
-  while (options_form_->rowCount() > 0) options_form_->removeRow(0);
+  for (QLabel* label : option_labels_) delete label;
+  option_labels_.clear();
   const OptimiserType& type = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())];
+  shown_optimiser_ = type.name;
+  shown_values_ = values;
   for (const OptionSpec& spec : type.options) {
     auto* box = new QDoubleSpinBox(options_group_);
+    // Enough decimals for the smallest value allowed (sigma0 from 1e-6), set before the range,
+    // which Qt rounds to them.
+    int decimals = spec.integer ? 0 : 4;
+    if (!spec.integer && spec.lower > 0) decimals = std::max(decimals, static_cast<int>(std::ceil(-std::log10(spec.lower))));
+    box->setDecimals(decimals);
     box->setRange(spec.lower, spec.upper);
-    box->setDecimals(spec.integer ? 0 : 4);
     box->setSingleStep(spec.integer ? 1.0 : 0.05);
     box->setValue(optionValue(type.options, values, spec.name));
     box->setToolTip(QString::fromStdString(spec.description));
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
-    options_form_->addRow(QString::fromStdString(spec.name), box);
+    const int k = static_cast<int>(option_boxes_.size());
+    auto* label = new QLabel(QString::fromStdString(spec.name), options_group_);
+    label->setToolTip(box->toolTip());
+    options_form_->addWidget(label, k / 3, (k % 3) * 2);
+    options_form_->addWidget(box, k / 3, (k % 3) * 2 + 1);
+    option_labels_.push_back(label);
     option_boxes_.push_back(box);
   }
   options_group_->setTitle(QString::fromStdString(type.name + " options"));

@@ -5,6 +5,7 @@
 // cloud on two parameters with the global best marked; the best gains and "Apply".
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@
 
 class QComboBox;
 class QDoubleSpinBox;
-class QFormLayout;
+class QGridLayout;
 class QGroupBox;
 class QLabel;
 class QListWidget;
@@ -90,15 +91,22 @@ class PsoPanel : public QWidget {
   /// Builds the option boxes of the chosen optimiser with these values (the rest at defaults) and
   /// enables the swarm's boxes only for pso.
   void showOptimiserOptions(const OptionValues& values);
+  /// The option boxes' values that differ from the defaults (as request() hands them on).
+  OptionValues shownOptions() const;
   void enableForOptimiser(bool running);
 
   QComboBox* optimiser_;     ///< optimisers(): pso, cmaes, …
   QComboBox* polish_;        ///< polishMethods(): none, bobyqa, …
   QDoubleSpinBox* polish_share_;
   double polish_step_ = PolishOptions{}.initial_step;  ///< no box: kept as the request set it
+  double given_share_ = PolishOptions{}.share;         ///< as the request set it (the box rounds to 3 decimals)
+  std::string shown_optimiser_ = "pso";                ///< whose options the boxes show
+  OptionValues shown_values_;                          ///< the values they were given
+  std::map<std::string, OptionValues> edited_options_;  ///< per optimiser, kept while another is chosen
   QGroupBox* options_group_;  ///< the chosen optimiser's own options
-  QFormLayout* options_form_;
+  QGridLayout* options_form_;
   std::vector<QDoubleSpinBox*> option_boxes_;
+  std::vector<QLabel*> option_labels_;
   bool running_ = false;
   QComboBox* preset_;
   QSpinBox *particles_, *iterations_, *seed_, *threads_, *stall_;

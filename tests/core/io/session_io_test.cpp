@@ -92,7 +92,7 @@ TEST(SessionIoTest, RoundTripsAnotherOptimiserItsOptionsAndAPolish) {
     edit(j);
     return testing::invalidArgumentMessage([&] { (void)sessionFromJson(j); });
   };
-  EXPECT_EQ(message([](auto& j) { j["pso"]["optimiser_options"]["F"] = 0.5; }), "pso.optimiser_options.F: unknown key (expected one of evaluations, members, variant, variant_adptv)");
+  EXPECT_EQ(message([](auto& j) { j["pso"]["optimiser_options"]["F"] = 0.5; }), "pso.optimiser_options.F: unknown key (expected one of evaluations, members, variant)");
   EXPECT_EQ(message([](auto& j) { j["pso"]["optimiser_options"]["variant"] = 19; }),
             "pso.optimiser_options.variant: expected a whole number from 1 to 18, got 19");
   EXPECT_EQ(message([](auto& j) { j["pso"]["polish"] = "praxis"; }),

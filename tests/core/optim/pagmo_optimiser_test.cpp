@@ -114,6 +114,19 @@ TEST_P(EveryAlgorithm, AStopEndsTheRunWithinOneSimulation) {
   }
 }
 
+TEST_P(EveryAlgorithm, AStopDuringTheInitialPopulationKeepsWhatWasSimulated) {
+  CountingRosenbrock problem(3);
+  std::stop_source stop;
+  problem.stop = &stop;
+  problem.stop_at = 3;
+  const OptimiserResult r = PagmoOptimiser(optionsFor(entry(), 5, 1)).run(problem, 1, {}, stop.get_token());
+  EXPECT_EQ(r.status, OptimiserStatus::Cancelled);
+  EXPECT_EQ(r.evaluations, 3u);
+  ASSERT_EQ(r.history.size(), 1u);
+  EXPECT_EQ(r.history.front().positions.size(), 3u);
+  EXPECT_TRUE(std::isfinite(r.best_fitness));
+}
+
 TEST_P(EveryAlgorithm, TheInitialPointOpensThePopulation) {
   PagmoOptions o = optionsFor(entry(), 2, 1);
   o.initial_points = {{0.5, 9.0, -0.25}};  // 9 lies outside the box: clamped onto it
@@ -172,6 +185,15 @@ TEST(PagmoOptimiserTest, InvalidOptionsThrowBeforeAnythingRunsNamingTheOption) {
   o = {};
   o.algorithm = "cma-es";
   EXPECT_EQ(message(o), "optimiser: expected one of cmaes, de, sade or pagmo-pso, got 'cma-es'");
+  o = {};
+  o.algorithm = "de";
+  o.parameters["F"] = 1.5;  // pagmo's DE takes F in [0, 1]
+  EXPECT_EQ(message(o), "de.F: expected a number from 0 to 1, got 1.5");
+  o = {};
+  o.algorithm = "pagmo-pso";
+  o.members = 10;
+  o.parameters["neighb_param"] = 10;  // pagmo's ring would index past the swarm
+  EXPECT_EQ(message(o), "pagmo-pso.neighb_param: expected fewer than the members (10), got 10");
   o = {};
   o.initial_points = {{1.0, NAN, 0.0}};
   EXPECT_EQ(message(o), "cmaes.initial_points[0]: expected a finite number, got nan");
@@ -265,6 +287,24 @@ TEST(PolishTest, AMethodThatConvergesEarlyStartsAgainUntilItsShareIsSpent) {
   EXPECT_EQ(r.status, OptimiserStatus::Completed);
 }
 
+TEST(PolishTest, AnObserversExceptionDuringThePolishReachesTheCaller) {
+  PagmoOptions global;
+  global.generations = 1;
+  PolishOptions polish;
+  polish.method = "neldermead";
+  const Polished hybrid(std::make_unique<PagmoOptimiser>(global), polish, 100, 10);
+  std::size_t seen = 0;
+  try {
+    (void)hybrid.run(CountingRosenbrock(3), 1, [&](const OptimiserIteration&) {
+      if (++seen == 4) throw std::runtime_error("observer gave up");
+    });
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "observer gave up");  // not NLopt's "nlopt failure"
+  }
+  EXPECT_EQ(seen, 4u);
+}
+
 TEST(PolishTest, AStopDuringThePolishEndsItWithinOneSimulation) {
   CountingRosenbrock problem(3);
   std::stop_source stop;
@@ -294,7 +334,10 @@ TEST(PolishTest, InvalidPolishOptionsNameTheField) {
   p = {};
   p.initial_step = NAN;
   EXPECT_EQ(testing::invalidArgumentMessage([&] { p.validate(); }),
-            "polish_step: expected a fraction of each range in (0, 1], got nan");
+            "polish_step: expected a fraction of each range in (0, 0.5), got nan");
+  p.initial_step = 0.5;  // BOBYQA refuses half the range
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { p.validate(); }),
+            "polish_step: expected a fraction of each range in (0, 0.5), got 0.5");
   p.initial_step = 0.1;
   p.share = 0.25;
   p.method = "bobyqa";

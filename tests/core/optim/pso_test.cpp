@@ -210,6 +210,29 @@ TEST(PsoTest, CancelReturnsPromptlyWithTheBestSoFar) {
   EXPECT_LT(seconds, 30.0);
 }
 
+TEST(PsoTest, AStopInTheMiddleOfAnIterationCountsEverySimulationDone) {
+  struct Counting : Sphere {
+    Counting() : Sphere(2) {}
+    double fitness(std::span<const double> x) const override {
+      if (++calls == 27) stop->request_stop();
+      return Sphere::fitness(x);
+    }
+    mutable std::atomic<std::size_t> calls{0};
+    std::stop_source* stop = nullptr;
+  };
+  std::stop_source stop;
+  Counting problem;
+  problem.stop = &stop;
+  PsoOptions o;
+  o.particles = 10;
+  o.threads = 1;
+  const OptimiserResult r = minimise(problem, o, {}, stop.get_token());
+  EXPECT_EQ(r.status, OptimiserStatus::Cancelled);
+  EXPECT_EQ(problem.calls.load(), 27u);  // one thread: nothing after the stop
+  EXPECT_EQ(r.evaluations, 27u);         // the 7 of the third iteration included
+  EXPECT_EQ(r.history.size(), 2u);
+}
+
 TEST(PsoTest, StallStopsWhenTheBestNoLongerImproves) {
   struct Flat : Sphere {
     Flat() : Sphere(2) {}

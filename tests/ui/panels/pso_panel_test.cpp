@@ -67,5 +67,29 @@ TEST(PsoPanelTest, ChoosingAnOptimiserShowsItsOptionsAndAnEditIsRead) {
   EXPECT_FALSE(panel.particlesBox()->isEnabled());
 }
 
+TEST(PsoPanelTest, ValuesTheBoxesShowRoundedComeBackAsGivenAndEditsSurviveASwitch) {
+  PsoPanel panel({"circle-1"});
+  TuningRequest r;
+  r.optimiser = "cmaes";
+  r.optimiser_options = {{"sigma0", 5e-5}};
+  r.polish.method = "bobyqa";
+  r.polish.share = 0.12345;
+  panel.setRequest(r);
+  EXPECT_EQ(panel.request().optimiser_options, r.optimiser_options);
+  EXPECT_EQ(panel.request().polish.share, 0.12345);
+  EXPECT_EQ(panel.optionBoxes()[2]->minimum(), 1e-6);  // the spec's, not rounded to 0
+  panel.polishShareBox()->setValue(0.97);  // the command line's range, not 0.95
+  EXPECT_EQ(panel.request().polish.share, 0.97);
+  // Edits of one optimiser survive a look at another.
+  panel.optionBoxes()[2]->setValue(0.3);
+  panel.optimiserBox()->setCurrentText("de");
+  panel.optionBoxes()[2]->setValue(0.4);  // F
+  panel.optimiserBox()->setCurrentText("pso");
+  panel.optimiserBox()->setCurrentText("cmaes");
+  EXPECT_EQ(panel.request().optimiser_options, (OptionValues{{"sigma0", 0.3}}));
+  panel.optimiserBox()->setCurrentText("de");
+  EXPECT_EQ(panel.request().optimiser_options, (OptionValues{{"F", 0.4}}));
+}
+
 }  // namespace
 }  // namespace wmr::ui
