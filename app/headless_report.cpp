@@ -62,6 +62,9 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
                     p.total_iterations, fitness, eta);
       progress << line << (it.iteration == p.total_iterations ? "\n" : "") << std::flush;
     } else {
+      // A log gets at most about 100 lines a run (CMA-ES has 250 generations), the last always.
+      const std::size_t every = (p.total_iterations + 99) / 100;
+      if (it.iteration % every != 0 && it.iteration != 1 && it.iteration != p.total_iterations) return;
       std::snprintf(line, sizeof line, "%s: iteration %zu/%zu, %zu evaluations, best %s, ETA %.1f s\n", label.c_str(),
                     it.iteration, p.total_iterations, it.evaluations, fitness, eta);
       progress << line << std::flush;

@@ -337,6 +337,7 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
     } catch (const std::exception& e) {
       throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
     }
+    if (exchange->positions.empty()) break;  // an algorithm that asks for nothing more has ended
     // Every simulated point counts, a recorded one the generation did not ask for included.
     record(exchange->positions, exchange->fitness, exchange->asked.size() + (exchange->misses - misses_before));
     // An algorithm whose points depend on the generation's own results is simulated one point at a

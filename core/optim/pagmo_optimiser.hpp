@@ -4,16 +4,19 @@
 // ends the run within one simulation, every simulation counts against the budget, and the same
 // seed gives the same result at any thread count.
 //
-// How (docs/model.md §12): the algorithm runs one generation per evolve() call with its memory on,
-// so its adapted state (CMA-ES's mean, covariance and step size, SaDE's F and CR) carries over.
-// Each generation runs twice. First a copy of the algorithm and population evolves against a
-// recording problem: it notes the points the generation asks for and answers a dummy fitness.
-// Those points are then simulated in parallel by our BatchEvaluator, each into its own slot.
-// Then the real algorithm evolves against a problem that answers from those results; a point it
-// asks for that was not recorded (an algorithm whose trial points depend on fitness within the
-// generation) is simulated there and then, on the calling thread, and counted. All the generations
-// of these algorithms draw their trial points before they compare any, so in practice every point
-// is simulated once and in parallel, and the result does not depend on the thread count.
+// How (docs/model.md §12): CMA-ES, DE and SaDE run one generation per evolve() call with their
+// memory on, so their adapted state (CMA-ES's mean, covariance and step size, SaDE's F and CR)
+// carries over. Each generation runs twice. First a copy of the algorithm and population evolves
+// against a recording problem: it notes the points the generation asks for and answers a dummy
+// fitness. Those points are then simulated in parallel by our BatchEvaluator, each into its own
+// slot. Then the real algorithm evolves against a problem that answers from those results. These
+// three draw all of a generation's trial points before they compare any, so every point is
+// simulated once and in parallel (tested). A point the rehearsal did not foresee would be
+// simulated there and then, on the calling thread, and counted, and the rest of the run would go
+// point by point without rehearsals. pagmo's PSO (pso_gen) restarts its particles from their
+// personal bests at every call, so it runs all its generations in one call instead and hands each
+// generation's swarm to our evaluator through pagmo's batch fitness evaluation (bfe). Either way
+// the result does not depend on the thread count.
 //
 // The initial population is ours: the given initial points (clamped into the box) first, the rest
 // uniform in the box from a generator seeded by the run's seed; it is simulated in parallel and
