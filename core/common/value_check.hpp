@@ -32,6 +32,19 @@ enum class ValueRule {
 /// Throws std::invalid_argument "FIELD: expected …, got VALUE" when value breaks the rule.
 void requireRule(std::string_view field, ValueRule rule, double value);
 
+/// The entry of a registry table whose `name` is `name`; throws std::invalid_argument
+/// "FIELD: expected PREFIXa, b or c, got 'NAME'" listing the table's names.
+template <typename Entry>
+const Entry& entryNamed(const std::vector<Entry>& entries, std::string_view name, std::string_view field,
+                        std::string_view prefix = "") {
+  std::vector<std::string> names;
+  for (const Entry& e : entries) {
+    if (e.name == name) return e;
+    names.emplace_back(e.name);
+  }
+  throwInvalid(field, std::string(prefix) + alternatives(names), "'" + std::string(name) + "'");
+}
+
 void requireFinite(std::string_view field, double value);
 void requirePositive(std::string_view field, double value);     ///< finite and > 0
 void requireNonNegative(std::string_view field, double value);  ///< finite and >= 0

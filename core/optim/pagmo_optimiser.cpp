@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -147,12 +148,7 @@ const std::vector<PagmoAlgorithmEntry>& pagmoAlgorithms() {
 }
 
 const PagmoAlgorithmEntry& pagmoAlgorithmNamed(std::string_view name, std::string_view field) {
-  std::vector<std::string> names;
-  for (const PagmoAlgorithmEntry& e : pagmoAlgorithms()) {
-    if (e.name == name) return e;
-    names.push_back(e.name);
-  }
-  throwInvalid(field, "one of " + alternatives(names), "'" + std::string(name) + "'");
+  return entryNamed(pagmoAlgorithms(), name, field, "one of ");
 }
 
 void validatePagmoParameters(const std::string& algorithm, std::size_t members, const OptionValues& parameters) {
@@ -268,6 +264,19 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
     if (!exchange->positions.empty()) record(exchange->positions, exchange->fitness, 0);
     return finish(status);
   };
+  // One evolve() call: how a stop or the budget ended it, if one did; pagmo's errors on one line.
+  const auto evolve = [&](pagmo::algorithm& a, pagmo::population& p) -> std::optional<OptimiserStatus> {
+    try {
+      p = a.evolve(p);
+      return std::nullopt;
+    } catch (const StopRequested&) {
+      return OptimiserStatus::Cancelled;
+    } catch (const BudgetSpent&) {
+      return OptimiserStatus::Completed;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
+    }
+  };
 
   if (entry.name == "pagmo-pso") {
     // All generations in one evolve() call; each generation's swarm comes through our evaluator.
@@ -288,18 +297,8 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
           record(points, values, points.size());
           return pagmo::vector_double(values.begin(), values.end());
         });
-    pagmo::algorithm batch = algorithm;
-    batch.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{PagmoBatch{call}});
-    try {
-      (void)batch.evolve(pop);
-    } catch (const StopRequested&) {
-      return cut(OptimiserStatus::Cancelled);
-    } catch (const BudgetSpent&) {
-      return finish(OptimiserStatus::Completed);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
-    }
-    return finish(OptimiserStatus::Completed);
+    algorithm.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{PagmoBatch{call}});
+    return cut(evolve(algorithm, pop).value_or(OptimiserStatus::Completed));
   }
 
   bool rehearse = true;  // until a generation asks for a point its rehearsal did not
@@ -328,15 +327,7 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
     exchange->positions.clear();
     exchange->fitness.clear();
     const std::size_t misses_before = exchange->misses;
-    try {
-      pop = algorithm.evolve(pop);
-    } catch (const StopRequested&) {
-      return cut(OptimiserStatus::Cancelled);
-    } catch (const BudgetSpent&) {
-      return cut(OptimiserStatus::Completed);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
-    }
+    if (const auto ended = evolve(algorithm, pop)) return cut(*ended);
     if (exchange->positions.empty()) break;  // an algorithm that asks for nothing more has ended
     // Every simulated point counts, a recorded one the generation did not ask for included.
     record(exchange->positions, exchange->fitness, exchange->asked.size() + (exchange->misses - misses_before));

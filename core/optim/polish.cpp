@@ -45,12 +45,7 @@ const std::vector<PolishMethod>& polishMethods() {
 }
 
 const PolishMethod& polishMethodNamed(std::string_view name, std::string_view field) {
-  std::vector<std::string> names;
-  for (const PolishMethod& m : polishMethods()) {
-    if (m.name == name) return m;
-    names.push_back(m.name);
-  }
-  throwInvalid(field, alternatives(names), "'" + std::string(name) + "'");
+  return entryNamed(polishMethods(), name, field);
 }
 
 void PolishOptions::validate() const {

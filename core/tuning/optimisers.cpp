@@ -114,12 +114,7 @@ const std::vector<OptimiserType>& optimisers() {
 }
 
 const OptimiserType& optimiserNamed(std::string_view name, std::string_view field) {
-  std::vector<std::string> names;
-  for (const OptimiserType& o : optimisers()) {
-    if (o.name == name) return o;
-    names.push_back(o.name);
-  }
-  throwInvalid(field, "one of " + alternatives(names), "'" + std::string(name) + "'");
+  return entryNamed(optimisers(), name, field, "one of ");
 }
 
 void validateOptimiserChoice(const TuningRequest& request) {
