@@ -86,6 +86,7 @@ struct Exchange {
   std::vector<double> fitness;
   BatchEvaluator* evaluate = nullptr;  // for a point that was not recorded
   std::size_t budget = 0;              // simulations in all: a miss beyond it ends the run
+  std::stop_token stop;                // checked at every point asked for, rehearsals included
   std::size_t misses = 0;
   std::size_t dimension = 0;
   Bounds bounds;
@@ -100,6 +101,9 @@ struct PagmoProblem {
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     Exchange& e = *exchange;
+    // pagmo's own work between two points grows with the population (DE draws its donors from
+    // all members): a stop is seen at the next point, not at the end of the generation.
+    if (e.stop.stop_requested()) throw StopRequested{};
     if (e.recording) {
       e.asked.push_back(x);
       return {0.0};
@@ -247,6 +251,7 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
   const auto exchange = std::make_shared<Exchange>();
   exchange->evaluate = &evaluate;
   exchange->budget = budget;
+  exchange->stop = stop;
   exchange->dimension = dim;
   exchange->bounds = bounds;
   const unsigned pagmo_seed = pagmoSeed(seed);
@@ -313,6 +318,9 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
         pagmo::algorithm rehearsal = algorithm;
         pagmo::population copy = pop;
         (void)rehearsal.evolve(copy);
+      } catch (const StopRequested&) {
+        exchange->recording = false;
+        return finish(OptimiserStatus::Cancelled);
       } catch (const std::exception&) {
         // A rehearsal only gathers points: an error of the algorithm comes again in pass 2.
       }
