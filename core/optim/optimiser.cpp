@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "common/demand.hpp"
 #include "common/value_check.hpp"
@@ -52,6 +53,29 @@ bool BatchEvaluator::operator()(const std::vector<Point>& points, std::vector<do
     ++evaluated_;
   });
   return std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
+}
+
+Bounds problemBounds(const Problem& problem, const std::string& prefix) {
+  Bounds bounds = problem.bounds();
+  const std::size_t dim = problem.dimension();
+  if (bounds.lower.size() != dim || bounds.upper.size() != dim)
+    throw std::invalid_argument(prefix + ".bounds: expected " + std::to_string(dim) + " values per side, got " +
+                                std::to_string(bounds.lower.size()));
+  return bounds;
+}
+
+std::vector<Point> initialPopulation(const Bounds& bounds, std::size_t members, const std::vector<Point>& initial_points,
+                                     std::mt19937_64& rng) {
+  const std::size_t dim = bounds.lower.size();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point> x(members, Point(dim));
+  for (std::size_t i = 0; i < members; ++i)
+    for (std::size_t d = 0; d < dim; ++d) {
+      const double r = unit(rng);  // drawn for every member, so the initial points do not shift the stream
+      x[i][d] = i < initial_points.size() ? std::clamp(initial_points[i][d], bounds.lower[d], bounds.upper[d])
+                                          : bounds.lower[d] + r * (bounds.upper[d] - bounds.lower[d]);
+    }
+  return x;
 }
 
 void validateBoxAndPoints(const Bounds& bounds, const std::vector<Point>& initial_points, const std::string& prefix) {

@@ -11,6 +11,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -91,6 +92,16 @@ class BatchEvaluator {
   std::vector<std::string> log_;
   std::mutex log_mutex_;
 };
+
+/// The problem's bounds; throws std::invalid_argument "<prefix>.bounds: expected N values per side, got M"
+/// unless they have the problem's dimension.
+Bounds problemBounds(const Problem& problem, const std::string& prefix);
+
+/// The initial population of the PSO and of the pagmo wrappers: the initial points clamped into
+/// the box, then uniform points of the box. One draw of rng per member and dimension whatever the
+/// initial points, so they do not shift the stream.
+std::vector<Point> initialPopulation(const Bounds& bounds, std::size_t members, const std::vector<Point>& initial_points,
+                                     std::mt19937_64& rng);
 
 /// Throws std::invalid_argument naming "<prefix>.bounds[d]" or "<prefix>.initial_points[p]" unless
 /// the box is finite and non-empty in every dimension and each point has its dimension and is finite.

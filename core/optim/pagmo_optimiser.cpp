@@ -88,7 +88,6 @@ struct Exchange {
   std::size_t budget = 0;              // simulations in all: a miss beyond it ends the run
   std::stop_token stop;                // checked at every point asked for, rehearsals included
   std::size_t misses = 0;
-  std::size_t dimension = 0;
   Bounds bounds;
 };
 
@@ -173,30 +172,12 @@ void PagmoOptions::validate(const Bounds& bounds) const {
   validateBoxAndPoints(bounds, initial_points, algorithm);
 }
 
-std::vector<Point> initialPopulation(const Bounds& bounds, std::size_t members, const std::vector<Point>& initial_points,
-                                     std::uint64_t seed) {
-  const std::size_t dim = bounds.lower.size();
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Point> x(members, Point(dim));
-  for (std::size_t i = 0; i < members; ++i)
-    for (std::size_t d = 0; d < dim; ++d) {
-      const double r = unit(rng);
-      x[i][d] = i < initial_points.size() ? std::clamp(initial_points[i][d], bounds.lower[d], bounds.upper[d])
-                                          : bounds.lower[d] + r * (bounds.upper[d] - bounds.lower[d]);
-    }
-  return x;
-}
-
 PagmoOptimiser::PagmoOptimiser(PagmoOptions options) : options_(std::move(options)) {}
 
 OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, const IterationObserver& observer,
                                     std::stop_token stop) const {
-  const Bounds bounds = problem.bounds();
+  const Bounds bounds = problemBounds(problem, options_.algorithm);
   const std::size_t dim = problem.dimension();
-  if (bounds.lower.size() != dim || bounds.upper.size() != dim)
-    throw std::invalid_argument(options_.algorithm + ".bounds: expected " + std::to_string(dim) +
-                                " values per side, got " + std::to_string(bounds.lower.size()));
   options_.validate(bounds);
   const PagmoAlgorithmEntry& entry = pagmoAlgorithmNamed(options_.algorithm, "optimiser");
 
@@ -217,24 +198,24 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
     result.elapsed_s = elapsed();
     return result;
   };
-  const auto record = [&](const std::vector<Point>& x, const std::vector<double>& f, std::size_t simulated) {
+  // One iteration record: the points, the best so far, and every simulation done until now (a
+  // point a rehearsal foresaw and the generation did not ask for included).
+  const auto record = [&](const std::vector<Point>& x, const std::vector<double>& f) {
     for (std::size_t i = 0; i < x.size(); ++i)
       if (best.empty() || f[i] < best_fitness) {
         best = x[i];
         best_fitness = f[i];
       }
-    result.evaluations += simulated;
     OptimiserIteration it = makeIteration(result.history.size() + 1, x, f, best, best_fitness, bounds, infeasible);
-    it.evaluations = result.evaluations;
+    it.evaluations = evaluate.evaluated();
     it.elapsed_s = elapsed();
     result.history.push_back(std::move(it));
     if (observer) observer(result.history.back());
   };
 
-  std::vector<Point> x = initialPopulation(bounds, options_.members, options_.initial_points, seed);
-  std::vector<double> f;
-  if (!evaluate(x, f)) {
-    // The members simulated before the stop count and may hold the best so far.
+  // A batch a stop or the budget cut short: the points simulated count and may hold the best (a
+  // point not simulated scores +∞, as a failed one does, and neither can be the best).
+  const auto cut = [&](const std::vector<Point>& x, const std::vector<double>& f, OptimiserStatus status) {
     std::vector<Point> done_x;
     std::vector<double> done_f;
     for (std::size_t i = 0; i < x.size(); ++i)
@@ -242,17 +223,21 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
         done_x.push_back(x[i]);
         done_f.push_back(f[i]);
       }
-    if (!done_x.empty()) record(done_x, done_f, 0);
-    return finish(OptimiserStatus::Cancelled);
-  }
-  record(x, f, x.size());
+    if (!done_x.empty()) record(done_x, done_f);
+    return finish(status);
+  };
+
+  std::mt19937_64 rng(seed);
+  std::vector<Point> x = initialPopulation(bounds, options_.members, options_.initial_points, rng);
+  std::vector<double> f;
+  if (!evaluate(x, f)) return cut(x, f, OptimiserStatus::Cancelled);
+  record(x, f);
 
   const std::size_t budget = options_.evaluations();
   const auto exchange = std::make_shared<Exchange>();
   exchange->evaluate = &evaluate;
   exchange->budget = budget;
   exchange->stop = stop;
-  exchange->dimension = dim;
   exchange->bounds = bounds;
   const unsigned pagmo_seed = pagmoSeed(seed);
   pagmo::population pop{pagmo::problem{PagmoProblem{exchange}}, 0u, pagmo_seed};
@@ -264,11 +249,6 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(options_.algorithm + ": " + pagmoMessage(e));
   }
-  // The partial generation a stop or the budget cut short still counts, and may hold the best.
-  const auto cut = [&](OptimiserStatus status) {
-    if (!exchange->positions.empty()) record(exchange->positions, exchange->fitness, 0);
-    return finish(status);
-  };
   // One evolve() call: how a stop or the budget ended it, if one did; pagmo's errors on one line.
   const auto evolve = [&](pagmo::algorithm& a, pagmo::population& p) -> std::optional<OptimiserStatus> {
     try {
@@ -299,11 +279,11 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
             exchange->fitness = values;
             throw StopRequested{};
           }
-          record(points, values, points.size());
+          record(points, values);
           return pagmo::vector_double(values.begin(), values.end());
         });
     algorithm.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{PagmoBatch{call}});
-    return cut(evolve(algorithm, pop).value_or(OptimiserStatus::Completed));
+    return cut(exchange->positions, exchange->fitness, evolve(algorithm, pop).value_or(OptimiserStatus::Completed));
   }
 
   bool rehearse = true;  // until a generation asks for a point its rehearsal did not
@@ -335,10 +315,9 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
     exchange->positions.clear();
     exchange->fitness.clear();
     const std::size_t misses_before = exchange->misses;
-    if (const auto ended = evolve(algorithm, pop)) return cut(*ended);
+    if (const auto ended = evolve(algorithm, pop)) return cut(exchange->positions, exchange->fitness, *ended);
     if (exchange->positions.empty()) break;  // an algorithm that asks for nothing more has ended
-    // Every simulated point counts, a recorded one the generation did not ask for included.
-    record(exchange->positions, exchange->fitness, exchange->asked.size() + (exchange->misses - misses_before));
+    record(exchange->positions, exchange->fitness);
     // An algorithm whose points depend on the generation's own results is simulated one point at a
     // time from here on: rehearsing it would only waste simulations.
     if (exchange->misses != misses_before) rehearse = false;

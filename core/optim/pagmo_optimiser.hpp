@@ -79,10 +79,5 @@ class PagmoOptimiser final : public Optimiser {
   PagmoOptions options_;
 };
 
-/// The initial population every population-based wrapper starts from: the initial points clamped
-/// into the box, then uniform points from a generator seeded by seed (one draw per member and
-/// dimension whatever the initial points, so they do not shift the stream).
-std::vector<Point> initialPopulation(const Bounds& bounds, std::size_t members, const std::vector<Point>& initial_points,
-                                     std::uint64_t seed);
 
 }  // namespace wmr

@@ -62,11 +62,8 @@ Pso::Pso(PsoOptions options) : options_(std::move(options)) {}
 OptimiserResult Pso::run(const Problem& problem, std::uint64_t seed, const IterationObserver& observer,
                          std::stop_token stop) const {
   const PsoOptions& options = options_;
-  const Bounds bounds = problem.bounds();
+  const Bounds bounds = problemBounds(problem, "pso");
   const std::size_t dim = problem.dimension();
-  if (bounds.lower.size() != dim || bounds.upper.size() != dim)
-    throw std::invalid_argument("pso.bounds: expected " + std::to_string(dim) + " values per side, got " +
-                                std::to_string(bounds.lower.size()));
   options.validate(bounds);
 
   const auto start = std::chrono::steady_clock::now();
@@ -83,15 +80,8 @@ OptimiserResult Pso::run(const Problem& problem, std::uint64_t seed, const Itera
   }
 
   // Initial swarm: the given points (clamped into the box), then uniform random ones.
-  std::vector<Point> x(n, Point(dim)), v(n, Point(dim, 0.0));
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t d = 0; d < dim; ++d) {
-      const double r = unit(rng);  // drawn for every particle, so seeding points do not shift the stream
-      x[i][d] = i < options.initial_points.size()
-                    ? std::clamp(options.initial_points[i][d], bounds.lower[d], bounds.upper[d])
-                    : bounds.lower[d] + r * range[d];
-    }
-  }
+  std::vector<Point> x = initialPopulation(bounds, n, options.initial_points, rng);
+  std::vector<Point> v(n, Point(dim, 0.0));
 
   BatchEvaluator evaluate(problem, resolveThreadCount(options.threads), stop);
   OptimiserResult result;
