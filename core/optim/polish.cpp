@@ -87,7 +87,7 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
   std::vector<Point> chunk_x;
   std::vector<double> chunk_f;
   bool cancelled = false;
-  std::size_t spent = 0;
+  const auto spent = [&] { return evaluate.evaluated(); };  // the polish's simulations so far
   std::exception_ptr failure;  // an exception of the problem's bounds or the observer, for the caller
 
   const auto flush = [&] {
@@ -106,13 +106,12 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
     const std::function<double(const std::vector<double>&)>* objective;
   };
   const std::function<double(const std::vector<double>&)> objective = [&](const std::vector<double>& x) {
-    if (spent >= evaluations_) throw nlopt::forced_stop();
+    if (spent() >= evaluations_) throw nlopt::forced_stop();
     std::vector<double> out;
     if (!evaluate({x}, out)) {
       cancelled = true;
       throw nlopt::forced_stop();
     }
-    ++spent;
     ++result.evaluations;
     const double f = out.front();
     if (f < result.best_fitness) {
@@ -151,9 +150,9 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
   // A local method that converges (or gives up on round-off) before its budget is spent starts
   // again from the best point with its first step, until the budget is spent: the polish's share
   // is spent as planned, and a simplex that collapsed early gets a fresh one.
-  while (!cancelled && spent < evaluations_) {
-    const std::size_t before = spent;
-    opt.set_maxeval(static_cast<int>(std::min<std::size_t>(evaluations_ - spent, INT_MAX)));
+  while (!cancelled && spent() < evaluations_) {
+    const std::size_t before = spent();
+    opt.set_maxeval(static_cast<int>(std::min<std::size_t>(evaluations_ - spent(), INT_MAX)));
     std::vector<double> x = result.best;
     for (std::size_t d = 0; d < dim; ++d) x[d] = std::clamp(x[d], bounds.lower[d], bounds.upper[d]);
     double fx = 0.0;
@@ -165,7 +164,7 @@ OptimiserResult Polished::run(const Problem& problem, std::uint64_t seed, const 
       // NLopt gave up on round-off: the best point so far stands, and the loop starts again.
     }
     if (failure) std::rethrow_exception(failure);
-    if (spent == before) break;  // a method that can make no step from here
+    if (spent() == before) break;  // a method that can make no step from here
   }
   flush();
   result.failed_evaluations += evaluate.failed();
