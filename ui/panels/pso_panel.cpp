@@ -26,6 +26,7 @@
 #include <qwt_text.h>
 
 #include "io/report_io.hpp"
+#include "panels/exact_value.hpp"
 #include "tuning/optimisers.hpp"
 #include "common/value_check.hpp"
 #include "plots/figure_widget.hpp"
@@ -301,8 +302,7 @@ TuningRequest PsoPanel::request() const {
   r.optimiser = optimisers()[static_cast<std::size_t>(optimiser_->currentIndex())].name;
   r.optimiser_options = shownOptions();
   r.polish.method = polishMethods()[static_cast<std::size_t>(polish_->currentIndex())].name;
-  // The share as the request set it while the box shows it rounded; the box's value once edited.
-  r.polish.share = polish_share_->value() == std::round(given_share_ * 1000.0) / 1000.0 ? given_share_ : polish_share_->value();
+  r.polish.share = exactOr(polish_share_, given_share_);  // as the request set it until edited
   r.polish.initial_step = polish_step_;
   r.preset = kPsoPresets[static_cast<std::size_t>(preset_->currentIndex())].preset;
   r.pso = kept_;  // the options without a box here (velocity clamp, boundary, topology) stay as set
@@ -316,7 +316,7 @@ TuningRequest PsoPanel::request() const {
   r.pso.inertia = inertia_->value();
   r.pso.inertia_end = inertia_end_->value();
   r.pso.constriction = constriction_->value();
-  if (clamp_->value() != std::round(kept_.velocity_clamp * 1e4) / 1e4) r.pso.velocity_clamp = clamp_->value();
+  r.pso.velocity_clamp = exactOr(clamp_, kept_.velocity_clamp);
   r.pso.stall_iterations = static_cast<std::size_t>(stall_->value());
   const QString robust = robust_->currentText();
   r.tuning.robust.mode = robust == "mean"    ? RobustMode::Mean
@@ -425,11 +425,7 @@ OptionValues PsoPanel::shownOptions() const {
   const OptimiserType& type = optimiserNamed(shown_optimiser_, "optimiser");
   for (std::size_t k = 0; k < option_boxes_.size() && k < type.options.size(); ++k) {
     const OptionSpec& spec = type.options[k];
-    const auto given = shown_values_.find(spec.name);
-    const double value = given != shown_values_.end() && option_boxes_[k]->value() == option_boxes_[k]->valueFromText(
-                                                                                       option_boxes_[k]->textFromValue(given->second))
-                             ? given->second
-                             : option_boxes_[k]->value();
+    const double value = exactOr(option_boxes_[k], optionValue(type.options, shown_values_, spec.name));
     if (value != spec.default_value) out[spec.name] = value;
   }
   return out;
