@@ -52,49 +52,59 @@ std::size_t option(const OptimiserType& type, const TuningRequest& r, const char
   return static_cast<std::size_t>(optionValue(type.options, r.optimiser_options, name));
 }
 
+/// A pagmo algorithm's own options: the request's, without the population and the budget.
+OptionValues ownParameters(const OptionValues& options) {
+  OptionValues own = options;
+  own.erase("members");
+  own.erase("evaluations");
+  return own;
+}
+
+/// A pagmo algorithm's request in numbers, captured by each of its registry entry's functions.
+struct PagmoBudget {
+  std::string name;
+  std::vector<OptionSpec> specs;
+  std::size_t value(const TuningRequest& r, const char* option) const {
+    return static_cast<std::size_t>(optionValue(specs, r.optimiser_options, option));
+  }
+  /// The generations after the initial population that fit: members × (generations + 1) ≤ cap.
+  std::size_t generations(const TuningRequest& r, std::size_t cap) const {
+    const std::size_t members = value(r, "members");
+    return cap / members >= 1 ? cap / members - 1 : 0;
+  }
+  /// The generations the request plans, the initial population's included.
+  std::size_t planned(const TuningRequest& r) const { return generations(r, value(r, "evaluations")) + 1; }
+};
+
 OptimiserType pagmoType(const PagmoAlgorithmEntry& e) {
   OptimiserType t;
   t.name = e.name;
   t.description = e.description;
   t.options = pagmoOptions(e);
-  const std::string name = e.name;
-  // The budget in whole generations: members × (generations + 1) ≤ evaluations.
-  const auto generations = [name](const TuningRequest& r, std::size_t cap) {
-    const std::size_t members = option(optimiserNamed(name, "optimiser"), r, "members");
-    return cap / members >= 1 ? cap / members - 1 : 0;
-  };
-  t.evaluations = [name, generations](const TuningRequest& r) {
-    const OptimiserType& self = optimiserNamed(name, "optimiser");
-    return option(self, r, "members") * (generations(r, option(self, r, "evaluations")) + 1);
-  };
-  t.make = [name, generations](const TuningRequest& r, const Point& start, std::size_t cap) -> std::unique_ptr<Optimiser> {
-    const OptimiserType& self = optimiserNamed(name, "optimiser");
+  const PagmoBudget b{e.name, t.options};
+  t.evaluations = [b](const TuningRequest& r) { return b.value(r, "members") * b.planned(r); };
+  t.make = [b](const TuningRequest& r, const Point& start, std::size_t cap) -> std::unique_ptr<Optimiser> {
     PagmoOptions o;
-    o.algorithm = name;
-    o.members = option(self, r, "members");
-    o.generations = generations(r, cap);
-    for (const auto& [key, value] : r.optimiser_options)
-      if (key != "members" && key != "evaluations") o.parameters[key] = value;
+    o.algorithm = b.name;
+    o.members = b.value(r, "members");
+    o.generations = b.generations(r, cap);
+    o.parameters = ownParameters(r.optimiser_options);
     o.threads = r.pso.threads;
     if (r.tuning.seed_with_start_gains) o.initial_points.push_back(start);
     return std::make_unique<PagmoOptimiser>(std::move(o));
   };
-  t.settings = [name, generations](const TuningRequest& r) {
-    const OptimiserType& self = optimiserNamed(name, "optimiser");
-    const std::size_t members = option(self, r, "members");
-    std::string text = name + ", " + std::to_string(members) + " members × " +
-                       std::to_string(generations(r, option(self, r, "evaluations")) + 1) + " generations";
-    for (const OptionSpec& s : self.options)
+  t.settings = [b](const TuningRequest& r) {
+    std::string text = b.name + ", " + std::to_string(b.value(r, "members")) + " members × " +
+                       std::to_string(b.planned(r)) + " generations";
+    for (const OptionSpec& s : b.specs)
       if (s.name != "members" && s.name != "evaluations")
-        text += ", " + s.name + " = " + formatNumber(optionValue(self.options, r.optimiser_options, s.name));
+        text += ", " + s.name + " = " + formatNumber(optionValue(b.specs, r.optimiser_options, s.name));
     return text;
   };
-  t.budget = [name, generations](const TuningRequest& r) {
-    const OptimiserType& self = optimiserNamed(name, "optimiser");
-    return name + " " + std::to_string(option(self, r, "members")) + " × " +
-           std::to_string(generations(r, option(self, r, "evaluations")) + 1);
+  t.budget = [b](const TuningRequest& r) {
+    return b.name + " " + std::to_string(b.value(r, "members")) + " × " + std::to_string(b.planned(r));
   };
-  t.generation_size = [name](const TuningRequest& r) { return option(optimiserNamed(name, "optimiser"), r, "members"); };
+  t.generation_size = [b](const TuningRequest& r) { return b.value(r, "members"); };
   return t;
 }
 
@@ -120,14 +130,12 @@ const OptimiserType& optimiserNamed(std::string_view name, std::string_view fiel
 void validateOptimiserChoice(const TuningRequest& request) {
   const OptimiserType& type = optimiserNamed(request.optimiser, "optimiser");
   validateOptions(type.options, request.optimiser_options, "optimiser_options");
-  if (!type.options.empty() && option(type, request, "evaluations") < option(type, request, "members"))
-    throwInvalid("optimiser_options.evaluations", "at least the members (" + std::to_string(option(type, request, "members")) + ")",
-                 std::to_string(option(type, request, "evaluations")));
-  if (!type.options.empty()) {  // a pagmo algorithm: its options together
-    OptionValues own = request.optimiser_options;
-    own.erase("members");
-    own.erase("evaluations");
-    validatePagmoParameters(type.name, option(type, request, "members"), own);
+  if (!type.options.empty()) {  // a pagmo algorithm: its budget and its options together
+    const std::size_t members = option(type, request, "members");
+    if (option(type, request, "evaluations") < members)
+      throwInvalid("optimiser_options.evaluations", "at least the members (" + std::to_string(members) + ")",
+                   std::to_string(option(type, request, "evaluations")));
+    validatePagmoParameters(type.name, members, ownParameters(request.optimiser_options));
   }
   request.polish.validate();
 }
