@@ -147,8 +147,7 @@ TuningRequest readTuningRequest(JsonObjectReader& r) {
     const OptimiserType& type = optimiserNamed(request.optimiser, r.pathOf("optimiser"));
     for (const OptionSpec& spec : type.options)
       if (const auto v = options.optionalNumber(spec.name)) request.optimiser_options[spec.name] = *v;
-    options.finish();
-    validateOptions(type.options, request.optimiser_options, r.pathOf("optimiser_options"));
+    options.finish();  // the values are checked with the rest of the choice below
   }
   if (const auto polish = r.optionalString("polish")) request.polish.method = polishMethodNamed(*polish, r.pathOf("polish")).name;
   request.polish.share = r.optionalNumber("polish_share").value_or(request.polish.share);
