@@ -1,7 +1,5 @@
 #include "main_window.hpp"
 
-#include "tuning/optimisers.hpp"
-
 #include "dialogs/export_dialog.hpp"
 
 #include <algorithm>
@@ -40,6 +38,7 @@
 #include "panels/uncertainty_panel.hpp"
 #include "panels/scenario_panel.hpp"
 #include "plots/figure_widget.hpp"
+#include "tuning/optimisers.hpp"
 
 namespace wmr::ui {
 
