@@ -57,6 +57,18 @@ class CliTest : public ::testing::Test {
     r.err = slurp(dir_ / "stderr");
     return r;
   }
+  /// Each ARGS, added to a headless run of circle-1, is refused: exit 2, one line on stderr that
+  /// holds EXPECTED, and no report written.
+  void expectRefused(const std::vector<std::pair<std::string, std::string>>& cases) const {
+    const fs::path out = dir_ / "out";
+    for (const auto& [args, expected] : cases) {
+      const Result r = run("--headless --no-figures --scenario circle-1 " + args + " --out '" + out.string() + "'");
+      EXPECT_EQ(r.code, 2) << args;
+      EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+      EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
+      EXPECT_FALSE(fs::exists(out / "report.json")) << args;
+    }
+  }
   fs::path dir_;
 };
 
@@ -291,8 +303,7 @@ TEST_F(CliTest, RobustTuningComparesBothGainSetsOnAFreshPopulation) {
 }
 
 TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
-  const fs::path out = dir_ / "out";
-  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+  expectRefused({
            {"--monte-carlo 10", "--monte-carlo: the case circle-1 has no uncertainty to sample"},
            {"--monte-carlo 0", "--monte-carlo: expected"},
            {"--uncertain robot.mass_kg=relative", "--uncertain: expected KEY=relative:F"},
@@ -306,18 +317,11 @@ TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
            {"--tune --robust median", "--robust: expected nominal, mean, worst or cvar:LEVEL"},
            {"--tune --robust mean --samples 5", "--robust: the case circle-1 has no uncertainty"},
            {"--tune --samples 5", "--samples: expected --robust with it"},
-           {"--uncertainty realistic --set uncertainty.samples=0", "uncertainty.samples: expected a whole number 1"}}) {
-    const Result r = run("--headless --no-figures --scenario circle-1 " + args + " --out '" + out.string() + "'");
-    EXPECT_EQ(r.code, 2) << args;
-    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
-    EXPECT_FALSE(fs::exists(out / "report.json")) << args;
-  }
+           {"--uncertainty realistic --set uncertainty.samples=0", "uncertainty.samples: expected a whole number 1"}});
 }
 
 TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
-  const fs::path out = dir_ / "out";
-  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+  expectRefused({
            {"--optimizer cmaes", "--optimizer: expected --tune with it"},
            {"--tune --optimizer cma-es", "--optimizer: expected one of pso, cmaes, de, sade or pagmo-pso, got 'cma-es'"},
            {"--tune --optimizer-option sigma0=0.3", "--optimizer-option: expected --optimizer other than pso with it"},
@@ -336,13 +340,7 @@ TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
            {"--tune --optimizer de --optimizer-option F=1.5", "--optimizer-option F: expected a number from 0 to 1, got 1.5"},
            {"--tune --optimizer pagmo-pso --optimizer-option members=10 --optimizer-option neighb_param=22",
             "pagmo-pso.neighb_param: expected fewer than the members (10), got 22"},
-           {"--tune --velocity-clamp -1", "--velocity-clamp: expected a number >= 0"}}) {
-    const Result r = run("--headless --no-figures --scenario circle-1 " + args + " --out '" + out.string() + "'");
-    EXPECT_EQ(r.code, 2) << args;
-    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
-    EXPECT_FALSE(fs::exists(out / "report.json")) << args;
-  }
+           {"--tune --velocity-clamp -1", "--velocity-clamp: expected a number >= 0"}});
 }
 
 TEST_F(CliTest, AnotherOptimiserWithAPolishIsInTheReportAndItsRequestReadsBack) {
