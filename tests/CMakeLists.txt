@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(wmr_core_tests
   core/common/value_check_test.cpp
+  core/common/vector_state_test.cpp
   core/control/backstepping_law_test.cpp
   core/control/controller_test.cpp
   core/control/fopid_test.cpp
@@ -25,6 +26,7 @@ add_executable(wmr_core_tests
   core/trajectory/trajectory_test.cpp
   core/tuning/tuning_problem_test.cpp
   support/paper_cases.cpp
+  support/vector_state_probe.cpp
 )
 target_include_directories(wmr_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wmr_core_tests PRIVATE wmr_core GTest::gtest_main wmr_warnings)

@@ -44,7 +44,7 @@ namespace wmr::ui {
 
 namespace {
 
-constexpr int kDrawIntervalMs = 25;  // the PSO views redraw at most 40 times a second
+constexpr int kDrawIntervalMs = 40;  // the PSO views redraw at most 25 times a second
 constexpr int kMaxRecent = 8;
 constexpr int kRecoveryIntervalMs = 3000;  // unsaved work is at most this old in the recovery file
 

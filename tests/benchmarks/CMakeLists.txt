@@ -1,4 +1,4 @@
-add_executable(wmr_benchmarks sim_benchmark.cpp bare_loop.cpp)
+add_executable(wmr_benchmarks sim_benchmark.cpp bare_loop.cpp ../support/vector_state_probe.cpp)
 target_include_directories(wmr_benchmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(wmr_benchmarks PRIVATE wmr_core benchmark::benchmark wmr_warnings)
 target_compile_definitions(wmr_benchmarks PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")

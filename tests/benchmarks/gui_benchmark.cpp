@@ -3,20 +3,25 @@
 //   1. slider → every plot replotted: from QSlider::setValue to MainWindow::runShown and the paint
 //      events it left delivered (Qwt's replot schedules a canvas's paint), for circle-1 (20π s)
 //      at T0 = 0.1 s and at T0 = 0.01 s;
-//   2. during the paper's PSO run (50 × 50): the longest gap between two turns of the GUI event
+//   2. the paper's PSO run (50 × 50), ten times in a row in one window: each run's wall time
+//      against the same run headless (the core's call on a thread of its own, just before), the
+//      GUI thread's CPU time during the run, the longest gap between two turns of the GUI event
 //      loop (a 1 ms timer's ticks), and how often the convergence plot was redrawn;
 //   3. Stop → idle: from the Stop click to MainWindow::psoFinished;
 //   4. with the Uncertainty panel on (64 robots, share/uncertainty/realistic.json): slider → the
 //      nominal run shown (runShown) and → the population's band drawn in every plot (bandShown,
 //      emitted after the plots have repainted with the band), at T0 = 0.1 s.
 // Prints medians, p95 and maxima. --quick runs few repetitions (the ctest smoke run); --band runs
-// measure 4 alone (WMR_BENCH_EVERY=1 prints every move).
+// measure 4 alone (WMR_BENCH_EVERY=1 prints every move), --pso measure 2 alone.
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 #include <vector>
+
+#include <time.h>
 
 #include <QApplication>
 #include <QDoubleSpinBox>
@@ -37,6 +42,7 @@
 #include "panels/uncertainty_panel.hpp"
 #include "support/paper_cases.hpp"
 #include "support/qt_support.hpp"
+#include "study/robust_tuning.hpp"
 
 using namespace wmr;
 using namespace wmr::ui;
@@ -115,12 +121,37 @@ int benchBand(MainWindow& w, int moves) {
   return 0;
 }
 
+/// CPU time of the calling thread, in ms.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+/// The same tuning run without the window: the core's call on a thread of its own, as the
+/// window's worker makes one (created by the GUI thread after it has drawn).
+double headlessPsoMs(const Scenario& scenario, const TuningRequest& request) {
+  double ms = 0;
+  std::thread t([&] {
+    QElapsedTimer clock;
+    clock.start();
+    const TuningRecord r = tuneUnderUncertainty({scenario}, request);
+    ms = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    if (r.result.history.empty()) ms = -1;
+  });
+  t.join();
+  return ms;
+}
+
 int benchPso(MainWindow& w, int runs) {
   PsoPanel* pso = w.psoPanel();
   pso->particlesBox()->setValue(50);
   pso->iterationsBox()->setValue(50);
-  std::vector<double> gaps, walls, rates;
+  const Scenario scenario = testing::loadPaperCase("circle-1");
+  std::vector<double> gaps, walls, rates, ratios, gui_cpu;
   for (int r = 0; r < runs; ++r) {
+    const double headless_ms = headlessPsoMs(scenario, pso->request());
+    if (headless_ms < 0) return 1;
     QElapsedTimer tick;
     double max_gap = 0;
     QTimer probe;
@@ -133,25 +164,35 @@ int benchPso(MainWindow& w, int runs) {
     bool done = false;
     const auto c = QObject::connect(&w, &MainWindow::psoFinished, [&] { done = true; });
     QElapsedTimer wall;
+    const double cpu_before = threadCpuMs();
     wall.start();
     tick.start();
     probe.start();
     pso->startButton()->click();
     if (!waitFor([&] { return done; }, 60000)) return 1;
     probe.stop();
+    const double cpu_ms = threadCpuMs() - cpu_before;
     QObject::disconnect(c);
-    const double seconds = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
+    const double ms = static_cast<double>(wall.nsecsElapsed()) * 1e-6;
     const double draws = static_cast<double>(w.tuningDraws() - draws_before);
+    if (r == 0 && w.tuningRecord()->result.best_fitness != tuneUnderUncertainty({scenario}, pso->request()).result.best_fitness) {
+      std::fprintf(stderr, "the window's run and the headless run differ: not the same work\n");
+      return 1;
+    }
     gaps.push_back(max_gap);
-    walls.push_back(seconds * 1e3);
-    rates.push_back(draws / seconds);
-    std::printf("  PSO run %d: %.0f ms, longest event-loop gap %.1f ms, %.0f convergence redraws (%.0f per second, %zu iterations)\n",
-                r + 1, seconds * 1e3, max_gap, draws, draws / seconds, w.tuningRecord()->result.history.size());
+    walls.push_back(ms);
+    rates.push_back(draws / (ms * 1e-3));
+    ratios.push_back(ms / headless_ms);
+    gui_cpu.push_back(cpu_ms);
+    std::printf("  PSO run %d: window %.0f ms, headless %.0f ms (%.2fx), GUI thread CPU %.0f ms, longest event-loop gap %.1f ms, "
+                "%.0f convergence redraws (%.0f per second)\n",
+                r + 1, ms, headless_ms, ms / headless_ms, cpu_ms, max_gap, draws, draws / (ms * 1e-3));
   }
-  const Stats g = stats(gaps), t = stats(walls), d = stats(rates);
-  std::printf("paper PSO run (50 x 50) with the window open, %d runs: wall median %.0f ms; longest GUI gap median %.1f ms, max %.1f ms; "
+  const Stats g = stats(gaps), t = stats(walls), d = stats(rates), q = stats(ratios), cpu = stats(gui_cpu);
+  std::printf("paper PSO run (50 x 50) with the window open, %d runs in a row: wall median %.0f ms; window/headless median %.2fx, "
+              "max %.2fx; GUI thread CPU median %.0f ms, max %.0f ms; longest GUI gap median %.1f ms, max %.1f ms; "
               "convergence redraws median %.0f/s\n",
-              runs, t.median, g.median, g.max, d.median);
+              runs, t.median, q.median, q.max, cpu.median, cpu.max, g.median, g.max, d.median);
   return 0;
 }
 
@@ -184,6 +225,7 @@ int benchStop(MainWindow& w, int runs) {
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const bool band_only = argc > 1 && std::strcmp(argv[1], "--band") == 0;  // measure 4 alone
+  const bool pso_only = argc > 1 && std::strcmp(argv[1], "--pso") == 0;    // measure 2 alone
   testing::prepareQtApplication();
   QTemporaryDir config;
   qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
@@ -204,10 +246,11 @@ int main(int argc, char** argv) {
   while (settle.elapsed() < 300) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
   std::printf("platform %s\n", QGuiApplication::platformName().toLocal8Bit().constData());
   if (band_only) return benchBand(w, 100);
+  if (pso_only) return benchPso(w, 10);
   int rc = benchSlider(w, 0.1, quick ? 10 : 200);
   rc |= benchSlider(w, 0.01, quick ? 5 : 100);
   w.scenarioPanel()->samplePeriodBox()->setValue(0.1);
-  rc |= benchPso(w, quick ? 1 : 5);
+  rc |= benchPso(w, quick ? 2 : 10);
   rc |= benchStop(w, quick ? 2 : 10);
   rc |= benchBand(w, quick ? 5 : 100);
   return rc;

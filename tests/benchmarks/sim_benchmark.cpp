@@ -17,6 +17,7 @@
 #include "study/monte_carlo.hpp"
 #include "study/population.hpp"
 #include "study/robust_tuning.hpp"
+#include "support/vector_state_probe.hpp"
 
 namespace {
 
@@ -158,28 +159,6 @@ void BM_RobustPsoCircleOne(benchmark::State& state) {
 }
 BENCHMARK(BM_RobustPsoCircleOne)->Arg(16)->ArgName("K")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-// Leaves the upper halves of the vector registers dirty, as Qt's and Mesa's drawing code leave the
-// GUI thread (common/vector_state.hpp): a 256-bit write to ymm8 (caller-saved) and no vzeroupper.
-// Top-level assembly, so that no compiler adds the vzeroupper it would add to an AVX function.
-#if defined(__x86_64__)
-extern "C" void wmr_bench_dirty_upper_vector_state();
-asm(".pushsection .text\n"
-    ".globl wmr_bench_dirty_upper_vector_state\n"
-    ".type wmr_bench_dirty_upper_vector_state, @function\n"
-    "wmr_bench_dirty_upper_vector_state:\n"
-    "  vcmptrueps %ymm8, %ymm8, %ymm8\n"
-    "  ret\n"
-    ".size wmr_bench_dirty_upper_vector_state, .-wmr_bench_dirty_upper_vector_state\n"
-    ".popsection\n");
-bool dirtyUpperVectorState() {
-  if (!__builtin_cpu_supports("avx")) return false;
-  wmr_bench_dirty_upper_vector_state();
-  return true;
-}
-#else
-bool dirtyUpperVectorState() { return false; }
-#endif
-
 /// The simulator and the bare loop after 256-bit code left the vector state dirty: the simulator
 /// clears it when a run starts, the bare loop does not and shows what that costs.
 void BM_AfterDirtyVectorState(benchmark::State& state) {
@@ -192,7 +171,7 @@ void BM_AfterDirtyVectorState(benchmark::State& state) {
   RunLog log;
   const Gains& g = s.gains;
   for (auto _ : state) {
-    if (!dirtyUpperVectorState()) {
+    if (!testing::dirtyUpperVectorState()) {
       state.SkipWithError("no AVX on this CPU: nothing to measure");
       break;
     }
