@@ -147,7 +147,10 @@ int benchPso(MainWindow& w, int runs) {
   PsoPanel* pso = w.psoPanel();
   pso->particlesBox()->setValue(50);
   pso->iterationsBox()->setValue(50);
-  const Scenario scenario = testing::loadPaperCase("circle-1");
+  // The window's case as its boxes and sliders left it, once its run is on screen.
+  if (!waitFor([&] { return w.currentResult() && w.currentResult()->scenario.simulation.sample_period_s == 0.1; }, 10000))
+    return 1;
+  const Scenario scenario = w.currentResult()->scenario;
   std::vector<double> gaps, walls, rates, ratios, gui_cpu;
   for (int r = 0; r < runs; ++r) {
     const double headless_ms = headlessPsoMs(scenario, pso->request());
@@ -176,7 +179,8 @@ int benchPso(MainWindow& w, int runs) {
     const double ms = static_cast<double>(wall.nsecsElapsed()) * 1e-6;
     const double draws = static_cast<double>(w.tuningDraws() - draws_before);
     if (r == 0 && w.tuningRecord()->result.best_fitness != tuneUnderUncertainty({scenario}, pso->request()).result.best_fitness) {
-      std::fprintf(stderr, "the window's run and the headless run differ: not the same work\n");
+      std::fprintf(stderr, "the window's run (best %.17g) and the headless run differ: not the same work\n",
+                   w.tuningRecord()->result.best_fitness);
       return 1;
     }
     gaps.push_back(max_gap);
