@@ -82,25 +82,30 @@ if(WMR_BUILD_APP)
   if(WMR_TSAN)
     list(APPEND gui_fail_regex "WARNING: ThreadSanitizer")
   endif()
-  add_executable(wmr_gui_tests gui/main_window_test.cpp support/paper_cases.cpp)
-  set_target_properties(wmr_gui_tests PROPERTIES AUTOMOC ON)
-  target_include_directories(wmr_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(wmr_gui_tests PRIVATE wmr_ui Qt5::Test wmr_warnings)
-  target_compile_definitions(wmr_gui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
-  foreach(fn opensWithCircleOneSimulatedWithTheDefaultGains movingAGainSliderChangesTheGainsAndShowsANewRun
-             aBurstOfSliderMovesShowsOnlyTheLastValue pinningTheBaselineAddsGhostCurvesToEveryPlot
-             legendClickHidesACurveAndTheTimeSliderMovesEveryCursor wheelZoomIsKeptAcrossRunsUntilReset
-             startAndStopThePsoUpdateTheProgressAndTheBestGains exportActionsWriteValidFiles
-             aBadScenarioOrSessionFileShowsAnErrorAndKeepsTheState invalidInputInThePanelsIsShownInlineAndNotSimulated
-             aDivergingGainSetIsReportedAsDivergedNeverAsANumber sessionSaveThenLoadRoundTrips
-             theReferenceAndTheStartCanBeEdited choosingFopidShowsItsOrdersAndSimulatesIt playMovesTheTimeCursorForward
-             closingWithUnsavedChangesAsksFirst loadingAnotherCaseAsksBeforeDroppingEdits
-             closingDuringAPsoRunStopsItPromptly anUnsavedSessionSurvivesAKillAndIsRestored
-             thePlantPanelSwitchesEffectsAndTheFiguresShowThem)
-    add_test(NAME MainWindowTest.${fn} COMMAND wmr_gui_tests ${fn})
-    set_tests_properties(MainWindowTest.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-                         FAIL_REGULAR_EXPRESSION "${gui_fail_regex}" TIMEOUT 120)
-  endforeach()
+  # A QtTest executable of window tests: each test function (a private slot "  void name() {" in
+  # the source, but for cleanup, the kill test's child and the underXvfb* ones, which run under
+  # Xvfb below) is a ctest test of its own, found in the source so that none is forgotten.
+  function(wmr_window_tests target source class)
+    add_executable(${target} ${source} support/paper_cases.cpp)
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${target} PRIVATE wmr_ui Qt5::Test wmr_warnings)
+    target_compile_definitions(${target} PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
+    file(STRINGS ${source} slots REGEX "^  void [A-Za-z0-9]+\\(\\) {")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+    foreach(line ${slots})
+      string(REGEX REPLACE "^  void ([A-Za-z0-9]+)\\(\\) {.*" "\\1" fn "${line}")
+      if(fn MATCHES "^(cleanup|init|initTestCase|cleanupTestCase|recoveryChild|underXvfb.*)$")
+        continue()
+      endif()
+      add_test(NAME ${class}.${fn} COMMAND ${target} ${fn})
+      set_tests_properties(${class}.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                           FAIL_REGULAR_EXPRESSION "${gui_fail_regex}" TIMEOUT 120)
+    endforeach()
+  endfunction()
+  wmr_window_tests(wmr_gui_tests gui/main_window_test.cpp MainWindowTest)
+  # The window as a workbench (issue 15).
+  wmr_window_tests(wmr_workbench_tests gui/workbench_test.cpp WorkbenchTest)
 
   # The window paths under a real X server.
   find_program(XVFB_RUN xvfb-run)
@@ -143,7 +148,7 @@ if(WMR_TSAN)
   add_test(NAME tsan_canary_thread_wake_is_clean COMMAND tsan_canary thread-wake)
   set_tests_properties(tsan_canary_thread_wake_is_clean PROPERTIES LABELS tsan ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        PASS_REGULAR_EXPRESSION "sum 499500" FAIL_REGULAR_EXPRESSION "ThreadSanitizer")
-  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests tsan_canary)
+  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests wmr_workbench_tests tsan_canary)
 endif()
 
 find_package(benchmark QUIET)

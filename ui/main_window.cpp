@@ -75,7 +75,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     figure->setMinimumSize(260, 180);
     figure->enableInteraction([this](double t) {
       robot_->setTime(t);
-      for (FigureWidget* f : figures_) f->setTimeCursor(robot_->time());
+      moveTimeCursors();
     });
     figures_.push_back(figure);
     grid->addWidget(figure, cell / 2, cell % 2);
@@ -176,9 +176,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(pso_, &PsoPanel::stopRequested, this, &MainWindow::stopPso);
   connect(pso_, &PsoPanel::applyRequested, this, &MainWindow::applyBest);
   connect(pso_, &PsoPanel::settingsChanged, this, [this] { markModified(); });
-  connect(robot_, &RobotView::timeChanged, this, [this](double t) {
-    for (FigureWidget* f : figures_) f->setTimeCursor(t);
-  });
+  connect(robot_, &RobotView::timeChanged, this, [this](double) { moveTimeCursors(); });
   tuning_throttle_ = new DrawThrottle(kDrawIntervalMs, [this] { drawTuning(); }, this);
   connect(tuner_, &TuningWorker::progress, tuning_throttle_, &DrawThrottle::request);
   connect(tuner_, &TuningWorker::finished, this, &MainWindow::onTuningFinished);
@@ -354,6 +352,9 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
     f->setRun(log);
   }
   robot_->setRun(log, doc_.result()->scenario.robot);
+  // The cursors follow the robot view to the new run's sample (a diverged run's last one), and
+  // back to the chosen time with the next run that reaches it.
+  if (figures_.front()->timeCursor()) moveTimeCursors();
   gains_->showScores(doc_.result().get(), doc_.baseline().get());
   if (const auto& u = doc_.result()->scenario.uncertainty) {
     // The population follows on the worker; the band on screen stays until the new one is drawn.
@@ -628,6 +629,10 @@ bool MainWindow::startPso() {
   tuner_->start(std::move(job));
   statusBar()->showMessage(method + " running… (Shift+F5 stops it with the best so far)");
   return true;
+}
+
+void MainWindow::moveTimeCursors() {
+  for (FigureWidget* f : figures_) f->setTimeCursor(robot_->time(), robot_->chosenTime());
 }
 
 void MainWindow::stopPso() {

@@ -64,6 +64,8 @@ class MainWindow : public QMainWindow {
   void unpinBaseline();
   bool startPso();
   void stopPso();
+  /// Every plot's time cursor at the robot view's sample, with the time the user chose.
+  void moveTimeCursors();
   void applyBest();
   void resetZoom();
   /// Back to the gains of the scenario as loaded.

@@ -39,6 +39,7 @@
 #include <sstream>
 
 #include "gui_test_main.hpp"
+#include "window_fixture.hpp"
 #include "main_window.hpp"
 #include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
@@ -53,20 +54,9 @@
 
 using namespace wmr;
 using namespace wmr::ui;
+using wmr::testing::curvesOf;
 
 namespace {
-
-std::vector<Scenario> builtins() {
-  std::vector<Scenario> out;
-  for (const std::string& name : testing::kPaperCaseNames) out.push_back(testing::loadPaperCase(name));
-  return out;
-}
-
-std::vector<QwtPlotCurve*> curvesOf(const FigureWidget* f) {
-  std::vector<QwtPlotCurve*> out;
-  for (QwtPlotItem* item : f->plot()->itemList(QwtPlotItem::Rtti_PlotCurve)) out.push_back(static_cast<QwtPlotCurve*>(item));
-  return out;
-}
 
 std::string slurp(const QString& path) {
   std::ifstream in(path.toStdString(), std::ios::binary);
@@ -83,34 +73,11 @@ class MainWindowTest : public QObject {
   Q_OBJECT
 
  private:
-  std::unique_ptr<MainWindow> window_;
-  QStringList errors_;
-  QMessageBox::StandardButton answer_ = QMessageBox::Discard;
-  QStringList questions_;
-
-  /// A window with circle-1 on screen; errors and questions are recorded instead of shown.
-  MainWindow& open() {
-    errors_.clear();
-    questions_.clear();
-    answer_ = QMessageBox::Discard;
-    window_ = std::make_unique<MainWindow>(builtins(), "test");
-    window_->setDialogHandlers([this](const QString& m) { errors_ << m; },
-                               [this](const QString& q) {
-                                 questions_ << q;
-                                 return answer_;
-                               });
-    window_->resize(1400, 900);
-    window_->show();
-    return *window_;
-  }
+  testing::WindowFixture fx_;
+  MainWindow& open() { return fx_.open(); }
 
  private Q_SLOTS:
-  void cleanup() {
-    if (window_) {
-      window_->setDialogHandlers([](const QString&) {}, [](const QString&) { return QMessageBox::Discard; });
-      window_.reset();
-    }
-  }
+  void cleanup() { fx_.close(); }
 
   /// The process the kill test kills (runs only with WMR_RECOVERY_CHILD set): edits, pins a
   /// baseline, lets the recovery file be written, says so in a marker file, and waits to be killed.
@@ -155,9 +122,9 @@ class MainWindowTest : public QObject {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     QVERIFY(w.recoveryFile().exists());
-    answer_ = QMessageBox::Yes;  // Restore
+    fx_.answer = QMessageBox::Yes;  // Restore
     QVERIFY(w.offerRecovery());
-    QVERIFY(questions_.last().contains("did not close properly"));
+    QVERIFY(fx_.questions.last().contains("did not close properly"));
     // The state that was on screen when the process was killed.
     QTRY_COMPARE(w.currentResult()->scenario.gains.Kp, 2.5);
     QCOMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("line-1"));
@@ -170,7 +137,7 @@ class MainWindowTest : public QObject {
     // A clean exit removes the recovery file; Discard drops it without restoring.
     const std::filesystem::path file = w.recoveryFile().path();
     QVERIFY(file.string().rfind(data.toStdString(), 0) == 0);  // under the XDG data folder
-    answer_ = QMessageBox::Discard;
+    fx_.answer = QMessageBox::Discard;
     QVERIFY(w.close());
     QVERIFY(!std::filesystem::exists(file));
     qputenv("XDG_DATA_HOME", data_home);
@@ -451,20 +418,20 @@ class MainWindowTest : public QObject {
     QVERIFY(w.exportTimeSeries(dir.path() + "/run.csv"));
     const std::string csv = slurp(dir.path() + "/run.csv");
     QCOMPARE(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), r.log.samples.size() + 1);
-    QVERIFY(errors_.isEmpty());
+    QVERIFY(fx_.errors.isEmpty());
 
     // No PSO yet: no history, one clear message.
     QVERIFY(!w.exportPsoHistory(dir.path() + "/pso.csv"));
-    QCOMPARE(errors_.size(), 1);
-    QVERIFY(errors_.back().contains("PSO"));
+    QCOMPARE(fx_.errors.size(), 1);
+    QVERIFY(fx_.errors.back().contains("PSO"));
     QVERIFY(!QFile::exists(dir.path() + "/pso.csv"));
     // An unknown report type and an unwritable target: a message each, no file, the window works.
     QVERIFY(!w.exportReport(dir.path() + "/report.txt"));
-    QVERIFY(errors_.back().contains(".txt"));
+    QVERIFY(fx_.errors.back().contains(".txt"));
     QVERIFY(!w.exportTimeSeries("/proc/wmr-tuner-cannot-write/run.csv"));
-    QVERIFY(errors_.back().contains("/proc/wmr-tuner-cannot-write"));
+    QVERIFY(fx_.errors.back().contains("/proc/wmr-tuner-cannot-write"));
     QVERIFY(!w.exportFigures("/proc/wmr-tuner-cannot-write", options));
-    QCOMPARE(errors_.size(), 4);
+    QCOMPARE(fx_.errors.size(), 4);
     QVERIFY(w.currentResult() != nullptr);
   }
 
@@ -478,13 +445,13 @@ class MainWindowTest : public QObject {
     json["robot"]["mass_kg"] = -2.0;
     std::ofstream(bad.toStdString()) << json.dump();
     QVERIFY(!w.openScenarioFile(bad));
-    QCOMPARE(errors_.size(), 1);
-    QVERIFY2(errors_.back().contains("robot.mass_kg") && errors_.back().contains("-2"), qPrintable(errors_.back()));
+    QCOMPARE(fx_.errors.size(), 1);
+    QVERIFY2(fx_.errors.back().contains("robot.mass_kg") && fx_.errors.back().contains("-2"), qPrintable(fx_.errors.back()));
     QVERIFY(!w.openFile(dir.path() + "/missing.json"));
     std::ofstream((dir.path() + "/session.json").toStdString()) << R"({"format": "wmr-tuner-session", "version": 1,)";
     QVERIFY(!w.openSessionFile(dir.path() + "/session.json"));
-    QVERIFY(errors_.back().contains("not valid JSON"));
-    QCOMPARE(errors_.size(), 3);
+    QVERIFY(fx_.errors.back().contains("not valid JSON"));
+    QCOMPARE(fx_.errors.size(), 3);
     QTest::qWait(50);
     QCOMPARE(QString::fromStdString(w.editedScenario().name), QString("circle-1"));
     QVERIFY(w.currentResult() == before);
@@ -507,7 +474,7 @@ class MainWindowTest : public QObject {
              qPrintable(w.scenarioPanel()->errorLabel()->text()));
     QTest::qWait(50);
     QVERIFY(w.currentResult() == before);
-    QVERIFY(errors_.isEmpty());  // inline, not a dialog
+    QVERIFY(fx_.errors.isEmpty());  // inline, not a dialog
     w.scenarioPanel()->massBox()->setValue(0.65);
     QTRY_VERIFY(w.currentResult() != before);
     QVERIFY(w.scenarioPanel()->errorLabel()->text().isEmpty());
@@ -872,15 +839,15 @@ class MainWindowTest : public QObject {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     QVERIFY(w.close());  // nothing changed: no question
-    QVERIFY(questions_.isEmpty());
+    QVERIFY(fx_.questions.isEmpty());
     MainWindow& edited = open();
     QTRY_VERIFY(edited.currentResult() != nullptr);
     edited.gainsPanel()->spinBox(kK1)->setValue(0.4);
-    answer_ = QMessageBox::Cancel;
+    fx_.answer = QMessageBox::Cancel;
     QVERIFY(!edited.close());
-    QCOMPARE(questions_.size(), 1);
+    QCOMPARE(fx_.questions.size(), 1);
     QVERIFY(edited.isVisible());
-    answer_ = QMessageBox::Discard;
+    fx_.answer = QMessageBox::Discard;
     QVERIFY(edited.close());
     // The layout is kept for the next start.
     QVERIFY(!QSettings().value("window/state").toByteArray().isEmpty());
@@ -890,19 +857,19 @@ class MainWindowTest : public QObject {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     QVERIFY(w.loadCase("circle-2"));  // nothing edited: no question
-    QVERIFY(questions_.isEmpty());
+    QVERIFY(fx_.questions.isEmpty());
     w.gainsPanel()->spinBox(kK1)->setValue(0.45);
-    answer_ = QMessageBox::Cancel;
+    fx_.answer = QMessageBox::Cancel;
     QComboBox* cases = w.scenarioPanel()->caseBox();
     cases->setCurrentText("line-1");
     Q_EMIT cases->activated(cases->currentIndex());  // as a user's choice in the list
-    QCOMPARE(questions_.size(), 1);
+    QCOMPARE(fx_.questions.size(), 1);
     QCOMPARE(cases->currentText(), QString("circle-2"));  // the choice is undone
     QCOMPARE(w.gainsPanel()->params().gains.k1, 0.45);    // and the edit kept
     QCOMPARE(QString::fromStdString(w.editedScenario().name), QString("circle-2"));
-    answer_ = QMessageBox::Discard;
+    fx_.answer = QMessageBox::Discard;
     QVERIFY(w.loadCase("line-1"));
-    QCOMPARE(questions_.size(), 2);
+    QCOMPARE(fx_.questions.size(), 2);
     QCOMPARE(QString::fromStdString(w.editedScenario().name), QString("line-1"));
   }
 
@@ -914,7 +881,7 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(w.psoPanel()->progressBar()->value() >= 1);
     QVERIFY(w.close());
     QVERIFY(w.tuningWorker()->isRunning());  // asked to stop; the thread ends within one simulation
-    window_.reset();  // joins it (the benchmark times this; a hang fails the test by ctest's timeout)
+    fx_.close();  // joins it (the benchmark times this; a hang fails the test by ctest's timeout)
   }
 };
 

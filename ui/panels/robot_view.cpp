@@ -109,6 +109,7 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
 
   connect(play_, &QToolButton::clicked, this, [this] { setPlaying(!isPlaying()); });
   connect(slider_, &QSlider::valueChanged, this, [this](int k) {
+    chosen_t_ = log_ && static_cast<std::size_t>(k) < log_->samples.size() ? log_->samples[static_cast<std::size_t>(k)].t : chosen_t_;
     showSample(static_cast<std::size_t>(k));
     Q_EMIT timeChanged(t_);
   });
@@ -124,10 +125,15 @@ void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& rob
   const int last = log_ && !log_->samples.empty() ? static_cast<int>(log_->samples.size()) - 1 : 0;
   const QSignalBlocker block(slider_);
   slider_->setRange(0, last);
-  setTime(t_);
+  showAt(chosen_t_);
 }
 
 void RobotView::setTime(double t_s) {
+  chosen_t_ = t_s;
+  showAt(t_s);
+}
+
+void RobotView::showAt(double t_s) {
   if (!log_ || log_->samples.empty()) return;
   // The sample at or before t (plus a hair, so that t = k T0 computed in floating point finds k).
   const auto it = std::upper_bound(log_->samples.begin(), log_->samples.end(), t_s + 1e-9,
@@ -143,7 +149,10 @@ void RobotView::showSample(std::size_t k) {
   k = std::min(k, log_->samples.size() - 1);
   t_ = log_->samples[k].t;
   display_->setSampleIndex(k);
-  time_label_->setText(QString("t = %1 s").arg(t_, 0, 'f', 2));
+  // A run that ends before the chosen time says so, and the chosen time comes back with a longer run.
+  const bool cut = k + 1 == log_->samples.size() && chosen_t_ > t_ + 1e-9;
+  time_label_->setText(cut ? QString("t = %1 s, the run's end (%2 s kept)").arg(t_, 0, 'f', 2).arg(chosen_t_, 0, 'f', 2)
+                           : QString("t = %1 s").arg(t_, 0, 'f', 2));
 }
 
 void RobotView::setPlaying(bool playing) {

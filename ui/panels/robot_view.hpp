@@ -58,11 +58,17 @@ class RobotView : public QWidget {
   explicit RobotView(QWidget* parent = nullptr);
   ~RobotView() override;
 
-  /// Shows a new run and keeps the current time (clamped to the run).
+  /// Shows a new run at the time the user chose, clamped to the run; a run that ends before it
+  /// (a diverged one) shows its last sample and keeps the chosen time for the next run.
   void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
-  /// Moves to the sample at or before t (no timeChanged()).
+  /// The user chose t: moves to the sample at or before it (no timeChanged()).
   void setTime(double t_s);
+  /// The time of the sample shown.
   double time() const { return t_; }
+  /// The time the user chose (slider, plot click, playback): later than time() while the run
+  /// shown ends before it.
+  double chosenTime() const { return chosen_t_; }
+  QLabel* timeLabel() const { return time_label_; }
   bool isPlaying() const { return timer_.isActive(); }
   void setPlaying(bool playing);
   QSlider* timeSlider() const { return slider_; }
@@ -74,12 +80,14 @@ class RobotView : public QWidget {
   void timeChanged(double t_s);
 
  private:
+  void showAt(double t_s);  ///< the sample at or before t_s, without changing the chosen time
   void showSample(std::size_t k);
   void tick();
 
   std::shared_ptr<const RunLog> log_;
   RobotViewBackend backend_;
   double t_ = 0.0;       ///< the time of the sample shown
+  double chosen_t_ = 0.0;  ///< the time the user chose
   double play_t_ = 0.0;  ///< playback's continuous clock
   ArenaDisplay* display_ = nullptr;  ///< owned as a child widget
   QToolButton* play_;

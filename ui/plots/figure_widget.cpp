@@ -393,15 +393,17 @@ class Magnifier final : public QwtPlotMagnifier {
 };
 }  // namespace
 
-void FigureWidget::setTimeCursor(std::optional<double> t_s) {
+void FigureWidget::setTimeCursor(std::optional<double> t_s, std::optional<double> chosen_s) {
   cursor_t_ = t_s;
+  chosen_t_ = t_s && chosen_s && *chosen_s > *t_s + 1e-9 ? chosen_s : std::nullopt;
   updateCursor();  // moves the cursor's items: playback replots each plot once per frame, nothing is rebuilt
   plot_->replot();
 }
 
 QString FigureWidget::cursorText() const {
   if (!cursor_t_) return {};
-  QStringList lines{QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
+  QStringList lines{chosen_t_ ? QString("t = %1 s, the run's end (%2 s kept)").arg(*cursor_t_, 0, 'f', 2).arg(*chosen_t_, 0, 'f', 2)
+                              : QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
   for (const bool ghost : {false, true}) {
     const Sample* s = sampleAt(ghost ? baseline_.get() : log_.get(), *cursor_t_);
     if (!s) continue;

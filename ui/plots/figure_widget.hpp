@@ -75,7 +75,10 @@ class FigureWidget : public QWidget {
   bool hasUncertainty() const { return uncertainty_ != nullptr; }
   /// The time cursor: a vertical line with the curves' values at t (the trajectory marks the
   /// robot and the reference at t); nullopt removes it.
-  void setTimeCursor(std::optional<double> t_s);
+  /// The time cursor at t_s (none: hidden). chosen_s is the time the user chose when the run
+  /// ends before it: the values are the run's last sample's and the box says so.
+  void setTimeCursor(std::optional<double> t_s, std::optional<double> chosen_s = {});
+  std::optional<double> timeCursor() const { return cursor_t_; }
   /// The values the cursor label shows at t (one line per visible curve, run and baseline).
   QString cursorText() const;
 
@@ -141,6 +144,7 @@ class FigureWidget : public QWidget {
   };
   CursorItems cursor_;  ///< owned by the plot; made by createCursor(), moved by updateCursor()
   std::optional<double> cursor_t_;
+  std::optional<double> chosen_t_;  ///< later than cursor_t_ when the run ends before the chosen time
   std::set<QString> hidden_;
   QwtPlotZoomer* zoomer_ = nullptr;
   QwtPlotZoomer* right_zoomer_ = nullptr;  ///< two-axis plots: zooms the right axis along
