@@ -127,6 +127,12 @@ if(WMR_BUILD_APP)
                      anUnsavedSessionSurvivesAKillAndIsRestored)
     set_tests_properties(gui_recovery_after_a_kill_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
                          FAIL_REGULAR_EXPRESSION "SKIP  ")
+    # The keys under a real X server: its key bindings make Ctrl+E a line edit's "end of line".
+    add_test(NAME gui_shortcuts_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:wmr_workbench_tests>
+                     theWindowsShortcutsWorkWhileABoxHasTheFocusAndSpaceTicksAFocusedBox)
+    set_tests_properties(gui_shortcuts_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                         FAIL_REGULAR_EXPRESSION "SKIP  ")
     add_test(NAME ui_window_under_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:wmr_ui_tests> --gtest_filter=ArenaWidget*)
     set_tests_properties(ui_window_under_xvfb PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=xcb"

@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include "dialogs/export_dialog.hpp"
+#include "document/shortcut_router.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -204,9 +205,13 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildMenus() {
+  shortcuts_ = new ShortcutRouter(this, this);
   const auto action = [this](QMenu* menu, const QString& text, const QKeySequence& keys, auto slot) {
     QAction* a = menu->addAction(text);
-    if (!keys.isEmpty()) a->setShortcut(keys);
+    if (!keys.isEmpty()) {
+      a->setShortcut(keys);
+      shortcuts_->addCommand(a);
+    }
     connect(a, &QAction::triggered, this, slot);
     return a;
   };
@@ -224,7 +229,8 @@ void MainWindow::buildMenus() {
     if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
     if (!path.isEmpty()) saveSessionFile(path);
   });
-  action(file, "Save session as…", QKeySequence::SaveAs, [this] {
+  // Spelled out: QKeySequence::SaveAs is empty on platforms without a theme (offscreen, bare X).
+  action(file, "Save session as…", QKeySequence("Ctrl+Shift+S"), [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Save the session", doc_.path(), "Session files (*.json)");
     if (!path.isEmpty()) saveSessionFile(path);
   });
@@ -269,8 +275,11 @@ void MainWindow::buildMenus() {
                              "Plots: wheel zooms; left-drag zooms into a rectangle; right click goes back to the whole "
                              "run; middle-drag or Ctrl+left-drag pans; Shift+click moves the time cursor; a click on a "
                              "legend entry hides or shows its curve; Ctrl+0 resets every plot.\n\n"
-                             "Space plays or pauses the robot view; F5 starts the PSO, Shift+F5 stops it; Ctrl+B pins "
-                             "the run as a baseline; Ctrl+S saves the session; Ctrl+E exports figures.");
+                             "Space plays or pauses the robot view (a focused button, tick box or list takes Space "
+                             "itself); F5 starts the tuning, Shift+F5 stops it; Ctrl+B pins the run as a baseline; "
+                             "Ctrl+S saves the session, Ctrl+Shift+S saves it as; Ctrl+E exports figures. The menu "
+                             "keys work while a box has the focus; a box keeps copy, paste, cut, select all and its "
+                             "own undo.");
   });
   action(help, "&About WMR Tuner", QKeySequence(), [this] {
     QMessageBox::about(this, "About WMR Tuner",

@@ -31,6 +31,7 @@ class UncertaintyPanel;
 class PsoPanel;
 class RobotView;
 class ScenarioPanel;
+class ShortcutRouter;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -167,6 +168,7 @@ class MainWindow : public QMainWindow {
   std::vector<FigureWidget*> figures_;
   QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *uncertainty_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
+  ShortcutRouter* shortcuts_ = nullptr;  ///< the menu commands' keys against a focused box's
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline
   TuningWorker* tuner_;

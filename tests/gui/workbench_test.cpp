@@ -1,7 +1,11 @@
 // The window as a tuning workbench (issue 15): each defect a new user tripped over, reproduced
 // first, and each feature they asked for, driven as a user would on the offscreen platform.
 
+#include <QAction>
+#include <QApplication>
 #include <QLabel>
+#include <QListWidget>
+#include <QTimer>
 #include <QSlider>
 #include <QDoubleSpinBox>
 #include <QStatusBar>
@@ -11,13 +15,38 @@
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
 #include "panels/gains_panel.hpp"
+#include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
 
 using namespace wmr;
 using namespace wmr::ui;
 
 namespace {
-constexpr std::size_t kK2 = 4;
+constexpr std::size_t kK1 = 3, kK2 = 4;
+
+/// Presses keys on a widget and returns the title of the modal dialog they opened (closed at
+/// once), or nothing.
+QString dialogOpenedBy(QWidget* target, Qt::Key key, Qt::KeyboardModifiers modifiers) {
+  QString title;
+  QTimer closer;
+  closer.setInterval(20);
+  QObject::connect(&closer, &QTimer::timeout, [&] {
+    if (QWidget* modal = QApplication::activeModalWidget()) {
+      title = modal->windowTitle();
+      modal->close();
+    }
+  });
+  closer.start();
+  QTest::keyClick(target, key, modifiers);
+  QTest::qWait(50);
+  return title;
+}
+
+QAction* actionNamed(MainWindow& w, const QString& text) {
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text() == text) return a;
+  return nullptr;
+}
 }  // namespace
 
 class WorkbenchTest : public QObject {
@@ -59,6 +88,54 @@ class WorkbenchTest : public QObject {
     QCOMPARE(robot->timeSlider()->value(), 398);
     QCOMPARE(robot->timeLabel()->text(), QString("t = 39.80 s"));
     for (const FigureWidget* f : w.figures()) QVERIFY2(f->cursorText().startsWith("t = 39.80 s\n"), qPrintable(f->cursorText()));
+  }
+
+  /// Item 2: the window's keys while a box has the focus, as after typing a gain and Return.
+  void theWindowsShortcutsWorkWhileABoxHasTheFocusAndSpaceTicksAFocusedBox() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.activateWindow();
+    QDoubleSpinBox* k1 = w.gainsPanel()->spinBox(kK1);
+    k1->setFocus();
+    QTRY_VERIFY(k1->hasFocus());
+    k1->selectAll();
+    QTest::keyClicks(k1, "0.4");
+    QTest::keyClick(k1, Qt::Key_Return);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.4);
+    QVERIFY(k1->hasFocus());
+    QCOMPARE(dialogOpenedBy(k1, Qt::Key_E, Qt::ControlModifier), QString("Export figures"));
+    // Ctrl+Shift+S is bound and named in the menu.
+    QAction* save_as = actionNamed(w, "Save session as…");
+    QVERIFY(save_as != nullptr);
+    QCOMPARE(save_as->shortcut(), QKeySequence("Ctrl+Shift+S"));
+    w.activateWindow();  // as a window manager does when a dialog closes
+    QTRY_VERIFY(w.isActiveWindow() && k1->hasFocus());
+    QCOMPARE(dialogOpenedBy(k1, Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier), QString("Save the session"));
+    w.activateWindow();
+    QTRY_VERIFY(w.isActiveWindow() && k1->hasFocus());
+    // The box keeps its own editing keys: Ctrl+A selects its text, and what is typed replaces it.
+    QTest::keyClick(k1, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(k1, "0.5");
+    QTest::keyClick(k1, Qt::Key_Return);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
+
+    // Space ticks a focused tick box of the joint cases, and does not play the robot view.
+    QListWidget* joint = w.psoPanel()->jointList();
+    w.psoPanel()->window()->activateWindow();
+    joint->setFocus();
+    joint->setCurrentRow(0);
+    QTRY_VERIFY(joint->hasFocus());
+    const Qt::CheckState before = joint->item(0)->checkState();
+    QTest::keyClick(joint, Qt::Key_Space);
+    QVERIFY(joint->item(0)->checkState() != before);
+    QVERIFY(!w.robotView()->isPlaying());
+    // Elsewhere (the robot view's time slider) Space still plays and pauses.
+    w.robotView()->timeSlider()->setFocus();
+    QTRY_VERIFY(w.robotView()->timeSlider()->hasFocus());
+    QTest::keyClick(w.robotView()->timeSlider(), Qt::Key_Space);
+    QVERIFY(w.robotView()->isPlaying());
+    QTest::keyClick(w.robotView()->timeSlider(), Qt::Key_Space);
+    QVERIFY(!w.robotView()->isPlaying());
   }
 };
 

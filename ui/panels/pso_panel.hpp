@@ -74,6 +74,8 @@ class PsoPanel : public QWidget {
   QDoubleSpinBox* c1Box() const { return c1_; }
   QDoubleSpinBox* velocityClampBox() const { return clamp_; }
   QComboBox* optimiserBox() const { return optimiser_; }
+  /// The further cases to tune jointly with the current one (tick boxes).
+  QListWidget* jointList() const { return joint_; }
   QComboBox* polishBox() const { return polish_; }
   QDoubleSpinBox* polishShareBox() const { return polish_share_; }
   /// The chosen optimiser's option boxes (its registry entry's options, in order); none for pso.
