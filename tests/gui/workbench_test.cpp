@@ -15,7 +15,9 @@
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
 #include "panels/gains_panel.hpp"
+#include "control/parameters.hpp"
 #include "panels/pso_panel.hpp"
+#include "panels/scenario_panel.hpp"
 #include "panels/robot_view.hpp"
 
 using namespace wmr;
@@ -136,6 +138,30 @@ class WorkbenchTest : public QObject {
     QVERIFY(w.robotView()->isPlaying());
     QTest::keyClick(w.robotView()->timeSlider(), Qt::Key_Space);
     QVERIFY(!w.robotView()->isPlaying());
+  }
+
+  /// Item 5: what the window says agrees with the code and names what the user sees.
+  void theTextsNameTheUnitsTheLabelsAndTheProjectsOwnModelDocument() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    // No text points outside the repository; the model document is docs/model.md.
+    for (QWidget* child : w.findChildren<QWidget*>()) {
+      QVERIFY2(!child->toolTip().contains("MODEL.md"), qPrintable(child->toolTip()));
+      QVERIFY2(!child->toolTip().contains("shared/"), qPrintable(child->toolTip()));
+    }
+    // Each gain's box shows its unit; its tooltip cites the equation the gain enters (22, 23-24, 35).
+    for (std::size_t i = 0; i < 7; ++i) {
+      const QString unit = QString::fromUtf8(kParameters[i].unit.data(), static_cast<int>(kParameters[i].unit.size()));
+      QCOMPARE(w.gainsPanel()->spinBox(i)->suffix(), unit == "-" ? QString() : " " + unit);
+      const QString tip = w.gainsPanel()->slider(i)->toolTip();
+      const char* eq = i < 3 ? "eq. (35)" : i < 6 ? "eq. (22)" : "eq. (23-24)";
+      QVERIFY2(tip.contains(eq) && tip.contains("[" + unit + "]"), qPrintable(tip));
+    }
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->text(), QString("0.30000 1/s"));
+    // A scenario error names the box's label, then the file key.
+    w.scenarioPanel()->massBox()->setValue(0.0);
+    const QString error = w.scenarioPanel()->errorLabel()->text();
+    QVERIFY2(error.startsWith("mass m: ") && error.endsWith("(file key robot.mass_kg)"), qPrintable(error));
   }
 };
 

@@ -79,6 +79,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     row.slider->setToolTip(tooltipFor(i) + (row.scale.log ? " (log scale)" : ""));
     row.spin = new QDoubleSpinBox(this);
     row.spin->setDecimals(5);
+    if (kParameters[i].unit != "-") row.spin->setSuffix(" " + utf8(kParameters[i].unit));  // Kp and the orders have none
     row.spin->setKeyboardTracking(false);
     // The parameter's own rule, as far as a box can hold it.
     switch (kParameters[i].rule) {

@@ -67,11 +67,11 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   half_track_ = numberBox(robot, 100, 4, " m", "L: half the distance between the wheels");
   wheel_radius_ = numberBox(robot, 100, 4, " m", "r: wheel radius");
   com_offset_ = numberBox(robot, 100, 4, " m", "d: centre of mass ahead of the wheel axis");
-  robot_form->addRow("mass m", mass_);
-  robot_form->addRow("inertia I_c", inertia_);
-  robot_form->addRow("half track L", half_track_);
-  robot_form->addRow("wheel radius r", wheel_radius_);
-  robot_form->addRow("CoM offset d", com_offset_);
+  addKeyedRow(robot_form, "mass m", mass_, "robot.mass_kg");
+  addKeyedRow(robot_form, "inertia I_c", inertia_, "robot.inertia_c_kgm2");
+  addKeyedRow(robot_form, "half track L", half_track_, "robot.half_track_m");
+  addKeyedRow(robot_form, "wheel radius r", wheel_radius_, "robot.wheel_radius_m");
+  addKeyedRow(robot_form, "CoM offset d", com_offset_, "robot.com_offset_m");
   layout->addWidget(robot);
 
   reference_group_ = new QGroupBox("Reference", this);
@@ -84,9 +84,9 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   initial_y_ = numberBox(reference_group_, 1e4, 4, " m", "the robot's y at t = 0");
   initial_theta_ = numberBox(reference_group_, 100, 5, " rad", "the robot's heading at t = 0");
   for (QDoubleSpinBox* box : {initial_x_, initial_y_, initial_theta_}) box->setMinimum(-box->maximum());
-  reference_form->addRow("robot start x", initial_x_);
-  reference_form->addRow("robot start y", initial_y_);
-  reference_form->addRow("robot start θ", initial_theta_);
+  addKeyedRow(reference_form, "robot start x", initial_x_, "initial.x_m");
+  addKeyedRow(reference_form, "robot start y", initial_y_, "initial.y_m");
+  addKeyedRow(reference_form, "robot start θ", initial_theta_, "initial.theta_rad");
   layout->addWidget(reference_group_);
 
   auto* timing = new QGroupBox("Simulation", this);
@@ -97,10 +97,10 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   integrator_->addItems({"rk4", "rk45"});
   integrator_->setToolTip("rk4: fixed step; rk45: Dormand-Prince 5(4), adaptive");
   step_ = numberBox(timing, 100, 5, " s", "rk4: the largest step dividing T0 not above this; rk45: the first trial step");
-  timing_form->addRow("duration", duration_);
-  timing_form->addRow("T0", period_);
+  addKeyedRow(timing_form, "duration", duration_, "simulation.duration_s");
+  addKeyedRow(timing_form, "T0", period_, "simulation.sample_period_s");
   timing_form->addRow("integrator", integrator_);
-  timing_form->addRow("step", step_);
+  addKeyedRow(timing_form, "step", step_, "simulation.step_s");
   layout->addWidget(timing);
 
   error_ = new QLabel(this);
@@ -199,7 +199,23 @@ Scenario ScenarioPanel::applyTo(Scenario s) const {
   return s;
 }
 
-void ScenarioPanel::showError(const QString& message) { error_->setText(message); }
+void ScenarioPanel::addKeyedRow(QFormLayout* form, const QString& label, QWidget* box, const QString& key) {
+  form->addRow(label, box);
+  key_labels_.emplace_back(key, label);
+}
+
+void ScenarioPanel::showError(const QString& message) {
+  std::vector<std::pair<QString, QString>> labels = key_labels_;
+  for (std::size_t i = 0; i < reference_.size() && shown_.trajectory.type; ++i)
+    labels.emplace_back(QString::fromStdString("trajectory." + shown_.trajectory.type->fields[i].key),
+                        QString::fromStdString(shown_.trajectory.type->fields[i].label));
+  for (const auto& [key, label] : labels)
+    if (message.startsWith(key + ":")) {
+      error_->setText(label + message.mid(key.size()) + " (file key " + key + ")");
+      return;
+    }
+  error_->setText(message);
+}
 
 void ScenarioPanel::revertCaseChoice() {
   const QSignalBlocker block(case_);

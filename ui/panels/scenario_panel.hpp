@@ -6,8 +6,10 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <QString>
 #include <QWidget>
 
 #include "scenario/scenario.hpp"
@@ -32,6 +34,8 @@ class ScenarioPanel : public QWidget {
   /// The scenario with the panel's controller, robot and timing (the gains are the caller's).
   Scenario applyTo(Scenario scenario) const;
   /// The first problem of the scenario being edited, or empty when it is valid.
+  /// Shows a scenario error under the panel; one that starts with a file key this panel has a box
+  /// for is told by the box's label ("mass m: … (file key robot.mass_kg)").
   void showError(const QString& message);
   /// Back to the case entry last set (after a choice that was not carried out).
   void revertCaseChoice();
@@ -57,6 +61,10 @@ class ScenarioPanel : public QWidget {
   void saveRequested();
 
  private:
+  /// A form row whose box sets the file key `key`: errors on that key are told by `label`.
+  void addKeyedRow(QFormLayout* form, const QString& label, QWidget* box, const QString& key);
+
+  std::vector<std::pair<QString, QString>> key_labels_;  ///< (file key, row label) of the fixed rows
   QComboBox* case_;
   QPushButton* open_;
   QPushButton* save_;
