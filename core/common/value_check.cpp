@@ -24,6 +24,12 @@ std::string formatScientific(double value) {
   return buffer.data();
 }
 
+std::string formatSignificant(double value) {
+  std::array<char, 32> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.4g", value);
+  return buffer.data();
+}
+
 std::string alternatives(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) {

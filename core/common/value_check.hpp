@@ -15,6 +15,9 @@ std::string formatNumber(double value);
 /// Four significant decimals in scientific notation ("1.9479e-03"), as the tables print MSE.
 std::string formatScientific(double value);
 
+/// Four significant digits, as a person reads a peak ("1.101", "0.03909", "1.2e+03").
+std::string formatSignificant(double value);
+
 /// "a, b or c": the choices a message lists.
 std::string alternatives(const std::vector<std::string>& names);
 

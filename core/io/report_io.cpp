@@ -81,8 +81,10 @@ nlohmann::json caseReportJson(const CaseResult& r) {
     j["iae"] = m.iae;
     j["ise"] = m.ise;
     j["control_effort"] = std::isfinite(m.control_effort) ? nlohmann::json(m.control_effort) : nlohmann::json();
+    // How hard the gains drive the robot: the largest |v|, |ω| and wheel |τ| of the logged samples.
+    j["peak"] = {{"v_mps", m.peak_v}, {"omega_radps", m.peak_omega}, {"tau_nm", m.peak_tau}};
   } else {
-    for (const char* key : {"mse", "max_abs_error", "itae", "iae", "ise", "control_effort"}) j[key] = nullptr;
+    for (const char* key : {"mse", "max_abs_error", "itae", "iae", "ise", "control_effort", "peak"}) j[key] = nullptr;
   }
   if (sc.plant.any()) {
     // docs/model.md §10: which effects made these numbers (their settings are under "scenario").
@@ -264,6 +266,8 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
     const auto score = [](double v) { return std::isfinite(v) ? sci(v) : std::string("overflow (beyond a double)"); };
     if (ok) md += "\nITAE " + score(m.itae) + ", IAE " + score(m.iae) + ", ISE " + score(m.ise) + ", control effort " +
                   score(m.control_effort) + " N²·m²·s.\n";
+    if (ok) md += "\nPeaks over the samples: |v| " + formatSignificant(m.peak_v) + " m/s, |ω| " + formatSignificant(m.peak_omega) +
+                  " rad/s, wheel |τ| " + formatSignificant(m.peak_tau) + " N·m.\n";
     if (sc.plant.any()) {
       md += "\nPlant: " + plantSettingsText(sc.plant) + ".";
       if (sc.plant.actuator)
@@ -304,7 +308,8 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
       std::any_of(results.begin(), results.end(), [](const CaseResult& r) { return r.scenario.plant.any(); });
   std::string out =
       "case,trajectory,controller,status,diverged_at_s,mse_x,mse_y,mse_theta,paper_mse_x,paper_mse_y,paper_mse_theta,"
-      "itae,iae,ise,control_effort,Kp,Ki,Kd,k1,k2,k3,k4,duration_s,sample_period_s,integrator,step_s,tuned,preset,"
+      "itae,iae,ise,control_effort,peak_v_mps,peak_omega_radps,peak_tau_nm,Kp,Ki,Kd,k1,k2,k3,k4,duration_s,sample_period_s,"
+      "integrator,step_s,tuned,preset,"
       "particles,iterations,seed,objective,";
   out += plant_columns ? "plant_effects,saturation_fraction,version\n" : "version\n";
   for (const CaseResult& r : results) {
@@ -319,7 +324,8 @@ std::string reportCsv(const std::vector<CaseResult>& results, const std::string&
                                       score(m.mse_x), score(m.mse_y), score(m.mse_theta),
                                       paper(sc.paper_mse ? sc.paper_mse->x : 0), paper(sc.paper_mse ? sc.paper_mse->y : 0),
                                       paper(sc.paper_mse ? sc.paper_mse->theta : 0), score(m.itae), score(m.iae),
-                                      score(m.ise), score(m.control_effort)};
+                                      score(m.ise), score(m.control_effort), score(m.peak_v), score(m.peak_omega),
+                                      score(m.peak_tau)};
     for (std::size_t i = 0; i < Gains::kCount; ++i) cells.push_back(formatNumber(sc.gains[i]));
     cells.push_back(formatNumber(sim.duration_s));
     cells.push_back(formatNumber(sim.sample_period_s));

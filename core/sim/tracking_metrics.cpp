@@ -19,6 +19,9 @@ void MetricsAccumulator::add(const Sample& s) {
   sums_.max_error_y = std::max(sums_.max_error_y, std::abs(ey));
   sums_.max_error_theta = std::max(sums_.max_error_theta, std::abs(eth));
   sums_.control_effort += (s.tau_r * s.tau_r + s.tau_l * s.tau_l) * period_;
+  sums_.peak_v = std::max(sums_.peak_v, std::abs(s.v));
+  sums_.peak_omega = std::max(sums_.peak_omega, std::abs(s.omega));
+  sums_.peak_tau = std::max({sums_.peak_tau, std::abs(s.tau_r), std::abs(s.tau_l)});
 }
 
 TrackingMetrics MetricsAccumulator::result() const {

@@ -6,6 +6,8 @@
 //   IAE    = Σ (|e_x| + |e_y| + |e3|) T0
 //   ISE    = Σ (e_x² + e_y² + e3²) T0
 //   effort = Σ (τ_r² + τ_l²) T0                    [N²·m²·s]
+//   peaks  = max_k |v_k|, max_k |ω_k|, max_k max(|τ_r|, |τ_l|)   over the logged samples (the
+//            CSV's rows), so that they equal the time series' maxima
 // Units mix metres and radians exactly as the paper's sums do.
 
 #include <cstddef>
@@ -20,6 +22,7 @@ struct TrackingMetrics {
   double itae = 0.0, iae = 0.0, ise = 0.0;
   double max_error_x = 0.0, max_error_y = 0.0, max_error_theta = 0.0;  ///< max |e| [m, m, rad]
   double control_effort = 0.0;
+  double peak_v = 0.0, peak_omega = 0.0, peak_tau = 0.0;  ///< how hard the gains drive the robot [m/s, rad/s, N·m]
   double mseSum() const { return mse_x + mse_y + mse_theta; }
 };
 

@@ -40,6 +40,41 @@ TEST(ReportIoTest, CsvHasTheExactHeaderAndOneRowPerSample) {
   EXPECT_EQ(line.substr(0, line.find(',', 2)), "0,2.5");
 }
 
+TEST(ReportIoTest, ThePeaksInEveryReportAreTheTimeSeriesMaxima) {
+  // The paper preset's tuned circle-1 gains (README): far faster than the 0.1 m/s reference.
+  Scenario s = loadPaperCase("circle-1");
+  s.gains = {0.6981194739434561, 0, 0.0043503523765886735, 4.613783330334557, 65.32789623935453, 28.87926331172918,
+             4.32100697220918};
+  const CaseResult r = reportedRun(s);
+  ASSERT_EQ(r.summary.status, RunStatus::Ok);
+  // The maxima of |v|, |ω| and max(|τ_r|, |τ_l|) read back from the time series CSV.
+  std::istringstream in(runCsv(r.log));
+  std::string line;
+  std::getline(in, line);
+  double v = 0, omega = 0, tau = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+    v = std::max(v, std::abs(cells[10]));
+    omega = std::max(omega, std::abs(cells[11]));
+    tau = std::max({tau, std::abs(cells[14]), std::abs(cells[15])});
+  }
+  EXPECT_GT(v, 0.5);  // the point of showing them: 5x the reference's speed
+  const nlohmann::json j = caseReportJson(r);
+  EXPECT_EQ(j["peak"]["v_mps"].get<double>(), v);
+  EXPECT_EQ(j["peak"]["omega_radps"].get<double>(), omega);
+  EXPECT_EQ(j["peak"]["tau_nm"].get<double>(), tau);
+  const std::string csv = reportCsv({r}, "test");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",control_effort,peak_v_mps,peak_omega_radps,peak_tau_nm,Kp,"), std::string::npos) << header;
+  EXPECT_NE(csv.find("," + formatNumber(v) + "," + formatNumber(omega) + "," + formatNumber(tau) + ","), std::string::npos);
+  EXPECT_NE(reportMarkdown({r}, "test", {}).find("Peaks over the samples: |v| " + formatSignificant(v) + " m/s, |ω| " +
+                                                   formatSignificant(omega) + " rad/s, wheel |τ| " + formatSignificant(tau) +
+                                                   " N·m."),
+            std::string::npos);
+}
+
 TEST(ReportIoTest, OkCaseReportsItsScoresAndSettings) {
   const CaseResult r = reportedRun(loadPaperCase("line-2"));
   const nlohmann::json j = caseReportJson(r);
@@ -65,6 +100,7 @@ TEST(ReportIoTest, DivergedCaseHasNullScoresAndNoNaNAnywhere) {
   EXPECT_GT(c["diverged_at_s"].get<double>(), 0.0);
   EXPECT_TRUE(c["mse"].is_null());
   EXPECT_TRUE(c["itae"].is_null());
+  EXPECT_TRUE(c["peak"].is_null());  // a diverged run's peaks are its blow-up, not a score
   const std::string text = j.dump() + runCsv(r.log);
   EXPECT_EQ(text.find("nan"), std::string::npos);
   EXPECT_EQ(text.find("inf"), std::string::npos);

@@ -35,6 +35,24 @@ TEST(TrackingMetricsTest, MatchesAHandComputationOverThreeSamples) {
   EXPECT_NEAR(m.max_error_theta, 0.4, 1e-15);
   EXPECT_NEAR(m.control_effort, (1.0 + 4.0 + 2.0) * 0.1, 1e-15);
   EXPECT_NEAR(m.mseSum(), m.mse_x + m.mse_y + m.mse_theta, 0.0);
+  // Peaks: no velocities set, so |v| and |ω| are 0; the largest wheel torque is τ_l = 2.
+  EXPECT_EQ(m.peak_v, 0.0);
+  EXPECT_EQ(m.peak_omega, 0.0);
+  EXPECT_EQ(m.peak_tau, 2.0);
+}
+
+TEST(TrackingMetricsTest, PeaksAreTheLargestMagnitudesOfEitherSign) {
+  RunLog log;
+  log.samples = {at(0.0, 0, 0, 0, -0.5, 0.25), at(0.1, 0, 0, 0, 0.3, -0.7), at(0.2, 0, 0, 0, 0.1, 0.1)};
+  log.samples[0].v = 0.2;
+  log.samples[1].v = -0.9;  // backwards counts
+  log.samples[2].v = 0.4;
+  log.samples[0].omega = -3.0;
+  log.samples[2].omega = 2.5;
+  const TrackingMetrics m = computeMetrics(log, 0.1);
+  EXPECT_EQ(m.peak_v, 0.9);
+  EXPECT_EQ(m.peak_omega, 3.0);
+  EXPECT_EQ(m.peak_tau, 0.7);
 }
 
 TEST(TrackingMetricsTest, EmptyLogScoresZeroWithoutDividingByZero) {
