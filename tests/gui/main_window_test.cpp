@@ -233,7 +233,7 @@ class MainWindowTest : public QObject {
     w.gainsPanel()->slider(kK1)->setValue(w.gainsPanel()->slider(kK1)->value() + 100);
     QTRY_VERIFY(w.runsShown() > shown);
     QCOMPARE(curvesOf(w.figures()[1]).size(), 2 * counts[1]);
-    QCOMPARE(w.gainsPanel()->scores()->item(0, 2)->text(), QString::number(pinned->summary.metrics.mse_x, 'e', 3));
+    QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kBaseline)->text(), QString::number(pinned->summary.metrics.mse_x, 'e', 3));
     w.unpinBaseline();
     QCOMPARE(curvesOf(w.figures()[1]).size(), counts[1]);
   }
@@ -510,7 +510,7 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(w.currentResult() != nullptr);
     PlantPanel* plant = w.plantPanel();
     QVERIFY(!w.currentResult()->scenario.plant.any());
-    QCOMPARE(w.gainsPanel()->scores()->item(4, 0)->text(), QString("–"));
+    QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kSaturated, GainsPanel::kThisRun)->text(), QString("–"));
     // Realistic: every effect on at share/plants/realistic.json's levels, simulated at once.
     plant->realisticButton()->click();
     QTRY_VERIFY(w.currentResult()->scenario.plant.any());
@@ -519,7 +519,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(on.friction->coulomb_Nm, 0.002);
     QCOMPARE(on.robot->mass_kg, 0.78);
     QCOMPARE(on.robot->half_track_m, 0.105);  // a key the file leaves out: the nominal's
-    QVERIFY(w.gainsPanel()->scores()->item(4, 0)->text().endsWith("%"));
+    QVERIFY(w.gainsPanel()->scores()->item(GainsPanel::kSaturated, GainsPanel::kThisRun)->text().endsWith("%"));
     // The torque plot draws the drive's bounds and the commanded torques; the trajectory the measured pose.
     const auto titles = [&](const char* id) {
       QStringList out;
@@ -574,7 +574,7 @@ class MainWindowTest : public QObject {
       return std::size_t{0};
     };
     QCOMPARE(bands("position-error"), std::size_t{0});
-    QCOMPARE(w.gainsPanel()->scores()->item(0, 3)->text(), QString("–"));
+    QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kP95)->text(), QString("–"));
     // Realistic: six uncertain settings, 64 robots, the band drawn after the nominal run.
     QSignalSpy shown(&w, &MainWindow::bandShown);
     u->realisticButton()->click();
@@ -584,12 +584,12 @@ class MainWindowTest : public QObject {
     QCOMPARE(bands("position-error"), std::size_t{2});  // x_r − x and y_r − y
     QCOMPARE(bands("orientation-error"), std::size_t{1});
     QCOMPARE(bands("lyapunov"), std::size_t{0});
-    const QString p95 = w.gainsPanel()->scores()->item(2, 3)->text();
+    const QString p95 = w.gainsPanel()->scores()->item(GainsPanel::kMseTheta, GainsPanel::kP95)->text();
     bool ok = false;
     const double p95_theta = p95.toDouble(&ok);
     QVERIFY2(ok, qPrintable(p95));
     QVERIFY(p95_theta >= w.currentResult()->summary.metrics.mse_theta * 0.5);
-    QCOMPARE(w.gainsPanel()->scores()->item(5, 3)->text(), QString("0.0 %"));
+    QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kDiverged, GainsPanel::kP95)->text(), QString("0.0 %"));
     QVERIFY(u->distribution()->isVisible() || !u->isVisible());
     QVERIFY(!u->distribution()->plot()->itemList(QwtPlotItem::Rtti_PlotHistogram).empty());
     {
@@ -609,7 +609,7 @@ class MainWindowTest : public QObject {
     // Fewer robots, and one setting of the user's own.
     u->samplesBox()->setValue(16);
     u->setRow(0, "plant.robot.mass_kg", "uniform", "0.5 0.7");
-    QTRY_VERIFY_WITH_TIMEOUT(w.gainsPanel()->scores()->horizontalHeaderItem(3)->text() == "p95 (16)", 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.gainsPanel()->scores()->horizontalHeaderItem(GainsPanel::kP95)->text() == "p95 (16)", 20000);
     QCOMPARE(w.currentResult()->scenario.uncertainty->parameters[0].distribution.kind, Distribution::Kind::Uniform);
     // Bad values are one line in the panel, naming the row; the last valid run stays.
     const CaseRunPtr last = w.currentResult();
@@ -655,7 +655,7 @@ class MainWindowTest : public QObject {
     u->group()->setChecked(false);
     QTRY_COMPARE(bands("position-error"), std::size_t{0});
     QVERIFY(!w.currentResult()->scenario.uncertainty.has_value());
-    QCOMPARE(w.gainsPanel()->scores()->item(0, 3)->text(), QString("–"));
+    QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kP95)->text(), QString("–"));
   }
 
   void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {
@@ -666,7 +666,9 @@ class MainWindowTest : public QObject {
     w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // diverges on line-2 (README: the edge is not monotone)
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
     QVERIFY(w.currentResult()->summary.status == RunStatus::Diverged);
-    QVERIFY(w.gainsPanel()->scores()->item(0, 0)->text().startsWith("diverged at"));
+    QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kThisRun)->text(), QString("diverged"));
+    QVERIFY(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kThisRun)->toolTip().startsWith("diverged at t = "));
+    QVERIFY(w.gainsPanel()->scores()->item(GainsPanel::kDiverged, GainsPanel::kThisRun)->text().startsWith("at "));
     QVERIFY(w.statusBar()->currentMessage().contains("DIVERGED"));
     QVERIFY(!w.statusBar()->currentMessage().contains("nan", Qt::CaseInsensitive));
   }

@@ -5,12 +5,18 @@
 #include <QApplication>
 #include <QLabel>
 #include <QListWidget>
+#include <QTemporaryDir>
 #include <QTimer>
+
+#include <fstream>
+#include <sstream>
 #include <QSlider>
 #include <QDoubleSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QtTest>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
 
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
@@ -18,6 +24,7 @@
 #include "control/parameters.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
+#include "sim/tracking_metrics.hpp"
 #include "panels/robot_view.hpp"
 
 using namespace wmr;
@@ -162,6 +169,140 @@ class WorkbenchTest : public QObject {
     w.scenarioPanel()->massBox()->setValue(0.0);
     const QString error = w.scenarioPanel()->errorLabel()->text();
     QVERIFY2(error.startsWith("mass m: ") && error.endsWith("(file key robot.mass_kg)"), qPrintable(error));
+  }
+
+  /// Peaks in the scores table: the time series CSV's maxima of |v|, |ω| and the wheel |τ|.
+  void thePeaksInTheScoresTableAreTheTimeSeriesMaxima() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("run.csv");
+    QVERIFY(w.exportTimeSeries(path));
+    std::ifstream in(path.toStdString());
+    std::string line;
+    std::getline(in, line);
+    QCOMPARE(QString::fromStdString(line).section(',', 10, 11), QString("v,omega"));
+    double v = 0, omega = 0, tau = 0;
+    while (std::getline(in, line)) {
+      std::vector<double> cells;
+      std::istringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+      v = std::max(v, std::abs(cells[10]));
+      omega = std::max(omega, std::abs(cells[11]));
+      tau = std::max({tau, std::abs(cells[14]), std::abs(cells[15])});
+    }
+    const QTableWidget* scores = w.gainsPanel()->scores();
+    QCOMPARE(scores->item(GainsPanel::kPeakV, GainsPanel::kThisRun)->text(), QString::number(v, 'g', 4));
+    QCOMPARE(scores->item(GainsPanel::kPeakOmega, GainsPanel::kThisRun)->text(), QString::number(omega, 'g', 4));
+    QCOMPARE(scores->item(GainsPanel::kPeakTau, GainsPanel::kThisRun)->text(), QString::number(tau, 'g', 4));
+    QCOMPARE(w.currentResult()->summary.metrics.peak_v, v);
+    QCOMPARE(scores->verticalHeaderItem(GainsPanel::kPeakV)->text(), QString("peak |v|"));
+  }
+
+  /// Baseline as a comparison: Δ % per score against the pinned run, coloured by which is lower.
+  void aPinnedBaselineShowsTheChangeOfEveryScoreInPercent() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const QTableWidget* scores = w.gainsPanel()->scores();
+    QVERIFY(scores->isColumnHidden(GainsPanel::kBaseline) && scores->isColumnHidden(GainsPanel::kDelta));
+    QVERIFY(scores->isColumnHidden(GainsPanel::kP95));  // no population
+    w.pinBaseline();
+    const CaseRunPtr base = w.currentResult();
+    QVERIFY(!scores->isColumnHidden(GainsPanel::kBaseline) && !scores->isColumnHidden(GainsPanel::kDelta));
+    QCOMPARE(scores->item(GainsPanel::kMseX, GainsPanel::kDelta)->text(), QString("0.0 %"));
+    w.gainsPanel()->spinBox(kK1)->setValue(0.6);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.6);
+    const TrackingMetrics& now = w.currentResult()->summary.metrics;
+    const TrackingMetrics& was = base->summary.metrics;
+    const auto expected = [](double a, double b) {
+      const double change = 100.0 * (a - b) / std::abs(b);
+      return QString(change > 0 ? "+" : "−") + QString::number(std::abs(change), 'f', 1) + " %";
+    };
+    const std::pair<int, double TrackingMetrics::*> rows[] = {{GainsPanel::kMseX, &TrackingMetrics::mse_x},
+                                                             {GainsPanel::kMseTheta, &TrackingMetrics::mse_theta},
+                                                             {GainsPanel::kItae, &TrackingMetrics::itae},
+                                                             {GainsPanel::kPeakV, &TrackingMetrics::peak_v}};
+    for (const auto& [row, field] : rows) {
+      const QTableWidgetItem* cell = scores->item(row, GainsPanel::kDelta);
+      QCOMPARE(cell->text(), expected(now.*field, was.*field));
+      const bool lower = now.*field < was.*field;
+      QVERIFY2(lower ? cell->foreground().color().green() > cell->foreground().color().red()
+                     : cell->foreground().color().red() > cell->foreground().color().green(),
+               qPrintable(cell->text()));
+    }
+    QVERIFY(now.mse_x < was.mse_x && now.itae > was.itae);  // k1 = 0.6 on circle-1: a green cell and a red one
+    w.unpinBaseline();
+    QVERIFY(scores->isColumnHidden(GainsPanel::kDelta));
+  }
+
+  /// The effort weight is offered in the tuning dock and reaches the run.
+  void theTuningDockOffersTheEffortWeight() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    PsoPanel* pso = w.psoPanel();
+    QCOMPARE(pso->request().tuning.effort_weight, 0.0);
+    pso->effortWeightBox()->setValue(500);
+    QCOMPARE(pso->request().tuning.effort_weight, 500.0);
+    pso->particlesBox()->setValue(8);
+    pso->iterationsBox()->setValue(3);
+    QVERIFY(w.startPso());
+    QVERIFY(!pso->effortWeightBox()->isEnabled());  // not changed under a running tuning
+    QTRY_VERIFY_WITH_TIMEOUT(w.tuningRecord() != nullptr, 20000);
+    QCOMPARE(w.tuningRecord()->request.tuning.effort_weight, 500.0);
+    QTRY_VERIFY(pso->effortWeightBox()->isEnabled());
+    // A request's exact weight is kept until the box is edited.
+    TuningRequest r = pso->request();
+    r.tuning.effort_weight = 123.45678;
+    pso->setRequest(r);
+    QCOMPARE(pso->request().tuning.effort_weight, 123.45678);
+  }
+
+  /// Item 4: a pinned baseline adds one legend entry per plot, which hides and shows every ghost.
+  void aPinnedBaselineHasOneLegendEntryThatHidesItsGhostCurves() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    // The legend's entries: the plot's items that have one, each with its label widget.
+    const auto entries = [](FigureWidget* f) {
+      std::vector<std::pair<QString, QwtLegendLabel*>> out;
+      auto* legend = qobject_cast<QwtLegend*>(f->plot()->legend());
+      for (QwtPlotItem* item : f->plot()->itemList())
+        if (item->testItemAttribute(QwtPlotItem::Legend))
+          out.emplace_back(item->title().text(), qobject_cast<QwtLegendLabel*>(legend->legendWidget(f->plot()->itemToInfo(item))));
+      return out;
+    };
+    std::vector<std::size_t> entries_before;
+    for (FigureWidget* f : w.figures()) entries_before.push_back(entries(f).size());
+    w.pinBaseline();
+    for (std::size_t i = 0; i < w.figures().size(); ++i) {
+      FigureWidget* f = w.figures()[i];
+      QCOMPARE(entries(f).size(), entries_before[i] + 1);
+      QwtLegendLabel* entry = nullptr;
+      for (const auto& [title, label] : entries(f)) {
+        QVERIFY2(!title.endsWith("(baseline)"), qPrintable(title));
+        if (title == "baseline (faded)") entry = label;
+      }
+      QVERIFY(entry != nullptr);
+      std::size_t ghosts = 0;
+      for (QwtPlotCurve* c : testing::curvesOf(f)) ghosts += c->title().text().endsWith("(baseline)") && c->isVisible();
+      QVERIFY(ghosts >= 1);
+      QTest::mouseClick(entry, Qt::LeftButton);
+      for (QwtPlotCurve* c : testing::curvesOf(f))
+        QVERIFY2(c->isVisible() != c->title().text().endsWith("(baseline)"), qPrintable(c->title().text()));
+      for (const auto& [title, label] : entries(f))
+        if (title == "baseline (faded)") QTest::mouseClick(label, Qt::LeftButton);
+      for (QwtPlotCurve* c : testing::curvesOf(f)) QVERIFY(c->isVisible());
+    }
+    // v and v_c are told apart in the legend: same hue, another shade, dashed.
+    const auto curves = testing::curvesOf(w.figures()[3]);
+    const auto named = [&](const QString& t) {
+      for (QwtPlotCurve* c : curves)
+        if (c->title().text() == t) return c;
+      return static_cast<QwtPlotCurve*>(nullptr);
+    };
+    QVERIFY(named("v") && named("v_c (commanded)"));
+    QVERIFY(named("v")->pen().color() != named("v_c (commanded)")->pen().color());
+    QCOMPARE(named("v_c (commanded)")->pen().style(), Qt::DashLine);
+    QVERIFY(named("v_c (commanded)")->legendIconSize().width() >= 16);
   }
 };
 

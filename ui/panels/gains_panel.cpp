@@ -1,6 +1,8 @@
 #include "panels/gains_panel.hpp"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 
 #include <QDoubleSpinBox>
@@ -55,11 +57,43 @@ QString tooltipFor(std::size_t i) {
   return utf8(p.label) + " [" + utf8(p.unit) + "]: " + utf8(p.description);
 }
 
-QString scoreText(const CaseRun* r, double TrackingMetrics::*field) {
+/// A score of a run that did not diverge, or nothing.
+std::optional<double> scoreOf(const CaseRun* r, double TrackingMetrics::*field) {
+  if (r == nullptr || r->summary.status != RunStatus::Ok) return std::nullopt;
+  return r->summary.metrics.*field;
+}
+
+/// Where each score row reads its value, and how it is printed.
+struct ScoreField {
+  double TrackingMetrics::*field;
+  char format;
+  int precision;
+};
+constexpr std::array<ScoreField, 7> kScoreFields = {{{&TrackingMetrics::mse_x, 'e', 3},
+                                                     {&TrackingMetrics::mse_y, 'e', 3},
+                                                     {&TrackingMetrics::mse_theta, 'e', 3},
+                                                     {&TrackingMetrics::itae, 'g', 4},
+                                                     {&TrackingMetrics::peak_v, 'g', 4},
+                                                     {&TrackingMetrics::peak_omega, 'g', 4},
+                                                     {&TrackingMetrics::peak_tau, 'g', 4}}};
+
+QString scoreText(const CaseRun* r, const ScoreField& f) {
   if (r == nullptr) return "–";
-  if (r->summary.status != RunStatus::Ok)
-    return "diverged at " + QString::number(r->summary.diverged_at_s.value_or(0.0), 'f', 2) + " s";
-  return QString::number(r->summary.metrics.*field, 'e', 3);
+  if (r->summary.status != RunStatus::Ok) return "diverged";
+  return QString::number(r->summary.metrics.*f.field, f.format, f.precision);
+}
+
+/// (this − baseline) / baseline in %, signed, or nothing where either is missing or the base is 0.
+std::optional<double> percentChange(std::optional<double> now, std::optional<double> base) {
+  if (!now || !base || *base == 0.0 || !std::isfinite(*now) || !std::isfinite(*base)) return std::nullopt;
+  return 100.0 * (*now - *base) / std::abs(*base);
+}
+
+QString percentText(double change) {
+  // "+12.3 %", "−4.0 %", "0.0 %": one decimal, a real minus sign.
+  const QString number = QString::number(std::abs(change), 'f', 1);
+  if (number == "0.0") return "0.0 %";
+  return QString(change > 0 ? "+" : "−") + number + " %";
 }
 }  // namespace
 
@@ -130,10 +164,24 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
   connect(pin_, &QPushButton::clicked, this, &GainsPanel::pinRequested);
   connect(unpin_, &QPushButton::clicked, this, &GainsPanel::unpinRequested);
 
-  scores_ = new QTableWidget(6, 4, this);
-  scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline", "p95"});
-  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE", "saturated", "diverged"});
-  scores_->setToolTip("MSE x, y [m²] and θ [rad²]: means over the samples k = 0 … N (docs/model.md §7); ITAE = Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4; saturated: the share of samples whose torque the drive's limits clamped (with the Plant panel's actuator limits on, docs/model.md §10); p95 sampled: the 95th percentile over the Uncertainty panel's robots that did not diverge, and the share of them that diverged (docs/model.md §11)");
+  scores_ = new QTableWidget(kScoreRows, kScoreColumns, this);
+  scores_->setHorizontalHeaderLabels({"this run", "paper", "baseline", "Δ %", "p95"});
+  scores_->setVerticalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE", "peak |v|", "peak |ω|", "peak |τ|", "saturated", "diverged"});
+  const QStringList row_tips{"mean of (x_r − x)² over the samples k = 0 … N [m²] (docs/model.md §7)",
+                             "mean of (y_r − y)² [m²]",
+                             "mean of e3² [rad²]",
+                             "Σ t_k (|x_r − x| + |y_r − y| + |e3|) T0, the PSO objective of section 4",
+                             "the largest |v| over the samples [m/s]: how fast the gains drive the robot",
+                             "the largest |ω| over the samples [rad/s]",
+                             "the largest wheel torque |τ_r| or |τ_l| over the samples [N·m]",
+                             "the share of samples whose torque the drive's limits clamped (with the Plant panel's actuator "
+                             "limits on, docs/model.md §10)",
+                             "whether the run diverged, and when"};
+  for (int r = 0; r < kScoreRows; ++r) scores_->verticalHeaderItem(r)->setToolTip(row_tips[r]);
+  scores_->setToolTip("The run's scores; the paper's MSE; with a baseline pinned, its scores and the change against it "
+                      "(green: this run's is lower); with the Uncertainty panel on, the 95th percentile over its robots "
+                      "that did not diverge and the share of them that diverged (docs/model.md §11). A diverged run has "
+                      "no scores. Hover over a row's name for what it is.");
   scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   scores_->setFont(QFont("DejaVu Sans", 8));
@@ -170,76 +218,112 @@ void GainsPanel::setController(const ControllerType& controller) {
   }
 }
 
+QTableWidgetItem* GainsPanel::setScore(int row, int column, const QString& text) {
+  auto* item = new QTableWidgetItem(text);
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  scores_->setItem(row, column, item);
+  return item;
+}
+
 void GainsPanel::showScores(const CaseRun* run, const CaseRun* baseline) {
-  double TrackingMetrics::*const fields[4] = {&TrackingMetrics::mse_x, &TrackingMetrics::mse_y, &TrackingMetrics::mse_theta,
-                                              &TrackingMetrics::itae};
-  const auto set = [this](int r, int c, const QString& text) {
-    auto* item = new QTableWidgetItem(text);
-    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    scores_->setItem(r, c, item);
+  const auto set = [this](int r, int c, const QString& text) { return setScore(r, c, text); };
+  const QColor better(0, 120, 40), worse(170, 30, 30);
+  const auto divergedTip = [](const CaseRun* r) {
+    return r && r->summary.status != RunStatus::Ok
+               ? QString("diverged at t = %1 s: no scores").arg(r->summary.diverged_at_s.value_or(0.0), 0, 'f', 2)
+               : QString();
   };
-  for (int r = 0; r < 4; ++r) {
-    set(r, 0, scoreText(run, fields[r]));
-    set(r, 2, scoreText(baseline, fields[r]));
+  const auto delta = [&](int r, std::optional<double> now, std::optional<double> base) {
+    QTableWidgetItem* item = set(r, kDelta, "–");
+    if (const std::optional<double> change = percentChange(now, base)) {
+      item->setText(percentText(*change));
+      if (item->text() != "0.0 %") item->setForeground(*change < 0 ? better : worse);
+    } else if (baseline) {
+      item->setToolTip("no change to show: a run diverged, or the baseline's value is 0");
+    }
+  };
+  for (int r = 0; r < static_cast<int>(kScoreFields.size()); ++r) {
+    const ScoreField& f = kScoreFields[static_cast<std::size_t>(r)];
+    set(r, kThisRun, scoreText(run, f))->setToolTip(divergedTip(run));
+    set(r, kBaseline, scoreText(baseline, f))->setToolTip(divergedTip(baseline));
+    delta(r, scoreOf(run, f.field), scoreOf(baseline, f.field));
     QString paper = "–";
-    if (run && run->scenario.paper_mse && r < 3) {
+    if (run && run->scenario.paper_mse && r <= kMseTheta) {
       const ChannelValues& m = *run->scenario.paper_mse;
-      const double theirs = r == 0 ? m.x : r == 1 ? m.y : m.theta;
+      const double theirs = r == kMseX ? m.x : r == kMseY ? m.y : m.theta;
       paper = QString::number(theirs, 'e', 3);
       // Green where this run beats the paper's number, dark red where it does not.
       if (run->summary.status == RunStatus::Ok) {
-        const bool better = run->summary.metrics.*fields[r] <= theirs;
-        scores_->item(r, 0)->setForeground(better ? QColor(0, 120, 40) : QColor(170, 30, 30));
-        scores_->item(r, 0)->setToolTip(better ? "at or below the paper's MSE" : "above the paper's MSE");
+        const bool at_or_below = run->summary.metrics.*f.field <= theirs;
+        scores_->item(r, kThisRun)->setForeground(at_or_below ? better : worse);
+        scores_->item(r, kThisRun)->setToolTip(at_or_below ? "at or below the paper's MSE" : "above the paper's MSE");
       }
     }
-    set(r, 1, paper);
+    set(r, kPaper, paper);
   }
   // The share of samples in saturation, where the plant has drive limits ("–" where it has none).
-  const auto saturation = [](const CaseRun* r) -> QString {
-    if (r == nullptr || !r->scenario.plant.actuator) return "–";
-    return QString::number(100.0 * r->summary.saturationFraction(), 'f', 1) + " %" +
-           (r->summary.status == RunStatus::Ok ? "" : " (diverged)");
+  const auto saturation = [](const CaseRun* r) -> std::optional<double> {
+    if (r == nullptr || !r->scenario.plant.actuator) return std::nullopt;
+    return 100.0 * r->summary.saturationFraction();
   };
-  set(4, 0, saturation(run));
-  set(4, 1, "–");
-  set(4, 2, saturation(baseline));
+  const auto saturationText = [&](const CaseRun* r) -> QString {
+    const std::optional<double> share = saturation(r);
+    if (!share) return "–";
+    return QString::number(*share, 'f', 1) + " %" + (r->summary.status == RunStatus::Ok ? "" : " (diverged)");
+  };
+  set(kSaturated, kThisRun, saturationText(run));
+  set(kSaturated, kPaper, "–");
+  set(kSaturated, kBaseline, saturationText(baseline));
+  const bool both_ok = run && baseline && run->summary.status == RunStatus::Ok && baseline->summary.status == RunStatus::Ok;
+  delta(kSaturated, both_ok ? saturation(run) : std::nullopt, both_ok ? saturation(baseline) : std::nullopt);
+  const auto divergedText = [](const CaseRun* r) -> QString {
+    if (r == nullptr) return "–";
+    if (r->summary.status == RunStatus::Ok) return "no";
+    return QString("at %1 s").arg(r->summary.diverged_at_s.value_or(0.0), 0, 'f', 2);
+  };
+  set(kDiverged, kThisRun, divergedText(run));
+  set(kDiverged, kPaper, "–");
+  set(kDiverged, kBaseline, divergedText(baseline));
+  set(kDiverged, kDelta, "–");
+  for (const CaseRun* r : {run, baseline})
+    if (r && r->summary.status != RunStatus::Ok)
+      scores_->item(kDiverged, r == run ? kThisRun : kBaseline)->setForeground(worse);
   unpin_->setEnabled(baseline != nullptr);
-  for (int c = 0; c < 3; ++c) set(5, c, c == 0 && run ? (run->summary.status == RunStatus::Ok ? "no" : "yes") : "–");
+  scores_->setColumnHidden(kBaseline, baseline == nullptr);
+  scores_->setColumnHidden(kDelta, baseline == nullptr);
 }
 
 void GainsPanel::showPopulation(const MonteCarloResult* mc, bool pending) {
-  const auto set = [this](int r, const QString& text) {
-    auto* item = new QTableWidgetItem(text);
-    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    scores_->setItem(r, 3, item);
-  };
+  const auto set = [this](int r, const QString& text) { setScore(r, kP95, text); };
   const QString none = pending ? "…" : "–";
   const std::optional<ScoreDistribution>* rows[] = {mc ? &mc->mse_x : nullptr, mc ? &mc->mse_y : nullptr,
                                                     mc ? &mc->mse_theta : nullptr, mc ? &mc->itae : nullptr};
   // More than 5 % of the robots lost: the 95th percentile over all of them is a diverged run, so
   // the column says so rather than show the p95 of those that survived.
   const bool lost = mc && mc->divergenceRate() > 0.05;
-  for (int r = 0; r < 4; ++r) {
+  for (int r = 0; r <= kItae; ++r) {
     if (!mc) {
       set(r, none);
       continue;
     }
     set(r, lost || !*rows[r] ? QString("diverged") : QString::number((*rows[r])->p95, 'e', 2));
     if (lost) {
-      scores_->item(r, 3)->setForeground(QColor(170, 30, 30));
-      scores_->item(r, 3)->setToolTip(QString("more than 5 % of the robots diverged; the p95 of the %1 that did not is %2")
+      scores_->item(r, kP95)->setForeground(QColor(170, 30, 30));
+      scores_->item(r, kP95)->setToolTip(QString("more than 5 % of the robots diverged; the p95 of the %1 that did not is %2")
                                           .arg(mc->size() - mc->diverged)
                                           .arg(*rows[r] ? QString::number((*rows[r])->p95, 'e', 3) : QString("–")));
     }
   }
-  set(4, mc && mc->saturation ? QString::number(100.0 * mc->saturation->p95, 'f', 1) + " %" : none);
-  set(5, mc ? QString::number(100.0 * mc->divergenceRate(), 'f', 1) + " %" : none);
+  set(kSaturated, mc && mc->saturation ? QString::number(100.0 * mc->saturation->p95, 'f', 1) + " %" : none);
+  set(kDiverged, mc ? QString::number(100.0 * mc->divergenceRate(), 'f', 1) + " %" : none);
   if (mc) {
-    scores_->item(5, 3)->setToolTip(QString("%1 of %2 sampled robots diverged").arg(mc->diverged).arg(mc->size()));
-    if (mc->diverged > 0) scores_->item(5, 3)->setForeground(QColor(170, 30, 30));
+    scores_->item(kDiverged, kP95)->setToolTip(QString("%1 of %2 sampled robots diverged").arg(mc->diverged).arg(mc->size()));
+    if (mc->diverged > 0) scores_->item(kDiverged, kP95)->setForeground(QColor(170, 30, 30));
   }
-  scores_->setHorizontalHeaderItem(3, new QTableWidgetItem(mc ? QString("p95 (%1)").arg(mc->size()) : QString("p95")));
+  scores_->setHorizontalHeaderItem(kP95, new QTableWidgetItem(mc ? QString("p95 (%1)").arg(mc->size()) : QString("p95")));
+  // The peaks are not sampled (docs/model.md §11 reports the scores above and the saturation).
+  for (int r = kPeakV; r <= kPeakTau; ++r) set(r, mc ? QString("–") : none);
+  scores_->setColumnHidden(kP95, mc == nullptr && !pending);
 }
 
 }  // namespace wmr::ui

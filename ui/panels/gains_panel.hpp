@@ -18,6 +18,7 @@ class QLabel;
 class QPushButton;
 class QSlider;
 class QTableWidget;
+class QTableWidgetItem;
 
 namespace wmr::ui {
 
@@ -45,10 +46,15 @@ class GainsPanel : public QWidget {
   ControllerParams params() const;
   /// Enables the rows the controller reads; λ and μ are shown for fopid only.
   void setController(const ControllerType& controller);
-  /// The scores of the run on screen (nullptr: none yet), the paper's and the baseline's.
+  /// The scores table's rows and columns.
+  enum ScoreRow { kMseX, kMseY, kMseTheta, kItae, kPeakV, kPeakOmega, kPeakTau, kSaturated, kDiverged, kScoreRows };
+  enum ScoreColumn { kThisRun, kPaper, kBaseline, kDelta, kP95, kScoreColumns };
+  /// The scores of the run on screen (nullptr: none yet), the paper's and the baseline's, and the
+  /// difference against the baseline in % (green where this run's is lower). The baseline's two
+  /// columns are shown only while one is pinned.
   void showScores(const CaseRun* run, const CaseRun* baseline);
-  /// The last column: the population's p95 of each score and its divergence rate; none: "–", or
-  /// "…" while `pending` (the population is being simulated).
+  /// The p95 column: the population's p95 of each score and its divergence rate; none: "–", or
+  /// "…" while `pending` (the population is being simulated). Shown only with a population.
   void showPopulation(const MonteCarloResult* mc, bool pending);
 
   QSlider* slider(std::size_t i) const { return rows_[i].slider; }
@@ -64,6 +70,7 @@ class GainsPanel : public QWidget {
   void unpinRequested();
 
  private:
+  QTableWidgetItem* setScore(int row, int column, const QString& text);  ///< right-aligned
   struct Row {
     QLabel* label = nullptr;
     QSlider* slider = nullptr;

@@ -147,6 +147,15 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   clamp_ = coefficient(1.0, "velocity clamp: |v| at most this fraction of each range (0: off; docs/model.md §5)");
   grid->addWidget(new QLabel("v clamp"), 7, 0);
   grid->addWidget(clamp_, 7, 1);
+  // Any optimiser: what the gains cost in torque, beside how well they track (--effort-weight).
+  effort_ = coefficient(1e9, "effort weight W: every evaluation scores objective + W × Σ (τ_r² + τ_l²) T0 [N²·m²·s] "
+                             "(docs/model.md §5, --effort-weight); 0: off. Tuned gains can drive the robot at many "
+                             "times the reference's speed (the scores table's peaks say how hard): a W of 100 to 1000 "
+                             "weighs the effort against circle-1's ITAE of about 1");
+  effort_->setDecimals(3);
+  effort_->setSingleStep(10.0);
+  grid->addWidget(new QLabel("effort W"), 7, 2);
+  grid->addWidget(effort_, 7, 3);
   robust_ = new QComboBox(options);
   robust_->addItems({"nominal", "mean", "worst", "cvar"});
   robust_->setToolTip("nominal: the scenario's own robot; mean, worst, cvar: each gain set scored on K robots sampled "
@@ -282,7 +291,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
     setRequest(r);
     Q_EMIT settingsChanged();
   });
-  for (QDoubleSpinBox* box : {c1_, c2_, inertia_, inertia_end_, constriction_, clamp_})
+  for (QDoubleSpinBox* box : {c1_, c2_, inertia_, inertia_end_, constriction_, clamp_, effort_})
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &PsoPanel::settingsChanged);
   for (QComboBox* box : {cloud_x_, cloud_y_})
     connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
@@ -307,6 +316,7 @@ TuningRequest PsoPanel::request() const {
   r.preset = kPsoPresets[static_cast<std::size_t>(preset_->currentIndex())].preset;
   r.pso = kept_;  // the options without a box here (velocity clamp, boundary, topology) stay as set
   r.tuning.objective = objectives()[static_cast<std::size_t>(objective_->currentIndex())].name;
+  r.tuning.effort_weight = exactOr(effort_, given_effort_);
   r.pso.particles = static_cast<std::size_t>(particles_->value());
   r.pso.iterations = static_cast<std::size_t>(iterations_->value());
   r.seed = static_cast<std::uint64_t>(seed_->value());
@@ -358,8 +368,10 @@ void PsoPanel::setRequest(const TuningRequest& r) {
   for (QObject* o : std::initializer_list<QObject*>{preset_, objective_, particles_, iterations_, seed_, threads_, table_,
                                                      joint_, cloud_x_, cloud_y_, c1_, c2_, inertia_, inertia_end_,
                                                      constriction_, clamp_, stall_, robust_, level_, samples_, optimiser_,
-                                                     polish_, polish_share_})
+                                                     polish_, polish_share_, effort_})
     blockers.push_back(std::make_unique<QSignalBlocker>(o));
+  effort_->setValue(s.effort_weight);
+  given_effort_ = s.effort_weight;
   optimiser_->setCurrentText(QString::fromStdString(r.optimiser));
   polish_->setCurrentText(QString::fromStdString(r.polish.method));
   polish_share_->setValue(r.polish.share);
@@ -481,7 +493,7 @@ void PsoPanel::setRunning(bool running) {
   running_ = running;
   start_->setEnabled(!running);
   stop_->setEnabled(running);
-  for (QWidget* w : std::initializer_list<QWidget*>{objective_, seed_, threads_, table_, joint_, robust_})
+  for (QWidget* w : std::initializer_list<QWidget*>{objective_, seed_, threads_, table_, joint_, robust_, effort_})
     w->setEnabled(!running);
   enableForOptimiser(running);
   level_->setEnabled(!running && robust_->currentText() == "cvar");

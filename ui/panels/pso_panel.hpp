@@ -73,6 +73,7 @@ class PsoPanel : public QWidget {
   QComboBox* presetBox() const { return preset_; }
   QDoubleSpinBox* c1Box() const { return c1_; }
   QDoubleSpinBox* velocityClampBox() const { return clamp_; }
+  QDoubleSpinBox* effortWeightBox() const { return effort_; }
   QComboBox* optimiserBox() const { return optimiser_; }
   /// The further cases to tune jointly with the current one (tick boxes).
   QListWidget* jointList() const { return joint_; }
@@ -113,6 +114,8 @@ class PsoPanel : public QWidget {
   QComboBox* preset_;
   QSpinBox *particles_, *iterations_, *seed_, *threads_, *stall_;
   QDoubleSpinBox *c1_, *c2_, *inertia_, *inertia_end_, *constriction_, *clamp_;
+  QDoubleSpinBox* effort_;     ///< the objective's effort weight (any optimiser)
+  double given_effort_ = 0.0;  ///< the request's effort weight, kept exactly until the box is edited
   QComboBox* objective_;
   QComboBox* robust_;       ///< nominal, mean, worst, cvar (docs/model.md §11)
   QDoubleSpinBox* level_;   ///< cvar's α

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QPainter>
 #include <QVBoxLayout>
 #include <QResizeEvent>
 #include <qwt_legend.h>
+#include <qwt_graphic.h>
 #include <qwt_legend_label.h>
 #include <qwt_picker_machine.h>
 #include <qwt_plot_magnifier.h>
@@ -37,6 +39,9 @@ const QColor kBlue(31, 78, 156);
 const QColor kOrange(230, 120, 20);
 const QColor kBlack(0, 0, 0);
 const QColor kGrey(120, 120, 120);
+// A commanded value beside the actual one: the same hue, lighter, and dashed.
+const QColor kLightBlue(110, 160, 225);
+const QColor kLightOrange(245, 175, 105);
 
 using namespace sample_value;
 
@@ -97,9 +102,9 @@ const std::vector<FigureSpec>& runFigures() {
        {{"e3 = θ_r − θ", errorTheta, kBlue, Qt::SolidLine, false, BandSignal::E3}}, false},
       {"velocity", "Linear and angular velocity", "t [s]", "v [m/s]", "ω [rad/s]",
        {{"v", sample_value::v, kBlue, Qt::SolidLine, false, BandSignal::V},
-        {"v_c (commanded)", vCmd, kBlue, Qt::DashLine},
+        {"v_c (commanded)", vCmd, kLightBlue, Qt::DashLine},
         {"ω", omega, kOrange, Qt::SolidLine, true, BandSignal::Omega},
-        {"ω_c (commanded)", omegaCmd, kOrange, Qt::DashLine, true}},
+        {"ω_c (commanded)", omegaCmd, kLightOrange, Qt::DashLine, true}},
        false},
       {"torque", "Wheel torques", "t [s]", "τ [N·m]", "",
        {{"τ_r (right)", tauR, kBlue, Qt::SolidLine, false, BandSignal::TauR},
@@ -256,7 +261,39 @@ void FigureWidget::updateUncertaintyData() {
   }
 }
 
+namespace {
+/// The baseline's one legend entry: every ghost curve hides and shows with it, so that a pinned
+/// run adds one entry to a legend instead of one per curve.
+const QString kBaselineEntry = "baseline (faded)";
+constexpr int kLegendEntryRtti = QwtPlotItem::Rtti_PlotUserItem + 1;
+
+class LegendEntry : public QwtPlotItem {
+ public:
+  LegendEntry(const QString& title, const QColor& colour) : QwtPlotItem(QwtText(title)), colour_(colour) {
+    setItemAttribute(QwtPlotItem::Legend, true);
+    setItemAttribute(QwtPlotItem::AutoScale, false);
+    setLegendIconSize(QSize(16, 8));
+  }
+  int rtti() const override { return kLegendEntryRtti; }
+  void draw(QPainter*, const QwtScaleMap&, const QwtScaleMap&, const QRectF&) const override {}
+  QwtGraphic legendIcon(int, const QSizeF& size) const override {
+    QwtGraphic icon;
+    icon.setDefaultSize(size);
+    QPainter painter(&icon);
+    painter.setPen(QPen(colour_, 2.0));
+    painter.drawLine(QPointF(0.0, size.height() / 2), QPointF(size.width(), size.height() / 2));
+    return icon;
+  }
+
+ private:
+  QColor colour_;
+};
+
+bool isGhost(const QString& title) { return title.endsWith(" (baseline)"); }
+}  // namespace
+
 void FigureWidget::rebuild() {
+  plot_->detachItems(kLegendEntryRtti, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
@@ -281,6 +318,7 @@ void FigureWidget::rebuild() {
         QwtPlotCurve* curve = addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(log, xs[i], ys[i]),
                                        colourOf(spec_.curves[i]), spec_.curves[i].style);
         if (!ghost) run_curves_.push_back({curve, xs[i], ys[i]});
+        showInLegend(plot_, curve, !ghost);
       }
       if (!ghost && !log->samples.empty()) {
         const Sample& first = log->samples.front();
@@ -310,6 +348,7 @@ void FigureWidget::rebuild() {
         QwtPlotCurve* curve = addCurve(plot_, titleOf(c), new RunSeries(log, time, c.y), colourOf(c), c.style,
                                        c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
         if (!ghost) run_curves_.push_back({curve, time, c.y});
+        showInLegend(plot_, curve, !ghost);
       }
       if (!ghost && torque_limit_ && spec_.id == "torque" && !log->samples.empty()) {
         // The drives' bounds as curves over the run (so that the axis always shows them) and what
@@ -341,9 +380,12 @@ void FigureWidget::rebuild() {
       }
     }
   }
+  if (baseline_) (new LegendEntry(kBaselineEntry, QColor(90, 90, 90, 110)))->attach(plot_);
   auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
+  const bool baseline_hidden = hidden_.count(kBaselineEntry) != 0;
   for (QwtPlotItem* item : plot_->itemList()) {
-    const bool hide = hidden_.count(item->title().text()) != 0;
+    const QString title = item->title().text();
+    const bool hide = hidden_.count(title) != 0 || (baseline_hidden && isGhost(title));
     item->setVisible(!hide);
     if (legend)
       if (auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(plot_->itemToInfo(item)))) label->setChecked(hide);
@@ -406,7 +448,7 @@ QString FigureWidget::cursorText() const {
                               : QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
   for (const bool ghost : {false, true}) {
     const Sample* s = sampleAt(ghost ? baseline_.get() : log_.get(), *cursor_t_);
-    if (!s) continue;
+    if (!s || (ghost && hidden_.count(kBaselineEntry) != 0)) continue;
     const QString suffix = ghost ? " (baseline)" : "";
     if (spec_.trajectory) {
       lines << QString("robot%1 %2, %3").arg(suffix, valueText(s->x), valueText(s->y));
@@ -756,6 +798,7 @@ QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPoint
   curve->setData(data);
   curve->setYAxis(y_axis);
   curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+  curve->setLegendIconSize(QSize(20, 8));  // wide enough to show a dash
   curve->attach(plot);
   return curve;
 }
