@@ -9,6 +9,7 @@ add_library(wmr_ui STATIC
   dialogs/export_dialog.cpp
   document/recovery_file.cpp
   document/session_document.cpp
+  document/edit_history.cpp
   document/shortcut_router.cpp
   panels/gains_panel.cpp
   panels/pso_panel.cpp

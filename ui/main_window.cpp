@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include "dialogs/export_dialog.hpp"
+#include "document/edit_history.hpp"
 #include "document/shortcut_router.hpp"
 
 #include <algorithm>
@@ -25,6 +26,8 @@
 #include <QMenuBar>
 #include <QScrollArea>
 #include <QSettings>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QSpinBox>
 #include <QStatusBar>
 
@@ -107,16 +110,25 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   uncertainty_ = new UncertaintyPanel(this);
   pso_ = new PsoPanel(doc_.builtinNames(), this);
   robot_ = new RobotView(this);
+  history_ = new EditHistory([this](const Scenario& s) { restoreEdit(s); }, this);
+  auto* history_view = new QUndoView(history_->stack(), this);
+  history_view->setEmptyLabel("as loaded");
+  history_view->setObjectName("history-view");
+  history_view->setToolTip("Every change of the gains and the settings since the case was loaded: click one to go back "
+                           "to it (Ctrl+Z undoes, Ctrl+Shift+Z redoes)");
   scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
   gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea, true);
   plant_dock_ = dock("Plant", "dock-plant", plant_, Qt::LeftDockWidgetArea, true);
   uncertainty_dock_ = dock("Uncertainty", "dock-uncertainty", uncertainty_, Qt::LeftDockWidgetArea, true);
+
   robot_dock_ = dock("Robot view", "dock-robot", robot_, Qt::RightDockWidgetArea);
   pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea);
+  history_dock_ = dock("History", "dock-history", history_view, Qt::RightDockWidgetArea);
   tabifyDockWidget(scenario_dock_, gains_dock_);
   tabifyDockWidget(gains_dock_, plant_dock_);
   tabifyDockWidget(plant_dock_, uncertainty_dock_);
   tabifyDockWidget(robot_dock_, pso_dock_);
+  tabifyDockWidget(pso_dock_, history_dock_);
   gains_dock_->raise();
   robot_dock_->raise();
   resize(1600, 1000);  // before restoreGeometry; the window manager caps it to the screen
@@ -137,17 +149,10 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     const std::shared_ptr<const ControllerType> controller = scenario_->controller();
     gains_->setController(*controller);
     pso_->setContext(*controller, doc_.caseName());
-    markEdited();
-    requestRun();
+    runEdit();
   });
-  connect(plant_, &PlantPanel::edited, this, [this] {
-    markEdited();
-    requestRun();
-  });
-  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] {
-    markEdited();
-    requestRun();
-  });
+  connect(plant_, &PlantPanel::edited, this, [this] { runEdit(); });
+  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] { runEdit(); });
   connect(sim_, &SimulationWorker::bandFinished, this, &MainWindow::onBandFinished);
   connect(sim_, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {
     uncertainty_->showError("not sampled: " + message);
@@ -166,10 +171,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     if (!path.isEmpty()) openScenarioFile(path);
   });
   connect(scenario_, &ScenarioPanel::saveRequested, this, &MainWindow::saveScenarioDialog);
-  connect(gains_, &GainsPanel::paramsChanged, this, [this] {
-    markEdited();
-    requestRun();
-  });
+  connect(gains_, &GainsPanel::paramsChanged, this, [this] { runEdit(); });
   connect(gains_, &GainsPanel::resetRequested, this, &MainWindow::resetGains);
   connect(gains_, &GainsPanel::pinRequested, this, &MainWindow::pinBaseline);
   connect(gains_, &GainsPanel::unpinRequested, this, &MainWindow::unpinBaseline);
@@ -253,6 +255,19 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   action(file, "&Quit", QKeySequence::Quit, [this] { close(); });
 
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  for (const bool is_undo : {true, false}) {
+    QAction* a = is_undo ? history_->stack()->createUndoAction(this, "&Undo") : history_->stack()->createRedoAction(this, "&Redo");
+    a->setObjectName(is_undo ? "action-undo" : "action-redo");
+    // Spelled out: the standard keys are empty on platforms without a theme; Ctrl+Y redoes too.
+    a->setShortcuts(is_undo ? QList<QKeySequence>{QKeySequence("Ctrl+Z")}
+                            : QList<QKeySequence>{QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")});
+    edit->addAction(a);
+    shortcuts_->addCommand(a);
+  }
+  edit->addSeparator();
+  edit->addAction(history_dock_->toggleViewAction());
+
   QMenu* run = menuBar()->addMenu("&Run");
   action(run, "&Pin as baseline", QKeySequence("Ctrl+B"), [this] { pinBaseline(); });
   action(run, "&Unpin baseline", QKeySequence("Ctrl+Shift+B"), [this] { unpinBaseline(); });
@@ -266,7 +281,7 @@ void MainWindow::buildMenus() {
   action(view, "&Reset zoom", QKeySequence("Ctrl+0"), [this] { resetZoom(); });
   action(view, "&Play / pause", QKeySequence("Space"), [this] { robot_->setPlaying(!robot_->isPlaying()); });
   view->addSeparator();
-  for (QDockWidget* d : {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, robot_dock_, pso_dock_})
+  for (QDockWidget* d : {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, history_dock_, robot_dock_, pso_dock_})
     view->addAction(d->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu("&Help");
@@ -422,6 +437,7 @@ void MainWindow::showScenario(const Scenario& scenario, const std::string& case_
   pso_->setContext(*scenario.controller, case_name);
   updateTitle();
   requestRun();
+  history_->reset(editedScenario());  // a new document: a new history
 }
 
 bool MainWindow::loadCase(const std::string& name) {
@@ -667,14 +683,44 @@ void MainWindow::applyBest() {
   if (!doc_.tuning() || doc_.tuning()->result.history.empty()) return;
   ControllerParams best = doc_.tuning()->best;
   gains_->setParams(best);
-  markEdited();
-  requestRun();
+  runEdit("Apply best gains");
 }
 
 void MainWindow::resetGains() {
   gains_->setParams(doc_.base().params());
+  runEdit("Reset gains");
+}
+
+void MainWindow::runEdit(const std::string& action) {
+  markEdited();
+  requestRun();  // takes on a valid uncertainty first: the history records what runs
+  history_->record(editedScenario(), action);
+}
+
+void MainWindow::restoreEdit(const Scenario& s) {
+  // The panels show the state without emitting their edits; the document's loaded scenario (what
+  // Reset gains returns to) stays.
+  scenario_->setScenario(s, doc_.caseName());
+  plant_->setPlant(s.plant, s.robot);
+  uncertainty_->setScenario(s);
+  valid_uncertainty_ = s.uncertainty;
+  gains_->setParams(s.params());
+  gains_->setController(*s.controller);
+  pso_->setContext(*s.controller, doc_.caseName());
   markEdited();
   requestRun();
+}
+
+bool MainWindow::undo() {
+  if (!history_->stack()->canUndo()) return false;
+  history_->stack()->undo();
+  return true;
+}
+
+bool MainWindow::redo() {
+  if (!history_->stack()->canRedo()) return false;
+  history_->stack()->redo();
+  return true;
 }
 
 void MainWindow::saveScenarioDialog() {

@@ -32,6 +32,7 @@ class PsoPanel;
 class RobotView;
 class ScenarioPanel;
 class ShortcutRouter;
+class EditHistory;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -71,6 +72,10 @@ class MainWindow : public QMainWindow {
   void resetZoom();
   /// Back to the gains of the scenario as loaded.
   void resetGains();
+  /// Undoes / redoes the last edit of the gains or the settings (Edit menu); false if none.
+  bool undo();
+  bool redo();
+  EditHistory* history() const { return history_; }
 
   // State, for tests and benchmarks.
   CaseRunPtr currentResult() const { return doc_.result(); }
@@ -122,6 +127,11 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void requestRun();
+  /// After the user edited the gains or a setting: marks the document, runs, records it for undo
+  /// (`action` names a change of several settings at once).
+  void runEdit(const std::string& action = {});
+  /// Puts an undone or redone state on the panels and runs it.
+  void restoreEdit(const Scenario& s);
   void onRunFinished(const CaseRunPtr& result, quint64 generation);
   void onBandFinished(const MonteCarloPtr& result, quint64 generation);
   void drawTuning();
@@ -168,7 +178,9 @@ class MainWindow : public QMainWindow {
   std::vector<FigureWidget*> figures_;
   QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *uncertainty_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
-  ShortcutRouter* shortcuts_ = nullptr;  ///< the menu commands' keys against a focused box's
+  ShortcutRouter* shortcuts_ = nullptr;
+  EditHistory* history_ = nullptr;        ///< undo and redo of the edits
+  QDockWidget* history_dock_ = nullptr;   ///< the history's list  ///< the menu commands' keys against a focused box's
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline
   TuningWorker* tuner_;

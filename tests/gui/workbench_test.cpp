@@ -6,6 +6,8 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QTemporaryDir>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QTimer>
 
 #include <fstream>
@@ -20,6 +22,7 @@
 
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
+#include "document/edit_history.hpp"
 #include "panels/gains_panel.hpp"
 #include "control/parameters.hpp"
 #include "panels/pso_panel.hpp"
@@ -303,6 +306,81 @@ class WorkbenchTest : public QObject {
     QVERIFY(named("v")->pen().color() != named("v_c (commanded)")->pen().color());
     QCOMPARE(named("v_c (commanded)")->pen().style(), Qt::DashLine);
     QVERIFY(named("v_c (commanded)")->legendIconSize().width() >= 16);
+  }
+
+  /// Undo and redo (Edit menu, Ctrl+Z / Ctrl+Shift+Z): the exact gains and settings come back.
+  void undoAndRedoRestoreTheExactGainsAndSettings() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const Scenario start = w.currentResult()->scenario;
+    QUndoStack* stack = w.history()->stack();
+    QCOMPARE(stack->count(), 0);
+    QVERIFY(!w.undo());
+
+    // 1. a typed gain; 2. a slider drag (many steps, one entry); 3. a tuned set, exact to the bit;
+    // 4. a setting of the scenario.
+    w.gainsPanel()->spinBox(kK1)->setValue(0.6);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.6);
+    QSlider* k2 = w.gainsPanel()->slider(kK2);
+    for (int step = 1; step <= 20; ++step) k2->setValue(k2->value() + 5);
+    QTRY_VERIFY(w.currentResult()->scenario.gains.k2 == w.gainsPanel()->params().gains.k2);
+    const Gains after_drag = w.gainsPanel()->params().gains;
+    QCOMPARE(stack->count(), 2);
+    QCOMPARE(stack->text(0), QString("k1 0.3 → 0.6"));
+    QVERIFY2(stack->text(1).startsWith("k2 5 → "), qPrintable(stack->text(1)));
+    PsoPanel* pso = w.psoPanel();
+    pso->particlesBox()->setValue(8);
+    pso->iterationsBox()->setValue(3);
+    QVERIFY(w.startPso());
+    QTRY_VERIFY_WITH_TIMEOUT(w.tuningRecord() != nullptr, 20000);
+    w.applyBest();
+    const Gains tuned = w.tuningRecord()->best.gains;
+    QVERIFY(w.gainsPanel()->params().gains == tuned);
+    QVERIFY2(stack->text(2).startsWith("Apply best gains: "), qPrintable(stack->text(2)));
+    w.scenarioPanel()->massBox()->setValue(0.7);
+    QTRY_COMPARE(w.currentResult()->scenario.robot.mass_kg, 0.7);
+    QCOMPARE(stack->text(3), QString("mass_kg 0.65 → 0.7"));
+
+    // Back to the start, one step at a time, through the keys with a gain box focused.
+    w.activateWindow();
+    QDoubleSpinBox* box = w.gainsPanel()->spinBox(kK1);
+    box->setFocus();
+    QTRY_VERIFY(box->hasFocus());
+    QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);
+    QTRY_COMPARE(w.currentResult()->scenario.robot.mass_kg, start.robot.mass_kg);
+    QCOMPARE(w.scenarioPanel()->massBox()->value(), start.robot.mass_kg);
+    QVERIFY(w.gainsPanel()->params().gains == tuned);
+    QVERIFY(w.undo());
+    QTRY_VERIFY(w.currentResult()->scenario.gains == after_drag);
+    QVERIFY(w.gainsPanel()->params().gains == after_drag);
+    QVERIFY(w.undo());
+    QVERIFY(w.undo());
+    QVERIFY(!w.undo());
+    QTRY_VERIFY(w.currentResult()->scenario.gains == start.gains);
+    QVERIFY(w.gainsPanel()->params().gains == start.gains);
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->value(), 0.3);
+
+    // And forward again: the tuned gains to the last bit, then the mass.
+    QVERIFY(w.redo());
+    QVERIFY(w.redo());
+    QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_VERIFY(w.currentResult()->scenario.gains == tuned);
+    QVERIFY(w.gainsPanel()->params().gains == tuned);
+    QVERIFY(w.redo());
+    QTRY_COMPARE(w.currentResult()->scenario.robot.mass_kg, 0.7);
+    QVERIFY(!w.redo());
+    QCOMPARE(stack->count(), 4);  // undoing and redoing recorded nothing new
+
+    // A new edit after an undo drops the redo entries; loading a case starts a new history.
+    QVERIFY(w.undo());
+    w.gainsPanel()->spinBox(kK1)->setValue(0.45);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.45);
+    QCOMPARE(stack->count(), 4);
+    QVERIFY(!stack->canRedo());
+    fx_.answer = QMessageBox::Discard;
+    QVERIFY(w.loadCase("line-1"));
+    QCOMPARE(stack->count(), 0);
+    QVERIFY(w.findChild<QUndoView*>("history-view") != nullptr);
   }
 };
 

@@ -26,11 +26,14 @@ bool usesSpace(const QWidget* w) {
          qobject_cast<const QAbstractItemView*>(w);
 }
 
-bool isEditingKey(const QKeyEvent* e) {
+/// A key the focused box keeps. A spin box's text undo is not among them: its value is the
+/// window's to undo (a typed gain is an edit in the window's history).
+bool isEditingKey(const QKeyEvent* e, const QWidget* focus) {
   for (const QKeySequence::StandardKey k : {QKeySequence::Copy, QKeySequence::Cut, QKeySequence::Paste, QKeySequence::SelectAll,
-                                            QKeySequence::Undo, QKeySequence::Redo, QKeySequence::Delete})
+                                            QKeySequence::Delete})
     if (e->matches(k)) return true;
-  return false;
+  const bool spin_box = qobject_cast<const QAbstractSpinBox*>(focus) || (focus && qobject_cast<const QAbstractSpinBox*>(focus->parentWidget()));
+  return !spin_box && (e->matches(QKeySequence::Undo) || e->matches(QKeySequence::Redo));
 }
 
 }  // namespace
@@ -52,7 +55,7 @@ bool ShortcutRouter::eventFilter(QObject* watched, QEvent* event) {
   }
   if (!editsText(focus) && !editsText(focus->parentWidget())) return QObject::eventFilter(watched, event);
   const bool command_key = (modifiers & (Qt::ControlModifier | Qt::AltModifier)) || (key->key() >= Qt::Key_F1 && key->key() <= Qt::Key_F35);
-  if (!command_key || isEditingKey(key)) return QObject::eventFilter(watched, event);
+  if (!command_key || isEditingKey(key, focus)) return QObject::eventFilter(watched, event);
   const QKeySequence pressed(static_cast<int>(modifiers) | key->key());
   for (const QPointer<QAction>& a : commands_) {
     if (!a || !a->isEnabled()) continue;

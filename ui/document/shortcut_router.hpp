@@ -5,7 +5,8 @@
 // the application, settles both for one window:
 // - a window command (a menu action's Ctrl or function-key shortcut) fires even while a spin box
 //   or line edit has the focus, unless it is one of the standard editing keys (copy, paste, cut,
-//   select all, undo, redo, delete), which stay the box's;
+//   select all, delete, and a text box's own undo and redo), which stay the box's; a spin box's
+//   Ctrl+Z is the window's undo;
 // - Space goes to a focused control that uses it (a button, a tick box, a combo box, a table,
 //   a text box), and plays or pauses the robot view everywhere else.
 

@@ -1,0 +1,106 @@
+#include "document/edit_history.hpp"
+
+#include <QDateTime>
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include "common/value_check.hpp"
+#include "io/scenario_io.hpp"
+
+namespace wmr::ui {
+
+namespace {
+
+/// The last part of a JSON pointer ("/gains/k1" → "k1").
+std::string leaf(const std::string& pointer) { return pointer.substr(pointer.rfind('/') + 1); }
+
+std::string valueText(const nlohmann::json& v) {
+  if (v.is_number()) return formatSignificant(v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_null()) return "none";
+  return v.dump();
+}
+
+}  // namespace
+
+/// One change: the whole edited scenario before and after it.
+class EditCommand : public QUndoCommand {
+ public:
+  EditCommand(EditHistory* history, Scenario before, Scenario after, const QString& text, QString keys)
+      : QUndoCommand(text), history_(history), before_(std::move(before)), after_(std::move(after)),
+        keys_(std::move(keys)), when_(QDateTime::currentMSecsSinceEpoch()) {}
+  int id() const override { return 1; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* next = static_cast<const EditCommand*>(other);
+    if (keys_.isEmpty() || next->keys_ != keys_ || next->when_ - when_ > EditHistory::kMergeMs) return false;
+    after_ = next->after_;
+    when_ = next->when_;
+    // The drag's whole change: from where it started to where it ended.
+    const std::string text = EditHistory::describe(before_, after_);
+    setText(QString::fromStdString(text));
+    if (text.empty()) setObsolete(true);  // dragged back to where it started
+    return true;
+  }
+  void undo() override { history_->apply(before_); }
+  void redo() override {
+    if (first_) {
+      first_ = false;  // pushed after the edit: the panels already hold it
+      return;
+    }
+    history_->apply(after_);
+  }
+
+ private:
+  EditHistory* history_;
+  Scenario before_, after_;
+  QString keys_;
+  qint64 when_;
+  bool first_ = true;
+};
+
+EditHistory::EditHistory(std::function<void(const Scenario&)> restore, QObject* parent)
+    : QObject(parent), restore_(std::move(restore)), stack_(new QUndoStack(this)) {}
+
+void EditHistory::reset(const Scenario& state) {
+  stack_->clear();
+  state_ = state;
+}
+
+std::string EditHistory::describe(const Scenario& before, const Scenario& after, std::string* keys) {
+  const nlohmann::json a = scenarioToJson(before).flatten(), b = scenarioToJson(after).flatten();
+  std::vector<std::string> changed;
+  for (auto it = b.begin(); it != b.end(); ++it)
+    if (!a.contains(it.key()) || a.at(it.key()) != it.value()) changed.push_back(it.key());
+  for (auto it = a.begin(); it != a.end(); ++it)
+    if (!b.contains(it.key())) changed.push_back(it.key());
+  if (keys) {
+    keys->clear();
+    for (const std::string& k : changed) *keys += k + ";";
+  }
+  if (changed.empty()) return {};
+  if (changed.size() == 1) {
+    const std::string& k = changed.front();
+    return leaf(k) + " " + (a.contains(k) ? valueText(a.at(k)) : "none") + " → " + (b.contains(k) ? valueText(b.at(k)) : "none");
+  }
+  return std::to_string(changed.size()) + " settings";
+}
+
+void EditHistory::record(const Scenario& now, const std::string& action) {
+  if (restoring_) return;
+  std::string keys;
+  const std::string text = describe(state_, now, &keys);
+  if (text.empty()) return;
+  // A named action is never merged: two Resets in a row are two entries.
+  const QString label = QString::fromStdString(action.empty() ? text : action + ": " + text);
+  Scenario before = std::exchange(state_, now);
+  stack_->push(new EditCommand(this, std::move(before), now, label, action.empty() ? QString::fromStdString(keys) : QString()));
+}
+
+void EditHistory::apply(const Scenario& state) {
+  state_ = state;
+  restoring_ = true;
+  restore_(state);
+  restoring_ = false;
+}
+
+}  // namespace wmr::ui
