@@ -67,6 +67,7 @@ if(WMR_BUILD_APP)
     ui/panels/pso_panel_test.cpp
     ui/panels/uncertainty_panel_test.cpp
     ui/plots/figure_widget_test.cpp
+    ui/plots/run_series_test.cpp
     ui/workers/workers_test.cpp
     support/paper_cases.cpp)
   target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 // QT_QPA_PLATFORM says otherwise, e.g. xcb under xvfb-run):
 //   1. slider → every plot replotted: from QSlider::setValue to MainWindow::runShown and the paint
 //      events it left delivered (Qwt's replot schedules a canvas's paint), for circle-1 (20π s)
-//      at T0 = 0.1 s and at T0 = 0.01 s;
+//      at T0 = 0.1 s, 0.01 s and 0.001 s;
 //   2. the paper's PSO run (50 × 50), ten times in a row in one window: each run's wall time
 //      against the same run headless (the core's call on a thread of its own, just before), the
 //      GUI thread's CPU time during the run, the longest gap between two turns of the GUI event
@@ -65,6 +65,8 @@ Stats stats(std::vector<double> v) {
 void paintNow() { QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents); }
 
 int benchSlider(MainWindow& w, double sample_period, int moves) {
+  // The RK4 step may not exceed T0: the default 10 ms step for T0 >= 10 ms, else T0 itself.
+  w.scenarioPanel()->stepBox()->setValue(std::min(0.01, sample_period));
   w.scenarioPanel()->samplePeriodBox()->setValue(sample_period);
   if (!waitFor([&] { return w.currentResult() && w.currentResult()->scenario.simulation.sample_period_s == sample_period; }, 10000))
     return 1;
@@ -251,9 +253,17 @@ int main(int argc, char** argv) {
   std::printf("platform %s\n", QGuiApplication::platformName().toLocal8Bit().constData());
   if (band_only) return benchBand(w, 100);
   if (pso_only) return benchPso(w, 10);
+  if (argc > 1 && std::strcmp(argv[1], "--slider") == 0) {  // measure 1 alone, or at one T0
+    if (argc > 2) return benchSlider(w, std::atof(argv[2]), 100);
+    int rc = benchSlider(w, 0.1, 200);
+    rc |= benchSlider(w, 0.01, 100);
+    return rc | benchSlider(w, 0.001, 100);
+  }
   int rc = benchSlider(w, 0.1, quick ? 10 : 200);
   rc |= benchSlider(w, 0.01, quick ? 5 : 100);
+  rc |= benchSlider(w, 0.001, quick ? 3 : 100);
   w.scenarioPanel()->samplePeriodBox()->setValue(0.1);
+  w.scenarioPanel()->stepBox()->setValue(0.01);
   rc |= benchPso(w, quick ? 2 : 10);
   rc |= benchStop(w, quick ? 2 : 10);
   rc |= benchBand(w, quick ? 5 : 100);

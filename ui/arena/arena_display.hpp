@@ -34,6 +34,7 @@ class ArenaDisplay {
   std::shared_ptr<const RunLog> log_;
   RobotParams robot_;
   std::size_t k_ = 0;
+  ArenaView fitted_;  ///< the run's extent (ArenaView::fitting), taken once per run, not per frame
 };
 
 }  // namespace wmr::ui

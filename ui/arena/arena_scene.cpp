@@ -110,7 +110,7 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
   std::vector<Vertex> out;
   if (log.samples.empty()) return out;
   k = std::min(k, log.samples.size() - 1);
-  out.reserve(12 * log.samples.size() + 4000);
+  out.reserve(4000);
   Builder b(out);
   const double px = view.metresPerPixel();
 
@@ -134,16 +134,23 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
     }
   }
 
-  // The whole reference path, then the robot's trail so far.
+  // The whole reference path, then the robot's trail so far. A sample closer than half a pixel to
+  // the last one drawn adds nothing visible: it is skipped (the last sample always ends the line),
+  // so that a long run at a fine T0 costs the pixels of its path, not its samples.
   const Rgba reference{0.35f, 0.35f, 0.35f, 1.0f}, trail{0.12f, 0.31f, 0.61f, 1.0f};
-  for (std::size_t i = 1; i < log.samples.size(); ++i) {
-    const Sample &a = log.samples[i - 1], &c = log.samples[i];
-    b.segment(a.x_r, a.y_r, c.x_r, c.y_r, 2.0 * px, reference);
-  }
-  for (std::size_t i = 1; i <= k; ++i) {
-    const Sample &a = log.samples[i - 1], &c = log.samples[i];
-    b.segment(a.x, a.y, c.x, c.y, 3.0 * px, trail);
-  }
+  const double min_step_sq = 0.25 * px * px;  // half a pixel, squared
+  const auto path = [&](double Sample::*xs, double Sample::*ys, std::size_t last, double width, const Rgba& colour) {
+    std::size_t from = 0;
+    for (std::size_t i = 1; i <= last; ++i) {
+      const Sample &a = log.samples[from], &c = log.samples[i];
+      const double dx = c.*xs - a.*xs, dy = c.*ys - a.*ys;
+      if (i < last && dx * dx + dy * dy < min_step_sq) continue;
+      b.segment(a.*xs, a.*ys, c.*xs, c.*ys, width, colour);
+      from = i;
+    }
+  };
+  path(&Sample::x_r, &Sample::y_r, log.samples.size() - 1, 2.0 * px, reference);
+  path(&Sample::x, &Sample::y, k, 3.0 * px, trail);
 
   const Sample& s = log.samples[k];
   b.robot(s.x_r, s.y_r, s.theta_r, robot, Rgba{0.5f, 0.5f, 0.5f, 0.35f}, Rgba{0.3f, 0.3f, 0.3f, 0.35f});

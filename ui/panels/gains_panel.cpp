@@ -219,9 +219,17 @@ void GainsPanel::setController(const ControllerType& controller) {
 }
 
 QTableWidgetItem* GainsPanel::setScore(int row, int column, const QString& text) {
-  auto* item = new QTableWidgetItem(text);
-  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  scores_->setItem(row, column, item);
+  // The cell's item is kept and only its text, colour and tooltip change: a slider move repaints
+  // the cells that changed, not the table.
+  QTableWidgetItem* item = scores_->item(row, column);
+  if (item == nullptr) {
+    item = new QTableWidgetItem(text);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    scores_->setItem(row, column, item);
+  }
+  item->setText(text);
+  item->setData(Qt::ForegroundRole, QVariant());
+  item->setToolTip(QString());
   return item;
 }
 

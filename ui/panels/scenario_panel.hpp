@@ -47,6 +47,7 @@ class ScenarioPanel : public QWidget {
   QDoubleSpinBox* massBox() const { return mass_; }
   QDoubleSpinBox* durationBox() const { return duration_; }
   QDoubleSpinBox* samplePeriodBox() const { return period_; }
+  QDoubleSpinBox* stepBox() const { return step_; }
   /// The i-th number of the reference, in its type's field order (circle: centre x, centre y,
   /// radius, period).
   QDoubleSpinBox* referenceBox(std::size_t i) const { return reference_.at(i); }

@@ -135,7 +135,8 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
   if (!same_items) return rebuild();
   // The fast path of a slider move: the same curves get the new run's data; no item or legend
   // entry is made or destroyed.
-  for (const RunCurve& c : run_curves_) c.curve->setData(new RunSeries(log_, c.x, c.y));
+  const std::shared_ptr<const RunColumns> columns = RunColumns::of(log_);
+  for (const RunCurve& c : run_curves_) c.curve->setData(new RunSeries(columns, log_, c.x, c.y));
   if (!log_->samples.empty() && start_markers_[0] && start_markers_[1]) {
     const Sample& first = log_->samples.front();
     start_markers_[0]->setValue(first.x_r, first.y_r);
@@ -315,7 +316,7 @@ void FigureWidget::rebuild() {
     if (spec_.trajectory) {
       const SampleValue xs[2] = {xRef, sample_value::x}, ys[2] = {yRef, sample_value::y};
       for (std::size_t i = 0; i < 2; ++i) {
-        QwtPlotCurve* curve = addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(log, xs[i], ys[i]),
+        QwtPlotCurve* curve = addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(RunColumns::of(log), log, xs[i], ys[i]),
                                        colourOf(spec_.curves[i]), spec_.curves[i].style);
         if (!ghost) run_curves_.push_back({curve, xs[i], ys[i]});
         showInLegend(plot_, curve, !ghost);
@@ -336,7 +337,7 @@ void FigureWidget::rebuild() {
       if (!ghost && measured_pose_) {
         // What the controller saw: the noisy positions, as dots under the true path.
         QwtPlotCurve* measured = addCurve(plot_, "robot (measured)",
-                                          new RunSeries(log, sample_value::xMeasured, sample_value::yMeasured),
+                                          new RunSeries(RunColumns::of(log), log, sample_value::xMeasured, sample_value::yMeasured),
                                           QColor(31, 78, 156, 110), Qt::NoPen);
         measured->setStyle(QwtPlotCurve::Dots);
         measured->setPen(QPen(QColor(31, 78, 156, 110), 3.0));
@@ -345,7 +346,7 @@ void FigureWidget::rebuild() {
       }
     } else {
       for (const CurveSpec& c : spec_.curves) {
-        QwtPlotCurve* curve = addCurve(plot_, titleOf(c), new RunSeries(log, time, c.y), colourOf(c), c.style,
+        QwtPlotCurve* curve = addCurve(plot_, titleOf(c), new RunSeries(RunColumns::of(log), log, time, c.y), colourOf(c), c.style,
                                        c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
         if (!ghost) run_curves_.push_back({curve, time, c.y});
         showInLegend(plot_, curve, !ghost);
@@ -372,7 +373,7 @@ void FigureWidget::rebuild() {
         const char* names[2] = {"τ_r commanded", "τ_l commanded"};
         const QColor colours[2] = {QColor(31, 78, 156, 100), QColor(230, 120, 20, 100)};
         for (int i = 0; i < 2; ++i) {
-          QwtPlotCurve* c = addCurve(plot_, names[i], new RunSeries(log, time, commanded[i]), colours[i], Qt::DotLine);
+          QwtPlotCurve* c = addCurve(plot_, names[i], new RunSeries(RunColumns::of(log), log, time, commanded[i]), colours[i], Qt::DotLine);
           c->setPen(QPen(colours[i], 1.0, Qt::DotLine));
           c->setZ(c->z() - 1);
           run_curves_.push_back({c, time, commanded[i]});
@@ -580,8 +581,17 @@ void FigureWidget::setCurveHidden(const QString& title, bool hidden) {
 
 QRectF FigureWidget::dataBounds() const {
   QRectF bounds;
-  for (const RunLog* log : {log_.get(), baseline_.get()})
-    if (log && !log->samples.empty()) bounds = bounds.isNull() ? pathBounds(*log) : bounds.united(pathBounds(*log));
+  for (const std::shared_ptr<const RunLog>* log : {&log_, &baseline_})
+    if (*log && !(*log)->samples.empty()) {
+      // The run's columns have the ranges already (made for its curves).
+      const std::shared_ptr<const RunColumns> c = RunColumns::of(*log);
+      const auto [x0, x1] = c->range(sample_value::x);
+      const auto [y0, y1] = c->range(sample_value::y);
+      const auto [xr0, xr1] = c->range(sample_value::xRef);
+      const auto [yr0, yr1] = c->range(sample_value::yRef);
+      const QRectF path(QPointF(std::min(x0, xr0), std::min(y0, yr0)), QPointF(std::max(x1, xr1), std::max(y1, yr1)));
+      bounds = bounds.isNull() ? path : bounds.united(path);
+    }
   if (uncertainty_)
     for (const RunLog& log : uncertainty_->kept)
       if (!log.samples.empty()) bounds = bounds.isNull() ? pathBounds(log) : bounds.united(pathBounds(log));
@@ -788,9 +798,28 @@ void ConvergenceWidget::setTextVisible(bool visible) {
   setTexts(plot_, title_, "iteration", y_title_, "", visible);
 }
 
+namespace {
+/// A curve whose run series is decimated to its plot's pixel columns while it is painted
+/// (RunSeries::beginView): the cost of a paint follows the plot's width, not the run's length.
+class DecimatedCurve final : public QwtPlotCurve {
+ public:
+  using QwtPlotCurve::QwtPlotCurve;
+
+ protected:
+  void drawSeries(QPainter* painter, const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas_rect, int from,
+                  int to) const override {
+    const auto* series = dynamic_cast<const RunSeries*>(data());
+    if (series == nullptr || from != 0 || to != -1) return QwtPlotCurve::drawSeries(painter, x_map, y_map, canvas_rect, from, to);
+    series->beginView(x_map, y_map);
+    QwtPlotCurve::drawSeries(painter, x_map, y_map, canvas_rect, 0, -1);
+    series->endView();
+  }
+};
+}  // namespace
+
 QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
                        Qt::PenStyle style, int y_axis) {
-  auto* curve = new QwtPlotCurve(title);
+  auto* curve = new DecimatedCurve(title);
   curve->setPen(QPen(color, 2.0, style));
   curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
   // Several samples per pixel are common (6 000 samples on a 300 px plot): drawn once each.
