@@ -15,6 +15,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -167,7 +168,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     if (!loadCase(name.toStdString())) scenario_->revertCaseChoice();
   });
   connect(scenario_, &ScenarioPanel::openRequested, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a scenario", {}, "Scenario files (*.json)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open a scenario", lastFolder(), "Scenario files (*.json)");
     if (!path.isEmpty()) openScenarioFile(path);
   });
   connect(scenario_, &ScenarioPanel::saveRequested, this, &MainWindow::saveScenarioDialog);
@@ -219,7 +220,7 @@ void MainWindow::buildMenus() {
   };
   QMenu* file = menuBar()->addMenu("&File");
   action(file, "&Open scenario or session…", QKeySequence::Open, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a scenario or a session", {}, "JSON files (*.json)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open a scenario or a session", lastFolder(), "JSON files (*.json)");
     if (!path.isEmpty()) openFile(path);
   });
   recent_menu_ = file->addMenu("Open &recent");
@@ -228,28 +229,29 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   action(file, "&Save session", QKeySequence::Save, [this] {
     QString path = doc_.path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
+    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, "Save the session", startIn("session.json"), "Session files (*.json)");
     if (!path.isEmpty()) saveSessionFile(path);
   });
   // Spelled out: QKeySequence::SaveAs is empty on platforms without a theme (offscreen, bare X).
   action(file, "Save session as…", QKeySequence("Ctrl+Shift+S"), [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save the session", doc_.path(), "Session files (*.json)");
+    const QString path = QFileDialog::getSaveFileName(this, "Save the session", doc_.path().isEmpty() ? startIn("session.json") : doc_.path(),
+                                                      "Session files (*.json)");
     if (!path.isEmpty()) saveSessionFile(path);
   });
   file->addSeparator();
   action(file, "Export &figures…", QKeySequence("Ctrl+E"), [this] { exportFiguresDialog(); });
   action(file, "Export &report…", QKeySequence("Ctrl+R"), [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export the report", "report.json",
+    const QString path = QFileDialog::getSaveFileName(this, "Export the report", startIn("report.json"),
                                                       "JSON (*.json);;Markdown (*.md);;CSV (*.csv)");
     if (!path.isEmpty()) exportReport(path);
   });
   action(file, "Export &time series (CSV)…", QKeySequence("Ctrl+T"), [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Export the run's time series",
-                                                      QString::fromStdString(doc_.base().name + ".csv"), "CSV (*.csv)");
+                                                      startIn(QString::fromStdString(doc_.base().name + ".csv")), "CSV (*.csv)");
     if (!path.isEmpty()) exportTimeSeries(path);
   });
   action(file, "Export &PSO history (CSV)…", QKeySequence("Ctrl+H"), [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export the PSO history", "pso.csv", "CSV (*.csv)");
+    const QString path = QFileDialog::getSaveFileName(this, "Export the PSO history", startIn("pso.csv"), "CSV (*.csv)");
     if (!path.isEmpty()) exportPsoHistory(path);
   });
   file->addSeparator();
@@ -583,6 +585,7 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
     if (!std::filesystem::is_directory(folder, ec)) throw std::runtime_error(folder.string() + ": not a folder");
     for (const FigureFile& f : files) writeFileAtomic(folder / f.name, f.bytes.toStdString());
     statusBar()->showMessage(QString("wrote %1 figure files to %2").arg(files.size()).arg(dir));
+    rememberFolder(QDir(dir).absolutePath());
   });
 }
 
@@ -590,6 +593,7 @@ bool MainWindow::exportReport(const QString& path) {
   return guarded([&] {
     writeFileAtomic(toPath(path), reportForExtension({doc_.reportCase()}, version_, path));
     statusBar()->showMessage("wrote the report to " + path);
+    rememberFolder(QFileInfo(path).absolutePath());
   });
 }
 
@@ -598,6 +602,7 @@ bool MainWindow::exportTimeSeries(const QString& path) {
     requireRun();
     writeFileAtomic(toPath(path), runCsv(doc_.result()->log, doc_.result()->scenario.plant.any()));
     statusBar()->showMessage("wrote the time series to " + path);
+    rememberFolder(QFileInfo(path).absolutePath());
   });
 }
 
@@ -606,13 +611,14 @@ bool MainWindow::exportPsoHistory(const QString& path) {
     if (!doc_.tuning()) throw std::runtime_error("no PSO history yet: run the PSO first (F5)");
     writeFileAtomic(toPath(path), psoHistoryCsv(*doc_.tuning()));
     statusBar()->showMessage("wrote the PSO history to " + path);
+    rememberFolder(QFileInfo(path).absolutePath());
   });
 }
 
 void MainWindow::exportFiguresDialog() {
   ExportFiguresDialog dialog(doc_.tuning() != nullptr, this);
   if (dialog.exec() != QDialog::Accepted) return;
-  const QString dir = QFileDialog::getExistingDirectory(this, "Export the figures into");
+  const QString dir = QFileDialog::getExistingDirectory(this, "Export the figures into", lastFolder());
   if (!dir.isEmpty()) exportFigures(dir, dialog.options(), dialog.figure());
 }
 
@@ -724,7 +730,7 @@ bool MainWindow::redo() {
 }
 
 void MainWindow::saveScenarioDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, "Save the scenario", QString::fromStdString(doc_.base().name + ".json"),
+  const QString path = QFileDialog::getSaveFileName(this, "Save the scenario", startIn(QString::fromStdString(doc_.base().name + ".json")),
                                                     "Scenario files (*.json)");
   if (!path.isEmpty()) saveScenarioFile(path);
 }
@@ -747,7 +753,17 @@ void MainWindow::addRecent(const QString& path) {
   while (files.size() > kMaxRecent) files.removeLast();
   QSettings().setValue("recent_files", files);
   rebuildRecentMenu();
+  rememberFolder(QFileInfo(absolute).absolutePath());
 }
+
+QString MainWindow::lastFolder() const {
+  const QString folder = QSettings().value("files/last_folder").toString();
+  return !folder.isEmpty() && QFileInfo(folder).isDir() ? folder : QDir::currentPath();
+}
+
+QString MainWindow::startIn(const QString& name) const { return QDir(lastFolder()).filePath(name); }
+
+void MainWindow::rememberFolder(const QString& folder) { QSettings().setValue("files/last_folder", folder); }
 
 void MainWindow::rebuildRecentMenu() {
   if (!recent_menu_) return;
@@ -769,7 +785,7 @@ bool MainWindow::settleUnsaved(const QString& question) {
   if (answer == QMessageBox::Save) {
     QString path = doc_.path();
     if (path.isEmpty() && !ask_handler_)
-      path = QFileDialog::getSaveFileName(this, "Save the session", "session.json", "Session files (*.json)");
+      path = QFileDialog::getSaveFileName(this, "Save the session", startIn("session.json"), "Session files (*.json)");
     return !path.isEmpty() && saveSessionFile(path);
   }
   return true;  // discard

@@ -156,7 +156,12 @@ class MainWindow : public QMainWindow {
   /// Runs the action; an exception becomes one message and false, and the state stays.
   bool guarded(const std::function<void()>& action);
   void requireRun() const;  ///< throws "nothing to export yet" before the first run
-  void addRecent(const QString& path);
+  void addRecent(const QString& path);  ///< and remembers its folder
+  /// The folder the file dialogs start in: the last one a file was opened, saved or exported in
+  /// (kept in the settings), else the working folder.
+  QString lastFolder() const;
+  QString startIn(const QString& name) const;  ///< `name` in lastFolder()
+  void rememberFolder(const QString& folder);
   void rebuildRecentMenu();
   void updateTitle();
   void exportFiguresDialog();

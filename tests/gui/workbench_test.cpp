@@ -3,6 +3,8 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
+#include <QFileDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QTemporaryDir>
@@ -37,14 +39,15 @@ namespace {
 constexpr std::size_t kK1 = 3, kK2 = 4;
 
 /// Presses keys on a widget and returns the title of the modal dialog they opened (closed at
-/// once), or nothing.
-QString dialogOpenedBy(QWidget* target, Qt::Key key, Qt::KeyboardModifiers modifiers) {
+/// once), or nothing; a file dialog's folder goes to *folder.
+QString dialogOpenedBy(QWidget* target, Qt::Key key, Qt::KeyboardModifiers modifiers, QString* folder = nullptr) {
   QString title;
   QTimer closer;
   closer.setInterval(20);
   QObject::connect(&closer, &QTimer::timeout, [&] {
     if (QWidget* modal = QApplication::activeModalWidget()) {
       title = modal->windowTitle();
+      if (auto* files = qobject_cast<QFileDialog*>(modal); files && folder) *folder = files->directory().absolutePath();
       modal->close();
     }
   });
@@ -381,6 +384,26 @@ class WorkbenchTest : public QObject {
     QVERIFY(w.loadCase("line-1"));
     QCOMPARE(stack->count(), 0);
     QVERIFY(w.findChild<QUndoView*>("history-view") != nullptr);
+  }
+
+  /// Item 6: the file dialogs open in the folder last used, not the start folder.
+  void theFileDialogsOpenInTheFolderLastUsed() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QTemporaryDir dir;
+    const QString folder = QDir(dir.path()).canonicalPath();
+    QVERIFY(QDir(folder) != QDir::current());
+    QVERIFY(w.exportTimeSeries(folder + "/run.csv"));
+    w.activateWindow();
+    QTRY_VERIFY(w.isActiveWindow());
+    QString opened_in;
+    QCOMPARE(dialogOpenedBy(&w, Qt::Key_R, Qt::ControlModifier, &opened_in), QString("Export the report"));
+    QCOMPARE(QDir(opened_in).canonicalPath(), folder);
+    w.activateWindow();
+    QTRY_VERIFY(w.isActiveWindow());
+    opened_in.clear();
+    QCOMPARE(dialogOpenedBy(&w, Qt::Key_O, Qt::ControlModifier, &opened_in), QString("Open a scenario or a session"));
+    QCOMPARE(QDir(opened_in).canonicalPath(), folder);
   }
 };
 
