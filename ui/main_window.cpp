@@ -25,7 +25,10 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
+#include <QResizeEvent>
+#include <QScreen>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QUndoStack>
 #include <QUndoView>
@@ -98,6 +101,10 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
       scroll->setWidget(content);
       scroll->setWidgetResizable(true);
       scroll->setFrameShape(QFrame::NoFrame);
+      // It scrolls up and down only: the dock is never narrower than its panel, so that no value
+      // is cut off on a small screen (the window's minimum width is the docks' and the plots').
+      scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+      scroll->setMinimumWidth(content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
       d->setWidget(scroll);
     } else {
       d->setWidget(content);
@@ -123,7 +130,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   uncertainty_dock_ = dock("Uncertainty", "dock-uncertainty", uncertainty_, Qt::LeftDockWidgetArea, true);
 
   robot_dock_ = dock("Robot view", "dock-robot", robot_, Qt::RightDockWidgetArea);
-  pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea);
+  pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea, true);
   history_dock_ = dock("History", "dock-history", history_view, Qt::RightDockWidgetArea);
   tabifyDockWidget(scenario_dock_, gains_dock_);
   tabifyDockWidget(gains_dock_, plant_dock_);
@@ -132,7 +139,11 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   tabifyDockWidget(pso_dock_, history_dock_);
   gains_dock_->raise();
   robot_dock_->raise();
-  resize(1600, 1000);  // before restoreGeometry; the window manager caps it to the screen
+  // Before restoreGeometry: 1600 × 1000, or the screen's free area if that is smaller (a laptop;
+  // without a window manager nothing else would cap it).
+  QSize size(1600, 1000);
+  if (const QScreen* screen = QGuiApplication::primaryScreen()) size = size.boundedTo(screen->availableGeometry().size());
+  resize(size);
 
   buildMenus();
   statusBar()->showMessage("ready");
@@ -193,7 +204,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   restoreGeometry(settings.value("window/geometry").toByteArray());
   if (!restoreState(settings.value("window/state").toByteArray())) {
     // First start: the plots get the middle; the docks take their widths once the window is laid out.
-    QTimer::singleShot(0, this, [this] { resizeDocks({gains_dock_, robot_dock_}, {340, 420}, Qt::Horizontal); });
+    QTimer::singleShot(0, this, [this] { fitDocks(true); });
   }
   recovery_ = std::make_unique<RecoveryFile>();
   recovery_timer_ = new QTimer(this);
@@ -853,6 +864,28 @@ bool MainWindow::offerRecovery() {
   markEdited();  // restored work is unsaved work: it stays in the recovery file until saved
   statusBar()->showMessage("restored the unsaved work of the last session; save it with Ctrl+S");
   return true;
+}
+
+void MainWindow::fitDocks(bool always) {
+  // The side columns' widths for this window: a share of it, within bounds, so that a laptop's
+  // plots keep their room and a large screen's panels are not squeezed.
+  const int w = width();
+  const int left = std::clamp(w * 22 / 100, 300, 380), right = std::clamp(w * 27 / 100, 340, 460);
+  QList<QDockWidget*> docks;
+  QList<int> widths;
+  for (const auto& [dock, target] : {std::pair{gains_dock_, left}, std::pair{robot_dock_, right}})
+    if (dock->isVisible() && !dock->isFloating() && (always || dock->width() < target)) {
+      docks << dock;
+      widths << target;
+    }
+  if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // A window that grows gives its narrowed side columns their width back (after the layout).
+  if (event->oldSize().isValid() && event->size().width() > event->oldSize().width())
+    QTimer::singleShot(0, this, [this] { fitDocks(false); });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

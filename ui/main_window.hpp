@@ -123,10 +123,14 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void buildMenus();
   void requestRun();
+  /// The side columns (the Gains and the Robot view docks' areas) at their share of the window's
+  /// width; only those narrower than it unless `always`.
+  void fitDocks(bool always);
   /// After the user edited the gains or a setting: marks the document, runs, records it for undo
   /// (`action` names a change of several settings at once).
   void runEdit(const std::string& action = {});

@@ -10,6 +10,7 @@
 #include <QSettings>
 #include <QDockWidget>
 #include <QOpenGLWidget>
+#include <QScrollArea>
 #include <QSet>
 #include <QDir>
 #include <QElapsedTimer>
@@ -777,10 +778,13 @@ class MainWindowTest : public QObject {
     QSignalSpy finished(&w, &MainWindow::psoFinished);
     QVERIFY(w.startPso());
     QVERIFY(finished.wait(30000));
+    // In a narrow dock the cloud sits under the convergence plot: scrolled into view, as a user does.
+    QWidget* cloud = w.psoPanel()->cloudPlot()->canvas();
+    for (QWidget* p = cloud->parentWidget(); p; p = p->parentWidget())
+      if (auto* scroll = qobject_cast<QScrollArea*>(p)) scroll->ensureWidgetVisible(cloud);
     QTest::qWait(100);
     const QImage pso = w.grab().toImage().convertToFormat(QImage::Format_RGB32);
     if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) pso.save(QString(dir) + "/window-pso.png");
-    QWidget* cloud = w.psoPanel()->cloudPlot()->canvas();
     QVERIFY(cloud->isVisible());
     const QRect cloud_area(cloud->mapTo(&w, QPoint(0, 0)), cloud->size());
     int blue = 0;

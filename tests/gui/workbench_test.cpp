@@ -4,6 +4,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
+#include <QScrollArea>
 #include <QFileDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -404,6 +406,46 @@ class WorkbenchTest : public QObject {
     opened_in.clear();
     QCOMPARE(dialogOpenedBy(&w, Qt::Key_O, Qt::ControlModifier, &opened_in), QString("Open a scenario or a session"));
     QCOMPARE(QDir(opened_in).canonicalPath(), folder);
+  }
+
+  /// Item 3: the window fits a 1366 × 768 laptop with every dock open, and the docks come back to
+  /// their widths when it grows again.
+  void theWindowFitsALaptopScreenAndItsDocksKeepSensibleWidths() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) d->show();
+    const QSize laptop(1366, 768 - 40);  // a taskbar's worth less
+    QVERIFY2(w.minimumSizeHint().width() <= laptop.width() && w.minimumSizeHint().height() <= laptop.height(),
+             qPrintable(QString("minimum %1 x %2").arg(w.minimumSizeHint().width()).arg(w.minimumSizeHint().height())));
+    w.resize(laptop);
+    QTRY_COMPARE(w.size(), laptop);
+    QTest::qWait(50);
+    // Every plot is whole inside the central area, with room for its curves.
+    const QRect central = w.centralWidget()->rect();
+    for (FigureWidget* f : w.figures()) {
+      const QRect r(f->mapTo(w.centralWidget(), QPoint(0, 0)), f->size());
+      QVERIFY2(central.contains(r), qPrintable(QString("%1 at %2,%3 %4x%5").arg(f->objectName()).arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height())));
+      QVERIFY(f->width() >= 240 && f->height() >= 150);
+    }
+    // Every dock shows its panel at no less than the panel's minimum, or scrolls it.
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+      if (d->isFloating() || d->visibleRegion().isEmpty()) continue;  // a tab behind another
+      QWidget* content = d->widget();
+      if (auto* scroll = qobject_cast<QScrollArea*>(content)) {
+        // Up and down only: never narrower than the panel.
+        QVERIFY2(scroll->widget()->width() >= scroll->widget()->minimumSizeHint().width(), qPrintable(d->objectName()));
+        continue;
+      }
+      QVERIFY2(content->width() >= content->minimumSizeHint().width() && content->height() >= content->minimumSizeHint().height(),
+               qPrintable(d->objectName()));
+    }
+    const int narrow_gains = w.findChild<QDockWidget*>("dock-gains")->width();
+    w.resize(1920, 1080);
+    QTRY_COMPARE(w.size(), QSize(1920, 1080));
+    QTest::qWait(50);
+    QDockWidget* gains = w.findChild<QDockWidget*>("dock-gains");
+    QVERIFY2(gains->width() >= std::max(narrow_gains, 300), qPrintable(QString::number(gains->width())));
+    QVERIFY(w.findChild<QDockWidget*>("dock-robot")->width() >= 380);
   }
 };
 

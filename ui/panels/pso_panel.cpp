@@ -3,6 +3,9 @@
 #include <cmath>
 
 #include <QCheckBox>
+#include <QAbstractSpinBox>
+#include <QBoxLayout>
+#include <QResizeEvent>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -42,7 +45,7 @@ QString fitnessLabel(double f) { return QString::fromStdString(fitnessText(f)); 
 PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
 
-  auto* choice = new QHBoxLayout();
+  auto* choice = new QGridLayout();
   optimiser_ = new QComboBox(this);
   QStringList optimiser_tips;
   for (const OptimiserType& o : optimisers()) {
@@ -63,12 +66,20 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   polish_share_->setRange(0.0, 0.999);
   polish_share_->setSingleStep(0.05);
   polish_share_->setToolTip("The polish's share of the budget (the optimiser has the rest)");
-  choice->addWidget(new QLabel("optimiser"));
-  choice->addWidget(optimiser_, 1);
-  choice->addWidget(new QLabel("polish"));
-  choice->addWidget(polish_, 1);
-  choice->addWidget(new QLabel("share"));
-  choice->addWidget(polish_share_);
+  // The combos need not be as wide as their longest name ("neldermead"): the dock fits a laptop.
+  for (QComboBox* box : {optimiser_, polish_}) {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(6);
+  }
+  // The optimiser on a row of its own, the polish and its share below: one row was wider than a
+  // laptop's dock.
+  choice->addWidget(new QLabel("optimiser"), 0, 0);
+  choice->addWidget(optimiser_, 0, 1);
+  choice->addWidget(new QLabel("polish"), 1, 0);
+  choice->addWidget(polish_, 1, 1);
+  choice->addWidget(new QLabel("share"), 1, 2);
+  choice->addWidget(polish_share_, 1, 3);
+  choice->setColumnStretch(1, 1);
   layout->addLayout(choice);
   options_group_ = new QGroupBox(this);
   options_form_ = new QGridLayout(options_group_);  // three options a row, so the dock stays short
@@ -148,7 +159,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   grid->addWidget(new QLabel("v clamp"), 7, 0);
   grid->addWidget(clamp_, 7, 1);
   // Any optimiser: what the gains cost in torque, beside how well they track (--effort-weight).
-  effort_ = coefficient(1e9, "effort weight W: every evaluation scores objective + W × Σ (τ_r² + τ_l²) T0 [N²·m²·s] "
+  effort_ = coefficient(1e6, "effort weight W: every evaluation scores objective + W × Σ (τ_r² + τ_l²) T0 [N²·m²·s] "
                              "(docs/model.md §5, --effort-weight); 0: off. Tuned gains can drive the robot at many "
                              "times the reference's speed (the scores table's peaks say how hard): a W of 100 to 1000 "
                              "weighs the effort against circle-1's ITAE of about 1");
@@ -171,6 +182,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   k_alpha->addWidget(samples_);
   k_alpha->addWidget(level_);
   grid->addLayout(k_alpha, 6, 3);
+  // A box's own width follows its largest value's digits (a seed of 2^31 − 1, a weight of 1e6):
+  // narrower boxes keep the dock inside a laptop's screen, and a long value scrolls in its box.
+  for (QAbstractSpinBox* box : options->findChildren<QAbstractSpinBox*>()) box->setMinimumWidth(box == samples_ || box == level_ ? 50 : 70);
   layout->addWidget(options);
 
   auto* middle = new QHBoxLayout();
@@ -228,9 +242,12 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   status_->setWordWrap(true);
   layout->addWidget(status_);
 
-  auto* plots = new QHBoxLayout();
+  // The convergence plot beside the cloud in a wide dock, above it in a narrow one (resizeEvent):
+  // side by side in a laptop's dock each was some 85 px wide and its tick labels ran together.
+  auto* plots = new QBoxLayout(QBoxLayout::LeftToRight);
+  plots_ = plots;
   convergence_ = new ConvergenceWidget(this);
-  convergence_->setMinimumSize(170, 170);
+  convergence_->setMinimumSize(kPlotWidth, 170);
   useScreenFonts(*convergence_->plot());
   plots->addWidget(convergence_, 1);
   auto* cloud_box = new QVBoxLayout();
@@ -247,7 +264,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   axes->addWidget(cloud_y_);
   cloud_box->addLayout(axes);
   cloud_ = new CloudWidget(this);
-  cloud_->setMinimumSize(170, 150);
+  cloud_->setMinimumSize(kPlotWidth, 170);
   cloud_box->addWidget(cloud_, 1);
   plots->addLayout(cloud_box, 1);
   layout->addLayout(plots, 1);
@@ -487,6 +504,15 @@ void PsoPanel::enableForOptimiser(bool running) {
   polish_->setEnabled(!running);
   polish_share_->setEnabled(!running && polish_->currentText() != "none");
   start_->setText(pso ? "Start PSO" : "Start " + optimiser_->currentText());
+}
+
+void PsoPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // Side by side when each gets kSideBySideWidth. Their least width stays below what the other
+  // rows need, so that the choice never widens the panel (a panel in a scroll area would then be
+  // cut instead of resized).
+  const bool side_by_side = width() >= 2 * kSideBySideWidth + 40;
+  plots_->setDirection(side_by_side ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
 }
 
 void PsoPanel::setRunning(bool running) {

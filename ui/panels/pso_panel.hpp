@@ -14,6 +14,7 @@
 #include "io/session_io.hpp"
 #include "workers/tuning_worker.hpp"
 
+class QBoxLayout;
 class QComboBox;
 class QDoubleSpinBox;
 class QGridLayout;
@@ -88,7 +89,12 @@ class PsoPanel : public QWidget {
   void applyRequested();
   void settingsChanged();
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  static constexpr int kPlotWidth = 180;        ///< the convergence plot's and the cloud's least width
+  static constexpr int kSideBySideWidth = 240;  ///< each one's width when they are side by side
   void redrawCloud();
   void showBest(const ControllerParams& best);
   /// Builds the option boxes of the chosen optimiser with these values (the rest at defaults) and
@@ -98,6 +104,7 @@ class PsoPanel : public QWidget {
   OptionValues shownOptions() const;
   void enableForOptimiser(bool running);
 
+  QBoxLayout* plots_;        ///< the convergence plot and the cloud: side by side or stacked
   QComboBox* optimiser_;     ///< optimisers(): pso, cmaes, …
   QComboBox* polish_;        ///< polishMethods(): none, bobyqa, …
   QDoubleSpinBox* polish_share_;
