@@ -39,6 +39,7 @@
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
 #include "common/value_check.hpp"
+#include "panels/cases_panel.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
@@ -132,11 +133,15 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   robot_dock_ = dock("Robot view", "dock-robot", robot_, Qt::RightDockWidgetArea);
   pso_dock_ = dock("PSO", "dock-pso", pso_, Qt::RightDockWidgetArea, true);
   history_dock_ = dock("History", "dock-history", history_view, Qt::RightDockWidgetArea);
+  cases_ = new CasesPanel(doc_.builtins(), this);
+  cases_dock_ = dock("All cases", "dock-cases", cases_, Qt::RightDockWidgetArea, true);
+  connect(cases_dock_, &QDockWidget::visibilityChanged, cases_, &CasesPanel::setActive);
   tabifyDockWidget(scenario_dock_, gains_dock_);
   tabifyDockWidget(gains_dock_, plant_dock_);
   tabifyDockWidget(plant_dock_, uncertainty_dock_);
   tabifyDockWidget(robot_dock_, pso_dock_);
   tabifyDockWidget(pso_dock_, history_dock_);
+  tabifyDockWidget(history_dock_, cases_dock_);
   gains_dock_->raise();
   robot_dock_->raise();
   // Before restoreGeometry: 1600 × 1000, or the screen's free area if that is smaller (a laptop;
@@ -294,7 +299,8 @@ void MainWindow::buildMenus() {
   action(view, "&Reset zoom", QKeySequence("Ctrl+0"), [this] { resetZoom(); });
   action(view, "&Play / pause", QKeySequence("Space"), [this] { robot_->setPlaying(!robot_->isPlaying()); });
   view->addSeparator();
-  for (QDockWidget* d : {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, history_dock_, robot_dock_, pso_dock_})
+  for (QDockWidget* d :
+       {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, robot_dock_, pso_dock_, history_dock_, cases_dock_})
     view->addAction(d->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu("&Help");
@@ -377,6 +383,7 @@ void MainWindow::requestRun() {
     return;
   }
   scenario_->showError({});
+  cases_->request(s);  // every built-in case with these gains, while its dock is shown
   sim_->request(s);
 }
 

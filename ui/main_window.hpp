@@ -33,6 +33,7 @@ class RobotView;
 class ScenarioPanel;
 class ShortcutRouter;
 class EditHistory;
+class CasesPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -97,6 +98,7 @@ class MainWindow : public QMainWindow {
   UncertaintyPanel* uncertaintyPanel() const { return uncertainty_; }
   PsoPanel* psoPanel() const { return pso_; }
   RobotView* robotView() const { return robot_; }
+  CasesPanel* casesPanel() const { return cases_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
   SimulationWorker* simulationWorker() const { return sim_; }
   TuningWorker* tuningWorker() const { return tuner_; }
@@ -189,6 +191,8 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   ShortcutRouter* shortcuts_ = nullptr;
   EditHistory* history_ = nullptr;        ///< undo and redo of the edits
+  CasesPanel* cases_ = nullptr;           ///< every built-in case with the current gains
+  QDockWidget* cases_dock_ = nullptr;
   QDockWidget* history_dock_ = nullptr;   ///< the history's list  ///< the menu commands' keys against a focused box's
   SimulationWorker* sim_;
   SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline

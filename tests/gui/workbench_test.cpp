@@ -1,6 +1,8 @@
 // The window as a tuning workbench (issue 15): each defect a new user tripped over, reproduced
 // first, and each feature they asked for, driven as a user would on the offscreen platform.
 
+#include <algorithm>
+
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -27,7 +29,9 @@
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
 #include "document/edit_history.hpp"
+#include "panels/cases_panel.hpp"
 #include "panels/gains_panel.hpp"
+#include "scenario/case_run.hpp"
 #include "control/parameters.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
@@ -446,6 +450,56 @@ class WorkbenchTest : public QObject {
     QDockWidget* gains = w.findChild<QDockWidget*>("dock-gains");
     QVERIFY2(gains->width() >= std::max(narrow_gains, 300), qPrintable(QString::number(gains->width())));
     QVERIFY(w.findChild<QDockWidget*>("dock-robot")->width() >= 380);
+  }
+
+  /// All six cases at once: the table equals six headless runs of the gains on the sliders, and
+  /// follows them live while its dock is shown.
+  void theSixCaseTableEqualsSixHeadlessRunsAndFollowsTheGains() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    CasesPanel* cases = w.casesPanel();
+    QVERIFY(!cases->isActive());  // a tab behind the robot view
+    w.gainsPanel()->spinBox(kK1)->setValue(0.45);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.45);
+    QCOMPARE(cases->rowsShown(), 0u);  // hidden: nothing simulated
+    w.findChild<QDockWidget*>("dock-cases")->show();
+    w.findChild<QDockWidget*>("dock-cases")->raise();
+    QTRY_VERIFY_WITH_TIMEOUT(cases->isActive() && cases->rowsShown() >= 6, 20000);
+    const auto check = [&](double k1) {
+      QTRY_VERIFY_WITH_TIMEOUT(std::all_of(cases->results().begin(), cases->results().end(),
+                                           [&](const CaseRunPtr& r) { return r && r->scenario.gains.k1 == k1; }),
+                               20000);
+      for (std::size_t i = 0; i < testing::kPaperCaseNames.size(); ++i) {
+        // What `wmr-tuner --headless --scenario CASE --gains …` runs: the case file with these gains.
+        Scenario s = testing::loadPaperCase(testing::kPaperCaseNames[i]);
+        s.gains = w.currentResult()->scenario.gains;
+        const CaseRun headless = runCase(s);
+        const RunSummary& shown = cases->results()[i]->summary;
+        QCOMPARE(shown.status, headless.summary.status);
+        QCOMPARE(shown.metrics.mse_x, headless.summary.metrics.mse_x);
+        QCOMPARE(shown.metrics.itae, headless.summary.metrics.itae);
+        QCOMPARE(shown.metrics.peak_v, headless.summary.metrics.peak_v);
+        const int row = static_cast<int>(i);
+        QCOMPARE(cases->table()->verticalHeaderItem(row)->text(), QString::fromStdString(testing::kPaperCaseNames[i]));
+        if (headless.summary.status == RunStatus::Ok) {
+          QCOMPARE(cases->table()->item(row, CasesPanel::kMseX)->text(), CasesPanel::cellText(headless.summary.metrics.mse_x));
+          QCOMPARE(cases->table()->item(row, CasesPanel::kItae)->text(), CasesPanel::cellText(headless.summary.metrics.itae));
+          QVERIFY(cases->table()->item(row, CasesPanel::kMseY)->text().size() <= 7);
+          QCOMPARE(cases->table()->item(row, CasesPanel::kItae)->toolTip(), QString::number(headless.summary.metrics.itae, 'g', 17));
+          QCOMPARE(cases->table()->item(row, CasesPanel::kStatus)->text(), QString("ok"));
+        } else {
+          QVERIFY(cases->table()->item(row, CasesPanel::kStatus)->text().startsWith("div. "));
+        }
+        QVERIFY(!testing::curvesOf(cases->trajectories()[i]).empty());
+      }
+    };
+    QCOMPARE(CasesPanel::cellText(0.000310563), QString("3.1e-4"));
+    QCOMPARE(CasesPanel::cellText(28.563), QString("28.6"));
+    QCOMPARE(CasesPanel::cellText(0.0573214), QString("0.0573"));
+    check(0.45);
+    w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // line-2 diverges at k1 = 0.5 (README)
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
+    check(0.5);
   }
 };
 

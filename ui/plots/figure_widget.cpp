@@ -605,7 +605,7 @@ void FigureWidget::resetZoom() {
 
 void FigureWidget::autoscale() {
   if (!user_view_) {
-    if (spec_.trajectory && interactive_ && (log_ || baseline_)) {
+    if (spec_.trajectory && (interactive_ || compact_) && (log_ || baseline_)) {
       const QRectF bounds = dataBounds();
       if (!bounds.isNull()) fitEqualScales(*plot_, bounds, plot_->size());
     } else {
@@ -620,11 +620,17 @@ void FigureWidget::autoscale() {
 
 void FigureWidget::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  if (spec_.trajectory && interactive_ && !user_view_) autoscale();
+  if (spec_.trajectory && (interactive_ || compact_) && !user_view_) autoscale();
 }
 
 void FigureWidget::setTextVisible(bool visible) {
   setTexts(plot_, spec_.title, spec_.x_title, spec_.y_title, spec_.y2_title, visible);
+}
+
+void FigureWidget::setCompact() {
+  compact_ = true;
+  setTextVisible(false);
+  for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->enableAxis(axis, false);
 }
 
 void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size) {

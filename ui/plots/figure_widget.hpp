@@ -95,6 +95,8 @@ class FigureWidget : public QWidget {
   void setCurveHidden(const QString& title, bool hidden);
   /// Titles, axis titles and legend on or off (tests compare the two).
   void setTextVisible(bool visible);
+  /// A small multiple: no texts, no axes, no legend; a trajectory keeps equal scales.
+  void setCompact();
   /// For the trajectory: sets the axis ranges so that one metre is as long on both axes when the
   /// plot is rendered into a rectangle of this logical size, then replots. Others just replot.
   void prepareFor(const QSizeF& logical_size);
@@ -143,6 +145,7 @@ class FigureWidget : public QWidget {
     QwtPlotTextLabel* values = nullptr;  ///< the curves' values at t, in a corner box
   };
   CursorItems cursor_;  ///< owned by the plot; made by createCursor(), moved by updateCursor()
+  bool compact_ = false;  ///< setCompact()
   std::optional<double> cursor_t_;
   std::optional<double> chosen_t_;  ///< later than cursor_t_ when the run ends before the chosen time
   std::set<QString> hidden_;

@@ -1,0 +1,141 @@
+#include "panels/cases_panel.hpp"
+
+#include <QFont>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "plots/figure_widget.hpp"
+
+namespace wmr::ui {
+
+CasesPanel::CasesPanel(std::vector<Scenario> cases, QWidget* parent) : QWidget(parent), cases_(std::move(cases)) {
+  auto* layout = new QVBoxLayout(this);
+  auto* intro = new QLabel("The gains on the sliders on every built-in case (each with its own robot, reference, "
+                           "start, timing and plant), live.", this);
+  intro->setWordWrap(true);
+  intro->setStyleSheet("color: grey");
+  layout->addWidget(intro);
+  const int rows = static_cast<int>(cases_.size());
+  table_ = new QTableWidget(rows, kColumns, this);
+  table_->setHorizontalHeaderLabels({"MSE x", "MSE y", "MSE θ", "ITAE", "|v| max", "|ω| max", "status"});
+  QStringList names;
+  for (const Scenario& s : cases_) names << QString::fromStdString(s.name);
+  table_->setVerticalHeaderLabels(names);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setMinimumSectionSize(30);
+  table_->setFont(QFont("DejaVu Sans", 8));
+  table_->setWordWrap(false);
+  table_->setToolTip("MSE x, y [m²], θ [rad²], ITAE and the peaks |v| [m/s], |ω| [rad/s] of each case run with "
+                     "the gains on the sliders (docs/model.md §7); green where a case's MSE is at or below the "
+                     "paper's, dark red above; a diverged case says when");
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < kColumns; ++c) {
+      auto* item = new QTableWidgetItem("…");
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      table_->setItem(r, c, item);
+    }
+  table_->setFixedHeight(table_->verticalHeader()->length() + table_->horizontalHeader()->height() + 4);
+  layout->addWidget(table_);
+
+  auto* grid = new QGridLayout();
+  const FigureSpec& spec = runFigures().front();  // the trajectory
+  for (int r = 0; r < rows; ++r) {
+    auto* f = new FigureWidget(spec, this);
+    f->setCompact();
+    f->setMinimumSize(120, 110);
+    f->setToolTip(names[r]);
+    auto* name = new QLabel(names[r], this);
+    name->setAlignment(Qt::AlignCenter);
+    auto* cell = new QVBoxLayout();
+    cell->addWidget(name);
+    cell->addWidget(f, 1);
+    grid->addLayout(cell, r / 3, r % 3);
+    trajectories_.push_back(f);
+  }
+  layout->addLayout(grid, 1);
+
+  results_.resize(cases_.size());
+  for (int r = 0; r < rows; ++r) {
+    auto* worker = new SimulationWorker(this);
+    connect(worker, &SimulationWorker::finished, this, [this, r](const CaseRunPtr& result, quint64) { showResult(r, result); });
+    connect(worker, &SimulationWorker::failed, this, [this, r](const QString& message, quint64) {
+      table_->item(r, kStatus)->setText("not run");
+      table_->item(r, kStatus)->setToolTip(message);
+    });
+    workers_.push_back(worker);
+  }
+}
+
+QString CasesPanel::cellText(double value) {
+  // Three significant digits, at most seven characters: seven columns in a dock's width.
+  QString text = QString::number(value, 'g', 3);
+  if (text.size() > 7) text = QString::number(value, 'e', 1).replace("e-0", "e-").replace("e+0", "e+");
+  return text;
+}
+
+Scenario CasesPanel::caseWith(const Scenario& builtin, const Scenario& edited) {
+  Scenario s = builtin;
+  s.controller = edited.controller;
+  s.gains = edited.gains;
+  s.fractional.lambda = edited.fractional.lambda;
+  s.fractional.mu = edited.fractional.mu;
+  s.uncertainty.reset();  // one run per case: the Uncertainty panel's band is the case on screen's
+  return s;
+}
+
+void CasesPanel::request(const Scenario& edited) {
+  if (!active_) {
+    pending_ = std::make_unique<Scenario>(edited);
+    return;
+  }
+  pending_.reset();
+  for (std::size_t i = 0; i < cases_.size(); ++i) {
+    Scenario s = caseWith(cases_[i], edited);
+    try {
+      s.validate();
+    } catch (const std::exception& e) {
+      table_->item(static_cast<int>(i), kStatus)->setText("not run");
+      table_->item(static_cast<int>(i), kStatus)->setToolTip(QString::fromStdString(e.what()));
+      continue;
+    }
+    workers_[i]->request(std::move(s));
+  }
+}
+
+void CasesPanel::setActive(bool active) {
+  active_ = active;
+  if (active_ && pending_) request(*pending_);
+}
+
+void CasesPanel::showResult(int row, const CaseRunPtr& result) {
+  results_[static_cast<std::size_t>(row)] = result;
+  const RunSummary& r = result->summary;
+  const bool ok = r.status == RunStatus::Ok;
+  const double values[] = {r.metrics.mse_x, r.metrics.mse_y, r.metrics.mse_theta, r.metrics.itae, r.metrics.peak_v,
+                           r.metrics.peak_omega};
+  const std::optional<ChannelValues>& paper = result->scenario.paper_mse;
+  for (int c = 0; c <= kPeakOmega; ++c) {
+    QTableWidgetItem* item = table_->item(row, c);
+    item->setText(!ok ? QString("–") : cellText(values[c]));
+    item->setToolTip(ok ? QString::number(values[c], 'g', 17) : QString());
+    item->setData(Qt::ForegroundRole, QVariant());
+    if (ok && paper && c <= kMseTheta) {
+      const double theirs = c == kMseX ? paper->x : c == kMseY ? paper->y : paper->theta;
+      item->setForeground(values[c] <= theirs ? QColor(0, 120, 40) : QColor(170, 30, 30));
+      item->setToolTip(QString("%1; the paper's MSE: %2").arg(values[c], 0, 'g', 17).arg(theirs, 0, 'e', 3));
+    }
+  }
+  QTableWidgetItem* status = table_->item(row, kStatus);
+  status->setText(ok ? "ok" : QString("div. %1 s").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 1));
+  status->setForeground(ok ? QColor(Qt::black) : QColor(170, 30, 30));
+  status->setToolTip(ok ? QString() : QString("diverged at t = %1 s: no scores").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 2));
+  trajectories_[static_cast<std::size_t>(row)]->setRun(std::shared_ptr<const RunLog>(result, &result->log));
+  ++rows_shown_;
+  Q_EMIT rowShown(row);
+}
+
+}  // namespace wmr::ui
