@@ -7,6 +7,7 @@
 //      against the same run headless (the core's call on a thread of its own, just before), the
 //      GUI thread's CPU time during the run, the longest gap between two turns of the GUI event
 //      loop (a 1 ms timer's ticks), and how often the convergence plot was redrawn;
+//   2b. with the All cases dock in view: slider → the six cases' rows and trajectories too;
 //   3. Stop → idle: from the Stop click to MainWindow::psoFinished;
 //   4. with the Uncertainty panel on (64 robots, share/uncertainty/realistic.json): slider → the
 //      nominal run shown (runShown) and → the population's band drawn in every plot (bandShown,
@@ -27,6 +28,7 @@
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QElapsedTimer>
+#include <QDockWidget>
 #include <QFont>
 #include <QPushButton>
 #include <QSlider>
@@ -36,6 +38,7 @@
 #include <QTimer>
 
 #include "main_window.hpp"
+#include "panels/cases_panel.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
@@ -88,6 +91,38 @@ int benchSlider(MainWindow& w, double sample_period, int moves) {
   std::printf("slider -> 6 plots replotted, circle-1 20pi s, T0 = %g s (%zu samples), %d moves: median %.2f ms, p95 %.2f ms, max %.2f ms\n",
               sample_period, samples, moves, s.median, s.p95, s.max);
   slider->setValue(base);
+  return 0;
+}
+
+/// Slider → the case on screen and all six rows of the All cases dock (with their trajectories)
+/// shown and painted, at T0 = 0.1 s.
+int benchCases(MainWindow& w, int moves) {
+  QDockWidget* dock = w.findChild<QDockWidget*>("dock-cases");
+  dock->show();
+  dock->raise();
+  CasesPanel* cases = w.casesPanel();
+  if (!waitFor([&] { return cases->isActive(); }, 5000)) return 1;
+  QSlider* slider = w.gainsPanel()->slider(3);  // k1
+  const int base = slider->value();
+  std::vector<double> ms;
+  QElapsedTimer clock;
+  for (int i = 0; i < moves; ++i) {
+    const std::size_t runs = w.runsShown(), rows = cases->rowsShown();
+    clock.start();
+    slider->setValue(base + (i % 2 ? 40 : -40) + (i % 7));
+    if (!waitFor([&] { return w.runsShown() > runs && cases->rowsShown() >= rows + 6; }, 10000)) return 1;
+    const double before_paint = clock.nsecsElapsed() * 1e-6;
+    paintNow();
+    if (std::getenv("WMR_BENCH_EVERY")) std::printf("  move %d: shown %.1f ms, painted %.1f ms\n", i, before_paint, clock.nsecsElapsed() * 1e-6);
+    ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    QCoreApplication::processEvents();
+  }
+  const Stats s = stats(ms);
+  std::printf("slider -> 6 plots and the six-case table with its 6 trajectories replotted, T0 = 0.1 s, %d moves: median %.2f ms, "
+              "p95 %.2f ms, max %.2f ms\n",
+              moves, s.median, s.p95, s.max);
+  slider->setValue(base);
+  w.findChild<QDockWidget*>("dock-robot")->raise();
   return 0;
 }
 
@@ -255,6 +290,7 @@ int main(int argc, char** argv) {
   if (pso_only) return benchPso(w, 10);
   if (argc > 1 && std::strcmp(argv[1], "--slider") == 0) {  // measure 1 alone, or at one T0
     if (argc > 2) return benchSlider(w, std::atof(argv[2]), 100);
+    if (std::getenv("WMR_BENCH_CASES")) return benchCases(w, 200);
     int rc = benchSlider(w, 0.1, 200);
     rc |= benchSlider(w, 0.01, 100);
     return rc | benchSlider(w, 0.001, 100);
@@ -264,6 +300,7 @@ int main(int argc, char** argv) {
   rc |= benchSlider(w, 0.001, quick ? 3 : 100);
   w.scenarioPanel()->samplePeriodBox()->setValue(0.1);
   w.scenarioPanel()->stepBox()->setValue(0.01);
+  rc |= benchCases(w, quick ? 5 : 200);
   rc |= benchPso(w, quick ? 2 : 10);
   rc |= benchStop(w, quick ? 2 : 10);
   rc |= benchBand(w, quick ? 5 : 100);

@@ -382,6 +382,8 @@ void FigureWidget::rebuild() {
     }
   }
   if (baseline_) (new LegendEntry(kBaselineEntry, QColor(90, 90, 90, 110)))->attach(plot_);
+  if (compact_)  // a small multiple: plain lines paint several times faster than antialiased ones
+    for (QwtPlotItem* item : plot_->itemList(QwtPlotItem::Rtti_PlotCurve)) item->setRenderHint(QwtPlotItem::RenderAntialiased, false);
   auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
   const bool baseline_hidden = hidden_.count(kBaselineEntry) != 0;
   for (QwtPlotItem* item : plot_->itemList()) {
