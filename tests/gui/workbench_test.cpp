@@ -24,6 +24,7 @@
 #include <QTableWidget>
 #include <QtTest>
 #include <qwt_legend.h>
+#include <qwt_plot.h>
 #include <qwt_legend_label.h>
 
 #include "gui_test_main.hpp"
@@ -31,6 +32,7 @@
 #include "document/edit_history.hpp"
 #include "panels/cases_panel.hpp"
 #include "panels/gains_panel.hpp"
+#include "plots/figure_widget.hpp"
 #include "scenario/case_run.hpp"
 #include "control/parameters.hpp"
 #include "panels/pso_panel.hpp"
@@ -500,6 +502,29 @@ class WorkbenchTest : public QObject {
     w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // line-2 diverges at k1 = 0.5 (README)
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
     check(0.5);
+  }
+
+  /// Item 4: before any run, the convergence plot shows plain axes, not an empty log range of
+  /// 1e-100 … 1; the cloud shows the two parameters' search box.
+  void theIdleTuningPlotsShowSensibleAxes() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QwtPlot* convergence = w.psoPanel()->convergence()->plot();
+    convergence->replot();
+    const QwtInterval y = convergence->axisInterval(QwtPlot::yLeft), x = convergence->axisInterval(QwtPlot::xBottom);
+    QVERIFY2(y.minValue() >= 1e-3 && y.maxValue() <= 1e3, qPrintable(QString("%1 … %2").arg(y.minValue()).arg(y.maxValue())));
+    QCOMPARE(x.minValue(), 0.0);
+    QVERIFY(x.maxValue() <= 100.0);
+    const QwtInterval k2 = w.psoPanel()->cloudPlot()->axisInterval(QwtPlot::yLeft);
+    const TuningRequest r = w.psoPanel()->request();
+    QCOMPARE(k2.maxValue(), r.tuning.bounds.upper[kK2]);
+    // And with a run, they follow it.
+    w.psoPanel()->particlesBox()->setValue(8);
+    w.psoPanel()->iterationsBox()->setValue(30);
+    QVERIFY(w.startPso());
+    QTRY_VERIFY_WITH_TIMEOUT(w.tuningRecord() != nullptr, 20000);
+    convergence->replot();
+    QVERIFY(convergence->axisInterval(QwtPlot::xBottom).maxValue() >= 29.0);
   }
 };
 

@@ -770,6 +770,9 @@ void DistributionWidget::setTextVisible(bool visible) {
 
 ConvergenceWidget::ConvergenceWidget(QWidget* parent) : QWidget(parent), plot_(addLogPlot(this, QwtPlot::yLeft)) {
   setTexts(plot_, "PSO convergence", "iteration", "fitness", "", true);
+  // Idle: plain axes until the first run (setHistory); the autoscaler's empty log range is 1e-100 … 1.
+  plot_->setAxisScale(QwtPlot::xBottom, 0.0, 10.0);
+  plot_->setAxisScale(QwtPlot::yLeft, 0.1, 10.0);
 }
 
 ConvergenceWidget::~ConvergenceWidget() = default;
@@ -785,6 +788,16 @@ void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& histor
   }
   addCurve(plot_, "best", new QwtPointSeriesData(best), kBlue, Qt::SolidLine);
   addCurve(plot_, mean_label_, new QwtPointSeriesData(mean), kOrange, Qt::DashLine);
+  // With nothing to draw yet, plain axes (iterations 0-10, fitness 0.1-10) rather than the
+  // autoscaler's empty log range of 1e-100 … 1 (issue 15); they autoscale with the first points.
+  const bool empty = best.isEmpty() && mean.isEmpty();
+  if (empty) {
+    plot_->setAxisScale(QwtPlot::xBottom, 0.0, 10.0);
+    plot_->setAxisScale(QwtPlot::yLeft, 0.1, 10.0);
+  } else {
+    plot_->setAxisAutoScale(QwtPlot::xBottom, true);
+    plot_->setAxisAutoScale(QwtPlot::yLeft, true);
+  }
   y_title_ = "fitness (" + objective + ")";
   QwtText title = plot_->axisTitle(QwtPlot::yLeft);  // keeps its font
   title.setText(y_title_);
