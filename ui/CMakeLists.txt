@@ -11,6 +11,7 @@ add_library(wmr_ui STATIC
   document/session_document.cpp
   document/edit_history.cpp
   document/shortcut_router.cpp
+  document/wheel_guard.cpp
   panels/cases_panel.cpp
   panels/gains_panel.cpp
   panels/pso_panel.cpp

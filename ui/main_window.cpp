@@ -3,11 +3,13 @@
 #include "dialogs/export_dialog.hpp"
 #include "document/edit_history.hpp"
 #include "document/shortcut_router.hpp"
+#include "document/wheel_guard.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -32,6 +34,7 @@
 #include <QSettings>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 
@@ -92,6 +95,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   }
   setCentralWidget(central);
 
+  wheel_guard_ = new WheelGuard(this);
   const auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area,
                            bool scrollable = false) {
     auto* d = new QDockWidget(title, this);
@@ -106,6 +110,13 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
       // is cut off on a small screen (the window's minimum width is the docks' and the plots').
       scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
       scroll->setMinimumWidth(content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+      // The wheel scrolls the panel; a box under the pointer changes only once it has the focus
+      // (clicked or tabbed to), or a scroll through the panel would change values on its way.
+      for (QWidget* box : content->findChildren<QWidget*>())
+        if (qobject_cast<QAbstractSpinBox*>(box) || qobject_cast<QComboBox*>(box) || qobject_cast<QSlider*>(box)) {
+          box->setFocusPolicy(Qt::StrongFocus);
+          box->installEventFilter(wheel_guard_);
+        }
       d->setWidget(scroll);
     } else {
       d->setWidget(content);
@@ -467,6 +478,7 @@ bool MainWindow::loadCase(const std::string& name) {
     return false;
   }
   if (!confirmReplace()) return false;
+  if (doc_.baseline()) unpinBaseline();  // another case's baseline would compare nothing
   showScenario(*scenario, name);
   markModified();
   return true;
@@ -504,6 +516,7 @@ bool MainWindow::openScenarioFile(const QString& path) {
 
 bool MainWindow::openScenario(const Scenario& s, const QString& path) {
   if (!confirmReplace()) return false;
+  if (doc_.baseline()) unpinBaseline();
   showScenario(s, "");
   markModified();
   addRecent(path);
@@ -681,7 +694,10 @@ bool MainWindow::startPso() {
 }
 
 void MainWindow::moveTimeCursors() {
-  for (FigureWidget* f : figures_) f->setTimeCursor(robot_->time(), robot_->chosenTime());
+  // The chosen time goes along only when the run ends before it: between two samples the
+  // cursor is simply at the sample shown.
+  const std::optional<double> kept = robot_->endsBeforeChosenTime() ? std::optional<double>(robot_->chosenTime()) : std::nullopt;
+  for (FigureWidget* f : figures_) f->setTimeCursor(robot_->time(), kept);
 }
 
 void MainWindow::stopPso() {

@@ -111,9 +111,9 @@ int benchCases(MainWindow& w, int moves) {
     clock.start();
     slider->setValue(base + (i % 2 ? 40 : -40) + (i % 7));
     if (!waitFor([&] { return w.runsShown() > runs && cases->rowsShown() >= rows + 6; }, 10000)) return 1;
-    const double before_paint = clock.nsecsElapsed() * 1e-6;
+    const double before_paint = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
     paintNow();
-    if (std::getenv("WMR_BENCH_EVERY")) std::printf("  move %d: shown %.1f ms, painted %.1f ms\n", i, before_paint, clock.nsecsElapsed() * 1e-6);
+    if (std::getenv("WMR_BENCH_EVERY")) std::printf("  move %d: shown %.1f ms, painted %.1f ms\n", i, before_paint, static_cast<double>(clock.nsecsElapsed()) * 1e-6);
     ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
     QCoreApplication::processEvents();
   }

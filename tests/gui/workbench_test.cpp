@@ -19,6 +19,8 @@
 #include <fstream>
 #include <sstream>
 #include <QSlider>
+#include <QSpinBox>
+#include <QWheelEvent>
 #include <QDoubleSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -95,7 +97,7 @@ class WorkbenchTest : public QObject {
     QVERIFY(w.currentResult()->summary.status == RunStatus::Diverged);
     const Sample& last = diverged.samples.back();
     QVERIFY(last.t < 39.0);
-    const QString end = QString("t = %1 s, the run's end (39.80 s kept)").arg(last.t, 0, 'f', 2);
+    const QString end = QString("t = %1 s, end (39.80 s kept)").arg(last.t, 0, 'f', 2);
     QCOMPARE(robot->time(), last.t);
     QCOMPARE(robot->timeLabel()->text(), end);
     for (const FigureWidget* f : w.figures()) {
@@ -111,6 +113,12 @@ class WorkbenchTest : public QObject {
     QCOMPARE(robot->timeSlider()->value(), 398);
     QCOMPARE(robot->timeLabel()->text(), QString("t = 39.80 s"));
     for (const FigureWidget* f : w.figures()) QVERIFY2(f->cursorText().startsWith("t = 39.80 s\n"), qPrintable(f->cursorText()));
+
+    // A time between two samples (a plot's Shift+click, playback) is no run's end.
+    w.robotView()->setTime(5.437);
+    w.moveTimeCursors();
+    QCOMPARE(robot->timeLabel()->text(), QString("t = 5.40 s"));
+    for (const FigureWidget* f : w.figures()) QVERIFY2(f->cursorText().startsWith("t = 5.40 s\n"), qPrintable(f->cursorText()));
   }
 
   /// Item 2: the window's keys while a box has the focus, as after typing a gain and Return.
@@ -350,7 +358,7 @@ class WorkbenchTest : public QObject {
     QVERIFY2(stack->text(2).startsWith("Apply best gains: "), qPrintable(stack->text(2)));
     w.scenarioPanel()->massBox()->setValue(0.7);
     QTRY_COMPARE(w.currentResult()->scenario.robot.mass_kg, 0.7);
-    QCOMPARE(stack->text(3), QString("mass_kg 0.65 → 0.7"));
+    QCOMPARE(stack->text(3), QString("robot.mass_kg 0.65 → 0.7"));
 
     // Back to the start, one step at a time, through the keys with a gain box focused.
     w.activateWindow();
@@ -392,6 +400,42 @@ class WorkbenchTest : public QObject {
     QVERIFY(w.loadCase("line-1"));
     QCOMPARE(stack->count(), 0);
     QVERIFY(w.findChild<QUndoView*>("history-view") != nullptr);
+  }
+
+  /// The wheel over a scrolling dock scrolls it; a box under the pointer changes only with the focus.
+  void theWheelScrollsADockAndChangesOnlyAFocusedBox() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.resize(1366, 728);
+    w.findChild<QDockWidget*>("dock-pso")->raise();
+    QTest::qWait(50);
+    QSpinBox* particles = w.psoPanel()->particlesBox();
+    const int before = particles->value();
+    QWidget* target = particles;
+    QWheelEvent up(QPointF(5, 5), particles->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                   Qt::NoScrollPhase, false);
+    QApplication::sendEvent(target, &up);
+    QCOMPARE(particles->value(), before);  // not focused: the wheel went to the dock
+    particles->setFocus();
+    QTRY_VERIFY(particles->hasFocus());
+    QWheelEvent again(QPointF(5, 5), particles->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(target, &again);
+    QCOMPARE(particles->value(), before + 1);
+  }
+
+  /// Loading another case drops a pinned baseline: it would compare two different cases.
+  void loadingAnotherCaseUnpinsTheBaseline() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.pinBaseline();
+    QVERIFY(w.baselineResult() != nullptr);
+    QVERIFY(w.loadCase("line-2"));
+    QVERIFY(w.baselineResult() == nullptr);
+    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("line-2"));
+    QVERIFY(w.gainsPanel()->scores()->isColumnHidden(GainsPanel::kDelta));
+    for (FigureWidget* f : w.figures())
+      for (QwtPlotCurve* c : testing::curvesOf(f)) QVERIFY(!c->title().text().endsWith("(baseline)"));
   }
 
   /// Item 6: the file dialogs open in the folder last used, not the start folder.

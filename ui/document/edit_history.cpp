@@ -1,5 +1,7 @@
 #include "document/edit_history.hpp"
 
+#include <algorithm>
+
 #include <QDateTime>
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -11,8 +13,15 @@ namespace wmr::ui {
 
 namespace {
 
-/// The last part of a JSON pointer ("/gains/k1" → "k1").
-std::string leaf(const std::string& pointer) { return pointer.substr(pointer.rfind('/') + 1); }
+/// A JSON pointer as the scenario file's key: a gain by its name ("/controller/gains/k1" → "k1"), any other
+/// setting by its dotted path ("/plant/robot/mass_kg" → "plant.robot.mass_kg": the plant's mass
+/// is not the nominal robot's).
+std::string leaf(const std::string& pointer) {
+  if (const auto at = pointer.find("/gains/"); at != std::string::npos) return pointer.substr(at + 7);
+  std::string key = pointer.substr(1);
+  std::replace(key.begin(), key.end(), '/', '.');
+  return key;
+}
 
 std::string valueText(const nlohmann::json& v) {
   if (v.is_number()) return formatSignificant(v.get<double>());

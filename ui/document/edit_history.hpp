@@ -2,8 +2,8 @@
 // Undo and redo of what the user edits: the gains and every setting a scenario file holds (robot,
 // reference, start, timing, controller, plant, uncertainty), on a QUndoStack. Each entry is the
 // whole edited scenario before and after one change, so that undo restores it to the last bit
-// (a PSO result applied, a value a box shows rounded). Its text says what changed
-// ("k1 0.3 → 0.6"); the history view lists them, the gain sets tried among them.
+// (a PSO result applied, a value a box shows rounded). Its text says what changed by the file's
+// key ("k1 0.3 → 0.6", "robot.mass_kg 0.65 → 0.7"); the history view lists them.
 //
 // A slider drag or a run of arrow-key steps on the same setting is one entry: a change of the
 // same keys within kMergeMs of the last one merges into it. Loading a case, a scenario or a
@@ -38,8 +38,8 @@ class EditHistory : public QObject {
   /// True while a state is being restored (the panels' edits then are not recorded).
   bool restoring() const { return restoring_; }
 
-  /// "k1 0.3 → 0.6", "mass_kg 0.65 → 0.7", or "3 settings" (the changed keys of the scenario
-  /// file); empty when nothing changed.
+  /// "k1 0.3 → 0.6", "robot.mass_kg 0.65 → 0.7", or "3 settings" (the changed keys of the
+  /// scenario file); empty when nothing changed.
   static std::string describe(const Scenario& before, const Scenario& after, std::string* keys = nullptr);
 
  private:

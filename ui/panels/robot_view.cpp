@@ -150,9 +150,16 @@ void RobotView::showSample(std::size_t k) {
   t_ = log_->samples[k].t;
   display_->setSampleIndex(k);
   // A run that ends before the chosen time says so, and the chosen time comes back with a longer run.
-  const bool cut = k + 1 == log_->samples.size() && chosen_t_ > t_ + 1e-9;
-  time_label_->setText(cut ? QString("t = %1 s, the run's end (%2 s kept)").arg(t_, 0, 'f', 2).arg(chosen_t_, 0, 'f', 2)
-                           : QString("t = %1 s").arg(t_, 0, 'f', 2));
+  time_label_->setText(endsBeforeChosenTime() ? QString("t = %1 s, end (%2 s kept)").arg(t_, 0, 'f', 2).arg(chosen_t_, 0, 'f', 2)
+                                              : QString("t = %1 s").arg(t_, 0, 'f', 2));
+}
+
+bool RobotView::endsBeforeChosenTime() const {
+  if (!log_ || log_->samples.empty()) return false;
+  // Beyond the last sample by more than half a sample period: not a time between two samples.
+  const double last = log_->samples.back().t;
+  const double period = log_->samples.size() > 1 ? last - log_->samples[log_->samples.size() - 2].t : 0.0;
+  return t_ == last && chosen_t_ > last + 0.5 * period + 1e-9;
 }
 
 void RobotView::setPlaying(bool playing) {

@@ -68,6 +68,8 @@ class RobotView : public QWidget {
   /// The time the user chose (slider, plot click, playback): later than time() while the run
   /// shown ends before it.
   double chosenTime() const { return chosen_t_; }
+  /// The run shown ends before the chosen time (a diverged run): its last sample is shown.
+  bool endsBeforeChosenTime() const;
   QLabel* timeLabel() const { return time_label_; }
   bool isPlaying() const { return timer_.isActive(); }
   void setPlaying(bool playing);

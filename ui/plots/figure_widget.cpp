@@ -447,7 +447,7 @@ void FigureWidget::setTimeCursor(std::optional<double> t_s, std::optional<double
 
 QString FigureWidget::cursorText() const {
   if (!cursor_t_) return {};
-  QStringList lines{chosen_t_ ? QString("t = %1 s, the run's end (%2 s kept)").arg(*cursor_t_, 0, 'f', 2).arg(*chosen_t_, 0, 'f', 2)
+  QStringList lines{chosen_t_ ? QString("t = %1 s, end (%2 s kept)").arg(*cursor_t_, 0, 'f', 2).arg(*chosen_t_, 0, 'f', 2)
                               : QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
   for (const bool ghost : {false, true}) {
     const Sample* s = sampleAt(ghost ? baseline_.get() : log_.get(), *cursor_t_);
