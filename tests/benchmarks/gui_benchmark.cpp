@@ -185,7 +185,11 @@ int benchPso(MainWindow& w, int runs) {
   pso->particlesBox()->setValue(50);
   pso->iterationsBox()->setValue(50);
   // The window's case as its boxes and sliders left it, once its run is on screen.
-  if (!waitFor([&] { return w.currentResult() && w.currentResult()->scenario.simulation.sample_period_s == 0.1; }, 10000))
+  if (!waitFor([&] {
+        const CaseRunPtr r = w.currentResult();
+        return r && r->scenario.simulation.sample_period_s == 0.1 && r->scenario.simulation.step_s == 0.01 &&
+               r->scenario.gains == w.gainsPanel()->params().gains;
+      }, 10000))
     return 1;
   const Scenario scenario = w.currentResult()->scenario;
   std::vector<double> gaps, walls, rates, ratios, gui_cpu;
