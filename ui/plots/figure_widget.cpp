@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QLayout>
 #include <QPainter>
 #include <QVBoxLayout>
 #include <QResizeEvent>
@@ -565,6 +566,11 @@ void FigureWidget::enableInteraction(std::function<void(double)> on_time_picked)
   legend->setDefaultItemMode(QwtLegendData::Checkable);
   legend->setMaxColumns(4);
   legend->setToolTip("Click an entry to hide or show its curve");
+  // Tight rows: in a laptop's narrow plot three rows of entries fit without a scroll bar.
+  if (QLayout* rows = legend->contentsWidget()->layout()) {
+    rows->setSpacing(0);
+    rows->setContentsMargins(0, 0, 0, 0);
+  }
   plot_->insertLegend(legend, QwtPlot::BottomLegend);
   useScreenFonts(*plot_);
   connect(legend, &QwtLegend::checked, this, [this](const QVariant& info, bool on, int) {
