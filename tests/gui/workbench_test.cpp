@@ -201,18 +201,9 @@ class WorkbenchTest : public QObject {
     const QString path = dir.filePath("run.csv");
     QVERIFY(w.exportTimeSeries(path));
     std::ifstream in(path.toStdString());
-    std::string line;
-    std::getline(in, line);
-    QCOMPARE(QString::fromStdString(line).section(',', 10, 11), QString("v,omega"));
-    double v = 0, omega = 0, tau = 0;
-    while (std::getline(in, line)) {
-      std::vector<double> cells;
-      std::istringstream row(line);
-      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
-      v = std::max(v, std::abs(cells[10]));
-      omega = std::max(omega, std::abs(cells[11]));
-      tau = std::max({tau, std::abs(cells[14]), std::abs(cells[15])});
-    }
+    const testing::CsvPeaks peaks = testing::peaksOfTimeSeriesCsv(in);
+    QCOMPARE(QString::fromStdString(peaks.header).section(',', 10, 11), QString("v,omega"));
+    const double v = peaks.v, omega = peaks.omega, tau = peaks.tau;
     const QTableWidget* scores = w.gainsPanel()->scores();
     QCOMPARE(scores->item(GainsPanel::kPeakV, GainsPanel::kThisRun)->text(), QString::number(v, 'g', 4));
     QCOMPARE(scores->item(GainsPanel::kPeakOmega, GainsPanel::kThisRun)->text(), QString::number(omega, 'g', 4));

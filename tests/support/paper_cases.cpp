@@ -1,5 +1,8 @@
 #include "support/paper_cases.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "scenario/registry.hpp"
@@ -36,6 +39,20 @@ std::string invalidArgumentMessage(const std::function<void()>& f) {
     return e.what();
   }
   return "(no exception)";
+}
+
+CsvPeaks peaksOfTimeSeriesCsv(std::istream& csv) {
+  CsvPeaks out;
+  std::getline(csv, out.header);
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<double> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+    out.v = std::max(out.v, std::abs(cells.at(10)));  // t,x,y,theta,x_r,y_r,theta_r,e1,e2,e3,v,omega,v_c,omega_c,tau_r,tau_l
+    out.omega = std::max(out.omega, std::abs(cells.at(11)));
+    out.tau = std::max({out.tau, std::abs(cells.at(14)), std::abs(cells.at(15))});
+  }
+  return out;
 }
 
 }  // namespace wmr::testing

@@ -2,6 +2,7 @@
 // Test helpers: the shipped scenario files and one-call simulation of a scenario.
 
 #include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,14 @@ RunSummary simulate(const Scenario& scenario, RunLog* log = nullptr, const std::
 
 /// A PSO tuning request with these options and seed, the rest the defaults.
 TuningRequest requestWith(const PsoOptions& pso, std::uint64_t seed = 1, const TuningOptions& tuning = {});
+
+/// The largest |v|, |ω| and wheel |τ| of a time series CSV (the run's CSV: header, then one row
+/// per sample), read back from its text as a user's script would.
+struct CsvPeaks {
+  double v = 0, omega = 0, tau = 0;
+  std::string header;
+};
+CsvPeaks peaksOfTimeSeriesCsv(std::istream& csv);
 
 /// The message of the std::invalid_argument that f throws, or "(no exception)".
 std::string invalidArgumentMessage(const std::function<void()>& f);

@@ -49,17 +49,8 @@ TEST(ReportIoTest, ThePeaksInEveryReportAreTheTimeSeriesMaxima) {
   ASSERT_EQ(r.summary.status, RunStatus::Ok);
   // The maxima of |v|, |ω| and max(|τ_r|, |τ_l|) read back from the time series CSV.
   std::istringstream in(runCsv(r.log));
-  std::string line;
-  std::getline(in, line);
-  double v = 0, omega = 0, tau = 0;
-  while (std::getline(in, line)) {
-    std::vector<double> cells;
-    std::istringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
-    v = std::max(v, std::abs(cells[10]));
-    omega = std::max(omega, std::abs(cells[11]));
-    tau = std::max({tau, std::abs(cells[14]), std::abs(cells[15])});
-  }
+  const testing::CsvPeaks peaks = testing::peaksOfTimeSeriesCsv(in);
+  const double v = peaks.v, omega = peaks.omega, tau = peaks.tau;
   EXPECT_GT(v, 0.5);  // the point of showing them: 5x the reference's speed
   const nlohmann::json j = caseReportJson(r);
   EXPECT_EQ(j["peak"]["v_mps"].get<double>(), v);
