@@ -62,14 +62,14 @@ std::pair<double, double> RunColumns::range(SampleValue value) const {
 }
 
 std::shared_ptr<const RunColumns> RunColumns::of(const std::shared_ptr<const RunLog>& log) {
-  // The run on screen, the baseline and the one before: a few entries are enough.
+  // The run on screen, the baseline, the All cases dock's six runs: a few entries are enough.
   struct Entry {
     std::weak_ptr<const RunLog> log;
     const RunLog* key;
     std::shared_ptr<const RunColumns> columns;
   };
   static std::vector<Entry> cache;
-  constexpr std::size_t kKept = 4;
+  constexpr std::size_t kKept = 10;  // the main run, the baseline, the six cases and a little more
   for (Entry& e : cache)
     if (e.key == log.get() && !e.log.expired() && !e.log.owner_before(log) && !log.owner_before(e.log)) return e.columns;
   auto columns = std::make_shared<const RunColumns>(*log);
