@@ -36,6 +36,7 @@
 #include "panels/gains_panel.hpp"
 #include "plots/figure_widget.hpp"
 #include "scenario/case_run.hpp"
+#include "arena/arena_scene.hpp"
 #include "control/parameters.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
@@ -413,6 +414,17 @@ class WorkbenchTest : public QObject {
                       Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(target, &again);
     QCOMPARE(particles->value(), before + 1);
+  }
+
+  /// Item 6: the robot view says its grid's step and what its colours are.
+  void theRobotViewNamesItsScaleAndColours() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const ArenaView v = ArenaView::fitting(w.currentResult()->log, 0, 0);
+    const double step = gridStep(std::max(v.x_max - v.x_min, v.y_max - v.y_min));
+    QCOMPARE(step, 0.5);  // circle-1: about 3 m across
+    QVERIFY2(w.robotView()->keyLabel()->text().startsWith("grid 0.5 m · "), qPrintable(w.robotView()->keyLabel()->text()));
+    QVERIFY(w.robotView()->keyLabel()->text().contains("orange: the robot"));
   }
 
   /// Loading another case drops a pinned baseline: it would compare two different cases.

@@ -89,6 +89,13 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
     display_ = gl;
   }
   layout->addWidget(display_->widget(), 1);
+  // The scale and what the colours are: the arena itself has no text.
+  key_label_ = new QLabel(this);
+  key_label_->setWordWrap(true);
+  key_label_->setStyleSheet("color: #555");
+  key_label_->setToolTip("The arena's grid lines, the reference path and the robot's path so far; the grey robot is "
+                         "the reference pose at t, the orange one the robot");
+  layout->addWidget(key_label_);
   auto* controls = new QHBoxLayout();
   play_ = new QToolButton(this);
   play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
@@ -123,6 +130,12 @@ void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& rob
   log_ = std::move(log);
   display_->setRun(log_, robot);
   const int last = log_ && !log_->samples.empty() ? static_cast<int>(log_->samples.size()) - 1 : 0;
+  if (log_ && !log_->samples.empty()) {
+    const ArenaView v = ArenaView::fitting(*log_, 0, 0);
+    key_label_->setText(QString("grid %1 m · grey line: reference · blue: the robot's path · grey robot: the reference "
+                                "pose · orange: the robot")
+                            .arg(gridStep(std::max(v.x_max - v.x_min, v.y_max - v.y_min))));
+  }
   const QSignalBlocker block(slider_);
   slider_->setRange(0, last);
   showAt(chosen_t_);

@@ -71,6 +71,7 @@ class RobotView : public QWidget {
   /// The run shown ends before the chosen time (a diverged run): its last sample is shown.
   bool endsBeforeChosenTime() const;
   QLabel* timeLabel() const { return time_label_; }
+  QLabel* keyLabel() const { return key_label_; }
   bool isPlaying() const { return timer_.isActive(); }
   void setPlaying(bool playing);
   QSlider* timeSlider() const { return slider_; }
@@ -96,6 +97,7 @@ class RobotView : public QWidget {
   QComboBox* speed_;
   QSlider* slider_;
   QLabel* time_label_;
+  QLabel* key_label_;  ///< the grid's step and the colours' meaning
   QTimer timer_;
   QElapsedTimer clock_;
 };
