@@ -29,13 +29,15 @@ Scenario scenarioAt(const nlohmann::json& json, const std::string& path, const R
 nlohmann::json sessionToJson(const Session& session) {
   nlohmann::json pso = tuningRequestJson(session.tuning);
   pso["cloud"] = {kParameters[session.cloud[0]].name, kParameters[session.cloud[1]].name};
-  return {
+  nlohmann::json j{
       {"format", kFormat},
       {"version", kVersion},
       {"scenario", scenarioToJson(session.scenario)},
       {"baseline", session.baseline ? scenarioToJson(*session.baseline) : nlohmann::json(nullptr)},
       {"pso", pso},
   };
+  if (!session.gain_sets.empty()) j["gain_sets"] = gainSetsToJson(session.gain_sets);  // a session without any stays as it was
+  return j;
 }
 
 Session sessionFromJson(const nlohmann::json& json, const Registry& registry) {
@@ -51,6 +53,7 @@ Session sessionFromJson(const nlohmann::json& json, const Registry& registry) {
 
   JsonObjectReader pso = top.object("pso");
   session.tuning = readTuningRequest(pso);
+  if (const nlohmann::json* sets = top.optionalValue("gain_sets")) session.gain_sets = gainSetsFromJson(*sets, "gain_sets", registry);
   const nlohmann::json* cloud = pso.optionalValue("cloud");
   if (cloud == nullptr || !cloud->is_array() || cloud->size() != 2)
     throwInvalid("pso.cloud", "two parameter names", cloud ? describeJson(*cloud) : "nothing");

@@ -5,7 +5,8 @@
 // { "format": "wmr-tuner-session", "version": 1,
 //   "scenario": { …a scenario file's object… },
 //   "baseline": { …a scenario… } | null,            (re-simulated on load)
-//   "pso": { …a tuning request (io/tuning_request_io.hpp)…, "cloud": ["k1", "k2"] } }
+//   "pso": { …a tuning request (io/tuning_request_io.hpp)…, "cloud": ["k1", "k2"] },
+//   "gain_sets"?: [ …named gain sets (io/gain_sets.hpp)… ] }  (written only when there are some)
 //
 // Errors name the key path, as scenario files do: "pso.particles: expected …".
 
@@ -18,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/gain_sets.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/registry.hpp"
 #include "tuning/tuning_request.hpp"
@@ -29,6 +31,7 @@ struct Session {
   std::optional<Scenario> baseline;
   TuningRequest tuning;                    ///< the PSO panel's request
   std::array<std::size_t, 2> cloud{3, 4};  ///< the particle cloud's axes (kParameters indices): k1, k2
+  GainLibrary gain_sets;                   ///< the named gain sets ("gain_sets", written only when there are some)
 };
 
 nlohmann::json sessionToJson(const Session& session);
