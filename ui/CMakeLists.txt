@@ -13,6 +13,7 @@ add_library(wmr_ui STATIC
   document/shortcut_router.cpp
   document/wheel_guard.cpp
   panels/cases_panel.cpp
+  panels/gain_sets_panel.cpp
   panels/gains_panel.cpp
   panels/pso_panel.cpp
   panels/robot_view.cpp

@@ -32,17 +32,22 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <QUndoView>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 
 #include "arena/offscreen_renderer.hpp"
+#include "io/gain_sets.hpp"
+#include "io/atomic_file.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
 #include "common/value_check.hpp"
 #include "panels/cases_panel.hpp"
+#include "panels/gain_sets_panel.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
@@ -137,7 +142,13 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   history_view->setToolTip("Every change of the gains and the settings since the case was loaded: click one to go back "
                            "to it (Ctrl+Z undoes, Ctrl+Shift+Z redoes)");
   scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
-  gains_dock_ = dock("Gains", "dock-gains", gains_, Qt::LeftDockWidgetArea, true);
+  gain_sets_ = new GainSetsPanel(this);
+  auto* gains_column = new QWidget(this);
+  auto* gains_layout = new QVBoxLayout(gains_column);
+  gains_layout->setContentsMargins(0, 0, 0, 0);
+  gains_layout->addWidget(gains_);
+  gains_layout->addWidget(gain_sets_, 1);  // the list takes the column's spare height
+  gains_dock_ = dock("Gains", "dock-gains", gains_column, Qt::LeftDockWidgetArea, true);
   plant_dock_ = dock("Plant", "dock-plant", plant_, Qt::LeftDockWidgetArea, true);
   uncertainty_dock_ = dock("Uncertainty", "dock-uncertainty", uncertainty_, Qt::LeftDockWidgetArea, true);
 
@@ -201,6 +212,17 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(scenario_, &ScenarioPanel::saveRequested, this, &MainWindow::saveScenarioDialog);
   connect(gains_, &GainsPanel::paramsChanged, this, [this] { runEdit(); });
   connect(gains_, &GainsPanel::resetRequested, this, &MainWindow::resetGains);
+  connect(gain_sets_, &GainSetsPanel::storeRequested, this, &MainWindow::storeGainSet);
+  connect(gain_sets_, &GainSetsPanel::applyRequested, this, &MainWindow::applyGainSet);
+  connect(gain_sets_, &GainSetsPanel::changed, this, [this] { markModified(); });
+  connect(gain_sets_, &GainSetsPanel::importRequested, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Import gain sets", lastFolder(), "Gain set files (*.json)");
+    if (!path.isEmpty()) importGainSets(path);
+  });
+  connect(gain_sets_, &GainSetsPanel::exportRequested, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Export the gain sets", startIn("gain-sets.json"), "Gain set files (*.json)");
+    if (!path.isEmpty()) exportGainSets(path);
+  });
   connect(gains_, &GainsPanel::pinRequested, this, &MainWindow::pinBaseline);
   connect(gains_, &GainsPanel::unpinRequested, this, &MainWindow::unpinBaseline);
   connect(pso_, &PsoPanel::startRequested, this, &MainWindow::startPso);
@@ -543,6 +565,7 @@ bool MainWindow::openSessionFile(const QString& path) {
 }
 
 void MainWindow::showSession(const Session& session) {
+  gain_sets_->setSets(session.gain_sets);
   pso_->setRequest(session.tuning);
   pso_->setCloudAxes(session.cloud);
   showScenario(session.scenario, doc_.builtin(session.scenario.name) ? session.scenario.name : "");
@@ -568,7 +591,7 @@ bool MainWindow::openSession(const Session& session, const QString& path) {
 }
 
 bool MainWindow::saveSessionFile(const QString& path) {
-  const Session session = doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes());
+  const Session session = currentSession();
   if (!guarded([&] {
         session.scenario.validate();
         writeFileAtomic(toPath(path), sessionToJson(session).dump(2) + "\n");
@@ -731,6 +754,54 @@ void MainWindow::resetGains() {
   runEdit("Reset gains");
 }
 
+Session MainWindow::currentSession() const {
+  Session session = doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes());
+  session.gain_sets = gain_sets_->sets();
+  return session;
+}
+
+void MainWindow::storeGainSet() {
+  GainSet set;
+  set.controller = scenario_->controller()->name;
+  set.params = gains_->params();
+  if (doc_.result() && doc_.result()->summary.status == RunStatus::Ok)
+    set.note = "stored from " + doc_.result()->scenario.name + ": ITAE " + formatSignificant(doc_.result()->summary.metrics.itae);
+  if (gain_sets_->store(std::move(set))) statusBar()->showMessage("stored the gains as '" + QString::fromStdString(gain_sets_->sets().back().name) + "'");
+}
+
+void MainWindow::applyGainSet(int index) {
+  if (index < 0 || index >= static_cast<int>(gain_sets_->sets().size())) return;
+  const GainSet set = gain_sets_->sets()[static_cast<std::size_t>(index)];
+  // The set's controller and gains in one edit (one undo step).
+  const std::shared_ptr<const ControllerType> controller = builtinRegistry().controller(set.controller);
+  {
+    const QSignalBlocker block(scenario_->controllerBox());
+    scenario_->controllerBox()->setCurrentText(QString::fromStdString(set.controller));
+  }
+  gains_->setController(*controller);
+  pso_->setContext(*controller, doc_.caseName());
+  gains_->setParams(set.params);
+  runEdit("Apply gain set '" + set.name + "'");
+  statusBar()->showMessage("applied the gain set '" + QString::fromStdString(set.name) + "'");
+}
+
+bool MainWindow::importGainSets(const QString& path) {
+  GainLibrary sets;
+  if (!guarded([&] { sets = loadGainLibraryFile(toPath(path)); })) return false;
+  const std::size_t added = gain_sets_->merge(sets);
+  rememberFolder(QFileInfo(path).absolutePath());
+  statusBar()->showMessage(QString("imported %1 of the %2 gain sets of %3").arg(added).arg(sets.size()).arg(path));
+  return true;
+}
+
+bool MainWindow::exportGainSets(const QString& path) {
+  return guarded([&] {
+    writeFileAtomic(toPath(path), gainLibraryText(gain_sets_->sets()));
+    statusBar()->showMessage("wrote the gain sets to " + path);
+    rememberFolder(QFileInfo(path).absolutePath());
+  });
+}
+
 void MainWindow::runEdit(const std::string& action) {
   markEdited();
   requestRun();  // takes on a valid uncertainty first: the history records what runs
@@ -850,7 +921,7 @@ void MainWindow::updateRecovery(bool force) {
   if (!force && changes_ == recovered_changes_ && recovery_->exists()) return;
   // Building the session's text is the GUI thread's share (well under a millisecond); the file is
   // written on the recovery file's own thread.
-  recovery_->post(doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes()));
+  recovery_->post(currentSession());
   recovered_changes_ = changes_;
 }
 

@@ -35,6 +35,7 @@ class ShortcutRouter;
 class WheelGuard;
 class EditHistory;
 class CasesPanel;
+class GainSetsPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -77,6 +78,13 @@ class MainWindow : public QMainWindow {
   /// Undoes / redoes the last edit of the gains or the settings (Edit menu); false if none.
   bool undo();
   bool redo();
+  /// Named gain sets (the Gains dock): the gains on the sliders stored under the name typed; a
+  /// set put on the sliders with its controller; a library file imported or exported.
+  void storeGainSet();
+  void applyGainSet(int index);
+  bool importGainSets(const QString& path);
+  bool exportGainSets(const QString& path);
+  GainSetsPanel* gainSetsPanel() const { return gain_sets_; }
   EditHistory* history() const { return history_; }
 
   // State, for tests and benchmarks.
@@ -139,6 +147,8 @@ class MainWindow : public QMainWindow {
   void runEdit(const std::string& action = {});
   /// Puts an undone or redone state on the panels and runs it.
   void restoreEdit(const Scenario& s);
+  /// The session as it would be saved now (the document's, with the gain sets).
+  Session currentSession() const;
   void onRunFinished(const CaseRunPtr& result, quint64 generation);
   void onBandFinished(const MonteCarloPtr& result, quint64 generation);
   void drawTuning();
@@ -194,6 +204,7 @@ class MainWindow : public QMainWindow {
   QObject* wheel_guard_ = nullptr;  ///< the scrolling docks' boxes take the wheel only with the focus
   EditHistory* history_ = nullptr;        ///< undo and redo of the edits
   CasesPanel* cases_ = nullptr;           ///< every built-in case with the current gains
+  GainSetsPanel* gain_sets_ = nullptr;    ///< the named gain sets, under the gains
   QDockWidget* cases_dock_ = nullptr;
   QDockWidget* history_dock_ = nullptr;   ///< the history's list  ///< the menu commands' keys against a focused box's
   SimulationWorker* sim_;

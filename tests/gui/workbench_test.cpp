@@ -9,7 +9,10 @@
 #include <QDockWidget>
 #include <QScrollArea>
 #include <QFileDialog>
+#include <QFile>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QListWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -33,6 +36,9 @@
 #include "window_fixture.hpp"
 #include "document/edit_history.hpp"
 #include "panels/cases_panel.hpp"
+#include "panels/gain_sets_panel.hpp"
+#include "io/gain_sets.hpp"
+#include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
 #include "plots/figure_widget.hpp"
 #include "scenario/case_run.hpp"
@@ -572,6 +578,78 @@ class WorkbenchTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.tuningRecord() != nullptr, 20000);
     convergence->replot();
     QVERIFY(convergence->axisInterval(QwtPlot::xBottom).maxValue() >= 29.0);
+  }
+
+  /// Named gain sets: a set stored, saved with the session, reloaded and applied gives the exact
+  /// gains and the run; a library exported and imported in another window holds the same sets.
+  void aGainSetIsStoredSavedReloadedAndAppliedExactly() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    GainSetsPanel* sets = w.gainSetsPanel();
+    QVERIFY(sets->isVisible());
+    // A tuned set (exact values no box shows), stored under a name typed in the panel.
+    w.psoPanel()->particlesBox()->setValue(8);
+    w.psoPanel()->iterationsBox()->setValue(3);
+    QVERIFY(w.startPso());
+    QTRY_VERIFY_WITH_TIMEOUT(w.tuningRecord() != nullptr, 20000);
+    w.applyBest();
+    const Gains tuned = w.tuningRecord()->best.gains;
+    QTest::keyClicks(sets->nameBox(), "quick tune");
+    QTest::mouseClick(sets->storeButton(), Qt::LeftButton);
+    QCOMPARE(sets->sets().size(), 1u);
+    QCOMPARE(QString::fromStdString(sets->sets()[0].name), QString("quick tune"));
+    QVERIFY(sets->sets()[0].params.gains == tuned);
+    QCOMPARE(sets->list()->item(0)->text(), QString("quick tune"));
+    // The same name again is refused with a message; an empty name gets one.
+    QTest::keyClicks(sets->nameBox(), "quick tune");
+    QTest::mouseClick(sets->storeButton(), Qt::LeftButton);
+    QCOMPARE(sets->sets().size(), 1u);
+    QVERIFY(sets->messageLabel()->text().contains("exists already"));
+    sets->nameBox()->clear();
+    w.resetGains();
+    QTRY_VERIFY(w.currentResult()->scenario.gains == testing::loadPaperCase("circle-1").gains);
+    QTest::mouseClick(sets->storeButton(), Qt::LeftButton);
+    QCOMPARE(QString::fromStdString(sets->sets()[1].name), QString("set 2"));
+
+    // Saved with the session, reloaded in another window, applied.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("with-sets.json");
+    QVERIFY(w.saveSessionFile(path));
+    QCOMPARE(loadSessionFile(path.toStdString()).gain_sets.size(), 2u);
+    fx_.close();
+    MainWindow& again = fx_.open();
+    QTRY_VERIFY(again.currentResult() != nullptr);
+    QVERIFY(again.openFile(path));
+    GainSetsPanel* reloaded = again.gainSetsPanel();
+    QCOMPARE(reloaded->sets().size(), 2u);
+    reloaded->list()->setCurrentRow(0);
+    QTest::mouseClick(reloaded->applyButton(), Qt::LeftButton);
+    QTRY_VERIFY(again.currentResult()->scenario.gains == tuned);
+    QVERIFY(again.gainsPanel()->params().gains == tuned);
+    QVERIFY(again.history()->stack()->text(again.history()->stack()->count() - 1).startsWith("Apply gain set 'quick tune'"));
+
+    // Exported, then imported into a window with none: the same sets; importing twice adds nothing.
+    const QString library = dir.filePath("library.json");
+    QVERIFY(again.exportGainSets(library));
+    QCOMPARE(loadGainLibraryFile(library.toStdString()), reloaded->sets());
+    fx_.close();
+    MainWindow& third = fx_.open();
+    QTRY_VERIFY(third.currentResult() != nullptr);
+    QVERIFY(third.importGainSets(library));
+    QVERIFY(third.importGainSets(library));
+    QCOMPARE(third.gainSetsPanel()->sets(), loadGainLibraryFile(library.toStdString()));
+    // The shipped library of the README's tuned sets imports too, and a bad file is one message.
+    QVERIFY(third.importGainSets(QString(WMR_SOURCE_SCENARIO_DIR) + "/../gain-sets/paper-itae-seed1.json"));
+    QCOMPARE(third.gainSetsPanel()->sets().size(), 2u + 6u);
+    QFile bad(dir.filePath("bad.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write(R"({"format": "wmr-tuner gain sets", "version": 1, "sets": [{"name": "x", "controller": "paper-pid"}]})");
+    bad.close();
+    fx_.errors.clear();
+    QVERIFY(!third.importGainSets(bad.fileName()));
+    QCOMPARE(fx_.errors.size(), 1);
+    QVERIFY2(fx_.errors[0].contains("sets[0].gains"), qPrintable(fx_.errors[0]));
+    QCOMPARE(third.gainSetsPanel()->sets().size(), 8u);
   }
 };
 
