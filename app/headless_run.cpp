@@ -54,6 +54,9 @@ std::vector<ExtraFile> renderFigures(const std::vector<CaseResult>& results, con
     if (t && (i == 0 || results[i - 1].tuning != t))
       take(ui::renderConvergence(*t, options), options.formats.front(), files, embedded.convergence);
   }
+  // The six-case table (or of however many cases ran), as the window's All cases dock has it.
+  std::vector<std::string> not_embedded;
+  take(ui::renderCasesTable(results, options), options.formats.front(), files, not_embedded);
   return files;
 }
 

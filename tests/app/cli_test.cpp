@@ -644,6 +644,7 @@ TEST_F(CliTest, FiguresInEveryFormatAtTheRequestedSizeWithFrames) {
     EXPECT_EQ(pngSize(slurp(out / frame)), std::make_pair(640, 480)) << frame;
   EXPECT_FALSE(fs::exists(out / "circle-1-frame-0004.png"));
   EXPECT_NE(slurp(out / "circle-1-frame-0001.png"), slurp(out / "circle-1-frame-0003.png"));
+  EXPECT_FALSE(fs::exists(out / "cases.png"));  // one case: no table of cases
 }
 
 TEST_F(CliTest, MarkdownAndCsvReportsRecordScoresSettingsAndFigures) {
@@ -659,6 +660,8 @@ TEST_F(CliTest, MarkdownAndCsvReportsRecordScoresSettingsAndFigures) {
   EXPECT_EQ(lines(csv), 3u);
   EXPECT_EQ(csv.rfind("case,trajectory,controller,status,diverged_at_s,mse_x,", 0), 0u);
   EXPECT_NE(csv.find("line-1,line,paper-pid,ok,,"), std::string::npos) << csv;
+  // Two cases or more: their table, as the window's All cases dock shows it, at the figures' size.
+  EXPECT_EQ(pngSize(slurp(out / "cases.png")), std::make_pair(1200, 800));
 }
 
 TEST_F(CliTest, NoFiguresWritesOnlyReports) {

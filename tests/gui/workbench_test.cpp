@@ -551,6 +551,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(CasesPanel::cellText(0.000310563), QString("3.1e-4"));
     QCOMPARE(CasesPanel::cellText(28.563), QString("28.6"));
     QCOMPARE(CasesPanel::cellText(0.0573214), QString("0.0573"));
+    QCOMPARE(CasesPanel::cellText(8.09999998e-06), QString("8.1e-6"));
     check(0.45);
     w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // line-2 diverges at k1 = 0.5 (README)
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);

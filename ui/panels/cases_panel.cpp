@@ -7,6 +7,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "plots/figure_set.hpp"
 #include "plots/figure_widget.hpp"
 
 namespace wmr::ui {
@@ -70,12 +71,7 @@ CasesPanel::CasesPanel(std::vector<Scenario> cases, QWidget* parent) : QWidget(p
   }
 }
 
-QString CasesPanel::cellText(double value) {
-  // Three significant digits, at most seven characters: seven columns in a dock's width.
-  QString text = QString::number(value, 'g', 3);
-  if (text.size() > 7) text = QString::number(value, 'e', 1).replace("e-0", "e-").replace("e+0", "e+");
-  return text;
-}
+QString CasesPanel::cellText(double value) { return compactScore(value); }
 
 Scenario CasesPanel::caseWith(const Scenario& builtin, const Scenario& edited) {
   Scenario s = builtin;

@@ -1,5 +1,8 @@
 #include "plots/figure_set.hpp"
 
+#include <QPainter>
+
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -79,6 +82,77 @@ std::vector<FigureFile> renderConvergence(const TuningRecord& record, const Figu
   for (const ImageFormat f : options.formats)
     files.push_back(
         {record.label + "-convergence." + formatExtension(f), renderPlot(*widget.plot(), f, options.render), "convergence", f});
+  return files;
+}
+
+QString compactScore(double value) {
+  const auto shortExponent = [](QString t) { return t.replace("e-0", "e-").replace("e+0", "e+"); };
+  QString text = shortExponent(QString::number(value, 'g', 3));
+  if (text.size() > 7) text = shortExponent(QString::number(value, 'e', 1));
+  return text;
+}
+
+std::vector<FigureFile> renderCasesTable(const std::vector<CaseResult>& results, const FigureOptions& options) {
+  std::vector<FigureFile> files;
+  if (results.size() < 2) return files;
+  // Drawn at 96 dpi logical units on an image of the figures' pixel size, so that the text keeps
+  // its point size at any resolution.
+  const QSize size = options.render.size;
+  const double scale = options.render.dpi / 96.0;
+  QImage image(size, QImage::Format_ARGB32);
+  image.fill(Qt::white);
+  QPainter p(&image);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setRenderHint(QPainter::TextAntialiasing);
+  p.scale(scale, scale);
+  const double width = size.width() / scale;
+  const QStringList headers{"case", "MSE x", "MSE y", "MSE θ", "ITAE", "|v| max", "|ω| max", "status"};
+  const double row_h = 26, top = 56, left = 24, column = (width - 2 * left) / static_cast<double>(headers.size());
+  QFont heading("DejaVu Sans", 12, QFont::Bold), text("DejaVu Sans", 10), bold("DejaVu Sans", 10, QFont::Bold);
+  p.setFont(heading);
+  const bool same_gains = std::all_of(results.begin(), results.end(), [&](const CaseResult& r) {
+    return r.scenario.gains == results.front().scenario.gains && r.scenario.controller == results.front().scenario.controller;
+  });
+  p.drawText(QRectF(left, 12, width - 2 * left, 30), Qt::AlignLeft | Qt::AlignVCenter,
+             same_gains ? QString("All cases — %1 with the same gains").arg(QString::fromStdString(results.front().scenario.controllerName()))
+                        : QString("All cases — each with its own gains (report.json has them)"));
+  p.setFont(bold);
+  for (int c = 0; c < headers.size(); ++c)
+    p.drawText(QRectF(left + c * column, top, column - 6, row_h), (c == 0 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter, headers[c]);
+  p.setPen(QPen(QColor(120, 120, 120), 1.0));
+  p.drawLine(QPointF(left, top + row_h), QPointF(width - left, top + row_h));
+  p.setFont(text);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const CaseResult& r = results[i];
+    const bool ok = r.summary.status == RunStatus::Ok;
+    const TrackingMetrics& m = r.summary.metrics;
+    const double y = top + row_h * static_cast<double>(i + 1) + 4;
+    const double values[] = {m.mse_x, m.mse_y, m.mse_theta, m.itae, m.peak_v, m.peak_omega};
+    const std::optional<ChannelValues>& paper = r.scenario.paper_mse;
+    p.setPen(Qt::black);
+    p.drawText(QRectF(left, y, column - 6, row_h), Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(r.scenario.name));
+    for (int c = 0; c < 6; ++c) {
+      QColor colour = Qt::black;
+      if (ok && paper && c < 3) {
+        const double theirs = c == 0 ? paper->x : c == 1 ? paper->y : paper->theta;
+        colour = values[c] <= theirs ? QColor(0, 120, 40) : QColor(170, 30, 30);
+      }
+      p.setPen(colour);
+      p.drawText(QRectF(left + (c + 1) * column, y, column - 6, row_h), Qt::AlignRight | Qt::AlignVCenter,
+                 ok ? compactScore(values[c]) : QString("–"));
+    }
+    p.setPen(ok ? QColor(Qt::black) : QColor(170, 30, 30));
+    p.drawText(QRectF(left + 7 * column, y, column - 6, row_h), Qt::AlignRight | Qt::AlignVCenter,
+               ok ? QString("ok") : QString("diverged at %1 s").arg(r.summary.diverged_at_s.value_or(0.0), 0, 'f', 1));
+  }
+  p.setPen(QColor(110, 110, 110));
+  p.drawText(QRectF(left, top + row_h * static_cast<double>(results.size() + 1) + 14, width - 2 * left, 40),
+             Qt::AlignLeft | Qt::TextWordWrap,
+             "MSE x, y [m²], θ [rad²]: green at or below the paper's, dark red above; |v| [m/s] and |ω| [rad/s]: the "
+             "largest over the samples (docs/model.md §7).");
+  p.end();
+  for (const ImageFormat f : options.formats)
+    files.push_back({"cases." + formatExtension(f), renderImage(image, f, options.render.dpi), "cases", f});
   return files;
 }
 

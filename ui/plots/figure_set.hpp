@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <QByteArray>
+#include <QString>
 
 #include "io/report_io.hpp"
 #include "plots/plot_exporter.hpp"
@@ -40,6 +41,15 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
 /// "-mc-orientation-error" (the nominal run, mc.log, over the population's band) and
 /// "-mc-distribution".
 std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const FigureOptions& options);
+
+/// Every case of a run in one table, as the window's All cases dock shows it: "cases.<ext>" with,
+/// per case, MSE x, y, θ (green at or below the paper's, dark red above), ITAE, the peaks |v|
+/// and |ω| and the status. For two cases or more.
+std::vector<FigureFile> renderCasesTable(const std::vector<CaseResult>& results, const FigureOptions& options);
+
+/// A score in at most seven characters with three significant digits ("0.0573", "28.6",
+/// "3.1e-4"), as the All cases table writes it.
+QString compactScore(double value);
 
 /// "<label>-convergence.<ext>".
 std::vector<FigureFile> renderConvergence(const TuningRecord& record, const FigureOptions& options);
