@@ -100,6 +100,11 @@ if(WMR_BUILD_APP)
       if(fn MATCHES "^(cleanup|init|initTestCase|cleanupTestCase|recoveryChild|underXvfb.*)$")
         continue()
       endif()
+      # Under TSan, the tests that open a QFileDialog are left out: its QFileInfoGatherer thread
+      # hands data over through Qt's futex-based mutex, which TSan cannot see (tests/tsan/README.md).
+      if(WMR_TSAN AND fn MATCHES "^(theFileDialogsOpenInTheFolderLastUsed|theWindowsShortcutsWorkWhileABoxHasTheFocusAndSpaceTicksAFocusedBox)$")
+        continue()
+      endif()
       add_test(NAME ${class}.${fn} COMMAND ${target} ${fn})
       set_tests_properties(${class}.${fn} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                            FAIL_REGULAR_EXPRESSION "${gui_fail_regex}" TIMEOUT 120)

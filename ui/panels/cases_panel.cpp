@@ -104,7 +104,10 @@ void CasesPanel::request(const Scenario& edited) {
 
 void CasesPanel::setActive(bool active) {
   active_ = active;
-  if (active_ && pending_) request(*pending_);
+  if (!active_ || !pending_) return;
+  // Taken out first: request() drops what is pending, and `edited` must outlive the call.
+  const std::unique_ptr<Scenario> edited = std::move(pending_);
+  request(*edited);
 }
 
 void CasesPanel::showResult(int row, const CaseRunPtr& result) {
