@@ -100,7 +100,8 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   }
   setCentralWidget(central);
 
-  wheel_guard_ = new WheelGuard(this);
+  // The wheel scrolls a scrolling panel; a box under the pointer changes only once it has the focus.
+  wheel_guard_ = new WheelGuard(this, this);
   const auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area,
                            bool scrollable = false) {
     auto* d = new QDockWidget(title, this);
@@ -115,13 +116,6 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
       // is cut off on a small screen (the window's minimum width is the docks' and the plots').
       scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
       scroll->setMinimumWidth(content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
-      // The wheel scrolls the panel; a box under the pointer changes only once it has the focus
-      // (clicked or tabbed to), or a scroll through the panel would change values on its way.
-      for (QWidget* box : content->findChildren<QWidget*>())
-        if (qobject_cast<QAbstractSpinBox*>(box) || qobject_cast<QComboBox*>(box) || qobject_cast<QSlider*>(box)) {
-          box->setFocusPolicy(Qt::StrongFocus);
-          box->installEventFilter(wheel_guard_);
-        }
       d->setWidget(scroll);
     } else {
       d->setWidget(content);

@@ -201,7 +201,7 @@ class MainWindow : public QMainWindow {
   QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *uncertainty_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
   ShortcutRouter* shortcuts_ = nullptr;
-  QObject* wheel_guard_ = nullptr;  ///< the scrolling docks' boxes take the wheel only with the focus
+  WheelGuard* wheel_guard_ = nullptr;  ///< the scrolling docks' boxes take the wheel only with the focus
   EditHistory* history_ = nullptr;        ///< undo and redo of the edits
   CasesPanel* cases_ = nullptr;           ///< every built-in case with the current gains
   GainSetsPanel* gain_sets_ = nullptr;    ///< the named gain sets, under the gains

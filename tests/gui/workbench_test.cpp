@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QScrollArea>
@@ -420,6 +421,15 @@ class WorkbenchTest : public QObject {
                       Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(target, &again);
     QCOMPARE(particles->value(), before + 1);
+    // A box made later, as another optimiser's options are, is no different.
+    w.psoPanel()->optimiserBox()->setCurrentText("cmaes");
+    QVERIFY(!w.psoPanel()->optionBoxes().empty());
+    QDoubleSpinBox* option = w.psoPanel()->optionBoxes().front();
+    const double option_before = option->value();
+    QWheelEvent third(QPointF(5, 5), option->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(option, &third);
+    QCOMPARE(option->value(), option_before);
   }
 
   /// Item 6: the robot view says its grid's step and what its colours are.

@@ -1,19 +1,28 @@
 #pragma once
 // In a panel that scrolls, a spin box, combo box or slider under the pointer would take the
 // wheel meant for the panel and change its value on the way (issue 15: a bound went from 0.1 to
-// 7.1 while the user scrolled the tuning dock). This filter hands the wheel of a box without the
-// focus to the scroll area it sits in; a focused box keeps it.
+// 7.1 while the user scrolled the tuning dock). This filter, on the application for one window,
+// hands the wheel of such a box without the focus to the scroll area it sits in, so that boxes
+// made later (an optimiser's options) are covered too; a focused box, or one in no scroll area,
+// keeps it.
 
 #include <QObject>
+#include <QPointer>
+
+class QWidget;
 
 namespace wmr::ui {
 
 class WheelGuard : public QObject {
  public:
-  using QObject::QObject;
+  /// Filters the application's wheel events for the boxes of `window`.
+  WheelGuard(QWidget* window, QObject* parent);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  QPointer<QWidget> window_;
 };
 
 }  // namespace wmr::ui
