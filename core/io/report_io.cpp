@@ -258,7 +258,7 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
     const std::array<const char*, 3> names = {"x", "y", "θ"};
     const std::array<double, 3> ours = {m.mse_x, m.mse_y, m.mse_theta};
     for (std::size_t c = 0; c < 3; ++c) {
-      const double paper = !sc.paper_mse ? 0.0 : c == 0 ? sc.paper_mse->x : c == 1 ? sc.paper_mse->y : sc.paper_mse->theta;
+      const double paper = sc.paper_mse ? (*sc.paper_mse)[c] : 0.0;
       md += std::string("| ") + names[c] + " | " + (ok ? sci(ours[c]) : "diverged") + " | " +
             (sc.paper_mse ? sci(paper) : "–") + " | " + (ok && sc.paper_mse ? improvement(ours[c], paper) : "–") + " |\n";
     }

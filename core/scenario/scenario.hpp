@@ -37,6 +37,8 @@ struct InitialState {
 /// Values per channel x, y, θ (e.g. the paper's MSE).
 struct ChannelValues {
   double x = 0.0, y = 0.0, theta = 0.0;
+  /// By channel: 0 x, 1 y, 2 θ (the order every table lists them in).
+  double operator[](std::size_t channel) const { return channel == 0 ? x : channel == 1 ? y : theta; }
 };
 
 struct Scenario {

@@ -123,8 +123,8 @@ void CasesPanel::showResult(int row, const CaseRunPtr& result) {
     item->setToolTip(ok ? QString::number(values[c], 'g', 17) : QString());
     item->setData(Qt::ForegroundRole, QVariant());
     if (ok && paper && c <= kMseTheta) {
-      const double theirs = c == kMseX ? paper->x : c == kMseY ? paper->y : paper->theta;
-      item->setForeground(values[c] <= theirs ? QColor(0, 120, 40) : QColor(170, 30, 30));
+      const double theirs = (*paper)[static_cast<std::size_t>(c)];  // kMseX … kMseTheta are channels 0 … 2
+      item->setForeground(paperComparisonColour(values[c], theirs));
       item->setToolTip(QString("%1; the paper's MSE: %2").arg(values[c], 0, 'g', 17).arg(theirs, 0, 'e', 3));
     }
   }

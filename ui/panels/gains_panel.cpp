@@ -18,6 +18,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "plots/figure_set.hpp"
 #include "tuning/tuning_problem.hpp"
 
 namespace wmr::ui {
@@ -257,13 +258,12 @@ void GainsPanel::showScores(const CaseRun* run, const CaseRun* baseline) {
     delta(r, scoreOf(run, f.field), scoreOf(baseline, f.field));
     QString paper = "–";
     if (run && run->scenario.paper_mse && r <= kMseTheta) {
-      const ChannelValues& m = *run->scenario.paper_mse;
-      const double theirs = r == kMseX ? m.x : r == kMseY ? m.y : m.theta;
+      const double theirs = (*run->scenario.paper_mse)[static_cast<std::size_t>(r)];  // kMseX … kMseTheta: channels 0 … 2
       paper = QString::number(theirs, 'e', 3);
       // Green where this run beats the paper's number, dark red where it does not.
       if (run->summary.status == RunStatus::Ok) {
         const bool at_or_below = run->summary.metrics.*f.field <= theirs;
-        scores_->item(r, kThisRun)->setForeground(at_or_below ? better : worse);
+        scores_->item(r, kThisRun)->setForeground(paperComparisonColour(run->summary.metrics.*f.field, theirs));
         scores_->item(r, kThisRun)->setToolTip(at_or_below ? "at or below the paper's MSE" : "above the paper's MSE");
       }
     }

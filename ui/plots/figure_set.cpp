@@ -85,6 +85,8 @@ std::vector<FigureFile> renderConvergence(const TuningRecord& record, const Figu
   return files;
 }
 
+QColor paperComparisonColour(double ours, double theirs) { return ours <= theirs ? QColor(0, 120, 40) : QColor(170, 30, 30); }
+
 QString compactScore(double value) {
   const auto shortExponent = [](QString t) { return t.replace("e-0", "e-").replace("e+0", "e+"); };
   QString text = shortExponent(QString::number(value, 'g', 3));
@@ -134,8 +136,7 @@ std::vector<FigureFile> renderCasesTable(const std::vector<CaseResult>& results,
     for (int c = 0; c < 6; ++c) {
       QColor colour = Qt::black;
       if (ok && paper && c < 3) {
-        const double theirs = c == 0 ? paper->x : c == 1 ? paper->y : paper->theta;
-        colour = values[c] <= theirs ? QColor(0, 120, 40) : QColor(170, 30, 30);
+        colour = paperComparisonColour(values[c], (*paper)[static_cast<std::size_t>(c)]);
       }
       p.setPen(colour);
       p.drawText(QRectF(left + (c + 1) * column, y, column - 6, row_h), Qt::AlignRight | Qt::AlignVCenter,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <QByteArray>
+#include <QColor>
 #include <QString>
 
 #include "io/report_io.hpp"
@@ -46,6 +47,9 @@ std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const 
 /// per case, MSE x, y, θ (green at or below the paper's, dark red above), ITAE, the peaks |v|
 /// and |ω| and the status. For two cases or more.
 std::vector<FigureFile> renderCasesTable(const std::vector<CaseResult>& results, const FigureOptions& options);
+
+/// Green where our MSE is at or below the paper's, dark red above: every table's colours.
+QColor paperComparisonColour(double ours, double theirs);
 
 /// A score in at most seven characters with three significant digits ("0.0573", "28.6",
 /// "3.1e-4"), as the All cases table writes it.
