@@ -52,6 +52,31 @@ void BM_SimulatorCircleOne(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulatorCircleOne)->Arg(10)->Arg(1)->ArgName("step_ms")->Unit(benchmark::kMillisecond);
 
+// The window's run at the finest sample period it is measured at (T0 = RK4 step = 1 ms, 62 833
+// samples): through runCase as the window's worker calls it (a fresh log each time, 12 MB), and
+// through the simulator alone with its log reused (0) or without a log (1).
+void BM_FineSampleCircleOne(benchmark::State& state) {
+  Scenario s = circleOne(1e-3);
+  s.simulation.sample_period_s = 1e-3;
+  if (state.range(0) == 2) {
+    for (auto _ : state) {
+      const CaseRun r = runCase(s);
+      benchmark::DoNotOptimize(r.summary.metrics.mse_x);
+    }
+    return;
+  }
+  const RobotDynamics model(s.robot);
+  const auto trajectory = s.trajectory.make();
+  const auto controller = makeController(s.controllerName(), s.gains, model);
+  const Simulator sim(*trajectory, *controller, s.simulation);
+  RunLog log;
+  for (auto _ : state) {
+    const RunSummary r = sim.run(s.initial.toPlantState(), state.range(0) == 0 ? &log : nullptr);
+    benchmark::DoNotOptimize(r.metrics.mse_x);
+  }
+}
+BENCHMARK(BM_FineSampleCircleOne)->DenseRange(0, 2)->ArgName("log_reused_none_runcase")->Unit(benchmark::kMillisecond);
+
 // docs/model.md §10: circle-1 through the case assembly on the ideal plant (0), with every effect
 // of share/plants/realistic.json (1), and with each of them alone (2 model error, 3 friction,
 // 4 disturbance, 5 actuator limits, 6 sensing): the bound is (1) ≤ 2 × (0).

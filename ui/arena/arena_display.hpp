@@ -21,6 +21,8 @@ class ArenaDisplay {
   /// Shows a new run at its last sample.
   void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
   void setSampleIndex(std::size_t k);
+  /// The run's extent as shown (ArenaView::fitting; no pixel size).
+  const ArenaView& fittedView() const { return fitted_; }
   /// The widget that draws it (the display itself).
   virtual QWidget* widget() = 0;
 

@@ -26,10 +26,10 @@ ArenaView ArenaView::fitting(const RunLog& log, int width_px, int height_px) {
   v.x_min = v.y_min = 1e300;
   v.x_max = v.y_max = -1e300;
   for (const Sample& s : log.samples) {
-    v.x_min = std::min({v.x_min, s.x, s.x_r});
-    v.x_max = std::max({v.x_max, s.x, s.x_r});
-    v.y_min = std::min({v.y_min, s.y, s.y_r});
-    v.y_max = std::max({v.y_max, s.y, s.y_r});
+    v.x_min = std::min(v.x_min, std::min(s.x, s.x_r));
+    v.x_max = std::max(v.x_max, std::max(s.x, s.x_r));
+    v.y_min = std::min(v.y_min, std::min(s.y, s.y_r));
+    v.y_max = std::max(v.y_max, std::max(s.y, s.y_r));
   }
   const double margin = 0.3;  // [m]: room for the robot's body at the edge
   v.x_min -= margin;

@@ -131,7 +131,7 @@ void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& rob
   display_->setRun(log_, robot);
   const int last = log_ && !log_->samples.empty() ? static_cast<int>(log_->samples.size()) - 1 : 0;
   if (log_ && !log_->samples.empty()) {
-    const ArenaView v = ArenaView::fitting(*log_, 0, 0);
+    const ArenaView& v = display_->fittedView();
     key_label_->setText(QString("grid %1 m · grey line: reference · blue: the robot's path · grey robot: the reference "
                                 "pose · orange: the robot")
                             .arg(gridStep(std::max(v.x_max - v.x_min, v.y_max - v.y_min))));

@@ -75,7 +75,34 @@ void useScreenFonts(QwtPlot& plot) {
   if (plot.legend()) plot.legend()->setFont(label);
 }
 
+namespace {
+/// The canvas of every figure, with its plain box frame drawn as four filled strips. The style
+/// draws it as one-pixel rectangles, whose upright sides the raster engine blends a pixel span
+/// per row: about 0.12 ms per canvas and paint, a tenth of the window's drawing on a slider move.
+/// The strips cover the same pixels in the same colour (a window test compares them).
+class FramedCanvas final : public QwtPlotCanvas {
+ public:
+  using QwtPlotCanvas::QwtPlotCanvas;
+
+ protected:
+  void drawBorder(QPainter* painter) override {
+    const bool plain_box = (frameStyle() & QFrame::Shape_Mask) == QFrame::Box &&
+                           (frameStyle() & QFrame::Shadow_Mask) == QFrame::Plain && borderRadius() == 0.0;
+    if (!plain_box) return QwtPlotCanvas::drawBorder(painter);
+    const QRect r = rect();
+    const int w = std::min({lineWidth(), r.width() / 2, r.height() / 2});
+    if (w <= 0) return;
+    const QColor c = palette().color(QPalette::WindowText);
+    painter->fillRect(QRect(r.left(), r.top(), r.width(), w), c);
+    painter->fillRect(QRect(r.left(), r.bottom() - w + 1, r.width(), w), c);
+    painter->fillRect(QRect(r.left(), r.top() + w, w, r.height() - 2 * w), c);
+    painter->fillRect(QRect(r.right() - w + 1, r.top() + w, w, r.height() - 2 * w), c);
+  }
+};
+}  // namespace
+
 void styleFigure(QwtPlot* plot) {
+  plot->setCanvas(new FramedCanvas(plot));
   QFont font("DejaVu Sans", 10);
   plot->setFont(font);
   plot->setCanvasBackground(Qt::white);
@@ -615,7 +642,7 @@ void FigureWidget::autoscale() {
   if (!user_view_) {
     if (spec_.trajectory && (interactive_ || compact_) && (log_ || baseline_)) {
       const QRectF bounds = dataBounds();
-      if (!bounds.isNull()) fitEqualScales(*plot_, bounds, plot_->size());
+      if (!bounds.isNull()) fitEqualScalesOnScreen(*plot_, bounds);
     } else {
       for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->setAxisAutoScale(axis, true);
     }
@@ -641,17 +668,20 @@ void FigureWidget::setCompact() {
   for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->enableAxis(axis, false);
 }
 
-void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size) {
+namespace {
+/// Sets the ranges to cover `data` with a margin and one metre as long on both axes, for the
+/// canvas maps `geometry` gives for the ranges set: tick labels' widths depend on the ranges, so
+/// it settles in two rounds.
+template <class Geometry>
+void fitEqualScalesWith(QwtPlot& plot, QRectF data, Geometry geometry) {
   const double margin = 0.05 * std::max({data.width(), data.height(), 0.1});
   const double x0 = data.left() - margin, x1 = data.right() + margin;
   const double y0 = data.top() - margin, y1 = data.bottom() + margin;
   plot.setAxisScale(QwtPlot::xBottom, x0, x1);
   plot.setAxisScale(QwtPlot::yLeft, y0, y1);
-  // Ask the renderer where the data lands for this size, then widen the tighter axis so that a
-  // metre is as long on both; tick labels' widths depend on the ranges, so it settles in two rounds.
   for (int round = 0; round < 2; ++round) {
     plot.updateAxes();
-    const CanvasGeometry g = canvasGeometryFor(plot, logical_size);
+    const CanvasGeometry g = geometry();
     const double px_w = std::max(1.0, std::abs(g.x.p2() - g.x.p1()));
     const double px_h = std::max(1.0, std::abs(g.y.p2() - g.y.p1()));
     const double metres_per_px = std::max((x1 - x0) / px_w, (y1 - y0) / px_h);
@@ -659,6 +689,21 @@ void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size) {
     plot.setAxisScale(QwtPlot::xBottom, cx - 0.5 * metres_per_px * px_w, cx + 0.5 * metres_per_px * px_w);
     plot.setAxisScale(QwtPlot::yLeft, cy - 0.5 * metres_per_px * px_h, cy + 0.5 * metres_per_px * px_h);
   }
+}
+}  // namespace
+
+void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size) {
+  // Where the renderer puts the canvas in a rectangle of this size (a file's layout).
+  fitEqualScalesWith(plot, data, [&] { return canvasGeometryFor(plot, logical_size); });
+}
+
+void fitEqualScalesOnScreen(QwtPlot& plot, QRectF data) {
+  // The plot's own layout: the maps its canvas paints with. (The renderer's probe draws the whole
+  // plot into a scratch image twice; on every run, in the window, that was a millisecond.)
+  fitEqualScalesWith(plot, data, [&] {
+    plot.updateLayout();
+    return CanvasGeometry{plot.canvasMap(QwtPlot::xBottom), plot.canvasMap(QwtPlot::yLeft)};
+  });
 }
 
 QRectF pathBounds(const RunLog& log) {

@@ -221,6 +221,8 @@ void useScreenFonts(QwtPlot& plot);
 /// Sets the x and y ranges to cover `data` (plus a margin) with one metre as long on both axes
 /// when the plot is rendered into a rectangle of this logical size.
 void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size);
+/// The same for the plot as laid out on screen (its canvas's own maps).
+void fitEqualScalesOnScreen(QwtPlot& plot, QRectF data);
 /// The rectangle covering the robot's and the reference's paths.
 QRectF pathBounds(const RunLog& log);
 

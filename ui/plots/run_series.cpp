@@ -17,32 +17,40 @@ constexpr SampleValue kColumnValues[] = {
     sample_value::xMeasured, sample_value::yMeasured, sample_value::tauRCommanded, sample_value::tauLCommanded};
 }  // namespace
 
-RunColumns::RunColumns(const RunLog& log) {
-  const std::size_t n = log.samples.size();
-  columns_.reserve(std::size(kColumnValues));
-  for (const SampleValue value : kColumnValues) {
-    columns_.push_back({value, {}, 0.0, 0.0});
-    columns_.back().data.resize(n);
-  }
-  // One pass over the rows, each column written in order. The values are spelled out here rather
-  // than called through kColumnValues' pointers (a call per value and row): the same definitions,
-  // checked equal in tests/ui/plots (RunColumnsTest).
-  double* out[std::size(kColumnValues)];
-  for (std::size_t c = 0; c < columns_.size(); ++c) out[c] = columns_[c].data.data();
-  for (std::size_t i = 0; i < n; ++i) {
+RunColumns::RunColumns(const RunLog& log) : size_(log.samples.size()) {
+  constexpr std::size_t kCount = std::size(kColumnValues);
+  constexpr std::size_t kPage = 4096 / sizeof(double), kLine = 64 / sizeof(double);
+  // Column c starts at c × stride: a whole number of pages plus c cache lines (see the class).
+  const std::size_t stride = (size_ + kPage - 1) / kPage * kPage + kLine;
+  block_.reset(new double[kCount * stride]);
+  columns_.reserve(kCount);
+  for (std::size_t c = 0; c < kCount; ++c) columns_.push_back({kColumnValues[c], block_.get() + c * stride, 0.0, 0.0});
+  if (size_ == 0) return;
+  // One pass over the rows, each column written in order, with its range. The values are spelled
+  // out here rather than called through kColumnValues' pointers (a call per value and row): the
+  // same definitions, checked equal in tests/ui/plots (RunColumnsTest).
+  double* out[kCount];
+  double low[kCount], high[kCount];
+  for (std::size_t c = 0; c < kCount; ++c) out[c] = block_.get() + c * stride;
+  for (std::size_t i = 0; i < size_; ++i) {
     const Sample& s = log.samples[i];
     const double ex = s.x_r - s.x, ey = s.y_r - s.y;
     const double row[] = {s.t,     s.x,   s.y,       s.x_r,   s.y_r,   ex,      ey,        s.e3,        s.v,        s.v_c,
                           s.omega, s.omega_c, s.tau_r, s.tau_l, s.lyapunov, s.x_meas, s.y_meas, s.tau_r_cmd, s.tau_l_cmd};
-    static_assert(std::size(row) == std::size(kColumnValues));
-    for (std::size_t c = 0; c < std::size(row); ++c) out[c][i] = row[c];
-  }
-  for (Column& c : columns_)
-    if (n > 0) {
-      const auto [low, high] = std::minmax_element(c.data.begin(), c.data.end());
-      c.low = *low;
-      c.high = *high;
+    static_assert(std::size(row) == kCount);
+    if (i == 0)
+      for (std::size_t c = 0; c < kCount; ++c) low[c] = high[c] = row[c];
+    for (std::size_t c = 0; c < kCount; ++c) {
+      out[c][i] = row[c];
+      // As std::minmax_element: a NaN is neither (the log has none).
+      low[c] = row[c] < low[c] ? row[c] : low[c];
+      high[c] = row[c] > high[c] ? row[c] : high[c];
     }
+  }
+  for (std::size_t c = 0; c < kCount; ++c) {
+    columns_[c].low = low[c];
+    columns_[c].high = high[c];
+  }
 }
 
 const RunColumns::Column* RunColumns::find(SampleValue value) const {
@@ -51,9 +59,9 @@ const RunColumns::Column* RunColumns::find(SampleValue value) const {
   return nullptr;
 }
 
-const std::vector<double>* RunColumns::column(SampleValue value) const {
+const double* RunColumns::column(SampleValue value) const {
   const Column* c = find(value);
-  return c ? &c->data : nullptr;
+  return c ? c->data : nullptr;
 }
 
 std::pair<double, double> RunColumns::range(SampleValue value) const {
@@ -163,18 +171,35 @@ void RunSeries::decimateColumns(double x0, double x1, int columns) const {
   const auto push = [this](std::size_t i) {
     if (kept_.empty() || kept_.back() < i) kept_.push_back(static_cast<std::uint32_t>(i));
   };
+  // The pixel column of sample i; it never decreases with i (the times rise, and a rounded
+  // subtraction and product keep their order), so a column's samples are found by bisection.
+  const auto column_of = [&](std::size_t i) { return std::floor((xAt(i) - x0) * per_column); };
   std::size_t i = begin;
   while (i < end) {
     // The samples of one pixel column: [i, j).
-    const double column = std::floor((xAt(i) - x0) * per_column);
-    std::size_t j = i + 1, low = i, high = i;
-    double y_low = yAt(i), y_high = y_low;
-    while (j < end && std::floor((xAt(j) - x0) * per_column) == column) {
-      const double y = yAt(j);
-      // A NaN never wins a comparison: it is neither the low nor the high (the log has none).
-      if (y < y_low) y_low = y, low = j;
-      if (y > y_high) y_high = y, high = j;
-      ++j;
+    const double column = column_of(i);
+    std::size_t lo = i + 1, hi = end;  // the first index past the column is in [lo, hi]
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (column_of(mid) == column) lo = mid + 1;
+      else hi = mid;
+    }
+    const std::size_t j = lo;
+    std::size_t low = i, high = i;
+    if (ys_ != nullptr) {
+      double y_low = ys_[i], y_high = y_low;
+      for (std::size_t k = i + 1; k < j; ++k) {
+        // A NaN never wins a comparison: it is neither the low nor the high (the log has none).
+        if (ys_[k] < y_low) y_low = ys_[k], low = k;
+        if (ys_[k] > y_high) y_high = ys_[k], high = k;
+      }
+    } else {
+      double y_low = yAt(i), y_high = y_low;
+      for (std::size_t k = i + 1; k < j; ++k) {
+        const double y = yAt(k);
+        if (y < y_low) y_low = y, low = k;
+        if (y > y_high) y_high = y, high = k;
+      }
     }
     push(i);
     push(std::min(low, high));

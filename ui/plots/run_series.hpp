@@ -47,11 +47,17 @@ inline double tauLCommanded(const Sample& s) { return s.tau_l_cmd; }
 /// one pass over the log. A log of 62 832 samples is 12.6 MB of 200-byte rows; a plot reading one
 /// value per row would pull a cache line per sample for each of its curves, twice (its range, then
 /// its drawing). The columns are made once per run and shared by every figure.
+///
+/// They lie in one block, each starting 64 bytes further into a 4 KiB page than the one before:
+/// columns of their own allocation (page-aligned for a long run) put the 19 values of a row at
+/// the same offset in 19 pages, in one set of the L1 cache, which evicted them on every row (the
+/// pass took 5 ms at 62 833 samples; tests/benchmarks/README.md).
 class RunColumns {
  public:
   explicit RunColumns(const RunLog& log);
-  /// The column of `value`, or nullptr for a value this table does not hold.
-  const std::vector<double>* column(SampleValue value) const;
+  /// The column of `value` (size() values), or nullptr for a value this table does not hold.
+  const double* column(SampleValue value) const;
+  std::size_t size() const { return size_; }
   /// The lowest and highest value of a column (both 0 for an empty run).
   std::pair<double, double> range(SampleValue value) const;
 
@@ -61,10 +67,12 @@ class RunColumns {
  private:
   struct Column {
     SampleValue value;
-    std::vector<double> data;
+    const double* data;
     double low = 0.0, high = 0.0;
   };
   const Column* find(SampleValue value) const;
+  std::size_t size_ = 0;
+  std::unique_ptr<double[]> block_;  ///< every column, not zeroed before its one write
   std::vector<Column> columns_;
 };
 
@@ -100,13 +108,13 @@ class RunSeries final : public QwtSeriesData<QPointF> {
 
  private:
   void computeBounds();  ///< from the log, read through x_ and y_
-  double xAt(std::size_t i) const { return xs_ ? (*xs_)[i] : x_(log_->samples[i]); }
-  double yAt(std::size_t i) const { return ys_ ? (*ys_)[i] : y_(log_->samples[i]); }
+  double xAt(std::size_t i) const { return xs_ ? xs_[i] : x_(log_->samples[i]); }
+  double yAt(std::size_t i) const { return ys_ ? ys_[i] : y_(log_->samples[i]); }
 
   std::shared_ptr<const RunLog> log_;
   std::shared_ptr<const RunColumns> columns_;
-  const std::vector<double>* xs_ = nullptr;  ///< in columns_, or null: read the log
-  const std::vector<double>* ys_ = nullptr;
+  const double* xs_ = nullptr;  ///< in columns_, or null: read the log
+  const double* ys_ = nullptr;
   SampleValue x_, y_;
   QRectF bounds_;
   // The decimated view (GUI thread only, as every Qwt item).

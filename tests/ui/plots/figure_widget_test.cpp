@@ -1,10 +1,14 @@
 #include "plots/figure_widget.hpp"
 
+#include <memory>
+
+#include <QCoreApplication>
 #include <QImage>
 #include <QSet>
 #include <QSvgRenderer>
 #include <gtest/gtest.h>
 #include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
 #include <qwt_scale_engine.h>
 
 #include "plots/plot_exporter.hpp"
@@ -95,6 +99,54 @@ TEST(FigureWidgetTest, TrajectoryIsDrawnWhereTheDataIsWithEqualScales) {
   // The circle's centre (1, 0) is empty canvas.
   const QPoint centre = toPixel(1.0, 0.0);
   EXPECT_EQ(pixelsNear(image, kCurveBlue, 40, QRect(centre - QPoint(4, 4), QSize(9, 9))), 0);
+}
+
+TEST(FigureWidgetTest, OnScreenTheTrajectoryKeepsEqualScalesInItsCanvasOwnMaps) {
+  // The window's trajectory fits its axes with the canvas's own layout, for any shape of plot.
+  const auto log = circleOneLog();
+  for (const QSize size : {QSize(700, 400), QSize(380, 620), QSize(500, 500)}) {
+    FigureWidget w(runFigures().front());
+    w.enableInteraction();
+    w.resize(size);
+    w.show();
+    QCoreApplication::processEvents();
+    w.setRun(log);
+    w.resetZoom();
+    const QwtScaleMap x = w.plot()->canvasMap(QwtPlot::xBottom), y = w.plot()->canvasMap(QwtPlot::yLeft);
+    const double mx = std::abs(x.s2() - x.s1()) / std::abs(x.p2() - x.p1());
+    const double my = std::abs(y.s2() - y.s1()) / std::abs(y.p2() - y.p1());
+    EXPECT_NEAR(mx / my, 1.0, 1e-9) << size.width() << "x" << size.height();
+    // The whole circle (x in [0, 2], y in [-1, 1]) is inside, with the margin.
+    EXPECT_LE(std::min(x.s1(), x.s2()), -0.05) << size.width();
+    EXPECT_GE(std::max(x.s1(), x.s2()), 2.05) << size.width();
+    EXPECT_LE(std::min(y.s1(), y.s2()), -1.05) << size.width();
+    EXPECT_GE(std::max(y.s1(), y.s2()), 1.05) << size.width();
+  }
+}
+
+TEST(FigureWidgetTest, TheCanvasFrameHasThePixelsOfTheStylesFrame) {
+  // styleFigure's canvas fills its frame as strips (fast); Qwt's own canvas has the style draw it.
+  const auto make = [](bool qwt_canvas) {
+    auto plot = std::make_unique<QwtPlot>();
+    styleFigure(plot.get());
+    if (qwt_canvas) {
+      auto* canvas = new QwtPlotCanvas(plot.get());
+      canvas->setFrameStyle(static_cast<int>(QFrame::Box) | static_cast<int>(QFrame::Plain));
+      plot->setCanvas(canvas);
+    }
+    plot->resize(420, 300);
+    plot->show();
+    QCoreApplication::processEvents();
+    plot->replot();
+    return plot;
+  };
+  const auto ours = make(false), theirs = make(true);
+  ASSERT_EQ(ours->canvas()->size(), theirs->canvas()->size());
+  const QImage a = ours->canvas()->grab().toImage(), b = theirs->canvas()->grab().toImage();
+  EXPECT_EQ(a, b);
+  // And the frame is there: the corner pixel is the frame's colour, not the white canvas.
+  EXPECT_NE(a.pixelColor(0, 0), QColor(Qt::white));
+  EXPECT_EQ(a.pixelColor(a.width() / 2, a.height() - 1), a.pixelColor(0, 0));
 }
 
 TEST(FigureWidgetTest, FiguresHaveText) {

@@ -44,14 +44,14 @@ TEST(RunColumnsTest, EachColumnIsTheValueItStandsFor) {
   using namespace sample_value;
   for (const SampleValue value : {time, x, y, xRef, yRef, errorX, errorY, errorTheta, v, vCmd, omega, omegaCmd, tauR, tauL,
                                   lyapunov, xMeasured, yMeasured, tauRCommanded, tauLCommanded}) {
-    const std::vector<double>* c = columns.column(value);
+    const double* c = columns.column(value);
     ASSERT_NE(c, nullptr);
-    ASSERT_EQ(c->size(), log->samples.size());
+    ASSERT_EQ(columns.size(), log->samples.size());
     double low = value(log->samples[0]), high = low;
-    for (std::size_t i = 0; i < c->size(); ++i) {
-      ASSERT_EQ((*c)[i], value(log->samples[i])) << i;
-      low = std::min(low, (*c)[i]);
-      high = std::max(high, (*c)[i]);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      ASSERT_EQ(c[i], value(log->samples[i])) << i;
+      low = std::min(low, c[i]);
+      high = std::max(high, c[i]);
     }
     EXPECT_EQ(columns.range(value), std::pair(low, high));
   }
@@ -61,6 +61,23 @@ TEST(RunColumnsTest, EachColumnIsTheValueItStandsFor) {
   ASSERT_EQ(from_columns.size(), from_log.size());
   for (std::size_t i = 0; i < from_log.size(); i += 37) EXPECT_EQ(from_columns.sample(i), from_log.sample(i));
   EXPECT_EQ(from_columns.boundingRect(), from_log.boundingRect());
+}
+
+TEST(RunColumnsTest, AnEmptyRunHasEmptyColumnsAndZeroRangesAndColumnsDoNotOverlap) {
+  const RunColumns empty(RunLog{});
+  EXPECT_EQ(empty.size(), 0u);
+  EXPECT_NE(empty.column(sample_value::v), nullptr);
+  EXPECT_EQ(empty.range(sample_value::v), std::pair(0.0, 0.0));
+  // One sample: every column holds it, and no two columns share their storage.
+  RunLog one;
+  one.samples.push_back(Sample{});
+  one.samples[0].t = 1.5;
+  one.samples[0].v = -2.0;
+  const RunColumns columns(one);
+  EXPECT_EQ(columns.column(sample_value::time)[0], 1.5);
+  EXPECT_EQ(columns.column(sample_value::v)[0], -2.0);
+  EXPECT_EQ(columns.range(sample_value::v), std::pair(-2.0, -2.0));
+  EXPECT_NE(columns.column(sample_value::time), columns.column(sample_value::v));
 }
 
 TEST(RunSeriesTest, AViewOverTimeKeepsEveryColumnsFirstLowestHighestAndLast) {
