@@ -115,22 +115,28 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
   const double px = view.metresPerPixel();
 
   // Grid every 0.5 m, with the axes darker; on a larger arena the step grows (1, 2.5, 5 per decade) so that
-  // there are at most kMaxGridLines lines per axis whatever the run's extent, and none at all when
-  // the extent is not a finite number.
+  // there are at most kMaxGridLines lines per axis across the run's extent whatever its size, and none
+  // at all when the extent is not a finite number. The lines cover the whole viewport, not only the
+  // run's extent: a viewport of another shape than the run shows more of the arena on one axis.
   const Rgba grid{0.85f, 0.85f, 0.85f, 1.0f}, axis{0.6f, 0.6f, 0.6f, 1.0f};
   const double extent = std::max(view.x_max - view.x_min, view.y_max - view.y_min);
-  if (std::isfinite(extent) && extent > 0.0) {
+  if (std::isfinite(extent) && extent > 0.0 && std::isfinite(px) && px > 0.0) {
     const double step = gridStep(extent);
-    const std::int64_t lines_x = static_cast<std::int64_t>((view.x_max - view.x_min) / step) + 2;
-    const std::int64_t lines_y = static_cast<std::int64_t>((view.y_max - view.y_min) / step) + 2;
-    const double x0 = std::ceil(view.x_min / step) * step, y0 = std::ceil(view.y_min / step) * step;
-    for (std::int64_t i = 0; i < lines_x && x0 + static_cast<double>(i) * step <= view.x_max; ++i) {
+    const double cx = 0.5 * (view.x_min + view.x_max), cy = 0.5 * (view.y_min + view.y_max);
+    const double half_w = 0.5 * view.width_px * px, half_h = 0.5 * view.height_px * px;
+    const double vx0 = cx - half_w, vx1 = cx + half_w, vy0 = cy - half_h, vy1 = cy + half_h;
+    // A viewport far longer than wide could ask for many: at most four times the extent's.
+    constexpr std::int64_t kMaxLines = 4 * kMaxGridLines + 2;
+    const std::int64_t lines_x = std::min(kMaxLines, static_cast<std::int64_t>((vx1 - vx0) / step) + 2);
+    const std::int64_t lines_y = std::min(kMaxLines, static_cast<std::int64_t>((vy1 - vy0) / step) + 2);
+    const double x0 = std::ceil(vx0 / step) * step, y0 = std::ceil(vy0 / step) * step;
+    for (std::int64_t i = 0; i < lines_x && x0 + static_cast<double>(i) * step <= vx1; ++i) {
       const double gx = x0 + static_cast<double>(i) * step;
-      b.segment(gx, view.y_min - 10 * step, gx, view.y_max + 10 * step, 1.5 * px, std::abs(gx) < 1e-9 * step ? axis : grid);
+      b.segment(gx, vy0 - step, gx, vy1 + step, 1.5 * px, std::abs(gx) < 1e-9 * step ? axis : grid);
     }
-    for (std::int64_t i = 0; i < lines_y && y0 + static_cast<double>(i) * step <= view.y_max; ++i) {
+    for (std::int64_t i = 0; i < lines_y && y0 + static_cast<double>(i) * step <= vy1; ++i) {
       const double gy = y0 + static_cast<double>(i) * step;
-      b.segment(view.x_min - 10 * step, gy, view.x_max + 10 * step, gy, 1.5 * px, std::abs(gy) < 1e-9 * step ? axis : grid);
+      b.segment(vx0 - step, gy, vx1 + step, gy, 1.5 * px, std::abs(gy) < 1e-9 * step ? axis : grid);
     }
   }
 

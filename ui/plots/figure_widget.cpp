@@ -3,7 +3,9 @@
 #include "plots/plot_exporter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include <QLayout>
 #include <QPainter>
@@ -477,24 +479,179 @@ QString FigureWidget::cursorText() const {
   if (!cursor_t_) return {};
   QStringList lines{chosen_t_ ? QString("t = %1 s, end (%2 s kept)").arg(*cursor_t_, 0, 'f', 2).arg(*chosen_t_, 0, 'f', 2)
                               : QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
-  for (const bool ghost : {false, true}) {
-    const Sample* s = sampleAt(ghost ? baseline_.get() : log_.get(), *cursor_t_);
-    if (!s || (ghost && hidden_.count(kBaselineEntry) != 0)) continue;
-    const QString suffix = ghost ? " (baseline)" : "";
-    if (spec_.trajectory) {
-      lines << QString("robot%1 %2, %3").arg(suffix, valueText(s->x), valueText(s->y));
-      lines << QString("ref.%1 %2, %3").arg(suffix, valueText(s->x_r), valueText(s->y_r));
-    } else {
-      for (const CurveSpec& c : spec_.curves)
-        if (hidden_.count(c.title + suffix) == 0) lines << shortTitle(c.title) + suffix + " = " + valueText(c.y(*s));
-    }
+  // With a baseline in view each line holds both values, "run | baseline", so that the box is as
+  // tall as without one.
+  const Sample* s = sampleAt(log_.get(), *cursor_t_);
+  const Sample* b = hidden_.count(kBaselineEntry) == 0 ? sampleAt(baseline_.get(), *cursor_t_) : nullptr;
+  if (s == nullptr && b == nullptr) return lines.join('\n');
+  if (b != nullptr) lines.front() += s != nullptr ? " (run | baseline)" : " (baseline)";
+  const auto both = [&](const auto& text_of) {
+    if (s == nullptr) return text_of(*b);
+    return b != nullptr ? text_of(*s) + " | " + text_of(*b) : text_of(*s);
+  };
+  if (spec_.trajectory) {
+    lines << "robot " + both([](const Sample& x) { return valueText(x.x) + ", " + valueText(x.y); });
+    lines << "ref. " + both([](const Sample& x) { return valueText(x.x_r) + ", " + valueText(x.y_r); });
+  } else {
+    for (const CurveSpec& c : spec_.curves)
+      if (hidden_.count(c.title) == 0) lines << shortTitle(c.title) + " = " + both([&](const Sample& x) { return valueText(c.y(x)); });
   }
   return lines.join('\n');
 }
 
 namespace {
 const QColor kCursorColour(200, 30, 30);
+
+/// The cursor's box of values, in the corner of the canvas that hides the least: each paint scores
+/// the four corners by the 6-pixel cells under them that the plot's visible curves pass through,
+/// plus a hundred for a marker or the cursor's line under them, and draws the box in the lowest,
+/// the corners in the preferred order breaking ties. The grid is made again only when a curve's
+/// data, a scale or the canvas changes, so that playback pays for four sums per frame.
+class CursorBox final : public QwtPlotTextLabel {
+ public:
+  /// The corners in the order preferred when they hide as much.
+  void setPreference(const std::array<Qt::Alignment, 4>& order) { order_ = order; }
+  QRectF lastBox() const { return last_box_; }
+
+ protected:
+  void draw(QPainter* painter, const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas_rect) const override {
+    QwtText label = text();
+    if (label.isEmpty()) return;
+    const QRectF inner = canvas_rect.adjusted(margin(), margin(), -margin(), -margin());
+    const QSizeF size = label.textSize(painter->font());
+    fillGrid(x_map, y_map, canvas_rect);
+    double best_score = 0.0;
+    for (std::size_t k = 0; k < order_.size(); ++k) {
+      const QRectF box = boxAt(inner, size, order_[k]);
+      const double score = covered(box, canvas_rect);
+      if (k == 0 || score < best_score) {
+        best_score = score;
+        last_box_ = box;
+        label.setRenderFlags(static_cast<int>(order_[k]));
+      }
+    }
+    label.draw(painter, last_box_);
+  }
+
+ private:
+  static constexpr double kCell = 6.0;       ///< [px]
+  static constexpr double kMarkerWeight = 100.0;
+
+  static QRectF boxAt(const QRectF& inner, const QSizeF& size, Qt::Alignment corner) {
+    const double x = (corner & Qt::AlignLeft) ? inner.left() : inner.right() - size.width();
+    const double y = (corner & Qt::AlignTop) ? inner.top() : inner.bottom() - size.height();
+    return QRectF(QPointF(x, y), size);
+  }
+
+  double covered(const QRectF& box, const QRectF& canvas) const {
+    double sum = 0.0;
+    // Markers: a point under the box, or the cursor's line through it.
+    for (const QPointF& p : marker_points_)
+      if (box.adjusted(-kCell, -kCell, kCell, kCell).contains(p)) sum += kMarkerWeight;
+    for (const double x : marker_lines_)
+      if (x >= box.left() - 2.0 && x <= box.right() + 2.0) sum += kMarkerWeight;
+    if (columns_ <= 0 || rows_ <= 0) return sum;
+    const auto cell = [&](double v, double origin, int count) {
+      return std::clamp(static_cast<int>(std::floor((v - origin) / kCell)), 0, count - 1);
+    };
+    const int c0 = cell(box.left(), canvas.left(), columns_), c1 = cell(box.right(), canvas.left(), columns_);
+    const int r0 = cell(box.top(), canvas.top(), rows_), r1 = cell(box.bottom(), canvas.top(), rows_);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) sum += grid_[static_cast<std::size_t>(r * columns_ + c)];
+    return sum;
+  }
+
+  void fillGrid(const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas) const {
+    const QwtPlot* plot = this->plot();
+    if (plot == nullptr) return;
+    // The maps of every axis, on this paint's pixels (the renderer's, when a file is drawn).
+    const auto map_of = [&](int axis) {
+      if (axis == xAxis()) return x_map;
+      if (axis == yAxis()) return y_map;
+      QwtScaleMap m = plot->canvasMap(axis);
+      const QwtScaleMap& like = axis == QwtPlot::yLeft || axis == QwtPlot::yRight ? y_map : x_map;
+      m.setPaintInterval(like.p1(), like.p2());
+      return m;
+    };
+    std::vector<double> key{canvas.left(), canvas.top(), canvas.width(), canvas.height()};
+    for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) {
+      const QwtScaleMap m = map_of(axis);
+      key.insert(key.end(), {m.s1(), m.s2(), m.p1(), m.p2()});
+    }
+    std::vector<const QwtPlotCurve*> curves;
+    marker_points_.clear();
+    marker_lines_.clear();
+    for (const QwtPlotItem* item : plot->itemList()) {
+      if (!item->isVisible() || item == this) continue;
+      if (item->rtti() == QwtPlotItem::Rtti_PlotCurve) {
+        const auto* curve = static_cast<const QwtPlotCurve*>(item);
+        key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(curve->data())));
+        key.push_back(static_cast<double>(curve->dataSize()));
+        curves.push_back(curve);
+      } else if (item->rtti() == QwtPlotItem::Rtti_PlotMarker) {
+        // Markers move every frame of playback: looked at directly, not through the grid.
+        const auto* marker = static_cast<const QwtPlotMarker*>(item);
+        const double px = map_of(item->xAxis()).transform(marker->xValue());
+        if (marker->lineStyle() == QwtPlotMarker::VLine)
+          marker_lines_.push_back(px);
+        else
+          marker_points_.emplace_back(px, map_of(item->yAxis()).transform(marker->yValue()));
+      }
+    }
+    if (key == key_) return;
+    key_ = std::move(key);
+    columns_ = std::max(1, static_cast<int>(std::ceil(canvas.width() / kCell)));
+    rows_ = std::max(1, static_cast<int>(std::ceil(canvas.height() / kCell)));
+    grid_.assign(static_cast<std::size_t>(columns_ * rows_), 0.0);
+    const auto mark = [&](double px, double py) {
+      const double c = std::floor((px - canvas.left()) / kCell), r = std::floor((py - canvas.top()) / kCell);
+      if (!(c >= 0 && r >= 0 && c < columns_ && r < rows_)) return;  // outside, or not a number
+      grid_[static_cast<std::size_t>(static_cast<int>(r) * columns_ + static_cast<int>(c))] = 1.0;
+    };
+    for (const QwtPlotCurve* curve : curves) {
+      const QwtScaleMap xm = map_of(curve->xAxis()), ym = map_of(curve->yAxis());
+      // Its samples, and between two a step per cell, so that a steep or sparse line marks every
+      // cell it crosses (at most a few thousand samples are looked at).
+      const std::size_t n = curve->dataSize();
+      const std::size_t stride = std::max<std::size_t>(1, n / 4000);
+      bool has_last = false;
+      double lx = 0, ly = 0;
+      for (std::size_t i = 0; i < n; i += stride) {
+        const QPointF p = curve->sample(static_cast<int>(i));
+        const double px = xm.transform(p.x()), py = ym.transform(p.y());
+        if (!std::isfinite(px) || !std::isfinite(py)) {
+          has_last = false;
+          continue;
+        }
+        if (has_last) {
+          const int steps = std::min(200, static_cast<int>(std::max(std::abs(px - lx), std::abs(py - ly)) / kCell));
+          for (int k = 1; k < steps; ++k) {
+            const double f = static_cast<double>(k) / steps;
+            mark(lx + f * (px - lx), ly + f * (py - ly));
+          }
+        }
+        mark(px, py);
+        lx = px;
+        ly = py;
+        has_last = true;
+      }
+    }
+  }
+
+  std::array<Qt::Alignment, 4> order_{Qt::AlignRight | Qt::AlignTop, Qt::AlignRight | Qt::AlignBottom,
+                                      Qt::AlignLeft | Qt::AlignTop, Qt::AlignLeft | Qt::AlignBottom};
+  mutable QRectF last_box_;
+  mutable std::vector<double> key_;
+  mutable std::vector<double> grid_;  ///< 1 where a curve passes, per cell (row-major)
+  mutable int columns_ = 0, rows_ = 0;
+  mutable std::vector<QPointF> marker_points_;  ///< this paint's markers [px]
+  mutable std::vector<double> marker_lines_;    ///< this paint's vertical lines [px]
+};
 }  // namespace
+
+QRectF FigureWidget::cursorBox() const {
+  return cursor_.values && cursor_.values->isVisible() ? static_cast<const CursorBox*>(cursor_.values)->lastBox() : QRectF();
+}
 
 void FigureWidget::createCursor() {
   // These markers have no legend entry: the legend stays the run's curves. They are made once per
@@ -518,7 +675,7 @@ void FigureWidget::createCursor() {
     cursor_.line->setLinePen(QPen(kCursorColour, 1.0, Qt::SolidLine));
     attach(cursor_.line, 1000);
   }
-  cursor_.values = new QwtPlotTextLabel();
+  cursor_.values = new CursorBox();
   cursor_.values->setMargin(4);
   attach(cursor_.values, 1001);
 }
@@ -536,22 +693,24 @@ void FigureWidget::updateCursor() {
   label.setFont(QFont("DejaVu Sans", 9));
   label.setBorderRadius(3.0);
   label.setBorderPen(QPen(kCursorColour, 0.5));
-  // The values go in a box in the top corner away from the cursor, so that they stay on the canvas.
+  // The box goes in the corner that hides the least (CursorBox); when several hide nothing, the
+  // top corner away from the cursor (the trajectory: the corner opposite the robot).
   const QwtInterval shown_x = plot_->axisInterval(QwtPlot::xBottom);
-  const auto corner = [&](double x) {
-    return (x > shown_x.minValue() + 0.5 * shown_x.width() ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignTop;
-  };
+  const auto far_side = [&](double x) { return x > shown_x.minValue() + 0.5 * shown_x.width() ? Qt::AlignLeft : Qt::AlignRight; };
+  const auto other = [](Qt::Alignment a, Qt::Alignment one, Qt::Alignment two) { return a == one ? two : one; };
+  Qt::Alignment h = Qt::AlignRight, v = Qt::AlignTop;
   if (spec_.trajectory) {
     cursor_.robot->setValue(s->x, s->y);
     cursor_.reference->setValue(s->x_r, s->y_r);
-    // Trajectory: the corner opposite the robot, in both directions.
     const QwtInterval shown_y = plot_->axisInterval(QwtPlot::yLeft);
-    const Qt::Alignment vertical = s->y > shown_y.minValue() + 0.5 * shown_y.width() ? Qt::AlignBottom : Qt::AlignTop;
-    label.setRenderFlags(static_cast<int>((corner(s->x) & Qt::AlignHorizontal_Mask) | vertical));
+    h = far_side(s->x);
+    v = s->y > shown_y.minValue() + 0.5 * shown_y.width() ? Qt::AlignBottom : Qt::AlignTop;
   } else {
     cursor_.line->setXValue(*cursor_t_);
-    label.setRenderFlags(static_cast<int>(corner(*cursor_t_)));
+    h = far_side(*cursor_t_);
   }
+  const Qt::Alignment h2 = other(h, Qt::AlignLeft, Qt::AlignRight), v2 = other(v, Qt::AlignTop, Qt::AlignBottom);
+  static_cast<CursorBox*>(cursor_.values)->setPreference({h | v, h | v2, h2 | v, h2 | v2});
   cursor_.values->setText(label);
 }
 

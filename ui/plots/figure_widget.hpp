@@ -81,6 +81,10 @@ class FigureWidget : public QWidget {
   std::optional<double> timeCursor() const { return cursor_t_; }
   /// The values the cursor label shows at t (one line per visible curve, run and baseline).
   QString cursorText() const;
+  /// Where the cursor's box was last painted, in the canvas's pixels (empty: not painted). Of
+  /// the canvas's four corners it takes the one that covers the fewest curve pixels, and never
+  /// the cursor's line, a start marker or the robot at t where another corner is free of them.
+  QRectF cursorBox() const;
 
   /// The GUI's interaction (not used for files): wheel zoom, middle- or Ctrl-drag pan, rubber-band
   /// zoom with the left button, right click back to the whole run, a click on a legend entry

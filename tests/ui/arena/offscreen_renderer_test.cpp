@@ -1,7 +1,10 @@
 #include "arena/offscreen_renderer.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <QImage>
 #include <gtest/gtest.h>
@@ -28,6 +31,49 @@ TEST(ArenaViewTest, KeepsEqualScalesAndMapsTheCentreToTheMiddle) {
   EXPECT_DOUBLE_EQ(centre[1], 300.0);
   const auto up = v.toPixel(2.0, 1.5);  // one metre up is 200 px up
   EXPECT_DOUBLE_EQ(up[1], 100.0);
+}
+
+TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
+  // line-2 in a tall robot view: the run decides the scale across, and the view shows more of the
+  // arena above and below it; the grid went no further than the run (issue 15, item 6).
+  RunLog log;
+  const Scenario s = testing::loadPaperCase("line-2");
+  testing::simulate(s, &log);
+  for (const auto& [w, h] : {std::pair{300, 900}, std::pair{1200, 300}}) {
+    const ArenaView view = ArenaView::fitting(log, w, h);
+    const double m = view.metresPerPixel();
+    const double cx = 0.5 * (view.x_min + view.x_max), cy = 0.5 * (view.y_min + view.y_max);
+    const double top = cy + 0.5 * h * m, bottom = cy - 0.5 * h * m, left = cx - 0.5 * w * m, right = cx + 0.5 * w * m;
+    const std::vector<Vertex> scene = buildArena(log, 0, s.robot, view);
+    // The grid's colour; a horizontal line's two triangles share its y (± half its width).
+    double highest = -1e300, lowest = 1e300, leftmost = 1e300, rightmost = -1e300;
+    for (const Vertex& v : scene)
+      if (v.colour.r == 0.85f && v.colour.g == 0.85f && v.colour.b == 0.85f) {
+        if (v.x < left + 0.2 * (right - left)) highest = std::max(highest, static_cast<double>(v.y)), lowest = std::min(lowest, static_cast<double>(v.y));
+        if (v.y < bottom + 0.2 * (top - bottom)) leftmost = std::min(leftmost, static_cast<double>(v.x)), rightmost = std::max(rightmost, static_cast<double>(v.x));
+      }
+    const double step = gridStep(std::max(view.x_max - view.x_min, view.y_max - view.y_min));
+    // Within one grid step of every edge of the viewport, there is a line.
+    EXPECT_GT(highest, top - step) << w << "x" << h;
+    EXPECT_LT(lowest, bottom + step) << w << "x" << h;
+    EXPECT_LT(leftmost, left + step) << w << "x" << h;
+    EXPECT_GT(rightmost, right - step) << w << "x" << h;
+    // And on screen: a grid line in the top and the bottom fifth of the image (a step is at most a
+    // fifth of the shorter side here).
+    OffscreenArena arena(w, h);
+    const QImage image = arena.render(scene, view);
+    const auto grid_rows = [&](int from, int to) {
+      int rows = 0;
+      for (int y = from; y < to; ++y) {
+        int grey = 0;
+        for (int x = 0; x < image.width(); ++x) grey += near(image.pixelColor(x, y), QColor::fromRgbF(0.85, 0.85, 0.85), 6);
+        rows += grey > image.width() / 2;  // a horizontal line across the view
+      }
+      return rows;
+    };
+    EXPECT_GT(grid_rows(0, h / 5), 0) << w << "x" << h;
+    EXPECT_GT(grid_rows(h - h / 5, h), 0) << w << "x" << h;
+  }
 }
 
 TEST(OffscreenArenaTest, RobotViewIsNotBlackAndShowsTheRobotWhereItIs) {

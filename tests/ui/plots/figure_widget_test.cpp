@@ -10,6 +10,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_map.h>
 
 #include "plots/plot_exporter.hpp"
 #include "support/paper_cases.hpp"
@@ -147,6 +148,44 @@ TEST(FigureWidgetTest, TheCanvasFrameHasThePixelsOfTheStylesFrame) {
   // And the frame is there: the corner pixel is the frame's colour, not the white canvas.
   EXPECT_NE(a.pixelColor(0, 0), QColor(Qt::white));
   EXPECT_EQ(a.pixelColor(a.width() / 2, a.height() - 1), a.pixelColor(0, 0));
+}
+
+TEST(FigureWidgetTest, TheCursorBoxTakesTheCornerThatHidesNoCurveNorMarker) {
+  // Issue 15 (4): the cursor's box covered the curves (top right, whatever was there) and the
+  // trajectory's covered a start marker. circle-1 at t = 8.2 s on laptop-sized plots (the
+  // trajectory a wide one: with equal scales a corner of a squarer one always crosses the circle).
+  const auto log = circleOneLog();
+  for (const std::size_t figure : {std::size_t{0}, std::size_t{1}, std::size_t{2}}) {
+    FigureWidget w(runFigures()[figure]);
+    w.enableInteraction();
+    w.resize(figure == 0 ? 600 : 270, 230);
+    w.show();
+    QCoreApplication::processEvents();
+    w.setRun(log);
+    w.resetZoom();
+    w.setTimeCursor(8.2);
+    w.plot()->canvas()->grab();  // paints: the box is placed while it is drawn
+    const QRectF box = w.cursorBox();
+    const std::string id = runFigures()[figure].id;
+    ASSERT_FALSE(box.isEmpty()) << id;
+    const QwtScaleMap xm = w.plot()->canvasMap(QwtPlot::xBottom), ym = w.plot()->canvasMap(QwtPlot::yLeft);
+    const auto inside = [&](double x, double y) { return box.contains(QPointF(xm.transform(x), ym.transform(y))); };
+    std::size_t hidden = 0;
+    for (const Sample& s : log->samples) {
+      if (figure == 0) hidden += inside(s.x, s.y) + inside(s.x_r, s.y_r);
+      if (figure == 1) hidden += inside(s.t, s.x_r - s.x) + inside(s.t, s.y_r - s.y);
+      if (figure == 2) hidden += inside(s.t, s.e3);
+    }
+    EXPECT_EQ(hidden, 0u) << id << ": samples under the box";
+    if (figure == 0) {
+      const Sample& first = log->samples.front();
+      EXPECT_FALSE(inside(first.x, first.y)) << "the robot's start marker";
+      EXPECT_FALSE(inside(first.x_r, first.y_r)) << "the reference's start marker";
+    } else {
+      const double line = xm.transform(8.2);
+      EXPECT_FALSE(line >= box.left() && line <= box.right()) << id << ": the cursor's line";
+    }
+  }
 }
 
 TEST(FigureWidgetTest, FiguresHaveText) {
