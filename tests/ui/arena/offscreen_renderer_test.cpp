@@ -39,7 +39,7 @@ TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
   RunLog log;
   const Scenario s = testing::loadPaperCase("line-2");
   testing::simulate(s, &log);
-  for (const auto& [w, h] : {std::pair{300, 900}, std::pair{1200, 300}}) {
+  for (const auto& [w, h] : {std::pair{300, 900}, std::pair{1200, 300}, std::pair{470, 600}, std::pair{160, 120}}) {
     const ArenaView view = ArenaView::fitting(log, w, h);
     const double m = view.metresPerPixel();
     const double cx = 0.5 * (view.x_min + view.x_max), cy = 0.5 * (view.y_min + view.y_max);
@@ -52,6 +52,15 @@ TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
         if (v.x < left + 0.2 * (right - left)) highest = std::max(highest, static_cast<double>(v.y)), lowest = std::min(lowest, static_cast<double>(v.y));
         if (v.y < bottom + 0.2 * (top - bottom)) leftmost = std::min(leftmost, static_cast<double>(v.x)), rightmost = std::max(rightmost, static_cast<double>(v.x));
       }
+    // The reference's ghost robot at the start, (1, 2) at the run's left edge, is whole in view
+    // (issue 15, item 6 said it was cut there): its translucent vertices are all inside.
+    std::size_t ghost = 0;
+    for (const Vertex& v : scene)
+      if (v.colour.a < 0.5f) {
+        ++ghost;
+        EXPECT_TRUE(v.x >= left && v.x <= right && v.y >= bottom && v.y <= top) << w << "x" << h << ": " << v.x << ", " << v.y;
+      }
+    EXPECT_GT(ghost, 30u);
     const double step = gridStep(std::max(view.x_max - view.x_min, view.y_max - view.y_min));
     // Within one grid step of every edge of the viewport, there is a line.
     EXPECT_GT(highest, top - step) << w << "x" << h;
