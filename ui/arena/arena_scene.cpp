@@ -125,19 +125,23 @@ std::vector<Vertex> buildArena(const RunLog& log, std::size_t k, const RobotPara
     const double cx = 0.5 * (view.x_min + view.x_max), cy = 0.5 * (view.y_min + view.y_max);
     const double half_w = 0.5 * view.width_px * px, half_h = 0.5 * view.height_px * px;
     const double vx0 = cx - half_w, vx1 = cx + half_w, vy0 = cy - half_h, vy1 = cy + half_h;
-    // A viewport far longer than wide could ask for many: at most four times the extent's.
-    constexpr std::int64_t kMaxLines = 4 * kMaxGridLines + 2;
-    const std::int64_t lines_x = std::min(kMaxLines, static_cast<std::int64_t>((vx1 - vx0) / step) + 2);
-    const std::int64_t lines_y = std::min(kMaxLines, static_cast<std::int64_t>((vy1 - vy0) / step) + 2);
-    const double x0 = std::ceil(vx0 / step) * step, y0 = std::ceil(vy0 / step) * step;
-    for (std::int64_t i = 0; i < lines_x && x0 + static_cast<double>(i) * step <= vx1; ++i) {
-      const double gx = x0 + static_cast<double>(i) * step;
+    // A viewport far longer than wide asks for more lines across its long side: about 60 times
+    // its aspect ratio (a 7680 × 120 view: 3 840). At most 4 097, centred on the view (the run is
+    // in the middle), so that a number that is not finite or absurd cannot ask for millions.
+    const auto each_line = [&](double lo, double hi, const auto& draw) {
+      const double half = std::min(2048.0, std::ceil(0.5 * (hi - lo) / step) + 1.0);
+      const double centre = std::round(0.5 * (lo + hi) / step) * step;
+      for (int i = -static_cast<int>(half); i <= static_cast<int>(half); ++i) {
+        const double g = centre + static_cast<double>(i) * step;
+        if (g >= lo && g <= hi) draw(g);
+      }
+    };
+    each_line(vx0, vx1, [&](double gx) {
       b.segment(gx, vy0 - step, gx, vy1 + step, 1.5 * px, std::abs(gx) < 1e-9 * step ? axis : grid);
-    }
-    for (std::int64_t i = 0; i < lines_y && y0 + static_cast<double>(i) * step <= vy1; ++i) {
-      const double gy = y0 + static_cast<double>(i) * step;
+    });
+    each_line(vy0, vy1, [&](double gy) {
       b.segment(vx0 - step, gy, vx1 + step, gy, 1.5 * px, std::abs(gy) < 1e-9 * step ? axis : grid);
-    }
+    });
   }
 
   // The whole reference path, then the robot's trail so far. A sample closer than half a pixel to

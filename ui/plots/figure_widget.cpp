@@ -145,6 +145,168 @@ const std::vector<FigureSpec>& runFigures() {
   return figures;
 }
 
+namespace {
+const QColor kCursorColour(200, 30, 30);
+
+/// The cursor's box of values, in the corner of the canvas that hides the least. Each paint scores
+/// the four corners: first by the markers under them (a start marker, the robot at t, the
+/// cursor's line), then by the 6-pixel cells under them that the plot's visible curves pass
+/// through; the lowest wins, ties going to the corner the box is in (it does not jump while the
+/// cursor plays), then to the preferred order. The cells are marked again only when a curve's
+/// data changes (FigureWidget calls invalidate()), a scale or the canvas does; markers are looked
+/// at on every paint, as they move every frame of playback.
+class CursorBox final : public QwtPlotTextLabel {
+ public:
+  /// The corners in the order preferred when they hide as much.
+  void setPreference(const std::array<Qt::Alignment, 4>& order) { order_ = order; }
+  /// The curves' data changed (a new run, a baseline, a band): the cells are marked again.
+  void invalidate() { key_.clear(); }
+  QRectF lastBox() const { return last_box_; }
+
+ protected:
+  void draw(QPainter* painter, const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas_rect) const override {
+    QwtText label = text();
+    if (label.isEmpty()) return;
+    const QRectF inner = canvas_rect.adjusted(margin(), margin(), -margin(), -margin());
+    const QSizeF size = label.textSize(painter->font());
+    fillGrid(x_map, y_map, canvas_rect);
+    std::optional<std::pair<int, double>> best;
+    Qt::Alignment chosen = order_[0];
+    // The corner it is in first, so that it wins a tie; then the preferred order.
+    std::vector<Qt::Alignment> corners;
+    if (last_corner_) corners.push_back(*last_corner_);
+    for (const Qt::Alignment a : order_)
+      if (!last_corner_ || a != *last_corner_) corners.push_back(a);
+    for (const Qt::Alignment corner : corners) {
+      const auto score = covered(boxAt(inner, size, corner), canvas_rect);
+      if (!best || score < *best) {
+        best = score;
+        chosen = corner;
+      }
+    }
+    last_corner_ = chosen;
+    last_box_ = boxAt(inner, size, chosen);
+    label.setRenderFlags(static_cast<int>(chosen));
+    label.draw(painter, last_box_);
+  }
+
+ private:
+  static constexpr double kCell = 6.0;  ///< [px]
+
+  /// The box in a corner, on whole pixels (a crisp border and text, as Qwt's own label draws).
+  static QRectF boxAt(const QRectF& inner, const QSizeF& size, Qt::Alignment corner) {
+    const double w = std::ceil(size.width()), h = std::ceil(size.height());
+    const double x = (corner & Qt::AlignLeft) ? std::ceil(inner.left()) : std::floor(inner.right() - w);
+    const double y = (corner & Qt::AlignTop) ? std::ceil(inner.top()) : std::floor(inner.bottom() - h);
+    return QRectF(x, y, w, h);
+  }
+
+  /// (markers under the box, curve cells under it).
+  std::pair<int, double> covered(const QRectF& box, const QRectF& canvas) const {
+    int markers = 0;
+    for (const QPointF& p : marker_points_) markers += box.adjusted(-kCell, -kCell, kCell, kCell).contains(p);
+    for (const double x : marker_lines_) markers += x >= box.left() - 2.0 && x <= box.right() + 2.0;
+    if (columns_ <= 0 || rows_ <= 0) return {markers, 0.0};
+    const auto cell = [&](double v, double origin, int count) {
+      return static_cast<int>(std::clamp(std::floor((v - origin) / kCell), 0.0, static_cast<double>(count - 1)));
+    };
+    const int c0 = cell(box.left(), canvas.left(), columns_), c1 = cell(box.right(), canvas.left(), columns_);
+    const int r0 = cell(box.top(), canvas.top(), rows_), r1 = cell(box.bottom(), canvas.top(), rows_);
+    double cells = 0.0;
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) cells += grid_[static_cast<std::size_t>(r * columns_ + c)];
+    return {markers, cells};
+  }
+
+  void fillGrid(const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas) const {
+    const QwtPlot* plot = this->plot();
+    if (plot == nullptr) return;
+    // The maps of every axis, on this paint's pixels (the renderer's, when a file is drawn).
+    const auto map_of = [&](int axis) {
+      if (axis == xAxis()) return x_map;
+      if (axis == yAxis()) return y_map;
+      QwtScaleMap m = plot->canvasMap(axis);
+      const QwtScaleMap& like = axis == QwtPlot::yLeft || axis == QwtPlot::yRight ? y_map : x_map;
+      m.setPaintInterval(like.p1(), like.p2());
+      return m;
+    };
+    std::vector<double> key{canvas.left(), canvas.top(), canvas.width(), canvas.height()};
+    for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) {
+      const QwtScaleMap m = map_of(axis);
+      key.insert(key.end(), {m.s1(), m.s2(), m.p1(), m.p2()});
+    }
+    std::vector<const QwtPlotCurve*> curves;
+    marker_points_.clear();
+    marker_lines_.clear();
+    for (const QwtPlotItem* item : plot->itemList()) {
+      if (!item->isVisible() || item == this) continue;
+      if (item->rtti() == QwtPlotItem::Rtti_PlotCurve) {
+        curves.push_back(static_cast<const QwtPlotCurve*>(item));
+        // Which curves are shown (an address converts to a double exactly); their data: invalidate().
+        key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item)));
+      } else if (item->rtti() == QwtPlotItem::Rtti_PlotMarker) {
+        const auto* marker = static_cast<const QwtPlotMarker*>(item);
+        const double px = map_of(item->xAxis()).transform(marker->xValue());
+        if (marker->lineStyle() == QwtPlotMarker::VLine)
+          marker_lines_.push_back(px);
+        else
+          marker_points_.emplace_back(px, map_of(item->yAxis()).transform(marker->yValue()));
+      }
+    }
+    if (key == key_) return;
+    key_ = std::move(key);
+    columns_ = std::max(1, static_cast<int>(std::ceil(canvas.width() / kCell)));
+    rows_ = std::max(1, static_cast<int>(std::ceil(canvas.height() / kCell)));
+    grid_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), 0.0);
+    const auto mark = [&](double px, double py) {
+      const double c = std::floor((px - canvas.left()) / kCell), r = std::floor((py - canvas.top()) / kCell);
+      if (!(c >= 0 && r >= 0 && c < columns_ && r < rows_)) return;  // outside, or not a number
+      grid_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)] = 1.0;
+    };
+    // About two samples per pixel column of each curve, and between two a step per cell, so that a
+    // steep or sparse line marks every cell it crosses: the cost follows the canvas, not the run.
+    const std::size_t per_curve = 2 * static_cast<std::size_t>(std::max(100.0, canvas.width()));
+    for (const QwtPlotCurve* curve : curves) {
+      const QwtScaleMap xm = map_of(curve->xAxis()), ym = map_of(curve->yAxis());
+      const std::size_t n = curve->dataSize();
+      const std::size_t stride = std::max<std::size_t>(1, n / per_curve);
+      bool has_last = false;
+      double lx = 0, ly = 0;
+      for (std::size_t i = 0; i < n; i += stride) {
+        const QPointF p = curve->sample(static_cast<int>(i));
+        const double px = xm.transform(p.x()), py = ym.transform(p.y());
+        if (!std::isfinite(px) || !std::isfinite(py)) {
+          has_last = false;
+          continue;
+        }
+        if (has_last) {
+          const double cells = std::min(200.0, std::max(std::abs(px - lx), std::abs(py - ly)) / kCell);
+          const int steps = static_cast<int>(cells);
+          for (int k = 1; k < steps; ++k) {
+            const double f = static_cast<double>(k) / steps;
+            mark(lx + f * (px - lx), ly + f * (py - ly));
+          }
+        }
+        mark(px, py);
+        lx = px;
+        ly = py;
+        has_last = true;
+      }
+    }
+  }
+
+  std::array<Qt::Alignment, 4> order_{Qt::AlignRight | Qt::AlignTop, Qt::AlignRight | Qt::AlignBottom,
+                                      Qt::AlignLeft | Qt::AlignTop, Qt::AlignLeft | Qt::AlignBottom};
+  mutable std::optional<Qt::Alignment> last_corner_;
+  mutable QRectF last_box_;
+  mutable std::vector<double> key_;
+  mutable std::vector<double> grid_;  ///< 1 where a curve passes, per cell (row-major)
+  mutable int columns_ = 0, rows_ = 0;
+  mutable std::vector<QPointF> marker_points_;  ///< this paint's markers [px]
+  mutable std::vector<double> marker_lines_;    ///< this paint's vertical lines [px]
+};
+}  // namespace
+
 FigureWidget::FigureWidget(const FigureSpec& spec, QWidget* parent) : QWidget(parent), spec_(spec) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -167,6 +329,7 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
   // entry is made or destroyed.
   const std::shared_ptr<const RunColumns> columns = RunColumns::of(log_);
   for (const RunCurve& c : run_curves_) c.curve->setData(new RunSeries(columns, log_, c.x, c.y));
+  if (cursor_.values) static_cast<CursorBox*>(cursor_.values)->invalidate();  // the curves' cells
   if (!log_->samples.empty() && start_markers_[0] && start_markers_[1]) {
     const Sample& first = log_->samples.front();
     start_markers_[0]->setValue(first.x_r, first.y_r);
@@ -198,6 +361,7 @@ void FigureWidget::setUncertainty(std::shared_ptr<const MonteCarloResult> result
                           result->kept.size() == uncertainty_->kept.size() && !result->band.empty();
   uncertainty_ = std::move(result);
   if (!same_items) return rebuild();
+  if (cursor_.values) static_cast<CursorBox*>(cursor_.values)->invalidate();
   updateUncertaintyData();
   autoscale();
 }
@@ -412,8 +576,15 @@ void FigureWidget::rebuild() {
     }
   }
   if (baseline_) (new LegendEntry(kBaselineEntry, QColor(90, 90, 90, 110)))->attach(plot_);
-  if (compact_)  // a small multiple: plain lines paint several times faster than antialiased ones
-    for (QwtPlotItem* item : plot_->itemList(QwtPlotItem::Rtti_PlotCurve)) item->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+  if (compact_)  // a small multiple: one-pixel plain lines, which the raster engine draws without its path
+                 // stroker (several times faster than 2-pixel antialiased ones, dashes included)
+    for (QwtPlotItem* item : plot_->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+      auto* curve = static_cast<QwtPlotCurve*>(item);
+      curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+      QPen pen = curve->pen();
+      pen.setWidthF(1.0);
+      curve->setPen(pen);
+    }
   auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
   const bool baseline_hidden = hidden_.count(kBaselineEntry) != 0;
   for (QwtPlotItem* item : plot_->itemList()) {
@@ -485,169 +656,25 @@ QString FigureWidget::cursorText() const {
   const Sample* b = hidden_.count(kBaselineEntry) == 0 ? sampleAt(baseline_.get(), *cursor_t_) : nullptr;
   if (s == nullptr && b == nullptr) return lines.join('\n');
   if (b != nullptr) lines.front() += s != nullptr ? " (run | baseline)" : " (baseline)";
-  const auto both = [&](const auto& text_of) {
+  // A run's curve hidden by its legend entry shows "–" where its value was; the baseline's stays.
+  const auto both = [&](const auto& text_of, bool run_shown) {
+    const QString run = s != nullptr && run_shown ? text_of(*s) : QString("–");
     if (s == nullptr) return text_of(*b);
-    return b != nullptr ? text_of(*s) + " | " + text_of(*b) : text_of(*s);
+    return b != nullptr ? run + " | " + text_of(*b) : run;
   };
   if (spec_.trajectory) {
-    lines << "robot " + both([](const Sample& x) { return valueText(x.x) + ", " + valueText(x.y); });
-    lines << "ref. " + both([](const Sample& x) { return valueText(x.x_r) + ", " + valueText(x.y_r); });
+    lines << "robot " + both([](const Sample& x) { return valueText(x.x) + ", " + valueText(x.y); }, true);
+    lines << "ref. " + both([](const Sample& x) { return valueText(x.x_r) + ", " + valueText(x.y_r); }, true);
   } else {
-    for (const CurveSpec& c : spec_.curves)
-      if (hidden_.count(c.title) == 0) lines << shortTitle(c.title) + " = " + both([&](const Sample& x) { return valueText(c.y(x)); });
+    for (const CurveSpec& c : spec_.curves) {
+      const bool run_shown = hidden_.count(c.title) == 0;
+      if (run_shown || b != nullptr)
+        lines << shortTitle(c.title) + " = " + both([&](const Sample& x) { return valueText(c.y(x)); }, run_shown);
+    }
   }
   return lines.join('\n');
 }
 
-namespace {
-const QColor kCursorColour(200, 30, 30);
-
-/// The cursor's box of values, in the corner of the canvas that hides the least: each paint scores
-/// the four corners by the 6-pixel cells under them that the plot's visible curves pass through,
-/// plus a hundred for a marker or the cursor's line under them, and draws the box in the lowest,
-/// the corners in the preferred order breaking ties. The grid is made again only when a curve's
-/// data, a scale or the canvas changes, so that playback pays for four sums per frame.
-class CursorBox final : public QwtPlotTextLabel {
- public:
-  /// The corners in the order preferred when they hide as much.
-  void setPreference(const std::array<Qt::Alignment, 4>& order) { order_ = order; }
-  QRectF lastBox() const { return last_box_; }
-
- protected:
-  void draw(QPainter* painter, const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas_rect) const override {
-    QwtText label = text();
-    if (label.isEmpty()) return;
-    const QRectF inner = canvas_rect.adjusted(margin(), margin(), -margin(), -margin());
-    const QSizeF size = label.textSize(painter->font());
-    fillGrid(x_map, y_map, canvas_rect);
-    double best_score = 0.0;
-    for (std::size_t k = 0; k < order_.size(); ++k) {
-      const QRectF box = boxAt(inner, size, order_[k]);
-      const double score = covered(box, canvas_rect);
-      if (k == 0 || score < best_score) {
-        best_score = score;
-        last_box_ = box;
-        label.setRenderFlags(static_cast<int>(order_[k]));
-      }
-    }
-    label.draw(painter, last_box_);
-  }
-
- private:
-  static constexpr double kCell = 6.0;       ///< [px]
-  static constexpr double kMarkerWeight = 100.0;
-
-  static QRectF boxAt(const QRectF& inner, const QSizeF& size, Qt::Alignment corner) {
-    const double x = (corner & Qt::AlignLeft) ? inner.left() : inner.right() - size.width();
-    const double y = (corner & Qt::AlignTop) ? inner.top() : inner.bottom() - size.height();
-    return QRectF(QPointF(x, y), size);
-  }
-
-  double covered(const QRectF& box, const QRectF& canvas) const {
-    double sum = 0.0;
-    // Markers: a point under the box, or the cursor's line through it.
-    for (const QPointF& p : marker_points_)
-      if (box.adjusted(-kCell, -kCell, kCell, kCell).contains(p)) sum += kMarkerWeight;
-    for (const double x : marker_lines_)
-      if (x >= box.left() - 2.0 && x <= box.right() + 2.0) sum += kMarkerWeight;
-    if (columns_ <= 0 || rows_ <= 0) return sum;
-    const auto cell = [&](double v, double origin, int count) {
-      return std::clamp(static_cast<int>(std::floor((v - origin) / kCell)), 0, count - 1);
-    };
-    const int c0 = cell(box.left(), canvas.left(), columns_), c1 = cell(box.right(), canvas.left(), columns_);
-    const int r0 = cell(box.top(), canvas.top(), rows_), r1 = cell(box.bottom(), canvas.top(), rows_);
-    for (int r = r0; r <= r1; ++r)
-      for (int c = c0; c <= c1; ++c) sum += grid_[static_cast<std::size_t>(r * columns_ + c)];
-    return sum;
-  }
-
-  void fillGrid(const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas) const {
-    const QwtPlot* plot = this->plot();
-    if (plot == nullptr) return;
-    // The maps of every axis, on this paint's pixels (the renderer's, when a file is drawn).
-    const auto map_of = [&](int axis) {
-      if (axis == xAxis()) return x_map;
-      if (axis == yAxis()) return y_map;
-      QwtScaleMap m = plot->canvasMap(axis);
-      const QwtScaleMap& like = axis == QwtPlot::yLeft || axis == QwtPlot::yRight ? y_map : x_map;
-      m.setPaintInterval(like.p1(), like.p2());
-      return m;
-    };
-    std::vector<double> key{canvas.left(), canvas.top(), canvas.width(), canvas.height()};
-    for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) {
-      const QwtScaleMap m = map_of(axis);
-      key.insert(key.end(), {m.s1(), m.s2(), m.p1(), m.p2()});
-    }
-    std::vector<const QwtPlotCurve*> curves;
-    marker_points_.clear();
-    marker_lines_.clear();
-    for (const QwtPlotItem* item : plot->itemList()) {
-      if (!item->isVisible() || item == this) continue;
-      if (item->rtti() == QwtPlotItem::Rtti_PlotCurve) {
-        const auto* curve = static_cast<const QwtPlotCurve*>(item);
-        key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(curve->data())));
-        key.push_back(static_cast<double>(curve->dataSize()));
-        curves.push_back(curve);
-      } else if (item->rtti() == QwtPlotItem::Rtti_PlotMarker) {
-        // Markers move every frame of playback: looked at directly, not through the grid.
-        const auto* marker = static_cast<const QwtPlotMarker*>(item);
-        const double px = map_of(item->xAxis()).transform(marker->xValue());
-        if (marker->lineStyle() == QwtPlotMarker::VLine)
-          marker_lines_.push_back(px);
-        else
-          marker_points_.emplace_back(px, map_of(item->yAxis()).transform(marker->yValue()));
-      }
-    }
-    if (key == key_) return;
-    key_ = std::move(key);
-    columns_ = std::max(1, static_cast<int>(std::ceil(canvas.width() / kCell)));
-    rows_ = std::max(1, static_cast<int>(std::ceil(canvas.height() / kCell)));
-    grid_.assign(static_cast<std::size_t>(columns_ * rows_), 0.0);
-    const auto mark = [&](double px, double py) {
-      const double c = std::floor((px - canvas.left()) / kCell), r = std::floor((py - canvas.top()) / kCell);
-      if (!(c >= 0 && r >= 0 && c < columns_ && r < rows_)) return;  // outside, or not a number
-      grid_[static_cast<std::size_t>(static_cast<int>(r) * columns_ + static_cast<int>(c))] = 1.0;
-    };
-    for (const QwtPlotCurve* curve : curves) {
-      const QwtScaleMap xm = map_of(curve->xAxis()), ym = map_of(curve->yAxis());
-      // Its samples, and between two a step per cell, so that a steep or sparse line marks every
-      // cell it crosses (at most a few thousand samples are looked at).
-      const std::size_t n = curve->dataSize();
-      const std::size_t stride = std::max<std::size_t>(1, n / 4000);
-      bool has_last = false;
-      double lx = 0, ly = 0;
-      for (std::size_t i = 0; i < n; i += stride) {
-        const QPointF p = curve->sample(static_cast<int>(i));
-        const double px = xm.transform(p.x()), py = ym.transform(p.y());
-        if (!std::isfinite(px) || !std::isfinite(py)) {
-          has_last = false;
-          continue;
-        }
-        if (has_last) {
-          const int steps = std::min(200, static_cast<int>(std::max(std::abs(px - lx), std::abs(py - ly)) / kCell));
-          for (int k = 1; k < steps; ++k) {
-            const double f = static_cast<double>(k) / steps;
-            mark(lx + f * (px - lx), ly + f * (py - ly));
-          }
-        }
-        mark(px, py);
-        lx = px;
-        ly = py;
-        has_last = true;
-      }
-    }
-  }
-
-  std::array<Qt::Alignment, 4> order_{Qt::AlignRight | Qt::AlignTop, Qt::AlignRight | Qt::AlignBottom,
-                                      Qt::AlignLeft | Qt::AlignTop, Qt::AlignLeft | Qt::AlignBottom};
-  mutable QRectF last_box_;
-  mutable std::vector<double> key_;
-  mutable std::vector<double> grid_;  ///< 1 where a curve passes, per cell (row-major)
-  mutable int columns_ = 0, rows_ = 0;
-  mutable std::vector<QPointF> marker_points_;  ///< this paint's markers [px]
-  mutable std::vector<double> marker_lines_;    ///< this paint's vertical lines [px]
-};
-}  // namespace
 
 QRectF FigureWidget::cursorBox() const {
   return cursor_.values && cursor_.values->isVisible() ? static_cast<const CursorBox*>(cursor_.values)->lastBox() : QRectF();
@@ -800,8 +827,21 @@ void FigureWidget::resetZoom() {
 void FigureWidget::autoscale() {
   if (!user_view_) {
     if (spec_.trajectory && (interactive_ || compact_) && (log_ || baseline_)) {
-      const QRectF bounds = dataBounds();
-      if (!bounds.isNull()) fitEqualScalesOnScreen(*plot_, bounds);
+      // The paths' bounds, widened to a step of about a fiftieth of their extent: a slider step
+      // that moves the path by less keeps the axes exactly (their tick labels, measured and laid
+      // out again on every change of a scale, and the fit's two layout rounds are skipped).
+      const QRectF paths = dataBounds();
+      if (!paths.isNull()) {
+        const double q = std::pow(10.0, std::floor(std::log10(std::max({paths.width(), paths.height(), 0.1}) / 50.0)));
+        const QRectF bounds(QPointF(std::floor(paths.left() / q) * q, std::floor(paths.top() / q) * q),
+                            QPointF(std::ceil(paths.right() / q) * q, std::ceil(paths.bottom() / q) * q));
+        const FitKey key{bounds, plot_->size(), plot_->axisInterval(QwtPlot::xBottom), plot_->axisInterval(QwtPlot::yLeft)};
+        if (!fitted_ || !(fitted_->bounds == key.bounds && fitted_->size == key.size && fitted_->x == key.x && fitted_->y == key.y)) {
+          fitEqualScalesOnScreen(*plot_, bounds);
+          // What the fit left: another change of the axes (a zoom) makes the next call fit again.
+          fitted_ = FitKey{bounds, plot_->size(), plot_->axisInterval(QwtPlot::xBottom), plot_->axisInterval(QwtPlot::yLeft)};
+        }
+      }
     } else {
       for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->setAxisAutoScale(axis, true);
     }
@@ -818,11 +858,13 @@ void FigureWidget::resizeEvent(QResizeEvent* event) {
 }
 
 void FigureWidget::setTextVisible(bool visible) {
+  fitted_.reset();  // another layout: the trajectory's equal scales are fitted again
   setTexts(plot_, spec_.title, spec_.x_title, spec_.y_title, spec_.y2_title, visible);
 }
 
 void FigureWidget::setCompact() {
   compact_ = true;
+  fitted_.reset();
   setTextVisible(false);
   for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->enableAxis(axis, false);
 }
@@ -877,6 +919,7 @@ QRectF pathBounds(const RunLog& log) {
 }
 
 void FigureWidget::prepareFor(const QSizeF& logical_size) {
+  fitted_.reset();  // a file's layout: the window's fit is made again next time
   resize(logical_size.toSize());
   if (spec_.trajectory) {
     const QRectF bounds = dataBounds();

@@ -11,8 +11,11 @@
 #include <vector>
 
 #include <QColor>
+#include <QRectF>
+#include <QSize>
 #include <QString>
 #include <QWidget>
+#include <qwt_interval.h>
 
 #include "model/plant_settings.hpp"
 #include "optim/pso.hpp"
@@ -150,6 +153,12 @@ class FigureWidget : public QWidget {
   };
   CursorItems cursor_;  ///< owned by the plot; made by createCursor(), moved by updateCursor()
   bool compact_ = false;  ///< setCompact()
+  struct FitKey {
+    QRectF bounds;  ///< the paths' bounds the trajectory was fitted to (rounded out)
+    QSize size;     ///< the plot's size then
+    QwtInterval x, y;  ///< the axes the fit left
+  };
+  std::optional<FitKey> fitted_;  ///< the trajectory's last equal-scale fit on screen
   std::optional<double> cursor_t_;
   std::optional<double> chosen_t_;  ///< later than cursor_t_ when the run ends before the chosen time
   std::set<QString> hidden_;

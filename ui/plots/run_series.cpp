@@ -42,7 +42,8 @@ RunColumns::RunColumns(const RunLog& log) : size_(log.samples.size()) {
       for (std::size_t c = 0; c < kCount; ++c) low[c] = high[c] = row[c];
     for (std::size_t c = 0; c < kCount; ++c) {
       out[c][i] = row[c];
-      // As std::minmax_element: a NaN is neither (the log has none).
+      // A NaN never wins a comparison here, except in row 0, where it starts both (the simulator
+      // stops before it logs a value that is not finite).
       low[c] = row[c] < low[c] ? row[c] : low[c];
       high[c] = row[c] > high[c] ? row[c] : high[c];
     }

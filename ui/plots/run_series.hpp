@@ -48,10 +48,11 @@ inline double tauLCommanded(const Sample& s) { return s.tau_l_cmd; }
 /// value per row would pull a cache line per sample for each of its curves, twice (its range, then
 /// its drawing). The columns are made once per run and shared by every figure.
 ///
-/// They lie in one block, each starting 64 bytes further into a 4 KiB page than the one before:
-/// columns of their own allocation (page-aligned for a long run) put the 19 values of a row at
-/// the same offset in 19 pages, in one set of the L1 cache, which evicted them on every row (the
-/// pass took 5 ms at 62 833 samples; tests/benchmarks/README.md).
+/// They lie in one block, each starting 64 bytes further into a 4 KiB page than the one before.
+/// Columns of their own allocation (for a long run, each mapped pages of its own, all starting at
+/// the same offset in a page) put the 19 values of a row at the same offset in 19 pages, in one
+/// set of the L1 cache, which evicted them on every row: the pass took 5 ms at 62 833 samples,
+/// 3.4 ms in one block (tests/benchmarks/README.md).
 class RunColumns {
  public:
   explicit RunColumns(const RunLog& log);

@@ -1,6 +1,7 @@
 #include "arena/offscreen_renderer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -39,19 +40,27 @@ TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
   RunLog log;
   const Scenario s = testing::loadPaperCase("line-2");
   testing::simulate(s, &log);
-  for (const auto& [w, h] : {std::pair{300, 900}, std::pair{1200, 300}, std::pair{470, 600}, std::pair{160, 120}}) {
+  for (const auto& [w, h] : {std::pair{300, 900}, std::pair{1200, 300}, std::pair{470, 600}, std::pair{160, 120}, std::pair{2000, 200}}) {
     const ArenaView view = ArenaView::fitting(log, w, h);
     const double m = view.metresPerPixel();
     const double cx = 0.5 * (view.x_min + view.x_max), cy = 0.5 * (view.y_min + view.y_max);
     const double top = cy + 0.5 * h * m, bottom = cy - 0.5 * h * m, left = cx - 0.5 * w * m, right = cx + 0.5 * w * m;
     const std::vector<Vertex> scene = buildArena(log, 0, s.robot, view);
-    // The grid's colour; a horizontal line's two triangles share its y (± half its width).
-    double highest = -1e300, lowest = 1e300, leftmost = 1e300, rightmost = -1e300;
-    for (const Vertex& v : scene)
-      if (v.colour.r == 0.85f && v.colour.g == 0.85f && v.colour.b == 0.85f) {
-        if (v.x < left + 0.2 * (right - left)) highest = std::max(highest, static_cast<double>(v.y)), lowest = std::min(lowest, static_cast<double>(v.y));
-        if (v.y < bottom + 0.2 * (top - bottom)) leftmost = std::min(leftmost, static_cast<double>(v.x)), rightmost = std::max(rightmost, static_cast<double>(v.x));
-      }
+    // The grid's lines (and the darker axis lines), by direction: a line is two triangles, long
+    // one way and a line's width the other.
+    std::vector<double> upright, level;  // x of each vertical line's triangle, y of each horizontal's
+    for (std::size_t i = 0; i + 2 < scene.size(); i += 3) {
+      const Rgba c = scene[i].colour;
+      if (!((c.r == 0.85f && c.g == 0.85f && c.b == 0.85f) || (c.r == 0.6f && c.g == 0.6f && c.b == 0.6f))) continue;
+      const auto [x_lo, x_hi] = std::minmax({scene[i].x, scene[i + 1].x, scene[i + 2].x});
+      const auto [y_lo, y_hi] = std::minmax({scene[i].y, scene[i + 1].y, scene[i + 2].y});
+      if (y_hi - y_lo > 10 * (x_hi - x_lo)) upright.push_back(0.5 * (x_lo + x_hi));
+      if (x_hi - x_lo > 10 * (y_hi - y_lo)) level.push_back(0.5 * (y_lo + y_hi));
+    }
+    ASSERT_FALSE(upright.empty());
+    ASSERT_FALSE(level.empty());
+    const auto [leftmost, rightmost] = std::minmax_element(upright.begin(), upright.end());
+    const auto [lowest, highest] = std::minmax_element(level.begin(), level.end());
     // The reference's ghost robot at the start, (1, 2) at the run's left edge, is whole in view
     // (issue 15, item 6 said it was cut there): its translucent vertices are all inside.
     std::size_t ghost = 0;
@@ -63,10 +72,10 @@ TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
     EXPECT_GT(ghost, 30u);
     const double step = gridStep(std::max(view.x_max - view.x_min, view.y_max - view.y_min));
     // Within one grid step of every edge of the viewport, there is a line.
-    EXPECT_GT(highest, top - step) << w << "x" << h;
-    EXPECT_LT(lowest, bottom + step) << w << "x" << h;
-    EXPECT_LT(leftmost, left + step) << w << "x" << h;
-    EXPECT_GT(rightmost, right - step) << w << "x" << h;
+    EXPECT_GT(*highest, top - step) << w << "x" << h;
+    EXPECT_LT(*lowest, bottom + step) << w << "x" << h;
+    EXPECT_LT(*leftmost, left + step) << w << "x" << h;
+    EXPECT_GT(*rightmost, right - step) << w << "x" << h;
     // And on screen: a grid line in the top and the bottom fifth of the image (a step is at most a
     // fifth of the shorter side here).
     OffscreenArena arena(w, h);
@@ -80,9 +89,42 @@ TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
       }
       return rows;
     };
+    const auto grid_columns = [&](int from, int to) {
+      int columns = 0;
+      for (int x = from; x < to; ++x) {
+        int grey = 0;
+        for (int y = 0; y < image.height(); ++y) grey += near(image.pixelColor(x, y), QColor::fromRgbF(0.85, 0.85, 0.85), 6);
+        columns += grey > image.height() / 2;  // a vertical line down the view
+      }
+      return columns;
+    };
     EXPECT_GT(grid_rows(0, h / 5), 0) << w << "x" << h;
     EXPECT_GT(grid_rows(h - h / 5, h), 0) << w << "x" << h;
+    EXPECT_GT(grid_columns(0, w / 5), 0) << w << "x" << h;
+    EXPECT_GT(grid_columns(w - w / 5, w), 0) << w << "x" << h;
   }
+}
+
+TEST(ArenaSceneTest, AVeryWideViewOfALargeRunHasGridLinesOutToItsEdges) {
+  // A run 58 m across (grid step 1 m) in a 1000 × 200 view shows 293 m of arena across.
+  RunLog log;
+  for (const double a : {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0}) {
+    Sample s{};
+    s.x = s.x_r = 29.0 * std::cos(a);
+    s.y = s.y_r = 29.0 * std::sin(a);
+    log.samples.push_back(s);
+  }
+  const ArenaView view = ArenaView::fitting(log, 1000, 200);
+  const double m = view.metresPerPixel(), cx = 0.5 * (view.x_min + view.x_max);
+  double leftmost = 1e300, rightmost = -1e300;
+  const std::vector<Vertex> scene = buildArena(log, 0, RobotParams{}, view);
+  for (std::size_t i = 0; i + 2 < scene.size(); i += 3)
+    if (scene[i].colour.r == 0.85f && std::abs(scene[i].y - scene[i + 1].y) + std::abs(scene[i + 1].y - scene[i + 2].y) > 10.0) {
+      leftmost = std::min(leftmost, static_cast<double>(scene[i].x));
+      rightmost = std::max(rightmost, static_cast<double>(scene[i].x));
+    }
+  EXPECT_LT(leftmost, cx - 500 * m + 1.0);
+  EXPECT_GT(rightmost, cx + 500 * m - 1.0);
 }
 
 TEST(OffscreenArenaTest, RobotViewIsNotBlackAndShowsTheRobotWhereItIs) {

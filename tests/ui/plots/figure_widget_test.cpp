@@ -188,6 +188,84 @@ TEST(FigureWidgetTest, TheCursorBoxTakesTheCornerThatHidesNoCurveNorMarker) {
   }
 }
 
+TEST(FigureWidgetTest, WithABaselineTheBoxIsNeverOverTheCursorsLineAndEachLineHoldsBothValues) {
+  const auto log = circleOneLog();
+  auto other = std::make_shared<RunLog>();
+  Scenario s = testing::loadPaperCase("circle-1");
+  s.gains.k1 = 0.8;
+  testing::simulate(s, other.get());
+  for (std::size_t figure = 1; figure < runFigures().size(); ++figure) {
+    FigureWidget w(runFigures()[figure]);
+    w.enableInteraction();
+    w.resize(620, 300);
+    w.show();
+    QCoreApplication::processEvents();
+    w.setRun(log);
+    w.setBaseline(other);
+    const std::string id = runFigures()[figure].id;
+    for (const double t : {2.0, 20.0, 37.0, 55.0}) {
+      w.setTimeCursor(t);
+      w.plot()->canvas()->grab();
+      const QRectF box = w.cursorBox();
+      ASSERT_FALSE(box.isEmpty()) << id;
+      const double line = w.plot()->canvasMap(QwtPlot::xBottom).transform(t);
+      // Where the box fits beside the line on either side (its margin and 2 px of room), it is there.
+      const double room = std::max(line, w.plot()->canvas()->width() - line) - 4 - 2 - 1;
+      if (box.width() < room) {
+        EXPECT_FALSE(line >= box.left() - 2 && line <= box.right() + 2) << id << " at t = " << t;
+      }
+      EXPECT_EQ(box.left(), std::round(box.left())) << "on whole pixels";
+    }
+    // "run | baseline" on the first line, then each curve's two values on one line.
+    const QStringList lines = w.cursorText().split('\n');
+    EXPECT_EQ(lines.front(), "t = 55.00 s (run | baseline)") << id;
+    const FigureSpec& spec = runFigures()[figure];
+    ASSERT_EQ(lines.size(), static_cast<int>(spec.curves.size()) + 1) << id;
+    const Sample* a = nullptr;
+    const Sample* b = nullptr;
+    for (const Sample& x : log->samples) if (std::abs(x.t - 55.0) < 1e-9) a = &x;
+    for (const Sample& x : other->samples) if (std::abs(x.t - 55.0) < 1e-9) b = &x;
+    ASSERT_TRUE(a && b);
+    const QString first = lines[1];
+    EXPECT_TRUE(first.endsWith(QString::number(spec.curves[0].y(*a), 'g', 4) + " | " + QString::number(spec.curves[0].y(*b), 'g', 4)))
+        << id << ": " << first.toStdString();
+    // A run's curve hidden: its value reads "–", the baseline's stays.
+    w.setCurveHidden(spec.curves[0].title, true);
+    w.setTimeCursor(55.0);
+    EXPECT_TRUE(w.cursorText().split('\n')[1].contains("= – | " + QString::number(spec.curves[0].y(*b), 'g', 4)))
+        << id << ": " << w.cursorText().toStdString();
+  }
+}
+
+TEST(FigureWidgetTest, TheCursorBoxKeepsOffTheCursorsLineEvenOverACrowdedCorner) {
+  // A baseline whose velocities chatter across the whole plot for t < 20 s: the left corners are
+  // full of curve, the right ones hold the cursor's line at t = 50 s. The line is never covered
+  // where a corner free of it exists, however many curve cells that corner hides.
+  const auto log = circleOneLog();
+  auto chatter = std::make_shared<RunLog>(*log);
+  for (std::size_t i = 0; i < chatter->samples.size(); ++i) {
+    Sample& x = chatter->samples[i];
+    if (x.t >= 20.0) continue;
+    const bool up = i % 2 == 0;
+    x.v = x.v_c = up ? 0.16 : 0.0;
+    x.omega = x.omega_c = up ? 0.2 : -0.5;
+  }
+  FigureWidget w(runFigures()[3]);  // velocity
+  ASSERT_EQ(runFigures()[3].id, "velocity");
+  w.enableInteraction();
+  w.resize(500, 300);
+  w.show();
+  QCoreApplication::processEvents();
+  w.setRun(log);
+  w.setBaseline(chatter);
+  w.setTimeCursor(50.0);
+  w.plot()->canvas()->grab();
+  const QRectF box = w.cursorBox();
+  const double line = w.plot()->canvasMap(QwtPlot::xBottom).transform(50.0);
+  ASSERT_LT(box.width(), line - 8) << "the box fits left of the line";
+  EXPECT_FALSE(line >= box.left() - 2 && line <= box.right() + 2) << box.left() << " " << box.right() << " " << line;
+}
+
 TEST(FigureWidgetTest, FiguresHaveText) {
   const auto log = circleOneLog();
   const RenderSettings settings{QSize(900, 600), 96};

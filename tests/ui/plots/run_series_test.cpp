@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <qwt_scale_map.h>
@@ -61,6 +63,27 @@ TEST(RunColumnsTest, EachColumnIsTheValueItStandsFor) {
   ASSERT_EQ(from_columns.size(), from_log.size());
   for (std::size_t i = 0; i < from_log.size(); i += 37) EXPECT_EQ(from_columns.sample(i), from_log.sample(i));
   EXPECT_EQ(from_columns.boundingRect(), from_log.boundingRect());
+}
+
+TEST(RunColumnsTest, ALongRunsColumnsDoNotOverlapAndStartAtOtherOffsetsInAPage) {
+  const auto log = spiky(62833);
+  const RunColumns columns(*log);
+  using namespace sample_value;
+  const SampleValue values[] = {time, x, y, xRef, yRef, errorX, errorY, errorTheta, v, vCmd,
+                                omega, omegaCmd, tauR, tauL, lyapunov, xMeasured, yMeasured, tauRCommanded, tauLCommanded};
+  std::vector<const double*> starts;
+  for (const SampleValue value : values) starts.push_back(columns.column(value));
+  std::set<std::uintptr_t> offsets;
+  for (std::size_t a = 0; a < starts.size(); ++a) {
+    offsets.insert(reinterpret_cast<std::uintptr_t>(starts[a]) % 4096);
+    for (std::size_t b = a + 1; b < starts.size(); ++b) {
+      const auto gap = starts[a] < starts[b] ? starts[b] - starts[a] : starts[a] - starts[b];
+      EXPECT_GE(static_cast<std::size_t>(gap), columns.size()) << a << ", " << b;
+    }
+  }
+  // The 19 values of a row lie in 19 different cache-line slots of a page (not one L1 set).
+  EXPECT_EQ(offsets.size(), starts.size());
+  for (const std::uintptr_t o : offsets) EXPECT_EQ((o - *offsets.begin()) % 64, 0u);
 }
 
 TEST(RunColumnsTest, AnEmptyRunHasEmptyColumnsAndZeroRangesAndColumnsDoNotOverlap) {
