@@ -161,6 +161,9 @@ class CursorBox final : public QwtPlotTextLabel {
   void setPreference(const std::array<Qt::Alignment, 4>& order) { order_ = order; }
   /// The curves' data changed (a new run, a baseline, a band): the cells are marked again.
   void invalidate() { key_.clear(); }
+  /// Texts to draw instead of text(), in the order tried: the first that fits inside the canvas
+  /// (else the one that overflows it least).
+  void setVariants(std::vector<QwtText> variants) { variants_ = std::move(variants); }
   QRectF lastBox() const { return last_box_; }
 
  protected:
@@ -168,7 +171,18 @@ class CursorBox final : public QwtPlotTextLabel {
     QwtText label = text();
     if (label.isEmpty()) return;
     const QRectF inner = canvas_rect.adjusted(margin(), margin(), -margin(), -margin());
-    const QSizeF size = label.textSize(painter->font());
+    QSizeF size = label.textSize(painter->font());
+    double least_overflow = 0.0;
+    for (std::size_t k = 0; k < variants_.size(); ++k) {
+      const QSizeF s = variants_[k].textSize(painter->font());
+      const double overflow = std::max(s.width() / std::max(1.0, inner.width()), s.height() / std::max(1.0, inner.height()));
+      if (k == 0 || overflow < least_overflow) {
+        least_overflow = overflow;
+        label = variants_[k];
+        size = s;
+      }
+      if (overflow <= 1.0) break;  // fits: the first that does
+    }
     fillGrid(x_map, y_map, canvas_rect);
     std::optional<std::pair<int, double>> best;
     Qt::Alignment chosen = order_[0];
@@ -297,6 +311,7 @@ class CursorBox final : public QwtPlotTextLabel {
 
   std::array<Qt::Alignment, 4> order_{Qt::AlignRight | Qt::AlignTop, Qt::AlignRight | Qt::AlignBottom,
                                       Qt::AlignLeft | Qt::AlignTop, Qt::AlignLeft | Qt::AlignBottom};
+  std::vector<QwtText> variants_;
   mutable std::optional<Qt::Alignment> last_corner_;
   mutable QRectF last_box_;
   mutable std::vector<double> key_;
@@ -646,15 +661,23 @@ void FigureWidget::setTimeCursor(std::optional<double> t_s, std::optional<double
   plot_->replot();
 }
 
-QString FigureWidget::cursorText() const {
+QString FigureWidget::cursorText() const { return cursorText(true); }
+
+QString FigureWidget::cursorText(bool side_by_side) const {
   if (!cursor_t_) return {};
   QStringList lines{chosen_t_ ? QString("t = %1 s, end (%2 s kept)").arg(*cursor_t_, 0, 'f', 2).arg(*chosen_t_, 0, 'f', 2)
                               : QString("t = %1 s").arg(*cursor_t_, 0, 'f', 2)};
-  // With a baseline in view each line holds both values, "run | baseline", so that the box is as
-  // tall as without one.
   const Sample* s = sampleAt(log_.get(), *cursor_t_);
   const Sample* b = hidden_.count(kBaselineEntry) == 0 ? sampleAt(baseline_.get(), *cursor_t_) : nullptr;
   if (s == nullptr && b == nullptr) return lines.join('\n');
+  if (b != nullptr && s != nullptr && !side_by_side) {
+    // Stacked: the run's lines, then the baseline's, each named so (for a plot too narrow for
+    // the two values side by side).
+    const QStringList run = cursorLinesOf(*s, false, QString()), base = cursorLinesOf(*b, true, " (baseline)");
+    return (lines + run + base).join('\n');
+  }
+  // With a baseline in view each line holds both values, "run | baseline", so that the box is as
+  // tall as without one.
   if (b != nullptr) lines.front() += s != nullptr ? " (run | baseline)" : " (baseline)";
   // A run's curve hidden by its legend entry shows "–" where its value was; the baseline's stays.
   const auto both = [&](const auto& text_of, bool run_shown) {
@@ -673,6 +696,18 @@ QString FigureWidget::cursorText() const {
     }
   }
   return lines.join('\n');
+}
+
+QStringList FigureWidget::cursorLinesOf(const Sample& x, bool baseline, const QString& suffix) const {
+  QStringList lines;
+  if (spec_.trajectory) {
+    lines << "robot" + suffix + " " + valueText(x.x) + ", " + valueText(x.y);
+    lines << "ref." + suffix + " " + valueText(x.x_r) + ", " + valueText(x.y_r);
+  } else {
+    for (const CurveSpec& c : spec_.curves)
+      if (baseline || hidden_.count(c.title) == 0) lines << shortTitle(c.title) + suffix + " = " + valueText(c.y(x));
+  }
+  return lines;
 }
 
 
@@ -714,12 +749,21 @@ void FigureWidget::updateCursor() {
                             static_cast<QwtPlotItem*>(cursor_.line), static_cast<QwtPlotItem*>(cursor_.values)})
     if (item) item->setVisible(shown);
   if (!shown || !cursor_.values) return;
-  QwtText label(cursorText());
-  label.setColor(kCursorColour);
-  label.setBackgroundBrush(QColor(255, 255, 255, 220));
-  label.setFont(QFont("DejaVu Sans", 9));
-  label.setBorderRadius(3.0);
-  label.setBorderPen(QPen(kCursorColour, 0.5));
+  // The box's texts, in the order tried: the values side by side at 9 and 8 pt, then stacked at
+  // 8 pt (CursorBox draws the first that fits the canvas).
+  const auto styled = [](const QString& text, int points) {
+    QwtText label(text);
+    label.setColor(kCursorColour);
+    label.setBackgroundBrush(QColor(255, 255, 255, 220));
+    label.setFont(QFont("DejaVu Sans", points));
+    label.setBorderRadius(3.0);
+    label.setBorderPen(QPen(kCursorColour, 0.5));
+    return label;
+  };
+  const QString side_by_side = cursorText(true), stacked = cursorText(false);
+  std::vector<QwtText> variants{styled(side_by_side, 9), styled(side_by_side, 8)};
+  if (stacked != side_by_side) variants.push_back(styled(stacked, 8));
+  const QwtText label = variants.front();
   // The box goes in the corner that hides the least (CursorBox); when several hide nothing, the
   // top corner away from the cursor (the trajectory: the corner opposite the robot).
   const QwtInterval shown_x = plot_->axisInterval(QwtPlot::xBottom);
@@ -738,6 +782,7 @@ void FigureWidget::updateCursor() {
   }
   const Qt::Alignment h2 = other(h, Qt::AlignLeft, Qt::AlignRight), v2 = other(v, Qt::AlignTop, Qt::AlignBottom);
   static_cast<CursorBox*>(cursor_.values)->setPreference({h | v, h | v2, h2 | v, h2 | v2});
+  static_cast<CursorBox*>(cursor_.values)->setVariants(std::move(variants));
   cursor_.values->setText(label);
 }
 

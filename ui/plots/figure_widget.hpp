@@ -14,6 +14,7 @@
 #include <QRectF>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <qwt_interval.h>
 
@@ -82,8 +83,11 @@ class FigureWidget : public QWidget {
   /// ends before it: the values are the run's last sample's and the box says so.
   void setTimeCursor(std::optional<double> t_s, std::optional<double> chosen_s = {});
   std::optional<double> timeCursor() const { return cursor_t_; }
-  /// The values the cursor label shows at t (one line per visible curve, run and baseline).
+  /// The values the cursor label shows at t: one line per visible curve, with a baseline in
+  /// view its value beside the run's ("v = 0.0937 | 0.0983"). On a plot too narrow for that the
+  /// box shows them stacked instead (cursorText(false): the baseline's lines after the run's).
   QString cursorText() const;
+  QString cursorText(bool side_by_side) const;
   /// Where the cursor's box was last painted, in the canvas's pixels (empty: not painted). Of
   /// the canvas's four corners it takes the one that covers the fewest curve pixels, and never
   /// the cursor's line, a start marker or the robot at t where another corner is free of them.
@@ -115,6 +119,8 @@ class FigureWidget : public QWidget {
   void rebuild();
   void createCursor();  ///< the cursor's items, hidden, once per rebuild
   void updateCursor();  ///< moves them to cursor_t_ (or hides them)
+  /// A sample's lines of the cursor box, each title with `suffix` (the run's: its visible curves).
+  QStringList cursorLinesOf(const Sample& sample, bool baseline, const QString& suffix) const;
   void autoscale();
   QRectF dataBounds() const;  ///< trajectory: the paths of the run and the baseline
 

@@ -266,6 +266,32 @@ TEST(FigureWidgetTest, TheCursorBoxKeepsOffTheCursorsLineEvenOverACrowdedCorner)
   EXPECT_FALSE(line >= box.left() - 2 && line <= box.right() + 2) << box.left() << " " << box.right() << " " << line;
 }
 
+TEST(FigureWidgetTest, OnASmallPlotTheBoxFitsInsideTheCanvasSmallerOrStacked) {
+  // 1366 × 768 gives each plot about 200 × 140 pixels of canvas: "v = 0.09544 | 0.0978" at 9 pt
+  // does not fit across; the box takes 8 pt, or the values stacked, and stays inside.
+  const auto log = circleOneLog();
+  auto other = std::make_shared<RunLog>();
+  Scenario s = testing::loadPaperCase("circle-1");
+  s.gains.k1 = 0.6;
+  testing::simulate(s, other.get());
+  for (const std::size_t figure : {std::size_t{0}, std::size_t{3}, std::size_t{4}}) {
+    FigureWidget w(runFigures()[figure]);
+    w.enableInteraction();
+    w.resize(270, 240);
+    w.show();
+    QCoreApplication::processEvents();
+    w.setRun(log);
+    w.setBaseline(other);
+    w.setTimeCursor(15.7);
+    w.plot()->canvas()->grab();
+    const QRectF box = w.cursorBox(), canvas = w.plot()->canvas()->contentsRect();
+    EXPECT_GE(box.left(), canvas.left()) << runFigures()[figure].id;
+    EXPECT_LE(box.right(), canvas.right() + 1) << runFigures()[figure].id;
+    EXPECT_GE(box.top(), canvas.top()) << runFigures()[figure].id;
+    EXPECT_LE(box.bottom(), canvas.bottom() + 1) << runFigures()[figure].id;
+  }
+}
+
 TEST(FigureWidgetTest, FiguresHaveText) {
   const auto log = circleOneLog();
   const RenderSettings settings{QSize(900, 600), 96};
