@@ -66,6 +66,7 @@ if(WMR_BUILD_APP)
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
     ui/panels/pso_panel_test.cpp
+    ui/panels/gains_panel_test.cpp
     ui/panels/uncertainty_panel_test.cpp
     ui/plots/figure_widget_test.cpp
     ui/plots/run_series_test.cpp

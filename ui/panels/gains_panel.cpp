@@ -185,6 +185,9 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
                       "no scores. Hover over a row's name for what it is.");
   scores_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   scores_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // "−33.6 %" is narrower than "4.023e-03": the Δ column takes what it needs and the scores the
+  // rest (four equal columns cut the scores to "4.023e-…" in a laptop's dock; tested).
+  scores_->horizontalHeader()->setSectionResizeMode(kDelta, QHeaderView::ResizeToContents);
   scores_->setFont(QFont("DejaVu Sans", 8));
   scores_->setWordWrap(false);
   scores_->setFixedHeight(scores_->verticalHeader()->length() + scores_->horizontalHeader()->height() + 4);
