@@ -210,8 +210,10 @@ class CursorBox final : public QwtPlotTextLabel {
   /// The box in a corner, on whole pixels (a crisp border and text, as Qwt's own label draws).
   static QRectF boxAt(const QRectF& inner, const QSizeF& size, Qt::Alignment corner) {
     const double w = std::ceil(size.width()), h = std::ceil(size.height());
-    const double x = (corner & Qt::AlignLeft) ? std::ceil(inner.left()) : std::floor(inner.right() - w);
-    const double y = (corner & Qt::AlignTop) ? std::ceil(inner.top()) : std::floor(inner.bottom() - h);
+    // Wider or taller than the canvas (no text fitted): from its left and top edge, where the
+    // lines begin, so that what is cut is the ends of the lines.
+    const double x = (corner & Qt::AlignLeft) || w > inner.width() ? std::ceil(inner.left()) : std::floor(inner.right() - w);
+    const double y = (corner & Qt::AlignTop) || h > inner.height() ? std::ceil(inner.top()) : std::floor(inner.bottom() - h);
     return QRectF(x, y, w, h);
   }
 
@@ -749,8 +751,9 @@ void FigureWidget::updateCursor() {
                             static_cast<QwtPlotItem*>(cursor_.line), static_cast<QwtPlotItem*>(cursor_.values)})
     if (item) item->setVisible(shown);
   if (!shown || !cursor_.values) return;
-  // The box's texts, in the order tried: the values side by side at 9 and 8 pt, then stacked at
-  // 8 pt (CursorBox draws the first that fits the canvas).
+  // The box's texts, in the order tried: the values side by side at 9 and 8 pt, the same with
+  // "run | baseline" on a line of its own, stacked at 8 pt, the second at 7 pt (CursorBox draws
+  // the first that fits the canvas, else the one that overflows it least).
   const auto styled = [](const QString& text, int points) {
     QwtText label(text);
     label.setColor(kCursorColour);
@@ -762,7 +765,14 @@ void FigureWidget::updateCursor() {
   };
   const QString side_by_side = cursorText(true), stacked = cursorText(false);
   std::vector<QwtText> variants{styled(side_by_side, 9), styled(side_by_side, 8)};
-  if (stacked != side_by_side) variants.push_back(styled(stacked, 8));
+  if (stacked != side_by_side) {
+    // The header is the widest line side by side: on a line of its own it may let that fit.
+    QString split = side_by_side;
+    split.replace(" (run | baseline)\n", "\nrun | baseline\n");
+    variants.push_back(styled(split, 8));
+    variants.push_back(styled(stacked, 8));
+    variants.push_back(styled(split, 7));  // the last resort of a very small plot
+  }
   const QwtText label = variants.front();
   // The box goes in the corner that hides the least (CursorBox); when several hide nothing, the
   // top corner away from the cursor (the trajectory: the corner opposite the robot).
