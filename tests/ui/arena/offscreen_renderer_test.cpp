@@ -80,24 +80,20 @@ TEST(ArenaSceneTest, TheGridCoversTheWholeViewportNotOnlyTheRunsExtent) {
     // fifth of the shorter side here).
     OffscreenArena arena(w, h);
     const QImage image = arena.render(scene, view);
-    const auto grid_rows = [&](int from, int to) {
-      int rows = 0;
-      for (int y = from; y < to; ++y) {
+    // Lines of the grid's colour across the view (rows) or down it (columns) in [from, to).
+    const auto grid_lines = [&](bool rows, int from, int to) {
+      const int along = rows ? image.width() : image.height();
+      int lines = 0;
+      for (int i = from; i < to; ++i) {
         int grey = 0;
-        for (int x = 0; x < image.width(); ++x) grey += near(image.pixelColor(x, y), QColor::fromRgbF(0.85, 0.85, 0.85), 6);
-        rows += grey > image.width() / 2;  // a horizontal line across the view
+        for (int j = 0; j < along; ++j)
+          grey += near(rows ? image.pixelColor(j, i) : image.pixelColor(i, j), QColor::fromRgbF(0.85, 0.85, 0.85), 6);
+        lines += grey > along / 2;
       }
-      return rows;
+      return lines;
     };
-    const auto grid_columns = [&](int from, int to) {
-      int columns = 0;
-      for (int x = from; x < to; ++x) {
-        int grey = 0;
-        for (int y = 0; y < image.height(); ++y) grey += near(image.pixelColor(x, y), QColor::fromRgbF(0.85, 0.85, 0.85), 6);
-        columns += grey > image.height() / 2;  // a vertical line down the view
-      }
-      return columns;
-    };
+    const auto grid_rows = [&](int from, int to) { return grid_lines(true, from, to); };
+    const auto grid_columns = [&](int from, int to) { return grid_lines(false, from, to); };
     EXPECT_GT(grid_rows(0, h / 5), 0) << w << "x" << h;
     EXPECT_GT(grid_rows(h - h / 5, h), 0) << w << "x" << h;
     EXPECT_GT(grid_columns(0, w / 5), 0) << w << "x" << h;

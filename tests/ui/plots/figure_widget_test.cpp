@@ -25,6 +25,26 @@ std::shared_ptr<const RunLog> circleOneLog() {
   return log;
 }
 
+/// circle-1 with another k1 (a baseline to compare with).
+std::shared_ptr<const RunLog> circleOneWithK1(double k1) {
+  Scenario s = testing::loadPaperCase("circle-1");
+  s.gains.k1 = k1;
+  auto log = std::make_shared<RunLog>();
+  testing::simulate(s, log.get());
+  return log;
+}
+
+/// A figure as the window shows it: interactive, on screen at this size, with a run.
+std::unique_ptr<FigureWidget> shownFigure(std::size_t figure, QSize size, std::shared_ptr<const RunLog> log) {
+  auto w = std::make_unique<FigureWidget>(runFigures()[figure]);
+  w->enableInteraction();
+  w->resize(size);
+  w->show();
+  QCoreApplication::processEvents();
+  w->setRun(std::move(log));
+  return w;
+}
+
 QImage renderPng(FigureWidget& w, const RenderSettings& settings) {
   w.prepareFor(settings.logicalSize());
   return QImage::fromData(renderPlot(*w.plot(), ImageFormat::Png, settings), "PNG");
@@ -106,12 +126,8 @@ TEST(FigureWidgetTest, OnScreenTheTrajectoryKeepsEqualScalesInItsCanvasOwnMaps) 
   // The window's trajectory fits its axes with the canvas's own layout, for any shape of plot.
   const auto log = circleOneLog();
   for (const QSize size : {QSize(700, 400), QSize(380, 620), QSize(500, 500)}) {
-    FigureWidget w(runFigures().front());
-    w.enableInteraction();
-    w.resize(size);
-    w.show();
-    QCoreApplication::processEvents();
-    w.setRun(log);
+    const auto shown = shownFigure(0, size, log);
+    FigureWidget& w = *shown;
     w.resetZoom();
     const QwtScaleMap x = w.plot()->canvasMap(QwtPlot::xBottom), y = w.plot()->canvasMap(QwtPlot::yLeft);
     const double mx = std::abs(x.s2() - x.s1()) / std::abs(x.p2() - x.p1());
@@ -156,12 +172,8 @@ TEST(FigureWidgetTest, TheCursorBoxTakesTheCornerThatHidesNoCurveNorMarker) {
   // trajectory a wide one: with equal scales a corner of a squarer one always crosses the circle).
   const auto log = circleOneLog();
   for (const std::size_t figure : {std::size_t{0}, std::size_t{1}, std::size_t{2}}) {
-    FigureWidget w(runFigures()[figure]);
-    w.enableInteraction();
-    w.resize(figure == 0 ? 600 : 270, 230);
-    w.show();
-    QCoreApplication::processEvents();
-    w.setRun(log);
+    const auto shown = shownFigure(figure, QSize(figure == 0 ? 600 : 270, 230), log);
+    FigureWidget& w = *shown;
     w.resetZoom();
     w.setTimeCursor(8.2);
     w.plot()->canvas()->grab();  // paints: the box is placed while it is drawn
@@ -189,18 +201,10 @@ TEST(FigureWidgetTest, TheCursorBoxTakesTheCornerThatHidesNoCurveNorMarker) {
 }
 
 TEST(FigureWidgetTest, WithABaselineTheBoxIsNeverOverTheCursorsLineAndEachLineHoldsBothValues) {
-  const auto log = circleOneLog();
-  auto other = std::make_shared<RunLog>();
-  Scenario s = testing::loadPaperCase("circle-1");
-  s.gains.k1 = 0.8;
-  testing::simulate(s, other.get());
+  const auto log = circleOneLog(), other = circleOneWithK1(0.8);
   for (std::size_t figure = 1; figure < runFigures().size(); ++figure) {
-    FigureWidget w(runFigures()[figure]);
-    w.enableInteraction();
-    w.resize(620, 300);
-    w.show();
-    QCoreApplication::processEvents();
-    w.setRun(log);
+    const auto shown = shownFigure(figure, QSize(620, 300), log);
+    FigureWidget& w = *shown;
     w.setBaseline(other);
     const std::string id = runFigures()[figure].id;
     for (const double t : {2.0, 20.0, 37.0, 55.0}) {
@@ -250,13 +254,9 @@ TEST(FigureWidgetTest, TheCursorBoxKeepsOffTheCursorsLineEvenOverACrowdedCorner)
     x.v = x.v_c = up ? 0.16 : 0.0;
     x.omega = x.omega_c = up ? 0.2 : -0.5;
   }
-  FigureWidget w(runFigures()[3]);  // velocity
   ASSERT_EQ(runFigures()[3].id, "velocity");
-  w.enableInteraction();
-  w.resize(500, 300);
-  w.show();
-  QCoreApplication::processEvents();
-  w.setRun(log);
+  const auto shown = shownFigure(3, QSize(500, 300), log);
+  FigureWidget& w = *shown;
   w.setBaseline(chatter);
   w.setTimeCursor(50.0);
   w.plot()->canvas()->grab();
@@ -269,18 +269,10 @@ TEST(FigureWidgetTest, TheCursorBoxKeepsOffTheCursorsLineEvenOverACrowdedCorner)
 TEST(FigureWidgetTest, OnASmallPlotTheBoxFitsInsideTheCanvasSmallerOrStacked) {
   // 1366 × 768 gives each plot about 200 × 140 pixels of canvas: "v = 0.09544 | 0.0978" at 9 pt
   // does not fit across; the box takes 8 pt, or the values stacked, and stays inside.
-  const auto log = circleOneLog();
-  auto other = std::make_shared<RunLog>();
-  Scenario s = testing::loadPaperCase("circle-1");
-  s.gains.k1 = 0.6;
-  testing::simulate(s, other.get());
+  const auto log = circleOneLog(), other = circleOneWithK1(0.6);
   for (const std::size_t figure : {std::size_t{0}, std::size_t{3}, std::size_t{4}}) {
-    FigureWidget w(runFigures()[figure]);
-    w.enableInteraction();
-    w.resize(270, 240);
-    w.show();
-    QCoreApplication::processEvents();
-    w.setRun(log);
+    const auto shown = shownFigure(figure, QSize(270, 240), log);
+    FigureWidget& w = *shown;
     w.setBaseline(other);
     w.setTimeCursor(15.7);
     w.plot()->canvas()->grab();
