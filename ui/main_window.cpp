@@ -422,7 +422,7 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
     f->setPlant(doc_.result()->scenario.plant);
     f->setRun(log);
   }
-  robot_->setRun(log, doc_.result()->scenario.robot);
+  robot_->setRun(log, doc_.result()->scenario.robot, doc_.result()->summary.status == RunStatus::Ok);
   // The cursors follow the robot view to the new run's sample (a diverged run's last one), and
   // back to the chosen time with the next run that reaches it.
   if (figures_.front()->timeCursor()) moveTimeCursors();

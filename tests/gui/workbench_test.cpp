@@ -127,6 +127,20 @@ class WorkbenchTest : public QObject {
     w.moveTimeCursors();
     QCOMPARE(robot->timeLabel()->text(), QString("t = 5.40 s"));
     for (const FigureWidget* f : w.figures()) QVERIFY2(f->cursorText().startsWith("t = 5.40 s\n"), qPrintable(f->cursorText()));
+
+    // Past the end of a whole run (the time axis runs to 70 s, circle-1 to 62.83 s), or a shorter
+    // case loaded: the run's end is the time chosen, and no box says "end (… kept)".
+    const double run_end = w.currentResult()->log.samples.back().t;
+    w.robotView()->setTime(67.51);
+    w.moveTimeCursors();
+    QCOMPARE(robot->chosenTime(), run_end);
+    QVERIFY(!robot->endsBeforeChosenTime());
+    QCOMPARE(robot->timeLabel()->text(), QString("t = %1 s").arg(run_end, 0, 'f', 2));
+    for (const FigureWidget* f : w.figures()) QVERIFY2(!f->cursorText().contains("kept"), qPrintable(f->cursorText()));
+    QVERIFY(w.loadCase("line-2"));  // 60 s
+    QTRY_VERIFY(w.currentResult()->scenario.name == "line-2");
+    QCOMPARE(robot->chosenTime(), w.currentResult()->log.samples.back().t);
+    QVERIFY(!robot->timeLabel()->text().contains("kept"));
   }
 
   /// Item 2: the window's keys while a box has the focus, as after typing a gain and Return.
@@ -174,6 +188,16 @@ class WorkbenchTest : public QObject {
     QTest::keyClick(w.robotView()->timeSlider(), Qt::Key_Space);
     QVERIFY(w.robotView()->isPlaying());
     QTest::keyClick(w.robotView()->timeSlider(), Qt::Key_Space);
+    QVERIFY(!w.robotView()->isPlaying());
+    // A click on the arena takes the focus from the case list (which Space would open again).
+    QComboBox* cases = w.scenarioPanel()->caseBox();
+    cases->setFocus();
+    QTRY_VERIFY(cases->hasFocus());
+    QTest::mouseClick(w.robotView()->arena(), Qt::LeftButton, Qt::NoModifier, w.robotView()->arena()->rect().center());
+    QTRY_VERIFY(w.robotView()->arena()->hasFocus());
+    QTest::keyClick(w.robotView()->arena(), Qt::Key_Space);
+    QVERIFY(w.robotView()->isPlaying());
+    QTest::keyClick(w.robotView()->arena(), Qt::Key_Space);
     QVERIFY(!w.robotView()->isPlaying());
   }
 
@@ -237,7 +261,7 @@ class WorkbenchTest : public QObject {
     const TrackingMetrics& was = base->summary.metrics;
     const auto expected = [](double a, double b) {
       const double change = 100.0 * (a - b) / std::abs(b);
-      return QString(change > 0 ? "+" : "−") + QString::number(std::abs(change), 'f', 1) + " %";
+      return QString(change > 0 ? "+" : "−") + QString::number(std::abs(change), 'f', std::abs(change) >= 99.95 ? 0 : 1) + " %";
     };
     const std::pair<int, double TrackingMetrics::*> rows[] = {{GainsPanel::kMseX, &TrackingMetrics::mse_x},
                                                              {GainsPanel::kMseTheta, &TrackingMetrics::mse_theta},
@@ -439,7 +463,7 @@ class WorkbenchTest : public QObject {
     const ArenaView v = ArenaView::fitting(w.currentResult()->log, 0, 0);
     const double step = gridStep(std::max(v.x_max - v.x_min, v.y_max - v.y_min));
     QCOMPARE(step, 0.5);  // circle-1: about 3 m across
-    QVERIFY2(w.robotView()->keyLabel()->text().startsWith("grid 0.5 m · "), qPrintable(w.robotView()->keyLabel()->text()));
+    QVERIFY2(w.robotView()->keyLabel()->text().startsWith("grid 0.5 m (darker: x = 0 and y = 0) · "), qPrintable(w.robotView()->keyLabel()->text()));
     QVERIFY(w.robotView()->keyLabel()->text().contains("orange: the robot"));
   }
 
@@ -558,10 +582,12 @@ class WorkbenchTest : public QObject {
         QVERIFY(!testing::curvesOf(cases->trajectories()[i]).empty());
       }
     };
-    QCOMPARE(CasesPanel::cellText(0.000310563), QString("3.1e-4"));
+    QCOMPARE(CasesPanel::cellText(0.000310563), QString("3.11e-4"));
+    QCOMPARE(CasesPanel::cellText(0.000190312), QString("1.90e-4"));  // not "0.00019" beside "3.11e-4"
+    QCOMPARE(CasesPanel::cellText(0.00402345), QString("0.00402"));
     QCOMPARE(CasesPanel::cellText(28.563), QString("28.6"));
     QCOMPARE(CasesPanel::cellText(0.0573214), QString("0.0573"));
-    QCOMPARE(CasesPanel::cellText(8.09999998e-06), QString("8.1e-6"));
+    QCOMPARE(CasesPanel::cellText(8.09999998e-06), QString("8.10e-6"));
     check(0.45);
     w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // line-2 diverges at k1 = 0.5 (README)
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);

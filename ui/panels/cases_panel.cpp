@@ -27,6 +27,8 @@ CasesPanel::CasesPanel(std::vector<Scenario> cases, QWidget* parent) : QWidget(p
   table_->setVerticalHeaderLabels(names);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // "div. 0.3 s" whole: the status takes its contents' width, the scores share the rest.
+  table_->horizontalHeader()->setSectionResizeMode(kStatus, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setMinimumSectionSize(30);
   table_->setFont(QFont("DejaVu Sans", 8));
   table_->setWordWrap(false);

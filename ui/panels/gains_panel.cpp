@@ -91,8 +91,9 @@ std::optional<double> percentChange(std::optional<double> now, std::optional<dou
 }
 
 QString percentText(double change) {
-  // "+12.3 %", "−4.0 %", "0.0 %": one decimal, a real minus sign.
-  const QString number = QString::number(std::abs(change), 'f', 1);
+  // "+12.3 %", "−4.0 %", "0.0 %": one decimal, a real minus sign; from 100 % on none ("+161 %"),
+  // so that the column is no wider than "−33.6 %" and leaves the scores their room.
+  const QString number = QString::number(std::abs(change), 'f', std::abs(change) >= 99.95 ? 0 : 1);
   if (number == "0.0") return "0.0 %";
   return QString(change > 0 ? "+" : "−") + number + " %";
 }

@@ -88,6 +88,9 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
     gl->setMinimumSize(160, 120);
     display_ = gl;
   }
+  // A click on the arena takes the focus from the control that had it (a case list, say), so
+  // that Space then plays the view instead of opening that list again.
+  display_->widget()->setFocusPolicy(Qt::ClickFocus);
   layout->addWidget(display_->widget(), 1);
   // The scale and what the colours are: the arena itself has no text.
   key_label_ = new QLabel(this);
@@ -126,14 +129,16 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
 
 RobotView::~RobotView() = default;
 
-void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot) {
+void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot, bool whole) {
   log_ = std::move(log);
+  whole_ = whole;
+  clampChosenTime();
   display_->setRun(log_, robot);
   const int last = log_ && !log_->samples.empty() ? static_cast<int>(log_->samples.size()) - 1 : 0;
   if (log_ && !log_->samples.empty()) {
     const ArenaView& v = display_->fittedView();
-    key_label_->setText(QString("grid %1 m · grey line: reference · blue: the robot's path · grey robot: the reference "
-                                "pose · orange: the robot")
+    key_label_->setText(QString("grid %1 m (darker: x = 0 and y = 0) · grey line: reference · blue: the robot's path · "
+                                "grey robot: the reference pose · orange: the robot")
                             .arg(gridStep(std::max(v.x_max - v.x_min, v.y_max - v.y_min))));
   }
   const QSignalBlocker block(slider_);
@@ -143,7 +148,12 @@ void RobotView::setRun(std::shared_ptr<const RunLog> log, const RobotParams& rob
 
 void RobotView::setTime(double t_s) {
   chosen_t_ = t_s;
-  showAt(t_s);
+  clampChosenTime();
+  showAt(chosen_t_);
+}
+
+void RobotView::clampChosenTime() {
+  if (whole_ && log_ && !log_->samples.empty()) chosen_t_ = std::min(chosen_t_, log_->samples.back().t);
 }
 
 void RobotView::showAt(double t_s) {

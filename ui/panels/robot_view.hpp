@@ -58,10 +58,13 @@ class RobotView : public QWidget {
   explicit RobotView(QWidget* parent = nullptr);
   ~RobotView() override;
 
-  /// Shows a new run at the time the user chose, clamped to the run; a run that ends before it
-  /// (a diverged one) shows its last sample and keeps the chosen time for the next run.
-  void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot);
-  /// The user chose t: moves to the sample at or before it (no timeChanged()).
+  /// Shows a new run at the time the user chose, clamped to the run. A run that ended early (it
+  /// diverged) shows its last sample and keeps the chosen time for the next run; a whole run
+  /// (`whole`) that ends before the chosen time takes its end as the chosen time (a case of
+  /// another duration, a click past the last sample): nothing is "kept" beyond a whole run.
+  void setRun(std::shared_ptr<const RunLog> log, const RobotParams& robot, bool whole = true);
+  /// The user chose t: moves to the sample at or before it (no timeChanged()); past a whole run's
+  /// end, its end is the time chosen.
   void setTime(double t_s);
   /// The time of the sample shown.
   double time() const { return t_; }
@@ -83,6 +86,7 @@ class RobotView : public QWidget {
   void timeChanged(double t_s);
 
  private:
+  void clampChosenTime();  ///< a whole run: the chosen time no later than its end
   void showAt(double t_s);  ///< the sample at or before t_s, without changing the chosen time
   void showSample(std::size_t k);
   void tick();
@@ -91,6 +95,7 @@ class RobotView : public QWidget {
   RobotViewBackend backend_;
   double t_ = 0.0;       ///< the time of the sample shown
   double chosen_t_ = 0.0;  ///< the time the user chose
+  bool whole_ = true;      ///< the run shown ran its whole duration (did not diverge)
   double play_t_ = 0.0;  ///< playback's continuous clock
   ArenaDisplay* display_ = nullptr;  ///< owned as a child widget
   QToolButton* play_;

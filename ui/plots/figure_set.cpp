@@ -3,6 +3,7 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -88,9 +89,12 @@ std::vector<FigureFile> renderConvergence(const TuningRecord& record, const Figu
 QColor paperComparisonColour(double ours, double theirs) { return ours <= theirs ? QColor(0, 120, 40) : QColor(170, 30, 30); }
 
 QString compactScore(double value) {
+  // Below 0.001 always as a power of ten, so that a column does not mix "0.00019" and "2.64e-4";
+  // three significant digits either way ("3.75e-4" is seven characters).
   const auto shortExponent = [](QString t) { return t.replace("e-0", "e-").replace("e+0", "e+"); };
+  if (value != 0.0 && std::abs(value) < 1e-3) return shortExponent(QString::number(value, 'e', 2));
   QString text = shortExponent(QString::number(value, 'g', 3));
-  if (text.size() > 7) text = shortExponent(QString::number(value, 'e', 1));
+  if (text.size() > 7) text = shortExponent(QString::number(value, 'e', 2));
   return text;
 }
 

@@ -52,7 +52,7 @@ std::vector<FigureFile> renderCasesTable(const std::vector<CaseResult>& results,
 QColor paperComparisonColour(double ours, double theirs);
 
 /// A score in at most seven characters with three significant digits ("0.0573", "28.6",
-/// "3.1e-4"), as the All cases table writes it.
+/// "3.11e-4": below 0.001 always so), as the All cases table writes it.
 QString compactScore(double value);
 
 /// "<label>-convergence.<ext>".

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include <QFontMetricsF>
 #include <QLayout>
 #include <QPainter>
 #include <QVBoxLayout>
@@ -172,16 +173,44 @@ class CursorBox final : public QwtPlotTextLabel {
     if (label.isEmpty()) return;
     const QRectF inner = canvas_rect.adjusted(margin(), margin(), -margin(), -margin());
     QSizeF size = label.textSize(painter->font());
-    double least_overflow = 0.0;
-    for (std::size_t k = 0; k < variants_.size(); ++k) {
-      const QSizeF s = variants_[k].textSize(painter->font());
-      const double overflow = std::max(s.width() / std::max(1.0, inner.width()), s.height() / std::max(1.0, inner.height()));
-      if (k == 0 || overflow < least_overflow) {
-        least_overflow = overflow;
-        label = variants_[k];
-        size = s;
+    const auto overflow_of = [&](const QSizeF& s) {
+      return std::max(s.width() / std::max(1.0, inner.width()), s.height() / std::max(1.0, inner.height()));
+    };
+    // The text and its size stay while the cursor plays: the variant chosen is kept while it fits
+    // the same canvas with as many lines, and the box never narrows by a digit (it would switch
+    // fonts, or step off and back onto the cursor's line, from one frame to the next).
+    const QString lines = variants_.empty() ? QString() : QString::number(variants_.front().text().count('\n'));
+    const bool same_layout = variant_ && *variant_ < variants_.size() && canvas_rect.size() == held_canvas_ && lines == held_lines_;
+    if (same_layout) {
+      const QSizeF now = variants_[*variant_].textSize(painter->font());
+      if (overflow_of(now) <= 1.0) {
+        label = variants_[*variant_];
+        size = held_size_ = now.expandedTo(held_size_).boundedTo(inner.size());
+      } else {
+        variant_.reset();
       }
-      if (overflow <= 1.0) break;  // fits: the first that does
+    } else {
+      variant_.reset();
+    }
+    if (!variant_ && !variants_.empty()) {
+      double least_overflow = 0.0;
+      for (std::size_t k = 0; k < variants_.size(); ++k) {
+        const QSizeF s = variants_[k].textSize(painter->font());
+        // Chosen with room for two more digits, kept while the text itself fits: a value that
+        // gains a digit while the cursor plays ("1.002" → "0.9927") does not switch the type.
+        const double digit = QFontMetricsF(variants_[k].font()).horizontalAdvance('0');
+        const double overflow = overflow_of(QSizeF(s.width() + 2.0 * digit, s.height()));
+        if (k == 0 || overflow < least_overflow) {
+          least_overflow = overflow;
+          label = variants_[k];
+          size = s;
+          variant_ = k;
+        }
+        if (overflow <= 1.0) break;  // fits: the first that does
+      }
+      held_size_ = size;
+      held_canvas_ = canvas_rect.size();
+      held_lines_ = lines;
     }
     fillGrid(x_map, y_map, canvas_rect);
     std::optional<std::pair<int, double>> best;
@@ -314,6 +343,9 @@ class CursorBox final : public QwtPlotTextLabel {
   std::array<Qt::Alignment, 4> order_{Qt::AlignRight | Qt::AlignTop, Qt::AlignRight | Qt::AlignBottom,
                                       Qt::AlignLeft | Qt::AlignTop, Qt::AlignLeft | Qt::AlignBottom};
   std::vector<QwtText> variants_;
+  mutable std::optional<std::size_t> variant_;  ///< the one drawn, kept while it fits
+  mutable QSizeF held_size_, held_canvas_;       ///< its widest so far, on this canvas size
+  mutable QString held_lines_;                   ///< with this many lines
   mutable std::optional<Qt::Alignment> last_corner_;
   mutable QRectF last_box_;
   mutable std::vector<double> key_;
@@ -675,7 +707,8 @@ QString FigureWidget::cursorText(bool side_by_side) const {
   if (b != nullptr && s != nullptr && !side_by_side) {
     // Stacked: the run's lines, then the baseline's, each named so (for a plot too narrow for
     // the two values side by side).
-    const QStringList run = cursorLinesOf(*s, false, QString()), base = cursorLinesOf(*b, true, " (baseline)");
+    QStringList run = cursorLinesOf(*s, false, QString()), base = cursorLinesOf(*b, true, " (baseline)");
+    if (spec_.trajectory && b->x_r == s->x_r && b->y_r == s->y_r) base.removeLast();  // the same reference
     return (lines + run + base).join('\n');
   }
   // With a baseline in view each line holds both values, "run | baseline", so that the box is as
@@ -689,7 +722,10 @@ QString FigureWidget::cursorText(bool side_by_side) const {
   };
   if (spec_.trajectory) {
     lines << "robot " + both([](const Sample& x) { return valueText(x.x) + ", " + valueText(x.y); }, true);
-    lines << "ref. " + both([](const Sample& x) { return valueText(x.x_r) + ", " + valueText(x.y_r); }, true);
+    // The reference is the same for both runs unless the case's was changed since the pin.
+    const bool same_reference = s != nullptr && b != nullptr && b->x_r == s->x_r && b->y_r == s->y_r;
+    const auto reference = [](const Sample& x) { return valueText(x.x_r) + ", " + valueText(x.y_r); };
+    lines << "ref. " + (same_reference ? reference(*s) : both(reference, true));
   } else {
     for (const CurveSpec& c : spec_.curves) {
       const bool run_shown = hidden_.count(c.title) == 0;

@@ -14,7 +14,7 @@ namespace {
 TEST(GainsPanelTest, WithABaselineEveryScoreIsWholeInALaptopsDock) {
   Scenario s = testing::loadPaperCase("circle-1");
   const CaseRun baseline = runCase(s);
-  s.gains.k1 = 0.6;
+  s.gains.k1 = 0.8;  // peak |τ| +160.5 %: a wide Δ column
   const CaseRun run = runCase(s);
   GainsPanel panel;
   // What the Gains dock gives the panel at 1366 × 768: 348 px, less its scroll bar.
@@ -36,6 +36,8 @@ TEST(GainsPanelTest, WithABaselineEveryScoreIsWholeInALaptopsDock) {
     }
   EXPECT_GE(checked, 4 * 7);  // this run, paper, baseline and Δ % of the seven scores at least
   EXPECT_EQ(scores->item(GainsPanel::kMseX, GainsPanel::kThisRun)->text(), QString::number(run.summary.metrics.mse_x, 'e', 3));
+  // From 100 % on, Δ has no decimals: peak |τ| rose 160.5 %.
+  EXPECT_EQ(scores->item(GainsPanel::kPeakTau, GainsPanel::kDelta)->text(), QString("+161 %"));
 }
 
 }  // namespace

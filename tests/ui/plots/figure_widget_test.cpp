@@ -284,6 +284,40 @@ TEST(FigureWidgetTest, OnASmallPlotTheBoxFitsInsideTheCanvasSmallerOrStacked) {
   }
 }
 
+TEST(FigureWidgetTest, WhileTheCursorPlaysTheBoxKeepsItsTypeAndNeverNarrows) {
+  // A new user saw the box switch fonts frame by frame on a small plot as the digits changed
+  // (position error, t = 14.9 … 17.6 s, baseline pinned), and step off and onto the cursor's line.
+  const auto log = circleOneLog(), other = circleOneWithK1(0.8);
+  for (const std::size_t figure : {std::size_t{0}, std::size_t{1}, std::size_t{3}}) {
+    const auto shown = shownFigure(figure, QSize(270, 240), log);
+    FigureWidget& w = *shown;
+    w.setBaseline(other);
+    QRectF first;
+    double widest = 0.0;
+    for (double t = 14.9; t < 17.65; t += 0.1) {
+      w.setTimeCursor(t);
+      w.plot()->canvas()->grab();
+      const QRectF box = w.cursorBox();
+      if (first.isNull()) first = box;
+      EXPECT_EQ(box.height(), first.height()) << runFigures()[figure].id << " at t = " << t;  // the same type and lines
+      EXPECT_GE(box.width(), widest) << runFigures()[figure].id << " at t = " << t;
+      widest = std::max(widest, box.width());
+    }
+  }
+}
+
+TEST(FigureWidgetTest, TheTrajectorysBoxNamesTheReferenceOnceWhenBothRunsShareIt) {
+  const auto log = circleOneLog(), other = circleOneWithK1(0.8);
+  const auto shown = shownFigure(0, QSize(600, 400), log);
+  shown->setBaseline(other);
+  shown->setTimeCursor(20.0);
+  const QStringList side = shown->cursorText(true).split('\n'), stacked = shown->cursorText(false).split('\n');
+  EXPECT_EQ(side.size(), 3);  // t, robot a | b, ref.
+  EXPECT_TRUE(side[2].startsWith("ref. ") && !side[2].contains('|')) << side[2].toStdString();
+  EXPECT_EQ(stacked.size(), 4);  // t, robot, ref., robot (baseline)
+  EXPECT_TRUE(stacked[3].startsWith("robot (baseline) ")) << stacked[3].toStdString();
+}
+
 TEST(FigureWidgetTest, FiguresHaveText) {
   const auto log = circleOneLog();
   const RenderSettings settings{QSize(900, 600), 96};
