@@ -641,7 +641,15 @@ void FigureWidget::rebuild() {
     const bool hide = hidden_.count(title) != 0 || (baseline_hidden && isGhost(title));
     item->setVisible(!hide);
     if (legend)
-      if (auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(plot_->itemToInfo(item)))) label->setChecked(hide);
+      if (auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(plot_->itemToInfo(item)))) {
+        label->setChecked(hide);
+        // A hidden curve's entry is greyed out, not only drawn pressed (which reads as "on").
+        QPalette palette = label->palette();
+        const QColor text = hide ? QColor(150, 150, 150) : legend->palette().color(QPalette::WindowText);
+        palette.setColor(QPalette::WindowText, text);
+        palette.setColor(QPalette::Text, text);
+        label->setPalette(palette);
+      }
   }
   createCursor();
   updateCursor();

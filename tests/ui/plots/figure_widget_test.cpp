@@ -8,6 +8,8 @@
 #include <QSvgRenderer>
 #include <gtest/gtest.h>
 #include <qwt_plot.h>
+#include <qwt_legend_label.h>
+#include <qwt_legend.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_scale_engine.h>
 #include <qwt_scale_map.h>
@@ -316,6 +318,25 @@ TEST(FigureWidgetTest, TheTrajectorysBoxNamesTheReferenceOnceWhenBothRunsShareIt
   EXPECT_TRUE(side[2].startsWith("ref. ") && !side[2].contains('|')) << side[2].toStdString();
   EXPECT_EQ(stacked.size(), 4);  // t, robot, ref., robot (baseline)
   EXPECT_TRUE(stacked[3].startsWith("robot (baseline) ")) << stacked[3].toStdString();
+}
+
+TEST(FigureWidgetTest, AHiddenCurvesLegendEntryIsGreyedOut) {
+  const auto shown = shownFigure(1, QSize(500, 300), circleOneLog());
+  const auto label_of = [&](const QString& title) -> QwtLegendLabel* {
+    auto* legend = qobject_cast<QwtLegend*>(shown->plot()->legend());
+    for (QwtPlotItem* item : shown->plot()->itemList())
+      if (item->title().text() == title) return qobject_cast<QwtLegendLabel*>(legend->legendWidget(shown->plot()->itemToInfo(item)));
+    return nullptr;
+  };
+  const QString title = runFigures()[1].curves[0].title;
+  ASSERT_NE(label_of(title), nullptr);
+  const QColor shown_colour = label_of(title)->palette().color(QPalette::WindowText);
+  shown->setCurveHidden(title, true);
+  EXPECT_TRUE(label_of(title)->isChecked());
+  EXPECT_EQ(label_of(title)->palette().color(QPalette::WindowText), QColor(150, 150, 150));
+  EXPECT_NE(shown_colour, QColor(150, 150, 150));
+  shown->setCurveHidden(title, false);
+  EXPECT_EQ(label_of(title)->palette().color(QPalette::WindowText), shown_colour);
 }
 
 TEST(FigureWidgetTest, FiguresHaveText) {
