@@ -1,5 +1,7 @@
 #include "panels/gain_sets_panel.hpp"
 
+#include <algorithm>
+
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -90,7 +92,7 @@ GainSetsPanel::GainSetsPanel(QWidget* parent) : QWidget(parent) {
     const int i = list_->row(item);
     if (i < 0 || i >= static_cast<int>(sets_.size())) return;
     const std::string name = item->text().trimmed().toStdString();
-    const bool taken = std::any_of(sets_.begin(), sets_.end(), [&](const GainSet& g) { return &g != &sets_[i] && g.name == name; });
+    const bool taken = nameTaken(name, &sets_[i]);
     if (name.empty() || taken || name.size() > kMaxGainSetName) {
       showMessage(name.empty() ? "a gain set needs a name" : QString("a set named '%1' exists already").arg(item->text()));
       const QSignalBlocker block(list_);
@@ -116,10 +118,10 @@ bool GainSetsPanel::store(GainSet set) {
   if (name.empty()) {
     for (std::size_t n = sets_.size() + 1;; ++n) {
       name = "set " + std::to_string(n);
-      if (std::none_of(sets_.begin(), sets_.end(), [&](const GainSet& g) { return g.name == name; })) break;
+      if (!nameTaken(name)) break;
     }
   }
-  if (std::any_of(sets_.begin(), sets_.end(), [&](const GainSet& g) { return g.name == name; })) {
+  if (nameTaken(name)) {
     showMessage(QString("a set named '%1' exists already: choose another name").arg(QString::fromStdString(name)));
     return false;
   }
@@ -143,7 +145,7 @@ std::size_t GainSetsPanel::merge(const GainLibrary& more) {
     if (sets_.size() >= kMaxGainSets) break;
     if (std::find(sets_.begin(), sets_.end(), g) != sets_.end()) continue;  // the same set: once
     const std::string base = g.name;
-    for (int n = 2; std::any_of(sets_.begin(), sets_.end(), [&](const GainSet& s) { return s.name == g.name; }); ++n)
+    for (int n = 2; nameTaken(g.name); ++n)
       g.name = base + " (" + std::to_string(n) + ")";
     sets_.push_back(std::move(g));
     ++added;
@@ -171,5 +173,9 @@ void GainSetsPanel::rebuild() {
 }
 
 void GainSetsPanel::showMessage(const QString& text) { message_->setText(text); }
+
+bool GainSetsPanel::nameTaken(const std::string& name, const GainSet* except) const {
+  return std::any_of(sets_.begin(), sets_.end(), [&](const GainSet& g) { return &g != except && g.name == name; });
+}
 
 }  // namespace wmr::ui

@@ -45,6 +45,8 @@ class GainSetsPanel : public QWidget {
  private:
   void rebuild();
   void showMessage(const QString& text);
+  /// Whether a set other than `except` is called `name`.
+  bool nameTaken(const std::string& name, const GainSet* except = nullptr) const;
 
   GainLibrary sets_;
   QListWidget* list_;

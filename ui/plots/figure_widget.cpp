@@ -179,16 +179,12 @@ class CursorBox final : public QwtPlotTextLabel {
     // The text and its size stay while the cursor plays: the variant chosen is kept while it fits
     // the same canvas with as many lines, and the box never narrows by a digit (it would switch
     // fonts, or step off and back onto the cursor's line, from one frame to the next).
-    const QString lines = variants_.empty() ? QString() : QString::number(variants_.front().text().count('\n'));
+    const int lines = variants_.empty() ? 0 : static_cast<int>(variants_.front().text().count('\n'));
     const bool same_layout = variant_ && *variant_ < variants_.size() && canvas_rect.size() == held_canvas_ && lines == held_lines_;
-    if (same_layout) {
-      const QSizeF now = variants_[*variant_].textSize(painter->font());
-      if (overflow_of(now) <= 1.0) {
-        label = variants_[*variant_];
-        size = held_size_ = now.expandedTo(held_size_).boundedTo(inner.size());
-      } else {
-        variant_.reset();
-      }
+    const QSizeF now = same_layout ? variants_[*variant_].textSize(painter->font()) : QSizeF();
+    if (same_layout && overflow_of(now) <= 1.0) {
+      label = variants_[*variant_];
+      size = held_size_ = now.expandedTo(held_size_).boundedTo(inner.size());
     } else {
       variant_.reset();
     }
@@ -345,7 +341,7 @@ class CursorBox final : public QwtPlotTextLabel {
   std::vector<QwtText> variants_;
   mutable std::optional<std::size_t> variant_;  ///< the one drawn, kept while it fits
   mutable QSizeF held_size_, held_canvas_;       ///< its widest so far, on this canvas size
-  mutable QString held_lines_;                   ///< with this many lines
+  mutable int held_lines_ = 0;                   ///< with this many lines
   mutable std::optional<Qt::Alignment> last_corner_;
   mutable QRectF last_box_;
   mutable std::vector<double> key_;
@@ -712,11 +708,13 @@ QString FigureWidget::cursorText(bool side_by_side) const {
   const Sample* s = sampleAt(log_.get(), *cursor_t_);
   const Sample* b = hidden_.count(kBaselineEntry) == 0 ? sampleAt(baseline_.get(), *cursor_t_) : nullptr;
   if (s == nullptr && b == nullptr) return lines.join('\n');
+  // The reference is the same for both runs unless the case's was changed since the pin: named once.
+  const bool same_reference = s != nullptr && b != nullptr && b->x_r == s->x_r && b->y_r == s->y_r;
   if (b != nullptr && s != nullptr && !side_by_side) {
     // Stacked: the run's lines, then the baseline's, each named so (for a plot too narrow for
     // the two values side by side).
     QStringList run = cursorLinesOf(*s, false, QString()), base = cursorLinesOf(*b, true, " (baseline)");
-    if (spec_.trajectory && b->x_r == s->x_r && b->y_r == s->y_r) base.removeLast();  // the same reference
+    if (spec_.trajectory && same_reference) base.removeLast();  // its "ref." line
     return (lines + run + base).join('\n');
   }
   // With a baseline in view each line holds both values, "run | baseline", so that the box is as
@@ -730,8 +728,6 @@ QString FigureWidget::cursorText(bool side_by_side) const {
   };
   if (spec_.trajectory) {
     lines << "robot " + both([](const Sample& x) { return valueText(x.x) + ", " + valueText(x.y); }, true);
-    // The reference is the same for both runs unless the case's was changed since the pin.
-    const bool same_reference = s != nullptr && b != nullptr && b->x_r == s->x_r && b->y_r == s->y_r;
     const auto reference = [](const Sample& x) { return valueText(x.x_r) + ", " + valueText(x.y_r); };
     lines << "ref. " + (same_reference ? reference(*s) : both(reference, true));
   } else {
@@ -755,7 +751,6 @@ QStringList FigureWidget::cursorLinesOf(const Sample& x, bool baseline, const QS
   }
   return lines;
 }
-
 
 QRectF FigureWidget::cursorBox() const {
   return cursor_.values && cursor_.values->isVisible() ? static_cast<const CursorBox*>(cursor_.values)->lastBox() : QRectF();
@@ -934,11 +929,10 @@ void FigureWidget::autoscale() {
         const double q = std::pow(10.0, std::floor(std::log10(std::max({paths.width(), paths.height(), 0.1}) / 50.0)));
         const QRectF bounds(QPointF(std::floor(paths.left() / q) * q, std::floor(paths.top() / q) * q),
                             QPointF(std::ceil(paths.right() / q) * q, std::ceil(paths.bottom() / q) * q));
-        const FitKey key{bounds, plot_->size(), plot_->axisInterval(QwtPlot::xBottom), plot_->axisInterval(QwtPlot::yLeft)};
-        if (!fitted_ || !(fitted_->bounds == key.bounds && fitted_->size == key.size && fitted_->x == key.x && fitted_->y == key.y)) {
+        const auto now = [&] { return FitKey{bounds, plot_->size(), plot_->axisInterval(QwtPlot::xBottom), plot_->axisInterval(QwtPlot::yLeft)}; };
+        if (fitted_ != now()) {
           fitEqualScalesOnScreen(*plot_, bounds);
-          // What the fit left: another change of the axes (a zoom) makes the next call fit again.
-          fitted_ = FitKey{bounds, plot_->size(), plot_->axisInterval(QwtPlot::xBottom), plot_->axisInterval(QwtPlot::yLeft)};
+          fitted_ = now();  // what the fit left: another change of the axes (a zoom) makes the next call fit again
         }
       }
     } else {
@@ -963,8 +957,7 @@ void FigureWidget::setTextVisible(bool visible) {
 
 void FigureWidget::setCompact() {
   compact_ = true;
-  fitted_.reset();
-  setTextVisible(false);
+  setTextVisible(false);  // forgets the trajectory's fit too
   for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->enableAxis(axis, false);
 }
 

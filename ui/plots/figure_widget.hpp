@@ -163,6 +163,7 @@ class FigureWidget : public QWidget {
     QRectF bounds;  ///< the paths' bounds the trajectory was fitted to (rounded out)
     QSize size;     ///< the plot's size then
     QwtInterval x, y;  ///< the axes the fit left
+    bool operator==(const FitKey&) const = default;
   };
   std::optional<FitKey> fitted_;  ///< the trajectory's last equal-scale fit on screen
   std::optional<double> cursor_t_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <ranges>
 #include <utility>
 
 namespace wmr::ui {
@@ -179,29 +180,24 @@ void RunSeries::decimateColumns(double x0, double x1, int columns) const {
   while (i < end) {
     // The samples of one pixel column: [i, j).
     const double column = column_of(i);
-    std::size_t lo = i + 1, hi = end;  // the first index past the column is in [lo, hi]
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (column_of(mid) == column) lo = mid + 1;
-      else hi = mid;
-    }
-    const std::size_t j = lo;
+    const auto rest = std::views::iota(i + 1, end);  // the first index past the column is in [i + 1, end]
+    const auto past = std::ranges::partition_point(rest, [&](std::size_t k) { return column_of(k) == column; });
+    const std::size_t j = i + 1 + static_cast<std::size_t>(std::ranges::distance(rest.begin(), past));
     std::size_t low = i, high = i;
-    if (ys_ != nullptr) {
-      double y_low = ys_[i], y_high = y_low;
+    // Reads the columns directly where there are some (the loop the compiler can keep tight).
+    const auto extremes = [&](const auto& y_of) {
+      double y_low = y_of(i), y_high = y_low;
       for (std::size_t k = i + 1; k < j; ++k) {
         // A NaN never wins a comparison: it is neither the low nor the high (the log has none).
-        if (ys_[k] < y_low) y_low = ys_[k], low = k;
-        if (ys_[k] > y_high) y_high = ys_[k], high = k;
-      }
-    } else {
-      double y_low = yAt(i), y_high = y_low;
-      for (std::size_t k = i + 1; k < j; ++k) {
-        const double y = yAt(k);
+        const double y = y_of(k);
         if (y < y_low) y_low = y, low = k;
         if (y > y_high) y_high = y, high = k;
       }
-    }
+    };
+    if (ys_ != nullptr)
+      extremes([&](std::size_t k) { return ys_[k]; });
+    else
+      extremes([&](std::size_t k) { return yAt(k); });
     push(i);
     push(std::min(low, high));
     push(std::max(low, high));
