@@ -73,4 +73,4 @@ if(WMR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-install(DIRECTORY share/scenarios/ DESTINATION "${WMR_INSTALL_SCENARIO_DIR}" FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY share/scenarios/ DESTINATION "${WMR_INSTALL_SCENARIO_DIR}" FILES_MATCHING PATTERN "*.json" PATTERN "*.csv")

@@ -102,6 +102,10 @@ std::string reportTable(const std::vector<CaseResult>& results) {
   // With the drives' limits on (docs/model.md §10) the fraction of samples in saturation follows.
   const bool limited = std::any_of(results.begin(), results.end(),
                                    [](const CaseResult& r) { return r.scenario.plant.actuator.has_value(); });
+  // The paper's columns only when some case has the paper's MSE (a user's path has none).
+  const bool paper = std::any_of(results.begin(), results.end(),
+                                 [](const CaseResult& r) { return r.scenario.paper_mse.has_value(); });
+  if (!paper) columns.resize(columns.size() - 3);
   if (limited) {
     columns.back().second = 12;
     columns.emplace_back("saturated", 9);
@@ -125,10 +129,9 @@ std::string reportTable(const std::vector<CaseResult>& results) {
         status,
         ok ? formatScientific(m.mse_x) : "-",
         ok ? formatScientific(m.mse_y) : "-",
-        ok ? formatScientific(m.mse_theta) : "-",
-        p ? formatScientific(p->x) : "-",
-        p ? formatScientific(p->y) : "-",
-        p ? formatScientific(p->theta) : "-"};
+        ok ? formatScientific(m.mse_theta) : "-"};
+    if (paper)
+      for (const double v : {p ? p->x : 0.0, p ? p->y : 0.0, p ? p->theta : 0.0}) cells.push_back(p ? formatScientific(v) : "-");
     if (limited) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * r.summary.saturationFraction());
@@ -138,6 +141,7 @@ std::string reportTable(const std::vector<CaseResult>& results) {
     while (!out.empty() && out.back() == ' ') out.pop_back();
     out += '\n';
   }
+  if (!paper) out += "(no paper MSE columns: the paper reports its six cases only)\n";
   return out;
 }
 

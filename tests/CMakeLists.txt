@@ -12,6 +12,7 @@ add_executable(wmr_core_tests
   core/io/report_io_test.cpp
   core/io/scenario_io_test.cpp
   core/io/session_io_test.cpp
+  core/io/user_path_io_test.cpp
   core/model/plant_test.cpp
   core/model/robot_dynamics_test.cpp
   core/optim/pagmo_optimiser_test.cpp
@@ -25,6 +26,7 @@ add_executable(wmr_core_tests
   core/sim/simulator_test.cpp
   core/sim/tracking_metrics_test.cpp
   core/trajectory/trajectory_test.cpp
+  core/trajectory/user_path_test.cpp
   core/tuning/tuning_problem_test.cpp
   support/paper_cases.cpp
   support/vector_state_probe.cpp

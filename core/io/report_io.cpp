@@ -254,13 +254,21 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
       md += "Status: **diverged** at t = " + formatNumber(r.summary.diverged_at_s.value_or(0.0)) +
             " s; no scores are reported.\n\n";
     }
-    md += "| channel | our MSE | paper's MSE | improvement |\n| --- | --- | --- | --- |\n";
     const std::array<const char*, 3> names = {"x", "y", "θ"};
     const std::array<double, 3> ours = {m.mse_x, m.mse_y, m.mse_theta};
-    for (std::size_t c = 0; c < 3; ++c) {
-      const double paper = sc.paper_mse ? (*sc.paper_mse)[c] : 0.0;
-      md += std::string("| ") + names[c] + " | " + (ok ? sci(ours[c]) : "diverged") + " | " +
-            (sc.paper_mse ? sci(paper) : "–") + " | " + (ok && sc.paper_mse ? improvement(ours[c], paper) : "–") + " |\n";
+    if (sc.paper_mse) {
+      md += "| channel | our MSE | paper's MSE | improvement |\n| --- | --- | --- | --- |\n";
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double paper = (*sc.paper_mse)[c];
+        md += std::string("| ") + names[c] + " | " + (ok ? sci(ours[c]) : "diverged") + " | " + sci(paper) + " | " +
+              (ok ? improvement(ours[c], paper) : "–") + " |\n";
+      }
+    } else {
+      // A user's path, or a case of the paper's shapes with other numbers: nothing to compare with.
+      md += "| channel | our MSE |\n| --- | --- |\n";
+      for (std::size_t c = 0; c < 3; ++c)
+        md += std::string("| ") + names[c] + " | " + (ok ? sci(ours[c]) : "diverged") + " |\n";
+      md += "\nNo paper MSE: the paper reports its six cases only, and this is not one of them.\n";
     }
     // A score beyond a double (the control effort of a robot of 1e300 kg) is said, never "inf".
     const auto score = [](double v) { return std::isfinite(v) ? sci(v) : std::string("overflow (beyond a double)"); };

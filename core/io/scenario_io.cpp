@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/json_reader.hpp"
+#include "io/recorded_csv.hpp"
 #include "common/value_check.hpp"
 
 namespace wmr {
@@ -23,10 +24,52 @@ constexpr std::uint64_t kHighestSeed = static_cast<std::uint64_t>(kMaxSeed) - 1;
 const std::string kLambdaKey(kParameters[ControllerParams::kLambda].name);
 const std::string kMuKey(kParameters[ControllerParams::kMu].name);
 
-TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry) {
+/// A path's points from the scenario file: [[x, y], …] or [[t, x, y], …] (the numbers' ranges are
+/// TrajectorySpec::validate()'s).
+std::vector<PathPoint> readPoints(const nlohmann::json& value, const std::string& path, bool samples) {
+  const char* shape = samples ? "[t, x, y]" : "[x, y]";
+  if (!value.is_array())
+    throwInvalid(path, std::string("an array of ") + (samples ? "samples " : "points ") + shape, describeJson(value));
+  std::vector<PathPoint> points;
+  points.reserve(value.size());
+  const std::size_t width = samples ? 3 : 2;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const nlohmann::json& item = value[i];
+    const bool numbers = item.is_array() && item.size() == width &&
+                         std::all_of(item.begin(), item.end(), [](const nlohmann::json& v) { return v.is_number(); });
+    if (!numbers)
+      throwInvalid(path + "[" + std::to_string(i) + "]", std::string(shape) + " (" + std::to_string(width) + " numbers)",
+                   describeJson(item));
+    PathPoint p;
+    if (samples) p.t = item[0].get<double>();
+    p.x = item[width - 2].get<double>();
+    p.y = item[width - 1].get<double>();
+    points.push_back(p);
+  }
+  return points;
+}
+
+TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry, const std::filesystem::path& base_dir) {
   const std::string type = r.string("type");
   TrajectorySpec spec = TrajectorySpec::defaults(registry.trajectory(type, r.pathOf("type")));
   for (std::size_t i = 0; i < spec.values.size(); ++i) spec.values[i] = r.number(spec.type->fields[i].key);
+  if (spec.type->points != PathPoints::None) {
+    const std::string key = spec.pointsKey();
+    const bool samples = spec.type->points == PathPoints::Samples;
+    const nlohmann::json* inline_points = r.optionalValue(key);
+    const auto file = samples ? r.optionalString("file") : std::nullopt;
+    if (inline_points && file)
+      throwInvalid(r.pathOf("file"), "either samples or a file, not both", "both");
+    if (file) {
+      spec.points = readRecordedCsv(base_dir / *file, r.pathOf("file") + ": " + *file);
+    } else if (inline_points) {
+      spec.points = readPoints(*inline_points, r.pathOf(key), samples);
+    } else {
+      throwInvalid(r.pathOf(key),
+                   samples ? "the samples [[t, x, y], …] or a CSV file (trajectory.file)" : "the waypoints [[x, y], …]",
+                   "none");
+    }
+  }
   r.finish();
   return spec;
 }
@@ -34,6 +77,12 @@ TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry) {
 nlohmann::json trajectoryJson(const TrajectorySpec& spec) {
   nlohmann::json j = {{"type", spec.typeName()}};
   for (std::size_t i = 0; i < spec.values.size(); ++i) j[spec.type->fields[i].key] = spec.values[i];
+  if (spec.type->points != PathPoints::None) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const PathPoint& p : spec.points)
+      points.push_back(spec.type->points == PathPoints::Samples ? nlohmann::json{p.t, p.x, p.y} : nlohmann::json{p.x, p.y});
+    j[spec.pointsKey()] = std::move(points);
+  }
   return j;
 }
 
@@ -306,7 +355,7 @@ void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySetting
   }
 }
 
-Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry) {
+Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry, const std::filesystem::path& base_dir) {
   JsonObjectReader top(json, "");
   Scenario s;
   s.name = top.string("name");
@@ -322,7 +371,7 @@ Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry) 
     r.finish();
   }
   if (auto plant = top.optionalObject("plant")) s.plant = readPlant(*plant, s.robot);
-  s.trajectory = readTrajectory(top.object("trajectory"), registry);
+  s.trajectory = readTrajectory(top.object("trajectory"), registry, base_dir);
   {
     JsonObjectReader r = top.object("initial");
     s.initial.x_m = r.number("x_m");
@@ -428,7 +477,7 @@ Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& reg
   const std::string name = file.string();
   const nlohmann::json json = readJsonFile(file, "scenario");
   try {
-    return scenarioFromJson(json, registry);
+    return scenarioFromJson(json, registry, file.parent_path());
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(name + ": " + e.what());
   }
@@ -587,6 +636,10 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
                                     ", not an object with keys");
       node = &child;
     }
+    // A recorded path's file replaces its samples (the scenario holds them inline), and back.
+    if (setting.path.size() == 2 && setting.path[0] == "trajectory" &&
+        (setting.path[1] == "file" || setting.path[1] == "samples") && j["trajectory"].is_object())
+      j["trajectory"].erase(setting.path[1] == "file" ? "samples" : "file");
     if (setting.value.is_null())
       node->erase(setting.path.back());  // null removes a key: an optional one takes its default
     else
@@ -603,7 +656,7 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
       std::string dotted;  // KEY.PATH
       for (const std::string& part : setting.path) dotted += (dotted.empty() ? "" : ".") + part;
       const auto under = [](const std::string& a, const std::string& b) {
-        return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '.');
+        return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && (a[b.size()] == '.' || a[b.size()] == '['));
       };
       return under(key, dotted) || under(dotted, key);
     };

@@ -7,7 +7,10 @@
 //   "trajectory": { "type": NAME, …its type's fields… }   (the registry's field tables:
 //                 circle: center_x_m, center_y_m, radius_m, period_s; infinity: center_x_m,
 //                 center_y_m, size_x_m, size_y_m, period_s; line: start_x_m, start_y_m,
-//                 heading_rad, speed_mps),
+//                 heading_rad, speed_mps; waypoints and lap: speed_mps, accel_mps2 and
+//                 "points": [[x, y], …]; recorded: smoothing_s and "samples": [[t, x, y], …]
+//                 or "file": a CSV (io/recorded_csv.hpp) relative to the scenario file,
+//                 written back as samples; docs/model.md §13),
 //   "initial": { "x_m", "y_m", "theta_rad", "v_mps", "omega_radps" },
 //   "simulation": { "duration_s", "sample_period_s", "integrator": "rk4"|"rk45",
 //                   "step_s"?, "rel_tol"?, "abs_tol"?,
@@ -42,8 +45,10 @@ namespace wmr {
 /// {"Kp": …, …, "k4": …}: the gains as every file writes them.
 nlohmann::json gainsToJson(const Gains& gains);
 
-/// Throws std::invalid_argument "key.path: …" on any schema or range error.
-Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry = builtinRegistry());
+/// Throws std::invalid_argument "key.path: …" on any schema or range error. A recorded path's
+/// trajectory.file is read relative to base_dir (the scenario file's folder; "" is the current one).
+Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry = builtinRegistry(),
+                          const std::filesystem::path& base_dir = {});
 nlohmann::json scenarioToJson(const Scenario& scenario);
 
 /// The scenario file's "uncertainty" object, and back (errors name "uncertainty.…"; the keys are

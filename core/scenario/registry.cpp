@@ -12,6 +12,7 @@
 #include "trajectory/circle.hpp"
 #include "trajectory/lemniscate.hpp"
 #include "trajectory/line.hpp"
+#include "trajectory/user_path.hpp"
 
 namespace wmr {
 
@@ -27,6 +28,10 @@ Registry Registry::builtin() {
   r.add(circleType());
   r.add(lemniscateType());
   r.add(lineType());
+  // A user's own paths (docs/model.md §13).
+  r.add(waypointsType());
+  r.add(lapType());
+  r.add(recordedType());
   return r;
 }
 

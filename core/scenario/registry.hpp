@@ -30,7 +30,7 @@ class Registry {
   std::shared_ptr<const ControllerType> findController(std::string_view name) const;
   /// By name; throws std::invalid_argument "FIELD: expected one of …, got 'NAME'".
   std::shared_ptr<const ControllerType> controller(std::string_view name, std::string_view field = "controller.name") const;
-  /// By name; throws std::invalid_argument "FIELD: expected circle, infinity or line, got "NAME"".
+  /// By name; throws std::invalid_argument "FIELD: expected circle, infinity, line, waypoints, lap or recorded, got "NAME"".
   std::shared_ptr<const TrajectoryType> trajectory(std::string_view name, std::string_view field = "trajectory.type") const;
 
   const std::vector<std::shared_ptr<const ControllerType>>& controllers() const { return controllers_; }

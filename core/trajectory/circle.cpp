@@ -32,7 +32,7 @@ TrajectoryType circleType() {
            {"center_y_m", "centre y", "m", d.center_y_m, ValueRule::Finite},
            {"radius_m", "radius", "m", d.radius_m, ValueRule::Positive},
            {"period_s", "period", "s", d.period_s, ValueRule::Positive}},
-          [](std::span<const double> v) { return std::make_unique<Circle>(CircleParams{v[0], v[1], v[2], v[3]}); }};
+          [](std::span<const double> v, std::span<const PathPoint>) { return std::make_unique<Circle>(CircleParams{v[0], v[1], v[2], v[3]}); }};
 }
 
 }  // namespace wmr

@@ -54,7 +54,7 @@ TrajectoryType lemniscateType() {
            {"size_x_m", "size a", "m", d.size_x_m, ValueRule::Positive},
            {"size_y_m", "size b", "m", d.size_y_m, ValueRule::Positive},
            {"period_s", "period", "s", d.period_s, ValueRule::Positive}},
-          [](std::span<const double> v) {
+          [](std::span<const double> v, std::span<const PathPoint>) {
             return std::make_unique<Lemniscate>(LemniscateParams{v[0], v[1], v[2], v[3], v[4]});
           }};
 }

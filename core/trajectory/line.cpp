@@ -30,7 +30,7 @@ TrajectoryType lineType() {
            {"start_y_m", "start y", "m", d.start_y_m, ValueRule::Finite},
            {"heading_rad", "heading", "rad", d.heading_rad, ValueRule::Finite},
            {"speed_mps", "speed", "m/s", d.speed_mps, ValueRule::Positive}},
-          [](std::span<const double> v) { return std::make_unique<Line>(LineParams{v[0], v[1], v[2], v[3]}); }};
+          [](std::span<const double> v, std::span<const PathPoint>) { return std::make_unique<Line>(LineParams{v[0], v[1], v[2], v[3]}); }};
 }
 
 }  // namespace wmr

@@ -1,5 +1,8 @@
 #include "trajectory/trajectory_type.hpp"
 
+#include <cmath>
+#include <string>
+
 #include "common/demand.hpp"
 
 namespace wmr {
@@ -12,8 +15,9 @@ std::optional<std::size_t> TrajectoryType::fieldIndex(std::string_view key) cons
 
 TrajectorySpec TrajectorySpec::defaults(std::shared_ptr<const TrajectoryType> type) {
   WMR_DEMAND(type != nullptr);
-  TrajectorySpec spec{std::move(type), {}};
+  TrajectorySpec spec{std::move(type), {}, {}};
   for (const TrajectoryField& f : spec.type->fields) spec.values.push_back(f.default_value);
+  spec.points = spec.type->default_points;
   return spec;
 }
 
@@ -29,15 +33,66 @@ void TrajectorySpec::set(std::string_view key, double value) {
   values[*i] = value;
 }
 
+const char* TrajectorySpec::pointsKey() const {
+  switch (type->points) {
+    case PathPoints::Waypoints: return "points";
+    case PathPoints::Samples: return "samples";
+    case PathPoints::None: break;
+  }
+  return "";
+}
+
+namespace {
+// Far beyond any lab (a million metres or seconds), near enough that squares and sums stay exact
+// enough for the spline's solve.
+constexpr double kMaxCoordinate = 1e6;
+// Bounds the spline's solve and its memory (a point a millisecond for more than a minute).
+constexpr std::size_t kMaxPoints = 100000;
+// Two waypoints closer than this are one point twice (the spline would need a corner there).
+constexpr double kSamePoint = 1e-9;
+
+void requireCoordinate(const std::string& field, double value, const char* unit) {
+  if (!std::isfinite(value) || std::abs(value) > kMaxCoordinate)
+    throwInvalid(field, std::string("a finite number within ±1e6 ") + unit, formatNumber(value));
+}
+}  // namespace
+
 void TrajectorySpec::validate() const {
   WMR_DEMAND(type != nullptr && values.size() == type->fields.size());
   for (std::size_t i = 0; i < values.size(); ++i)
     requireRule("trajectory." + type->fields[i].key, type->fields[i].rule, values[i]);
+  if (type->points == PathPoints::None) {
+    WMR_DEMAND(points.empty());
+    return;
+  }
+  const std::string key = std::string("trajectory.") + pointsKey();
+  const bool samples = type->points == PathPoints::Samples;
+  const char* what = samples ? " samples" : " waypoints";
+  if (points.size() < type->min_points)
+    throwInvalid(key, "at least " + std::to_string(type->min_points) + what, std::to_string(points.size()));
+  if (points.size() > kMaxPoints)
+    throwInvalid(key, "at most " + std::to_string(kMaxPoints) + what, std::to_string(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string at = key + "[" + std::to_string(i) + "]";
+    if (samples) requireCoordinate(at + ".t", points[i].t, "s");
+    requireCoordinate(at + ".x", points[i].x, "m");
+    requireCoordinate(at + ".y", points[i].y, "m");
+    if (i == 0) continue;
+    const std::string before = std::string(pointsKey()) + "[" + std::to_string(i - 1) + "]";
+    if (samples) {
+      if (!(points[i].t > points[i - 1].t))
+        throwInvalid(at + ".t", "a time after " + before + "'s " + formatNumber(points[i - 1].t) + " s",
+                     formatNumber(points[i].t));
+    } else if (std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y) < kSamePoint) {
+      throwInvalid(at, "a point apart from " + before,
+                   "the same point (" + formatNumber(points[i].x) + ", " + formatNumber(points[i].y) + ")");
+    }
+  }
 }
 
 std::unique_ptr<Trajectory> TrajectorySpec::make() const {
   validate();
-  return type->make(values);
+  return type->make(values, points);
 }
 
 }  // namespace wmr

@@ -449,10 +449,33 @@ TEST_F(CliTest, UnwritableOutputFolderIsExitTwoAndOneLine) {
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, AUserPathRunsAndItsReportSaysItHasNoPaperMse) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("--headless --no-figures --scenario corridor --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("paper x"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(no paper MSE columns: the paper reports its six cases only)"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(out / "report.md").find("No paper MSE: the paper reports its six cases only"), std::string::npos);
+  // A bad recording, a bad path: one line naming the key, the file and the row.
+  const fs::path csv = dir_ / "bad.csv";
+  std::ofstream(csv) << "t,x,y\n0,0,0\n1,1,0\n2,2,0\n1.5,3,0\n";
+  const Result bad = run("--headless --no-figures --scenario recorded-infinity --set 'trajectory.file=" + csv.string() +
+                         "' --out '" + out.string() + "'");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  EXPECT_NE(bad.err.find("trajectory.file: " + csv.string() + ": row 5: t = 1.5 s is before row 4's 2 s"), std::string::npos)
+      << bad.err;
+  const Result few = run("--headless --no-figures --scenario corridor --set "
+                         "'trajectory.points=[[0,0],[1,0],[1,1]]' --out '" + out.string() + "'");
+  EXPECT_EQ(few.code, 2);
+  EXPECT_NE(few.err.find("trajectory.points: expected at least 6 waypoints, got 3"), std::string::npos) << few.err;
+}
+
 TEST_F(CliTest, ListVersionHelpAndTheWindowWithoutADisplay) {
   const Result list = run("--list-scenarios");
   EXPECT_EQ(list.code, 0);
-  EXPECT_EQ(lines(list.out), 6u) << list.out;
+  EXPECT_EQ(lines(list.out), 9u) << list.out;  // the paper's six and the three user paths
+  EXPECT_NE(list.out.find("\ncorridor\t"), std::string::npos) << list.out;
   EXPECT_EQ(list.out.rfind("circle-1\t", 0), 0u);
   const Result version = run("--version");
   EXPECT_EQ(version.code, 0);

@@ -77,6 +77,51 @@ void BM_FineSampleCircleOne(benchmark::State& state) {
 }
 BENCHMARK(BM_FineSampleCircleOne)->DenseRange(0, 2)->ArgName("log_reused_none_runcase")->Unit(benchmark::kMillisecond);
 
+// docs/model.md §13: a user's path. Building the reference (the two spline fits and the heading
+// table): the default corridor (10 waypoints, 0), circle-1 as a lap of 36 waypoints (1), and a
+// recorded run of 601 samples smoothed with knots every second (2); then circle-1's whole case
+// (runCase) on the analytic circle (3) and on the 36-waypoint lap (4), the reference built inside.
+Scenario circleAsWaypoints() {
+  Scenario s = circleOne(kDefaultStep);
+  const double cx = s.trajectory.get("center_x_m"), cy = s.trajectory.get("center_y_m"), r = s.trajectory.get("radius_m");
+  const double period = s.trajectory.get("period_s");
+  s.trajectory = TrajectorySpec::defaults(builtinRegistry().trajectory("lap", "t"));
+  s.trajectory.set("speed_mps", 2 * M_PI * r / period);
+  s.trajectory.points.clear();
+  for (int k = 0; k < 36; ++k)
+    s.trajectory.points.push_back({0.0, cx + r * std::cos(2 * M_PI * k / 36), cy + r * std::sin(2 * M_PI * k / 36)});
+  return s;
+}
+
+void BM_UserPath(benchmark::State& state) {
+  TrajectorySpec spec;
+  Scenario scenario = circleOne(kDefaultStep);
+  switch (state.range(0)) {
+    case 0: spec = TrajectorySpec::defaults(builtinRegistry().trajectory("waypoints", "t")); break;
+    case 1: case 4: scenario = circleAsWaypoints(); spec = scenario.trajectory; break;
+    case 2:
+      spec = TrajectorySpec::defaults(builtinRegistry().trajectory("recorded", "t"));
+      spec.set("smoothing_s", 1.0);
+      spec.points.clear();
+      for (int k = 0; k <= 600; ++k) {
+        const double t = 0.1 * k;
+        spec.points.push_back({t, 0.75 + 0.75 * std::sin(2 * M_PI * t / 50), 0.75 * std::sin(4 * M_PI * t / 50) + 0.002 * std::sin(37.0 * k)});
+      }
+      break;
+    default: break;
+  }
+  for (auto _ : state) {
+    if (state.range(0) >= 3) {
+      const CaseRun r = runCase(scenario);
+      benchmark::DoNotOptimize(r.summary.metrics.mse_x);
+    } else {
+      const auto reference = spec.make();
+      benchmark::DoNotOptimize(reference->at(1.0).x);
+    }
+  }
+}
+BENCHMARK(BM_UserPath)->DenseRange(0, 4)->ArgName("corridor_lap36_recorded_case_case36")->Unit(benchmark::kMillisecond);
+
 // docs/model.md §10: circle-1 through the case assembly on the ideal plant (0), with every effect
 // of share/plants/realistic.json (1), and with each of them alone (2 model error, 3 friction,
 // 4 disturbance, 5 actuator limits, 6 sensing): the bound is (1) ≤ 2 × (0).

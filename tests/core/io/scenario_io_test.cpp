@@ -140,7 +140,7 @@ TEST(ScenarioIoTest, UnknownKeyIsAnErrorNotASilentDefault) {
 TEST(ScenarioIoTest, BadEnumerationsAndNamesAreRejected) {
   json j = validScenario();
   j["trajectory"] = {{"type", "spiral"}};
-  EXPECT_EQ(errorOf(j), "trajectory.type: expected circle, infinity or line, got \"spiral\"");
+  EXPECT_EQ(errorOf(j), "trajectory.type: expected circle, infinity, line, waypoints, lap or recorded, got \"spiral\"");
   j = validScenario();
   j["simulation"]["integrator"] = "euler";
   EXPECT_EQ(errorOf(j), "simulation.integrator: expected rk4 or rk45, got 'euler'");

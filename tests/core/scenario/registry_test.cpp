@@ -55,7 +55,7 @@ class AlongX final : public Trajectory {
 TrajectoryType alongXType() {
   return {"test-along-x", "a line along +x (test only)",
           {{"start_x_m", "start x", "m", 0.0, ValueRule::Finite}, {"speed_mps", "speed", "m/s", 0.05, ValueRule::Positive}},
-          [](std::span<const double> v) { return std::make_unique<AlongX>(v[0], v[1]); }};
+          [](std::span<const double> v, std::span<const PathPoint>) { return std::make_unique<AlongX>(v[0], v[1]); }};
 }
 
 Registry extended() {
@@ -129,7 +129,7 @@ TEST(RegistryTest, ASessionCarriesTheTestTypesWithItsRegistry) {
   EXPECT_EQ(back.scenario.controllerName(), "test-half-torque");
   // Without the registry that knows them, the names are refused with the built-in choices.
   EXPECT_EQ(testing::invalidArgumentMessage([&] { (void)sessionFromJson(sessionToJson(session)); }),
-            "scenario.trajectory.type: expected circle, infinity or line, got \"test-along-x\"");
+            "scenario.trajectory.type: expected circle, infinity, line, waypoints, lap or recorded, got \"test-along-x\"");
 }
 
 TEST(RegistryTest, TheBuiltInRegistryKnowsTheShippedEntriesWithTheDefaultsFirst) {
@@ -137,7 +137,7 @@ TEST(RegistryTest, TheBuiltInRegistryKnowsTheShippedEntriesWithTheDefaultsFirst)
   ASSERT_EQ(r.controllers().size(), 5u);
   EXPECT_EQ(r.controllers().front()->name, "paper-pid");
   EXPECT_EQ(r.controllerNames(), "paper-pid, velocity-pid, computed-torque, kinematic, fopid");
-  ASSERT_EQ(r.trajectories().size(), 3u);
+  ASSERT_EQ(r.trajectories().size(), 6u);
   EXPECT_EQ(r.trajectories().front()->name, "circle");
   // Which parameters each reads: the dimensions tuning searches.
   const auto count = [](const ParameterMask& m) { return std::count(m.begin(), m.end(), true); };

@@ -1,0 +1,135 @@
+#include "io/recorded_csv.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "common/value_check.hpp"
+
+namespace wmr {
+
+namespace {
+
+constexpr std::size_t kMinSamples = 6;  // a quintic spline's fewest (recordedType's min_points)
+const char* const kColumns[] = {"t", "x", "y", "theta"};
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  for (std::size_t comma = line.find(','); comma != std::string_view::npos; comma = line.find(',', start)) {
+    fields.push_back(trim(line.substr(start, comma - start)));
+    start = comma + 1;
+  }
+  fields.push_back(trim(line.substr(start)));
+  return fields;
+}
+
+bool parseNumber(std::string_view text, double& value) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size() && !text.empty();
+}
+
+bool isColumn(std::string_view field, std::size_t column) {
+  std::string name(field);
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  static const std::vector<std::vector<std::string>> names = {
+      {"t", "t_s", "time", "time_s"}, {"x", "x_m"}, {"y", "y_m"}, {"theta", "theta_rad"}};
+  return std::find(names[column].begin(), names[column].end(), name) != names[column].end();
+}
+
+std::string quoted(std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  return "'" + std::string(text.substr(0, kShown)) + (text.size() > kShown ? "…" : "") + "'";
+}
+
+}  // namespace
+
+std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string& name) {
+  std::vector<PathPoint> samples;
+  std::size_t width = 0;  // 3 or 4 once the first row is read
+  std::size_t row = 0, previous_row = 0;
+  const auto fail = [&](const std::string& what) -> void {
+    throw std::invalid_argument(name + ": row " + std::to_string(row) + ": " + what);
+  };
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = trim(text.substr(start, end - start));
+    start = end + 1;
+    ++row;
+    if (line.empty() || line.front() == '#') continue;
+    const std::vector<std::string_view> fields = split(line);
+    double first = 0.0;
+    if (width == 0 && samples.empty() && !parseNumber(fields[0], first)) {  // a header row
+      const bool header = (fields.size() == 3 || fields.size() == 4) &&
+                          [&] {
+                            for (std::size_t c = 0; c < fields.size(); ++c)
+                              if (!isColumn(fields[c], c)) return false;
+                            return true;
+                          }();
+      if (!header) fail("expected a header t,x,y or t,x,y,theta (or a first sample), got " + quoted(line));
+      width = fields.size();
+      continue;
+    }
+    if (width == 0) {
+      if (fields.size() != 3 && fields.size() != 4)
+        fail("expected 3 values (t, x, y) or 4 (t, x, y, theta), got " + std::to_string(fields.size()));
+      width = fields.size();
+    }
+    if (fields.size() != width)
+      fail("expected " + std::to_string(width) + " values like the rows above, got " + std::to_string(fields.size()));
+    double v[4] = {};
+    for (std::size_t c = 0; c < width; ++c) {
+      if (!parseNumber(fields[c], v[c])) fail(std::string("column ") + kColumns[c] + ": expected a number, got " + quoted(fields[c]));
+      if (!std::isfinite(v[c]))
+        fail(std::string("column ") + kColumns[c] + ": expected a finite number, got " + quoted(fields[c]));
+    }
+    if (!samples.empty()) {
+      const double before = samples.back().t;
+      if (v[0] == before)
+        fail("t = " + formatNumber(v[0]) + " s repeats row " + std::to_string(previous_row) + "'s time");
+      if (v[0] < before)
+        fail("t = " + formatNumber(v[0]) + " s is before row " + std::to_string(previous_row) + "'s " +
+             formatNumber(before) + " s (the samples must be in time order)");
+    }
+    if (samples.size() == kMaxRecordedSamples)
+      fail("more than " + std::to_string(kMaxRecordedSamples) + " samples (thin the recording first)");
+    samples.push_back({v[0], v[1], v[2]});
+    previous_row = row;
+  }
+  if (samples.size() < kMinSamples)
+    throw std::invalid_argument(name + ": expected at least " + std::to_string(kMinSamples) + " samples, got " +
+                                std::to_string(samples.size()));
+  return samples;
+}
+
+std::vector<PathPoint> readRecordedCsv(const std::filesystem::path& file, const std::string& name) {
+  // A regular file only (a FIFO would block, /dev/zero would never end), and no more than the
+  // limit even if it grows while it is read.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec || size > kMaxRecordedCsvBytes)
+    throw std::invalid_argument(name + ": the recorded trajectory is " + std::to_string(size) + " bytes, more than " +
+                                std::to_string(kMaxRecordedCsvBytes));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parseRecordedCsv(text, name);
+}
+
+}  // namespace wmr

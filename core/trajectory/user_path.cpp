@@ -1,0 +1,308 @@
+#include "trajectory/user_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "common/demand.hpp"
+#include "common/value_check.hpp"
+
+namespace wmr {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Below this speed along the spline's parameter (m per m or m/s) the tangent has no direction.
+constexpr double kStillSpeed = 1e-4;
+// Heading table points per knot span, and the largest turn allowed between two of them.
+constexpr int kHeadingPerSpan = 2;
+constexpr double kMaxTableTurn = 0.25 * std::numbers::pi;
+// A lap's spline runs through this many waypoints before and after the lap (wrapped around), so
+// that the ends' influence, which an interpolating quintic damps by about 0.43 per knot, is below
+// 1e-14 at the lap: the closed path is C⁴ at its seam to rounding.
+constexpr int kLapPadding = 40;
+// Samples per waypoint interval for the arc-length fit (its |P'| is then 1 to about 1e-6), and
+// the waypoint intervals sampled beyond each end of a lap.
+constexpr int kResample = 16;
+constexpr int kLapResamplePadding = 12;
+
+PathSpline::Point pointOf(const PathPoint& p) { return {p.x, p.y}; }
+
+// The quintic smoothstep h(τ) = 10τ³ − 15τ⁴ + 6τ⁵, its integral H and derivative h'.
+double smoothstep(double t) { return t * t * t * (10.0 + t * (-15.0 + 6.0 * t)); }
+double smoothstepIntegral(double t) { return t * t * t * t * (2.5 + t * (-3.0 + t)); }
+double smoothstepRate(double t) { return 30.0 * t * t * (1.0 - t) * (1.0 - t); }
+
+}  // namespace
+
+SplineReference::SplineReference(PathSpline spline, double from, double to, const Where& where)
+    : spline_(std::move(spline)), from_(from), to_(to) {
+  WMR_DEMAND(spline_.valid() && to_ > from_);
+  const std::size_t spans = spline_.distinctKnots().size();
+  const std::size_t count = std::max<std::size_t>(256, spans * kHeadingPerSpan) + 1;
+  step_ = (to_ - from_) / static_cast<double>(count - 1);
+  heading_.reserve(count);
+  const auto near = [&](double q) {
+    return std::string(where.parameter) + " = " + formatSignificant(q - where.origin) + " " + where.unit + " (" +
+           where.hint + ")";
+  };
+  for (std::size_t k = 0; k < count; ++k) {
+    const double q = k + 1 == count ? to_ : from_ + step_ * static_cast<double>(k);
+    const PathSpline::Point d = spline_.at(q).d1;
+    if (!(d.norm() >= kStillSpeed))
+      throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", "a stop near " + near(q));
+    const double wrapped = std::atan2(d.y(), d.x());
+    if (k == 0) {
+      heading_.push_back(wrapped);
+      continue;
+    }
+    const double previous = heading_.back();
+    const double unwrapped = wrapped + kTwoPi * std::round((previous - wrapped) / kTwoPi);
+    if (std::abs(unwrapped - previous) > kMaxTableTurn)
+      throwInvalid(where.field, "a path that turns smoothly", "a reversal or a turn on the spot near " + near(q));
+    heading_.push_back(unwrapped);
+  }
+}
+
+double SplineReference::headingNear(double q, double wrapped) const {
+  const double k = std::round((q - from_) / step_);
+  const auto i = static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(heading_.size() - 1)));
+  return wrapped + kTwoPi * std::round((heading_[i] - wrapped) / kTwoPi);
+}
+
+ReferenceSample SplineReference::at(double q, double q_dot, double q_ddot) const {
+  q = std::clamp(q, from_, to_);
+  const PathSpline::Derivatives d = spline_.at(q);
+  const double g2 = d.d1.squaredNorm(), g = std::sqrt(g2);
+  const double cross = d.d1.x() * d.d2.y() - d.d1.y() * d.d2.x();       // P' × P''
+  const double cross3 = d.d1.x() * d.d3.y() - d.d1.y() * d.d3.x();      // P' × P''' = (P' × P'')'
+  const double dot = d.d1.dot(d.d2);                                    // P'·P'' = |P'| |P'|'
+  const double turn = cross / g2;                                       // dθ/dq
+  ReferenceSample s;
+  s.x = d.p.x();
+  s.y = d.p.y();
+  s.theta = headingNear(q, std::atan2(d.d1.y(), d.d1.x()));
+  s.v = g * q_dot;                                                      // eq. (19)
+  s.omega = turn * q_dot;                                               // eq. (20)
+  s.v_dot = dot / g * q_dot * q_dot + g * q_ddot;
+  s.omega_dot = (cross3 / g2 - 2.0 * cross * dot / (g2 * g2)) * q_dot * q_dot + turn * q_ddot;
+  return s;
+}
+
+SpeedProfile::SpeedProfile(double length, double speed, double accel, bool closed)
+    : length_(length), peak_(speed), closed_(closed) {
+  WMR_DEMAND(length > 0.0 && speed > 0.0 && accel >= 0.0 && (closed || accel > 0.0));
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  if (accel == 0.0) {
+    ramp_ = 0.0;
+    cruise_end_ = end_ = kNever;
+    return;
+  }
+  // A ramp of T = 15V/(8A) covers V T/2: the smoothstep's peak rate is 15/8.
+  ramp_ = 15.0 * speed / (8.0 * accel);
+  if (!closed && speed * ramp_ > length) {  // two ramps would overshoot: peak at √(8AL/15)
+    peak_ = std::sqrt(8.0 * accel * length / 15.0);
+    ramp_ = 15.0 * peak_ / (8.0 * accel);
+  }
+  cruise_end_ = closed ? kNever : ramp_ + (length - peak_ * ramp_) / peak_;
+  end_ = closed ? kNever : cruise_end_ + ramp_;
+}
+
+SpeedProfile::State SpeedProfile::at(double t) const {
+  t = std::max(t, 0.0);
+  if (ramp_ == 0.0) return {peak_ * t, peak_, 0.0};
+  if (t < ramp_) {
+    const double tau = t / ramp_;
+    return {peak_ * ramp_ * smoothstepIntegral(tau), peak_ * smoothstep(tau), peak_ * smoothstepRate(tau) / ramp_};
+  }
+  if (t < cruise_end_) return {0.5 * peak_ * ramp_ + peak_ * (t - ramp_), peak_, 0.0};
+  if (t < end_) {
+    const double tau = (end_ - t) / ramp_;
+    return {length_ - peak_ * ramp_ * smoothstepIntegral(tau), peak_ * smoothstep(tau),
+            -peak_ * smoothstepRate(tau) / ramp_};
+  }
+  return {length_, 0.0, 0.0};
+}
+
+namespace {
+
+/// The waypoints (a lap: wrapped kLapPadding deep on each side, its first point again at the
+/// lap's end) with chord-length parameters; first and last index of the path itself.
+struct Chords {
+  std::vector<double> u;
+  std::vector<PathSpline::Point> points;
+  std::size_t first = 0, last = 0;
+};
+
+Chords chords(std::span<const PathPoint> waypoints, bool closed) {
+  Chords c;
+  const auto n = static_cast<long>(waypoints.size());
+  const long lo = closed ? -kLapPadding : 0, hi = closed ? n + kLapPadding : n - 1;
+  for (long i = lo; i <= hi; ++i) {
+    const PathSpline::Point q = pointOf(waypoints[static_cast<std::size_t>(((i % n) + n) % n)]);
+    c.u.push_back(c.points.empty() ? 0.0 : c.u.back() + (q - c.points.back()).norm());
+    c.points.push_back(q);
+  }
+  c.first = static_cast<std::size_t>(-lo);
+  c.last = c.first + static_cast<std::size_t>(closed ? n : n - 1);
+  return c;
+}
+
+}  // namespace
+
+WaypointPath::WaypointPath(std::span<const PathPoint> points, bool closed, double speed, double accel)
+    : closed_(closed), profile_(1.0, 1.0, 1.0, true) {
+  WMR_DEMAND(points.size() >= (closed ? 3u : 6u));
+  // 1. A quintic through the waypoints over their chord lengths; an open path leaves its ends
+  //    along its first and last chord (free ends would let the spline swing out of a straight
+  //    start).
+  const Chords c = chords(points, closed);
+  const std::size_t n = c.points.size();
+  const auto chordTangent = [&](std::size_t a, std::size_t b) -> PathSpline::Point {
+    return (c.points[b] - c.points[a]).normalized();
+  };
+  const PathSpline by_chord = closed ? PathSpline::interpolate(c.u, c.points)
+                                     : PathSpline::interpolate(c.u, c.points, chordTangent(0, 1), chordTangent(n - 2, n - 1));
+  // 2. The same curve sampled kResample times per interval, each sample at its arc length (four-
+  //    point Gauss-Legendre on each piece between samples), and fitted again over that arc
+  //    length (a lap: only near its own intervals), so that the path's parameter is its length
+  //    and a constant s-dot is a constant speed.
+  const std::size_t j0 = closed ? c.first - kLapResamplePadding : 0;
+  const std::size_t j1 = closed ? c.last + kLapResamplePadding : n - 1;
+  std::vector<double> s{0.0};
+  std::vector<PathSpline::Point> resampled{c.points[j0]};
+  std::vector<double> knot_s(n, 0.0);  // arc length at each chord point, from point j0
+  for (std::size_t j = j0; j < j1; ++j) {
+    double u = c.u[j];
+    for (int m = 1; m <= kResample; ++m) {
+      const double next = m == kResample ? c.u[j + 1] : c.u[j] + (c.u[j + 1] - c.u[j]) * m / kResample;
+      s.push_back(s.back() + by_chord.arcLengthPiece(u, next));
+      resampled.push_back(m == kResample ? c.points[j + 1] : by_chord.point(next));
+      u = next;
+    }
+    knot_s[j + 1] = s.back();
+  }
+  const PathSpline::Point start = by_chord.at(c.u[j0]).d1.normalized(), end = by_chord.at(c.u[j1]).d1.normalized();
+  PathSpline by_length = closed ? PathSpline::interpolate(s, resampled) : PathSpline::interpolate(s, resampled, start, end);
+  const double from = knot_s[c.first], to = knot_s[c.last];
+  length_ = to - from;
+  for (std::size_t j = c.first; j < c.first + points.size(); ++j) waypoint_s_.push_back(knot_s[j] - from);
+  reference_ = std::make_unique<SplineReference>(
+      std::move(by_length), from, to,
+      SplineReference::Where{"trajectory.points", "s", "m", from, "move the waypoints there apart or in line"});
+  profile_ = SpeedProfile(length_, speed, accel, closed);
+}
+
+ReferenceSample WaypointPath::at(double t) const {
+  const SpeedProfile::State state = profile_.at(t);
+  if (!closed_) return reference_->at(reference_->from() + state.s, state.s_dot, state.s_ddot);
+  const double laps = std::floor(state.s / length_);
+  ReferenceSample r = reference_->at(reference_->from() + (state.s - laps * length_), state.s_dot, state.s_ddot);
+  r.theta += laps * kTwoPi * std::round(reference_->turning() / kTwoPi);
+  return r;
+}
+
+RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing) {
+  WMR_DEMAND(samples.size() >= 6 && smoothing >= 0.0);
+  start_ = samples.front().t;
+  duration_ = samples.back().t - start_;
+  std::vector<double> t;
+  std::vector<PathSpline::Point> points;
+  for (const PathPoint& p : samples) {
+    t.push_back(p.t - start_);
+    points.push_back(pointOf(p));
+  }
+  PathSpline spline;
+  if (smoothing == 0.0) {
+    spline = PathSpline::interpolate(t, points);
+  } else {
+    double gap = 0.0;
+    spline = PathSpline::leastSquares(t, points, smoothing, &gap);
+    if (!spline.valid())
+      throwInvalid("trajectory.smoothing_s",
+                   "a knot spacing the samples can fill (every knot span needs samples of its own; a longer one, "
+                   "or 0 to pass through every sample)",
+                   formatNumber(smoothing) + " s, with too few samples after t = " + formatSignificant(start_ + gap) + " s");
+  }
+  reference_ = std::make_unique<SplineReference>(
+      std::move(spline), 0.0, duration_,
+      SplineReference::Where{"trajectory.samples", "t", "s", -start_,
+                             "smooth more, or cut out where the robot stands still"});
+}
+
+ReferenceSample RecordedPath::at(double t) const {
+  if (t >= duration_) return reference_->at(duration_, 0.0, 0.0);  // the recording's end, at rest
+  return reference_->at(std::max(t, 0.0), 1.0, 0.0);
+}
+
+namespace {
+
+std::vector<PathPoint> xy(std::initializer_list<std::pair<double, double>> points) {
+  std::vector<PathPoint> out;
+  for (const auto& [x, y] : points) out.push_back({0.0, x, y});
+  return out;
+}
+
+/// A new recorded path: an arc sampled every second for 30 s.
+std::vector<PathPoint> defaultSamples() {
+  std::vector<PathPoint> out;
+  for (int k = 0; k <= 30; ++k) {
+    const double t = k, phase = 0.1 * t / 1.5;
+    out.push_back({t, 1.5 * std::sin(phase), 1.5 * (1.0 - std::cos(phase))});
+  }
+  return out;
+}
+
+}  // namespace
+
+TrajectoryType waypointsType() {
+  TrajectoryType type{
+      "waypoints",
+      "your open path: a quintic spline through the waypoints, at constant speed along it, from rest to rest "
+      "with limited acceleration",
+      {{"speed_mps", "speed", "m/s", 0.1, ValueRule::Positive},
+       {"accel_mps2", "acceleration limit", "m/s²", 0.05, ValueRule::Positive}},
+      [](std::span<const double> v, std::span<const PathPoint> p) {
+        return std::make_unique<WaypointPath>(p, false, v[0], v[1]);
+      }};
+  type.points = PathPoints::Waypoints;
+  type.min_points = 6;
+  // A corridor with two turns: along x, up, along x again.
+  type.default_points = xy({{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}, {1.35, 0.15}, {1.5, 0.5}, {1.5, 1.0},
+                            {1.65, 1.35}, {2.0, 1.5}, {2.5, 1.5}, {3.0, 1.5}});
+  return type;
+}
+
+TrajectoryType lapType() {
+  TrajectoryType type{
+      "lap",
+      "your closed path: a quintic spline through the waypoints and back to the first, lap after lap at constant "
+      "speed (acceleration limit 0: at speed from the start)",
+      {{"speed_mps", "speed", "m/s", 0.1, ValueRule::Positive},
+       {"accel_mps2", "acceleration limit", "m/s²", 0.0, ValueRule::NonNegative}},
+      [](std::span<const double> v, std::span<const PathPoint> p) {
+        return std::make_unique<WaypointPath>(p, true, v[0], v[1]);
+      }};
+  type.points = PathPoints::Waypoints;
+  type.min_points = 3;
+  type.default_points = xy({{0.0, 0.0}, {1.0, 0.0}, {1.6, 0.5}, {1.0, 1.0}, {0.0, 1.0}, {-0.6, 0.5}});
+  return type;
+}
+
+TrajectoryType recordedType() {
+  TrajectoryType type{
+      "recorded",
+      "a recorded run: samples (t, x, y) from a CSV file or the scenario, through a quintic spline in time "
+      "(smoothing 0: through every sample; > 0: least squares with knots that far apart)",
+      {{"smoothing_s", "smoothing (knot spacing)", "s", 0.0, ValueRule::NonNegative}},
+      [](std::span<const double> v, std::span<const PathPoint> p) { return std::make_unique<RecordedPath>(p, v[0]); }};
+  type.points = PathPoints::Samples;
+  type.min_points = 6;
+  type.default_points = defaultSamples();
+  return type;
+}
+
+}  // namespace wmr

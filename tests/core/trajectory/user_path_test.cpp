@@ -1,0 +1,302 @@
+// A user's own paths (docs/model.md §13): the quintic spline's derivatives and continuity, the
+// references built on it, the speed profile, the 36-waypoint circle against the paper's circle,
+// and every check on the points.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "scenario/registry.hpp"
+#include "support/paper_cases.hpp"
+#include "trajectory/circle.hpp"
+#include "trajectory/path_spline.hpp"
+#include "trajectory/user_path.hpp"
+
+namespace wmr {
+namespace {
+
+using Point = PathSpline::Point;
+
+std::vector<PathPoint> xyPoints(std::initializer_list<std::pair<double, double>> list) {
+  std::vector<PathPoint> out;
+  for (const auto& [x, y] : list) out.push_back({0.0, x, y});
+  return out;
+}
+
+/// Waypoints of the corridor the registry ships as the default path.
+std::vector<PathPoint> corridor() { return builtinRegistry().trajectory("waypoints", "t")->default_points; }
+
+PathSpline throughPoints(const std::vector<double>& params, const std::vector<Point>& points) {
+  return PathSpline::interpolate(params, points);
+}
+
+/// |a − b| within `rel` of `scale` in each coordinate.
+void expectNear(const Point& a, const Point& b, double scale, double rel, const std::string& what) {
+  EXPECT_NEAR(a.x(), b.x(), rel * scale) << what;
+  EXPECT_NEAR(a.y(), b.y(), rel * scale) << what;
+}
+
+/// Each derivative against the central difference of the one below it (h² error: to 1e-6 of the
+/// derivative's own scale over the curve).
+void expectDerivativesMatchDifferences(const PathSpline& s) {
+  const double range = s.end() - s.begin(), h = 1e-5 * range;
+  double scale[3] = {0, 0, 0};
+  for (int k = 0; k <= 200; ++k) {
+    const PathSpline::Derivatives d = s.at(s.begin() + range * k / 200.0);
+    scale[0] = std::max(scale[0], d.d1.norm());
+    scale[1] = std::max(scale[1], d.d2.norm());
+    scale[2] = std::max(scale[2], d.d3.norm());
+  }
+  for (int k = 1; k < 97; ++k) {
+    const double p = s.begin() + range * k / 97.0;  // not on a knot
+    const PathSpline::Derivatives lo = s.at(p - h), mid = s.at(p), hi = s.at(p + h);
+    expectNear(mid.d1, (hi.p - lo.p) / (2 * h), scale[0], 1e-6, "P' at " + std::to_string(p));
+    expectNear(mid.d2, (hi.d1 - lo.d1) / (2 * h), scale[1], 1e-6, "P'' at " + std::to_string(p));
+    expectNear(mid.d3, (hi.d2 - lo.d2) / (2 * h), scale[2], 1e-6, "P''' at " + std::to_string(p));
+  }
+}
+
+TEST(PathSplineTest, InterpolatesItsPointsAndItsDerivativesAreThoseOfTheCurve) {
+  std::vector<double> u;
+  std::vector<Point> pts;
+  for (int i = 0; i < 12; ++i) {
+    u.push_back(0.5 * i + 0.1 * std::sin(i));
+    pts.emplace_back(std::cos(0.7 * i) + 0.1 * i, std::sin(1.3 * i));
+  }
+  const PathSpline s = throughPoints(u, pts);
+  for (std::size_t i = 0; i < u.size(); ++i) expectNear(s.point(u[i]), pts[i], 1.0, 1e-12, "point " + std::to_string(i));
+  expectDerivativesMatchDifferences(s);
+}
+
+TEST(PathSplineTest, IsContinuousToTheThirdDerivativeAtEveryKnot) {
+  std::vector<double> u;
+  std::vector<Point> pts;
+  for (int i = 0; i < 15; ++i) {
+    u.push_back(i * 1.0 + (i % 3) * 0.3);
+    pts.emplace_back(i * 0.2, (i % 2 ? 0.3 : -0.2) + 0.05 * i);
+  }
+  const PathSpline s = throughPoints(u, pts);
+  const std::vector<double> knots = s.distinctKnots();
+  ASSERT_GT(knots.size(), 6u);
+  for (std::size_t k = 1; k + 1 < knots.size(); ++k) {
+    const double eps = 1e-9;
+    const PathSpline::Derivatives l = s.at(knots[k] - eps), r = s.at(knots[k] + eps);
+    // Across 2 ε a continuous derivative moves by about 2 ε times the next one; a jump of the
+    // third derivative (a C² spline) would be of the order of the third derivative itself.
+    const double d3 = std::max(l.d3.norm(), 1.0);
+    expectNear(l.d1, r.d1, 1.0, 1e-7, "P' at knot " + std::to_string(k));
+    expectNear(l.d2, r.d2, 1.0, 1e-7, "P'' at knot " + std::to_string(k));
+    expectNear(l.d3, r.d3, d3, 1e-6, "P''' at knot " + std::to_string(k));
+  }
+}
+
+TEST(PathSplineTest, LeastSquaresSmoothsNoiseAndKeepsTheShape) {
+  std::vector<double> t;
+  std::vector<Point> noisy, clean;
+  for (int i = 0; i <= 400; ++i) {
+    const double ti = 0.05 * i;
+    t.push_back(ti);
+    clean.emplace_back(std::cos(0.3 * ti), std::sin(0.3 * ti));
+    const double n = 0.002 * std::sin(37.0 * i) ;  // deterministic "noise"
+    noisy.emplace_back(clean.back().x() + n, clean.back().y() - n);
+  }
+  double gap = -1.0;
+  const PathSpline s = PathSpline::leastSquares(t, noisy, 1.0, &gap);
+  ASSERT_TRUE(s.valid());
+  double fit = 0.0, noise = 0.0;  // sums of squares: the fit's error, and the noise's
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    fit += (s.point(t[i]) - clean[i]).squaredNorm();
+    noise += (noisy[i] - clean[i]).squaredNorm();
+  }
+  EXPECT_LT(fit, 0.1 * noise);  // the fit is closer to the clean curve than the samples are, by √10
+  expectDerivativesMatchDifferences(s);
+  // A spacing shorter than the samples' leaves knot spans empty: refused, with where.
+  const PathSpline bad = PathSpline::leastSquares(t, noisy, 0.01, &gap);
+  EXPECT_FALSE(bad.valid());
+  EXPECT_GE(gap, 0.0);
+}
+
+/// The reference's rates against central differences of its own pose and speeds.
+void expectRatesMatchDifferences(const Trajectory& r, double t0, double t1, const std::string& what) {
+  const double h = 1e-5;
+  for (int k = 0; k <= 60; ++k) {
+    const double t = t0 + (t1 - t0) * k / 60.0;
+    const ReferenceSample lo = r.at(t - h), s = r.at(t), hi = r.at(t + h);
+    const std::string at = what + " at t = " + std::to_string(t);
+    const double xd = (hi.x - lo.x) / (2 * h), yd = (hi.y - lo.y) / (2 * h);
+    EXPECT_NEAR(s.v, std::hypot(xd, yd), 1e-6 * std::max(1.0, s.v)) << at;
+    if (s.v > 1e-3) {
+      EXPECT_NEAR(std::atan2(yd, xd), std::remainder(s.theta, 2 * std::numbers::pi), 1e-5) << at;
+    }
+    EXPECT_NEAR(s.omega, (hi.theta - lo.theta) / (2 * h), 1e-6 * std::max(1.0, std::abs(s.omega))) << at;
+    EXPECT_NEAR(s.v_dot, (hi.v - lo.v) / (2 * h), 1e-6) << at;
+    EXPECT_NEAR(s.omega_dot, (hi.omega - lo.omega) / (2 * h), 1e-5 * std::max(1.0, std::abs(s.omega_dot))) << at;
+  }
+}
+
+TEST(WaypointPathTest, AnOpenPathGoesFromRestToRestThroughItsWaypointsAtConstantSpeed) {
+  const std::vector<PathPoint> p = corridor();
+  const WaypointPath path(p, false, 0.1, 0.05);
+  const SpeedProfile& profile = path.profile();
+  // The ends: at the first and the last waypoint, at rest, heading along the path.
+  const ReferenceSample start = path.at(0.0), end = path.at(profile.endTime() + 5.0);
+  EXPECT_NEAR(start.x, p.front().x, 1e-12);
+  EXPECT_NEAR(start.y, p.front().y, 1e-12);
+  EXPECT_EQ(start.v, 0.0);
+  EXPECT_NEAR(start.theta, 0.0, 1e-3);  // the corridor starts along +x
+  EXPECT_NEAR(end.x, p.back().x, 1e-9);
+  EXPECT_NEAR(end.y, p.back().y, 1e-9);
+  EXPECT_EQ(end.v, 0.0);
+  EXPECT_EQ(end.omega, 0.0);
+  // Every waypoint is on the path, at its arc length.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double s = path.waypointArcLengths()[i];
+    // Find the time the profile reaches s (it is monotone) by bisection.
+    double lo = 0.0, hi = profile.endTime();
+    for (int k = 0; k < 80; ++k) (profile.at(0.5 * (lo + hi)).s < s ? lo : hi) = 0.5 * (lo + hi);
+    const ReferenceSample r = path.at(0.5 * (lo + hi));
+    EXPECT_NEAR(r.x, p[i].x, 1e-9) << i;
+    EXPECT_NEAR(r.y, p[i].y, 1e-9) << i;
+  }
+  // Cruising: the speed is the one asked for (arc-length parametrisation), and no ramp exceeds
+  // the acceleration limit.
+  double peak_accel = 0.0;
+  for (double t = 0.0; t < profile.endTime(); t += 0.01) {
+    const ReferenceSample r = path.at(t);
+    peak_accel = std::max(peak_accel, std::abs(r.v_dot - 0.0));
+    if (t > 5.0 && t < profile.endTime() - 5.0) {
+      ASSERT_NEAR(r.v, 0.1, 1e-6) << t;
+    }
+  }
+  EXPECT_LE(peak_accel, 0.05 * (1 + 1e-3));
+  EXPECT_GT(peak_accel, 0.05 * 0.99);  // the ramp uses its limit (15/8 of the mean)
+  expectRatesMatchDifferences(path, 0.1, 3.6, "ramp up");
+  expectRatesMatchDifferences(path, 4.0, profile.endTime() - 4.0, "cruise");
+  expectRatesMatchDifferences(path, profile.endTime() - 3.7, profile.endTime() - 0.05, "ramp down");
+}
+
+TEST(WaypointPathTest, AShortPathPeaksBelowItsSpeedAndStillStopsWithinItsLimit) {
+  const std::vector<PathPoint> p = xyPoints({{0, 0}, {0.02, 0}, {0.04, 0.005}, {0.06, 0.01}, {0.08, 0.01}, {0.1, 0.01}});
+  const WaypointPath path(p, false, 1.0, 0.05);
+  EXPECT_LT(path.profile().peakSpeed(), 1.0);
+  EXPECT_NEAR(path.profile().peakSpeed(), std::sqrt(8 * 0.05 * path.length() / 15), 1e-12);
+  const ReferenceSample end = path.at(path.profile().endTime());
+  EXPECT_NEAR(end.x, 0.1, 1e-9);
+  EXPECT_EQ(end.v, 0.0);
+}
+
+TEST(WaypointPathTest, ALapRepeatsItselfSmoothlyWithAContinuousHeading) {
+  const std::vector<PathPoint> p = builtinRegistry().trajectory("lap", "t")->default_points;
+  const WaypointPath lap(p, true, 0.1, 0.0);
+  const double period = lap.length() / 0.1;
+  for (double t : {0.0, 3.3, 17.0}) {
+    const ReferenceSample a = lap.at(t), b = lap.at(t + 2 * period);
+    EXPECT_NEAR(a.x, b.x, 1e-9);
+    EXPECT_NEAR(a.y, b.y, 1e-9);
+    EXPECT_NEAR(b.theta - a.theta, 2 * 2 * std::numbers::pi, 1e-9);  // one counter-clockwise turn a lap
+    EXPECT_NEAR(a.omega, b.omega, 1e-8);
+    EXPECT_NEAR(a.omega_dot, b.omega_dot, 1e-7);
+  }
+  // Through the seam (the first waypoint) every rate is continuous: differences match there too.
+  expectRatesMatchDifferences(lap, period - 0.3, period + 0.3, "seam");
+  expectRatesMatchDifferences(lap, 0.2, period, "lap");
+  // From rest: the ramp, then the same path.
+  const WaypointPath from_rest(p, true, 0.1, 0.02);
+  EXPECT_EQ(from_rest.at(0.0).v, 0.0);
+  EXPECT_NEAR(from_rest.at(30.0).v, 0.1, 1e-6);
+  expectRatesMatchDifferences(from_rest, 0.05, 9.0, "ramp");
+}
+
+TEST(WaypointPathTest, ACircleOf36WaypointsTracksLikeThePapersCircle) {
+  const Scenario analytic = testing::loadPaperCase("circle-1");
+  const double cx = analytic.trajectory.get("center_x_m"), cy = analytic.trajectory.get("center_y_m");
+  const double r = analytic.trajectory.get("radius_m"), period = analytic.trajectory.get("period_s");
+  Scenario waypoints = analytic;
+  waypoints.trajectory = TrajectorySpec::defaults(builtinRegistry().trajectory("lap", "t"));
+  waypoints.trajectory.set("speed_mps", 2 * std::numbers::pi * r / period);
+  waypoints.trajectory.set("accel_mps2", 0.0);
+  waypoints.trajectory.points.clear();
+  for (int k = 0; k < 36; ++k) {
+    const double phase = 2 * std::numbers::pi * k / 36;
+    waypoints.trajectory.points.push_back({0.0, cx + r * std::cos(phase), cy + r * std::sin(phase)});
+  }
+  const RunSummary a = testing::simulate(analytic), w = testing::simulate(waypoints);
+  ASSERT_EQ(a.status, RunStatus::Ok);
+  ASSERT_EQ(w.status, RunStatus::Ok);
+  EXPECT_NEAR(w.metrics.mse_x, a.metrics.mse_x, 0.01 * a.metrics.mse_x);
+  EXPECT_NEAR(w.metrics.mse_y, a.metrics.mse_y, 0.01 * a.metrics.mse_y);
+  EXPECT_NEAR(w.metrics.mse_theta, a.metrics.mse_theta, 0.01 * a.metrics.mse_theta);
+  // And the reference itself is the circle to within a fraction of a millimetre.
+  const auto path = waypoints.trajectory.make();
+  const Circle circle(CircleParams{cx, cy, r, period});
+  for (double t = 0.0; t < period; t += 0.7) {
+    const ReferenceSample c = circle.at(t), p = path->at(t);
+    EXPECT_NEAR(p.x, c.x, 1e-4) << t;
+    EXPECT_NEAR(p.y, c.y, 1e-4) << t;
+    EXPECT_NEAR(p.theta, c.theta, 1e-3) << t;
+    EXPECT_NEAR(p.omega, c.omega, 2e-3) << t;
+  }
+}
+
+TEST(RecordedPathTest, FollowsItsSamplesInTimeAndStopsAtTheirEnd) {
+  std::vector<PathPoint> samples;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 2.0 + 0.2 * k;  // time starts at the first sample
+    samples.push_back({t, 0.5 * std::sin(0.1 * (t - 2.0)), 0.3 * (t - 2.0) * 0.1});
+  }
+  const RecordedPath exact(samples, 0.0);
+  EXPECT_NEAR(exact.duration(), 20.0, 1e-12);
+  for (std::size_t k = 0; k < samples.size(); k += 7) {
+    const ReferenceSample r = exact.at(samples[k].t - 2.0);
+    EXPECT_NEAR(r.x, samples[k].x, 1e-12);
+    EXPECT_NEAR(r.y, samples[k].y, 1e-12);
+  }
+  expectRatesMatchDifferences(exact, 0.1, 19.9, "interpolated");
+  const RecordedPath smooth(samples, 2.0);
+  expectRatesMatchDifferences(smooth, 0.1, 19.9, "smoothed");
+  EXPECT_EQ(smooth.at(25.0).v, 0.0);
+  EXPECT_NEAR(smooth.at(25.0).x, smooth.at(20.0).x, 1e-12);
+}
+
+// The checks, each naming the key and the value.
+std::string makeError(const std::string& type, std::vector<PathPoint> points, std::vector<std::pair<std::string, double>> set = {}) {
+  TrajectorySpec spec = TrajectorySpec::defaults(builtinRegistry().trajectory(type, "t"));
+  spec.points = std::move(points);
+  for (const auto& [k, v] : set) spec.set(k, v);
+  return testing::invalidArgumentMessage([&] { (void)spec.make(); });
+}
+
+TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {1, 0}, {2, 0}})),
+            "trajectory.points: expected at least 6 waypoints, got 3");
+  EXPECT_EQ(makeError("lap", xyPoints({{0, 0}, {1, 0}})), "trajectory.points: expected at least 3 waypoints, got 2");
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {1, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}})),
+            "trajectory.points[2]: expected a point apart from points[1], got the same point (1, 0)");
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {1, 0}, {NAN, 0}, {2, 0}, {3, 0}, {4, 0}})),
+            "trajectory.points[2].x: expected a finite number within ±1e6 m, got nan");
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {1, 0}, {2, 1e7}, {2, 0}, {3, 0}, {4, 0}})),
+            "trajectory.points[2].y: expected a finite number within ±1e6 m, got 1e+07");
+  std::vector<PathPoint> unsorted = builtinRegistry().trajectory("recorded", "t")->default_points;
+  std::swap(unsorted[3].t, unsorted[4].t);
+  EXPECT_EQ(makeError("recorded", unsorted), "trajectory.samples[4].t: expected a time after samples[3]'s 4 s, got 3");
+  std::vector<PathPoint> repeated = builtinRegistry().trajectory("recorded", "t")->default_points;
+  repeated[5].t = repeated[4].t;
+  EXPECT_EQ(makeError("recorded", repeated), "trajectory.samples[5].t: expected a time after samples[4]'s 4 s, got 4");
+  EXPECT_EQ(makeError("recorded", builtinRegistry().trajectory("recorded", "t")->default_points, {{"smoothing_s", 0.5}}),
+            "trajectory.smoothing_s: expected a knot spacing the samples can fill (every knot span needs samples of its "
+            "own; a longer one, or 0 to pass through every sample), got 0.5 s, with too few samples after t = 0 s");
+  // A recording that stands still has no heading there.
+  std::vector<PathPoint> still;
+  for (int k = 0; k < 10; ++k) still.push_back({double(k), k < 5 ? 0.0 : 0.1 * (k - 4), 0.0});
+  EXPECT_EQ(makeError("recorded", still, {{"smoothing_s", 0.0}}),
+            "trajectory.samples: expected a path that turns smoothly, got a reversal or a turn on the spot near t = "
+            "0.3867 s (smooth more, or cut out where the robot stands still)");
+  // Open paths must be able to stop.
+  EXPECT_EQ(makeError("waypoints", corridor(), {{"accel_mps2", 0.0}}), "trajectory.accel_mps2: expected a number > 0, got 0");
+  EXPECT_EQ(makeError("waypoints", corridor()), "(no exception)");
+}
+
+}  // namespace
+}  // namespace wmr
