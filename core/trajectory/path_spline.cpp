@@ -90,9 +90,9 @@ PathSpline PathSpline::solve(std::span<const double> params, std::span<const Poi
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   lu.compute(a);
-  if (lu.info() != Eigen::Success) throw std::logic_error("PathSpline::interpolate: singular collocation matrix");
+  if (lu.info() != Eigen::Success) throw SplineFitError("PathSpline::interpolate: singular collocation matrix");
   const Eigen::MatrixX2d c = lu.solve(rhs);
-  if (lu.info() != Eigen::Success || !c.allFinite()) throw std::logic_error("PathSpline::interpolate: no solution");
+  if (lu.info() != Eigen::Success || !c.allFinite()) throw SplineFitError("PathSpline::interpolate: no solution");
   return PathSpline(SplineType(knots, Controls(c.transpose())), begin, params.back());
 }
 
@@ -103,13 +103,18 @@ PathSpline PathSpline::leastSquares(std::span<const double> params, std::span<co
   WMR_DEMAND(range > 0.0);
   // Interior knots every `spacing` (evenly spread over the whole range, so the last span is not
   // a sliver), each end p + 1 times.
-  const auto spans = static_cast<Eigen::Index>(std::max(1.0, std::round(range / spacing)));
+  const auto n = static_cast<Eigen::Index>(points.size());
+  const double wanted = std::max(1.0, std::round(range / spacing));
+  if (!(wanted + p <= static_cast<double>(n))) {  // more basis functions than points: never solvable
+    *gap = begin;
+    return {};
+  }
+  const auto spans = static_cast<Eigen::Index>(wanted);
   const Eigen::Index controls = spans + p;
   Knots knots(controls + p + 1);
   knots.head(p + 1).setZero();
   knots.tail(p + 1).setOnes();
   for (Eigen::Index j = 1; j < spans; ++j) knots(p + j) = static_cast<double>(j) / static_cast<double>(spans);
-  const auto n = static_cast<Eigen::Index>(points.size());
   Knots u(n);
   for (Eigen::Index i = 0; i < n; ++i) u(i) = (params[static_cast<std::size_t>(i)] - begin) / range;
   u(n - 1) = 1.0;
@@ -133,9 +138,9 @@ PathSpline PathSpline::leastSquares(std::span<const double> params, std::span<co
   for (Eigen::Index i = 0; i < n; ++i) rhs.row(i) = points[static_cast<std::size_t>(i)].transpose();
   const Eigen::SparseMatrix<double> normal = a.transpose() * a;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
-  if (ldlt.info() != Eigen::Success) throw std::logic_error("PathSpline::leastSquares: singular normal equations");
+  if (ldlt.info() != Eigen::Success) throw SplineFitError("PathSpline::leastSquares: singular normal equations");
   const Eigen::MatrixX2d c = ldlt.solve(a.transpose() * rhs);
-  if (ldlt.info() != Eigen::Success || !c.allFinite()) throw std::logic_error("PathSpline::leastSquares: no solution");
+  if (ldlt.info() != Eigen::Success || !c.allFinite()) throw SplineFitError("PathSpline::leastSquares: no solution");
   return PathSpline(SplineType(knots, Controls(c.transpose())), begin, params.back());
 }
 

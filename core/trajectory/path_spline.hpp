@@ -6,11 +6,17 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include <unsupported/Eigen/Splines>
 
 namespace wmr {
+
+/// A fit whose system could not be solved (points too close together for double precision).
+struct SplineFitError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 class PathSpline {
  public:
@@ -28,14 +34,15 @@ class PathSpline {
   /// knots by averaging the parameters (Piegl and Tiller, The NURBS Book, §9.2.1), or with end
   /// tangents given (dP/dp at the first and the last point), knots as Eigen's
   /// KnotAveragingWithDerivatives places them and the tangent rows as its
-  /// InterpolateWithDerivatives writes them. Throws std::logic_error if the system is singular.
+  /// InterpolateWithDerivatives writes them. Throws SplineFitError if the system is singular.
   static PathSpline interpolate(std::span<const double> params, std::span<const Point> points);
   static PathSpline interpolate(std::span<const double> params, std::span<const Point> points, const Point& start_tangent,
                                 const Point& end_tangent);
 
   /// The least-squares fit to the points with knots every `spacing` in p (clamped ends): a
   /// regression spline, smoother the longer the spacing. Returns an empty spline (valid() false)
-  /// and sets *gap to where a knot span lacks the points a fit needs (Schoenberg-Whitney).
+  /// and sets *gap to where a knot span lacks the points a fit needs (Schoenberg-Whitney); throws
+  /// SplineFitError if the normal equations cannot be solved all the same.
   static PathSpline leastSquares(std::span<const double> params, std::span<const Point> points, double spacing,
                                  double* gap);
 

@@ -46,8 +46,6 @@ namespace {
 // Far beyond any lab (a million metres or seconds), near enough that squares and sums stay exact
 // enough for the spline's solve.
 constexpr double kMaxCoordinate = 1e6;
-// Bounds the spline's solve and its memory (a point a millisecond for more than a minute).
-constexpr std::size_t kMaxPoints = 100000;
 // Two waypoints closer than this are one point twice (the spline would need a corner there).
 constexpr double kSamePoint = 1e-9;
 
@@ -70,8 +68,8 @@ void TrajectorySpec::validate() const {
   const char* what = samples ? " samples" : " waypoints";
   if (points.size() < type->min_points)
     throwInvalid(key, "at least " + std::to_string(type->min_points) + what, std::to_string(points.size()));
-  if (points.size() > kMaxPoints)
-    throwInvalid(key, "at most " + std::to_string(kMaxPoints) + what, std::to_string(points.size()));
+  if (points.size() > type->max_points)
+    throwInvalid(key, "at most " + std::to_string(type->max_points) + what, std::to_string(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string at = key + "[" + std::to_string(i) + "]";
     if (samples) requireCoordinate(at + ".t", points[i].t, "s");

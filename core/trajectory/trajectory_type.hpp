@@ -47,10 +47,10 @@ struct TrajectoryType {
   using Factory = std::function<std::unique_ptr<Trajectory>(std::span<const double>, std::span<const PathPoint>)>;
   TrajectoryType() = default;
   TrajectoryType(std::string name_, std::string description_, std::vector<TrajectoryField> fields_, Factory make_,
-                 PathPoints points_ = PathPoints::None, std::size_t min_points_ = 0,
+                 PathPoints points_ = PathPoints::None, std::size_t min_points_ = 0, std::size_t max_points_ = 0,
                  std::vector<PathPoint> default_points_ = {})
       : name(std::move(name_)), description(std::move(description_)), fields(std::move(fields_)), make(std::move(make_)),
-        points(points_), min_points(min_points_), default_points(std::move(default_points_)) {}
+        points(points_), min_points(min_points_), max_points(max_points_), default_points(std::move(default_points_)) {}
 
   std::string name;         ///< "circle": the scenario file's trajectory.type
   std::string description;  ///< one line, naming the paper's section and equations
@@ -61,6 +61,7 @@ struct TrajectoryType {
   Factory make;
   PathPoints points = PathPoints::None;
   std::size_t min_points = 0;               ///< fewest points a valid path has
+  std::size_t max_points = 0;               ///< most points a valid path has
   std::vector<PathPoint> default_points;    ///< a new path of this type
 
   std::optional<std::size_t> fieldIndex(std::string_view key) const;

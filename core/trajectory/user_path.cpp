@@ -28,6 +28,11 @@ constexpr int kLapPadding = 40;
 // the waypoint intervals sampled beyond each end of a lap.
 constexpr int kResample = 16;
 constexpr int kLapResamplePadding = 12;
+// Bounds on a path's points, for the fits' time and memory: a drawn or planned path has tens or
+// hundreds of waypoints (each becomes 16 samples of the arc-length fit); a recording of 100 000
+// samples is 10 minutes at 6 ms.
+constexpr std::size_t kMaxWaypoints = 5000;
+constexpr std::size_t kMaxSamples = 100000;
 
 PathSpline::Point pointOf(const PathPoint& p) { return {p.x, p.y}; }
 
@@ -155,6 +160,16 @@ Chords chords(std::span<const PathPoint> waypoints, bool closed) {
 
 WaypointPath::WaypointPath(std::span<const PathPoint> points, bool closed, double speed, double accel)
     : closed_(closed), profile_(1.0, 1.0, 1.0, true) {
+  try {
+    build(points, speed, accel);
+  } catch (const SplineFitError&) {
+    throwInvalid("trajectory.points", "waypoints a spline can be fitted through (some are too close together)",
+                 "a system that cannot be solved");
+  }
+}
+
+void WaypointPath::build(std::span<const PathPoint> points, double speed, double accel) {
+  const bool closed = closed_;
   WMR_DEMAND(points.size() >= (closed ? 3u : 6u));
   // 1. A quintic through the waypoints over their chord lengths; an open path leaves its ends
   //    along its first and last chord (free ends would let the spline swing out of a straight
@@ -216,11 +231,14 @@ RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing)
     points.push_back(pointOf(p));
   }
   PathSpline spline;
-  if (smoothing == 0.0) {
-    spline = PathSpline::interpolate(t, points);
-  } else {
-    double gap = 0.0;
-    spline = PathSpline::leastSquares(t, points, smoothing, &gap);
+  double gap = -1.0;
+  try {
+    spline = smoothing == 0.0 ? PathSpline::interpolate(t, points) : PathSpline::leastSquares(t, points, smoothing, &gap);
+  } catch (const SplineFitError&) {
+    throwInvalid("trajectory.samples", "samples a spline can be fitted through (some are too close together in time)",
+                 "a system that cannot be solved");
+  }
+  if (smoothing > 0.0) {
     if (!spline.valid())
       throwInvalid("trajectory.smoothing_s",
                    "a knot spacing the samples can fill (every knot span needs samples of its own; a longer one, "
@@ -270,6 +288,7 @@ TrajectoryType waypointsType() {
       }};
   type.points = PathPoints::Waypoints;
   type.min_points = 6;
+  type.max_points = kMaxWaypoints;
   // A corridor with two turns: along x, up, along x again.
   type.default_points = xy({{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}, {1.35, 0.15}, {1.5, 0.5}, {1.5, 1.0},
                             {1.65, 1.35}, {2.0, 1.5}, {2.5, 1.5}, {3.0, 1.5}});
@@ -288,6 +307,7 @@ TrajectoryType lapType() {
       }};
   type.points = PathPoints::Waypoints;
   type.min_points = 3;
+  type.max_points = kMaxWaypoints;
   type.default_points = xy({{0.0, 0.0}, {1.0, 0.0}, {1.6, 0.5}, {1.0, 1.0}, {0.0, 1.0}, {-0.6, 0.5}});
   return type;
 }
@@ -301,6 +321,7 @@ TrajectoryType recordedType() {
       [](std::span<const double> v, std::span<const PathPoint> p) { return std::make_unique<RecordedPath>(p, v[0]); }};
   type.points = PathPoints::Samples;
   type.min_points = 6;
+  type.max_points = kMaxSamples;
   type.default_points = defaultSamples();
   return type;
 }

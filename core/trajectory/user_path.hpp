@@ -86,6 +86,7 @@ class WaypointPath final : public Trajectory {
   const std::vector<double>& waypointArcLengths() const { return waypoint_s_; }
 
  private:
+  void build(std::span<const PathPoint> points, double speed, double accel);
   bool closed_;
   double length_ = 0.0;
   std::unique_ptr<SplineReference> reference_;

@@ -14,6 +14,7 @@ endfunction()
 
 wmr_fuzz_target(fuzz_scenario fuzz_scenario.cpp)
 wmr_fuzz_target(fuzz_session fuzz_session.cpp)
+wmr_fuzz_target(fuzz_recorded_csv fuzz_recorded_csv.cpp)
 
 # The command line and each list option: the real parser, from app/.
 set(cli_sources fuzz_command_line.cpp ${PROJECT_SOURCE_DIR}/app/command_line.cpp

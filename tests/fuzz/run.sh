@@ -18,7 +18,7 @@ for bin in "$build"/tests/fuzz/fuzz_*; do
   name="$(basename "$bin")"
   target="${name#fuzz_}"
   dict="$here/cli.dict"
-  case "$target" in scenario|session) dict="$here/json.dict" ;; esac
+  case "$target" in scenario|session) dict="$here/json.dict" ;; recorded_csv) dict="$here/csv.dict" ;; esac
   if [ -d "$here/regressions/$target" ] && [ -n "$(ls -A "$here/regressions/$target")" ]; then
     "$bin" -runs=0 "$here/regressions/$target"/* > "$scratch/$target.regressions.log" 2>&1 ||
       { echo "fuzz: $target fails on a regression input:" >&2; tail -30 "$scratch/$target.regressions.log" >&2; exit 1; }

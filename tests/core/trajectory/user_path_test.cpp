@@ -287,6 +287,13 @@ TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
   EXPECT_EQ(makeError("recorded", builtinRegistry().trajectory("recorded", "t")->default_points, {{"smoothing_s", 0.5}}),
             "trajectory.smoothing_s: expected a knot spacing the samples can fill (every knot span needs samples of its "
             "own; a longer one, or 0 to pass through every sample), got 0.5 s, with too few samples after t = 0 s");
+  // Bounds that keep the fits' time and memory finite.
+  EXPECT_EQ(makeError("recorded", builtinRegistry().trajectory("recorded", "t")->default_points, {{"smoothing_s", 1e-300}}),
+            "trajectory.smoothing_s: expected a knot spacing the samples can fill (every knot span needs samples of its "
+            "own; a longer one, or 0 to pass through every sample), got 1e-300 s, with too few samples after t = 0 s");
+  std::vector<PathPoint> many;
+  for (int k = 0; k <= 5000; ++k) many.push_back({0.0, 0.01 * k, 0.0});
+  EXPECT_EQ(makeError("waypoints", many), "trajectory.points: expected at most 5000 waypoints, got 5001");
   // A recording that stands still has no heading there.
   std::vector<PathPoint> still;
   for (int k = 0; k < 10; ++k) still.push_back({double(k), k < 5 ? 0.0 : 0.1 * (k - 4), 0.0});
