@@ -116,6 +116,8 @@ if(WMR_BUILD_APP)
   wmr_window_tests(wmr_gui_tests gui/main_window_test.cpp MainWindowTest)
   # The window as a workbench (issue 15).
   wmr_window_tests(wmr_workbench_tests gui/workbench_test.cpp WorkbenchTest)
+  # A user's path drawn on the trajectory plot (issue 16).
+  wmr_window_tests(wmr_path_editing_tests gui/path_editing_test.cpp PathEditingTest)
 
   # The window paths under a real X server.
   find_program(XVFB_RUN xvfb-run)
@@ -164,7 +166,7 @@ if(WMR_TSAN)
   add_test(NAME tsan_canary_thread_wake_is_clean COMMAND tsan_canary thread-wake)
   set_tests_properties(tsan_canary_thread_wake_is_clean PROPERTIES LABELS tsan ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        PASS_REGULAR_EXPRESSION "sum 499500" FAIL_REGULAR_EXPRESSION "ThreadSanitizer")
-  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests wmr_workbench_tests tsan_canary)
+  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests wmr_workbench_tests wmr_path_editing_tests tsan_canary)
 endif()
 
 find_package(benchmark QUIET)

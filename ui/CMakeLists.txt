@@ -34,6 +34,7 @@ add_library(wmr_ui STATIC
   plots/figure_set.cpp
   plots/figure_widget.cpp
   plots/image_document.cpp
+  plots/path_editor.cpp
   plots/plot_exporter.cpp
   plots/run_series.cpp
 )

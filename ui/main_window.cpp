@@ -2,6 +2,7 @@
 
 #include "dialogs/export_dialog.hpp"
 #include "document/edit_history.hpp"
+#include "plots/path_editor.hpp"
 #include "document/shortcut_router.hpp"
 #include "document/wheel_guard.hpp"
 
@@ -97,6 +98,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     figures_.push_back(figure);
     grid->addWidget(figure, cell / 2, cell % 2);
     ++cell;
+    if (spec.trajectory) path_editor_ = new PathEditor(figure->plot());
   }
   setCentralWidget(central);
 
@@ -205,6 +207,18 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   });
   connect(scenario_, &ScenarioPanel::saveRequested, this, &MainWindow::saveScenarioDialog);
   connect(gains_, &GainsPanel::paramsChanged, this, [this] { runEdit(); });
+  // A waypoint edited on the trajectory plot: each move of a drag runs (latest wins), the history
+  // takes the edit once it is finished.
+  connect(path_editor_, &PathEditor::changed, this, [this](const QString& action, bool finished) {
+    scenario_->setPoints(path_editor_->points());
+    if (finished) {
+      runEdit(action.toStdString());
+    } else {
+      markEdited();
+      requestRun();
+    }
+  });
+  connect(path_editor_, &PathEditor::refused, this, [this](const QString& why) { statusBar()->showMessage(why); });
   connect(gains_, &GainsPanel::resetRequested, this, &MainWindow::resetGains);
   connect(gain_sets_, &GainSetsPanel::storeRequested, this, &MainWindow::storeGainSet);
   connect(gain_sets_, &GainSetsPanel::applyRequested, this, &MainWindow::applyGainSet);
@@ -423,6 +437,9 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
     f->setRun(log);
   }
   robot_->setRun(log, doc_.result()->scenario.robot, doc_.result()->summary.status == RunStatus::Ok);
+  std::vector<QPointF> beyond;
+  for (const auto& [x, y] : doc_.result()->reference_beyond_drive) beyond.emplace_back(x, y);
+  path_editor_->setFlagged(beyond);
   // The cursors follow the robot view to the new run's sample (a diverged run's last one), and
   // back to the chosen time with the next run that reaches it.
   if (figures_.front()->timeCursor()) moveTimeCursors();
@@ -450,6 +467,8 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
                      QString::fromStdString(formatScientific(r.metrics.itae)));
   else
     text += QString("DIVERGED at t = %1 s: these gains do not track the reference").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 2);
+  if (!beyond.empty())
+    text += QString(" · the reference asks more than the drive's wheel speed at %1 samples (red on the trajectory)").arg(beyond.size());
   statusBar()->showMessage(text);
   Q_EMIT runShown(generation);
 }
@@ -482,6 +501,7 @@ void MainWindow::showScenario(const Scenario& scenario, const std::string& case_
   gains_->setParams(scenario.params());
   gains_->setController(*scenario.controller);
   pso_->setContext(*scenario.controller, case_name);
+  showPath(scenario);
   updateTitle();
   requestRun();
   history_->reset(editedScenario());  // a new document: a new history
@@ -812,8 +832,17 @@ void MainWindow::restoreEdit(const Scenario& s) {
   gains_->setParams(s.params());
   gains_->setController(*s.controller);
   pso_->setContext(*s.controller, doc_.caseName());
+  showPath(s);
   markEdited();
   requestRun();
+}
+
+void MainWindow::showPath(const Scenario& s) {
+  const TrajectoryType& type = *s.trajectory.type;
+  if (type.points == PathPoints::Waypoints)
+    path_editor_->setPath(s.trajectory.points, type.name == "lap", type.min_points);
+  else
+    path_editor_->setPath({}, false, 0);
 }
 
 bool MainWindow::undo() {

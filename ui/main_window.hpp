@@ -36,6 +36,7 @@ class WheelGuard;
 class EditHistory;
 class CasesPanel;
 class GainSetsPanel;
+class PathEditor;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -109,6 +110,7 @@ class MainWindow : public QMainWindow {
   RobotView* robotView() const { return robot_; }
   CasesPanel* casesPanel() const { return cases_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
+  PathEditor* pathEditor() const { return path_editor_; }
   SimulationWorker* simulationWorker() const { return sim_; }
   TuningWorker* tuningWorker() const { return tuner_; }
   QStringList recentFiles() const;
@@ -145,6 +147,8 @@ class MainWindow : public QMainWindow {
   /// After the user edited the gains or a setting: marks the document, runs, records it for undo
   /// (`action` names a change of several settings at once).
   void runEdit(const std::string& action = {});
+  /// The trajectory plot's waypoint handles for this scenario (none for the paper's shapes).
+  void showPath(const Scenario& scenario);
   /// Puts an undone or redone state on the panels and runs it.
   void restoreEdit(const Scenario& s);
   /// The session as it would be saved now (the document's, with the gain sets).
@@ -198,6 +202,7 @@ class MainWindow : public QMainWindow {
   PsoPanel* pso_;
   RobotView* robot_;
   std::vector<FigureWidget*> figures_;
+  PathEditor* path_editor_ = nullptr;  ///< on the trajectory plot
   QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *uncertainty_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
   ShortcutRouter* shortcuts_ = nullptr;

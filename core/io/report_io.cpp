@@ -276,6 +276,10 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
                   score(m.control_effort) + " N²·m²·s.\n";
     if (ok) md += "\nPeaks over the samples: |v| " + formatSignificant(m.peak_v) + " m/s, |ω| " + formatSignificant(m.peak_omega) +
                   " rad/s, wheel |τ| " + formatSignificant(m.peak_tau) + " N·m.\n";
+    if (!r.reference_beyond_drive.empty())
+      md += "\nThe reference asks more than the drive's no-load wheel speed at " +
+            std::to_string(r.reference_beyond_drive.size()) + " of its " + std::to_string(sim.sampleCount()) +
+            " sample times (docs/model.md §13): no gains can track it there.\n";
     if (sc.plant.any()) {
       md += "\nPlant: " + plantSettingsText(sc.plant) + ".";
       if (sc.plant.actuator)

@@ -1,5 +1,6 @@
 #include "scenario/case_run.hpp"
 
+#include <cmath>
 #include <utility>
 
 #include "common/demand.hpp"
@@ -30,7 +31,22 @@ CaseRun runCase(const Scenario& scenario, std::stop_token stop) {
   result.scenario = scenario;
   const CaseAssembly assembly(scenario);
   result.summary = assembly.run(scenario.params(), &result.log, std::move(stop));
+  result.reference_beyond_drive = referenceBeyondDrive(assembly.scenario(), assembly.trajectory());
   return result;
+}
+
+std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scenario, const Trajectory& reference) {
+  std::vector<std::pair<double, double>> out;
+  const PlantSettings& plant = scenario.plant;
+  if (!plant.actuator || !plant.actuator->no_load_speed_radps) return out;
+  const double limit = *plant.actuator->no_load_speed_radps;
+  const RobotParams& robot = plant.robot ? *plant.robot : scenario.robot;  // the simulated robot's wheels
+  const SimulationSettings& sim = scenario.simulation;
+  for (std::size_t k = 0; k < sim.sampleCount(); ++k) {
+    const ReferenceSample r = reference.at(static_cast<double>(k) * sim.sample_period_s);
+    if ((std::abs(r.v) + robot.half_track_m * std::abs(r.omega)) / robot.wheel_radius_m > limit) out.emplace_back(r.x, r.y);
+  }
+  return out;
 }
 
 std::string statusName(RunStatus status) {

@@ -5,6 +5,8 @@
 #include <memory>
 #include <stop_token>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "control/controller_params.hpp"
 #include "scenario/scenario.hpp"
@@ -18,7 +20,15 @@ struct CaseRun {
   Scenario scenario;
   RunSummary summary;
   RunLog log;
+  /// Where the reference asks more of the drive than it can give (docs/model.md §13): the
+  /// reference's (x_r, y_r) at each sample time t_k = k T0 of the whole duration (whether or not
+  /// the run got there) at which following it alone needs a wheel rate (|v_r| + b |ω_r|)/r above
+  /// the plant's no-load speed. Empty when the plant gives no speed limit.
+  std::vector<std::pair<double, double>> reference_beyond_drive;
 };
+
+/// That check for a scenario and its reference (runCase fills CaseRun::reference_beyond_drive).
+std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scenario, const Trajectory& reference);
 
 /// Simulates one scenario with its own controller and a full log (the scenario must be valid).
 /// A stop request ends it early with summary.cancelled set.

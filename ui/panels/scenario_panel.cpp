@@ -139,7 +139,23 @@ void ScenarioPanel::buildReferenceRows(const TrajectoryType& type) {
     reference_form_->addRow(QString::fromStdString(field.label), box);
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ScenarioPanel::edited);
   }
+  points_label_ = nullptr;
+  if (type.points != PathPoints::None) {
+    points_label_ = new QLabel(reference_group_);
+    points_label_->setObjectName("reference-points");
+    points_label_->setWordWrap(true);
+    reference_form_->addRow(type.points == PathPoints::Waypoints ? "waypoints" : "samples", points_label_);
+  }
   reference_type_ = type.name;
+}
+
+void ScenarioPanel::setPoints(std::vector<PathPoint> points) {
+  points_ = std::move(points);
+  if (!points_label_) return;
+  const QString count = QString::number(points_.size());
+  points_label_->setText(shown_.trajectory.type->points == PathPoints::Waypoints
+                             ? count + " (on the trajectory plot: click to add, drag to move, right-click or Delete to remove)"
+                             : count + " recorded (t, x, y)");
 }
 
 void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name) {
@@ -173,6 +189,7 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
   reference_group_->setTitle("Reference: " + QString::fromStdString(s.trajectory.typeName()));
   reference_group_->setToolTip(QString::fromStdString(s.trajectory.type->description));
   for (std::size_t i = 0; i < reference_.size(); ++i) reference_[i]->setValue(s.trajectory.values[i]);
+  setPoints(s.trajectory.points);
   initial_x_->setValue(s.initial.x_m);
   initial_y_->setValue(s.initial.y_m);
   initial_theta_->setValue(s.initial.theta_rad);
@@ -193,6 +210,7 @@ Scenario ScenarioPanel::applyTo(Scenario s) const {
   if (s.trajectory.typeName() == reference_type_ && shown_.trajectory.typeName() == reference_type_)
     for (std::size_t i = 0; i < reference_.size(); ++i)
       s.trajectory.values[i] = exactOr(reference_[i], shown_.trajectory.values[i]);
+  if (s.trajectory.typeName() == reference_type_ && s.trajectory.type->points != PathPoints::None) s.trajectory.points = points_;
   s.initial.x_m = exactOr(initial_x_, shown_.initial.x_m);
   s.initial.y_m = exactOr(initial_y_, shown_.initial.y_m);
   s.initial.theta_rad = exactOr(initial_theta_, shown_.initial.theta_rad);

@@ -39,6 +39,9 @@ class ScenarioPanel : public QWidget {
   void showError(const QString& message);
   /// Back to the case entry last set (after a choice that was not carried out).
   void revertCaseChoice();
+  /// A user path's points as edited on the trajectory plot (no edited(): the caller runs them).
+  void setPoints(std::vector<PathPoint> points);
+  const std::vector<PathPoint>& points() const { return points_; }
 
   QComboBox* caseBox() const { return case_; }
   QComboBox* controllerBox() const { return controller_; }
@@ -79,6 +82,8 @@ class ScenarioPanel : public QWidget {
   QFormLayout* reference_form_;
   std::string reference_type_;                ///< the type the rows were built for
   std::vector<QDoubleSpinBox*> reference_;    ///< one per field of the reference's type
+  QLabel* points_label_ = nullptr;            ///< a user path's: how many points, how to edit them
+  std::vector<PathPoint> points_;             ///< a user path's points, as edited
   QDoubleSpinBox *initial_x_, *initial_y_, *initial_theta_;
   QComboBox* integrator_;
   QLabel* description_;

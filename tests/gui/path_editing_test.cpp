@@ -1,0 +1,168 @@
+// A user's path drawn on the trajectory plot (issue 16): add, drag and delete waypoints with the
+// mouse, each edit a new run and an undo step; the reference that asks more of the drive than it
+// can give is flagged.
+
+#include <QStatusBar>
+#include <QUndoStack>
+#include <QtTest>
+#include <cmath>
+#include <qwt_plot.h>
+#include <qwt_scale_map.h>
+
+#include "document/edit_history.hpp"
+#include "gui_test_main.hpp"
+#include "io/scenario_io.hpp"
+#include "panels/scenario_panel.hpp"
+#include "plots/path_editor.hpp"
+#include "window_fixture.hpp"
+
+using namespace wmr;
+using namespace wmr::ui;
+
+namespace {
+
+Scenario corridor() { return loadScenarioFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/corridor.json"); }
+
+const FigureWidget* trajectoryOf(const MainWindow& w) {
+  for (const FigureWidget* f : w.figures())
+    if (f->spec().trajectory) return f;
+  return nullptr;
+}
+
+QPoint pixelOf(const QwtPlot* plot, double x, double y) {
+  return QPointF(plot->canvasMap(QwtPlot::xBottom).transform(x), plot->canvasMap(QwtPlot::yLeft).transform(y)).toPoint();
+}
+
+QPointF dataOf(const QwtPlot* plot, const QPoint& p) {
+  return {plot->canvasMap(QwtPlot::xBottom).invTransform(p.x()), plot->canvasMap(QwtPlot::yLeft).invTransform(p.y())};
+}
+
+/// A mouse move with the left button held (QTest::mouseMove moves the cursor only).
+void dragTo(QWidget* canvas, const QPoint& p) {
+  QMouseEvent move(QEvent::MouseMove, p, canvas->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(canvas, &move);
+}
+
+/// Until the trajectory plot shows the corridor (0 … 3 m along x): its maps are the new run's.
+bool showsCorridor(const QwtPlot* plot) {
+  return plot->canvasMap(QwtPlot::xBottom).s2() >= 3.0 && plot->canvasMap(QwtPlot::yLeft).s2() >= 1.5;
+}
+
+/// The closest the run's reference comes to p [m].
+double referenceDistance(const RunLog& log, const QPointF& p) {
+  double best = 1e9;
+  for (const Sample& s : log.samples) best = std::min(best, std::hypot(s.x_r - p.x(), s.y_r - p.y()));
+  return best;
+}
+
+}  // namespace
+
+class PathEditingTest : public QObject {
+  Q_OBJECT
+
+ private:
+  testing::WindowFixture fx_;
+
+ private Q_SLOTS:
+  void cleanup() { fx_.close(); }
+
+  void addDragAndDeleteWaypointsWithTheMouseAndTheRunFollows() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const Scenario loaded = corridor();
+    QVERIFY(w.openScenario(loaded, "corridor.json"));
+    QTRY_VERIFY(w.currentResult()->scenario.name == "corridor");
+    PathEditor* editor = w.pathEditor();
+    QCOMPARE(editor->points().size(), 10u);
+    QwtPlot* plot = trajectoryOf(w)->plot();
+    QWidget* canvas = plot->canvas();
+    QTRY_VERIFY(showsCorridor(plot));
+
+    // Drag waypoint 6 (1.5, 1.0) 40 pixels to the right: the run's reference goes through it.
+    std::size_t shown = w.runsShown();
+    const QPoint from = pixelOf(plot, 1.5, 1.0), to = from + QPoint(40, 0);
+    QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, from);
+    for (int dx = 10; dx <= 40; dx += 10) dragTo(canvas, from + QPoint(dx, 0));
+    QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, to);
+    const QPointF moved = dataOf(plot, to);
+    QVERIFY(std::abs(editor->points()[5].x - moved.x()) < 1e-9);
+    QVERIFY(moved.x() > 1.6);
+    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points == editor->points());
+    QVERIFY2(referenceDistance(w.currentResult()->log, moved) < 0.005, "the reference passes the moved waypoint");
+    QUndoStack* stack = w.history()->stack();
+    QCOMPARE(stack->text(stack->index() - 1), QString("move waypoint 6"));
+
+    // A click on the canvas away from the handles adds a waypoint where it lengthens the path
+    // least: between (0.5, 0) and (1, 0).
+    shown = w.runsShown();
+    QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, pixelOf(plot, 0.75, 0.25));
+    QCOMPARE(editor->points().size(), 11u);
+    QVERIFY(std::abs(editor->points()[2].x - 0.75) < 0.02 && std::abs(editor->points()[2].y - 0.25) < 0.02);
+    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points.size() == 11u);
+    QVERIFY(referenceDistance(w.currentResult()->log, {editor->points()[2].x, editor->points()[2].y}) < 0.005);
+    QCOMPARE(stack->text(stack->index() - 1), QString("add waypoint 3"));
+
+    // A right click on a handle removes it; so does Delete on the one last pressed.
+    shown = w.runsShown();
+    QTest::mouseClick(canvas, Qt::RightButton, Qt::NoModifier, pixelOf(plot, editor->points()[2].x, editor->points()[2].y));
+    QCOMPARE(editor->points().size(), 10u);
+    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points.size() == 10u);
+    QCOMPARE(stack->text(stack->index() - 1), QString("remove waypoint 3"));
+    QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, pixelOf(plot, 3.0, 1.5));  // press and release: selects
+    QCOMPARE(editor->selected().value_or(99), 9u);
+    QCOMPARE(editor->points().size(), 10u);  // a press without a move changes nothing
+    canvas->setFocus();
+    QTest::keyClick(canvas, Qt::Key_Delete);
+    QCOMPARE(editor->points().size(), 9u);
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points.size() == 9u);
+
+    // Undo goes back through every edit to the file's points, exactly; redo forward again.
+    for (int k = 0; k < 4; ++k) QVERIFY(w.undo());
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points == loaded.trajectory.points);
+    QVERIFY(editor->points() == loaded.trajectory.points);
+    QVERIFY(w.redo());
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points[5].x == moved.x());
+    QVERIFY(editor->points()[5].x == moved.x());
+
+    // At its fewest waypoints a path keeps them, and says why.
+    while (editor->points().size() > 6) {
+      const PathPoint p = editor->points().back();
+      QTest::mouseClick(canvas, Qt::RightButton, Qt::NoModifier, pixelOf(plot, p.x, p.y));
+    }
+    const PathPoint last = editor->points().back();
+    QTest::mouseClick(canvas, Qt::RightButton, Qt::NoModifier, pixelOf(plot, last.x, last.y));
+    QCOMPARE(editor->points().size(), 6u);
+    QCOMPARE(w.statusBar()->currentMessage(), QString("not removed: this path needs at least 6 waypoints"));
+
+    // Shift+click and Ctrl+drag stay the plot's own: no waypoint is added.
+    QTest::mouseClick(canvas, Qt::LeftButton, Qt::ShiftModifier, pixelOf(plot, 0.75, 0.6));
+    QCOMPARE(editor->points().size(), 6u);
+  }
+
+  void aPapersShapeHasNoHandlesAndADemandBeyondTheDriveIsFlagged() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(!w.pathEditor()->active());  // circle-1
+    QVERIFY(w.pathEditor()->flagged().empty());
+    // The corridor on a drive whose wheels turn at most 2 rad/s: cruising at 0.1 m/s needs
+    // 0.1 / 0.033 = 3.0 rad/s.
+    Scenario s = corridor();
+    s.plant.actuator = ActuatorLimits{1.0, 2.0};
+    QVERIFY(w.openScenario(s, "corridor.json"));
+    QTRY_VERIFY(w.currentResult()->scenario.name == "corridor" && !w.pathEditor()->flagged().empty());
+    const std::size_t flagged = w.pathEditor()->flagged().size();
+    // All the way but the ramps, over the whole duration (this run diverges at once: the drive
+    // cannot keep up).
+    QVERIFY(flagged > s.simulation.sampleCount() / 2);
+    QVERIFY(flagged < s.simulation.sampleCount());
+    QVERIFY2(w.statusBar()->currentMessage().contains(QString("the reference asks more than the drive's wheel speed at %1 samples").arg(flagged)),
+             qPrintable(w.statusBar()->currentMessage()));
+    // At 3.5 rad/s only the turns ask too much (the outer wheel runs faster there).
+    s.plant.actuator = ActuatorLimits{1.0, 3.1};
+    QVERIFY(w.openScenario(s, "corridor.json"));
+    QTRY_VERIFY(w.pathEditor()->flagged().size() < flagged && !w.pathEditor()->flagged().empty());
+  }
+};
+
+WMR_GUI_TEST_MAIN(PathEditingTest)
+#include "path_editing_test.moc"
