@@ -12,7 +12,9 @@
 #include "document/edit_history.hpp"
 #include "gui_test_main.hpp"
 #include "io/scenario_io.hpp"
+#include "panels/gains_panel.hpp"
 #include "panels/scenario_panel.hpp"
+#include <QTableWidget>
 #include "plots/path_editor.hpp"
 #include "window_fixture.hpp"
 
@@ -74,6 +76,8 @@ class PathEditingTest : public QObject {
     QTRY_VERIFY(w.currentResult()->scenario.name == "corridor");
     PathEditor* editor = w.pathEditor();
     QCOMPARE(editor->points().size(), 10u);
+    // No paper MSE for a user's path: its column is not shown (circle-1's was).
+    QVERIFY(w.gainsPanel()->scores()->isColumnHidden(GainsPanel::kPaper));
     QwtPlot* plot = trajectoryOf(w)->plot();
     QWidget* canvas = plot->canvas();
     QTRY_VERIFY(showsCorridor(plot));
@@ -143,6 +147,7 @@ class PathEditingTest : public QObject {
     MainWindow& w = fx_.open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     QVERIFY(!w.pathEditor()->active());  // circle-1
+    QVERIFY(!w.gainsPanel()->scores()->isColumnHidden(GainsPanel::kPaper));
     QVERIFY(w.pathEditor()->flagged().empty());
     // The corridor on a drive whose wheels turn at most 2 rad/s: cruising at 0.1 m/s needs
     // 0.1 / 0.033 = 3.0 rad/s.

@@ -303,6 +303,8 @@ void GainsPanel::showScores(const CaseRun* run, const CaseRun* baseline) {
   unpin_->setEnabled(baseline != nullptr);
   scores_->setColumnHidden(kBaseline, baseline == nullptr);
   scores_->setColumnHidden(kDelta, baseline == nullptr);
+  // The paper has MSE for its six cases only: no empty column for a user's path.
+  scores_->setColumnHidden(kPaper, !(run && run->scenario.paper_mse));
 }
 
 void GainsPanel::showPopulation(const MonteCarloResult* mc, bool pending) {
