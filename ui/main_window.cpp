@@ -3,6 +3,7 @@
 #include "dialogs/export_dialog.hpp"
 #include "document/edit_history.hpp"
 #include "plots/path_editor.hpp"
+#include "trajectory/user_path.hpp"
 #include "document/shortcut_router.hpp"
 #include "document/wheel_guard.hpp"
 
@@ -66,6 +67,35 @@ constexpr int kDrawIntervalMs = 40;  // the PSO views redraw at most 25 times a 
 constexpr int kMaxRecent = 8;
 constexpr int kRecoveryIntervalMs = 3000;  // unsaved work is at most this old in the recovery file
 
+/// A user's path as the Scenario dock sums it up: its length and how long it takes, and whether
+/// the run ends before it does (empty for the paper's shapes).
+QString pathSummary(const Scenario& s) {
+  if (s.trajectory.type->points == PathPoints::None) return {};
+  std::unique_ptr<Trajectory> made;
+  try {
+    made = s.trajectory.make();
+  } catch (const std::invalid_argument& e) {
+    return QString::fromStdString(e.what());
+  }
+  const double duration = s.simulation.duration_s;
+  const auto seconds = [](double t) { return QString::number(t, 'f', 1) + " s"; };
+  QString text, late;
+  if (const auto* path = dynamic_cast<const WaypointPath*>(made.get())) {
+    const double end = path->profile().endTime();
+    if (std::isfinite(end)) {
+      text = QString("%1 m, %2 from rest to rest").arg(path->length(), 0, 'f', 2).arg(seconds(end));
+      if (end > duration) late = " — the run ends at " + seconds(duration) + ", before the path does";
+    } else {
+      const double lap = path->length() / path->profile().peakSpeed();
+      text = QString("one lap %1 m, %2 a lap at speed").arg(path->length(), 0, 'f', 2).arg(seconds(lap));
+    }
+  } else if (const auto* recorded = dynamic_cast<const RecordedPath*>(made.get())) {
+    text = "recorded over " + seconds(recorded->duration());
+    if (recorded->duration() > duration) late = " — the run ends at " + seconds(duration) + ", before the recording does";
+  }
+  return text + late;
+}
+
 std::shared_ptr<const RunLog> logOf(const CaseRunPtr& result) {
   return result ? std::shared_ptr<const RunLog>(result, &result->log) : nullptr;
 }
@@ -98,7 +128,10 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     figures_.push_back(figure);
     grid->addWidget(figure, cell / 2, cell % 2);
     ++cell;
-    if (spec.trajectory) path_editor_ = new PathEditor(figure->plot());
+    if (spec.trajectory) {
+      trajectory_figure_ = figure;
+      path_editor_ = new PathEditor(figure->plot());
+    }
   }
   setCentralWidget(central);
 
@@ -172,7 +205,12 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   statusBar()->showMessage("ready");
 
   connect(sim_, &SimulationWorker::finished, this, &MainWindow::onRunFinished);
-  connect(sim_, &SimulationWorker::failed, this, [this](const QString& message, quint64) { showError("not simulated: " + message); });
+  // A run the scenario cannot make (a path dragged into a reversal) is told inline, as a value
+  // being typed is: a dialog at every move of a drag would stop the drag.
+  connect(sim_, &SimulationWorker::failed, this, [this](const QString& message, quint64) {
+    scenario_->showError(message);
+    statusBar()->showMessage("not simulated: " + message);
+  });
   connect(baseline_sim_, &SimulationWorker::failed, this,
           [this](const QString& message, quint64) { showError("the session's baseline: " + message); });
   connect(baseline_sim_, &SimulationWorker::finished, this, [this](const CaseRunPtr& r, quint64) {
@@ -211,12 +249,26 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   // takes the edit once it is finished.
   connect(path_editor_, &PathEditor::changed, this, [this](const QString& action, bool finished) {
     scenario_->setPoints(path_editor_->points());
-    if (finished) {
-      runEdit(action.toStdString());
-    } else {
+    trajectory_figure_->holdView(!finished);
+    if (!finished) {
       markEdited();
       requestRun();
+      return;
     }
+    // An edit is kept only if a spline can follow the path (no reversal, no stop): else the path
+    // goes back to where it was, and the message says why.
+    try {
+      (void)editedScenario().trajectory.make();
+    } catch (const std::invalid_argument& e) {
+      path_editor_->revert();
+      scenario_->setPoints(path_editor_->points());
+      scenario_->showError({});
+      statusBar()->showMessage(QString("not changed: ") + e.what());
+      requestRun();  // the last path that runs, on screen again
+      return;
+    }
+    scenario_->setPathSummary(pathSummary(editedScenario()));
+    runEdit(action.toStdString());
   });
   connect(path_editor_, &PathEditor::refused, this, [this](const QString& why) { statusBar()->showMessage(why); });
   connect(gains_, &GainsPanel::resetRequested, this, &MainWindow::resetGains);
@@ -843,6 +895,7 @@ void MainWindow::showPath(const Scenario& s) {
     path_editor_->setPath(s.trajectory.points, type.name == "lap", type.min_points);
   else
     path_editor_->setPath({}, false, 0);
+  scenario_->setPathSummary(pathSummary(s));
 }
 
 bool MainWindow::undo() {

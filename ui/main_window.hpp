@@ -203,6 +203,7 @@ class MainWindow : public QMainWindow {
   RobotView* robot_;
   std::vector<FigureWidget*> figures_;
   PathEditor* path_editor_ = nullptr;  ///< on the trajectory plot
+  FigureWidget* trajectory_figure_ = nullptr;
   QDockWidget *scenario_dock_, *gains_dock_, *plant_dock_, *uncertainty_dock_, *pso_dock_, *robot_dock_;
   QMenu* recent_menu_ = nullptr;
   ShortcutRouter* shortcuts_ = nullptr;

@@ -56,7 +56,9 @@ std::string quoted(std::string_view text) {
 
 std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string& name) {
   std::vector<PathPoint> samples;
-  std::size_t width = 0;  // 3 or 4 once the first row is read
+  std::size_t width = 0;              // values a row has, once the header or the first row is read
+  std::size_t column[4] = {0, 1, 2, 3};  // where t, x, y and theta are in a row
+  bool has_theta = false;
   std::size_t row = 0, previous_row = 0;
   const auto fail = [&](const std::string& what) -> void {
     throw std::invalid_argument(name + ": row " + std::to_string(row) + ": " + what);
@@ -71,14 +73,19 @@ std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string
     if (line.empty() || line.front() == '#') continue;
     const std::vector<std::string_view> fields = split(line);
     double first = 0.0;
-    if (width == 0 && samples.empty() && !parseNumber(fields[0], first)) {  // a header row
-      const bool header = (fields.size() == 3 || fields.size() == 4) &&
-                          [&] {
-                            for (std::size_t c = 0; c < fields.size(); ++c)
-                              if (!isColumn(fields[c], c)) return false;
-                            return true;
-                          }();
-      if (!header) fail("expected a header t,x,y or t,x,y,theta (or a first sample), got " + quoted(line));
+    if (width == 0 && !parseNumber(fields[0], first)) {
+      // A header: the columns t, x, y (and theta) by name, anywhere among others (this program's
+      // own time series CSV is a recording too).
+      bool found[4] = {false, false, false, false};
+      for (std::size_t c = 0; c < fields.size(); ++c)
+        for (std::size_t k = 0; k < 4; ++k)
+          if (!found[k] && isColumn(fields[c], k)) {
+            found[k] = true;
+            column[k] = c;
+          }
+      if (!found[0] || !found[1] || !found[2])
+        fail("expected a header naming the columns t, x and y (and theta), or a first sample, got " + quoted(line));
+      has_theta = found[3];
       width = fields.size();
       continue;
     }
@@ -86,14 +93,16 @@ std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string
       if (fields.size() != 3 && fields.size() != 4)
         fail("expected 3 values (t, x, y) or 4 (t, x, y, theta), got " + std::to_string(fields.size()));
       width = fields.size();
+      has_theta = width == 4;
     }
     if (fields.size() != width)
       fail("expected " + std::to_string(width) + " values like the rows above, got " + std::to_string(fields.size()));
     double v[4] = {};
-    for (std::size_t c = 0; c < width; ++c) {
-      if (!parseNumber(fields[c], v[c])) fail(std::string("column ") + kColumns[c] + ": expected a number, got " + quoted(fields[c]));
-      if (!std::isfinite(v[c]))
-        fail(std::string("column ") + kColumns[c] + ": expected a finite number, got " + quoted(fields[c]));
+    for (std::size_t k = 0; k < (has_theta ? 4u : 3u); ++k) {
+      const std::string_view field = fields[column[k]];
+      if (!parseNumber(field, v[k])) fail(std::string("column ") + kColumns[k] + ": expected a number, got " + quoted(field));
+      if (!std::isfinite(v[k]))
+        fail(std::string("column ") + kColumns[k] + ": expected a finite number, got " + quoted(field));
     }
     if (!samples.empty()) {
       const double before = samples.back().t;

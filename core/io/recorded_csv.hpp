@@ -1,9 +1,10 @@
 #pragma once
 // A recorded trajectory as CSV (docs/model.md §13): one sample a row, "t,x,y" or "t,x,y,theta"
-// (seconds, metres, radians), comma-separated, optionally under a header row naming the columns
-// (t or t_s or time, x or x_m, y or y_m, theta or theta_rad). Lines starting with '#' and blank
-// lines are skipped. Times must increase strictly; every value must be a finite number. theta,
-// when given, is checked but not used: the reference's heading is the smoothed path's tangent.
+// (seconds, metres, radians), comma-separated; or under a header row naming the columns, which
+// may be anywhere among others (t or t_s or time, x or x_m, y or y_m, theta or theta_rad): this
+// program's own time series CSV is a recording too. Lines starting with '#' and blank lines are
+// skipped. Times must increase strictly; every value read must be a finite number. theta, when
+// given, is checked but not used: the reference's heading is the smoothed path's tangent.
 
 #include <cstdint>
 #include <filesystem>

@@ -71,6 +71,9 @@ TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry, cons
     }
   }
   r.finish();
+  // A user's path is fitted once here, so that a path no spline can follow (a reversal, a stop)
+  // is refused with the file, not at its first run.
+  if (spec.type->points != PathPoints::None) (void)spec.make();
   return spec;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -19,6 +20,7 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kStillSpeed = 1e-4;
 // Heading table points per knot span, and the largest turn allowed between two of them.
 constexpr int kHeadingPerSpan = 2;
+constexpr int kMaxTableDepth = 12;  // a 4096th of a table step
 constexpr double kMaxTableTurn = 0.25 * std::numbers::pi;
 // A lap's spline runs through this many waypoints before and after the lap (wrapped around), so
 // that the ends' influence, which an interpolating quintic damps by about 0.43 per knot, is below
@@ -48,34 +50,49 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
   WMR_DEMAND(spline_.valid() && to_ > from_);
   const std::size_t spans = spline_.distinctKnots().size();
   const std::size_t count = std::max<std::size_t>(256, spans * kHeadingPerSpan) + 1;
-  step_ = (to_ - from_) / static_cast<double>(count - 1);
-  heading_.reserve(count);
+  const double step = (to_ - from_) / static_cast<double>(count - 1);
   const auto near = [&](double q) {
     return std::string(where.parameter) + " = " + formatSignificant(q - where.origin) + " " + where.unit + " (" +
            where.hint + ")";
   };
-  for (std::size_t k = 0; k < count; ++k) {
-    const double q = k + 1 == count ? to_ : from_ + step_ * static_cast<double>(k);
+  const auto heading = [&](double q) {
     const PathSpline::Point d = spline_.at(q).d1;
     if (!(d.norm() >= kStillSpeed))
       throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", "a stop near " + near(q));
-    const double wrapped = std::atan2(d.y(), d.x());
-    if (k == 0) {
-      heading_.push_back(wrapped);
-      continue;
+    return std::atan2(d.y(), d.x());
+  };
+  // The table: evenly spaced, and halved where the heading turns by more than kMaxTableTurn
+  // between two entries (a tight turn), down to kMaxTableDepth halvings; a turn still that sharp
+  // there is a reversal (a cusp), where the heading flips.
+  const std::function<void(double, double, double, int)> refine = [&](double qa, double qb, double wb, int depth) {
+    const double unwrapped = wb + kTwoPi * std::round((heading_.back() - wb) / kTwoPi);
+    if (std::abs(unwrapped - heading_.back()) <= kMaxTableTurn) {
+      at_.push_back(qb);
+      heading_.push_back(unwrapped);
+      return;
     }
-    const double previous = heading_.back();
-    const double unwrapped = wrapped + kTwoPi * std::round((previous - wrapped) / kTwoPi);
-    if (std::abs(unwrapped - previous) > kMaxTableTurn)
-      throwInvalid(where.field, "a path that turns smoothly", "a reversal or a turn on the spot near " + near(q));
-    heading_.push_back(unwrapped);
+    if (depth == kMaxTableDepth)
+      throwInvalid(where.field, "a path that turns smoothly", "a reversal or a turn on the spot near " + near(qb));
+    const double mid = 0.5 * (qa + qb);
+    refine(qa, mid, heading(mid), depth + 1);
+    refine(mid, qb, wb, depth + 1);
+  };
+  at_.reserve(count);
+  heading_.reserve(count);
+  at_.push_back(from_);
+  heading_.push_back(heading(from_));
+  for (std::size_t k = 1; k < count; ++k) {
+    const double q = k + 1 == count ? to_ : from_ + step * static_cast<double>(k);
+    refine(at_.back(), q, heading(q), 0);
   }
 }
 
 double SplineReference::headingNear(double q, double wrapped) const {
-  const double k = std::round((q - from_) / step_);
-  const auto i = static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(heading_.size() - 1)));
-  return wrapped + kTwoPi * std::round((heading_[i] - wrapped) / kTwoPi);
+  // The table entry nearest q (the entries increase).
+  auto it = std::lower_bound(at_.begin(), at_.end(), q);
+  if (it == at_.end() || (it != at_.begin() && q - *(it - 1) < *it - q)) --it;
+  const double reference = heading_[static_cast<std::size_t>(it - at_.begin())];
+  return wrapped + kTwoPi * std::round((reference - wrapped) / kTwoPi);
 }
 
 ReferenceSample SplineReference::at(double q, double q_dot, double q_ddot) const {
@@ -252,7 +269,7 @@ RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing)
 }
 
 ReferenceSample RecordedPath::at(double t) const {
-  if (t >= duration_) return reference_->at(duration_, 0.0, 0.0);  // the recording's end, at rest
+  if (t > duration_) return reference_->at(duration_, 0.0, 0.0);  // after the recording's end: at rest
   return reference_->at(std::max(t, 0.0), 1.0, 0.0);
 }
 
@@ -289,9 +306,12 @@ TrajectoryType waypointsType() {
   type.points = PathPoints::Waypoints;
   type.min_points = 6;
   type.max_points = kMaxWaypoints;
-  // A corridor with two turns: along x, up, along x again.
-  type.default_points = xy({{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}, {1.35, 0.15}, {1.5, 0.5}, {1.5, 1.0},
-                            {1.65, 1.35}, {2.0, 1.5}, {2.5, 1.5}, {3.0, 1.5}});
+  // A corridor with two turns: along x, up, along x again, a waypoint every quarter metre (an
+  // interpolating spline swings out between uneven ones: 1 cm with the waypoints half a metre
+  // apart on the straights, 2.5 mm here).
+  type.default_points = xy({{0.0, 0.0}, {0.25, 0.0}, {0.5, 0.0}, {0.75, 0.0}, {1.0, 0.0}, {1.3, 0.1}, {1.45, 0.35},
+                            {1.5, 0.6}, {1.5, 0.9}, {1.55, 1.15}, {1.7, 1.4}, {2.0, 1.5}, {2.25, 1.5}, {2.5, 1.5},
+                            {2.75, 1.5}, {3.0, 1.5}});
   return type;
 }
 

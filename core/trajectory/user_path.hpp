@@ -36,8 +36,8 @@ class SplineReference {
     const char* hint;
   };
   /// Throws std::invalid_argument naming the field and the place where the spline's tangent
-  /// vanishes (a cusp or a stop: no heading) or turns by more than an eighth of a turn between
-  /// two table points (a reversal).
+  /// vanishes (a stop: no heading) or turns by more than an eighth of a turn within 1/4096 of a
+  /// table step (a reversal, a cusp).
   SplineReference(PathSpline spline, double from, double to, const Where& where);
   ReferenceSample at(double q, double q_dot, double q_ddot) const;
   const PathSpline& spline() const { return spline_; }
@@ -49,8 +49,8 @@ class SplineReference {
  private:
   double headingNear(double q, double wrapped) const;
   PathSpline spline_;
-  double from_, to_, step_;
-  std::vector<double> heading_;  // unwrapped θ at from_ + k step_
+  double from_, to_;
+  std::vector<double> at_, heading_;  // the unwrapped θ at increasing q
 };
 
 /// Constant speed along the arc length with smooth ramps: from rest, s̈ follows the quintic

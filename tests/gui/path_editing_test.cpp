@@ -14,6 +14,7 @@
 #include "io/scenario_io.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/scenario_panel.hpp"
+#include <QLabel>
 #include <QTableWidget>
 #include "plots/path_editor.hpp"
 #include "window_fixture.hpp"
@@ -75,58 +76,81 @@ class PathEditingTest : public QObject {
     QVERIFY(w.openScenario(loaded, "corridor.json"));
     QTRY_VERIFY(w.currentResult()->scenario.name == "corridor");
     PathEditor* editor = w.pathEditor();
-    QCOMPARE(editor->points().size(), 10u);
+    QCOMPARE(editor->points().size(), 16u);
+    // The dock sums the path up: its length and time from rest to rest.
+    const QLabel* summary = w.scenarioPanel()->findChild<QLabel*>("reference-path-summary");
+    QVERIFY(summary != nullptr);
+    QVERIFY2(summary->text().contains(" m, ") && summary->text().endsWith(" s from rest to rest"), qPrintable(summary->text()));
     // No paper MSE for a user's path: its column is not shown (circle-1's was).
     QVERIFY(w.gainsPanel()->scores()->isColumnHidden(GainsPanel::kPaper));
     QwtPlot* plot = trajectoryOf(w)->plot();
     QWidget* canvas = plot->canvas();
     QTRY_VERIFY(showsCorridor(plot));
 
-    // Drag waypoint 6 (1.5, 1.0) 40 pixels to the right: the run's reference goes through it.
+    // Drag waypoint 9 (1.5, 0.9) 12 pixels to the right: the run's reference goes through it.
     std::size_t shown = w.runsShown();
-    const QPoint from = pixelOf(plot, 1.5, 1.0), to = from + QPoint(40, 0);
+    QCOMPARE(editor->points()[8].y, 0.9);
+    const QPoint from = pixelOf(plot, 1.5, 0.9), to = from + QPoint(12, 0);
     QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, from);
-    for (int dx = 10; dx <= 40; dx += 10) dragTo(canvas, from + QPoint(dx, 0));
+    for (int dx = 3; dx <= 12; dx += 3) dragTo(canvas, from + QPoint(dx, 0));
     QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, to);
     const QPointF moved = dataOf(plot, to);
-    QVERIFY(std::abs(editor->points()[5].x - moved.x()) < 1e-9);
-    QVERIFY(moved.x() > 1.6);
+    QVERIFY(std::abs(editor->points()[8].x - moved.x()) < 1e-9);
+    QVERIFY(moved.x() > 1.52);
     QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points == editor->points());
     QVERIFY2(referenceDistance(w.currentResult()->log, moved) < 0.005, "the reference passes the moved waypoint");
     QUndoStack* stack = w.history()->stack();
-    QCOMPARE(stack->text(stack->index() - 1), QString("move waypoint 6"));
+    QCOMPARE(stack->text(stack->index() - 1), QString("move waypoint 9"));
 
     // A click on the canvas away from the handles adds a waypoint where it lengthens the path
-    // least: between (0.5, 0) and (1, 0).
+    // least: between (0.5, 0) and (0.75, 0).
     shown = w.runsShown();
-    QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, pixelOf(plot, 0.75, 0.25));
-    QCOMPARE(editor->points().size(), 11u);
-    QVERIFY(std::abs(editor->points()[2].x - 0.75) < 0.02 && std::abs(editor->points()[2].y - 0.25) < 0.02);
-    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points.size() == 11u);
-    QVERIFY(referenceDistance(w.currentResult()->log, {editor->points()[2].x, editor->points()[2].y}) < 0.005);
-    QCOMPARE(stack->text(stack->index() - 1), QString("add waypoint 3"));
+    QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, pixelOf(plot, 0.6, 0.3));
+    QCOMPARE(editor->points().size(), 17u);
+    QVERIFY(std::abs(editor->points()[3].x - 0.6) < 0.02 && std::abs(editor->points()[3].y - 0.3) < 0.02);
+    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points.size() == 17u);
+    QVERIFY(referenceDistance(w.currentResult()->log, {editor->points()[3].x, editor->points()[3].y}) < 0.005);
+    QCOMPARE(stack->text(stack->index() - 1), QString("add waypoint 4"));
 
     // A right click on a handle removes it; so does Delete on the one last pressed.
     shown = w.runsShown();
-    QTest::mouseClick(canvas, Qt::RightButton, Qt::NoModifier, pixelOf(plot, editor->points()[2].x, editor->points()[2].y));
-    QCOMPARE(editor->points().size(), 10u);
-    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points.size() == 10u);
-    QCOMPARE(stack->text(stack->index() - 1), QString("remove waypoint 3"));
+    QTest::mouseClick(canvas, Qt::RightButton, Qt::NoModifier, pixelOf(plot, editor->points()[3].x, editor->points()[3].y));
+    QCOMPARE(editor->points().size(), 16u);
+    QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points.size() == 16u);
+    QCOMPARE(stack->text(stack->index() - 1), QString("remove waypoint 4"));
     QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, pixelOf(plot, 3.0, 1.5));  // press and release: selects
-    QCOMPARE(editor->selected().value_or(99), 9u);
-    QCOMPARE(editor->points().size(), 10u);  // a press without a move changes nothing
+    QCOMPARE(editor->selected().value_or(99), 15u);
+    QCOMPARE(editor->points().size(), 16u);  // a press without a move changes nothing
     canvas->setFocus();
     QTest::keyClick(canvas, Qt::Key_Delete);
-    QCOMPARE(editor->points().size(), 9u);
-    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points.size() == 9u);
+    QCOMPARE(editor->points().size(), 15u);
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points.size() == 15u);
 
     // Undo goes back through every edit to the file's points, exactly; redo forward again.
     for (int k = 0; k < 4; ++k) QVERIFY(w.undo());
     QTRY_VERIFY(w.currentResult()->scenario.trajectory.points == loaded.trajectory.points);
     QVERIFY(editor->points() == loaded.trajectory.points);
     QVERIFY(w.redo());
-    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points[5].x == moved.x());
-    QVERIFY(editor->points()[5].x == moved.x());
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points[8].x == moved.x());
+    QVERIFY(editor->points()[8].x == moved.x());
+
+    // An edit that leaves a path no spline can follow (here a waypoint on its neighbour, which a
+    // drag with the mouse can hardly make exactly) is not kept: the path goes back to where it
+    // was before the edit, the message says why (no dialog), the history has no entry and the
+    // last run stays on screen.
+    const int index_before = stack->index();
+    const std::vector<PathPoint> good = editor->points();
+    QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, pixelOf(plot, good[2].x, good[2].y));  // an edit begins
+    std::vector<PathPoint> reversal = good;
+    reversal[2] = reversal[1];
+    editor->setPath(reversal, false, 6);
+    Q_EMIT editor->changed("move waypoint 3", true);
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("not changed: trajectory.points[2]: expected a point apart from points[1]"),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(fx_.errors.isEmpty());
+    QVERIFY(editor->points() == good);
+    QCOMPARE(stack->index(), index_before);
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points == good);
 
     // At its fewest waypoints a path keeps them, and says why.
     while (editor->points().size() > 6) {
@@ -139,7 +163,7 @@ class PathEditingTest : public QObject {
     QCOMPARE(w.statusBar()->currentMessage(), QString("not removed: this path needs at least 6 waypoints"));
 
     // Shift+click and Ctrl+drag stay the plot's own: no waypoint is added.
-    QTest::mouseClick(canvas, Qt::LeftButton, Qt::ShiftModifier, pixelOf(plot, 0.75, 0.6));
+    QTest::mouseClick(canvas, Qt::LeftButton, Qt::ShiftModifier, pixelOf(plot, 0.6, 0.6));
     QCOMPARE(editor->points().size(), 6u);
   }
 

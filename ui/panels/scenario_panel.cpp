@@ -139,14 +139,25 @@ void ScenarioPanel::buildReferenceRows(const TrajectoryType& type) {
     reference_form_->addRow(QString::fromStdString(field.label), box);
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ScenarioPanel::edited);
   }
-  points_label_ = nullptr;
+  points_label_ = path_summary_ = nullptr;
   if (type.points != PathPoints::None) {
     points_label_ = new QLabel(reference_group_);
     points_label_->setObjectName("reference-points");
     points_label_->setWordWrap(true);
     reference_form_->addRow(type.points == PathPoints::Waypoints ? "waypoints" : "samples", points_label_);
+    path_summary_ = new QLabel(reference_group_);
+    path_summary_->setObjectName("reference-path-summary");
+    path_summary_->setWordWrap(true);
+    reference_form_->addRow("path", path_summary_);
   }
   reference_type_ = type.name;
+}
+
+void ScenarioPanel::setPathSummary(const QString& text) {
+  if (!path_summary_) return;
+  path_summary_->setText(text);
+  // The run ending before the path is worth a colour: the robot never gets there.
+  path_summary_->setStyleSheet(text.contains("before the") ? "color: rgb(170, 40, 40);" : "");
 }
 
 void ScenarioPanel::setPoints(std::vector<PathPoint> points) {

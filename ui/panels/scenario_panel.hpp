@@ -42,6 +42,8 @@ class ScenarioPanel : public QWidget {
   /// A user path's points as edited on the trajectory plot (no edited(): the caller runs them).
   void setPoints(std::vector<PathPoint> points);
   const std::vector<PathPoint>& points() const { return points_; }
+  /// A line under the points' count: the path's length and time, and whether the run is shorter.
+  void setPathSummary(const QString& text);
 
   QComboBox* caseBox() const { return case_; }
   QComboBox* controllerBox() const { return controller_; }
@@ -83,6 +85,7 @@ class ScenarioPanel : public QWidget {
   std::string reference_type_;                ///< the type the rows were built for
   std::vector<QDoubleSpinBox*> reference_;    ///< one per field of the reference's type
   QLabel* points_label_ = nullptr;            ///< a user path's: how many points, how to edit them
+  QLabel* path_summary_ = nullptr;            ///< a user path's length and time
   std::vector<PathPoint> points_;             ///< a user path's points, as edited
   QDoubleSpinBox *initial_x_, *initial_y_, *initial_theta_;
   QComboBox* integrator_;

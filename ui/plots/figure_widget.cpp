@@ -919,6 +919,7 @@ void FigureWidget::resetZoom() {
 }
 
 void FigureWidget::autoscale() {
+  if (view_held_) return;
   if (!user_view_) {
     if (spec_.trajectory && (interactive_ || compact_) && (log_ || baseline_)) {
       // The paths' bounds, widened to a step of about a fiftieth of their extent: a slider step

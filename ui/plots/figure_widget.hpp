@@ -101,6 +101,9 @@ class FigureWidget : public QWidget {
   void resetZoom();
   /// True while the user has zoomed or panned away from the automatic ranges.
   bool isZoomed() const { return user_view_; }
+  /// While held, runs keep the axes as they are (a waypoint being dragged stays under the mouse);
+  /// the next run after the hold is fitted again.
+  void holdView(bool hold) { view_held_ = hold; }
   /// Titles of the curves hidden by a legend click.
   const std::set<QString>& hiddenCurves() const { return hidden_; }
   void setCurveHidden(const QString& title, bool hidden);
@@ -125,6 +128,7 @@ class FigureWidget : public QWidget {
   QRectF dataBounds() const;  ///< trajectory: the paths of the run and the baseline
 
   FigureSpec spec_;
+  bool view_held_ = false;
   QwtPlot* plot_;
   std::shared_ptr<const RunLog> log_, baseline_;
   std::shared_ptr<const MonteCarloResult> uncertainty_;

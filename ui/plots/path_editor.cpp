@@ -129,11 +129,19 @@ std::size_t PathEditor::insertionIndex(const QPointF& p) const {
   return best;
 }
 
+void PathEditor::revert() {
+  points_ = before_;
+  selected_.reset();
+  dragging_.reset();
+  overlay_->updateOverlay();
+}
+
 void PathEditor::remove(std::size_t i) {
   if (points_.size() <= min_points_) {
     Q_EMIT refused(QString("not removed: this path needs at least %1 waypoints").arg(min_points_));
     return;
   }
+  before_ = points_;
   points_.erase(points_.begin() + static_cast<std::ptrdiff_t>(i));
   selected_.reset();
   overlay_->updateOverlay();
@@ -157,6 +165,7 @@ bool PathEditor::eventFilter(QObject* watched, QEvent* event) {
       if (hit) {
         dragging_ = selected_ = hit;  // a press without a move selects it (for Delete)
         dragged_ = false;
+        before_ = points_;
         overlay_->updateOverlay();
         return true;
       }
@@ -195,6 +204,7 @@ bool PathEditor::eventFilter(QObject* watched, QEvent* event) {
         press_.reset();
         const QPointF p = toPlot(e->localPos());
         const std::size_t at = insertionIndex(p);
+        before_ = points_;
         points_.insert(points_.begin() + static_cast<std::ptrdiff_t>(at), PathPoint{0.0, p.x(), p.y()});
         selected_ = at;
         overlay_->updateOverlay();

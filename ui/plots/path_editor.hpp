@@ -34,6 +34,8 @@ class PathEditor : public QObject {
   const std::vector<PathPoint>& points() const { return points_; }
   bool active() const { return !points_.empty(); }
   std::optional<std::size_t> selected() const { return selected_; }
+  /// Back to the points before the last edit (an edit the window refused).
+  void revert();
   /// Reference points drawn as warnings (where the path asks too much of the drive).
   void setFlagged(std::vector<QPointF> points);
   const std::vector<QPointF>& flagged() const { return flagged_; }
@@ -60,7 +62,7 @@ class PathEditor : public QObject {
   class Overlay;
   QwtPlot* plot_;
   Overlay* overlay_;
-  std::vector<PathPoint> points_;
+  std::vector<PathPoint> points_, before_;  ///< now, and before the edit under way or last made
   bool closed_ = false;
   std::size_t min_points_ = 0;
   std::optional<std::size_t> selected_, dragging_;

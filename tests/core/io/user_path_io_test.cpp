@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "io/recorded_csv.hpp"
+#include "io/report_io.hpp"
 #include "io/scenario_io.hpp"
 #include "support/paper_cases.hpp"
 
@@ -118,7 +119,8 @@ TEST(RecordedCsvTest, EachBadRowIsNamedWithItsNumber) {
   EXPECT_EQ(error(good + "5,1e999,0\n"), "run.csv: row 6: column x: expected a number, got '1e999'");
   EXPECT_EQ(error(good + "5,a,0\n"), "run.csv: row 6: column x: expected a number, got 'a'");
   EXPECT_EQ(error(good + "5,1\n"), "run.csv: row 6: expected 3 values like the rows above, got 2");
-  EXPECT_EQ(error("time,x\n" + good), "run.csv: row 1: expected a header t,x,y or t,x,y,theta (or a first sample), got 'time,x'");
+  EXPECT_EQ(error("time,x\n" + good),
+            "run.csv: row 1: expected a header naming the columns t, x and y (and theta), or a first sample, got 'time,x'");
   EXPECT_EQ(error("0,0\n"), "run.csv: row 1: expected 3 values (t, x, y) or 4 (t, x, y, theta), got 2");
   // Comments, blank lines, a header, CRLF line ends, a theta column and spaces are all fine.
   const std::vector<PathPoint> p = parseRecordedCsv("# run 3\r\n\r\nT_s, X_m, Y_m, theta\r\n0, 0, 0, 0\r\n1,1,0,0\r\n"
@@ -127,6 +129,23 @@ TEST(RecordedCsvTest, EachBadRowIsNamedWithItsNumber) {
   ASSERT_EQ(p.size(), 6u);
   EXPECT_EQ(p[5].t, 5.0);
   EXPECT_EQ(p[5].y, 0.5);
+}
+
+TEST(RecordedCsvTest, ARunOfThisProgramIsARecordingByItsColumnNames) {
+  Scenario s = testing::loadPaperCase("circle-1");
+  RunLog log;
+  ASSERT_EQ(testing::simulate(s, &log).status, RunStatus::Ok);
+  const std::vector<PathPoint> p = parseRecordedCsv(runCsv(log), "circle-1.csv");
+  ASSERT_EQ(p.size(), log.samples.size());
+  EXPECT_EQ(p[100].t, log.samples[100].t);
+  EXPECT_EQ(p[100].x, log.samples[100].x);  // the robot's path, not the reference's
+  EXPECT_EQ(p[100].y, log.samples[100].y);
+  EXPECT_EQ(testing::invalidArgumentMessage([] { (void)parseRecordedCsv("x,t,y\n0,0\n", "r.csv"); }),
+            "r.csv: row 2: expected 3 values like the rows above, got 2");
+  const std::vector<PathPoint> reordered = parseRecordedCsv("y_m,junk,T_s,x_m\n5,a,0,1\n6,b,1,2\n7,c,2,3\n8,d,3,4\n9,e,4,5\n10,f,5,6\n", "r.csv");
+  EXPECT_EQ(reordered[2].t, 2.0);
+  EXPECT_EQ(reordered[2].x, 3.0);
+  EXPECT_EQ(reordered[2].y, 7.0);
 }
 
 TEST(RecordedCsvTest, TheShippedRecordingIsReadAndSmoothed) {

@@ -298,8 +298,15 @@ TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
   std::vector<PathPoint> still;
   for (int k = 0; k < 10; ++k) still.push_back({double(k), k < 5 ? 0.0 : 0.1 * (k - 4), 0.0});
   EXPECT_EQ(makeError("recorded", still, {{"smoothing_s", 0.0}}),
-            "trajectory.samples: expected a path that turns smoothly, got a reversal or a turn on the spot near t = "
-            "0.3867 s (smooth more, or cut out where the robot stands still)");
+            "trajectory.samples: expected a path that keeps moving (where it stops it has no heading), got a stop near "
+            "t = 0.3549 s (smooth more, or cut out where the robot stands still)");
+  // A path that doubles back on itself reverses at a cusp: no heading there either.
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.2, 0}, {0.75, 0}, {1, 0}, {1.25, 0}})).rfind(
+                "trajectory.points: expected a path that ", 0),
+            0u);
+  // A tight turn is no reversal: a spike between two waypoints a quarter metre apart makes one.
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.5, 0}, {0.6, 0.3}, {0.75, 0}, {1, 0}, {1.25, 0}})),
+            "(no exception)");
   // Open paths must be able to stop.
   EXPECT_EQ(makeError("waypoints", corridor(), {{"accel_mps2", 0.0}}), "trajectory.accel_mps2: expected a number > 0, got 0");
   EXPECT_EQ(makeError("waypoints", corridor()), "(no exception)");
