@@ -22,19 +22,27 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+constexpr std::size_t kMaxColumns = 64;  // this program's own time series has 19 (27 with a plant)
+
+/// The line's fields; more than kMaxColumns: only as many + 1 (the caller refuses the row), so
+/// that a line of commas cannot take memory by the field.
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> fields;
   std::size_t start = 0;
-  for (std::size_t comma = line.find(','); comma != std::string_view::npos; comma = line.find(',', start)) {
+  for (std::size_t comma = line.find(','); comma != std::string_view::npos && fields.size() <= kMaxColumns;
+       comma = line.find(',', start)) {
     fields.push_back(trim(line.substr(start, comma - start)));
     start = comma + 1;
   }
-  fields.push_back(trim(line.substr(start)));
+  if (fields.size() <= kMaxColumns) fields.push_back(trim(line.substr(start)));
   return fields;
 }
 
 bool parseNumber(std::string_view text, double& value) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (!text.empty() && text.front() == '+') {
+    text.remove_prefix(1);
+    if (!text.empty() && text.front() == '-') return false;  // "+-1"
+  }
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   return ec == std::errc() && end == text.data() + text.size() && !text.empty();
 }
@@ -63,7 +71,7 @@ std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string
   const auto fail = [&](const std::string& what) -> void {
     throw std::invalid_argument(name + ": row " + std::to_string(row) + ": " + what);
   };
-  std::size_t start = 0;
+  std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a UTF-8 byte order mark (Excel's "CSV UTF-8")
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
@@ -72,6 +80,7 @@ std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string
     ++row;
     if (line.empty() || line.front() == '#') continue;
     const std::vector<std::string_view> fields = split(line);
+    if (fields.size() > kMaxColumns) fail("expected at most " + std::to_string(kMaxColumns) + " values, got more");
     double first = 0.0;
     if (width == 0 && !parseNumber(fields[0], first)) {
       // A header: the columns t, x, y (and theta) by name, anywhere among others (this program's
@@ -103,6 +112,8 @@ std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string
       if (!parseNumber(field, v[k])) fail(std::string("column ") + kColumns[k] + ": expected a number, got " + quoted(field));
       if (!std::isfinite(v[k]))
         fail(std::string("column ") + kColumns[k] + ": expected a finite number, got " + quoted(field));
+      if (k > 0 && std::abs(v[k]) > 1e6)  // the scenario's bound, told with the row
+        fail(std::string("column ") + kColumns[k] + ": expected a number within ±1e6, got " + quoted(field));
     }
     if (!samples.empty()) {
       const double before = samples.back().t;
@@ -130,7 +141,8 @@ std::vector<PathPoint> readRecordedCsv(const std::filesystem::path& file, const 
   if (!std::filesystem::is_regular_file(file, ec))
     throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
   const auto size = std::filesystem::file_size(file, ec);
-  if (ec || size > kMaxRecordedCsvBytes)
+  if (ec) throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
+  if (size > kMaxRecordedCsvBytes)
     throw std::invalid_argument(name + ": the recorded trajectory is " + std::to_string(size) + " bytes, more than " +
                                 std::to_string(kMaxRecordedCsvBytes));
   std::ifstream in(file, std::ios::binary);

@@ -278,7 +278,7 @@ std::string reportMarkdown(const std::vector<CaseResult>& results, const std::st
                   " rad/s, wheel |τ| " + formatSignificant(m.peak_tau) + " N·m.\n";
     if (!r.reference_beyond_drive.empty())
       md += "\nThe reference asks more than the drive's no-load wheel speed at " +
-            std::to_string(r.reference_beyond_drive.size()) + " of its " + std::to_string(sim.sampleCount()) +
+            std::to_string(r.reference_beyond_drive.size()) + " of its " + std::to_string(sim.sampleCount() + 1) +
             " sample times (docs/model.md §13): no gains can track it there.\n";
     if (sc.plant.any()) {
       md += "\nPlant: " + plantSettingsText(sc.plant) + ".";

@@ -42,7 +42,7 @@ std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scen
   const double limit = *plant.actuator->no_load_speed_radps;
   const RobotParams& robot = plant.robot ? *plant.robot : scenario.robot;  // the simulated robot's wheels
   const SimulationSettings& sim = scenario.simulation;
-  for (std::size_t k = 0; k < sim.sampleCount(); ++k) {
+  for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {  // t_0 … t_N, as the run logs them
     const ReferenceSample r = reference.at(static_cast<double>(k) * sim.sample_period_s);
     if ((std::abs(r.v) + robot.half_track_m * std::abs(r.omega)) / robot.wheel_radius_m > limit) out.emplace_back(r.x, r.y);
   }

@@ -56,8 +56,12 @@ PathSpline PathSpline::solve(std::span<const double> params, std::span<const Poi
   u(n - 1) = 1.0;
   Knots knots;
   if (tangents) {
-    const Eigen::Array<Eigen::Index, 1, 2> ends(0, n - 1);
-    Eigen::KnotAveragingWithDerivatives(u, p, ends, knots);
+    // What Eigen's KnotAveragingWithDerivatives gives for derivatives at both ends, written out:
+    // its general loop is quadratic in the points (3.4 s for 80 000), this is linear.
+    knots.resize(n + 2 + p + 1);
+    knots.head(p + 1).setZero();
+    knots.tail(p + 1).setOnes();
+    for (Eigen::Index i = 0; i <= n - p; ++i) knots(p + 1 + i) = u.segment(i, p).mean();
   } else {
     Eigen::KnotAveraging(u, p, knots);
   }

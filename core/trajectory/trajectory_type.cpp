@@ -72,7 +72,13 @@ void TrajectorySpec::validate() const {
     throwInvalid(key, "at most " + std::to_string(type->max_points) + what, std::to_string(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string at = key + "[" + std::to_string(i) + "]";
-    if (samples) requireCoordinate(at + ".t", points[i].t, "s");
+    // Times: any finite number (a log's Unix times too: time starts at the first sample), the
+    // recording's length within the bound.
+    if (samples) {
+      requireFinite(at + ".t", points[i].t);
+      if (points[i].t - points.front().t > kMaxCoordinate)
+        throwInvalid(at + ".t", "a time within 1e6 s of the first sample's", formatNumber(points[i].t));
+    }
     requireCoordinate(at + ".x", points[i].x, "m");
     requireCoordinate(at + ".y", points[i].y, "m");
     if (i == 0) continue;
@@ -86,6 +92,12 @@ void TrajectorySpec::validate() const {
                    "the same point (" + formatNumber(points[i].x) + ", " + formatNumber(points[i].y) + ")");
     }
   }
+  // A lap closes itself: its last point repeating its first is a zero-length last leg.
+  if (type->closed && points.size() > 1 &&
+      std::hypot(points.back().x - points.front().x, points.back().y - points.front().y) < kSamePoint)
+    throwInvalid(key + "[" + std::to_string(points.size() - 1) + "]",
+                 std::string("a point apart from ") + pointsKey() + "[0] (a lap goes back to its first point by itself)",
+                 "the same point (" + formatNumber(points.back().x) + ", " + formatNumber(points.back().y) + ")");
 }
 
 std::unique_ptr<Trajectory> TrajectorySpec::make() const {

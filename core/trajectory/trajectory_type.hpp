@@ -62,6 +62,7 @@ struct TrajectoryType {
   PathPoints points = PathPoints::None;
   std::size_t min_points = 0;               ///< fewest points a valid path has
   std::size_t max_points = 0;               ///< most points a valid path has
+  bool closed = false;                      ///< a lap: its last point is followed by its first
   std::vector<PathPoint> default_points;    ///< a new path of this type
 
   std::optional<std::size_t> fieldIndex(std::string_view key) const;

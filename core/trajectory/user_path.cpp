@@ -56,7 +56,11 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
            where.hint + ")";
   };
   const auto heading = [&](double q) {
-    const PathSpline::Point d = spline_.at(q).d1;
+    const PathSpline::Derivatives all = spline_.at(q);
+    if (!all.p.allFinite() || !all.d1.allFinite() || !all.d2.allFinite() || !all.d3.allFinite())
+      throwInvalid(where.field, "points a spline can be evaluated through (some are too close together)",
+                   "a curve beyond a double near " + near(q));
+    const PathSpline::Point d = all.d1;
     if (!(d.norm() >= kStillSpeed))
       throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", "a stop near " + near(q));
     return std::atan2(d.y(), d.x());
@@ -226,6 +230,12 @@ void WaypointPath::build(std::span<const PathPoint> points, double speed, double
       std::move(by_length), from, to,
       SplineReference::Where{"trajectory.points", "s", "m", from, "move the waypoints there apart or in line"});
   profile_ = SpeedProfile(length_, speed, accel, closed);
+  // A ramp too long for a double (a huge speed, a tiny acceleration) would make the path NaN.
+  const SpeedProfile::State probe = profile_.at(1.0);
+  if (!std::isfinite(probe.s) || !std::isfinite(probe.s_dot) || !std::isfinite(probe.s_ddot) ||
+      !std::isfinite(profile_.peakSpeed() * 15.0 / (8.0 * std::max(accel, 1e-300))))
+    throwInvalid("trajectory.accel_mps2", "an acceleration that reaches the speed within a double's range",
+                 formatNumber(accel) + " m/s² for " + formatNumber(speed) + " m/s");
 }
 
 ReferenceSample WaypointPath::at(double t) const {
@@ -328,6 +338,7 @@ TrajectoryType lapType() {
   type.points = PathPoints::Waypoints;
   type.min_points = 3;
   type.max_points = kMaxWaypoints;
+  type.closed = true;
   type.default_points = xy({{0.0, 0.0}, {1.0, 0.0}, {1.6, 0.5}, {1.0, 1.0}, {0.0, 1.0}, {-0.6, 0.5}});
   return type;
 }

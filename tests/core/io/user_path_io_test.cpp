@@ -122,6 +122,10 @@ TEST(RecordedCsvTest, EachBadRowIsNamedWithItsNumber) {
   EXPECT_EQ(error("time,x\n" + good),
             "run.csv: row 1: expected a header naming the columns t, x and y (and theta), or a first sample, got 'time,x'");
   EXPECT_EQ(error("0,0\n"), "run.csv: row 1: expected 3 values (t, x, y) or 4 (t, x, y, theta), got 2");
+  EXPECT_EQ(error(good + "5,+-1,0\n"), "run.csv: row 6: column x: expected a number, got '+-1'");
+  EXPECT_EQ(error(good + "5,2e6,0\n"), "run.csv: row 6: column x: expected a number within ±1e6, got '2e6'");
+  EXPECT_EQ(error(good + std::string(100000, ',') + "\n"), "run.csv: row 6: expected at most 64 values, got more");
+  EXPECT_EQ(parseRecordedCsv("\xEF\xBB\xBFt,x,y\n" + good + "5,5,0\n", "bom.csv").size(), 6u);  // Excel's byte order mark
   // Comments, blank lines, a header, CRLF line ends, a theta column and spaces are all fine.
   const std::vector<PathPoint> p = parseRecordedCsv("# run 3\r\n\r\nT_s, X_m, Y_m, theta\r\n0, 0, 0, 0\r\n1,1,0,0\r\n"
                                                     "2,2,0,0\n3,3,0,0\n4,4,0,0\n5,5,0.5,0.1\n",

@@ -70,6 +70,32 @@ TEST(PathSplineTest, InterpolatesItsPointsAndItsDerivativesAreThoseOfTheCurve) {
   expectDerivativesMatchDifferences(s);
 }
 
+TEST(PathSplineTest, EndTangentsAreThoseGivenAndTheKnotsEigensForThem) {
+  std::vector<double> u;
+  std::vector<Point> pts;
+  for (int i = 0; i < 11; ++i) {
+    u.push_back(i + 0.3 * std::sin(i));
+    pts.emplace_back(0.2 * i, std::cos(0.5 * i));
+  }
+  const Point t0(1.0, 0.5), t1(-0.3, 2.0);
+  const PathSpline s = PathSpline::interpolate(u, pts, t0, t1);
+  expectNear(s.at(u.front()).d1, t0, 1.0, 1e-12, "start tangent");
+  expectNear(s.at(u.back()).d1, t1, 1.0, 1e-12, "end tangent");
+  for (std::size_t i = 0; i < u.size(); ++i) expectNear(s.point(u[i]), pts[i], 1.0, 1e-12, "point " + std::to_string(i));
+  // The knots written out are those of Eigen's KnotAveragingWithDerivatives (which is quadratic).
+  Eigen::Array<double, 1, Eigen::Dynamic> params(static_cast<Eigen::Index>(u.size())), knots;
+  for (std::size_t i = 0; i < u.size(); ++i) params(static_cast<Eigen::Index>(i)) = (u[i] - u.front()) / (u.back() - u.front());
+  Eigen::KnotAveragingWithDerivatives(params, PathSpline::kDegree, Eigen::Array<Eigen::Index, 1, 2>(0, 10), knots);
+  std::vector<double> eigen;
+  for (Eigen::Index i = 0; i < knots.size(); ++i) {
+    const double k = u.front() + (u.back() - u.front()) * knots(i);
+    if (eigen.empty() || k > eigen.back()) eigen.push_back(k);
+  }
+  const std::vector<double> ours = s.distinctKnots();
+  ASSERT_EQ(ours.size(), eigen.size());
+  for (std::size_t i = 0; i < ours.size(); ++i) EXPECT_NEAR(ours[i], eigen[i], 1e-12) << i;
+}
+
 TEST(PathSplineTest, IsContinuousToTheThirdDerivativeAtEveryKnot) {
   std::vector<double> u;
   std::vector<Point> pts;
@@ -294,6 +320,25 @@ TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
   std::vector<PathPoint> many;
   for (int k = 0; k <= 5000; ++k) many.push_back({0.0, 0.01 * k, 0.0});
   EXPECT_EQ(makeError("waypoints", many), "trajectory.points: expected at most 5000 waypoints, got 5001");
+  // A lap that repeats its first point at its end; a ramp beyond a double; times too close.
+  std::vector<PathPoint> closing = builtinRegistry().trajectory("lap", "t")->default_points;
+  closing.push_back(closing.front());
+  EXPECT_EQ(makeError("lap", closing),
+            "trajectory.points[6]: expected a point apart from points[0] (a lap goes back to its first point by itself), "
+            "got the same point (0, 0)");
+  EXPECT_EQ(makeError("lap", builtinRegistry().trajectory("lap", "t")->default_points, {{"speed_mps", 1e10}, {"accel_mps2", 1e-300}})
+                .rfind("trajectory.accel_mps2: expected an acceleration that reaches the speed within a double's range", 0),
+            0u);
+  std::vector<PathPoint> instant;
+  for (int k = 0; k < 8; ++k) instant.push_back({1e-300 * k, 0.1 * k, 0.01 * k * k});
+  EXPECT_EQ(makeError("recorded", instant).rfind("trajectory.samples: expected points a spline can be evaluated through", 0), 0u)
+      << makeError("recorded", instant);
+  // A log's Unix times are times like any other: the recording starts at its first.
+  std::vector<PathPoint> epoch = builtinRegistry().trajectory("recorded", "t")->default_points;
+  for (PathPoint& p : epoch) p.t += 1.7e9;
+  EXPECT_EQ(makeError("recorded", epoch), "(no exception)");
+  epoch.back().t = epoch.front().t + 2e6;
+  EXPECT_EQ(makeError("recorded", epoch), "trajectory.samples[30].t: expected a time within 1e6 s of the first sample's, got 1.702e+09");
   // A recording that stands still has no heading there.
   std::vector<PathPoint> still;
   for (int k = 0; k < 10; ++k) still.push_back({double(k), k < 5 ? 0.0 : 0.1 * (k - 4), 0.0});
