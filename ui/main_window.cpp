@@ -268,6 +268,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
       return;
     }
     scenario_->setPathSummary(pathSummary(editedScenario()));
+    showWaypointBounds();
     runEdit(action.toStdString());
   });
   connect(path_editor_, &PathEditor::refused, this, [this](const QString& why) { statusBar()->showMessage(why); });
@@ -895,7 +896,20 @@ void MainWindow::showPath(const Scenario& s) {
     path_editor_->setPath(s.trajectory.points, type.name == "lap", type.min_points);
   else
     path_editor_->setPath({}, false, 0);
+  showWaypointBounds();
   scenario_->setPathSummary(pathSummary(s));
+}
+
+void MainWindow::showWaypointBounds() {
+  QRectF bounds;  // null: no waypoints
+  if (!path_editor_->points().empty()) {
+    const auto [xmin, xmax] = std::minmax_element(path_editor_->points().begin(), path_editor_->points().end(),
+                                                  [](const PathPoint& a, const PathPoint& b) { return a.x < b.x; });
+    const auto [ymin, ymax] = std::minmax_element(path_editor_->points().begin(), path_editor_->points().end(),
+                                                  [](const PathPoint& a, const PathPoint& b) { return a.y < b.y; });
+    bounds = QRectF(QPointF(xmin->x, ymin->y), QPointF(xmax->x, ymax->y));
+  }
+  trajectory_figure_->setExtraBounds(bounds);
 }
 
 bool MainWindow::undo() {

@@ -149,6 +149,7 @@ class MainWindow : public QMainWindow {
   void runEdit(const std::string& action = {});
   /// The trajectory plot's waypoint handles for this scenario (none for the paper's shapes).
   void showPath(const Scenario& scenario);
+  void showWaypointBounds();  ///< the trajectory plot covers every waypoint
   /// Puts an undone or redone state on the panels and runs it.
   void restoreEdit(const Scenario& s);
   /// The session as it would be saved now (the document's, with the gain sets).

@@ -910,6 +910,11 @@ QRectF FigureWidget::dataBounds() const {
   if (uncertainty_)
     for (const RunLog& log : uncertainty_->kept)
       if (!log.samples.empty()) bounds = bounds.isNull() ? pathBounds(log) : bounds.united(pathBounds(log));
+  // A user's waypoints are in view with their handles, also those the run does not reach.
+  if (!extra_bounds_.isNull() && !bounds.isNull()) {
+    const double margin = 0.04 * std::max(extra_bounds_.width(), extra_bounds_.height());
+    bounds = bounds.united(extra_bounds_.adjusted(-margin, -margin, margin, margin));
+  }
   return bounds;
 }
 

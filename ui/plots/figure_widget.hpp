@@ -104,6 +104,9 @@ class FigureWidget : public QWidget {
   /// While held, runs keep the axes as they are (a waypoint being dragged stays under the mouse);
   /// the next run after the hold is fitted again.
   void holdView(bool hold) { view_held_ = hold; }
+  /// The trajectory also covers this rectangle (with a margin): a user's waypoints, which the run
+  /// may not reach. Empty: none. Takes effect with the next run.
+  void setExtraBounds(const QRectF& bounds) { extra_bounds_ = bounds; }
   /// Titles of the curves hidden by a legend click.
   const std::set<QString>& hiddenCurves() const { return hidden_; }
   void setCurveHidden(const QString& title, bool hidden);
@@ -129,6 +132,7 @@ class FigureWidget : public QWidget {
 
   FigureSpec spec_;
   bool view_held_ = false;
+  QRectF extra_bounds_;
   QwtPlot* plot_;
   std::shared_ptr<const RunLog> log_, baseline_;
   std::shared_ptr<const MonteCarloResult> uncertainty_;
