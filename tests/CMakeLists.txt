@@ -139,6 +139,11 @@ if(WMR_BUILD_APP)
                      anUnsavedSessionSurvivesAKillAndIsRestored)
     set_tests_properties(gui_recovery_after_a_kill_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
                          FAIL_REGULAR_EXPRESSION "SKIP  ")
+    # Waypoints added, dragged and deleted with the mouse under a real X server (issue 16).
+    add_test(NAME gui_path_editing_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:wmr_path_editing_tests>)
+    set_tests_properties(gui_path_editing_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                         FAIL_REGULAR_EXPRESSION "SKIP  ")
     # The keys under a real X server: its key bindings make Ctrl+E a line edit's "end of line".
     add_test(NAME gui_shortcuts_under_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:wmr_workbench_tests>
