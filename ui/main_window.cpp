@@ -69,18 +69,23 @@ constexpr int kRecoveryIntervalMs = 3000;  // unsaved work is at most this old i
 
 /// A user's path as the Scenario dock sums it up: its length and how long it takes, and whether
 /// the run ends before it does (empty for the paper's shapes).
+QString pathSummary(const Scenario& s, const Trajectory& made);
+
 QString pathSummary(const Scenario& s) {
   if (s.trajectory.type->points == PathPoints::None) return {};
-  std::unique_ptr<Trajectory> made;
   try {
-    made = s.trajectory.make();
+    return pathSummary(s, *s.trajectory.make());
   } catch (const std::invalid_argument& e) {
     return QString::fromStdString(e.what());
   }
+}
+
+/// The same for the reference already made from s.
+QString pathSummary(const Scenario& s, const Trajectory& made) {
   const double duration = s.simulation.duration_s;
   const auto seconds = [](double t) { return QString::number(t, 'f', 1) + " s"; };
   QString text, late;
-  if (const auto* path = dynamic_cast<const WaypointPath*>(made.get())) {
+  if (const auto* path = dynamic_cast<const WaypointPath*>(&made)) {
     const double end = path->profile().endTime();
     if (std::isfinite(end)) {
       text = QString("%1 m, %2 from rest to rest").arg(path->length(), 0, 'f', 2).arg(seconds(end));
@@ -89,7 +94,7 @@ QString pathSummary(const Scenario& s) {
       const double lap = path->length() / path->profile().peakSpeed();
       text = QString("one lap %1 m, %2 a lap at speed").arg(path->length(), 0, 'f', 2).arg(seconds(lap));
     }
-  } else if (const auto* recorded = dynamic_cast<const RecordedPath*>(made.get())) {
+  } else if (const auto* recorded = dynamic_cast<const RecordedPath*>(&made)) {
     text = "recorded over " + seconds(recorded->duration());
     if (recorded->duration() > duration) late = " — the run ends at " + seconds(duration) + ", before the recording does";
   }
@@ -256,9 +261,12 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
       return;
     }
     // An edit is kept only if a spline can follow the path (no reversal, no stop): else the path
-    // goes back to where it was, and the message says why.
+    // goes back to where it was, and the message says why. The path is fitted once, for this
+    // check and the dock's summary.
+    const Scenario edited = editedScenario();
+    std::unique_ptr<Trajectory> made;
     try {
-      (void)editedScenario().trajectory.make();
+      made = edited.trajectory.make();
     } catch (const std::invalid_argument& e) {
       path_editor_->revert();
       scenario_->setPoints(path_editor_->points());
@@ -267,7 +275,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
       requestRun();  // the last path that runs, on screen again
       return;
     }
-    scenario_->setPathSummary(pathSummary(editedScenario()));
+    scenario_->setPathSummary(pathSummary(edited, *made));
     showWaypointBounds();
     runEdit(action.toStdString());
   });

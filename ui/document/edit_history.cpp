@@ -101,12 +101,9 @@ void EditHistory::record(const Scenario& now, const std::string& action) {
   if (text.empty()) return;
   // A named action is never merged: two Resets in a row are two entries. An edit of a path's
   // points is told by its action alone ("move waypoint 3"), not by the coordinates it moved.
-  const bool points_only = !action.empty() && keys.find("/trajectory/points/") == 0 &&
-                           [&] {
-                             for (std::size_t at = 0; at < keys.size(); at = keys.find(';', at) + 1)
-                               if (keys.compare(at, 19, "/trajectory/points/") != 0) return false;
-                             return true;
-                           }();
+  bool points_only = !action.empty();  // keys: "KEY;KEY;…", never empty here (text is not)
+  for (std::size_t at = 0; points_only && at < keys.size(); at = keys.find(';', at) + 1)
+    points_only = keys.compare(at, 19, "/trajectory/points/") == 0;
   const QString label = QString::fromStdString(action.empty() ? text : points_only ? action : action + ": " + text);
   Scenario before = std::exchange(state_, now);
   stack_->push(new EditCommand(this, std::move(before), now, label, action.empty() ? QString::fromStdString(keys) : QString()));
