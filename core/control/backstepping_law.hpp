@@ -30,6 +30,7 @@ struct BacksteppingOutput {
   Eigen::Vector2d v_c;      ///< V_c = [v_c, ω_c], eq. (22)
   Eigen::Vector2d v_c_dot;  ///< V̇_c
   Eigen::Vector2d u1;       ///< eq. (23)
+  double cos_e3 = 1.0;      ///< cos e3, as eq. (22) used it (V* reuses it)
 };
 
 /// Eq. (21): the pose error in the robot frame.
@@ -41,5 +42,7 @@ BacksteppingOutput backstepping(const Gains& g, const ReferenceSample& ref, doub
 
 /// The Lyapunov function V* of docs/model.md §4 [m²].
 double lyapunov(const TrackingError& e, double k2);
+/// The same with cos e3 already at hand (the law's: the simulator's one cosine fewer per sample).
+double lyapunov(const TrackingError& e, double k2, double cos_e3);
 
 }  // namespace wmr

@@ -201,7 +201,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
                   state[kV], state[kOmega],
                   cmd.velocity[0], cmd.velocity[1],
                   cmd.tau[0], cmd.tau[1],
-                  lyapunov(error, k2),
+                  sensor.active() ? lyapunov(error, k2) : lyapunov(error, k2, cmd.law.cos_e3),
                   measured[kX], measured[kY], measured[kTheta],
                   measured[kV], measured[kOmega],
                   cmd.tau[0], cmd.tau[1]};

@@ -1,7 +1,11 @@
 #include "control/backstepping_law.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +19,33 @@ TEST(BacksteppingLawTest, WrapAngleMapsIntoMinusPiToPi) {
   EXPECT_NEAR(wrapAngle(3 * std::numbers::pi / 2), -std::numbers::pi / 2, 1e-15);
   EXPECT_NEAR(wrapAngle(7.0), 7.0 - 2 * std::numbers::pi, 1e-15);
   EXPECT_NEAR(wrapAngle(-20.0), -20.0 + 6 * std::numbers::pi, 1e-14);
+}
+
+TEST(BacksteppingLawTest, WrapAngleInsideMinusPiToPiIsBitForBitTheRemainder) {
+  // wrapAngle returns angles within (−π, π) without calling std::remainder: the numbers must be
+  // the remainder's, bit for bit, up to the edges and beyond them.
+  const auto by_remainder = [](double a) {
+    double w = std::remainder(a, 2.0 * std::numbers::pi);
+    if (w <= -std::numbers::pi) w += 2.0 * std::numbers::pi;
+    return w;
+  };
+  const double pi = std::numbers::pi;
+  std::vector<double> angles = {0.0, -0.0, 1e-300, -1e-300, std::nextafter(pi, 0.0), -std::nextafter(pi, 0.0), pi, -pi,
+                                std::nextafter(pi, 4.0), -std::nextafter(pi, 4.0), 2 * pi, -2 * pi, 1e6, -1e6};
+  for (int k = -4000; k <= 4000; ++k) angles.push_back(k * 1.7e-3 + 1e-7 * k * k);  // ±6.8 rad and beyond
+  for (const double a : angles)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(wrapAngle(a)), std::bit_cast<std::uint64_t>(by_remainder(a))) << a;
+}
+
+TEST(BacksteppingLawTest, TheLawsCosineIsTheOneTheLyapunovFunctionTakes) {
+  ReferenceSample ref;
+  ref.x = 0.4;
+  ref.y = -0.2;
+  ref.theta = 2.9;
+  ref.v = 0.1;
+  const BacksteppingOutput law = backstepping(Gains{}, ref, 0.1, 0.3, -2.8, 0.05, 0.2);
+  EXPECT_EQ(law.cos_e3, std::cos(law.error.e3));
+  EXPECT_EQ(lyapunov(law.error, 3.0, law.cos_e3), lyapunov(law.error, 3.0));
 }
 
 TEST(BacksteppingLawTest, TrackingErrorIsThePoseErrorInTheRobotFrame) {
