@@ -43,6 +43,15 @@ TEST(PlantEffectsTest, EveryEffectSetToNothingLeavesTheSixCasesBitIdentical) {
       ASSERT_EQ(sampleValues(a.samples[k]), sampleValues(b.samples[k])) << name << " sample " << k;
     EXPECT_EQ(ra.metrics.mse_theta, rb.metrics.mse_theta) << name;
     EXPECT_EQ(rb.saturated_samples, 0u) << name;
+    // A sensor alone keeps the paper's plant and its right-hand side: the errors and V* are then
+    // computed again from the true state, to the same numbers as the law's.
+    Scenario sensed = ideal;
+    sensed.plant.sensing = SensingParams{};
+    RunLog c;
+    simulate(sensed, &c);
+    ASSERT_EQ(a.samples.size(), c.samples.size()) << name;
+    for (std::size_t k = 0; k < a.samples.size(); ++k)
+      ASSERT_EQ(sampleValues(a.samples[k]), sampleValues(c.samples[k])) << name << " sample " << k;
   }
 }
 
