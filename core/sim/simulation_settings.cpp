@@ -8,7 +8,7 @@
 namespace wmr {
 
 namespace {
-constexpr double kMaxSamples = 1e7;  // 10 million samples × 136 B is a 1.4 GB log: refuse more
+constexpr double kMaxSamples = 1e7;  // 10 million samples × 192 B is a 1.9 GB log: refuse more
 constexpr double kMaxSteps = 1e9;
 }
 
@@ -34,7 +34,9 @@ void SimulationSettings::validate() const {
     throwInvalid("simulation.sample_period_s", "a number <= duration_s (" + formatNumber(duration_s) + ")",
                  formatNumber(sample_period_s));
   if (duration_s / sample_period_s > kMaxSamples)
-    throwInvalid("simulation.duration_s", "at most 1e7 samples of sample_period_s",
+    throwInvalid("simulation.duration_s",
+                 "at most 1e7 samples: a number <= " + formatNumber(kMaxSamples * sample_period_s) +
+                     " s at sample_period_s " + formatNumber(sample_period_s) + " s",
                  formatNumber(duration_s));
   requirePositive("simulation.step_s", step_s);
   if (step_s > sample_period_s)

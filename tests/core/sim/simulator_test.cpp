@@ -178,6 +178,11 @@ TEST(SimulatorTest, InvalidSettingsNameTheField) {
   bad = SimulationSettings{};
   bad.sample_period_s = std::nan("");
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+  // Too many samples: the message names the longest duration at this T0.
+  bad = SimulationSettings{};
+  bad.duration_s = 1e9;
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { bad.validate(); }),
+            "simulation.duration_s: expected at most 1e7 samples: a number <= 1e+06 s at sample_period_s 0.1 s, got 1e+09");
 }
 
 TEST(SimulatorTest, Rk4StepIsTheLargestDivisorOfT0NotAboveTheSetting) {
