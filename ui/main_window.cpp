@@ -74,7 +74,7 @@ QString pathSummary(const Scenario& s, const Trajectory& made);
 QString pathSummary(const Scenario& s) {
   if (s.trajectory.type->points == PathPoints::None) return {};
   try {
-    return pathSummary(s, *s.trajectory.make());
+    return pathSummary(s, *s.trajectory.shared());
   } catch (const std::invalid_argument& e) {
     return QString::fromStdString(e.what());
   }
@@ -262,11 +262,11 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     }
     // An edit is kept only if a spline can follow the path (no reversal, no stop): else the path
     // goes back to where it was, and the message says why. The path is fitted once, for this
-    // check and the dock's summary.
+    // check, the dock's summary and the run (TrajectorySpec::shared).
     const Scenario edited = editedScenario();
-    std::unique_ptr<Trajectory> made;
+    std::shared_ptr<const Trajectory> made;
     try {
-      made = edited.trajectory.make();
+      made = edited.trajectory.shared();
     } catch (const std::invalid_argument& e) {
       path_editor_->revert();
       scenario_->setPoints(path_editor_->points());

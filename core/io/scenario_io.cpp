@@ -71,9 +71,9 @@ TrajectorySpec readTrajectory(JsonObjectReader r, const Registry& registry, cons
     }
   }
   r.finish();
-  // A user's path is fitted once here, so that a path no spline can follow (a reversal, a stop)
-  // is refused with the file, not at its first run.
-  if (spec.type->points != PathPoints::None) (void)spec.make();
+  // A user's path is fitted here, so that a path no spline can follow (a reversal, a stop) is
+  // refused with the file, not at its first run; its runs reuse this fit (TrajectorySpec::shared).
+  if (spec.type->points != PathPoints::None) (void)spec.shared();
   return spec;
 }
 

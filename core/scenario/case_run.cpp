@@ -17,7 +17,7 @@ Scenario validated(Scenario scenario) {
 CaseAssembly::CaseAssembly(Scenario scenario)
     : scenario_(validated(std::move(scenario))), model_(scenario_.robot),
       plant_(scenario_.robot, scenario_.plant, scenario_.simulation.duration_s),
-      trajectory_(scenario_.trajectory.make()) {}
+      trajectory_(scenario_.trajectory.shared()) {}
 
 RunSummary CaseAssembly::run(const ControllerParams& params, RunLog* log, std::stop_token stop) const {
   const Scenario& s = scenario_;

@@ -48,7 +48,7 @@ class CaseAssembly {
   Scenario scenario_;
   RobotDynamics model_;  // the nominal robot, the controller's model
   Plant plant_;          // the simulated robot
-  std::unique_ptr<Trajectory> trajectory_;
+  std::shared_ptr<const Trajectory> trajectory_;  // a user's path fitted once (TrajectorySpec::shared)
 };
 
 std::string statusName(RunStatus status);  ///< "ok", "diverged"

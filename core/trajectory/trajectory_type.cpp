@@ -1,6 +1,9 @@
 #include "trajectory/trajectory_type.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
+#include <mutex>
 #include <string>
 
 #include "common/demand.hpp"
@@ -103,6 +106,56 @@ void TrajectorySpec::validate() const {
 std::unique_ptr<Trajectory> TrajectorySpec::make() const {
   validate();
   return type->make(values, points);
+}
+
+namespace {
+/// The user's paths fitted last: a few entries, since each holds its points and its spline (a
+/// recording of 100 000 samples is a few MB).
+struct FittedPaths {
+  static constexpr std::size_t kEntries = 4;
+  struct Entry {
+    TrajectorySpec spec;
+    std::shared_ptr<const Trajectory> reference;
+  };
+  std::mutex mutex;
+  std::deque<Entry> entries;  // the most recently used first
+
+  static bool same(const TrajectorySpec& a, const TrajectorySpec& b) {
+    return a.type == b.type && a.values == b.values && a.points == b.points;
+  }
+  std::shared_ptr<const Trajectory> find(const TrajectorySpec& spec) {
+    const std::lock_guard lock(mutex);
+    const auto it = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return same(e.spec, spec); });
+    if (it == entries.end()) return nullptr;
+    Entry entry = std::move(*it);
+    entries.erase(it);
+    entries.push_front(std::move(entry));
+    return entries.front().reference;
+  }
+  /// Keeps `made` unless another thread fitted the same path meanwhile; returns the one kept.
+  std::shared_ptr<const Trajectory> keep(const TrajectorySpec& spec, std::shared_ptr<const Trajectory> made) {
+    const std::lock_guard lock(mutex);
+    for (const Entry& e : entries)
+      if (same(e.spec, spec)) return e.reference;
+    entries.push_front({spec, std::move(made)});
+    if (entries.size() > kEntries) entries.pop_back();
+    return entries.front().reference;
+  }
+};
+
+FittedPaths& fittedPaths() {
+  static FittedPaths paths;
+  return paths;
+}
+}  // namespace
+
+std::shared_ptr<const Trajectory> TrajectorySpec::shared() const {
+  if (type->points == PathPoints::None) return make();
+  FittedPaths& cache = fittedPaths();
+  if (std::shared_ptr<const Trajectory> kept = cache.find(*this)) return kept;
+  // Fitted outside the lock: a long fit on one thread never holds up another path's look-up. A
+  // path that cannot be fitted throws here and is not kept.
+  return cache.keep(*this, make());
 }
 
 }  // namespace wmr

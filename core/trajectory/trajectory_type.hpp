@@ -85,6 +85,11 @@ struct TrajectorySpec {
   /// times); throws std::invalid_argument naming "trajectory.<key>" or "trajectory.points[i]".
   void validate() const;
   std::unique_ptr<Trajectory> make() const;  ///< validates first
+  /// The same reference, shared. A user's path (type->points) is fitted once for the last few
+  /// specs asked for: a process-wide cache, safe from any thread, so that the runs of one path (a
+  /// scenario's read check and its run, a Monte Carlo's robots, a tuning's, the window's slider
+  /// moves) fit it once. The paper's shapes are built each call (they cost nothing to build).
+  std::shared_ptr<const Trajectory> shared() const;
   bool operator==(const TrajectorySpec& other) const {
     return type->name == other.type->name && values == other.values && points == other.points;
   }

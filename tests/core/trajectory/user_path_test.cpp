@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include "scenario/registry.hpp"
@@ -355,6 +356,57 @@ TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
   // Open paths must be able to stop.
   EXPECT_EQ(makeError("waypoints", corridor(), {{"accel_mps2", 0.0}}), "trajectory.accel_mps2: expected a number > 0, got 0");
   EXPECT_EQ(makeError("waypoints", corridor()), "(no exception)");
+}
+
+TEST(UserPathTest, APathIsFittedOnceForEveryRunOfIt) {
+  const auto spec_of = [](double shift) {
+    TrajectorySpec spec = TrajectorySpec::defaults(builtinRegistry().trajectory("lap", "t"));
+    for (PathPoint& p : spec.points) p.x += shift;
+    return spec;
+  };
+  const TrajectorySpec lap = spec_of(0.0);
+  const std::shared_ptr<const Trajectory> first = lap.shared();
+  // An equal spec (a copy, as each sampled robot's scenario holds) gets the same fit...
+  EXPECT_EQ(spec_of(0.0).shared().get(), first.get());
+  // ... which gives make()'s numbers, bit for bit.
+  const std::unique_ptr<Trajectory> fresh = lap.make();
+  for (int k = 0; k <= 600; ++k) {
+    const ReferenceSample a = first->at(0.1 * k), b = fresh->at(0.1 * k);
+    ASSERT_EQ(std::vector<double>({a.x, a.y, a.theta, a.v, a.omega, a.v_dot, a.omega_dot}),
+              std::vector<double>({b.x, b.y, b.theta, b.v, b.omega, b.v_dot, b.omega_dot})) << 0.1 * k;
+  }
+  // Another path, or another value of the same path, is a fit of its own.
+  EXPECT_NE(spec_of(0.5).shared().get(), first.get());
+  TrajectorySpec faster = lap;
+  faster.set("speed_mps", 2 * lap.get("speed_mps"));
+  EXPECT_NE(faster.shared().get(), first.get());
+  // A few paths are kept: after four others, the first is fitted again (and still the same numbers).
+  for (int k = 1; k <= 4; ++k) (void)spec_of(k).shared();
+  const std::shared_ptr<const Trajectory> again = lap.shared();
+  EXPECT_NE(again.get(), first.get());
+  EXPECT_EQ(again->at(12.3).x, first->at(12.3).x);
+  // A path no spline can follow is refused each time, never kept.
+  TrajectorySpec bad = TrajectorySpec::defaults(builtinRegistry().trajectory("recorded", "t"));
+  bad.set("smoothing_s", 0.5);
+  EXPECT_THROW((void)bad.shared(), std::invalid_argument);
+  EXPECT_THROW((void)bad.shared(), std::invalid_argument);
+  // The paper's shapes are built each time.
+  const TrajectorySpec circle = TrajectorySpec::defaults(builtinRegistry().trajectory("circle", "t"));
+  EXPECT_NE(circle.shared().get(), circle.shared().get());
+}
+
+TEST(UserPathTest, ThreadsAskingForTheSamePathAtOnceShareOneFit) {
+  // Under ThreadSanitizer too (tests/tsan): the cache's look-ups and insertions from two threads.
+  TrajectorySpec spec = TrajectorySpec::defaults(builtinRegistry().trajectory("waypoints", "t"));
+  spec.points.back().y += 0.0123;  // a path no other test has fitted
+  std::vector<std::shared_ptr<const Trajectory>> got(8);
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t i = 0; i < got.size(); ++i) threads.emplace_back([&, i] { got[i] = spec.shared(); });
+  }
+  const std::shared_ptr<const Trajectory> kept = spec.shared();
+  for (const auto& g : got) EXPECT_EQ(g->at(7.0).y, kept->at(7.0).y);
+  EXPECT_EQ(spec.shared().get(), kept.get());
 }
 
 }  // namespace
