@@ -52,17 +52,44 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
   const std::size_t count = std::max<std::size_t>(256, spans * kHeadingPerSpan) + 1;
   const double step = (to_ - from_) / static_cast<double>(count - 1);
   const auto near = [&](double q) {
-    return std::string(where.parameter) + " = " + formatSignificant(q - where.origin) + " " + where.unit + " (" +
-           where.hint + ")";
+    // "near points[4] at s = 1.95 m", "between points[3] and points[4] at s = …", "near t = 3.2 s".
+    const std::string value = std::string(where.parameter) + " = " + formatSignificant(q - where.origin) + " " + where.unit;
+    std::string text = "near " + value;
+    const std::vector<double>& marks = where.marks;
+    if (!marks.empty()) {
+      // The last mark at or before the place, and the next one (a lap's last is followed by its
+      // first, one lap further); within a quarter of the way of one of them, that one alone.
+      const double at = q - where.origin;
+      const auto after = std::upper_bound(marks.begin(), marks.end(), at);
+      const std::size_t i = after == marks.begin() ? 0 : static_cast<std::size_t>(after - marks.begin()) - 1;
+      const bool last = i + 1 == marks.size();
+      const std::string key = where.mark_key;
+      const auto name = [&](std::size_t k) { return key + "[" + std::to_string(k) + "]"; };
+      if (last && !where.closed) {
+        text = "near " + name(i) + " at " + value;
+      } else {
+        // A lap's last interval ends where the path does, at its first point again.
+        const std::size_t j = last ? 0 : i + 1;
+        const double end = last ? to_ - where.origin : marks[j];
+        const double fraction = end > marks[i] ? (at - marks[i]) / (end - marks[i]) : 0.0;
+        if (fraction <= 0.25)
+          text = "near " + name(i) + " at " + value;
+        else if (fraction >= 0.75)
+          text = "near " + name(j) + " at " + value;
+        else
+          text = "between " + name(i) + " and " + name(j) + " at " + value;
+      }
+    }
+    return text + " (" + where.hint + ")";
   };
   const auto heading = [&](double q) {
     const PathSpline::Derivatives all = spline_.at(q);
     if (!all.p.allFinite() || !all.d1.allFinite() || !all.d2.allFinite() || !all.d3.allFinite())
       throwInvalid(where.field, "points a spline can be evaluated through (some are too close together)",
-                   "a curve beyond a double near " + near(q));
+                   "a curve beyond a double " + near(q));
     const PathSpline::Point d = all.d1;
     if (!(d.norm() >= kStillSpeed))
-      throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", "a stop near " + near(q));
+      throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", "a stop " + near(q));
     return std::atan2(d.y(), d.x());
   };
   // The table: evenly spaced, and halved where the heading turns by more than kMaxTableTurn
@@ -76,7 +103,7 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
       return;
     }
     if (depth == kMaxTableDepth)
-      throwInvalid(where.field, "a path that turns smoothly", "a reversal or a turn on the spot near " + near(qb));
+      throwInvalid(where.field, "a path that turns smoothly", "a reversal or a turn on the spot " + near(qb));
     const double mid = 0.5 * (qa + qb);
     refine(qa, mid, heading(mid), depth + 1);
     refine(mid, qb, wb, depth + 1);
@@ -228,7 +255,8 @@ void WaypointPath::build(std::span<const PathPoint> points, double speed, double
   for (std::size_t j = c.first; j < c.first + points.size(); ++j) waypoint_s_.push_back(knot_s[j] - from);
   reference_ = std::make_unique<SplineReference>(
       std::move(by_length), from, to,
-      SplineReference::Where{"trajectory.points", "s", "m", from, "move the waypoints there apart or in line"});
+      SplineReference::Where{"trajectory.points", "s", "m", from, "move the waypoints there apart or in line",
+                             waypoint_s_, "points", closed});
   profile_ = SpeedProfile(length_, speed, accel, closed);
   // A ramp too long for a double (a huge speed, a tiny acceleration) would make the path NaN.
   const SpeedProfile::State probe = profile_.at(1.0);
@@ -246,6 +274,16 @@ ReferenceSample WaypointPath::at(double t) const {
   r.theta += laps * kTwoPi * std::round(reference_->turning() / kTwoPi);
   return r;
 }
+
+namespace {
+/// The samples' own times (a log's Unix times too): the marks a message names.
+std::vector<double> sampleTimes(std::span<const PathPoint> samples) {
+  std::vector<double> t;
+  t.reserve(samples.size());
+  for (const PathPoint& p : samples) t.push_back(p.t);
+  return t;
+}
+}  // namespace
 
 RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing) {
   WMR_DEMAND(samples.size() >= 6 && smoothing >= 0.0);
@@ -275,7 +313,7 @@ RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing)
   reference_ = std::make_unique<SplineReference>(
       std::move(spline), 0.0, duration_,
       SplineReference::Where{"trajectory.samples", "t", "s", -start_,
-                             "smooth more, or cut out where the robot stands still"});
+                             "smooth more, or cut out where the robot stands still", sampleTimes(samples), "samples"});
 }
 
 ReferenceSample RecordedPath::at(double t) const {

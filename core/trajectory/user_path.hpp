@@ -34,6 +34,11 @@ class SplineReference {
     const char* unit;
     double origin;
     const char* hint;
+    /// The user's points along the parameter (from origin, increasing), so that a message names
+    /// the two a place lies between ("between points[3] and points[4]"); empty: none named.
+    std::vector<double> marks = {};
+    const char* mark_key = "";  ///< "points", "samples"
+    bool closed = false;        ///< a lap: after the last mark comes the first again
   };
   /// Throws std::invalid_argument naming the field and the place where the spline's tangent
   /// vanishes (a stop: no heading) or turns by more than an eighth of a turn within 1/4096 of a

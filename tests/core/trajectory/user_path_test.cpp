@@ -344,12 +344,20 @@ TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
   std::vector<PathPoint> still;
   for (int k = 0; k < 10; ++k) still.push_back({double(k), k < 5 ? 0.0 : 0.1 * (k - 4), 0.0});
   EXPECT_EQ(makeError("recorded", still, {{"smoothing_s", 0.0}}),
-            "trajectory.samples: expected a path that keeps moving (where it stops it has no heading), got a stop near "
-            "t = 0.3549 s (smooth more, or cut out where the robot stands still)");
+            "trajectory.samples: expected a path that keeps moving (where it stops it has no heading), got a stop "
+            "between samples[0] and samples[1] at t = 0.3549 s (smooth more, or cut out where the robot stands still)");
   // A path that doubles back on itself reverses at a cusp: no heading there either.
   EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.2, 0}, {0.75, 0}, {1, 0}, {1.25, 0}})).rfind(
                 "trajectory.points: expected a path that ", 0),
             0u);
+  // The place is named by the waypoints it lies near or between: the user's own numbering.
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.5, 0}, {1, 0}, {1.5, 0}, {2, 0}, {1.5, 0.001}, {1, 0.002}, {0.5, 0.003}})),
+            "trajectory.points: expected a path that turns smoothly, got a reversal or a turn on the spot near points[4] "
+            "at s = 1.946 m (move the waypoints there apart or in line)");
+  // A lap that goes back and forth along one line turns on the spot at its first point too.
+  EXPECT_EQ(makeError("lap", xyPoints({{0, 0}, {1, 0}, {2, 0}, {1, 0.001}})),
+            "trajectory.points: expected a path that keeps moving (where it stops it has no heading), got a stop near "
+            "points[0] at s = 0.01594 m (move the waypoints there apart or in line)");
   // A tight turn is no reversal: a spike between two waypoints a quarter metre apart makes one.
   EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.5, 0}, {0.6, 0.3}, {0.75, 0}, {1, 0}, {1.25, 0}})),
             "(no exception)");
