@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <iterator>
 #include <mutex>
 #include <string>
 
@@ -109,8 +110,8 @@ std::unique_ptr<Trajectory> TrajectorySpec::make() const {
 }
 
 namespace {
-/// The user's paths fitted last: a few entries, since each holds its points and its spline (a
-/// recording of 100 000 samples is a few MB).
+/// The user's paths fitted last: a few entries, since each holds its points and its reference
+/// (a recording of 100 000 samples: 9 MB with its spline and heading table; four: 36 MB).
 struct FittedPaths {
   static constexpr std::size_t kEntries = 4;
   struct Entry {
@@ -127,24 +128,25 @@ struct FittedPaths {
     const std::lock_guard lock(mutex);
     const auto it = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return same(e.spec, spec); });
     if (it == entries.end()) return nullptr;
-    Entry entry = std::move(*it);
-    entries.erase(it);
-    entries.push_front(std::move(entry));
+    std::rotate(entries.begin(), it, std::next(it));  // to the front, allocating nothing
     return entries.front().reference;
   }
   /// Keeps `made` unless another thread fitted the same path meanwhile; returns the one kept.
   std::shared_ptr<const Trajectory> keep(const TrajectorySpec& spec, std::shared_ptr<const Trajectory> made) {
+    Entry entry{spec, std::move(made)};  // the copy of the points made outside the lock
     const std::lock_guard lock(mutex);
     for (const Entry& e : entries)
       if (same(e.spec, spec)) return e.reference;
-    entries.push_front({spec, std::move(made)});
+    entries.push_front(std::move(entry));
     if (entries.size() > kEntries) entries.pop_back();
     return entries.front().reference;
   }
 };
 
 FittedPaths& fittedPaths() {
-  static FittedPaths paths;
+  // Never destroyed: no thread still running at exit can find it gone, and the process frees
+  // its memory faster than its destructor would.
+  static FittedPaths& paths = *new FittedPaths;
   return paths;
 }
 }  // namespace

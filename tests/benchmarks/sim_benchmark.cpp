@@ -80,7 +80,9 @@ BENCHMARK(BM_FineSampleCircleOne)->DenseRange(0, 2)->ArgName("log_reused_none_ru
 // docs/model.md §13: a user's path. Building the reference (the two spline fits and the heading
 // table): the default corridor (10 waypoints, 0), circle-1 as a lap of 36 waypoints (1), and a
 // recorded run of 601 samples smoothed with knots every second (2); then circle-1's whole case
-// (runCase) on the analytic circle (3) and on the 36-waypoint lap (4), the reference built inside.
+// (runCase) on the analytic circle (3), on the 36-waypoint lap already fitted (4: its runs after
+// the first, TrajectorySpec::shared), and on the lap with a waypoint moved before each run (5: the
+// fit inside, as a drag of a waypoint in the window).
 Scenario circleAsWaypoints() {
   Scenario s = circleOne(kDefaultStep);
   const double cx = s.trajectory.get("center_x_m"), cy = s.trajectory.get("center_y_m"), r = s.trajectory.get("radius_m");
@@ -98,7 +100,7 @@ void BM_UserPath(benchmark::State& state) {
   Scenario scenario = circleOne(kDefaultStep);
   switch (state.range(0)) {
     case 0: spec = TrajectorySpec::defaults(builtinRegistry().trajectory("waypoints", "t")); break;
-    case 1: case 4: scenario = circleAsWaypoints(); spec = scenario.trajectory; break;
+    case 1: case 4: case 5: scenario = circleAsWaypoints(); spec = scenario.trajectory; break;
     case 2:
       spec = TrajectorySpec::defaults(builtinRegistry().trajectory("recorded", "t"));
       spec.set("smoothing_s", 1.0);
@@ -110,7 +112,11 @@ void BM_UserPath(benchmark::State& state) {
       break;
     default: break;
   }
+  const double first_x = scenario.trajectory.points.empty() ? 0.0 : scenario.trajectory.points.front().x;
+  std::size_t moves = 0;
   for (auto _ : state) {
+    if (state.range(0) == 5)  // a waypoint moved before each run (a drag): a path not fitted yet
+      scenario.trajectory.points.front().x = first_x + 1e-9 * static_cast<double>(++moves);
     if (state.range(0) >= 3) {
       const CaseRun r = runCase(scenario);
       benchmark::DoNotOptimize(r.summary.metrics.mse_x);
@@ -120,7 +126,7 @@ void BM_UserPath(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_UserPath)->DenseRange(0, 4)->ArgName("corridor_lap36_recorded_case_case36")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UserPath)->DenseRange(0, 5)->ArgName("corridor_lap36_recorded_case_case36_moved36")->Unit(benchmark::kMillisecond);
 
 // docs/model.md §10: circle-1 through the case assembly on the ideal plant (0), with every effect
 // of share/plants/realistic.json (1), and with each of them alone (2 model error, 3 friction,

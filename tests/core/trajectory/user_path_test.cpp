@@ -388,8 +388,19 @@ TEST(UserPathTest, APathIsFittedOnceForEveryRunOfIt) {
   TrajectorySpec faster = lap;
   faster.set("speed_mps", 2 * lap.get("speed_mps"));
   EXPECT_NE(faster.shared().get(), first.get());
-  // A few paths are kept: after four others, the first is fitted again (and still the same numbers).
-  for (int k = 1; k <= 4; ++k) (void)spec_of(k).shared();
+  // The same points as an open path are another reference (a lap closes itself).
+  TrajectorySpec open = TrajectorySpec::defaults(builtinRegistry().trajectory("waypoints", "t"));
+  open.points = lap.points;
+  EXPECT_NE(open.shared().get(), first.get());
+  // Four paths are kept, the one used last first: after three others the first is still there,
+  // and being used keeps it...
+  EXPECT_EQ(lap.shared().get(), first.get());
+  for (int k = 1; k <= 3; ++k) (void)spec_of(k).shared();
+  EXPECT_EQ(lap.shared().get(), first.get());
+  for (int k = 4; k <= 6; ++k) (void)spec_of(k).shared();
+  EXPECT_EQ(lap.shared().get(), first.get());
+  // ... and after four others it is fitted again (to the same numbers).
+  for (int k = 7; k <= 10; ++k) (void)spec_of(k).shared();
   const std::shared_ptr<const Trajectory> again = lap.shared();
   EXPECT_NE(again.get(), first.get());
   EXPECT_EQ(again->at(12.3).x, first->at(12.3).x);
@@ -412,9 +423,9 @@ TEST(UserPathTest, ThreadsAskingForTheSamePathAtOnceShareOneFit) {
     std::vector<std::jthread> threads;
     for (std::size_t i = 0; i < got.size(); ++i) threads.emplace_back([&, i] { got[i] = spec.shared(); });
   }
+  // Each thread may fit it while another does, but all get the one fit kept first.
   const std::shared_ptr<const Trajectory> kept = spec.shared();
-  for (const auto& g : got) EXPECT_EQ(g->at(7.0).y, kept->at(7.0).y);
-  EXPECT_EQ(spec.shared().get(), kept.get());
+  for (const auto& g : got) EXPECT_EQ(g.get(), kept.get());
 }
 
 }  // namespace
