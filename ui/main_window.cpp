@@ -4,6 +4,7 @@
 #include "document/edit_history.hpp"
 #include "plots/path_editor.hpp"
 #include "trajectory/user_path.hpp"
+#include "io/recorded_csv.hpp"
 #include "document/shortcut_router.hpp"
 #include "document/wheel_guard.hpp"
 
@@ -341,6 +342,11 @@ void MainWindow::buildMenus() {
     const QString path = QFileDialog::getOpenFileName(this, "Open a scenario or a session", lastFolder(), "JSON files (*.json)");
     if (!path.isEmpty()) openFile(path);
   });
+  action(file, "Open recorded &path (CSV)…", QKeySequence("Ctrl+Shift+O"), [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a recorded path: t, x, y (and theta) a row", lastFolder(),
+                                                      "CSV files (*.csv);;All files (*)");
+    if (!path.isEmpty()) openRecordedPath(path);
+  });
   recent_menu_ = file->addMenu("Open &recent");
   rebuildRecentMenu();
   action(file, "Save scenario &as…", QKeySequence("Ctrl+Shift+A"), [this] { saveScenarioDialog(); });
@@ -618,6 +624,38 @@ bool MainWindow::openScenario(const Scenario& s, const QString& path) {
   markModified();
   addRecent(path);
   statusBar()->showMessage("opened " + path);
+  return true;
+}
+
+bool MainWindow::openRecordedPath(const QString& path) {
+  Scenario s;
+  if (!guarded([&] {
+        s = editedScenario();
+        const std::string name = QFileInfo(path).fileName().toStdString();
+        std::vector<PathPoint> samples = readRecordedCsv(toPath(path), name);
+        if (s.trajectory.typeName() != "recorded")
+          s.trajectory = TrajectorySpec::defaults(builtinRegistry().trajectory("recorded"));
+        s.trajectory.points = std::move(samples);
+        s.trajectory.validate();
+        const std::shared_ptr<const Trajectory> reference = s.trajectory.shared();  // throws for a path no spline follows
+        s.simulation.duration_s = s.trajectory.points.back().t - s.trajectory.points.front().t;
+        const ReferenceSample start = reference->at(0.0);
+        s.initial = {start.x, start.y, start.theta, 0.0, 0.0};
+        // Another path: the paper's MSE (and a target taken from it) are not this one's.
+        s.name = QFileInfo(path).completeBaseName().toStdString();
+        s.description = "The recorded path " + name + ".";
+        s.paper_mse.reset();
+        s.target_mse.reset();
+        s.validate();
+      }))
+    return false;
+  if (!confirmReplace()) return false;
+  if (doc_.baseline()) unpinBaseline();
+  showScenario(s, "");
+  markModified();
+  rememberFolder(QFileInfo(path).absolutePath());
+  statusBar()->showMessage("opened the recorded path " + path + " (" + QString::number(s.trajectory.points.size()) +
+                           " samples, " + QString::number(s.simulation.duration_s, 'g', 6) + " s)");
   return true;
 }
 

@@ -58,6 +58,11 @@ class MainWindow : public QMainWindow {
   bool openSessionFile(const QString& path);
   /// What the two above do once the file is read (path: for the recent files and the title).
   bool openScenario(const Scenario& scenario, const QString& path);
+  /// A logged run's CSV (core/io/recorded_csv.hpp) as the reference: the scenario on screen with
+  /// a `recorded` trajectory of its samples (its smoothing kept if it was one already), the run as
+  /// long as the recording, the robot at rest where the reference starts, facing along it; named
+  /// after the file, with no paper MSE.
+  bool openRecordedPath(const QString& path);
   bool openSession(const Session& session, const QString& path);
   bool saveSessionFile(const QString& path);
   /// which: "all" or one figure id (trajectory … lyapunov, robot, convergence).

@@ -2,7 +2,10 @@
 // mouse, each edit a new run and an undo step; the reference that asks more of the drive than it
 // can give is flagged.
 
+#include <QFile>
 #include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTextStream>
 #include <QUndoStack>
 #include <QtTest>
 #include <cmath>
@@ -190,6 +193,59 @@ class PathEditingTest : public QObject {
     s.plant.actuator = ActuatorLimits{1.0, 3.1};
     QVERIFY(w.openScenario(s, "corridor.json"));
     QTRY_VERIFY(w.pathEditor()->flagged().size() < flagged && !w.pathEditor()->flagged().empty());
+  }
+
+  void aRecordedRunsCsvBecomesTheReference() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    // A logged run with a header, Unix times and a column the reader skips: an arc of 30 s.
+    const QString csv = dir.filePath("run.csv");
+    {
+      QFile f(csv);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      QTextStream out(&f);
+      out << "t,battery,x,y\n";
+      for (int k = 0; k <= 60; ++k) {
+        const double t = 0.5 * k, phase = 0.1 * t / 1.5;
+        out << QString::number(1.7e9 + t, 'f', 3) << ",12.1," << QString::number(2 + 1.5 * std::sin(phase), 'g', 17) << ","
+            << QString::number(1.5 * (1 - std::cos(phase)), 'g', 17) << "\n";
+      }
+    }
+    const Gains before = w.currentResult()->scenario.gains;
+    QVERIFY(w.openRecordedPath(csv));
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.typeName() == "recorded");
+    const Scenario& s = w.currentResult()->scenario;
+    QCOMPARE(s.trajectory.points.size(), 61u);
+    QCOMPARE(s.simulation.duration_s, 30.0);
+    // The robot starts at rest on the reference's start, facing along it; the gains stay.
+    QCOMPARE(s.initial.x_m, 2.0);
+    QCOMPARE(s.initial.y_m, 0.0);
+    QVERIFY(std::abs(s.initial.theta_rad) < 1e-6);
+    QVERIFY(s.gains == before);
+    // Named after its file; the paper's circle-1 MSE is not its own.
+    QCOMPARE(QString::fromStdString(s.name), QString("run"));
+    QVERIFY(!s.paper_mse && !s.target_mse);
+    QTRY_VERIFY(w.gainsPanel()->scores()->isColumnHidden(GainsPanel::kPaper));
+    QCOMPARE(w.currentResult()->summary.status, RunStatus::Ok);
+    QVERIFY(fx_.errors.isEmpty());
+    // It follows the recording: the reference at the run's end is the last sample.
+    const Sample& last = w.currentResult()->log.samples.back();
+    QVERIFY(std::hypot(last.x_r - (2 + 1.5 * std::sin(2.0)), last.y_r - 1.5 * (1 - std::cos(2.0))) < 1e-9);
+    // A file that is no recording: one message naming the file and the row; the case stays.
+    const QString bad = dir.filePath("bad.csv");
+    {
+      QFile f(bad);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("t,x,y\n0,0,0\n1,0.1,0\n1,0.2,0\n");
+    }
+    QVERIFY(!w.openRecordedPath(bad));
+    QCOMPARE(fx_.errors.size(), 1);
+    QVERIFY2(fx_.errors.front().startsWith("bad.csv"), qPrintable(fx_.errors.front()));
+    QCOMPARE(w.currentResult()->scenario.trajectory.points.size(), 61u);
+    QVERIFY(!w.openRecordedPath(dir.filePath("missing.csv")));
+    QCOMPARE(fx_.errors.size(), 2);
   }
 };
 
