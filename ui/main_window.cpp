@@ -636,8 +636,8 @@ bool MainWindow::openRecordedPath(const QString& path) {
         if (s.trajectory.typeName() != "recorded")
           s.trajectory = TrajectorySpec::defaults(builtinRegistry().trajectory("recorded"));
         s.trajectory.points = std::move(samples);
-        s.trajectory.validate();
-        const std::shared_ptr<const Trajectory> reference = s.trajectory.shared();  // throws for a path no spline follows
+        // Validated and fitted: throws for bad points or a path no spline follows.
+        const std::shared_ptr<const Trajectory> reference = s.trajectory.shared();
         s.simulation.duration_s = s.trajectory.points.back().t - s.trajectory.points.front().t;
         const ReferenceSample start = reference->at(0.0);
         s.initial = {start.x, start.y, start.theta, 0.0, 0.0};

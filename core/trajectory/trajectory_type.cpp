@@ -124,9 +124,12 @@ struct FittedPaths {
   static bool same(const TrajectorySpec& a, const TrajectorySpec& b) {
     return a.type == b.type && a.values == b.values && a.points == b.points;
   }
+  std::deque<Entry>::iterator position(const TrajectorySpec& spec) {  // under the lock
+    return std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return same(e.spec, spec); });
+  }
   std::shared_ptr<const Trajectory> find(const TrajectorySpec& spec) {
     const std::lock_guard lock(mutex);
-    const auto it = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return same(e.spec, spec); });
+    const auto it = position(spec);
     if (it == entries.end()) return nullptr;
     std::rotate(entries.begin(), it, std::next(it));  // to the front, allocating nothing
     return entries.front().reference;
@@ -135,8 +138,7 @@ struct FittedPaths {
   std::shared_ptr<const Trajectory> keep(const TrajectorySpec& spec, std::shared_ptr<const Trajectory> made) {
     Entry entry{spec, std::move(made)};  // the copy of the points made outside the lock
     const std::lock_guard lock(mutex);
-    for (const Entry& e : entries)
-      if (same(e.spec, spec)) return e.reference;
+    if (const auto it = position(spec); it != entries.end()) return it->reference;
     entries.push_front(std::move(entry));
     if (entries.size() > kEntries) entries.pop_back();
     return entries.front().reference;

@@ -62,23 +62,20 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
       const double at = q - where.origin;
       const auto after = std::upper_bound(marks.begin(), marks.end(), at);
       const std::size_t i = after == marks.begin() ? 0 : static_cast<std::size_t>(after - marks.begin()) - 1;
+      // A lap's last interval ends where the path does, at its first point again; an open path's
+      // last mark has no interval after it (fraction 0: near it).
       const bool last = i + 1 == marks.size();
+      const std::size_t j = last ? 0 : i + 1;
+      const double end = !last ? marks[j] : where.closed ? to_ - where.origin : marks[i];
+      const double fraction = end > marks[i] ? (at - marks[i]) / (end - marks[i]) : 0.0;
       const std::string key = where.mark_key;
       const auto name = [&](std::size_t k) { return key + "[" + std::to_string(k) + "]"; };
-      if (last && !where.closed) {
+      if (fraction <= 0.25)
         text = "near " + name(i) + " at " + value;
-      } else {
-        // A lap's last interval ends where the path does, at its first point again.
-        const std::size_t j = last ? 0 : i + 1;
-        const double end = last ? to_ - where.origin : marks[j];
-        const double fraction = end > marks[i] ? (at - marks[i]) / (end - marks[i]) : 0.0;
-        if (fraction <= 0.25)
-          text = "near " + name(i) + " at " + value;
-        else if (fraction >= 0.75)
-          text = "near " + name(j) + " at " + value;
-        else
-          text = "between " + name(i) + " and " + name(j) + " at " + value;
-      }
+      else if (fraction >= 0.75)
+        text = "near " + name(j) + " at " + value;
+      else
+        text = "between " + name(i) + " and " + name(j) + " at " + value;
     }
     return text + " (" + where.hint + ")";
   };
@@ -275,24 +272,15 @@ ReferenceSample WaypointPath::at(double t) const {
   return r;
 }
 
-namespace {
-/// The samples' own times (a log's Unix times too): the marks a message names.
-std::vector<double> sampleTimes(std::span<const PathPoint> samples) {
-  std::vector<double> t;
-  t.reserve(samples.size());
-  for (const PathPoint& p : samples) t.push_back(p.t);
-  return t;
-}
-}  // namespace
-
 RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing) {
   WMR_DEMAND(samples.size() >= 6 && smoothing >= 0.0);
   start_ = samples.front().t;
   duration_ = samples.back().t - start_;
-  std::vector<double> t;
+  std::vector<double> t, times;  // from the first sample, and as recorded (the marks messages name)
   std::vector<PathSpline::Point> points;
   for (const PathPoint& p : samples) {
     t.push_back(p.t - start_);
+    times.push_back(p.t);
     points.push_back(pointOf(p));
   }
   PathSpline spline;
@@ -313,7 +301,7 @@ RecordedPath::RecordedPath(std::span<const PathPoint> samples, double smoothing)
   reference_ = std::make_unique<SplineReference>(
       std::move(spline), 0.0, duration_,
       SplineReference::Where{"trajectory.samples", "t", "s", -start_,
-                             "smooth more, or cut out where the robot stands still", sampleTimes(samples), "samples"});
+                             "smooth more, or cut out where the robot stands still", std::move(times), "samples"});
 }
 
 ReferenceSample RecordedPath::at(double t) const {
