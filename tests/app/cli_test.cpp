@@ -837,7 +837,11 @@ TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesEveryFileWholeOrAbsent) {
   // How long a whole run takes on this machine, so that the kills spread over it wherever it runs.
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run(args).code, 0);
-  const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The machine's speed moves (another test beside this one, a neighbour's load): a late kill
+  // that finds nothing written yet says the runs now take longer, and the spread follows them,
+  // up to three times the first run's length.
+  double whole_s = first_s;
   std::size_t killed = 0, checked = 0;
   for (int i = 0; i < 50; ++i) {
     fs::remove_all(out);
@@ -848,8 +852,12 @@ TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesEveryFileWholeOrAbsent) {
     char prefix[64];
     std::snprintf(prefix, sizeof prefix, "timeout -s KILL %.3f", delay_s);
     const Result r = run(args, prefix);
-    if (r.code == 128 + 9 || r.code == 137) ++killed;
-    if (!fs::exists(out)) continue;
+    const bool was_killed = r.code == 128 + 9 || r.code == 137;
+    if (was_killed) ++killed;
+    if (!fs::exists(out) || fs::is_empty(out)) {
+      if (was_killed && fraction > 0.9) whole_s = std::min(3.0 * first_s, 1.2 * whole_s);
+      continue;
+    }
     for (const auto& entry : fs::directory_iterator(out)) {
       const std::string name = entry.path().filename().string();
       if (name.find(".tmp-") != std::string::npos) continue;
