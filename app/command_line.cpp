@@ -18,11 +18,12 @@ namespace {
 constexpr std::size_t kMaxFrames = 1000;
 constexpr double kMaxFramePixels = 1e9;
 
+/// The flag's number as typed (common/value_check.hpp: never another number than the text).
+double parseNumber(const std::string& flag, const QString& text) { return parseDecimal(flag, text.toStdString()); }
+
 double parsePositive(const QString& flag, const QString& text) {
-  bool ok = false;
-  const double value = text.trimmed().toDouble(&ok);
-  if (!ok || !std::isfinite(value) || value <= 0.0)
-    throwInvalid(flag.toStdString(), "a number > 0", "'" + text.toStdString() + "'");
+  const double value = parseNumber(flag.toStdString(), text);
+  if (value <= 0.0) throwInvalid(flag.toStdString(), "a number > 0", "'" + text.toStdString() + "'");
   return value;
 }
 
@@ -35,10 +36,8 @@ std::size_t parseCount(const QString& flag, const QString& text, std::size_t mos
 }
 
 double parseNonNegative(const QString& flag, const QString& text) {
-  bool ok = false;
-  const double value = text.trimmed().toDouble(&ok);
-  if (!ok || !std::isfinite(value) || value < 0.0)
-    throwInvalid(flag.toStdString(), "a number >= 0", "'" + text.toStdString() + "'");
+  const double value = parseNumber(flag.toStdString(), text);
+  if (value < 0.0) throwInvalid(flag.toStdString(), "a number >= 0", "'" + text.toStdString() + "'");
   return value;
 }
 
@@ -63,7 +62,12 @@ ParameterMask parseGainMask(const std::string& text) {
   ParameterMask mask{};
   const QStringList items = QString::fromStdString(text).split(',', Qt::SkipEmptyParts);
   if (items.isEmpty()) throwInvalid("--tune-gains", "a list such as Kp,k1,k4", "'" + text + "'");
-  for (const QString& item : items) mask[gainIndex("--tune-gains", item.trimmed().toStdString())] = true;
+  for (const QString& item : items) {
+    const std::string name = item.trimmed().toStdString();
+    const std::size_t index = gainIndex("--tune-gains", name);
+    if (mask[index]) throwInvalid("--tune-gains", "each gain at most once", "'" + name + "' twice");
+    mask[index] = true;
+  }
   return mask;
 }
 
@@ -76,11 +80,8 @@ void parseGainBounds(const std::string& text, GainBounds& bounds) {
       throwInvalid("--bounds", "NAME=LOW:HIGH, e.g. k1=0.1:20", "'" + item.trimmed().toStdString() + "'");
     const std::string name = item.left(eq).trimmed().toStdString();
     const std::size_t index = gainIndex("--bounds", name);
-    bool ok_low = false, ok_high = false;
-    const double low = item.mid(eq + 1, colon - eq - 1).trimmed().toDouble(&ok_low);
-    const double high = item.mid(colon + 1).trimmed().toDouble(&ok_high);
-    if (!ok_low || !ok_high || !std::isfinite(low) || !std::isfinite(high))
-      throwInvalid("--bounds " + name, "LOW:HIGH as two numbers", "'" + item.mid(eq + 1).trimmed().toStdString() + "'");
+    const double low = parseNumber("--bounds " + name + " LOW", item.mid(eq + 1, colon - eq - 1));
+    const double high = parseNumber("--bounds " + name + " HIGH", item.mid(colon + 1));
     bounds.lower[index] = low;
     bounds.upper[index] = high;
   }
@@ -101,11 +102,7 @@ std::vector<std::pair<std::size_t, double>> parseGainList(const std::string& tex
     if (eq <= 0) throwInvalid("--gains", "NAME=VALUE with NAME one of " + parameterNameList(" "), "'" + piece + "'");
     const std::string name = item.left(eq).trimmed().toStdString();
     const auto index = std::optional<std::size_t>(gainIndex("--gains", name));
-    bool ok = false;
-    const QString value_text = item.mid(eq + 1).trimmed();
-    const double value = value_text.toDouble(&ok);
-    if (!ok || !std::isfinite(value))
-      throwInvalid("--gains " + name, "a finite number", "'" + value_text.toStdString() + "'");
+    const double value = parseNumber("--gains " + name, item.mid(eq + 1));
     for (const auto& [i, v] : out)
       if (i == *index) throwInvalid("--gains", "each gain at most once", "'" + name + "' twice");
     out.emplace_back(*index, value);
@@ -234,6 +231,27 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (!parser.positionalArguments().isEmpty())
     throwInvalid("arguments", "options only (see --help)", "'" + parser.positionalArguments().front().toStdString() + "'");
 
+  // A flag given twice would keep its last value without a word: only the repeatable ones may be.
+  const QStringList found = parser.optionNames();  // each occurrence of each flag
+  for (const QCommandLineOption* opt : {&help_opt, &version_opt, &headless_opt, &plant_opt, &controller_opt, &gains_opt,
+                                        &duration_opt, &period_opt, &step_opt, &integrator_opt, &out_opt, &list_opt,
+                                        &tune_opt, &preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt,
+                                        &inertia_opt, &seed_opt, &threads_opt, &objective_opt, &effort_opt, &mask_opt,
+                                        &bounds_opt, &stall_opt, &joint_opt, &format_opt, &size_opt, &dpi_opt,
+                                        &frames_opt, &no_figures_opt, &compare_opt, &uncertainty_opt, &sampling_opt,
+                                        &monte_carlo_opt, &robust_opt, &samples_opt, &validation_opt, &optimizer_opt,
+                                        &polish_opt, &polish_share_opt, &polish_step_opt, &clamp_opt, &session_opt,
+                                        &screenshot_opt}) {
+    const QStringList names = opt->names();
+    const auto count = std::count_if(found.begin(), found.end(), [&](const QString& n) { return names.contains(n); });
+    if (count < 2) continue;
+    const QStringList values = parser.values(*opt);
+    const std::string flag = "--" + names.back().toStdString();
+    throwInvalid(flag, "it once (it is not repeatable)",
+                 values.size() >= 2 ? "'" + values[0].left(64).toStdString() + "' and '" + values[1].left(64).toStdString() + "'"
+                                    : "it " + std::to_string(count) + " times");
+  }
+
   CommandLine cl;
   cl.help = parser.isSet(help_opt);
   cl.version = parser.isSet(version_opt);
@@ -242,9 +260,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   cl.list_scenarios = parser.isSet(list_opt);
   for (const QString& s : parser.values(scenario_opt)) cl.scenarios.push_back(s.toStdString());
   RunOverrides& o = cl.overrides;
-  if (parser.values(plant_opt).size() > 1) throwInvalid("--plant", "one plant", "several");
   if (parser.isSet(plant_opt)) o.settings.push_back(plantSetting(parser.value(plant_opt).toStdString()));
-  if (parser.values(uncertainty_opt).size() > 1) throwInvalid("--uncertainty", "one uncertainty", "several");
   if (parser.isSet(uncertainty_opt))
     o.settings.push_back(uncertaintySetting(parser.value(uncertainty_opt).toStdString()));
   if (parser.isSet(uncertain_opt)) {
@@ -291,7 +307,6 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   if (parser.isSet(mask_opt)) t.tuning.mask = parseGainMask(parser.value(mask_opt).toStdString());
   if (parser.isSet(bounds_opt)) parseGainBounds(parser.value(bounds_opt).toStdString(), t.tuning.bounds);
   if (parser.isSet(stall_opt)) t.pso.stall_iterations = parseCount("--stall", parser.value(stall_opt));
-  if (parser.values(optimizer_opt).size() > 1) throwInvalid("--optimizer", "one optimiser", "several");
   if (parser.isSet(optimizer_opt))
     t.optimiser = optimiserNamed(parser.value(optimizer_opt).trimmed().toStdString(), "--optimizer").name;
   const OptimiserType& optimiser_type = optimiserNamed(t.optimiser, "--optimizer");
@@ -301,9 +316,10 @@ CommandLine parseCommandLine(const QStringList& arguments) {
       throwInvalid("--optimizer-option", "--optimizer other than pso with it (pso has its own flags)", "'" + item.toStdString() + "'");
     if (eq <= 0) throwInvalid("--optimizer-option", "KEY=VALUE", "'" + item.toStdString() + "'");
     const std::string key = item.left(eq).trimmed().toStdString();
-    bool ok = false;
-    const double value = item.mid(eq + 1).trimmed().toDouble(&ok);
-    if (!ok) throwInvalid("--optimizer-option " + key, "a number", "'" + item.mid(eq + 1).trimmed().toStdString() + "'");
+    const double value = parseNumber("--optimizer-option " + key, item.mid(eq + 1));
+    if (const auto it = t.optimiser_options.find(key); it != t.optimiser_options.end())
+      throwInvalid("--optimizer-option " + key, "each option once",
+                   "it twice (" + formatNumber(it->second) + " and " + formatNumber(value) + ")");
     t.optimiser_options[key] = value;
     validateOptions(optimiser_type.options, t.optimiser_options, "--optimizer-option", " ");
   }
@@ -347,10 +363,19 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   }
   if (parser.isSet(monte_carlo_opt)) cl.monte_carlo = parseCount("--monte-carlo", parser.value(monte_carlo_opt), kMaxSamples);
   for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &clamp_opt, &seed_opt,
-                          &threads_opt, &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt,
+                          &objective_opt, &effort_opt, &mask_opt, &bounds_opt, &stall_opt, &joint_opt,
                           &robust_opt, &optimizer_opt, &optimizer_option_opt, &polish_opt})
     if (!cl.tune && parser.isSet(*opt))
       throwInvalid("--" + opt->names().front().toStdString(), "--tune with it", "no --tune");
+  // The Monte Carlo runs on worker threads too; elsewhere --threads would do nothing.
+  if (parser.isSet(threads_opt) && !cl.tune && !cl.monte_carlo)
+    throwInvalid("--threads", "--tune or --monte-carlo with it", "neither");
+  // The uncertainty is sampled only by a Monte Carlo run or robust tuning: elsewhere it would be ignored.
+  if (cl.headless && !cl.monte_carlo && !t.tuning.robust.on())
+    for (const auto* opt : {&uncertainty_opt, &uncertain_opt, &sampling_opt})
+      if (parser.isSet(*opt))
+        throwInvalid("--" + opt->names().front().toStdString(),
+                     "--monte-carlo or --robust with it (only they sample the uncertainty)", "neither");
   if (parser.isSet(compare_opt)) {
     for (const QString& item : parser.value(compare_opt).split(',', Qt::SkipEmptyParts)) {
       const std::string name = item.trimmed().toStdString();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "control/controller.hpp"
+#include "io/output_folder.hpp"
 #include "common/value_check.hpp"
 #include "sim/simulator.hpp"
 #include "study/robust_tuning.hpp"
@@ -146,12 +147,10 @@ std::string reportTable(const std::vector<CaseResult>& results) {
 }
 
 void writeOutputs(const fs::path& out_dir, const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir))
-    throw std::runtime_error("--out: cannot create the folder '" + out_dir.string() + "' (" +
-                             (ec ? ec.message() : std::string("not a folder")) + ")");
-  for (const auto& [path, content] : files) writeFileAtomic(path, content);
+  std::vector<std::pair<std::string, std::string>> named;
+  named.reserve(files.size());
+  for (const auto& [path, content] : files) named.emplace_back(path.filename().string(), content);
+  writeOutputFolder(out_dir, named);
 }
 
 std::vector<ComparisonCase> compareControllers(const std::vector<Scenario>& scenarios,

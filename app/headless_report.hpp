@@ -34,7 +34,8 @@ struct ExtraFile {
   std::string content;
 };
 
-/// Creates the folder and writes every file atomically; the contents are all computed before.
+/// Writes the files as the folder's whole content, replacing an earlier run's set (io/output_folder.hpp);
+/// the contents are all computed before.
 void writeOutputs(const std::filesystem::path& out_dir, const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 /// --compare: each scenario with each controller (tuned first when `tune` is given), the runs named

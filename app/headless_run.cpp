@@ -7,6 +7,7 @@
 
 #include "arena/offscreen_renderer.hpp"
 #include "common/demand.hpp"
+#include "io/output_folder.hpp"
 #include "plots/comparison_widget.hpp"
 #include "plots/figure_set.hpp"
 #include "plots/plot_exporter.hpp"
@@ -116,9 +117,8 @@ std::vector<Scenario> HeadlessRun::scenarios() const {
 }
 
 void HeadlessRun::checkOutputFolder() const {
-  const std::filesystem::path probe = std::filesystem::path(cl_.out_dir) / ".wmr-tuner-write-test";
-  writeOutputs(cl_.out_dir, {{probe, ""}});
-  std::filesystem::remove(probe);
+  // Before minutes of tuning, and creating nothing: the folder is made whole at the end.
+  (void)wmr::checkOutputFolder(cl_.out_dir);
 }
 
 int HeadlessRun::run(std::stop_token stop) {

@@ -29,6 +29,7 @@
 #include <QTimer>
 
 #include "main_window.hpp"
+#include "io/output_folder.hpp"
 #include "io/session_io.hpp"
 
 #include "command_line.hpp"
@@ -38,33 +39,50 @@
 namespace {
 
 // A signal handler can reach only a global, and only a lock-free atomic is safe to touch there.
-std::atomic<bool> g_interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
+std::atomic<int> g_interrupts{0};    // SIGINT (Ctrl-C) seen so far
+std::atomic<int> g_termination{0};   // SIGTERM or SIGHUP: its number
+static_assert(std::atomic<int>::is_always_lock_free);
 
-extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+extern "C" void onSignal(int signo) {
+  if (signo == SIGINT)
+    g_interrupts.fetch_add(1);
+  else
+    g_termination.store(signo);
+}
 
-/// While it lives, Ctrl-C becomes a stop request (a watcher polls the flag the handler sets) so
-/// that tuning ends cleanly with its best so far.
-class InterruptWatcher {
+/// While it lives (a headless run), SIGINT, SIGTERM and SIGHUP are seen by a watcher that polls
+/// the flags the handler sets. A first Ctrl-C during tuning or a comparison is a stop request:
+/// the run ends cleanly with its best so far. Any other of them ends the process now, after
+/// removing the output folder's temporaries (io/output_folder.hpp): the folder keeps the earlier
+/// run's set, or the new one if it was already swapped in.
+class SignalWatcher {
  public:
-  InterruptWatcher()
-      : watcher_([this](std::stop_token done) {
+  explicit SignalWatcher(bool stoppable)
+      : watcher_([this, stoppable](std::stop_token done) {
           while (!done.stop_requested()) {
-            if (g_interrupted.load()) {
-              stop_.request_stop();
-              return;
-            }
+            const int interrupts = g_interrupts.load();
+            if (const int signo = g_termination.load(); signo != 0) end(128 + signo, "terminated");
+            if (interrupts > 1 || (interrupts == 1 && !stoppable)) end(130, "interrupted");
+            if (interrupts == 1 && !stop_.stop_requested()) stop_.request_stop();
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
           }
         }) {
-    std::signal(SIGINT, onInterrupt);
+    for (const int signo : {SIGINT, SIGTERM, SIGHUP}) std::signal(signo, onSignal);
   }
-  ~InterruptWatcher() { std::signal(SIGINT, SIG_DFL); }
-  InterruptWatcher(const InterruptWatcher&) = delete;
-  InterruptWatcher& operator=(const InterruptWatcher&) = delete;
+  ~SignalWatcher() {
+    for (const int signo : {SIGINT, SIGTERM, SIGHUP}) std::signal(signo, SIG_DFL);
+  }
+  SignalWatcher(const SignalWatcher&) = delete;
+  SignalWatcher& operator=(const SignalWatcher&) = delete;
   std::stop_token token() const { return stop_.get_token(); }
 
  private:
+  [[noreturn]] static void end(int code, const char* what) {
+    wmr::abandonOutputWrites();
+    std::fprintf(stderr, "wmr-tuner: %s; no temporary left, the output folder holds one whole run\n", what);
+    std::fflush(stderr);
+    std::_Exit(code);
+  }
   std::stop_source stop_;
   std::jthread watcher_;  // last: stops and joins before stop_ goes
 };
@@ -157,12 +175,11 @@ int run(QApplication& app) {
   }
   if (!cl.headless) return runWindow(app, cl, catalog);
 
-  // Ctrl-C stops tuning cleanly (the best so far still makes a report): a watcher turns the flag
-  // into a stop request. A plain run is short and keeps Ctrl-C's default.
-  std::optional<InterruptWatcher> interrupt;
-  if (cl.tune || !cl.compare.empty()) interrupt.emplace();
+  // Ctrl-C stops tuning cleanly (the best so far still makes a report); SIGTERM, or Ctrl-C in a
+  // plain run, ends it leaving no temporary behind.
+  const SignalWatcher watcher(cl.tune || !cl.compare.empty());
   HeadlessRun headless(cl, catalog, WMR_VERSION, std::cout, std::cerr, isatty(fileno(stderr)) != 0);
-  return headless.run(interrupt ? interrupt->token() : std::stop_token{});
+  return headless.run(watcher.token());
 }
 
 }  // namespace
@@ -176,6 +193,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     for (const char* flag : {"--headless", "-h", "--help", "-v", "--version", "--list-scenarios"})
       if (std::strcmp(argv[i], flag) == 0) window_mode = false;
+  // A headless run's signals are caught from the start, so that one that arrives before the run's
+  // watcher exists is still handled by it (SignalWatcher).
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--headless") == 0)
+      for (const int signo : {SIGINT, SIGTERM, SIGHUP}) std::signal(signo, onSignal);
   const bool has_display = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && (!window_mode || !has_display)) {
     qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -9,6 +9,7 @@ add_executable(wmr_core_tests
   core/control/fopid_test.cpp
   core/control/gains_test.cpp
   core/io/gain_sets_test.cpp
+  core/io/output_folder_test.cpp
   core/io/report_io_test.cpp
   core/io/scenario_io_test.cpp
   core/io/session_io_test.cpp

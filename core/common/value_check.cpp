@@ -48,6 +48,65 @@ void throwInvalid(std::string_view field, std::string_view expected, std::string
   throw std::invalid_argument(message);
 }
 
+namespace {
+
+std::string_view trimmed(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  return text;
+}
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+}  // namespace
+
+bool looksDecimal(std::string_view text) {
+  text = trimmed(text);
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (i < text.size() && isDigit(text[i])) ++i, ++digits;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && isDigit(text[i])) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t exponent_digits = 0;
+    while (i < text.size() && isDigit(text[i])) ++i, ++exponent_digits;
+    if (exponent_digits == 0) return false;
+  }
+  return i == text.size();
+}
+
+double parseDecimal(std::string_view field, std::string_view text) {
+  const std::string shown = "'" + std::string(text.substr(0, 64)) + (text.size() > 64 ? "…'" : "'");
+  const std::string_view t = trimmed(text);
+  if (!looksDecimal(t)) throwInvalid(field, "a decimal number such as 0.5, -3 or 5e-5", shown);
+  // from_chars takes no '+'; the shape is checked, so what it reads is the whole text.
+  const std::string_view digits = t.front() == '+' ? t.substr(1) : t;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (error == std::errc::result_out_of_range) {
+    // Out of range both ways: beyond a double, or not zero but below the smallest one.
+    bool nonzero_mantissa = false;
+    for (const char c : digits) {
+      if (c == 'e' || c == 'E') break;
+      if (c >= '1' && c <= '9') nonzero_mantissa = true;
+    }
+    const std::size_t e = digits.find_first_of("eE");
+    const bool tiny = nonzero_mantissa && e != std::string_view::npos && digits.substr(e + 1).front() == '-';
+    throwInvalid(field, tiny ? "0 or a number of magnitude >= 4.9e-324 (smaller ones read as 0)"
+                             : "a number of magnitude <= 1.8e308 (a double's largest)",
+                 shown);
+  }
+  if (error != std::errc() || end != digits.data() + digits.size())
+    throwInvalid(field, "a decimal number such as 0.5, -3 or 5e-5", shown);
+  return value;
+}
+
 void requireFinite(std::string_view field, double value) {
   if (!std::isfinite(value)) throwInvalid(field, "a finite number", formatNumber(value));
 }

@@ -18,6 +18,16 @@ std::string formatScientific(double value);
 /// Four significant digits, as a person reads a peak ("1.101", "0.03909", "1.2e+03").
 std::string formatSignificant(double value);
 
+/// A number as a person types it: optional sign, decimal digits with an optional point, an
+/// optional exponent ("0.5", "-3", "+.25", "5.", "5e-5", "1E+3"); spaces around it are ignored.
+/// Anything else is refused, never read as another number: hexadecimal ("0x10", which strtod
+/// reads as 16), "inf" or "nan", a value beyond a double ("1e400") and one that is not zero but
+/// would be read as 0 ("1e-400"). Throws std::invalid_argument "FIELD: expected …, got 'TEXT'".
+double parseDecimal(std::string_view field, std::string_view text);
+
+/// True when `text` (trimmed) has the shape parseDecimal takes, whatever its magnitude.
+bool looksDecimal(std::string_view text);
+
 /// "a, b or c": the choices a message lists.
 std::string alternatives(const std::vector<std::string>& names);
 

@@ -520,6 +520,8 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
     begin = dot + 1;
   }
   if (value.empty()) refuse("an empty VALUE");
+  // A number is checked as typed first: JSON would read 1e-400 as 0 without a word.
+  if (looksDecimal(value)) (void)parseDecimal("--set " + path, value);
   try {
     setting.value = parseJsonText(value);
     return setting;
@@ -529,11 +531,7 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
       throw std::invalid_argument("--set " + path + ": the VALUE is " + e.what());
     if (std::isdigit(static_cast<unsigned char>(first)) || first == '-' || first == '+' || first == '.') {
       // A number JSON does not spell (.5, +0.5, 5.) is still a number, as --gains takes it.
-      char* end = nullptr;
-      const double number = std::strtod(value.c_str(), &end);
-      if (end != value.c_str() + value.size()) throwInvalid("--set " + path, "a number", "'" + value + "'");
-      if (!std::isfinite(number)) throwInvalid("--set " + path, "a finite number", "'" + value + "'");
-      setting.value = number;
+      setting.value = parseDecimal("--set " + path, value);
       return setting;
     }
     setting.value = value;  // a bare word: rk45, fopid, a name
@@ -555,7 +553,8 @@ ScenarioSetting builtinOrFile(const std::string& key, const std::string& flag, c
   } else if (name_or_file == none_name) {
     setting.value = nullptr;
   } else {
-    const std::string expected = "realistic, " + none_name + " or a JSON file holding a " + key + " object";
+    const char* article = std::string("aeiou").find(key.front()) != std::string::npos ? "an " : "a ";
+    const std::string expected = "realistic, " + none_name + " or a JSON file holding " + article + key + " object";
     std::error_code ec;
     if (!std::filesystem::is_regular_file(name_or_file, ec)) throwInvalid(flag, expected, "'" + name_or_file + "'");
     try {
@@ -599,11 +598,8 @@ ScenarioSetting uncertainParametersSetting(const std::vector<std::string>& items
       start = colon + 1;
     }
     const auto number = [&](const std::string& text) {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-        throwInvalid("--uncertain " + item, "numbers in " + expected, "'" + text + "'");
-      return v;
+      if (!looksDecimal(text)) throwInvalid("--uncertain " + item, "numbers in " + expected, "'" + text + "'");
+      return parseDecimal("--uncertain " + item, text);
     };
     if (parts.size() == 2 && parts[0] == "relative") {
       p["relative"] = number(parts[1]);

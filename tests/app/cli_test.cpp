@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -84,7 +85,7 @@ TEST_F(CliTest, MalformedValuesNameTheFlagAndValue) {
     const char* args;
     const char* expected;
   };
-  for (const Case& c : {Case{"--headless --gains Kp=abc", "wmr-tuner: --gains Kp: expected a finite number, got 'abc'\n"},
+  for (const Case& c : {Case{"--headless --gains Kp=abc", "wmr-tuner: --gains Kp: expected a decimal number such as 0.5, -3 or 5e-5, got 'abc'\n"},
                         Case{"--headless --gains Kq=1", "wmr-tuner: --gains: expected a gain name among Kp Ki Kd k1 k2 k3 k4 lambda mu, got 'Kq'\n"},
                         Case{"--headless --duration -3", "wmr-tuner: --duration: expected a number > 0, got '-3'\n"},
                         Case{"--headless --integrator euler", "wmr-tuner: --integrator: expected rk4 or rk45, got 'euler'\n"},
@@ -308,16 +309,49 @@ TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
            {"--monte-carlo 0", "--monte-carlo: expected"},
            {"--uncertain robot.mass_kg=relative", "--uncertain: expected KEY=relative:F"},
            {"--uncertain robot.mass_kg=uniform:1:x", "--uncertain robot.mass_kg=uniform:1:x: expected numbers"},
-           {"--uncertain robot.mas_kg=relative:0.1", "uncertainty.parameters.robot.mas_kg: expected a number this scenario sets"},
-           {"--uncertain plant.friction.coulomb_Nm=relative:0.1", "(set its object first, e.g. plant.friction)"},
+           {"--uncertain robot.mas_kg=relative:0.1 --monte-carlo 3", "uncertainty.parameters.robot.mas_kg: expected a number this scenario sets"},
+           {"--uncertain plant.friction.coulomb_Nm=relative:0.1 --monte-carlo 3", "(set its object first, e.g. plant.friction)"},
            {"--uncertain robot.mass_kg=normal:2 --monte-carlo 50", "circle-1: uncertainty sample"},
-           {"--uncertainty nosuch", "--uncertainty: expected realistic, none or a JSON file holding a uncertainty object"},
+           {"--uncertainty nosuch", "--uncertainty: expected realistic, none or a JSON file holding an uncertainty object"},
            {"--sampling halton", "--sampling: expected sobol, lhs or random, got 'halton'"},
            {"--robust mean", "--robust: expected --tune with it"},
            {"--tune --robust median", "--robust: expected nominal, mean, worst or cvar:LEVEL"},
            {"--tune --robust mean --samples 5", "--robust: the case circle-1 has no uncertainty"},
            {"--tune --samples 5", "--samples: expected --robust with it"},
-           {"--uncertainty realistic --set uncertainty.samples=0", "uncertainty.samples: expected a whole number 1"}});
+           {"--uncertainty realistic --set uncertainty.samples=0 --monte-carlo 3", "uncertainty.samples: expected a whole number 1"}});
+}
+
+// Issue 28 item 4: what was accepted in silence, each now one line (they failed on the main of
+// 1e5e082: 0x10 became 16 kg, +1e-400 became 0, the repeats kept their last value, --uncertain was
+// ignored and --threads was refused with a Monte Carlo).
+TEST_F(CliTest, NothingIsAcceptedInSilence) {
+  expectRefused({
+      {"--set robot.mass_kg=0x10", "--set robot.mass_kg: expected a decimal number such as 0.5, -3 or 5e-5, got '0x10'"},
+      {"--gains Kp=+1e-400", "--gains Kp: expected 0 or a number of magnitude >= 4.9e-324 (smaller ones read as 0), got '+1e-400'"},
+      {"--gains Kp=1e400", "--gains Kp: expected a number of magnitude <= 1.8e308"},
+      {"--set robot.mass_kg=1e-400", "--set robot.mass_kg: expected 0 or a number of magnitude >= 4.9e-324"},
+      {"--gains k1=0x1p3", "--gains k1: expected a decimal number"},
+      {"--gains k1=inf", "--gains k1: expected a decimal number"},
+      {"--duration 1e-400", "--duration: expected 0 or a number of magnitude"},
+      {"--bounds k1=0x1:2 --tune", "--bounds k1 LOW: expected a decimal number"},
+      {"--tune --tune-gains k1,k1", "--tune-gains: expected each gain at most once, got 'k1' twice"},
+      {"--tune --optimizer cmaes --optimizer-option members=12 --optimizer-option members=14",
+       "--optimizer-option members: expected each option once, got it twice (12 and 14)"},
+      {"--duration 10 --duration 20", "--duration: expected it once (it is not repeatable), got '10' and '20'"},
+      {"--tune --tune", "--tune: expected it once (it is not repeatable), got it 2 times"},
+      {"--uncertain plant.robot.mass_kg=relative:0.2", "--uncertain: expected --monte-carlo or --robust with it"},
+      {"--uncertainty realistic", "--uncertainty: expected --monte-carlo or --robust with it"},
+      {"--threads 2", "--threads: expected --tune or --monte-carlo with it, got neither"},
+  });
+  // --threads sets the Monte Carlo's threads, and the result does not depend on them.
+  const std::string mc = "--headless --no-figures --scenario circle-1 --uncertainty realistic --monte-carlo 40 ";
+  ASSERT_EQ(run(mc + "--threads 1 --out '" + (dir_ / "a").string() + "'").code, 0);
+  const Result r = run(mc + "--threads 2 --out '" + (dir_ / "b").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir_ / "a" / "circle-1-mc.csv"), slurp(dir_ / "b" / "circle-1-mc.csv"));
+  // A number JSON does not spell is still taken as typed, and an integer stays one.
+  EXPECT_EQ(run("--headless --no-figures --scenario circle-1 --set robot.mass_kg=+.65 --set simulation.duration_s=5 "
+                "--out '" + (dir_ / "c").string() + "'").code, 0);
 }
 
 TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
@@ -326,7 +360,7 @@ TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
            {"--tune --optimizer cma-es", "--optimizer: expected one of pso, cmaes, de, sade or pagmo-pso, got 'cma-es'"},
            {"--tune --optimizer-option sigma0=0.3", "--optimizer-option: expected --optimizer other than pso with it"},
            {"--tune --optimizer cmaes --optimizer-option sigma=0.3", "--optimizer-option: expected one of members, evaluations or sigma0, got 'sigma'"},
-           {"--tune --optimizer cmaes --optimizer-option sigma0=nan", "--optimizer-option sigma0: expected a number from 1e-06 to 1, got nan"},
+           {"--tune --optimizer cmaes --optimizer-option sigma0=nan", "--optimizer-option sigma0: expected a decimal number such as 0.5, -3 or 5e-5, got 'nan'"},
            {"--tune --optimizer cmaes --optimizer-option sigma0=2", "--optimizer-option sigma0: expected a number from 1e-06 to 1, got 2"},
            {"--tune --optimizer de --optimizer-option members=3", "--optimizer-option members: expected a whole number from 7 to 100000, got 3"},
            {"--tune --optimizer cmaes --optimizer-option sigma0", "--optimizer-option: expected KEY=VALUE"},
@@ -695,7 +729,7 @@ TEST_F(CliTest, NoFiguresWritesOnlyReports) {
     ++files;
     EXPECT_NE(e.path().extension(), ".png");
   }
-  EXPECT_EQ(files, 4u);  // line-2.csv, report.json, report.md, report.csv
+  EXPECT_EQ(files, 5u);  // line-2.csv, report.json, report.md, report.csv and the run's list, .wmr-tuner-run
 }
 
 TEST_F(CliTest, TuningAddsTheConvergenceFigure) {
@@ -827,46 +861,138 @@ bool complete(const fs::path& file) {
   return false;
 }
 
-TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesEveryFileWholeOrAbsent) {
-  // 50 SIGKILLs at delays spread over a run's length (the six cases with every figure in three
-  // formats, about 135 files, take about 0.8 s here, the last part of it writing): each file the
-  // program names is either absent or complete;
-  // only its own temporary files (NAME.tmp-PID, never a name it reports) may be left behind.
+/// Every file of a folder by name, with its bytes.
+std::map<std::string, std::string> folderSet(const fs::path& folder) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(folder)) return files;
+  for (const auto& entry : fs::directory_iterator(folder)) files[entry.path().filename().string()] = slurp(entry.path());
+  return files;
+}
+
+/// The first difference between two sets of files, or "" when they are the same file by file.
+std::string difference(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+  for (const auto& [name, bytes] : a) {
+    const auto it = b.find(name);
+    if (it == b.end()) return name + " missing";
+    if (it->second != bytes) return name + " differs";
+  }
+  for (const auto& [name, bytes] : b)
+    if (!a.count(name)) return name + " is extra";
+  return "";
+}
+
+TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesTheOldSetOrTheNewSetFileByFile) {
+  // 50 SIGKILLs and 20 SIGTERMs at delays spread over a run's length (the six cases with every
+  // figure as PNG and SVG, about 90 files; not PDF, whose bytes differ between two runs of the same
+  // case: Qt embeds the creation time and orders the fonts as first used), each into a folder that holds
+  // an earlier run of other gains and a case the new run does not have: after each, the folder is
+  // the earlier set or the new set, compared file by file to the byte. A SIGTERM also leaves
+  // nothing beside the folder.
   const fs::path out = dir_ / "out";
-  const std::string args = "--headless --format png,svg,pdf --size 400x300 --scenario paper --out '" + out.string() + "'";
+  const std::string figures = "--format png,svg --size 400x300 ";
+  const std::string old_args = "--headless " + figures + "--scenario circle-1 --scenario oval-lap --gains k1=0.3 --out '" + out.string() + "'";
+  const std::string args = "--headless " + figures + "--scenario paper --out '" + out.string() + "'";
+  ASSERT_EQ(run(old_args).code, 0);
+  const auto old_set = folderSet(out);
   // How long a whole run takes on this machine, so that the kills spread over it wherever it runs.
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run(args).code, 0);
   const double first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // The machine's speed moves (another test beside this one, a neighbour's load): a late kill
-  // that finds nothing written yet says the runs now take longer, and the spread follows them,
-  // up to three times the first run's length.
-  double whole_s = first_s;
-  std::size_t killed = 0, checked = 0;
-  for (int i = 0; i < 50; ++i) {
+  const auto new_set = folderSet(out);
+  ASSERT_FALSE(difference(old_set, new_set).empty());
+  for (const auto& [name, bytes] : new_set)
+    if (name != ".wmr-tuner-run") EXPECT_TRUE(complete(out / name)) << name;
+  ASSERT_TRUE(new_set.count(".wmr-tuner-run") && old_set.count("oval-lap.csv") && !new_set.count("oval-lap.csv"));
+  const auto restoreOld = [&] {
+    for (const auto& e : fs::directory_iterator(dir_))  // what SIGKILLs left beside it
+      if (e.path().filename().string().rfind(".out.wmr-", 0) == 0) fs::remove_all(e.path());
     fs::remove_all(out);
-    // A fixed spread of moments from 5 % to 105 % of a run, most of them in its second half,
-    // where the files are written.
-    const double fraction = 0.05 + static_cast<double>((i * 37) % 50) / 49.0;
+    fs::create_directories(out);
+    for (const auto& [name, bytes] : old_set) std::ofstream(out / name, std::ios::binary) << bytes;
+  };
+  // The machine's speed moves (another test beside this one, a neighbour's load): a late kill
+  // that finds the old set says the runs now take longer, and the spread follows them, up to
+  // three times the first run's length.
+  double whole_s = first_s;
+  std::size_t killed = 0, old_kept = 0, new_found = 0;
+  for (int i = 0; i < 70; ++i) {
+    const bool term = i % 7 == 3 || i % 7 == 6;  // 20 of the 70
+    restoreOld();
+    // A fixed spread of moments from 5 % to 105 % of a run, most of them in its second half.
+    const double fraction = 0.05 + static_cast<double>((i * 37) % 70) / 69.0;
     const double delay_s = whole_s * (fraction < 0.5 ? fraction : 0.5 + 0.55 * (fraction - 0.5) / 0.55);
     char prefix[64];
-    std::snprintf(prefix, sizeof prefix, "timeout -s KILL %.3f", delay_s);
+    std::snprintf(prefix, sizeof prefix, "timeout --preserve-status -s %s %.3f", term ? "TERM" : "KILL", delay_s);
     const Result r = run(args, prefix);
-    const bool was_killed = r.code == 128 + 9 || r.code == 137;
+    const bool was_killed = r.code == 137 || r.code == 143;
     if (was_killed) ++killed;
-    if (!fs::exists(out) || fs::is_empty(out)) {
+    const auto now = folderSet(out);
+    const std::string vs_old = difference(old_set, now), vs_new = difference(new_set, now);
+    EXPECT_TRUE(vs_old.empty() || vs_new.empty())
+        << "after a SIG" << (term ? "TERM" : "KILL") << " at " << delay_s << " s (exit " << r.code
+        << "): a mix: against the old set " << vs_old << ", against the new " << vs_new;
+    if (vs_old.empty()) {
+      ++old_kept;
       if (was_killed && fraction > 0.9) whole_s = std::min(3.0 * first_s, 1.2 * whole_s);
-      continue;
+    } else if (vs_new.empty()) {
+      ++new_found;
     }
-    for (const auto& entry : fs::directory_iterator(out)) {
-      const std::string name = entry.path().filename().string();
-      if (name.find(".tmp-") != std::string::npos) continue;
-      ++checked;
-      EXPECT_TRUE(complete(entry.path())) << "after a kill at " << delay_s << " s: " << name << " is incomplete";
+    if (term) {
+      std::vector<std::string> beside;
+      for (const auto& e : fs::directory_iterator(dir_))
+        if (e.path().filename().string().rfind(".out.wmr-", 0) == 0) beside.push_back(e.path().filename().string());
+      EXPECT_TRUE(beside.empty()) << "a SIGTERM at " << delay_s << " s left " << beside.front();
+      if (r.code == 143) {  // by the watcher, which says so (a SIGTERM before it exists finds nothing to clean)
+        EXPECT_EQ(lines(r.err), 1u) << r.err;
+        EXPECT_NE(r.err.find("terminated; no temporary left"), std::string::npos) << r.err;
+      }
     }
   }
-  EXPECT_GE(killed, 20u) << "most runs must really be killed mid-way, or the test proves nothing";
-  EXPECT_GT(checked, 0u) << "some kills must land while files are written";
+  EXPECT_GE(killed, 30u) << "most runs must really be killed mid-way, or the test proves nothing";
+  EXPECT_GT(old_kept, 0u);
+  EXPECT_GT(new_found, 0u) << "some runs must end after their swap";
+}
+
+TEST_F(CliTest, AnOutputFolderThatHoldsAnythingNoRunWroteIsRefusedBeforeTheRunAndKeptAsItWas) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --no-figures --scenario circle-1 --gains k1=0.3 --out '" + out.string() + "'").code, 0);
+  fs::create_directory(out / "report.md.d");
+  fs::remove(out / "report.md");
+  fs::create_directory(out / "report.md");  // the issue's case: a folder where the report goes
+  const auto before = folderSet(out);
+  Result r = run("--headless --no-figures --scenario circle-1 --gains k1=0.6 --out '" + out.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("holds 'report.md' (a folder), which no run of wmr-tuner wrote"), std::string::npos) << r.err;
+  EXPECT_EQ(difference(before, folderSet(out)), "");
+  // The current folder, or one that holds it, is never replaced.
+  r = run("--headless --no-figures --scenario circle-1 --out .", "cd '" + out.string() + "' &&");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--out: '.' is the current folder or holds it"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, AnErrorFoundAfterTheFlagsLeavesNoFolder) {
+  const fs::path out = dir_ / "new" / "out";
+  for (const char* args : {"--monte-carlo 10", "--tune --robust mean --iterations 2",
+                           "--uncertain plant.robot.mass_kg=uniform:-2:-1 --monte-carlo 3"}) {
+    const Result r = run(std::string("--headless --no-figures --scenario circle-1 ") + args + " --out '" + out.string() + "'");
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "new")) << args << ": an exit 2 created the folder";
+  }
+}
+
+TEST_F(CliTest, CtrlCInAPlainRunEndsItAndLeavesTheFolderAsItWas) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("--headless --no-figures --scenario circle-1 --out '" + out.string() + "'").code, 0);
+  const auto before = folderSet(out);
+  // A long run (10^6 samples): the interrupt lands while it simulates.
+  const Result r = run("--headless --no-figures --scenario circle-1 --duration 100000 --out '" + out.string() + "'",
+                       "timeout --preserve-status -s INT 1.5");
+  EXPECT_EQ(r.code, 130) << r.err;
+  EXPECT_NE(r.err.find("interrupted; no temporary left"), std::string::npos) << r.err;
+  EXPECT_EQ(difference(before, folderSet(out)), "");
+  for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename().string().find(".out.wmr-"), std::string::npos);
 }
 
 }  // namespace

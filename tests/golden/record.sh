@@ -24,10 +24,12 @@ run() {  # run NAME ARGS...: stdout and every written file into $dir/NAME
   local name="$1"
   shift
   local out="$dir/$name"
-  mkdir -p "$out"
   local rc=0
-  "$bin" --headless --no-figures --out "$out" "$@" > "$out/stdout.txt" 2>/dev/null || rc=$?
-  echo "exit $rc" >> "$out/stdout.txt"
+  # The program makes the folder whole (and holding nothing else), so stdout is moved in after.
+  "$bin" --headless --no-figures --out "$out" "$@" > "$dir/$name.stdout" 2>/dev/null || rc=$?
+  echo "exit $rc" >> "$dir/$name.stdout"
+  mkdir -p "$out"
+  mv "$dir/$name.stdout" "$out/stdout.txt"
   for f in "$out"/*; do normalise "$f" "$out"; done
 }
 

@@ -41,5 +41,31 @@ TEST(ValueRuleTest, EachRuleNamesTheFieldAndTheValue) {
   EXPECT_EQ(message(ValueRule::FractionalOrder, 0.0), "f: expected a number in (0, 2), got 0");
 }
 
+TEST(ParseDecimalTest, ReadsWhatAPersonTypesAndNothingElse) {
+  // Each accepted text against the value written another way (a literal the compiler reads).
+  EXPECT_EQ(parseDecimal("f", "0.5"), 0.5);
+  EXPECT_EQ(parseDecimal("f", " -3 "), -3.0);
+  EXPECT_EQ(parseDecimal("f", "+.25"), 0.25);
+  EXPECT_EQ(parseDecimal("f", "5."), 5.0);
+  EXPECT_EQ(parseDecimal("f", "5e-5"), 5e-5);
+  EXPECT_EQ(parseDecimal("f", "4E-1"), 0.4);
+  EXPECT_EQ(parseDecimal("f", "1e308"), 1e308);
+  EXPECT_EQ(parseDecimal("f", "0e-400"), 0.0);  // zero written small is zero
+  EXPECT_EQ(parseDecimal("f", "1e-310"), 1e-310);  // a subnormal is the number typed
+  EXPECT_EQ(parseDecimal("f", "2.2250738585072014e-308"), std::numeric_limits<double>::min());
+  const auto message = [](const char* text) {
+    return testing::invalidArgumentMessage([&] { (void)parseDecimal("f", text); });
+  };
+  for (const char* bad : {"0x10", "0x1p3", "inf", "-inf", "nan", "", " ", "1e", "e5", ".", "+-1", "1,5", "1.5.2", "5e-5x",
+                          "٣"})
+    EXPECT_EQ(message(bad), "f: expected a decimal number such as 0.5, -3 or 5e-5, got '" + std::string(bad) + "'") << bad;
+  EXPECT_EQ(message("1e400"), "f: expected a number of magnitude <= 1.8e308 (a double's largest), got '1e400'");
+  EXPECT_EQ(message("-1e309"), "f: expected a number of magnitude <= 1.8e308 (a double's largest), got '-1e309'");
+  EXPECT_EQ(message("+1e-400"), "f: expected 0 or a number of magnitude >= 4.9e-324 (smaller ones read as 0), got '+1e-400'");
+  EXPECT_EQ(message(std::string(100, '7').append("x").c_str()).size(), std::string("f: expected a decimal number such as 0.5, -3 or 5e-5, got ''").size() + 64 + std::string("…").size());
+  EXPECT_TRUE(looksDecimal("1e400"));
+  EXPECT_FALSE(looksDecimal("rk45"));
+}
+
 }  // namespace
 }  // namespace wmr

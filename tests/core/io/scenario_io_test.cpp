@@ -243,8 +243,8 @@ TEST(ScenarioIoTest, ABadSettingIsOneMessageNamingTheSettingAndTheKey) {
   EXPECT_NE(parseError("robot.mass kg=1").find("letters, digits and '_'"), std::string::npos);
   EXPECT_NE(parseError("robot.mass_kg=").find("an empty VALUE"), std::string::npos);
   EXPECT_NE(parseError("a.b.c.d.e.f.g.h.i=1").find("at most 8 levels"), std::string::npos);
-  EXPECT_EQ(parseError("trajectory.radius_m=1e400"), "--set trajectory.radius_m: expected a finite number, got '1e400'");
-  EXPECT_EQ(parseError("controller.gains.k1=5x"), "--set controller.gains.k1: expected a number, got '5x'");
+  EXPECT_EQ(parseError("trajectory.radius_m=1e400"), "--set trajectory.radius_m: expected a number of magnitude <= 1.8e308 (a double's largest), got '1e400'");
+  EXPECT_EQ(parseError("controller.gains.k1=5x"), "--set controller.gains.k1: expected a decimal number such as 0.5, -3 or 5e-5, got '5x'");
   EXPECT_EQ(parseError(R"(trajectory={"type":"line",start_x_m:1})").rfind("--set trajectory: the VALUE is not valid JSON", 0), 0u)
       << parseError(R"(trajectory={"type":"line",start_x_m:1})");
   // Of several settings, the message names the last one on the key at fault.
