@@ -22,6 +22,7 @@ add_executable(wmr_core_tests
   core/study/study_test.cpp
   core/uncertainty/uncertainty_test.cpp
   core/sim/default_step_test.cpp
+  core/sim/integration_edges_test.cpp
   core/sim/integrators_test.cpp
   core/sim/plant_effects_test.cpp
   core/sim/simulator_test.cpp

@@ -43,17 +43,22 @@ class DisturbanceSignal {
     const double inv = 1.0 / (1.0 + u * u);
     return {j, (1.0 - u * u) * inv, 2.0 * u * inv};
   }
-  double at(double t) const { return at(t, blend(t)); }
-  /// The value with the blend given (two channels with one knot rate share it).
-  double at(double t, const Blend& blend) const {
+  double at(double t) const { return at(t, blend(t), t); }
+  /// The value with the blend given (two channels with one knot rate share it). The step is
+  /// taken at `step_t`: an integration piece that ends or starts on the step's instant (an edge,
+  /// docs/model.md §10) gives a time inside the piece, so that every stage of it, its end
+  /// included, sees the step's value on that side.
+  double at(double t, const Blend& blend, double step_t) const {
     double value = constant_;
-    if (t >= step_at_) value += step_value_;
+    if (step_t >= step_at_) value += step_value_;
     if (sine_amplitude_ != 0.0) value += sine_amplitude_ * std::sin(sine_rate_ * t + sine_phase_);
     if (!knots_.empty()) value += noise_std_ * (blend.a * knots_[blend.j] + blend.b * knots_[blend.j + 1]);
     return value;
   }
   bool active() const { return active_; }
   double knotRate() const { return knots_.empty() ? 0.0 : knot_rate_; }
+  /// The step's instant, the signal's one discontinuity in time (+∞ without a step).
+  double stepAt() const { return step_value_ != 0.0 ? step_at_ : std::numeric_limits<double>::infinity(); }
 
  private:
   bool active_ = false;
@@ -96,10 +101,20 @@ class Plant {
   }
   /// [Sᵀτ_d]: force along the heading [N] and torque [N·m] at time t (zero without one). The
   /// channels share one knot blend when their noise has one knot rate.
-  Eigen::Vector2d disturbance(double t) const {
+  Eigen::Vector2d disturbance(double t) const { return disturbance(t, t); }
+  /// The same with the steps taken at `step_t` (DisturbanceSignal::at).
+  Eigen::Vector2d disturbance(double t, double step_t) const {
     if (!disturbed_) return Eigen::Vector2d::Zero();
     const DisturbanceSignal::Blend blend = force_.blend(t);
-    return {force_.at(t, blend), shared_blend_ ? torque_.at(t, blend) : torque_.at(t)};
+    return {force_.at(t, blend, step_t), torque_.at(t, shared_blend_ ? blend : torque_.blend(t), step_t)};
+  }
+  /// The instants where the disturbance jumps (its steps), ascending: integration edges.
+  std::vector<double> disturbanceEdges() const {
+    std::vector<double> edges;
+    for (const double e : {force_.stepAt(), torque_.stepAt()})
+      if (disturbed_ && std::isfinite(e)) edges.push_back(e);
+    std::sort(edges.begin(), edges.end());
+    return edges;
   }
 
   /// The state's rate under held drive torques τ at time t:
@@ -111,7 +126,12 @@ class Plant {
   /// return path, so the state is built in place), and, without the friction, the part an RK4 step
   /// takes when the friction is stepped implicitly (docs/model.md §10).
   PlantState forcedDerivative(double t, const PlantState& s, const WheelTorque& tau, bool with_friction) const {
-    const Eigen::Vector2d accel = disturbanceAcceleration(t);
+    return forcedDerivative(t, t, s, tau, with_friction);
+  }
+  /// The same with the disturbance's steps taken at `step_t` (an integration piece's own side).
+  PlantState forcedDerivative(double t, double step_t, const PlantState& s, const WheelTorque& tau,
+                              bool with_friction) const {
+    const Eigen::Vector2d accel = disturbanceAcceleration(t, step_t);
     return forcedDerivative(s, tau, with_friction, accel[0], accel[1]);
   }
   /// The same with the disturbance's accelerations given (a run memoises them by time: the RK4
@@ -127,9 +147,10 @@ class Plant {
     return dynamics_.derivative(s, tau_r, tau_l, accel_v, accel_omega);
   }
   /// −M̄⁻¹ Sᵀτ_d at time t: the disturbance's body accelerations [m/s², rad/s²] (zero without one).
-  Eigen::Vector2d disturbanceAcceleration(double t) const {
+  Eigen::Vector2d disturbanceAcceleration(double t) const { return disturbanceAcceleration(t, t); }
+  Eigen::Vector2d disturbanceAcceleration(double t, double step_t) const {
     if (!disturbed_) return Eigen::Vector2d::Zero();
-    const Eigen::Vector2d d = disturbance(t);
+    const Eigen::Vector2d d = disturbance(t, step_t);
     return {-d[0] * inv_m_, -d[1] * inv_i_};  // M̄ V̇ = … − Sᵀτ_d, eq. (14)
   }
   PlantState derivativeWithoutFriction(double t, const PlantState& s, const WheelTorque& tau) const {

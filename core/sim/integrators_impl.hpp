@@ -35,8 +35,11 @@ bool DormandPrince::integrateAt(const Rhs& f, PlantState& y, double t_start, dou
   while (t < span) {
     const bool clipped = proposal_ >= span - t;
     double h = clipped ? span - t : proposal_;
-    // Avoid a sliver of a last step: stretch this one to the end instead.
-    const bool last = (span - t - h) <= 1e-9 * span;
+    // Avoid a sliver of a last step: stretch this one to the end instead, by at most 1 % (a
+    // step just rejected shrank by a factor below 0.9, so it is never stretched back to the size
+    // that failed: a last step that failed while stretched was tried again forever).
+    const double rest = span - t - h;
+    const bool last = rest <= 1e-9 * span && rest <= 0.01 * h;
     if (last) h = span - t;
 
     const double ts = t_start + t;

@@ -62,8 +62,18 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   const RobotDynamics& dynamics = plant.dynamics();
   const auto ideal_rhs = [&](double, const PlantState& s) { return dynamics.derivative(s, tau); };
   // With friction or disturbance (docs/model.md §10).
-  const auto forced_rhs = [&](double t, const PlantState& s) { return plant.forcedDerivative(t, s, tau, true); };
-  const auto smooth_rhs = [&](double t, const PlantState& s) { return plant.forcedDerivative(t, s, tau, false); };
+  // The disturbance's steps are integration edges (docs/model.md §10): an interval is cut at a
+  // step inside it, and each piece's stages see the step on the piece's side, the piece's end
+  // stage included (at its end the step is the next piece's). `piece_side` is a time inside the
+  // piece being integrated.
+  const std::vector<double> edges = plant.disturbanceEdges();
+  double piece_side = 0.0;
+  const auto forced_rhs = [&](double t, const PlantState& s) {
+    return plant.forcedDerivative(t, piece_side, s, tau, true);
+  };
+  const auto smooth_rhs = [&](double t, const PlantState& s) {
+    return plant.forcedDerivative(t, piece_side, s, tau, false);
+  };
   const auto kinematic_rhs = [](double, const PlantState& s) {
     PlantState d;
     d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0, s[kV];
@@ -119,7 +129,14 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   // RK4 on the plant with forces. The disturbance depends on time only, so it is taken once per
   // stage time, t, t + h/2 and t + h (the next substep's t), not once per stage.
   double last_end_t = std::nan("");
+  double last_end_side = std::nan("");
   Eigen::Vector2d last_end_accel = Eigen::Vector2d::Zero();
+  // Whether two pieces' sides see the same steps (no edge between them).
+  const auto same_side = [&](double a, double b) {
+    for (const double e : edges)
+      if ((a >= e) != (b >= e)) return false;
+    return true;
+  };
   const auto advance_forced = [&](double t_start, double span) -> std::optional<double> {
     if (span <= 0.0) return std::nullopt;
     if (settings_.integrator == Integrator::Rk45) return advance(forced_rhs, t_start, span);
@@ -130,19 +147,19 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
     };
     // A segment starting where the last one ended (the two sides of a delay, the next sample)
     // reuses its end value: the two times differ by rounding at most.
-    Eigen::Vector2d d0 = std::abs(t_start - last_end_t) <= 1e-12 * (1.0 + t_start)
+    Eigen::Vector2d d0 = std::abs(t_start - last_end_t) <= 1e-12 * (1.0 + t_start) && same_side(last_end_side, piece_side)
                              ? last_end_accel
-                             : plant.disturbanceAcceleration(t_start);
+                             : plant.disturbanceAcceleration(t_start, piece_side);
     for (std::size_t j = 0; j < steps; ++j) {
       const double t = t_start + static_cast<double>(j) * h, t_end = t_start + static_cast<double>(j + 1) * h;
-      const Eigen::Vector2d d1 = plant.disturbanceAcceleration(t_end);
+      const Eigen::Vector2d d1 = plant.disturbanceAcceleration(t_end, piece_side);
       const PlantState k1 = f(state, d0);
       if (friction && plant.frictionStiff(state, k1, h)) {
         stiff_substep(t, h);
         summary.rhs_evaluations += 1;
       } else {
         // RK4's later stages are at t + h/2 (twice) and t + h: each takes its disturbance here.
-        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h);
+        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h, piece_side);
         const auto at = [&](double stage) -> const Eigen::Vector2d& { return stage == t + h ? d1 : dh; };
         if (friction && plant.slipping(state, k1, h)) {
           // The usual case: the Coulomb part is constant over the substep (the same numbers as
@@ -161,12 +178,28 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
       if (out_of_bounds(state)) return t_end;
     }
     last_end_t = t_start + static_cast<double>(steps) * h;
+    last_end_side = piece_side;
     last_end_accel = d0;
     return std::nullopt;
   };
-  const auto integrate = [&](double t_start, double span) {
+  const auto integrate_piece = [&](double t_start, double span) {
     if (velocity_actuated) return advance(kinematic_rhs, t_start, span);
     return plant.hasForces() ? advance_forced(t_start, span) : advance(ideal_rhs, t_start, span);
+  };
+  const auto integrate = [&](double t_start, double span) -> std::optional<double> {
+    double a = t_start;
+    const double b = t_start + span;
+    // An edge within rounding of an end is at that end: the piece's side alone decides it.
+    const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * (1.0 + std::abs(y)); };
+    if (!velocity_actuated)
+      for (const double e : edges) {
+        if (e <= a || e >= b || near(e, a) || near(e, b)) continue;
+        piece_side = 0.5 * (a + e);
+        if (const std::optional<double> failed = integrate_piece(a, e - a)) return failed;
+        a = e;
+      }
+    piece_side = 0.5 * (a + b);
+    return integrate_piece(a, a == t_start ? span : b - a);
   };
   const auto diverge = [&](double t) {
     summary.status = RunStatus::Diverged;

@@ -71,5 +71,25 @@ TEST(IntegratorsTest, DormandPrinceGivesUpOnABlowUp) {
   EXPECT_FALSE(dp.integrate(f, y, 0.1));
 }
 
+TEST(IntegratorsTest, DormandPrinceEndsAnIntervalWhoseLastInstantJumps) {
+  // v̇ = 0 before t = 1, 0.15 from it on, over [0, 1]: the last step's end stage sees the jump
+  // whatever its length, so its error estimate is h · 0.15 / 40 and a tight tolerance rejects
+  // every stretched last step. It was tried again forever (issue 28, item 3); now it shrinks
+  // until the jump's share passes and the interval ends, with v as good as the tolerance.
+  const auto f = [](double t, const PlantState& s) {
+    PlantState d = PlantState::Zero();
+    d[0] = s[3];
+    d[3] = t >= 1.0 ? 0.15 : 0.0;
+    return d;
+  };
+  DormandPrince dp({1e-13, 1e-15}, 0.01);
+  PlantState y = PlantState::Zero();
+  y[3] = 0.1;
+  ASSERT_TRUE(dp.integrateAt(f, y, 0.0, 1.0));
+  EXPECT_NEAR(y[3], 0.1, 1e-12);  // the jump acts over no time inside the interval
+  EXPECT_NEAR(y[0], 0.1, 1e-12);
+  EXPECT_LT(dp.evaluations(), 20000u);
+}
+
 }  // namespace
 }  // namespace wmr
