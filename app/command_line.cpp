@@ -341,6 +341,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   } catch (const std::invalid_argument& e) {
     std::string m = e.what();
     for (const auto& [from, to] : {std::pair<std::string, std::string>{"optimiser_options.", "--optimizer-option "},
+                                   {t.optimiser + ".", "--optimizer-option "},
                                    {"optimiser_options:", "--optimizer-option:"},
                                    {"polish_share:", "--polish-share:"},
                                    {"polish_step:", "--polish-step:"},

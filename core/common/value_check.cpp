@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace wmr {
@@ -59,6 +60,14 @@ std::string_view trimmed(std::string_view text) {
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 }  // namespace
+
+std::string shortened(std::string_view text, std::size_t most) {
+  if (text.size() <= most) return std::string(text);
+  const std::size_t head = most * 2 / 3, tail = most - head;
+  return std::string(text.substr(0, head)) + "…" + std::string(text.substr(text.size() - tail));
+}
+
+std::string systemReason(int error) { return std::strerror(error); }
 
 bool looksDecimal(std::string_view text) {
   text = trimmed(text);

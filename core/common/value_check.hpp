@@ -28,6 +28,13 @@ double parseDecimal(std::string_view field, std::string_view text);
 /// True when `text` (trimmed) has the shape parseDecimal takes, whatever its magnitude.
 bool looksDecimal(std::string_view text);
 
+/// A text as a message shows it: whole up to `most` characters, else its head and tail around
+/// "…" (a 120 KB file name is not echoed whole).
+std::string shortened(std::string_view text, std::size_t most = 160);
+
+/// The system's reason for errno `error` ("No such file or directory").
+std::string systemReason(int error);
+
 /// "a, b or c": the choices a message lists.
 std::string alternatives(const std::vector<std::string>& names);
 

@@ -1,5 +1,7 @@
 #include "io/json_reader.hpp"
 
+#include <cerrno>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -112,14 +114,20 @@ nlohmann::json parseJsonText(const std::string& text) {
 }
 
 nlohmann::json readJsonFile(const std::filesystem::path& file, const std::string& what) {
-  const std::string name = file.string();
+  const std::string name = shortened(file.string());
   std::error_code ec;
   const auto size = std::filesystem::file_size(file, ec);
   if (!ec && size > kMaxJsonFileBytes)
     throw std::invalid_argument(name + ": the " + what + " file is " + std::to_string(size) + " bytes, more than the " +
                                 std::to_string(kMaxJsonFileBytes) + " any of this program's files needs");
+  errno = 0;
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::invalid_argument(name + ": cannot open the " + what + " file");
+  const int open_error = errno;
+  if (!in)
+    throw std::invalid_argument(name + ": cannot open the " + what + " file (" +
+                                (open_error != 0 ? systemReason(open_error) : std::string("cannot be read")) + ")");
+  if (std::filesystem::is_directory(file, ec))
+    throw std::invalid_argument(name + ": cannot open the " + what + " file (it is a folder)");
   std::ostringstream text;
   text << in.rdbuf();
   try {

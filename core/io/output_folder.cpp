@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/value_check.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -59,7 +61,7 @@ void dropTemporary(const fs::path& p) {
   t.erase(std::remove(t.begin(), t.end(), p), t.end());
 }
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) { return "'" + shortened(p.string()) + "'"; }
 
 bool isStagingName(const std::string& name, const std::string& folder_name, long* pid) {
   for (const char* kind : {".wmr-new-", ".wmr-old-"}) {
@@ -122,8 +124,6 @@ bool within(const fs::path& child, const fs::path& folder) {
   return true;
 }
 
-std::string systemReason(int error) { return std::strerror(error); }
-
 void syncFolder(const fs::path& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
@@ -138,7 +138,7 @@ void writeStagedFile(const fs::path& file, const fs::path& shown, const std::str
     Guard guard;
     fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   }
-  if (fd < 0) throw std::runtime_error(shown.string() + ": cannot write (" + systemReason(errno) + ")");
+  if (fd < 0) throw std::runtime_error(shortened(shown.string()) + ": cannot write (" + systemReason(errno) + ")");
   int error = 0;
   try {
     for (std::size_t at = 0; at < content.size() && error == 0;) {
@@ -155,7 +155,7 @@ void writeStagedFile(const fs::path& file, const fs::path& shown, const std::str
     throw;
   }
   if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) throw std::runtime_error(shown.string() + ": cannot write (" + systemReason(error) + ")");
+  if (error != 0) throw std::runtime_error(shortened(shown.string()) + ": cannot write (" + systemReason(error) + ")");
 }
 
 void removeGuarded(const fs::path& folder) {

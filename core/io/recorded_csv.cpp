@@ -1,5 +1,6 @@
 #include "io/recorded_csv.hpp"
 
+#include <cerrno>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -138,15 +139,19 @@ std::vector<PathPoint> readRecordedCsv(const std::filesystem::path& file, const 
   // A regular file only (a FIFO would block, /dev/zero would never end), and no more than the
   // limit even if it grows while it is read.
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
+  const std::string shown = shortened(file.string());
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::is_regular_file(status))
+    throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + shown + ": " +
+                                (ec ? ec.message() : std::string("not a plain file")) + ")");
   const auto size = std::filesystem::file_size(file, ec);
-  if (ec) throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
+  if (ec) throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + shown + ": " + ec.message() + ")");
   if (size > kMaxRecordedCsvBytes)
     throw std::invalid_argument(name + ": the recorded trajectory is " + std::to_string(size) + " bytes, more than " +
                                 std::to_string(kMaxRecordedCsvBytes));
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + file.string() + ")");
+  if (!in)
+    throw std::invalid_argument(name + ": cannot open the recorded trajectory (" + shown + ": " + systemReason(errno) + ")");
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
   text.resize(static_cast<std::size_t>(in.gcount()));

@@ -354,6 +354,19 @@ TEST_F(CliTest, NothingIsAcceptedInSilence) {
                 "--out '" + (dir_ / "c").string() + "'").code, 0);
 }
 
+// Issue 28 item 5: messages that name the flag the user typed, the system's reason, and a
+// file name of reasonable length (each failed on 1e5e082).
+TEST_F(CliTest, MessagesNameTheFlagTheReasonAndAShortenedName) {
+  const std::string long_name = (dir_ / std::string(3000, 'n')).string() + ".json";
+  expectRefused({
+      {"--scenario '" + (dir_ / "missing.json").string() + "'", "missing.json: cannot open the scenario file (No such file or directory)"},
+  });
+  const Result r = run("--headless --no-figures --scenario '" + long_name + "' --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_LT(r.err.size(), 400u) << "a long name is shortened";
+  EXPECT_NE(r.err.find("…"), std::string::npos) << r.err.substr(0, 300);
+}
+
 TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
   expectRefused({
            {"--optimizer cmaes", "--optimizer: expected --tune with it"},
@@ -373,7 +386,7 @@ TEST_F(CliTest, BadOptimiserChoicesAreOneLineNamingTheFlag) {
            {"--tune --optimizer cmaes --optimizer-option evaluations=4", "--optimizer-option evaluations: expected at least the members (10), got 4"},
            {"--tune --optimizer de --optimizer-option F=1.5", "--optimizer-option F: expected a number from 0 to 1, got 1.5"},
            {"--tune --optimizer pagmo-pso --optimizer-option members=10 --optimizer-option neighb_param=22",
-            "pagmo-pso.neighb_param: expected fewer than the members (10), got 22"},
+            "--optimizer-option neighb_param: expected fewer than the members (10), got 22"},
            {"--tune --velocity-clamp -1", "--velocity-clamp: expected a number >= 0"}});
 }
 
@@ -900,8 +913,10 @@ TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesTheOldSetOrTheNewSetFileByFile
   const double first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto new_set = folderSet(out);
   ASSERT_FALSE(difference(old_set, new_set).empty());
-  for (const auto& [name, bytes] : new_set)
-    if (name != ".wmr-tuner-run") EXPECT_TRUE(complete(out / name)) << name;
+  for (const auto& [name, bytes] : new_set) {
+    if (name == ".wmr-tuner-run") continue;
+    EXPECT_TRUE(complete(out / name)) << name;
+  }
   ASSERT_TRUE(new_set.count(".wmr-tuner-run") && old_set.count("oval-lap.csv") && !new_set.count("oval-lap.csv"));
   const auto restoreOld = [&] {
     for (const auto& e : fs::directory_iterator(dir_))  // what SIGKILLs left beside it

@@ -101,7 +101,8 @@ TEST_F(RecordedFileTest, TheFileIsReadBesideTheScenarioAndWrittenBackAsSamples) 
   EXPECT_FALSE(scenarioToJson(s)["trajectory"].contains("file"));
   // Without the scenario's folder the file is not found, and the message says which.
   const std::string missing = errorOf(j, dir_);
-  EXPECT_EQ(missing, "trajectory.file: run.csv: cannot open the recorded trajectory (" + (dir_ / "run.csv").string() + ")");
+  EXPECT_EQ(missing, "trajectory.file: run.csv: cannot open the recorded trajectory (" + (dir_ / "run.csv").string() +
+                         ": No such file or directory)");
   // --set trajectory.file=… replaces the samples the scenario holds.
   const Scenario moved = applyScenarioSettings(s, {parseScenarioSetting("trajectory.file=" + (dir_ / "cases" / "run.csv").string())});
   EXPECT_EQ(moved.trajectory.points, s.trajectory.points);
