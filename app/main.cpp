@@ -1,7 +1,8 @@
 // wmr-tuner: the one place that wires options to the runner.
 //
 // Exit codes: 0 success; 1 the report was written but some case diverged; 2 bad input or an
-// I/O error (one line on stderr, nothing half-written).
+// I/O error (one line on stderr, nothing written); 130 Ctrl-C; 143 and 129 SIGTERM and SIGHUP
+// (the output folder holds one whole run either way: io/output_folder.hpp).
 
 #include <atomic>
 #include <chrono>

@@ -69,7 +69,9 @@ def main():
     run(binary, ["--tune", "--preset", "paper", "--seed", "1", "--out", str(out / "tuned-ideal")])
     ideal_files = []
     for case in cases_of(out / "tuned-ideal"):
-        f = out / "tuned-ideal" / f"{case['name']}.scenario.json"
+        # Beside the run's folder, not in it: a run's folder holds only that run (README, Files).
+        f = out / "scenarios" / f"tuned-ideal-{case['name']}.json"
+        f.parent.mkdir(exist_ok=True)
         f.write_text(json.dumps(case["scenario"], indent=2))
         ideal_files.append(f)
 
@@ -92,7 +94,7 @@ def main():
     run(binary, ["--tune", "--preset", "paper", "--seed", "1", "--plant", "realistic", "--out", str(out / "tuned-realistic")])
     realistic_files = []
     for case in cases_of(out / "tuned-realistic"):
-        f = out / "tuned-realistic" / f"{case['name']}.scenario.json"
+        f = out / "scenarios" / f"tuned-realistic-{case['name']}.json"
         f.write_text(json.dumps(case["scenario"], indent=2))
         realistic_files.append(f)
     for label, plant_arg in (("all together", "realistic"), ("ideal", "ideal")):
