@@ -929,7 +929,7 @@ TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesTheOldSetOrTheNewSetFileByFile
   // that finds the old set says the runs now take longer, and the spread follows them, up to
   // three times the first run's length.
   double whole_s = first_s;
-  std::size_t killed = 0, old_kept = 0, new_found = 0;
+  std::size_t killed = 0, old_kept = 0, new_found = 0, term_handled = 0;
   for (int i = 0; i < 70; ++i) {
     const bool term = i % 7 == 3 || i % 7 == 6;  // 20 of the 70
     restoreOld();
@@ -957,7 +957,10 @@ TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesTheOldSetOrTheNewSetFileByFile
       for (const auto& e : fs::directory_iterator(dir_))
         if (e.path().filename().string().rfind(".out.wmr-", 0) == 0) beside.push_back(e.path().filename().string());
       EXPECT_TRUE(beside.empty()) << "a SIGTERM at " << delay_s << " s left " << beside.front();
-      if (r.code == 143) {  // by the watcher, which says so (a SIGTERM before it exists finds nothing to clean)
+      // Handled by the watcher, which says so; a SIGTERM while the program is still loading (before
+      // main) ends it by default, with nothing written yet and so nothing to clean.
+      if (r.code == 143 && !r.err.empty()) {
+        ++term_handled;
         EXPECT_EQ(lines(r.err), 1u) << r.err;
         EXPECT_NE(r.err.find("terminated; no temporary left"), std::string::npos) << r.err;
       }
@@ -966,6 +969,7 @@ TEST_F(CliTest, KillingTheRunAtRandomMomentsLeavesTheOldSetOrTheNewSetFileByFile
   EXPECT_GE(killed, 30u) << "most runs must really be killed mid-way, or the test proves nothing";
   EXPECT_GT(old_kept, 0u);
   EXPECT_GT(new_found, 0u) << "some runs must end after their swap";
+  EXPECT_GT(term_handled, 0u) << "some SIGTERMs must reach the watcher";
 }
 
 TEST_F(CliTest, AnOutputFolderThatHoldsAnythingNoRunWroteIsRefusedBeforeTheRunAndKeptAsItWas) {
