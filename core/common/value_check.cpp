@@ -67,6 +67,35 @@ std::string shortened(std::string_view text, std::size_t most) {
   return std::string(text.substr(0, head)) + "…" + std::string(text.substr(text.size() - tail));
 }
 
+std::string quotedText(std::string_view text, std::size_t most) {
+  std::string out = "'";
+  std::size_t shown = 0, i = 0;
+  const auto hex = [&](unsigned char c) {
+    static const char digits[] = "0123456789abcdef";
+    out += "\\x";
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  };
+  while (i < text.size() && shown < most) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    // The length of a well-formed UTF-8 sequence starting here (0: none).
+    std::size_t length = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 && c >= 0xC2 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 && c <= 0xF4 ? 4 : 0;
+    for (std::size_t k = 1; k < length; ++k)
+      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) length = 0;
+    if (length == 1 && (c < 0x20 || c == 0x7F)) length = 0;
+    if (length == 0) {
+      hex(c);
+      ++i;
+    } else {
+      out.append(text.substr(i, length));
+      i += length;
+    }
+    ++shown;
+  }
+  if (i < text.size()) out += "…";
+  return out + "'";
+}
+
 std::string systemReason(int error) { return std::strerror(error); }
 
 bool looksDecimal(std::string_view text) {
@@ -91,7 +120,7 @@ bool looksDecimal(std::string_view text) {
 }
 
 double parseDecimal(std::string_view field, std::string_view text) {
-  const std::string shown = "'" + std::string(text.substr(0, 64)) + (text.size() > 64 ? "…'" : "'");
+  const std::string shown = quotedText(text, 64);
   const std::string_view t = trimmed(text);
   if (!looksDecimal(t)) throwInvalid(field, "a decimal number such as 0.5, -3 or 5e-5", shown);
   // from_chars takes no '+'; the shape is checked, so what it reads is the whole text.

@@ -32,6 +32,11 @@ bool looksDecimal(std::string_view text);
 /// "…" (a 120 KB file name is not echoed whole).
 std::string shortened(std::string_view text, std::size_t most = 160);
 
+/// A text from a file or a command line as a message quotes it: 'TEXT', with control bytes and
+/// bytes that are no UTF-8 shown as \xNN (a binary file's NUL and escape codes would cut or
+/// garble the line) and at most `most` characters, then "…" (never inside a character).
+std::string quotedText(std::string_view text, std::size_t most = 40);
+
 /// The system's reason for errno `error` ("No such file or directory").
 std::string systemReason(int error);
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/value_check.hpp"
+#include "trajectory/trajectory_type.hpp"
 
 namespace wmr {
 
@@ -56,10 +57,7 @@ bool isColumn(std::string_view field, std::size_t column) {
   return std::find(names[column].begin(), names[column].end(), name) != names[column].end();
 }
 
-std::string quoted(std::string_view text) {
-  constexpr std::size_t kShown = 40;
-  return "'" + std::string(text.substr(0, kShown)) + (text.size() > kShown ? "…" : "") + "'";
-}
+std::string quoted(std::string_view text) { return quotedText(text); }
 
 }  // namespace
 
@@ -113,8 +111,11 @@ std::vector<PathPoint> parseRecordedCsv(std::string_view text, const std::string
       if (!parseNumber(field, v[k])) fail(std::string("column ") + kColumns[k] + ": expected a number, got " + quoted(field));
       if (!std::isfinite(v[k]))
         fail(std::string("column ") + kColumns[k] + ": expected a finite number, got " + quoted(field));
-      if (k > 0 && std::abs(v[k]) > 1e6)  // the scenario's bound, told with the row
+      if (k > 0 && std::abs(v[k]) > kMaxPathCoordinate)  // the scenario's bounds, told with the row
         fail(std::string("column ") + kColumns[k] + ": expected a number within ±1e6, got " + quoted(field));
+      if (k == 0 && !samples.empty() && v[0] - samples.front().t > kMaxPathCoordinate)
+        fail("column t: expected a time within 1e6 s of the first row's " + formatNumber(samples.front().t) + " s, got " +
+             quoted(field));
     }
     if (!samples.empty()) {
       const double before = samples.back().t;

@@ -344,6 +344,50 @@ std::vector<std::string> uncertainKeys(const Scenario& scenario) {
   return keys;
 }
 
+namespace {
+
+/// What a key that names no number of the scenario names instead, for its message: "a number
+/// this scenario sets (trajectory.points is a list, not sampled; the numbers of trajectory: …)".
+std::string noNumberAt(const nlohmann::json& scenario, const std::string& key) {
+  const auto numbers = [](const nlohmann::json& object, const std::string& path) {
+    std::string list;
+    for (auto it = object.begin(); it != object.end(); ++it)
+      if (it.value().is_number() && path + "." + it.key() != "plant.seed") list += (list.empty() ? "" : ", ") + it.key();
+    return list.empty() ? path + " has no numbers of its own" : "the numbers of " + path + ": " + list;
+  };
+  const std::string prefix = "a number this scenario sets (";
+  const nlohmann::json* node = &scenario;
+  std::string path;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string bare = part.substr(0, part.find('['));
+    const std::string here = path.empty() ? bare : path + "." + bare;
+    if (!node->is_object()) return prefix + path + " is a number, with nothing inside it)";
+    if (!node->contains(bare)) {
+      // A plant's parts (docs/model.md §10), which a scenario may leave out.
+      static const std::vector<std::string> parts = {"robot", "friction", "disturbance", "actuator", "sensing"};
+      if (here == "plant" || (path == "plant" && std::find(parts.begin(), parts.end(), bare) != parts.end()))
+        return prefix + "it has no " + here + ": add it first, with --plant or --set " + here + ".KEY=VALUE)";
+      if (path == "plant") return prefix + "a plant has no " + bare + "; its parts: robot, friction, disturbance, actuator, sensing)";
+      return prefix + path + " has no " + bare + "; " + numbers(*node, path) + ")";
+    }
+    const nlohmann::json& child = (*node)[bare];
+    if (child.is_array() || bare != part)
+      return prefix + here + " is a list, not sampled; " + numbers(*node, path) + ")";
+    if (dot == std::string::npos) {
+      if (child.is_object()) return prefix + here + " is an object; " + numbers(child, here) + ")";
+      return prefix + here + " is not a number)";
+    }
+    node = &child;
+    path = here;
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
 void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty) {
   for (const UncertainParameter& p : uncertainty.parameters) {
     const std::string path = "uncertainty.parameters." + p.key;
@@ -353,8 +397,7 @@ void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySetting
                    "'" + p.key + "'");
     if (p.key == "plant.seed")
       throwInvalid(path, "a physical quantity (each sample draws its own noise seed)", "'plant.seed'");
-    if (!scenarioNumberAt(scenario, p.key))
-      throwInvalid(path, "a number this scenario sets (set its object first, e.g. plant.friction)", "'" + p.key + "'");
+    if (!scenarioNumberAt(scenario, p.key)) throwInvalid(path, noNumberAt(scenario, p.key), "'" + p.key + "'");
   }
 }
 

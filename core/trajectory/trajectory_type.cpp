@@ -47,14 +47,11 @@ const char* TrajectorySpec::pointsKey() const {
 }
 
 namespace {
-// Far beyond any lab (a million metres or seconds), near enough that squares and sums stay exact
-// enough for the spline's solve.
-constexpr double kMaxCoordinate = 1e6;
 // Two waypoints closer than this are one point twice (the spline would need a corner there).
 constexpr double kSamePoint = 1e-9;
 
 void requireCoordinate(const std::string& field, double value, const char* unit) {
-  if (!std::isfinite(value) || std::abs(value) > kMaxCoordinate)
+  if (!std::isfinite(value) || std::abs(value) > kMaxPathCoordinate)
     throwInvalid(field, std::string("a finite number within ±1e6 ") + unit, formatNumber(value));
 }
 }  // namespace
@@ -80,7 +77,7 @@ void TrajectorySpec::validate() const {
     // recording's length within the bound.
     if (samples) {
       requireFinite(at + ".t", points[i].t);
-      if (points[i].t - points.front().t > kMaxCoordinate)
+      if (points[i].t - points.front().t > kMaxPathCoordinate)
         throwInvalid(at + ".t", "a time within 1e6 s of the first sample's", formatNumber(points[i].t));
     }
     requireCoordinate(at + ".x", points[i].x, "m");

@@ -20,6 +20,11 @@
 
 namespace wmr {
 
+/// The bound on a user path's coordinates (m) and on a recording's length (s): waypoints,
+/// samples and recorded CSVs beyond ±1e6 are refused. Far beyond any lab (a million metres or
+/// seconds), near enough that squares and sums stay exact enough for the spline's solve.
+inline constexpr double kMaxPathCoordinate = 1e6;
+
 struct TrajectoryField {
   std::string key;    ///< "radius_m": the key in scenario files, with its unit
   std::string label;  ///< "radius", as the window shows it

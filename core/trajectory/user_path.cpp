@@ -79,14 +79,25 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
     }
     return text + " (" + where.hint + ")";
   };
+  // The user's points' reason when they show one ("points[1] and points[2] 1e-07 m apart …"):
+  // the spline can fail some knots away from it, where its ringing turns it first.
+  const auto got = [&](const std::string& what, double q) {
+    if (where.cause) {
+      const Where::Cause cause = where.cause(q - where.origin);
+      if (!cause.reason.empty())
+        return cause.reason + ": the spline through them has " + what + " at " + where.parameter + " = " +
+               formatSignificant(q - where.origin) + " " + where.unit + " (" + cause.hint + ")";
+    }
+    return what + " " + near(q);
+  };
   const auto heading = [&](double q) {
     const PathSpline::Derivatives all = spline_.at(q);
     if (!all.p.allFinite() || !all.d1.allFinite() || !all.d2.allFinite() || !all.d3.allFinite())
       throwInvalid(where.field, "points a spline can be evaluated through (some are too close together)",
-                   "a curve beyond a double " + near(q));
+                   got("a curve beyond a double", q));
     const PathSpline::Point d = all.d1;
     if (!(d.norm() >= kStillSpeed))
-      throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", "a stop " + near(q));
+      throwInvalid(where.field, "a path that keeps moving (where it stops it has no heading)", got("a stop", q));
     return std::atan2(d.y(), d.x());
   };
   // The table: evenly spaced, and halved where the heading turns by more than kMaxTableTurn
@@ -100,7 +111,7 @@ SplineReference::SplineReference(PathSpline spline, double from, double to, cons
       return;
     }
     if (depth == kMaxTableDepth)
-      throwInvalid(where.field, "a path that turns smoothly", "a reversal or a turn on the spot " + near(qb));
+      throwInvalid(where.field, "a path that turns smoothly", got("a reversal or a turn on the spot", qb));
     const double mid = 0.5 * (qa + qb);
     refine(qa, mid, heading(mid), depth + 1);
     refine(mid, qb, wb, depth + 1);
@@ -201,6 +212,82 @@ Chords chords(std::span<const PathPoint> waypoints, bool closed) {
   return c;
 }
 
+/// What in the waypoints makes a spline through them fail: a reversal (the path turns back at a
+/// waypoint) or two waypoints far closer than those beside them. A failure of the spline is named
+/// by the one nearest it in waypoints (an interpolating spline rings some knots away from its
+/// cause), the sharper of two equally near.
+class WaypointCauses {
+ public:
+  WaypointCauses(std::span<const PathPoint> points, bool closed) : closed_(closed), n_(points.size()) {
+    const auto at = [&](std::size_t i) { return pointOf(points[i % n_]); };
+    const std::size_t chords = closed ? n_ : n_ - 1;
+    std::vector<double> length(chords);
+    for (std::size_t i = 0; i < chords; ++i) length[i] = (at(i + 1) - at(i)).norm();
+    for (std::size_t i = 0; i < n_; ++i) {
+      // The turn at waypoint i, between the chords into it and out of it.
+      if (closed || (i > 0 && i + 1 < n_)) {
+        const PathSpline::Point in = at(i) - at(i + n_ - 1), out = at(i + 1) - at(i);
+        const double turn = std::abs(std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out)));
+        if (turn > kReversalTurn) {
+          const auto name = [&](std::size_t k) { return "points[" + std::to_string(k % n_) + "]"; };
+          found_.push_back({static_cast<double>(i), turn / std::numbers::pi,
+                            "a reversal at " + name(i) + " (" + name(i + n_ - 1) + " → " + name(i) + " → " + name(i + 1) +
+                                " turn back by " + formatSignificant(turn * 180.0 / std::numbers::pi) + "°)",
+                            "a robot cannot turn back along a path: round the turn with waypoints around it"});
+        }
+      }
+      // Chord i, against the shorter of the chords beside it.
+      if (i < chords) {
+        double beside = std::numeric_limits<double>::infinity();
+        if (closed || i > 0) beside = std::min(beside, length[(i + chords - 1) % chords]);
+        if (closed || i + 1 < chords) beside = std::min(beside, length[(i + 1) % chords]);
+        const double ratio = length[i] / beside;
+        if (ratio < kCloseRatio)
+          found_.push_back({static_cast<double>(i) + 0.5, 1.0 - ratio,
+                            "points[" + std::to_string(i) + "] and points[" + std::to_string((i + 1) % n_) + "] " +
+                                formatSignificant(length[i]) + " m apart, beside waypoints " + formatSignificant(beside) +
+                                " m apart",
+                            "space the waypoints more evenly, or drop one of the two"});
+      }
+    }
+  }
+  /// The cause nearest waypoint `index` (fractional: between two), or an empty one.
+  SplineReference::Where::Cause nearest(double index) const {
+    const Found* best = nullptr;
+    double best_distance = 0.0;
+    for (const Found& f : found_) {
+      double distance = std::abs(f.index - index);
+      if (closed_) distance = std::min(distance, static_cast<double>(n_) - distance);
+      if (!best || distance < best_distance - 0.5 || (distance <= best_distance + 0.5 && f.severity > best->severity)) {
+        best = &f;
+        best_distance = distance;
+      }
+    }
+    return best ? SplineReference::Where::Cause{best->reason, best->hint} : SplineReference::Where::Cause{};
+  }
+  /// The closest pair alone (a spline system that cannot be solved), or an empty one.
+  SplineReference::Where::Cause closestPair() const {
+    const Found* best = nullptr;
+    for (const Found& f : found_)
+      if (f.index != std::floor(f.index) && (!best || f.severity > best->severity)) best = &f;
+    return best ? SplineReference::Where::Cause{best->reason, best->hint} : SplineReference::Where::Cause{};
+  }
+
+ private:
+  // A turn of more than 120° at a waypoint is a turn back; a chord a hundredth of the shorter
+  // one beside it, a pair far closer than the rest.
+  static constexpr double kReversalTurn = 2.0 * std::numbers::pi / 3.0;
+  static constexpr double kCloseRatio = 0.01;
+  struct Found {
+    double index;     // the waypoint (a pair: halfway between its two)
+    double severity;  // in [0, 1]
+    std::string reason, hint;
+  };
+  bool closed_;
+  std::size_t n_;
+  std::vector<Found> found_;
+};
+
 }  // namespace
 
 WaypointPath::WaypointPath(std::span<const PathPoint> points, bool closed, double speed, double accel)
@@ -208,8 +295,10 @@ WaypointPath::WaypointPath(std::span<const PathPoint> points, bool closed, doubl
   try {
     build(points, speed, accel);
   } catch (const SplineFitError&) {
+    const SplineReference::Where::Cause pair = WaypointCauses(points, closed).closestPair();
     throwInvalid("trajectory.points", "waypoints a spline can be fitted through (some are too close together)",
-                 "a system that cannot be solved");
+                 pair.reason.empty() ? "a system that cannot be solved"
+                                     : pair.reason + ": a system that cannot be solved (" + pair.hint + ")");
   }
 }
 
@@ -250,10 +339,20 @@ void WaypointPath::build(std::span<const PathPoint> points, double speed, double
   const double from = knot_s[c.first], to = knot_s[c.last];
   length_ = to - from;
   for (std::size_t j = c.first; j < c.first + points.size(); ++j) waypoint_s_.push_back(knot_s[j] - from);
-  reference_ = std::make_unique<SplineReference>(
-      std::move(by_length), from, to,
-      SplineReference::Where{"trajectory.points", "s", "m", from, "move the waypoints there apart or in line",
-                             waypoint_s_, "points", closed});
+  // A failure's place, in waypoints: the index of the last one at or before it, plus the way to
+  // the next (a lap's last interval ends at its length).
+  const auto index_at = [this, closed](double at) {
+    const auto after = std::upper_bound(waypoint_s_.begin(), waypoint_s_.end(), at);
+    const std::size_t i = after == waypoint_s_.begin() ? 0 : static_cast<std::size_t>(after - waypoint_s_.begin()) - 1;
+    const double next = i + 1 < waypoint_s_.size() ? waypoint_s_[i + 1] : closed ? length_ : waypoint_s_[i];
+    return static_cast<double>(i) +
+           (next > waypoint_s_[i] ? std::clamp((at - waypoint_s_[i]) / (next - waypoint_s_[i]), 0.0, 1.0) : 0.0);
+  };
+  auto causes = std::make_shared<const WaypointCauses>(points, closed);
+  SplineReference::Where where{"trajectory.points", "s", "m", from, "move the waypoints there apart or in line",
+                               waypoint_s_, "points", closed};
+  where.cause = [causes, index_at](double at) { return causes->nearest(index_at(at)); };
+  reference_ = std::make_unique<SplineReference>(std::move(by_length), from, to, where);
   profile_ = SpeedProfile(length_, speed, accel, closed);
   // A ramp too long for a double (a huge speed, a tiny acceleration) would make the path NaN.
   const SpeedProfile::State probe = profile_.at(1.0);

@@ -7,6 +7,7 @@
 // Each is a quintic B-spline (PathSpline), so x_r, y_r and their derivatives up to the third are
 // continuous and v_r, ω_r, v̇_r, ω̇_r are analytic on it; θ_r follows the path's tangent.
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,6 +40,13 @@ class SplineReference {
     std::vector<double> marks = {};
     const char* mark_key = "";  ///< "points", "samples"
     bool closed = false;        ///< a lap: after the last mark comes the first again
+    /// The user's points' own reason for a failure at a place (from origin) and what to do
+    /// about it: {"a reversal at points[3] (…)", "round the turn …"}; an empty reason when they
+    /// show none (the place alone is named then).
+    struct Cause {
+      std::string reason, hint;
+    };
+    std::function<Cause(double)> cause = {};
   };
   /// Throws std::invalid_argument naming the field and the place where the spline's tangent
   /// vanishes (a stop: no heading) or turns by more than an eighth of a turn within 1/4096 of a

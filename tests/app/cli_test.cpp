@@ -310,7 +310,17 @@ TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
            {"--uncertain robot.mass_kg=relative", "--uncertain: expected KEY=relative:F"},
            {"--uncertain robot.mass_kg=uniform:1:x", "--uncertain robot.mass_kg=uniform:1:x: expected numbers"},
            {"--uncertain robot.mas_kg=relative:0.1 --monte-carlo 3", "uncertainty.parameters.robot.mas_kg: expected a number this scenario sets"},
-           {"--uncertain plant.friction.coulomb_Nm=relative:0.1 --monte-carlo 3", "(set its object first, e.g. plant.friction)"},
+           {"--uncertain plant.friction.coulomb_Nm=relative:0.1 --monte-carlo 3",
+            "expected a number this scenario sets (it has no plant: add it first, with --plant or --set plant.KEY=VALUE)"},
+           // Issue 28 item 5: each of these suggested plant.friction.
+           {"--uncertain trajectory.points=relative:0.1 --monte-carlo 3",
+            "(trajectory has no points; the numbers of trajectory: center_x_m, center_y_m, period_s, radius_m)"},
+           {"--plant realistic --uncertain plant.frictio.x=relative:0.1 --monte-carlo 3",
+            "(a plant has no frictio; its parts: robot, friction, disturbance, actuator, sensing)"},
+           {"--plant realistic --uncertain plant.friction.x=relative:0.1 --monte-carlo 3",
+            "(plant.friction has no x; the numbers of plant.friction: coulomb_Nm, smoothing_radps, viscous_Nms)"},
+           {"--uncertain robot.mass_kg.x=relative:0.1 --monte-carlo 3", "(robot.mass_kg is a number, with nothing inside it)"},
+           {"--uncertain robot=relative:0.1 --monte-carlo 3", "(robot is an object; the numbers of robot: com_offset_m, "},
            {"--uncertain robot.mass_kg=normal:2 --monte-carlo 50", "circle-1: uncertainty sample"},
            {"--uncertainty nosuch", "--uncertainty: expected realistic, none or a JSON file holding an uncertainty object"},
            {"--sampling halton", "--sampling: expected sobol, lhs or random, got 'halton'"},
@@ -319,6 +329,13 @@ TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
            {"--tune --robust mean --samples 5", "--robust: the case circle-1 has no uncertainty"},
            {"--tune --samples 5", "--samples: expected --robust with it"},
            {"--uncertainty realistic --set uncertainty.samples=0 --monte-carlo 3", "uncertainty.samples: expected a whole number 1"}});
+  // A path's points are a list, and the message says so (it suggested plant.friction).
+  const Result r = run("--headless --no-figures --scenario corridor --uncertain trajectory.points=relative:0.1 --monte-carlo 3 "
+                       "--out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "wmr-tuner: corridor: --uncertain trajectory.points=relative:0.1: uncertainty.parameters.trajectory.points: "
+                   "expected a number this scenario sets (trajectory.points is a list, not sampled; the numbers of "
+                   "trajectory: accel_mps2, speed_mps), got 'trajectory.points'\n");
 }
 
 // Issue 28 item 4: what was accepted in silence, each now one line (they failed on the main of

@@ -41,6 +41,18 @@ TEST(ValueRuleTest, EachRuleNamesTheFieldAndTheValue) {
   EXPECT_EQ(message(ValueRule::FractionalOrder, 0.0), "f: expected a number in (0, 2), got 0");
 }
 
+TEST(QuotedTextTest, ShowsEveryByteAsTextAndCutsBetweenCharacters) {
+  EXPECT_EQ(quotedText("abc"), "'abc'");
+  EXPECT_EQ(quotedText(std::string_view("a\0b\tc\x7f", 6)), "'a\\x00b\\x09c\\x7f'");
+  // UTF-8 whole; a lone continuation byte, an overlong lead and a sequence cut short are bytes.
+  EXPECT_EQ(quotedText("±1e6 m → é"), "'±1e6 m → é'");
+  EXPECT_EQ(quotedText("\x80\xc0\xaf\xe2\x86"), "'\\x80\\xc0\\xaf\\xe2\\x86'");
+  // At most `most` characters, counted as characters (an escaped byte is one).
+  EXPECT_EQ(quotedText("ééééé", 3), "'ééé…'");
+  EXPECT_EQ(quotedText("\x01\x02\x03\x04", 2), "'\\x01\\x02…'");
+  EXPECT_EQ(quotedText("abc", 3), "'abc'");
+}
+
 TEST(ParseDecimalTest, ReadsWhatAPersonTypesAndNothingElse) {
   // Each accepted text against the value written another way (a literal the compiler reads).
   EXPECT_EQ(parseDecimal("f", "0.5"), 0.5);

@@ -125,6 +125,15 @@ TEST(RecordedCsvTest, EachBadRowIsNamedWithItsNumber) {
   EXPECT_EQ(error("0,0\n"), "run.csv: row 1: expected 3 values (t, x, y) or 4 (t, x, y, theta), got 2");
   EXPECT_EQ(error(good + "5,+-1,0\n"), "run.csv: row 6: column x: expected a number, got '+-1'");
   EXPECT_EQ(error(good + "5,2e6,0\n"), "run.csv: row 6: column x: expected a number within ±1e6, got '2e6'");
+  // Issue 28 item 5: a time beyond the bound is named by its row (it was "trajectory.samples[5].t"),
+  // and a binary file's bytes are shown, not sent (a NUL cut the message before its closing quote).
+  EXPECT_EQ(error(good + "5e300,5,0\n"), "run.csv: row 6: column t: expected a time within 1e6 s of the first row's 0 s, got '5e300'");
+  EXPECT_EQ(error("0,0,0\n" + std::string("1000001,1,0\n")),
+            "run.csv: row 2: column t: expected a time within 1e6 s of the first row's 0 s, got '1000001'");
+  EXPECT_EQ(error(std::string("\x7f" "ELF\x02\x01\0\0\x1b[31m,x,y\n", 18) + good),
+            "run.csv: row 1: expected a header naming the columns t, x and y (and theta), or a first sample, got "
+            "'\\x7fELF\\x02\\x01\\x00\\x00\\x1b[31m,x,y'");
+  EXPECT_EQ(error(good + "5,\xff\xfe\xc3\xa9,0\n"), "run.csv: row 6: column x: expected a number, got '\\xff\\xfeé'");
   EXPECT_EQ(error(good + std::string(100000, ',') + "\n"), "run.csv: row 6: expected at most 64 values, got more");
   EXPECT_EQ(parseRecordedCsv("\xEF\xBB\xBFt,x,y\n" + good + "5,5,0\n", "bom.csv").size(), 6u);  // Excel's byte order mark
   // Comments, blank lines, a header, CRLF line ends, a theta column and spaces are all fine.

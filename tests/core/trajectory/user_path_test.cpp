@@ -350,14 +350,22 @@ TEST(UserPathTest, BadPointsAreRefusedNamingTheKeyAndTheValue) {
   EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.2, 0}, {0.75, 0}, {1, 0}, {1.25, 0}})).rfind(
                 "trajectory.points: expected a path that ", 0),
             0u);
-  // The place is named by the waypoints it lies near or between: the user's own numbering.
+  // The cause is named by the waypoints that make it, in the user's own numbering: a reversal...
   EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.5, 0}, {1, 0}, {1.5, 0}, {2, 0}, {1.5, 0.001}, {1, 0.002}, {0.5, 0.003}})),
-            "trajectory.points: expected a path that turns smoothly, got a reversal or a turn on the spot near points[4] "
-            "at s = 1.946 m (move the waypoints there apart or in line)");
-  // A lap that goes back and forth along one line turns on the spot at its first point too.
+            "trajectory.points: expected a path that turns smoothly, got a reversal at points[4] (points[3] → points[4] → "
+            "points[5] turn back by 179.9°): the spline through them has a reversal or a turn on the spot at s = 1.946 m "
+            "(a robot cannot turn back along a path: round the turn with waypoints around it)");
+  // ... (a lap that goes back and forth along one line turns back at its first point too) ...
   EXPECT_EQ(makeError("lap", xyPoints({{0, 0}, {1, 0}, {2, 0}, {1, 0.001}})),
-            "trajectory.points: expected a path that keeps moving (where it stops it has no heading), got a stop near "
-            "points[0] at s = 0.01594 m (move the waypoints there apart or in line)");
+            "trajectory.points: expected a path that keeps moving (where it stops it has no heading), got a reversal at "
+            "points[0] (points[3] → points[0] → points[1] turn back by 179.9°): the spline through them has a stop at "
+            "s = 0.01594 m (a robot cannot turn back along a path: round the turn with waypoints around it)");
+  // ... or two waypoints far closer than the rest, though the spline turns on the spot a waypoint
+  // before them (this was "near points[0]").
+  EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.2500001, 0}, {0.75, 0}, {1, 0}, {1.25, 0}, {1.5, 0}})),
+            "trajectory.points: expected a path that turns smoothly, got points[1] and points[2] 1e-07 m apart, beside "
+            "waypoints 0.25 m apart: the spline through them has a reversal or a turn on the spot at s = 0.008946 m "
+            "(space the waypoints more evenly, or drop one of the two)");
   // A tight turn is no reversal: a spike between two waypoints a quarter metre apart makes one.
   EXPECT_EQ(makeError("waypoints", xyPoints({{0, 0}, {0.25, 0}, {0.5, 0}, {0.6, 0.3}, {0.75, 0}, {1, 0}, {1.25, 0}})),
             "(no exception)");
