@@ -119,8 +119,8 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption version_opt({"v", "version"}, "Show the version and exit.");
   const QCommandLineOption headless_opt("headless", "Run without a display: simulate and write the report.");
   const QCommandLineOption scenario_opt(
-      "scenario", "Scenario to run: a built-in name (see --list-scenarios), a .json file, or 'paper' for all six "
-                  "case studies (the default). Repeatable.",
+      "scenario", "Scenario to run: a built-in name (see --list-scenarios), a .json file, a report.json of an earlier "
+                  "run (its every case, with its gains), or 'paper' for all six case studies (the default). Repeatable.",
       "NAME|FILE");
   const Registry& registry = builtinRegistry();
   const QCommandLineOption controller_opt(

@@ -33,7 +33,7 @@ std::vector<Scenario> ScenarioCatalog::resolve(const std::string& name_or_file) 
   }
   std::error_code ec;
   const fs::path as_path(name_or_file);
-  if (as_path.extension() == ".json" || fs::is_regular_file(as_path, ec)) return {loadScenarioFile(as_path)};
+  if (as_path.extension() == ".json" || fs::is_regular_file(as_path, ec)) return loadScenarioSource(as_path);
   if (!directory_)
     throw std::invalid_argument("--scenario: no scenario folder found beside the program; give a .json file");
   const fs::path file = *directory_ / (name_or_file + ".json");

@@ -519,14 +519,69 @@ nlohmann::json scenarioToJson(const Scenario& s) {
   return j;
 }
 
-Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry) {
-  const std::string name = file.string();
+namespace {
+
+/// A report.json of this program (`{ program, version, cases }`, no `kind`): each case holds the
+/// scenario it ran, with the gains as run.
+bool isReport(const nlohmann::json& json) {
+  return json.is_object() && json.contains("cases") && !json.contains("name") && json.contains("program");
+}
+
+std::vector<Scenario> scenariosOfReport(const nlohmann::json& json, const Registry& registry,
+                                        const std::filesystem::path& base_dir) {
+  if (const auto kind = json.find("kind"); kind != json.end())
+    throwInvalid("kind", "a scenario or a report.json (whose cases re-run; a " +
+                             (kind->is_string() ? kind->get<std::string>() : std::string("study")) +
+                             " file's cases are in the report.json beside it)",
+                 kind->is_string() ? "'" + shortened(kind->get<std::string>(), 40) + "'" : kind->dump());
+  const nlohmann::json& cases = json["cases"];
+  if (!cases.is_array() || cases.empty()) throwInvalid("cases", "a list of a report's cases, at least one", cases.dump().substr(0, 40));
+  std::vector<Scenario> out;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string at = "cases[" + std::to_string(i) + "]";
+    const nlohmann::json& c = cases[i];
+    if (!c.is_object() || !c.contains("scenario") || !c["scenario"].is_object())
+      throwInvalid(at + ".scenario", "the scenario the case ran, as a report writes it", "none");
+    Scenario scenario;
+    try {
+      scenario = scenarioFromJson(c["scenario"], registry, base_dir);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(at + ".scenario." + e.what());
+    }
+    // The gains are written twice, at the case and in its scenario: an edit of one alone is
+    // refused, not overruled in silence.
+    if (c.contains("gains") && c["gains"] != gainsToJson(scenario.gains))
+      throwInvalid(at + ".gains", "the gains of " + at + ".scenario.controller.gains (" + gainsToJson(scenario.gains).dump() +
+                                      "; edit both, or only the scenario's and remove these)",
+                   shortened(c["gains"].dump(), 120));
+    out.push_back(std::move(scenario));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Scenario> loadScenarioSource(const std::filesystem::path& file, const Registry& registry) {
+  const std::string name = shortened(file.string());
   const nlohmann::json json = readJsonFile(file, "scenario");
   try {
-    return scenarioFromJson(json, registry, file.parent_path());
+    if (isReport(json)) return scenariosOfReport(json, registry, file.parent_path());
+    return {scenarioFromJson(json, registry, file.parent_path())};
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(name + ": " + e.what());
   }
+}
+
+Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry) {
+  std::vector<Scenario> all = loadScenarioSource(file, registry);
+  if (all.size() != 1) {
+    std::string names;
+    for (const Scenario& s : all) names += (names.empty() ? "" : ", ") + s.name;
+    throw std::invalid_argument(shortened(file.string()) + ": expected one scenario, got a report of " +
+                                std::to_string(all.size()) + " cases (" + shortened(names, 80) +
+                                "; a headless --scenario runs them all)");
+  }
+  return std::move(all.front());
 }
 
 namespace {

@@ -68,7 +68,11 @@ std::vector<std::string> uncertainKeys(const Scenario& scenario);
 /// Throws naming "uncertainty.parameters.KEY" for a key that is not a number of the scenario.
 void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty);
 
-/// Reads and checks a file; errors are prefixed with the file name: "FILE: key.path: …".
+/// Reads and checks a file: a scenario, or a report.json of this program, whose every case is
+/// the scenario it ran with the gains as run (a case's `gains` must match its scenario's). Errors
+/// are prefixed with the file name: "FILE: key.path: …", "FILE: cases[1].scenario.robot: …".
+std::vector<Scenario> loadScenarioSource(const std::filesystem::path& file, const Registry& registry = builtinRegistry());
+/// loadScenarioSource's one scenario (a report of one case too); more is refused naming them.
 Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& registry = builtinRegistry());
 
 /// One `KEY.PATH=VALUE` setting of any scenario key (the command line's --set), e.g.

@@ -187,6 +187,54 @@ TEST_F(CliTest, SetChangesAnyScenarioKeyAndTheReportHoldsTheScenarioAsRun) {
   EXPECT_EQ(c2["itae"], report["cases"][0]["itae"]);
 }
 
+// Issue 28 item 6: a report.json is a scenario source, every case with the gains it reports
+// (`--scenario out/report.json` failed with "name: missing"). Tuned gains on the realistic plant
+// and a user path, so that the gains, the plant's seed and the points all have to come back.
+TEST_F(CliTest, AReportReRunsEveryCaseToTheSameNumbers) {
+  const fs::path first = dir_ / "first", again = dir_ / "again";
+  const Result r = run("--headless --no-figures --scenario circle-2 --scenario oval-lap --plant realistic --duration 4 "
+                       "--tune --particles 5 --iterations 3 --out '" + first.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r2 = run("--headless --no-figures --scenario '" + (first / "report.json").string() + "' --out '" +
+                        again.string() + "'");
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const nlohmann::json a = nlohmann::json::parse(slurp(first / "report.json"));
+  const nlohmann::json b = nlohmann::json::parse(slurp(again / "report.json"));
+  ASSERT_EQ(a["cases"].size(), 2u);
+  ASSERT_EQ(b["cases"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const nlohmann::json &x = a["cases"][i], &y = b["cases"][i];
+    EXPECT_TRUE(x.contains("tuning")) << "the first run tuned";
+    EXPECT_FALSE(y.contains("tuning")) << "the re-run only simulates";
+    EXPECT_NE(x["gains"], x["tuning"]["start_gains"]) << "tuned gains, not the scenario's";
+    EXPECT_EQ(x["tuning"]["start_gains"].size(), 7u);
+    for (const char* key : {"name", "gains", "mse", "itae", "iae", "ise", "peak", "status", "saturation_fraction", "scenario"})
+      EXPECT_EQ(x[key], y[key]) << x["name"] << " " << key;
+    const std::string csv = x["name"].get<std::string>() + ".csv";
+    EXPECT_EQ(slurp(first / csv), slurp(again / csv)) << csv;
+  }
+  // Refused in one line: a study's file, and a report whose two copies of the gains disagree.
+  nlohmann::json edited = a;
+  edited["cases"][1]["gains"]["k1"] = 0.123;
+  { std::ofstream(dir_ / "edited.json") << edited.dump(); }
+  { std::ofstream(dir_ / "mc.json") << R"({"program": "wmr-tuner", "kind": "monte-carlo", "cases": []})"; }
+  nlohmann::json broken = a;
+  broken["cases"][0]["scenario"]["robot"]["mass_kg"] = -1;
+  { std::ofstream(dir_ / "broken.json") << broken.dump(); }
+  for (const auto& [file, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"edited.json", "edited.json: cases[1].gains: expected the gains of cases[1].scenario.controller.gains ("},
+           {"mc.json", "mc.json: kind: expected a scenario or a report.json (whose cases re-run; a monte-carlo file's "
+                       "cases are in the report.json beside it), got 'monte-carlo'"},
+           {"broken.json", "broken.json: cases[0].scenario.robot.mass_kg: expected a number > 0, got -1"}}) {
+    const Result bad = run("--headless --no-figures --scenario '" + (dir_ / file).string() + "' --out '" +
+                           (dir_ / "bad").string() + "'");
+    EXPECT_EQ(bad.code, 2) << file;
+    EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+    EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad")) << file;
+  }
+}
+
 // --plant realistic puts the compiled-in share/plants/realistic.json under every case; the reports
 // then name the effects, carry the saturation score and the CSVs the measured and commanded columns.
 TEST_F(CliTest, PlantRealisticReachesEveryCaseAndTheReportsSayWhatItDid) {

@@ -13,7 +13,7 @@ export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_erro
 one() {
   local bin="$1" target dict
   target="$(basename "$bin")"; target="${target#fuzz_}"
-  dict="$here/cli.dict"; case "$target" in scenario|session) dict="$here/json.dict" ;; esac
+  dict="$here/cli.dict"; case "$target" in scenario|session) dict="$here/json.dict" ;; recorded_csv) dict="$here/csv.dict" ;; esac
   mkdir -p "$work/$target"; cp "$here/corpus/$target"/* "$work/$target"/
   local start=$SECONDS
   if "$bin" -runs="$runs" -timeout=5 -rss_limit_mb=2048 -dict="$dict" -print_final_stats=1 \

@@ -180,6 +180,40 @@ TEST(ScenarioIoTest, FileErrorsArePrefixedWithTheFileName) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ScenarioIoTest, AReportIsASourceOfTheScenariosItsCasesRan) {
+  const auto dir = std::filesystem::temp_directory_path() / "wmr_scenario_io_report_test";
+  std::filesystem::create_directories(dir);
+  Scenario one = loadPaperCase("circle-1"), two = loadPaperCase("line-2");
+  one.gains.k1 = 0.75;  // tuned: a report's scenario holds the gains as run
+  json report = {{"program", "wmr-tuner"}, {"version", "x"}, {"cases", json::array()}};
+  for (const Scenario* s : {&one, &two})
+    report["cases"].push_back({{"name", s->name}, {"gains", gainsToJson(s->gains)}, {"scenario", scenarioToJson(*s)}});
+  const auto file = dir / "report.json";
+  std::ofstream(file) << report.dump();
+  const std::vector<Scenario> read = loadScenarioSource(file);
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(scenarioToJson(read[0]), scenarioToJson(one));
+  EXPECT_EQ(read[0].gains.k1, 0.75);
+  EXPECT_EQ(scenarioToJson(read[1]), scenarioToJson(two));
+  // The window opens one scenario: a report of one case is one, of two is refused naming them.
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { (void)loadScenarioFile(file); }),
+            file.string() + ": expected one scenario, got a report of 2 cases (circle-1, line-2; a headless --scenario "
+                            "runs them all)");
+  report["cases"].erase(1);
+  std::ofstream(file, std::ios::trunc) << report.dump();
+  EXPECT_EQ(scenarioToJson(loadScenarioFile(file)), scenarioToJson(one));
+  // A case without its scenario, and an empty report.
+  report["cases"][0].erase("scenario");
+  std::ofstream(file, std::ios::trunc) << report.dump();
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { (void)loadScenarioSource(file); }),
+            file.string() + ": cases[0].scenario: expected the scenario the case ran, as a report writes it, got none");
+  report["cases"] = json::array();
+  std::ofstream(file, std::ios::trunc) << report.dump();
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { (void)loadScenarioSource(file); }),
+            file.string() + ": cases: expected a list of a report's cases, at least one, got []");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(JsonReaderTest, AnOverflowingNumberOrADeepNestingIsOneClearError) {
   // Found by fuzzing: nlohmann reports 1e400 as out_of_range, not as a parse error.
   EXPECT_NE(testing::invalidArgumentMessage([] { (void)parseJsonText(R"({"radius_m": 1e400})"); }).find("not valid JSON"),
