@@ -16,36 +16,42 @@ namespace wmr {
 
 namespace {
 
-/// Removes FILE.tmp-PID files that a killed writer of the same file left: a regular file, its PID
-/// no longer a process here, and untouched for ten minutes (a writer in another PID namespace or
-/// on another host of a network file system looks dead to kill(), but it would not leave its
-/// temporary idle that long). Anything else is left alone; failures are ignored: this only tidies.
+/// Removes the FILE.tmp-PID files that killed writers of the same file left (leftByAKilledWriter);
+/// anything else is left alone, and failures are ignored: this only tidies.
 void removeStaleTemporaries(const std::filesystem::path& file) {
-  constexpr auto kIdle = std::chrono::minutes(10);
   const std::string prefix = file.filename().string() + ".tmp-";
   std::error_code ec;
   const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  const auto now = std::filesystem::file_time_type::clock::now();
   for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const char* first = name.data() + prefix.size();
-    const char* last = name.data() + name.size();
-    if (*first == '0') continue;  // getpid() never writes a leading zero
-    pid_t pid = 0;
-    const auto [end_of_number, parse_error] = std::from_chars(first, last, pid);
-    if (parse_error != std::errc() || end_of_number != last || pid <= 0 || pid == ::getpid()) continue;
+    const std::optional<long> pid = leftoverPid(it->path().filename().string(), prefix);
+    if (!pid) continue;
     std::error_code stat_error;
     if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(it->path(), stat_error))) continue;
     const auto modified = std::filesystem::last_write_time(it->path(), stat_error);
-    if (stat_error || now - modified < kIdle) continue;
-    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    if (stat_error || !leftByAKilledWriter(*pid, modified)) continue;
     std::error_code remove_error;
     std::filesystem::remove(it->path(), remove_error);
   }
 }
 
 }  // namespace
+
+std::optional<long> leftoverPid(std::string_view name, std::string_view prefix) {
+  if (name.size() <= prefix.size() || name.substr(0, prefix.size()) != prefix) return std::nullopt;
+  const char* first = name.data() + prefix.size();
+  const char* last = name.data() + name.size();
+  if (*first == '0') return std::nullopt;  // getpid() never writes a leading zero
+  long pid = 0;
+  const auto [end, error] = std::from_chars(first, last, pid);
+  if (error != std::errc() || end != last || pid <= 0 || pid == ::getpid()) return std::nullopt;
+  return pid;
+}
+
+bool leftByAKilledWriter(long pid, std::filesystem::file_time_type newest) {
+  constexpr auto kIdle = std::chrono::minutes(10);
+  if (std::filesystem::file_time_type::clock::now() - newest < kIdle) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;  // alive, or not ours to judge: kept
+}
 
 void writeFileAtomic(const std::filesystem::path& file, const std::string& content) {
   const std::string name = file.string();

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "common/value_check.hpp"
+#include "io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -28,7 +29,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kChunk = std::size_t{1} << 20;
-constexpr auto kIdle = std::chrono::minutes(10);
 
 /// The folder writes in progress: their temporaries (a staging folder, or after a swap the folder
 /// that holds the earlier set), and whether a signal's watcher has abandoned them. Every change to
@@ -63,35 +63,25 @@ void dropTemporary(const fs::path& p) {
 
 std::string quoted(const fs::path& p) { return "'" + shortened(p.string()) + "'"; }
 
-bool isStagingName(const std::string& name, const std::string& folder_name, long* pid) {
-  for (const char* kind : {".wmr-new-", ".wmr-old-"}) {
-    const std::string prefix = "." + folder_name + kind;
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const char* first = name.data() + prefix.size();
-    const char* last = name.data() + name.size();
-    if (*first == '0') return false;
-    const auto [end, error] = std::from_chars(first, last, *pid);
-    return error == std::errc() && end == last && *pid > 0;
-  }
-  return false;
+std::optional<long> stagingPid(const std::string& name, const std::string& folder_name) {
+  for (const char* kind : {".wmr-new-", ".wmr-old-"})
+    if (const std::optional<long> pid = leftoverPid(name, "." + folder_name + kind)) return pid;
+  return std::nullopt;
 }
 
-/// Staging siblings that killed runs left: their process gone and nothing in them touched for ten
-/// minutes (a writer in another PID namespace looks dead to kill(), but is not idle that long).
+/// Staging siblings that killed runs left (leftByAKilledWriter, over everything in them).
 void removeStaleSiblings(const fs::path& folder) {
   std::error_code ec;
-  const auto now = fs::file_time_type::clock::now();
   const std::string folder_name = folder.filename().string();
   for (fs::directory_iterator it(folder.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
-    long pid = 0;
-    if (!isStagingName(it->path().filename().string(), folder_name, &pid) || pid == ::getpid()) continue;
+    const std::optional<long> pid = stagingPid(it->path().filename().string(), folder_name);
+    if (!pid) continue;
     std::error_code e;
     if (!fs::is_directory(fs::symlink_status(it->path(), e))) continue;
     auto newest = fs::last_write_time(it->path(), e);
     for (fs::directory_iterator f(it->path(), e), fend; !e && f != fend; f.increment(e))
       newest = std::max(newest, fs::last_write_time(f->path(), e));
-    if (e || now - newest < kIdle) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (e || !leftByAKilledWriter(*pid, newest)) continue;
     fs::remove_all(it->path(), e);
   }
 }
