@@ -118,6 +118,8 @@ if(WMR_BUILD_APP)
   wmr_window_tests(wmr_gui_tests gui/main_window_test.cpp MainWindowTest)
   # The window as a workbench (issue 15).
   wmr_window_tests(wmr_workbench_tests gui/workbench_test.cpp WorkbenchTest)
+  # What a new user hit in the window (issue 27).
+  wmr_window_tests(wmr_new_user_tests gui/new_user_test.cpp NewUserTest)
   # A user's path drawn on the trajectory plot (issue 16).
   wmr_window_tests(wmr_path_editing_tests gui/path_editing_test.cpp PathEditingTest)
 
@@ -173,7 +175,7 @@ if(WMR_TSAN)
   add_test(NAME tsan_canary_thread_wake_is_clean COMMAND tsan_canary thread-wake)
   set_tests_properties(tsan_canary_thread_wake_is_clean PROPERTIES LABELS tsan ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        PASS_REGULAR_EXPRESSION "sum 499500" FAIL_REGULAR_EXPRESSION "ThreadSanitizer")
-  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests wmr_workbench_tests wmr_path_editing_tests tsan_canary)
+  add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests wmr_workbench_tests wmr_new_user_tests wmr_path_editing_tests tsan_canary)
 endif()
 
 find_package(benchmark QUIET)

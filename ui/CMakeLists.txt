@@ -16,6 +16,7 @@ add_library(wmr_ui STATIC
   panels/gain_sets_panel.cpp
   panels/gains_panel.cpp
   panels/pso_panel.cpp
+  panels/number_box.cpp
   panels/robot_view.cpp
   panels/plant_panel.cpp
   panels/uncertainty_panel.cpp

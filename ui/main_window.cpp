@@ -353,7 +353,10 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   action(file, "&Save session", QKeySequence::Save, [this] {
     QString path = doc_.path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, "Save the session", startIn("session.json"), "Session files (*.json)");
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, "Save the session", startIn("session.json"), "Session files (*.json)");
+    else if (!confirmOverwrite(path))
+      return;
     if (!path.isEmpty()) saveSessionFile(path);
   });
   // Spelled out: QKeySequence::SaveAs is empty on platforms without a theme (offscreen, bare X).
@@ -582,6 +585,7 @@ bool MainWindow::loadCase(const std::string& name) {
   }
   if (!confirmReplace()) return false;
   if (doc_.baseline()) unpinBaseline();  // another case's baseline would compare nothing
+  doc_.forgetPath();
   showScenario(*scenario, name);
   markModified();
   return true;
@@ -620,6 +624,7 @@ bool MainWindow::openScenarioFile(const QString& path) {
 bool MainWindow::openScenario(const Scenario& s, const QString& path) {
   if (!confirmReplace()) return false;
   if (doc_.baseline()) unpinBaseline();
+  doc_.forgetPath();  // Ctrl+S must not write this case over the session it replaces
   showScenario(s, "");
   markModified();
   addRecent(path);
@@ -651,6 +656,7 @@ bool MainWindow::openRecordedPath(const QString& path) {
     return false;
   if (!confirmReplace()) return false;
   if (doc_.baseline()) unpinBaseline();
+  doc_.forgetPath();
   showScenario(s, "");
   markModified();
   rememberFolder(QFileInfo(path).absolutePath());
@@ -698,6 +704,7 @@ bool MainWindow::openSession(const Session& session, const QString& path) {
   doc_.markSaved(path);
   recovery_->remove();
   showModified();
+  updateTitle();
   addRecent(path);
   statusBar()->showMessage("opened the session " + path);
   return true;
@@ -713,6 +720,7 @@ bool MainWindow::saveSessionFile(const QString& path) {
   doc_.markSaved(path);
   recovery_->remove();
   showModified();
+  updateTitle();
   addRecent(path);
   statusBar()->showMessage("saved the session to " + path);
   return true;
@@ -982,7 +990,32 @@ void MainWindow::resetZoom() {
 
 void MainWindow::showModified() { setWindowModified(doc_.modified()); }
 
-void MainWindow::updateTitle() { setWindowTitle("WMR Tuner — " + doc_.title() + "[*]"); }
+void MainWindow::updateTitle() {
+  // Which file Ctrl+S writes, always: the session's, or none yet.
+  const QString file = doc_.path().isEmpty() ? QString("unsaved session") : QFileInfo(doc_.path()).fileName();
+  setWindowTitle("WMR Tuner — " + doc_.title() + " — " + file + "[*]");
+}
+
+bool MainWindow::confirmOverwrite(const QString& path) {
+  // The file as it is now: another window or program may have saved another case there.
+  std::string held;
+  try {
+    held = loadSessionFile(toPath(path)).scenario.name;
+  } catch (const std::exception&) {
+    if (!QFileInfo::exists(path)) return true;  // gone: nothing to lose
+    held = "something other than a session of this window";
+  }
+  const std::string current = editedScenario().name;
+  if (held == current) return true;
+  const QString question = QString("%1 now holds %2, not %3. Replace it with this session?")
+                               .arg(QFileInfo(path).fileName(),
+                                    QString::fromStdString(held.rfind("something", 0) == 0 ? held : "the session of " + held),
+                                    QString::fromStdString(current));
+  const QMessageBox::StandardButton answer =
+      ask_handler_ ? ask_handler_(question)
+                   : QMessageBox::question(this, "WMR Tuner", question, QMessageBox::Save | QMessageBox::Cancel, QMessageBox::Cancel);
+  return answer == QMessageBox::Save;
+}
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recent_files").toStringList(); }
 

@@ -191,6 +191,9 @@ class MainWindow : public QMainWindow {
   void rememberFolder(const QString& folder);
   void rebuildRecentMenu();
   void updateTitle();
+  /// Ctrl+S to the session's file: true when the file holds this case still (or nothing), or the
+  /// user says to replace what it holds now.
+  bool confirmOverwrite(const QString& path);
   void exportFiguresDialog();
   void saveScenarioDialog();
 

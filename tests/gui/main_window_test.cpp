@@ -187,7 +187,9 @@ class MainWindowTest : public QObject {
     slider->setValue(target);
     const double k1 = w.gainsPanel()->scale(kK1).valueAt(target);
     QCOMPARE(w.gainsPanel()->params().gains.k1, k1);
-    QCOMPARE(w.gainsPanel()->spinBox(kK1)->value(), std::round(k1 * 1e5) / 1e5);  // shown to 5 decimals
+    // The box holds the gain exactly (issue 27: a box is never another number) and shows it to 5 decimals.
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->value(), k1);
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->cleanText(), QString::number(k1, 'f', 5));
     QTRY_VERIFY(w.runsShown() > shown);
     const CaseResult& after = *w.currentResult();
     QCOMPARE(after.scenario.gains.k1, k1);

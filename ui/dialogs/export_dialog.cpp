@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QSpinBox>
 
+#include "panels/number_box.hpp"
 #include "plots/figure_widget.hpp"
 
 namespace wmr::ui {
@@ -26,7 +27,7 @@ ExportFiguresDialog::ExportFiguresDialog(bool has_tuning_record, QWidget* parent
   auto* formats = new QHBoxLayout();
   for (QCheckBox* c : {png_, svg_, pdf_}) formats->addWidget(c);
   const auto box = [this](int lo, int hi, int value, const QString& suffix) {
-    auto* b = new QSpinBox(this);
+    auto* b = new IntegerBox(this);
     b->setRange(lo, hi);
     b->setValue(value);
     b->setSuffix(suffix);

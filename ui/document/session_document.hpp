@@ -56,6 +56,8 @@ class SessionDocument {
   void markSaved(const QString& path);
   void markClean() { modified_ = edited_ = false; }
   const QString& path() const { return path_; }
+  /// Another case or file replaced the session's: Ctrl+S has no file to write until saved as one.
+  void forgetPath() { path_.clear(); }
 
   /// The session file's content for the scenario as edited and the PSO panel's request.
   Session session(const Scenario& edited, const TuningRequest& request, const std::array<std::size_t, 2>& cloud) const;

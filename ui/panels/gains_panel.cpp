@@ -18,6 +18,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "panels/number_box.hpp"
 #include "plots/figure_set.hpp"
 #include "tuning/tuning_problem.hpp"
 
@@ -113,8 +114,8 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     row.slider->setRange(0, SliderScale::kSteps);
     row.slider->setObjectName(QString("slider-%1").arg(kParameters[i].name.data()));
     row.slider->setToolTip(tooltipFor(i) + (row.scale.log ? " (log scale)" : ""));
-    row.spin = new QDoubleSpinBox(this);
-    row.spin->setDecimals(5);
+    row.spin = new NumberBox(this);
+    setShownDecimals(row.spin, 5);
     if (kParameters[i].unit != "-") row.spin->setSuffix(" " + utf8(kParameters[i].unit));  // Kp and the orders have none
     row.spin->setKeyboardTracking(false);
     // The parameter's own rule, as far as a box can hold it.

@@ -13,6 +13,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "panels/number_box.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
 #include "panels/exact_value.hpp"
@@ -209,7 +210,7 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
   }
 
   auto* seed_row = new QFormLayout();
-  seed_ = new QSpinBox(this);
+  seed_ = new IntegerBox(this);
   seed_->setRange(0, 2147483647);
   seed_->setToolTip("plant.seed: the seed of the disturbance's and the sensors' noise (the same seed, the same run)");
   seed_row->addRow("Noise seed", seed_);
@@ -233,9 +234,9 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
 void PlantPanel::addField(Group g, const QString& key, const QString& label, const QString& unit, double max,
                           int decimals, std::function<double(const PlantSettings&)> get,
                           std::function<void(PlantSettings&, double)> set, const QString& tip) {
-  auto* box = new QDoubleSpinBox(groups_[g]);
+  auto* box = new NumberBox(groups_[g]);
   box->setRange(0.0, max);  // 0 lets the plant's own checks say what is wrong
-  box->setDecimals(decimals);
+  setShownDecimals(box, decimals);
   box->setSuffix(unit);
   box->setKeyboardTracking(false);
   box->setToolTip(tip);

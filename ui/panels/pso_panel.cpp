@@ -28,6 +28,7 @@
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
+#include "panels/number_box.hpp"
 #include "io/report_io.hpp"
 #include "panels/exact_value.hpp"
 #include "tuning/optimisers.hpp"
@@ -61,8 +62,8 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   }
   polish_->setToolTip("A local polish of the optimiser's best point on the last share of the same budget\n" +
                       polish_tips.join("\n"));
-  polish_share_ = new QDoubleSpinBox(this);
-  polish_share_->setDecimals(3);  // before the range: a range is rounded to the decimals
+  polish_share_ = new NumberBox(this);
+  setShownDecimals(polish_share_, 3);
   polish_share_->setRange(0.0, 0.999);
   polish_share_->setSingleStep(0.05);
   polish_share_->setToolTip("The polish's share of the budget (the optimiser has the rest)");
@@ -106,7 +107,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   }
   objective_->setToolTip(objective_tips.join("\n"));
   const auto spin = [options](int lo, int hi, const QString& tip) {
-    auto* box = new QSpinBox(options);
+    auto* box = new IntegerBox(options);
     box->setRange(lo, hi);
     box->setToolTip(tip);
     return box;
@@ -129,9 +130,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   grid->addWidget(new QLabel("threads"), 2, 2);
   grid->addWidget(threads_, 2, 3);
   const auto coefficient = [options](double max, const QString& tip) {
-    auto* box = new QDoubleSpinBox(options);
+    auto* box = new NumberBox(options);
     box->setRange(0.0, max);
-    box->setDecimals(4);
+    setShownDecimals(box, 4);
     box->setSingleStep(0.05);
     box->setToolTip(tip);
     return box;
@@ -163,7 +164,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
                              "(docs/model.md §5, --effort-weight); 0: off. Tuned gains can drive the robot at many "
                              "times the reference's speed (the scores table's peaks say how hard): a W of 100 to 1000 "
                              "weighs the effort against circle-1's ITAE of about 1");
-  effort_->setDecimals(3);
+  setShownDecimals(effort_, 3);
   effort_->setSingleStep(10.0);
   grid->addWidget(new QLabel("effort W"), 7, 2);
   grid->addWidget(effort_, 7, 3);
@@ -173,7 +174,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
                       "from the Uncertainty panel's settings (the same K for every evaluation): their mean score, "
                       "the worst, or the mean of the worst 1 − α (docs/model.md §11)");
   level_ = coefficient(0.999, "α of cvar: the mean of the worst (1 − α) K scores");
-  level_->setDecimals(3);
+  setShownDecimals(level_, 3);
   samples_ = spin(1, static_cast<int>(kMaxRobustSamples), "K: the sampled robots each evaluation simulates (K times the work)");
   grid->addWidget(new QLabel("robust"), 6, 0);
   grid->addWidget(robust_, 6, 1);
@@ -200,9 +201,9 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
     item->setCheckState(Qt::Checked);
     table_->setItem(r, 0, item);
     for (auto* boxes : {&lower_, &upper_}) {
-      auto* box = new QDoubleSpinBox(table_);
+      auto* box = new NumberBox(table_);
       box->setRange(0.0, 1e6);
-      box->setDecimals(4);
+      setShownDecimals(box, 4);
       box->setFrame(false);
       (*boxes)[i] = box;
       table_->setCellWidget(r, boxes == &lower_ ? 1 : 2, box);
@@ -469,12 +470,10 @@ void PsoPanel::showOptimiserOptions(const OptionValues& values) {
   shown_optimiser_ = type.name;
   shown_values_ = values;
   for (const OptionSpec& spec : type.options) {
-    auto* box = new QDoubleSpinBox(options_group_);
-    // Enough decimals for the smallest value allowed (sigma0 from 1e-6), set before the range,
-    // which Qt rounds to them.
-    int decimals = spec.integer ? 0 : 4;
-    if (!spec.integer && spec.lower > 0) decimals = std::max(decimals, static_cast<int>(std::ceil(-std::log10(spec.lower))));
-    box->setDecimals(decimals);
+    auto* box = new NumberBox(options_group_);
+    // A small value (sigma0 from 1e-6) is shown in scientific notation; a count takes whole numbers.
+    box->setShownDecimals(spec.integer ? 0 : 4);
+    box->setWholeNumbers(spec.integer);
     box->setRange(spec.lower, spec.upper);
     box->setSingleStep(spec.integer ? 1.0 : 0.05);
     box->setValue(optionValue(type.options, values, spec.name));

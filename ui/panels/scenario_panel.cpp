@@ -14,6 +14,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "panels/number_box.hpp"
 #include "panels/exact_value.hpp"
 #include "scenario/registry.hpp"
 
@@ -21,10 +22,10 @@ namespace wmr::ui {
 
 namespace {
 QDoubleSpinBox* numberBox(QWidget* parent, double max, int decimals, const QString& suffix, const QString& tip) {
-  auto* box = new QDoubleSpinBox(parent);
+  auto* box = new NumberBox(parent);
   // 0 is allowed so that the scenario's own check can say what is wrong with it.
   box->setRange(0.0, max);
-  box->setDecimals(decimals);
+  setShownDecimals(box, decimals);
   box->setSuffix(suffix);
   box->setKeyboardTracking(false);
   box->setToolTip(tip);

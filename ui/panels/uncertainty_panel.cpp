@@ -16,6 +16,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "panels/number_box.hpp"
 #include "common/value_check.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
@@ -46,12 +47,12 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
                      "plots draw the p5–p95 band of those runs behind the curves (docs/model.md §11)");
   auto* inner = new QVBoxLayout(group_);
   auto* form = new QFormLayout();
-  samples_ = new QSpinBox(group_);
+  samples_ = new IntegerBox(group_);
   samples_->setRange(1, static_cast<int>(kMaxSamples));
   samples_->setValue(64);
   samples_->setToolTip("How many robots are sampled: each setting or gain change re-simulates all of them (64 take "
                        "about as long as 32 single runs on two cores)");
-  seed_ = new QSpinBox(group_);
+  seed_ = new IntegerBox(group_);
   seed_->setRange(0, std::numeric_limits<int>::max());
   seed_->setValue(1);
   seed_->setToolTip("The same seed draws the same robots (and their noise); another seed, another population");

@@ -1,0 +1,240 @@
+// What a new user hit in the window (issue 27), each reproduced first: every test here failed on
+// the main of b6cbc58 (the commit that adds each says how).
+
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QWheelEvent>
+#include <QtTest>
+#include <QtTest/qtestspontaneevent.h>
+
+#include <fstream>
+
+#include "gui_test_main.hpp"
+#include "window_fixture.hpp"
+#include "io/session_io.hpp"
+#include "panels/gains_panel.hpp"
+#include "panels/number_box.hpp"
+#include "panels/pso_panel.hpp"
+#include "panels/scenario_panel.hpp"
+
+using namespace wmr;
+using namespace wmr::ui;
+
+namespace {
+constexpr std::size_t kK1 = 3;
+
+QAction* actionNamed(MainWindow& w, const QString& text) {
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text() == text) return a;
+  return nullptr;
+}
+
+/// Triggers an action and returns the title of the modal dialog it opened (closed at once), or
+/// nothing.
+QString dialogOpenedBy(QAction* action) {
+  QString title;
+  QTimer closer;
+  closer.setInterval(20);
+  QObject::connect(&closer, &QTimer::timeout, [&] {
+    if (QWidget* modal = QApplication::activeModalWidget()) {
+      title = modal->windowTitle();
+      modal->close();
+    }
+  });
+  closer.start();
+  action->trigger();
+  QTest::qWait(50);
+  return title;
+}
+
+std::string scenarioNameIn(const QString& session_file) {
+  return loadSessionFile(session_file.toStdString()).scenario.name;
+}
+
+/// Types text into a box as a user does: select all, the keys, Enter.
+void typeInto(QAbstractSpinBox* box, const QString& text) {
+  box->setFocus();
+  box->selectAll();
+  QTest::keyClicks(box, text);
+  QTest::keyClick(box, Qt::Key_Return);
+}
+
+/// A wheel notch over a widget as the window system delivers it: spontaneous, so that Qt gives the
+/// focus to a box whose policy takes it by the wheel before the event reaches anyone.
+void spontaneousWheel(QWidget* target) {
+  const QPoint at = target->rect().center();
+  QWheelEvent wheel(QPointF(at), QPointF(target->mapToGlobal(at)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QSpontaneKeyEvent::setSpontaneous(&wheel);
+  QApplication::instance()->notify(target, &wheel);
+}
+}  // namespace
+
+class NewUserTest : public QObject {
+  Q_OBJECT
+
+ private:
+  testing::WindowFixture fx_;
+
+ private Q_SLOTS:
+  void cleanup() { fx_.close(); }
+
+  /// Item 1: Ctrl+S after opening a scenario file wrote it over the session saved before (on
+  /// b6cbc58 s1.json held oval-lap afterwards, without a question).
+  void saveNeverReplacesASessionOfAnotherCaseWithoutAsking() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QTemporaryDir dir;
+    const QString s1 = dir.path() + "/s1.json";
+    QVERIFY(w.saveSessionFile(s1));
+    QVERIFY2(w.windowTitle().contains("s1.json"), qPrintable(w.windowTitle()));
+    QVERIFY(w.openFile(QString(WMR_SOURCE_SCENARIO_DIR) + "/oval-lap.json"));
+    // The title says Ctrl+S writes nowhere yet.
+    QVERIFY2(w.windowTitle().contains("unsaved"), qPrintable(w.windowTitle()));
+    QVERIFY2(!w.windowTitle().contains("s1.json"), qPrintable(w.windowTitle()));
+    w.gainsPanel()->spinBox(kK1)->setValue(0.45);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.45);
+    // Ctrl+S asks where (a save dialog), and the circle-1 session is as it was.
+    QCOMPARE(dialogOpenedBy(actionNamed(w, "&Save session")), QString("Save the session"));
+    QCOMPARE(scenarioNameIn(s1), std::string("circle-1"));
+    // A recorded CSV and a built-in case drop the link too.
+    QVERIFY(w.openSessionFile(s1));
+    QVERIFY(w.windowTitle().contains("s1.json"));
+    QVERIFY(w.loadCase("line-2"));
+    QVERIFY2(w.windowTitle().contains("unsaved"), qPrintable(w.windowTitle()));
+    QVERIFY(w.openSessionFile(s1));
+    QVERIFY(w.openRecordedPath(QString(WMR_SOURCE_SCENARIO_DIR) + "/recorded-infinity.csv"));
+    QVERIFY2(w.windowTitle().contains("unsaved"), qPrintable(w.windowTitle()));
+    QCOMPARE(dialogOpenedBy(actionNamed(w, "&Save session")), QString("Save the session"));
+    QCOMPARE(scenarioNameIn(s1), std::string("circle-1"));
+    // The file changed under the window to hold another case: Ctrl+S asks first, and a "no" keeps it.
+    QVERIFY(w.openSessionFile(s1));
+    {
+      Session other = loadSessionFile(s1.toStdString());
+      other.scenario = testing::loadPaperCase("line-2");
+      std::ofstream(s1.toStdString()) << sessionToJson(other).dump(2);
+    }
+    fx_.questions.clear();
+    fx_.answer = QMessageBox::Cancel;
+    actionNamed(w, "&Save session")->trigger();
+    QCOMPARE(fx_.questions.size(), 1);
+    QVERIFY2(fx_.questions.front().contains("line-2"), qPrintable(fx_.questions.front()));
+    QCOMPARE(scenarioNameIn(s1), std::string("line-2"));
+    fx_.answer = QMessageBox::Save;
+    actionNamed(w, "&Save session")->trigger();
+    QCOMPARE(scenarioNameIn(s1), std::string("circle-1"));
+  }
+
+  /// Item 2: on b6cbc58 "5e-5" in I_c gave 55 kg·m², "4e-1" in k1 gave 41, "1e308" in the mass
+  /// gave 1308 kg, each simulated at once.
+  void numberBoxesTakeScientificNotationOrRefuseTheTextVisibly() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QDoubleSpinBox* inertia = nullptr;
+    for (QDoubleSpinBox* b : w.scenarioPanel()->findChildren<QDoubleSpinBox*>())
+      if (b->suffix() == " kg·m²") inertia = b;
+    QVERIFY(inertia != nullptr);
+    typeInto(inertia, "5e-5");
+    QCOMPARE(inertia->value(), 5e-5);
+    QTRY_COMPARE(w.currentResult()->scenario.robot.inertia_c_kgm2, 5e-5);
+    typeInto(w.gainsPanel()->spinBox(kK1), "4e-1");
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->value(), 0.4);
+    QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.4);
+    // A value that needs it is shown in scientific notation, not as 0.00000.
+    typeInto(w.gainsPanel()->spinBox(kK1), "2.5e-5");
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->value(), 2.5e-5);
+    QCOMPARE(w.gainsPanel()->spinBox(kK1)->cleanText(), QString("2.5e-05"));
+    // Beyond the box's range: refused, marked, told; the value stays and nothing new is run.
+    QDoubleSpinBox* mass = w.scenarioPanel()->massBox();
+    const double mass_before = mass->value();
+    QTRY_VERIFY(w.currentResult()->scenario.gains.k1 == 2.5e-5);
+    typeInto(mass, "1e308");
+    QCOMPARE(mass->value(), mass_before);
+    QVERIFY(mass->property("refused").toBool());
+    QVERIFY2(mass->toolTip().startsWith("'1e308' refused: expected a number 0 … "), qPrintable(mass->toolTip()));
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("'1e308' refused"), qPrintable(w.statusBar()->currentMessage()));
+    QTest::qWait(100);
+    QCOMPARE(w.currentResult()->scenario.robot.mass_kg, mass_before);
+    // The next value taken clears the mark.
+    typeInto(mass, "0.7");
+    QCOMPARE(mass->value(), 0.7);
+    QVERIFY(!mass->property("refused").toBool());
+    // A count takes 1e2 as 100, and refuses 2.5.
+    QSpinBox* particles = w.psoPanel()->particlesBox();
+    typeInto(particles, "1e2");
+    QCOMPARE(particles->value(), 100);
+    typeInto(particles, "2.5");
+    QCOMPARE(particles->value(), 100);
+    QVERIFY(particles->property("refused").toBool());
+    // An optimiser's count, held as a double, takes whole numbers only.
+    w.psoPanel()->optimiserBox()->setCurrentText("cmaes");
+    NumberBox* members = nullptr;
+    for (QDoubleSpinBox* b : w.psoPanel()->optionBoxes())
+      if (b->decimals() > 20 && static_cast<NumberBox*>(b)->shownDecimals() == 0) members = static_cast<NumberBox*>(b);
+    QVERIFY(members != nullptr);
+    const double members_before = members->value();
+    typeInto(members, "2.5");
+    QCOMPARE(members->value(), members_before);
+    QVERIFY2(members->refusal().startsWith("'2.5' refused: expected a whole number"), qPrintable(members->refusal()));
+    typeInto(members, "1.2e1");
+    QCOMPARE(members->value(), 12.0);
+    // Every number box of the window is one of these.
+    for (QAbstractSpinBox* b : w.findChildren<QAbstractSpinBox*>())
+      QVERIFY2(qobject_cast<NumberBox*>(b) || qobject_cast<IntegerBox*>(b), qPrintable(b->objectName() + " " + b->toolTip()));
+  }
+
+  /// Item 3: a wheel notch over a box that was never clicked changed it (effort W 0 → 100; on
+  /// b6cbc58 a spontaneous wheel gave it the focus first, so the guard let it through).
+  void theWheelChangesNoBoxThatWasNeverClickedInAnyDock() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QDoubleSpinBox* effort = w.psoPanel()->effortWeightBox();
+    w.findChild<QDockWidget*>("dock-pso")->raise();
+    QTest::qWait(50);
+    const double before = effort->value();
+    spontaneousWheel(effort);
+    QCOMPARE(effort->value(), before);
+    QVERIFY(!effort->hasFocus());
+    // Every box, combo and slider of every dock, whether its dock is in front or not.
+    int checked = 0;
+    for (QDockWidget* dock : w.findChildren<QDockWidget*>()) {
+      dock->raise();
+      QTest::qWait(20);
+      for (QWidget* box : dock->findChildren<QWidget*>()) {
+        const bool wheel_box = qobject_cast<QAbstractSpinBox*>(box) || qobject_cast<QComboBox*>(box) || qobject_cast<QSlider*>(box);
+        if (!wheel_box || !box->isVisible()) continue;
+        QVERIFY2((box->focusPolicy() & Qt::WheelFocus) != Qt::WheelFocus, qPrintable(dock->objectName() + ": " + box->objectName()));
+        const QString text = qobject_cast<QComboBox*>(box) ? qobject_cast<QComboBox*>(box)->currentText()
+                             : qobject_cast<QSlider*>(box)  ? QString::number(qobject_cast<QSlider*>(box)->value())
+                                                            : qobject_cast<QAbstractSpinBox*>(box)->text();
+        spontaneousWheel(box);
+        const QString after = qobject_cast<QComboBox*>(box) ? qobject_cast<QComboBox*>(box)->currentText()
+                              : qobject_cast<QSlider*>(box)  ? QString::number(qobject_cast<QSlider*>(box)->value())
+                                                             : qobject_cast<QAbstractSpinBox*>(box)->text();
+        QVERIFY2(after == text, qPrintable(dock->objectName() + ": " + box->objectName() + " " + text + " → " + after));
+        ++checked;
+      }
+    }
+    QVERIFY2(checked > 40, qPrintable(QString::number(checked)));
+    // A clicked box takes the wheel.
+    QTest::mouseClick(effort, Qt::LeftButton);
+    QTRY_VERIFY(effort->hasFocus());
+    spontaneousWheel(effort);
+    QCOMPARE(effort->value(), before + effort->singleStep());
+  }
+};
+
+WMR_GUI_TEST_MAIN(NewUserTest)
+#include "new_user_test.moc"

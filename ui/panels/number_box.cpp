@@ -1,0 +1,172 @@
+#include "panels/number_box.hpp"
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <QCoreApplication>
+#include <QLineEdit>
+#include <QPalette>
+#include <QRegularExpression>
+#include <QStatusTipEvent>
+
+#include "common/value_check.hpp"
+
+namespace wmr::ui {
+
+namespace {
+
+/// The number in a box's text: its prefix and suffix (or what is left of the suffix while it is
+/// being deleted) taken off, spaces trimmed.
+QString bare(QString text, const QString& prefix, const QString& suffix) {
+  if (!prefix.isEmpty() && text.startsWith(prefix)) text.remove(0, prefix.size());
+  for (int k = suffix.size(); k > 0; --k)
+    if (text.endsWith(suffix.left(k))) {
+      text.chop(k);
+      break;
+    }
+  return text.trimmed();
+}
+
+enum class Reading { Number, Partial, Invalid };
+
+struct Read {
+  Reading kind = Reading::Invalid;
+  double value = 0.0;
+};
+
+/// A number as a person types it (parseDecimal: "0.5", "-3", "5e-5"); a text on the way to one
+/// ("", "-", "5e", "5e-") is partial, and so is one beyond a double ("1e400"), which the box
+/// refuses when the edit ends; anything else is no number.
+Read readNumber(const QString& text) {
+  static const QRegularExpression on_the_way(R"(^[+-]?\d*\.?\d*([eE][+-]?\d*)?$)");
+  if (text.isEmpty()) return {Reading::Partial};
+  const std::string s = text.toStdString();
+  if (looksDecimal(s)) {
+    try {
+      return {Reading::Number, parseDecimal("", s)};
+    } catch (const std::invalid_argument&) {
+      return {Reading::Partial};
+    }
+  }
+  return {on_the_way.match(text).hasMatch() ? Reading::Partial : Reading::Invalid};
+}
+
+QString shown(double value) { return QString::fromStdString(formatNumber(value)); }
+
+/// Turns a box red with the refusal in its tooltip and the window's status bar, or back.
+void mark(QAbstractSpinBox* box, QLineEdit* edit, const QString& refusal, const QString& tip) {
+  box->setProperty("refused", !refusal.isEmpty());
+  QPalette palette = edit->palette();
+  palette.setColor(QPalette::Base, refusal.isEmpty() ? box->palette().color(QPalette::Base) : QColor(248, 215, 218));
+  edit->setPalette(palette);
+  box->setToolTip(refusal.isEmpty() ? tip : refusal + (tip.isEmpty() ? "" : "\n\n" + tip));
+  if (!refusal.isEmpty()) {
+    QStatusTipEvent event(refusal);  // the main window's status bar shows it
+    QCoreApplication::sendEvent(box, &event);
+  }
+}
+
+/// The end of an edit: a text fixup() refused marks the box and is returned, to be signalled; a
+/// value taken clears the mark. `tip` keeps the box's own tooltip while it is marked.
+QString endEdit(QAbstractSpinBox* box, QLineEdit* edit, QString& refused_text, QString& refusal, QString& tip,
+                const QString& expected, const QString& kept) {
+  if (refused_text.isEmpty()) {
+    if (!refusal.isEmpty()) {
+      refusal.clear();
+      mark(box, edit, refusal, tip);
+    }
+    return {};
+  }
+  const QString typed = bare(refused_text, box->property("prefix").toString(), box->property("suffix").toString());
+  refused_text.clear();
+  if (refusal.isEmpty()) tip = box->toolTip();
+  refusal = "'" + typed + "' refused: expected " + expected + "; the box keeps " + kept;
+  mark(box, edit, refusal, tip);
+  return refusal;
+}
+
+}  // namespace
+
+NumberBox::NumberBox(QWidget* parent) : QDoubleSpinBox(parent) {
+  // Exact: QDoubleSpinBox rounds every value to its decimals (to these, a double's whole range).
+  QDoubleSpinBox::setDecimals(DBL_MAX_10_EXP + DBL_DIG);
+  // Taken when the edit ends (Return, or the focus leaves), never keystroke by keystroke: "1e308"
+  // would pass through 1, 1000 … on the way to its refusal, and keep one of those.
+  setKeyboardTracking(false);
+  connect(this, &QAbstractSpinBox::editingFinished, this, &NumberBox::finishEdit);
+}
+
+void NumberBox::setShownDecimals(int decimals) {
+  shown_decimals_ = decimals;
+  setValue(value());  // the text again
+  lineEdit()->setText(textFromValue(value()));
+}
+
+QValidator::State NumberBox::validate(QString& text, int&) const {
+  const Read r = readNumber(bare(text, prefix(), suffix()));
+  if (r.kind == Reading::Invalid) return QValidator::Invalid;
+  if (r.kind == Reading::Partial || (whole_ && r.value != std::round(r.value))) return QValidator::Intermediate;
+  return r.value >= minimum() && r.value <= maximum() ? QValidator::Acceptable : QValidator::Intermediate;
+}
+
+double NumberBox::valueFromText(const QString& text) const {
+  const Read r = readNumber(bare(text, prefix(), suffix()));
+  return r.kind == Reading::Number ? r.value : value();
+}
+
+QString NumberBox::textFromValue(double v) const {
+  // Fixed decimals while they show four significant digits; beyond, the shortest text that reads
+  // back to the value ("5e-05", "1e+08"): never a 0.00000 for a value that is not zero.
+  const double a = std::abs(v);
+  if (v == 0.0 || (a >= std::pow(10.0, 3 - shown_decimals_) && a < 1e7)) return QString::number(v, 'f', shown_decimals_);
+  return shown(v);
+}
+
+void NumberBox::fixup(QString& input) const { refused_text_ = input; }
+
+void NumberBox::finishEdit() {
+  const QString range = (whole_ ? "a whole number " : "a number ") + shown(minimum()) + " … " + shown(maximum()) + suffix() +
+                        (whole_ ? " (e.g. 50 or 1e3)" : " (e.g. 0.5, -3 or 5e-5)");
+  const QString why = endEdit(this, lineEdit(), refused_text_, refusal_, tip_, range, textFromValue(value()) + suffix());
+  if (!why.isEmpty()) Q_EMIT refused(why);
+}
+
+void setShownDecimals(QDoubleSpinBox* box, int decimals) {
+  if (auto* number = qobject_cast<NumberBox*>(box))
+    number->setShownDecimals(decimals);
+  else
+    box->setDecimals(decimals);
+}
+
+IntegerBox::IntegerBox(QWidget* parent) : QSpinBox(parent) {
+  setKeyboardTracking(false);  // as NumberBox's: "2.5" would keep the 2 on the way
+  connect(this, &QAbstractSpinBox::editingFinished, this, &IntegerBox::finishEdit);
+}
+
+QValidator::State IntegerBox::validate(QString& text, int&) const {
+  const Read r = readNumber(bare(text, prefix(), suffix()));
+  if (r.kind == Reading::Invalid) return QValidator::Invalid;
+  if (r.kind == Reading::Partial || r.value != std::round(r.value)) return QValidator::Intermediate;
+  return r.value >= minimum() && r.value <= maximum() ? QValidator::Acceptable : QValidator::Intermediate;
+}
+
+int IntegerBox::valueFromText(const QString& text) const {
+  const Read r = readNumber(bare(text, prefix(), suffix()));
+  if (r.kind != Reading::Number || !(r.value >= minimum() && r.value <= maximum())) return value();
+  return static_cast<int>(std::lround(r.value));
+}
+
+QString IntegerBox::textFromValue(int v) const { return QString::number(v); }
+
+void IntegerBox::fixup(QString& input) const { refused_text_ = input; }
+
+void IntegerBox::finishEdit() {
+  const QString range = "a whole number " + QString::number(minimum()) + " … " + QString::number(maximum()) + suffix() +
+                        " (e.g. 50 or 1e3)";
+  const QString why = endEdit(this, lineEdit(), refused_text_, refusal_, tip_, range, QString::number(value()) + suffix());
+  if (!why.isEmpty()) Q_EMIT refused(why);
+}
+
+}  // namespace wmr::ui
