@@ -18,6 +18,7 @@ add_executable(wmr_core_tests
   core/model/robot_dynamics_test.cpp
   core/optim/pagmo_optimiser_test.cpp
   core/optim/pso_test.cpp
+  core/scenario/case_run_test.cpp
   core/scenario/registry_test.cpp
   core/study/study_test.cpp
   core/uncertainty/uncertainty_test.cpp

@@ -141,6 +141,10 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   }
   setCentralWidget(central);
 
+  verdict_ = new QLabel(this);
+  verdict_->setObjectName("run-verdict");
+  verdict_->setTextFormat(Qt::RichText);
+  statusBar()->addPermanentWidget(verdict_);
   // The wheel scrolls a scrolling panel; a box under the pointer changes only once it has the focus.
   wheel_guard_ = new WheelGuard(this, this);
   const auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area,
@@ -539,6 +543,20 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
     text += QString("DIVERGED at t = %1 s: these gains do not track the reference").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 2);
   if (!beyond.empty())
     text += QString(" · the reference asks more than the drive's wheel speed at %1 samples (red on the trajectory)").arg(beyond.size());
+  // Beside the status, in the colour of their weight: what an "ok" alone would hide.
+  QString verdict = r.status == RunStatus::Ok ? QString("ok") : QString("<b style=\"color:#c0392b\">diverged</b>");
+  QStringList said;
+  for (const RunRemark& remark : runRemarks(*doc_.result())) {
+    said << QString::fromStdString(remark.text);
+    const QString words = QString::fromStdString(remark.brief).toHtmlEscaped();
+    verdict += " · " + (remark.weight == RemarkWeight::Severe  ? "<b style=\"color:#c0392b\">" + words + "</b>"
+                        : remark.weight == RemarkWeight::Warning ? "<span style=\"color:#b9770e\">" + words + "</span>"
+                                                                 : words);
+  }
+  verdict_->setText(verdict);
+  verdict_->setToolTip((r.status == RunStatus::Ok ? QString("ok") : QString("diverged")) + (said.isEmpty() ? "" : " · ") +
+                       said.join(" · ") + "\n\nAmber: beyond 3 times the reference's peak, or 2 % saturation; red: beyond 10 "
+                       "times, or 20 % saturation. An \"ok\" run can still ask what no robot gives.");
   statusBar()->showMessage(text);
   Q_EMIT runShown(generation);
 }

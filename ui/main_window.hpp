@@ -22,6 +22,8 @@
 class QDockWidget;
 class QMenu;
 
+class QLabel;
+
 namespace wmr::ui {
 
 class FigureWidget;
@@ -114,6 +116,9 @@ class MainWindow : public QMainWindow {
   PsoPanel* psoPanel() const { return pso_; }
   RobotView* robotView() const { return robot_; }
   CasesPanel* casesPanel() const { return cases_; }
+  /// The status bar's lasting word on the run on screen: its status, the drives' saturation and
+  /// the peaks, each in the colour of its weight (runRemarks).
+  QLabel* verdictLabel() const { return verdict_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
   PathEditor* pathEditor() const { return path_editor_; }
   SimulationWorker* simulationWorker() const { return sim_; }
@@ -205,6 +210,7 @@ class MainWindow : public QMainWindow {
   quint64 band_generation_ = 0, run_generation_ = 0;  ///< whose runs: the band is the run's when equal
 
   ScenarioPanel* scenario_;
+  QLabel* verdict_ = nullptr;
   PlantPanel* plant_;
   UncertaintyPanel* uncertainty_;
   GainsPanel* gains_;

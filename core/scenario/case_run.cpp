@@ -1,9 +1,12 @@
 #include "scenario/case_run.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "common/demand.hpp"
+#include "common/value_check.hpp"
 
 namespace wmr {
 
@@ -32,7 +35,41 @@ CaseRun runCase(const Scenario& scenario, std::stop_token stop) {
   const CaseAssembly assembly(scenario);
   result.summary = assembly.run(scenario.params(), &result.log, std::move(stop));
   result.reference_beyond_drive = referenceBeyondDrive(assembly.scenario(), assembly.trajectory());
+  const SimulationSettings& sim = assembly.scenario().simulation;
+  for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {
+    const ReferenceSample r = assembly.trajectory().at(static_cast<double>(k) * sim.sample_period_s);
+    result.reference_peak_v = std::max(result.reference_peak_v, std::abs(r.v));
+    result.reference_peak_omega = std::max(result.reference_peak_omega, std::abs(r.omega));
+  }
   return result;
+}
+
+std::vector<RunRemark> runRemarks(const CaseRun& run) {
+  std::vector<RunRemark> out;
+  const RunSummary& s = run.summary;
+  if (run.scenario.plant.actuator) {
+    const double share = s.saturationFraction();
+    const RemarkWeight weight = share >= 0.2 ? RemarkWeight::Severe : share >= 0.02 ? RemarkWeight::Warning : RemarkWeight::Note;
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%.*f %%", share < 0.1 ? 1 : 0, 100.0 * share);
+    out.push_back({std::string("drives saturated ") + percent + " of the time", weight, std::string("saturated ") + percent});
+  }
+  if (s.status != RunStatus::Ok) return out;  // a diverged run's peaks are the divergence's
+  const auto peak = [&](const char* name, const char* unit, double value, double reference, double floor) {
+    const double ratio = value / std::max(reference, floor);
+    const RemarkWeight weight = ratio > 10.0 ? RemarkWeight::Severe : ratio > 3.0 ? RemarkWeight::Warning : RemarkWeight::Note;
+    const std::string figure = std::string(name) + " " + formatSignificant(value) + " " + unit;
+    std::string text = "peak " + figure, brief = figure;
+    if (weight != RemarkWeight::Note) {
+      text += reference > 0.0 ? " (" + formatSignificant(value / reference) + "× the reference's " + formatSignificant(reference) + ")"
+                              : std::string(" (the reference's is 0)");
+      if (reference > 0.0) brief += " (" + formatSignificant(value / reference) + "×)";
+    }
+    out.push_back({std::move(text), weight, std::move(brief)});
+  };
+  peak("|v|", "m/s", s.metrics.peak_v, run.reference_peak_v, 0.1);
+  peak("|ω|", "rad/s", s.metrics.peak_omega, run.reference_peak_omega, 1.0);
+  return out;
 }
 
 std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scenario, const Trajectory& reference) {

@@ -25,7 +25,27 @@ struct CaseRun {
   /// the run got there) at which following it alone needs a wheel rate (|v_r| + b |ω_r|)/r above
   /// the plant's no-load speed. Empty when the plant gives no speed limit.
   std::vector<std::pair<double, double>> reference_beyond_drive;
+  /// The reference's own largest |v_r| and |ω_r| at the sample times of the whole duration
+  /// [m/s, rad/s]: what the run's peaks are read against.
+  double reference_peak_v = 0.0, reference_peak_omega = 0.0;
 };
+
+/// How much a remark beside a run's status weighs: a plain figure, a warning, or a sign that an
+/// "ok" run does not do what the reference asks (issue 27 item 8: "ok" for a run that saturates
+/// 99 % of the time or spins at 80 rad/s).
+enum class RemarkWeight { Note, Warning, Severe };
+
+struct RunRemark {
+  std::string text;   ///< "drives saturated 99 % of the time", "peak |ω| 46 rad/s (24× the reference's 1.9)"
+  RemarkWeight weight;
+  std::string brief;  ///< for a status bar's corner: "saturated 99 %", "|ω| 46 rad/s (24×)"
+};
+
+/// What is said beside a finished run's status, so that "ok" is never the only word: the drives'
+/// saturation share (on a plant with drive limits: severe from 20 %, a warning from 2 %) and the
+/// peaks |v| and |ω| against the reference's (severe beyond 10 times, a warning beyond 3 times;
+/// against at least 0.1 m/s and 1 rad/s, so that a straight line's ω_r = 0 is no divisor).
+std::vector<RunRemark> runRemarks(const CaseRun& run);
 
 /// That check for a scenario and its reference (runCase fills CaseRun::reference_beyond_drive).
 std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scenario, const Trajectory& reference);

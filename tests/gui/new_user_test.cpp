@@ -9,6 +9,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSlider>
 #include <QSpinBox>
@@ -23,6 +24,7 @@
 
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
+#include "io/scenario_io.hpp"
 #include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/number_box.hpp"
@@ -233,6 +235,36 @@ class NewUserTest : public QObject {
     QTRY_VERIFY(effort->hasFocus());
     spontaneousWheel(effort);
     QCOMPARE(effort->value(), before + effort->singleStep());
+  }
+
+  /// Item 8: on b6cbc58 the status bar said "ok" and nothing else for a run whose drives were
+  /// saturated 100 % of the time and whose robot turned at 46 rad/s on a 0.1 rad/s circle.
+  void anOkRunThatSaturatesIsNeverShownAsOkAlone() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    // The ideal plant and the paper's gains: the peaks as plain figures beside the "ok".
+    QTRY_VERIFY(w.verdictLabel()->text().startsWith("ok · |v| "));
+    QVERIFY(!w.verdictLabel()->text().contains("color"));
+    nlohmann::json j = scenarioToJson(testing::loadPaperCase("circle-1"));
+    j["plant"] = nlohmann::json::parse(realisticPlantJson());
+    j["name"] = "stiff";
+    j["controller"]["gains"]["Kp"] = 20;
+    for (const char* k : {"k2", "k3", "k4"}) j["controller"]["gains"][k] = 50;
+    QTemporaryDir dir;
+    const QString file = dir.path() + "/stiff.json";
+    std::ofstream(file.toStdString()) << j.dump();
+    QVERIFY(w.openFile(file));
+    QTRY_VERIFY(w.currentResult() && w.currentResult()->scenario.name == "stiff");
+    QCOMPARE(w.currentResult()->summary.status, RunStatus::Ok);
+    const QString verdict = w.verdictLabel()->text();
+    QVERIFY2(verdict.startsWith("ok · <b style=\"color:#c0392b\">saturated 100 %</b>"), qPrintable(verdict));
+    QVERIFY2(verdict.contains("<b style=\"color:#c0392b\">|ω| "), qPrintable(verdict));
+    QVERIFY2(w.verdictLabel()->toolTip().startsWith("ok · drives saturated 100 % of the time · peak |v| "),
+             qPrintable(w.verdictLabel()->toolTip()));
+    // The verdict stays in its corner of the status bar while messages come and go.
+    w.statusBar()->showMessage("another message");
+    QVERIFY(w.verdictLabel()->isVisible());
+    QCOMPARE(w.verdictLabel()->text(), verdict);
   }
 };
 
