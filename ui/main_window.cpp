@@ -29,6 +29,10 @@
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
+#include <QTimer>
+#include <QShortcut>
+#include <QPushButton>
+#include <QProgressBar>
 #include <QMenuBar>
 #include <QResizeEvent>
 #include <QScreen>
@@ -145,6 +149,35 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   verdict_->setObjectName("run-verdict");
   verdict_->setTextFormat(Qt::RichText);
   statusBar()->addPermanentWidget(verdict_);
+  // A run longer than a moment says so, and can be stopped (Esc): the plots show the last run
+  // finished until it ends.
+  run_progress_ = new QProgressBar(this);
+  run_progress_->setObjectName("run-progress");
+  run_progress_->setRange(0, 1000);
+  run_progress_->setMaximumWidth(260);
+  run_progress_->hide();
+  stop_run_ = new QPushButton("Stop run", this);
+  stop_run_->setObjectName("stop-run");
+  stop_run_->setToolTip("Stop the simulation in flight (Esc); the plots keep the last run that finished");
+  stop_run_->hide();
+  statusBar()->addPermanentWidget(run_progress_);
+  statusBar()->addPermanentWidget(stop_run_);
+  progress_timer_ = new QTimer(this);
+  progress_timer_->setInterval(200);
+  connect(progress_timer_, &QTimer::timeout, this, &MainWindow::showRunProgress);
+  connect(stop_run_, &QPushButton::clicked, this, [this] {
+    if (!sim_->progress().running) return;
+    const SimulationWorker::Progress p = sim_->progress();
+    sim_->stopRun();
+    statusBar()->showMessage(QString("run stopped at t = %1 s of %2 s: the plots show the last run that finished")
+                                 .arg(static_cast<double>(p.done) * p.sample_period_s, 0, 'f', 1)
+                                 .arg(static_cast<double>(p.total - 1) * p.sample_period_s, 0, 'f', 1));
+    showRunProgress();
+  });
+  auto* escape = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+  connect(escape, &QShortcut::activated, stop_run_, [this] {
+    if (stop_run_->isVisible()) stop_run_->click();
+  });
   // The wheel scrolls a scrolling panel; a box under the pointer changes only once it has the focus.
   wheel_guard_ = new WheelGuard(this, this);
   const auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area,
@@ -469,6 +502,20 @@ Scenario MainWindow::editedScenario() const {
   return s;
 }
 
+void MainWindow::showRunProgress() {
+  const SimulationWorker::Progress p = sim_->progress();
+  const bool show = p.running && p.elapsed_s >= 0.5 && p.total > 0;
+  if (!p.running && !sim_->busy()) progress_timer_->stop();
+  run_progress_->setVisible(show);
+  stop_run_->setVisible(show);
+  if (!show) return;
+  const double fraction = static_cast<double>(p.done) / static_cast<double>(p.total);
+  run_progress_->setValue(static_cast<int>(1000.0 * fraction));
+  run_progress_->setFormat(QString("simulating: t = %1 of %2 s")
+                               .arg(static_cast<double>(p.done) * p.sample_period_s, 0, 'f', 0)
+                               .arg(static_cast<double>(p.total - 1) * p.sample_period_s, 0, 'f', 0));
+}
+
 void MainWindow::requestRun() {
   Scenario s = editedScenario();
   // The Uncertainty panel as it is now: taken on when it parses and fits this scenario, else
@@ -500,6 +547,7 @@ void MainWindow::requestRun() {
   scenario_->showError({});
   cases_->request(s);  // every built-in case with these gains, while its dock is shown
   sim_->request(s);
+  progress_timer_->start();
 }
 
 void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {

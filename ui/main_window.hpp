@@ -23,6 +23,9 @@ class QDockWidget;
 class QMenu;
 
 class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
 
 namespace wmr::ui {
 
@@ -119,6 +122,9 @@ class MainWindow : public QMainWindow {
   /// The status bar's lasting word on the run on screen: its status, the drives' saturation and
   /// the peaks, each in the colour of its weight (runRemarks).
   QLabel* verdictLabel() const { return verdict_; }
+  /// Shown while a run has lasted more than half a second: its progress, and a way to stop it.
+  QProgressBar* runProgress() const { return run_progress_; }
+  QPushButton* stopRunButton() const { return stop_run_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
   PathEditor* pathEditor() const { return path_editor_; }
   SimulationWorker* simulationWorker() const { return sim_; }
@@ -211,6 +217,10 @@ class MainWindow : public QMainWindow {
 
   ScenarioPanel* scenario_;
   QLabel* verdict_ = nullptr;
+  QProgressBar* run_progress_ = nullptr;
+  QPushButton* stop_run_ = nullptr;
+  QTimer* progress_timer_ = nullptr;
+  void showRunProgress();
   PlantPanel* plant_;
   UncertaintyPanel* uncertainty_;
   GainsPanel* gains_;

@@ -22,18 +22,19 @@ CaseAssembly::CaseAssembly(Scenario scenario)
       plant_(scenario_.robot, scenario_.plant, scenario_.simulation.duration_s),
       trajectory_(scenario_.trajectory.shared()) {}
 
-RunSummary CaseAssembly::run(const ControllerParams& params, RunLog* log, std::stop_token stop) const {
+RunSummary CaseAssembly::run(const ControllerParams& params, RunLog* log, std::stop_token stop,
+                              std::atomic<std::size_t>* samples_done) const {
   const Scenario& s = scenario_;
   const auto controller = s.controller->make(params, model_);
   const Simulator simulator(*trajectory_, *controller, s.simulation, plant_);
-  return simulator.run(s.initial.toPlantState(), log, std::move(stop));
+  return simulator.run(s.initial.toPlantState(), log, std::move(stop), samples_done);
 }
 
-CaseRun runCase(const Scenario& scenario, std::stop_token stop) {
+CaseRun runCase(const Scenario& scenario, std::stop_token stop, std::atomic<std::size_t>* samples_done) {
   CaseRun result;
   result.scenario = scenario;
   const CaseAssembly assembly(scenario);
-  result.summary = assembly.run(scenario.params(), &result.log, std::move(stop));
+  result.summary = assembly.run(scenario.params(), &result.log, std::move(stop), samples_done);
   result.reference_beyond_drive = referenceBeyondDrive(assembly.scenario(), assembly.trajectory());
   const SimulationSettings& sim = assembly.scenario().simulation;
   for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {

@@ -52,7 +52,8 @@ std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scen
 
 /// Simulates one scenario with its own controller and a full log (the scenario must be valid).
 /// A stop request ends it early with summary.cancelled set.
-CaseRun runCase(const Scenario& scenario, std::stop_token stop = {});
+/// `samples_done`: Simulator::run's progress counter.
+CaseRun runCase(const Scenario& scenario, std::stop_token stop = {}, std::atomic<std::size_t>* samples_done = nullptr);
 
 /// A scenario's robot model and reference, built once; each run builds its own controller (and so
 /// owns its memory), so run() may be called from several threads at once.
@@ -60,7 +61,8 @@ class CaseAssembly {
  public:
   explicit CaseAssembly(Scenario scenario);  ///< validates the scenario
   /// Simulates with `params` in place of the scenario's controller parameters; fills `log` when given.
-  RunSummary run(const ControllerParams& params, RunLog* log = nullptr, std::stop_token stop = {}) const;
+  RunSummary run(const ControllerParams& params, RunLog* log = nullptr, std::stop_token stop = {},
+                 std::atomic<std::size_t>* samples_done = nullptr) const;
   const Scenario& scenario() const { return scenario_; }
   const Trajectory& trajectory() const { return *trajectory_; }
 

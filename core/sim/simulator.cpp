@@ -29,7 +29,8 @@ Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
   plant.settings().validateFor(settings_.duration_s, settings_.sample_period_s);
 }
 
-RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_token stop) const {
+RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_token stop,
+                          std::atomic<std::size_t>* samples_done) const {
   clearUpperVectorState();  // this thread may have inherited a creator's dirty vector state
   using namespace state_index;
   const std::size_t n = settings_.sampleCount();
@@ -210,9 +211,12 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   // request is looked at every 16 samples there, every 256 elsewhere.
   const std::size_t stop_mask = friction ? 15u : 255u;
   for (std::size_t k = 0; k <= n; ++k) {
-    if ((k & stop_mask) == stop_mask && stop.stop_requested()) {
-      summary.cancelled = true;
-      break;
+    if ((k & stop_mask) == stop_mask) {
+      if (samples_done) samples_done->store(k, std::memory_order_relaxed);
+      if (stop.stop_requested()) {
+        summary.cancelled = true;
+        break;
+      }
     }
     // t_k from k, not by accumulation, so that sample times carry no drift.
     const double t = static_cast<double>(k) * t0;

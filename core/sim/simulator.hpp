@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <atomic>
 #include <stop_token>
 
 #include "control/controller.hpp"
@@ -48,7 +49,10 @@ class Simulator {
   /// Simulates from the initial state. If log is given it is cleared, reserved for all N + 1
   /// samples up front (no allocation while stepping) and filled. A stop request ends the run
   /// within 256 samples (16 on a plant with friction) with `cancelled` set (the GUI drops a run a newer one has made outdated).
-  RunSummary run(const PlantState& initial, RunLog* log = nullptr, std::stop_token stop = {}) const;
+  /// `samples_done`, when given, is set to the samples done as often as the stop request is
+  /// looked at (a window's progress bar).
+  RunSummary run(const PlantState& initial, RunLog* log = nullptr, std::stop_token stop = {},
+                 std::atomic<std::size_t>* samples_done = nullptr) const;
 
   const SimulationSettings& settings() const { return settings_; }
 

@@ -11,6 +11,8 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -265,6 +267,34 @@ class NewUserTest : public QObject {
     w.statusBar()->showMessage("another message");
     QVERIFY(w.verdictLabel()->isVisible());
     QCOMPARE(w.verdictLabel()->text(), verdict);
+  }
+
+  /// Item 6: on b6cbc58 99999999 typed into the duration was clamped to 99999 s in silence, and the
+  /// run then showed nothing for minutes: no progress, no way to stop but another edit.
+  void aLongRunShowsItsProgressAndStops() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    const CaseRunPtr before = w.currentResult();
+    QDoubleSpinBox* duration = w.scenarioPanel()->durationBox();
+    typeInto(duration, "99999999");
+    QCOMPARE(duration->value(), before->scenario.simulation.duration_s);  // refused, not clamped
+    QVERIFY2(duration->property("refused").toBool(), qPrintable(duration->toolTip()));
+    typeInto(duration, "1e5");
+    QCOMPARE(duration->value(), 1e5);
+    // Past half a second the status bar shows the run's progress and a Stop button.
+    QTRY_VERIFY_WITH_TIMEOUT(w.runProgress()->isVisible(), 5000);
+    QVERIFY(w.stopRunButton()->isVisible());
+    QVERIFY2(w.runProgress()->format().startsWith("simulating: t = "), qPrintable(w.runProgress()->format()));
+    QVERIFY2(w.runProgress()->format().endsWith(" of 100000 s"), qPrintable(w.runProgress()->format()));
+    const int first = w.runProgress()->value();
+    QTRY_VERIFY_WITH_TIMEOUT(w.runProgress()->value() > first, 5000);  // it moves
+    // Esc stops it promptly; the plots keep the last run that finished, and the bar goes.
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.runProgress()->isVisible(), 2000);
+    QVERIFY(!w.stopRunButton()->isVisible());
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("run stopped at t = "), qPrintable(w.statusBar()->currentMessage()));
+    QTest::qWait(300);
+    QCOMPARE(w.currentResult().get(), before.get());
   }
 };
 

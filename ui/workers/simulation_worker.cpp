@@ -40,6 +40,27 @@ bool SimulationWorker::busy() const {
   return running_ || pending_.has_value();
 }
 
+SimulationWorker::Progress SimulationWorker::progress() const {
+  const std::lock_guard lock(mutex_);
+  Progress p;
+  p.running = running_;
+  if (!running_) return p;
+  p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - running_since_).count();
+  p.done = running_done_.load(std::memory_order_relaxed);
+  p.total = running_total_;
+  p.sample_period_s = running_period_;
+  return p;
+}
+
+void SimulationWorker::stopRun() {
+  const std::lock_guard lock(mutex_);
+  if (pending_) {
+    pending_.reset();
+    dropped_.fetch_add(1);
+  }
+  if (running_) running_stop_.request_stop();
+}
+
 void SimulationWorker::loop(std::stop_token stop) {
   while (true) {
     std::pair<std::uint64_t, Scenario> job;
@@ -52,12 +73,16 @@ void SimulationWorker::loop(std::stop_token stop) {
       running_ = true;
       running_stop_ = std::stop_source();
       job_stop = running_stop_.get_token();
+      running_since_ = std::chrono::steady_clock::now();
+      running_total_ = job.second.simulation.sampleCount() + 1;
+      running_period_ = job.second.simulation.sample_period_s;
+      running_done_.store(0, std::memory_order_relaxed);
     }
     started_.fetch_add(1);
     const std::uint64_t generation = job.first;
     Delivery delivery{generation, nullptr, {}};
     try {
-      delivery.result = std::make_shared<const CaseRun>(runCase(job.second, job_stop));
+      delivery.result = std::make_shared<const CaseRun>(runCase(job.second, job_stop, &running_done_));
     } catch (const std::bad_alloc&) {
       delivery.error = "not enough memory for this run's log (" +
                        std::to_string(job.second.simulation.sampleCount() + 1) +

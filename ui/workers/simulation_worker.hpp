@@ -8,6 +8,7 @@
 // ThreadWake (the worker thread never calls into Qt: tests/tsan/README.md).
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -47,6 +48,16 @@ class SimulationWorker : public QObject {
   std::size_t bandsDelivered() const { return bands_.load(); }
   /// True while a request is waiting or running.
   bool busy() const;
+  /// The run in flight, for a progress bar: how long it has run, and its samples done of all.
+  struct Progress {
+    bool running = false;
+    double elapsed_s = 0.0;
+    std::size_t done = 0, total = 0;
+    double sample_period_s = 0.0;
+  };
+  Progress progress() const;
+  /// Stops the run in flight and drops a request not started: the last result shown stays.
+  void stopRun();
 
  Q_SIGNALS:
   /// On the GUI thread, only for the latest request.
@@ -78,6 +89,10 @@ class SimulationWorker : public QObject {
   std::optional<std::pair<std::uint64_t, Scenario>> pending_;
   bool running_ = false;
   std::stop_source running_stop_;  ///< of the run in flight (guarded by mutex_)
+  std::chrono::steady_clock::time_point running_since_;  ///< guarded by mutex_
+  std::size_t running_total_ = 0;                        ///< its samples (guarded by mutex_)
+  double running_period_ = 0.0;                          ///< its T0 (guarded by mutex_)
+  std::atomic<std::size_t> running_done_{0};             ///< written by the simulator
   std::vector<Delivery> mailbox_;  ///< guarded by mutex_
   ThreadWake wake_gui_;
   std::atomic<std::uint64_t> latest_{0};
