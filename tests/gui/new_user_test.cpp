@@ -20,6 +20,8 @@
 #include <QTimer>
 #include <QWheelEvent>
 #include <QtTest>
+#include <qwt_plot.h>
+#include <qwt_scale_map.h>
 #include <QtTest/qtestspontaneevent.h>
 
 #include <fstream>
@@ -29,6 +31,7 @@
 #include "io/scenario_io.hpp"
 #include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
+#include "plots/figure_widget.hpp"
 #include "panels/number_box.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
@@ -295,6 +298,34 @@ class NewUserTest : public QObject {
     QVERIFY2(w.statusBar()->currentMessage().startsWith("run stopped at t = "), qPrintable(w.statusBar()->currentMessage()));
     QTest::qWait(300);
     QCOMPARE(w.currentResult().get(), before.get());
+  }
+
+  /// Item 4: on b6cbc58 pinning a baseline on circle-1 wrapped the trajectory's legend onto another
+  /// row, and the unit circle was drawn as an ellipse 11 % off, also after Reset zoom.
+  void theTrajectoryKeepsEqualScalesWhenItsLegendWraps() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.resize(1366, 768);
+    QTest::qWait(200);
+    const auto ratio = [&] {
+      const QwtPlot* plot = w.figures()[0]->plot();
+      const QwtScaleMap x = plot->canvasMap(QwtPlot::xBottom), y = plot->canvasMap(QwtPlot::yLeft);
+      const double px_x = std::abs(x.p2() - x.p1()) / std::abs(x.s2() - x.s1());
+      const double px_y = std::abs(y.p2() - y.p1()) / std::abs(y.s2() - y.s1());
+      return px_x / px_y;
+    };
+    QVERIFY2(std::abs(ratio() - 1.0) < 0.01, qPrintable(QString::number(ratio())));
+    w.pinBaseline();
+    QTRY_VERIFY(w.baselineResult() != nullptr);
+    QTest::qWait(300);  // the legend's new row is laid out after the run is drawn
+    QVERIFY2(std::abs(ratio() - 1.0) < 0.01, qPrintable(QString::number(ratio())));
+    // A resize that only changes the legend's rows, and the zoom's reset, keep them equal too.
+    w.resize(1200, 768);
+    QTest::qWait(300);
+    QVERIFY2(std::abs(ratio() - 1.0) < 0.01, qPrintable(QString::number(ratio())));
+    w.figures()[0]->resetZoom();
+    QTest::qWait(100);
+    QVERIFY2(std::abs(ratio() - 1.0) < 0.01, qPrintable(QString::number(ratio())));
   }
 };
 

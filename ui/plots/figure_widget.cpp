@@ -361,6 +361,7 @@ FigureWidget::FigureWidget(const FigureSpec& spec, QWidget* parent) : QWidget(pa
   const bool two_axes = !spec_.y2_title.isEmpty();
   plot_->enableAxis(QwtPlot::yRight, two_axes);
   setTexts(plot_, spec_.title, spec_.x_title, spec_.y_title, spec_.y2_title, true);
+  if (spec_.trajectory) plot_->canvas()->installEventFilter(this);
 }
 
 FigureWidget::~FigureWidget() = default;
@@ -920,6 +921,7 @@ QRectF FigureWidget::dataBounds() const {
 
 void FigureWidget::resetZoom() {
   user_view_ = false;
+  fitted_.reset();  // fitted again, whatever the last fit was
   autoscale();
 }
 
@@ -935,7 +937,10 @@ void FigureWidget::autoscale() {
         const double q = std::pow(10.0, std::floor(std::log10(std::max({paths.width(), paths.height(), 0.1}) / 50.0)));
         const QRectF bounds(QPointF(std::floor(paths.left() / q) * q, std::floor(paths.top() / q) * q),
                             QPointF(std::ceil(paths.right() / q) * q, std::ceil(paths.bottom() / q) * q));
-        const auto now = [&] { return FitKey{bounds, plot_->size(), plot_->axisInterval(QwtPlot::xBottom), plot_->axisInterval(QwtPlot::yLeft)}; };
+        const auto now = [&] {
+          return FitKey{bounds, plot_->size(), plot_->canvas()->size(), plot_->axisInterval(QwtPlot::xBottom),
+                        plot_->axisInterval(QwtPlot::yLeft)};
+        };
         if (fitted_ != now()) {
           fitEqualScalesOnScreen(*plot_, bounds);
           fitted_ = now();  // what the fit left: another change of the axes (a zoom) makes the next call fit again
@@ -954,6 +959,15 @@ void FigureWidget::autoscale() {
 void FigureWidget::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   if (spec_.trajectory && (interactive_ || compact_) && !user_view_) autoscale();
+}
+
+bool FigureWidget::eventFilter(QObject* watched, QEvent* event) {
+  // The legend is laid out after the curves are attached (a pinned baseline adds an entry, and a
+  // row): the canvas changes size with no resize of the plot, and the fit must follow it.
+  if (event->type() == QEvent::Resize && plot_ && watched == plot_->canvas() && spec_.trajectory &&
+      (interactive_ || compact_) && !user_view_)
+    QMetaObject::invokeMethod(this, [this] { autoscale(); }, Qt::QueuedConnection);
+  return QWidget::eventFilter(watched, event);
 }
 
 void FigureWidget::setTextVisible(bool visible) {

@@ -120,6 +120,8 @@ class FigureWidget : public QWidget {
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
+  /// The canvas's resizes: a legend that wraps onto another row shrinks the canvas, not the plot.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void rebuild();
@@ -170,6 +172,7 @@ class FigureWidget : public QWidget {
   struct FitKey {
     QRectF bounds;  ///< the paths' bounds the trajectory was fitted to (rounded out)
     QSize size;     ///< the plot's size then
+    QSize canvas;   ///< its canvas's (smaller when the legend takes another row)
     QwtInterval x, y;  ///< the axes the fit left
     bool operator==(const FitKey&) const = default;
   };
