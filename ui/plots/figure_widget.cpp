@@ -964,9 +964,14 @@ void FigureWidget::resizeEvent(QResizeEvent* event) {
 bool FigureWidget::eventFilter(QObject* watched, QEvent* event) {
   // The legend is laid out after the curves are attached (a pinned baseline adds an entry, and a
   // row): the canvas changes size with no resize of the plot, and the fit must follow it.
+  // Only a change of its height: the width follows the y axis's tick labels, which the fit's own
+  // two rounds settle (fitting on each would chase them back and forth).
   if (event->type() == QEvent::Resize && plot_ && watched == plot_->canvas() && spec_.trajectory &&
-      (interactive_ || compact_) && !user_view_)
-    QMetaObject::invokeMethod(this, [this] { autoscale(); }, Qt::QueuedConnection);
+      (interactive_ || compact_) && !user_view_ && fitted_) {
+    const auto* resize = static_cast<QResizeEvent*>(event);
+    if (resize->size().height() != fitted_->canvas.height())
+      QMetaObject::invokeMethod(this, [this] { autoscale(); }, Qt::QueuedConnection);
+  }
   return QWidget::eventFilter(watched, event);
 }
 
