@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -326,6 +327,44 @@ class NewUserTest : public QObject {
     w.figures()[0]->resetZoom();
     QTest::qWait(100);
     QVERIFY2(std::abs(ratio() - 1.0) < 0.01, qPrintable(QString::number(ratio())));
+  }
+
+  /// Item 5: on b6cbc58 choosing CMA-ES or DE widened the PSO dock's content past the dock: the
+  /// share, sigma0, the objective, the progress bar, the status line, the cloud and the best
+  /// gains were cut off, with no scrollbar. At 1366×768 and 1920×1080, with every optimiser, each
+  /// of the dock's widgets lies inside the width the dock shows (WMR_SCREENSHOT_DIR: the docks'
+  /// pictures).
+  void everyOptimisersOptionsFitThePsoDock() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QDockWidget* dock = w.findChild<QDockWidget*>("dock-pso");
+    auto* area = qobject_cast<QScrollArea*>(dock->widget());
+    QVERIFY(area != nullptr);
+    const QByteArray shots = qgetenv("WMR_SCREENSHOT_DIR");
+    for (const QSize size : {QSize(1366, 768), QSize(1920, 1080)}) {
+      w.resize(size);
+      dock->raise();
+      QComboBox* optimisers = w.psoPanel()->optimiserBox();
+      for (int i = 0; i < optimisers->count(); ++i) {
+        optimisers->setCurrentIndex(i);
+        QTest::qWait(150);
+        const QString name = optimisers->itemText(i);
+        const int shown = area->viewport()->width();
+        QVERIFY2(w.psoPanel()->width() <= shown + 1,
+                 qPrintable(QString("%1 at %2: the panel is %3 px wide in a %4 px dock")
+                                .arg(name).arg(size.width()).arg(w.psoPanel()->width()).arg(shown)));
+        for (QWidget* child : w.psoPanel()->findChildren<QWidget*>()) {
+          if (!child->isVisibleTo(w.psoPanel()) || child->width() == 0) continue;
+          const int right = child->mapTo(w.psoPanel(), QPoint(child->width(), 0)).x();
+          QVERIFY2(right <= shown + 1, qPrintable(QString("%1 at %2: %3 (%4) ends at %5 of %6 px")
+                                                      .arg(name).arg(size.width()).arg(child->metaObject()->className(),
+                                                                                        child->objectName())
+                                                      .arg(right).arg(shown)));
+        }
+        if (!shots.isEmpty())
+          dock->grab().save(QString("%1/pso-dock-%2-%3x%4.png").arg(QString(shots), name).arg(size.width()).arg(size.height()));
+      }
+    }
   }
 };
 

@@ -83,7 +83,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
   choice->setColumnStretch(1, 1);
   layout->addLayout(choice);
   options_group_ = new QGroupBox(this);
-  options_form_ = new QGridLayout(options_group_);  // three options a row, so the dock stays short
+  options_form_ = new QGridLayout(options_group_);  // two options a row
   options_form_->setContentsMargins(6, 2, 6, 2);
   options_form_->setVerticalSpacing(2);
   options_group_->setVisible(false);
@@ -482,8 +482,10 @@ void PsoPanel::showOptimiserOptions(const OptionValues& values) {
     const int k = static_cast<int>(option_boxes_.size());
     auto* label = new QLabel(QString::fromStdString(spec.name), options_group_);
     label->setToolTip(box->toolTip());
-    options_form_->addWidget(label, k / 3, (k % 3) * 2);
-    options_form_->addWidget(box, k / 3, (k % 3) * 2 + 1);
+    // Two a row: three of CMA-ES's or DE's made the panel wider than the dock at 1366 × 768, which
+    // cut the rows below it off (issue 27).
+    options_form_->addWidget(label, k / 2, (k % 2) * 2);
+    options_form_->addWidget(box, k / 2, (k % 2) * 2 + 1);
     option_labels_.push_back(label);
     option_boxes_.push_back(box);
   }
