@@ -700,6 +700,7 @@ bool MainWindow::openScenario(const Scenario& s, const QString& path) {
 
 bool MainWindow::openRecordedPath(const QString& path) {
   Scenario s;
+  QStringList dropped;
   if (!guarded([&] {
         s = editedScenario();
         const std::string name = QFileInfo(path).fileName().toStdString();
@@ -717,6 +718,20 @@ bool MainWindow::openRecordedPath(const QString& path) {
         s.description = "The recorded path " + name + ".";
         s.paper_mse.reset();
         s.target_mse.reset();
+        // The uncertainty keeps the settings that are still numbers of this scenario (the robot's,
+        // the start's); another reference's (a circle's radius) are dropped, and said so below.
+        if (s.uncertainty) {
+          const nlohmann::json as_file = scenarioToJson(s);
+          auto& p = s.uncertainty->parameters;
+          for (auto it = p.begin(); it != p.end();)
+            if (scenarioNumberAt(as_file, it->key)) {
+              ++it;
+            } else {
+              dropped << QString::fromStdString(it->key);
+              it = p.erase(it);
+            }
+          if (p.empty()) s.uncertainty.reset();
+        }
         s.validate();
       }))
     return false;
@@ -724,10 +739,15 @@ bool MainWindow::openRecordedPath(const QString& path) {
   if (doc_.baseline()) unpinBaseline();
   doc_.forgetPath();
   showScenario(s, "");
-  markModified();
+  // Edited, not only modified: the case exists nowhere but here (no file holds it), so loading
+  // another asks first.
+  markEdited();
   rememberFolder(QFileInfo(path).absolutePath());
   statusBar()->showMessage("opened the recorded path " + path + " (" + QString::number(s.trajectory.points.size()) +
-                           " samples, " + QString::number(s.simulation.duration_s, 'g', 6) + " s)");
+                           " samples, " + QString::number(s.simulation.duration_s, 'g', 6) + " s)" +
+                           (dropped.isEmpty() ? QString()
+                                              : " · dropped from the uncertainty, as a recorded path has no such number: " +
+                                                    dropped.join(", ")));
   return true;
 }
 

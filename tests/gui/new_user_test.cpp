@@ -9,6 +9,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
@@ -17,6 +18,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QWheelEvent>
@@ -36,6 +38,7 @@
 #include "panels/number_box.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/scenario_panel.hpp"
+#include "panels/uncertainty_panel.hpp"
 
 using namespace wmr;
 using namespace wmr::ui;
@@ -365,6 +368,44 @@ class NewUserTest : public QObject {
           dock->grab().save(QString("%1/pso-dock-%2-%3x%4.png").arg(QString(shots), name).arg(size.width()).arg(size.height()));
       }
     }
+  }
+
+  /// Item 7, the Uncertainty panel: on b6cbc58 a key too long for its cell showed its end
+  /// (`plant.robot.mass_kg` read as `robot.mass_kg`, another setting), and opening a recorded CSV
+  /// emptied the table without a word.
+  void theUncertaintyTableShowsKeysFromTheirStartAndKeepsItsRowsThroughACsv() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.resize(1366, 768);
+    w.findChild<QDockWidget*>("dock-uncertainty")->raise();
+    UncertaintyPanel* u = w.uncertaintyPanel();
+    u->group()->setChecked(true);
+    u->realisticButton()->click();
+    const int rows = u->table()->rowCount();
+    QVERIFY(rows >= 4);
+    u->setRow(0, "plant.robot.mass_kg", "relative", "0.2");
+    QTest::qWait(50);
+    auto* key = static_cast<QComboBox*>(u->table()->cellWidget(0, 0));
+    QCOMPARE(key->currentText(), QString("plant.robot.mass_kg"));
+    QTest::qWait(100);
+    QCOMPARE(key->lineEdit()->cursorPosition(), 0);  // scrolled to its start
+    u->setRow(rows, "trajectory.radius_m", "relative", "0.1");  // a circle's: a recorded path has none
+    QTRY_VERIFY(w.currentResult()->scenario.uncertainty.has_value());
+    QTRY_COMPARE(static_cast<int>(w.currentResult()->scenario.uncertainty->parameters.size()), rows + 1);
+    // A recorded path: the rows that still name a number of the scenario stay; the one dropped is named.
+    QVERIFY(w.openRecordedPath(QString(WMR_SOURCE_SCENARIO_DIR) + "/recorded-infinity.csv"));
+    QVERIFY2(w.statusBar()->currentMessage().contains("trajectory.radius_m"), qPrintable(w.statusBar()->currentMessage()));
+    QCOMPARE(u->table()->rowCount(), rows);
+    QVERIFY(u->group()->isChecked());
+    QTRY_VERIFY(w.currentResult()->scenario.name == "recorded-infinity");
+    QVERIFY(w.currentResult()->scenario.uncertainty.has_value());
+    QCOMPARE(static_cast<int>(w.currentResult()->scenario.uncertainty->parameters.size()), rows);
+    // The recorded case is held by no file: opening another asks first (on b6cbc58 it did not).
+    fx_.questions.clear();
+    fx_.answer = QMessageBox::Cancel;
+    QVERIFY(!w.openFile(QString(WMR_SOURCE_SCENARIO_DIR) + "/line-1.json"));
+    QCOMPARE(fx_.questions.size(), 1);
+    QCOMPARE(w.currentResult()->scenario.name, std::string("recorded-infinity"));
   }
 };
 

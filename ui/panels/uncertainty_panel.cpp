@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <QComboBox>
+#include <QLineEdit>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -195,6 +196,15 @@ void UncertaintyPanel::addRow(const UncertainParameter& p) {
   key->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   key->setMinimumContentsLength(8);
   key->setCurrentText(QString::fromStdString(p.key));
+  // A key too long for its cell shows its start, not its end: "robot.mass_kg" is another setting
+  // than "plant.robot.mass_kg" (issue 27); the tooltip has it whole.
+  const auto show_start = [key] { key->lineEdit()->setCursorPosition(0); };
+  QMetaObject::invokeMethod(key, show_start, Qt::QueuedConnection);
+  connect(key, &QComboBox::currentTextChanged, this, [key, show_start] {
+    // After the combo has done with the text (it puts the cursor at the end once more).
+    if (!key->lineEdit()->hasFocus()) QMetaObject::invokeMethod(key, show_start, Qt::QueuedConnection);
+  });
+  connect(key->lineEdit(), &QLineEdit::editingFinished, this, show_start);
   const auto tip = [key] {
     key->setToolTip(key->currentText() + "\n\nA number of the scenario; plant.robot.* is the simulated robot alone (the "
                     "controller keeps the nominal model, and a plant without its own robot starts from the nominal "
