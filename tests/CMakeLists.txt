@@ -161,6 +161,12 @@ if(WMR_BUILD_APP)
                      everyOptimisersOptionsFitThePsoDock)
     set_tests_properties(gui_pso_dock_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
                          FAIL_REGULAR_EXPRESSION "SKIP  ")
+    # A restart on a laptop's screen (issue 27).
+    add_test(NAME gui_restart_on_a_small_screen_under_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1366x768x24" $<TARGET_FILE:wmr_new_user_tests>
+                     aRestartOpensTheWindowInsideTheScreenWhereItWas)
+    set_tests_properties(gui_restart_on_a_small_screen_under_xvfb PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                         FAIL_REGULAR_EXPRESSION "SKIP  ")
     add_test(NAME ui_window_under_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:wmr_ui_tests> --gtest_filter=ArenaWidget*)
     set_tests_properties(ui_window_under_xvfb PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=xcb"

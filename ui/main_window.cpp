@@ -346,7 +346,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   });
 
   const QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreWindowRect(settings);
   if (!restoreState(settings.value("window/state").toByteArray())) {
     // First start: the plots get the middle; the docks take their widths once the window is laid out.
     QTimer::singleShot(0, this, [this] { fitDocks(true); });
@@ -1245,9 +1245,31 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   recovery_timer_->stop();
   recovery_->remove();  // a clean exit: nothing to recover
   QSettings settings;
-  settings.setValue("window/geometry", saveGeometry());
+  // The window's own rectangle, not saveGeometry()'s frame: restoring a frame's geometry under a
+  // window manager that adds the frame again moved the window 20 px down at each restart.
+  settings.setValue("window/rect", normalGeometry());
+  settings.setValue("window/maximized", isMaximized());
+  settings.remove("window/geometry");  // an older window's
   settings.setValue("window/state", saveState());
   event->accept();
+}
+
+void MainWindow::restoreWindowRect(const QSettings& settings) {
+  QRect rect = settings.value("window/rect").toRect();
+  if (!rect.isValid()) return;  // the first start: the size set above
+  // Within the screen it was on, or the primary one if that is gone (a 1600 × 1000 window saved
+  // on a large screen opened off a laptop's 1366 × 768).
+  const QScreen* screen = QGuiApplication::screenAt(rect.center());
+  if (!screen) screen = QGuiApplication::primaryScreen();
+  if (screen) {
+    const QRect free = screen->availableGeometry();
+    rect.setSize(rect.size().boundedTo(free.size()).expandedTo(minimumSizeHint().boundedTo(free.size())));
+    // (A window whose least size is larger than the screen starts at its corner.)
+    rect.moveLeft(std::max(free.left(), std::min(rect.left(), free.right() + 1 - rect.width())));
+    rect.moveTop(std::max(free.top(), std::min(rect.top(), free.bottom() + 1 - rect.height())));
+  }
+  setGeometry(rect);
+  if (settings.value("window/maximized").toBool()) setWindowState(windowState() | Qt::WindowMaximized);
 }
 
 }  // namespace wmr::ui

@@ -23,6 +23,7 @@ class QDockWidget;
 class QMenu;
 
 class QLabel;
+class QSettings;
 class QProgressBar;
 class QPushButton;
 class QTimer;
@@ -202,6 +203,8 @@ class MainWindow : public QMainWindow {
   void rememberFolder(const QString& folder);
   void rebuildRecentMenu();
   void updateTitle();
+  /// The window's rectangle of the last session, inside the screen it opens on.
+  void restoreWindowRect(const QSettings& settings);
   /// Ctrl+S to the session's file: true when the file holds this case still (or nothing), or the
   /// user says to replace what it holds now.
   bool confirmOverwrite(const QString& path);

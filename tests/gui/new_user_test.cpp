@@ -13,7 +13,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QScreen>
 #include <QScrollArea>
+#include <QSettings>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -406,6 +408,45 @@ class NewUserTest : public QObject {
     QVERIFY(!w.openFile(QString(WMR_SOURCE_SCENARIO_DIR) + "/line-1.json"));
     QCOMPARE(fx_.questions.size(), 1);
     QCOMPARE(w.currentResult()->scenario.name, std::string("recorded-infinity"));
+  }
+
+  /// Item 7: on b6cbc58 a restart on a smaller screen restored a 1600 × 1000 window off it, and
+  /// each restart moved the window 20 px down.
+  void aRestartOpensTheWindowInsideTheScreenWhereItWas() {
+    {
+      QSettings settings;
+      settings.setValue("window/rect", QRect(300, 500, 1600, 1000));
+      settings.remove("window/state");
+    }
+    const auto start = [] {
+      auto w = std::make_unique<MainWindow>(testing::builtins(), "test");
+      w->setDialogHandlers([](const QString&) {}, [](const QString&) { return QMessageBox::Discard; });
+      w->show();
+      QTest::qWait(50);
+      return w;
+    };
+    auto w = start();
+    const QRect free = w->screen()->availableGeometry();
+    // Inside the screen (as far as the window's least size allows: the offscreen screen is 800 × 600).
+    const QSize least = w->minimumSizeHint();
+    QVERIFY2(free.contains(w->geometry().topLeft()) && w->width() <= std::max(free.width(), least.width()) &&
+                 w->height() <= std::max(free.height(), least.height()) &&
+                 (w->width() > free.width() || w->geometry().right() <= free.right()) &&
+                 (w->height() > free.height() || w->geometry().bottom() <= free.bottom()),
+             qPrintable(QString("%1,%2 %3×%4 in %5×%6").arg(w->x()).arg(w->y()).arg(w->width()).arg(w->height())
+                            .arg(free.width()).arg(free.height())));
+    // Moved by the user to a place of its own on the screen.
+    const QSize size = w->size();
+    w->move(free.left() + std::max(0, std::min(10, free.width() - size.width())),
+            free.top() + std::max(0, std::min(20, free.height() - size.height())));
+    QTest::qWait(50);
+    const QRect placed = w->geometry();
+    w->close();
+    for (int restart = 0; restart < 3; ++restart) {
+      w = start();
+      QCOMPARE(w->geometry(), placed);  // where it was left, restart after restart
+      w->close();
+    }
   }
 };
 
