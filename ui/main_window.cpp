@@ -432,7 +432,7 @@ void MainWindow::buildMenus() {
     shortcuts_->addCommand(a);
   }
   edit->addSeparator();
-  edit->addAction(history_dock_->toggleViewAction());
+  action(edit, "History", QKeySequence(), [this] { bringDock(history_dock_); });
 
   QMenu* run = menuBar()->addMenu("&Run");
   action(run, "&Pin as baseline", QKeySequence("Ctrl+B"), [this] { pinBaseline(); });
@@ -447,9 +447,18 @@ void MainWindow::buildMenus() {
   action(view, "&Reset zoom", QKeySequence("Ctrl+0"), [this] { resetZoom(); });
   action(view, "&Play / pause", QKeySequence("Space"), [this] { robot_->setPlaying(!robot_->isPlaying()); });
   view->addSeparator();
+  // Each dock by Ctrl+1 … Ctrl+8: shown and brought to the front of its tabs with the focus in it,
+  // or hidden when it is in front already (a dock's own toggle hid a dock tabbed behind another
+  // instead of showing it, so that the keyboard could not reach it).
+  int number = 1;
   for (QDockWidget* d :
-       {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, robot_dock_, pso_dock_, history_dock_, cases_dock_})
-    view->addAction(d->toggleViewAction());
+       {scenario_dock_, gains_dock_, plant_dock_, uncertainty_dock_, robot_dock_, pso_dock_, history_dock_, cases_dock_}) {
+    QAction* a = action(view, d->windowTitle(), QKeySequence(QString("Ctrl+%1").arg(number++)), [this, d] { bringDock(d); });
+    a->setObjectName("show-" + d->objectName());
+    a->setCheckable(true);
+    a->setChecked(!d->isHidden());
+    connect(d, &QDockWidget::visibilityChanged, a, [a, d] { a->setChecked(!d->isHidden()); });
+  }
 
   QMenu* help = menuBar()->addMenu("&Help");
   action(help, "&Mouse and keys", QKeySequence::HelpContents, [this] {
@@ -461,7 +470,16 @@ void MainWindow::buildMenus() {
                              "itself); F5 starts the tuning, Shift+F5 stops it; Ctrl+B pins the run as a baseline; "
                              "Ctrl+S saves the session, Ctrl+Shift+S saves it as; Ctrl+E exports figures. The menu "
                              "keys work while a box has the focus; a box keeps copy, paste, cut, select all and its "
-                             "own undo.");
+                             "own undo.\n\n"
+                             "Your own path (a waypoints or lap case), on the trajectory plot: a click away from the "
+                             "round handles adds a waypoint; a drag moves one; a right click on a handle, or Delete on "
+                             "the one last pressed, removes it.\n\n"
+                             "Undo and redo: Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y, for every change of the gains, the "
+                             "scenario, the plant, the uncertainty and the path (a slider drag is one step); the History "
+                             "dock lists them, and a click goes back to any.\n\n"
+                             "Docks: Ctrl+1 … Ctrl+8 bring Scenario, Gains, Plant, Uncertainty, Robot view, PSO, "
+                             "History and All cases to the front with the focus in them (or hide the one in front). "
+                             "Number boxes take 5e-5 as typed, on Return; Esc stops a long run.");
   });
   action(help, "&About WMR Tuner", QKeySequence(), [this] {
     QMessageBox::about(this, "About WMR Tuner",
@@ -1075,6 +1093,22 @@ void MainWindow::resetZoom() {
 }
 
 void MainWindow::showModified() { setWindowModified(doc_.modified()); }
+
+void MainWindow::bringDock(QDockWidget* dock) {
+  const bool in_front = !dock->isHidden() && !dock->visibleRegion().isEmpty();
+  if (in_front) {
+    dock->hide();
+    return;
+  }
+  dock->show();
+  dock->raise();
+  // The focus into it, for the keyboard: its first widget that takes it.
+  for (QWidget* w : dock->widget()->findChildren<QWidget*>())
+    if ((w->focusPolicy() & Qt::TabFocus) && w->isVisibleTo(dock) && w->isEnabled()) {
+      w->setFocus(Qt::ShortcutFocusReason);
+      break;
+    }
+}
 
 void MainWindow::updateTitle() {
   // Which file Ctrl+S writes, always: the session's, or none yet.

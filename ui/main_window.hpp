@@ -203,6 +203,8 @@ class MainWindow : public QMainWindow {
   void rememberFolder(const QString& folder);
   void rebuildRecentMenu();
   void updateTitle();
+  /// A dock shown and in front of its tabs with the focus in it, or hidden when it was in front.
+  void bringDock(QDockWidget* dock);
   /// The window's rectangle of the last session, inside the screen it opens on.
   void restoreWindowRect(const QSettings& settings);
   /// Ctrl+S to the session's file: true when the file holds this case still (or nothing), or the

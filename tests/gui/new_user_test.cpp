@@ -448,6 +448,46 @@ class NewUserTest : public QObject {
       w->close();
     }
   }
+
+  /// Item 7: on b6cbc58 the View menu's dock items were the docks' own toggles: on a dock tabbed
+  /// behind another they hid it, so no key brought the PSO dock to the front.
+  void theKeysBringATabbedDockToTheFront() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(QTest::qWaitForWindowActive(&w) || QGuiApplication::platformName() == "offscreen");
+    QDockWidget* pso = w.findChild<QDockWidget*>("dock-pso");
+    QDockWidget* robot = w.findChild<QDockWidget*>("dock-robot");
+    robot->raise();
+    QTest::qWait(50);
+    QVERIFY(pso->visibleRegion().isEmpty());  // tabbed behind the robot view
+    QTest::keyClick(&w, Qt::Key_6, Qt::ControlModifier);
+    QTRY_VERIFY(!pso->visibleRegion().isEmpty());
+    QVERIFY(!pso->isHidden());
+    QVERIFY(robot->visibleRegion().isEmpty());
+    QVERIFY2(pso->isAncestorOf(QApplication::focusWidget()), "the focus is in the dock brought forward");
+    // The same key on the dock in front hides it; again, it comes back.
+    QTest::keyClick(&w, Qt::Key_6, Qt::ControlModifier);
+    QTRY_VERIFY(pso->isHidden());
+    QTest::keyClick(&w, Qt::Key_6, Qt::ControlModifier);
+    QTRY_VERIFY(!pso->visibleRegion().isEmpty());
+    QTest::keyClick(&w, Qt::Key_5, Qt::ControlModifier);
+    QTRY_VERIFY(!robot->visibleRegion().isEmpty());
+    // F1 tells of waypoint editing, undo and these keys too (on b6cbc58 it said nothing of them).
+    QString help;
+    QTimer closer;
+    closer.setInterval(20);
+    QObject::connect(&closer, &QTimer::timeout, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        help = box->text();
+        box->close();
+      }
+    });
+    closer.start();
+    actionNamed(w, "&Mouse and keys")->trigger();
+    QVERIFY(help.contains("a click away from the round handles adds a waypoint"));
+    QVERIFY(help.contains("Undo and redo: Ctrl+Z"));
+    QVERIFY(help.contains("Ctrl+1 … Ctrl+8"));
+  }
 };
 
 WMR_GUI_TEST_MAIN(NewUserTest)
