@@ -25,6 +25,7 @@
 #include <QTimer>
 #include <QWheelEvent>
 #include <QtTest>
+#include <qwt_legend.h>
 #include <qwt_plot.h>
 #include <qwt_scale_map.h>
 #include <QtTest/qtestspontaneevent.h>
@@ -487,6 +488,31 @@ class NewUserTest : public QObject {
     QVERIFY(help.contains("a click away from the round handles adds a waypoint"));
     QVERIFY(help.contains("Undo and redo: Ctrl+Z"));
     QVERIFY(help.contains("Ctrl+1 … Ctrl+8"));
+  }
+
+  /// Item 7: on b6cbc58 Tab walked into every legend entry of every plot.
+  void tabNeverStopsOnALegendEntry() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QApplication::setActiveWindow(&w);
+    w.pinBaseline();  // more entries
+    QTRY_VERIFY(w.baselineResult() != nullptr);
+    // The window's focus chain as Tab walks it (a table keeps Tab for its cells, so the keys
+    // themselves would stay there): a widget that takes the focus by Tab, shown and enabled.
+    int stops = 0, in_legends = 0;
+    QWidget* start = &w;
+    QWidget* next = start->nextInFocusChain();
+    for (int guard = 0; next != start && guard < 100000; ++guard, next = next->nextInFocusChain()) {
+      if (!(next->focusPolicy() & Qt::TabFocus) || !next->isVisible() || !next->isEnabled()) continue;
+      ++stops;
+      for (QWidget* p = next; p; p = p->parentWidget())
+        if (qobject_cast<QwtLegend*>(p)) {
+          ++in_legends;
+          break;
+        }
+    }
+    QVERIFY(stops > 20);
+    QCOMPARE(in_legends, 0);
   }
 };
 

@@ -632,6 +632,11 @@ void FigureWidget::rebuild() {
       curve->setPen(pen);
     }
   auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
+  // A legend entry takes the focus by a click, never by Tab: Tab walked into every entry of every
+  // plot (issue 27) on its way from one panel to the next.
+  if (legend)
+    for (QWidget* w : legend->findChildren<QWidget*>())
+      if (w->focusPolicy() & Qt::TabFocus) w->setFocusPolicy(Qt::ClickFocus);
   const bool baseline_hidden = hidden_.count(kBaselineEntry) != 0;
   for (QwtPlotItem* item : plot_->itemList()) {
     const QString title = item->title().text();
