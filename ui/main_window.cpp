@@ -839,7 +839,7 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
       OffscreenArena arena(options.render.size.width(), options.render.size.height());
       files = renderCaseFigures(*doc_.result(), options, arena, logOf(doc_.baseline()));
     }
-    if (doc_.tuning()) {
+    if (tuningIsOfThisCase()) {
       std::vector<FigureFile> convergence = renderConvergence(*doc_.tuning(), options);
       files.insert(files.end(), convergence.begin(), convergence.end());
     }
@@ -894,9 +894,20 @@ bool MainWindow::exportPsoHistory(const QString& path) {
   });
 }
 
+bool MainWindow::tuningIsOfThisCase() const {
+  // A record of another case (line-2, tuned before corridor was loaded) is that case's.
+  const TuningRecordPtr& t = doc_.tuning();
+  if (!t || !doc_.result()) return false;
+  const std::string& name = doc_.result()->scenario.name;
+  return std::find(t->scenarios.begin(), t->scenarios.end(), name) != t->scenarios.end();
+}
+
 void MainWindow::exportFiguresDialog() {
-  ExportFiguresDialog dialog(doc_.tuning() != nullptr, this);
-  if (dialog.exec() != QDialog::Accepted) return;
+  ExportFiguresDialog dialog(tuningIsOfThisCase(), this);
+  if (last_export_) dialog.setChoice(last_export_->first, last_export_->second);
+  const int answer = dialog_hook_ ? dialog_hook_(dialog) : dialog.exec();
+  if (answer != QDialog::Accepted) return;
+  last_export_.emplace(dialog.figure(), dialog.options());
   const QString dir = QFileDialog::getExistingDirectory(this, "Export the figures into", lastFolder());
   if (!dir.isEmpty()) exportFigures(dir, dialog.options(), dialog.figure());
 }

@@ -30,6 +30,8 @@ class QTimer;
 
 namespace wmr::ui {
 
+class ExportFiguresDialog;
+
 class FigureWidget;
 class GainsPanel;
 class PlantPanel;
@@ -141,6 +143,8 @@ class MainWindow : public QMainWindow {
   const RecoveryFile& recoveryFile() const { return *recovery_; }
 
   /// Replaces the message boxes (tests): errors, and the "save the session?" question on close.
+  /// Tests: what runs the export dialog instead of exec() (set its choices, read them, answer).
+  void setExportDialogHook(std::function<int(ExportFiguresDialog&)> hook) { dialog_hook_ = std::move(hook); }
   void setDialogHandlers(std::function<void(const QString&)> error,
                          std::function<QMessageBox::StandardButton(const QString&)> ask);
 
@@ -203,6 +207,8 @@ class MainWindow : public QMainWindow {
   void rememberFolder(const QString& folder);
   void rebuildRecentMenu();
   void updateTitle();
+  /// The tuning record is of the case on screen (or a joint tuning that holds it).
+  bool tuningIsOfThisCase() const;
   /// A dock shown and in front of its tabs with the focus in it, or hidden when it was in front.
   void bringDock(QDockWidget* dock);
   /// The window's rectangle of the last session, inside the screen it opens on.
@@ -222,6 +228,8 @@ class MainWindow : public QMainWindow {
 
   ScenarioPanel* scenario_;
   QLabel* verdict_ = nullptr;
+  std::optional<std::pair<QString, FigureOptions>> last_export_;  ///< the export dialog's last choices
+  std::function<int(ExportFiguresDialog&)> dialog_hook_;
   QProgressBar* run_progress_ = nullptr;
   QPushButton* stop_run_ = nullptr;
   QTimer* progress_timer_ = nullptr;

@@ -5,7 +5,9 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QSignalSpy>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
@@ -36,6 +38,7 @@
 #include "window_fixture.hpp"
 #include "io/scenario_io.hpp"
 #include "io/session_io.hpp"
+#include "dialogs/export_dialog.hpp"
 #include "panels/gains_panel.hpp"
 #include "plots/figure_widget.hpp"
 #include "panels/number_box.hpp"
@@ -513,6 +516,65 @@ class NewUserTest : public QObject {
     }
     QVERIFY(stops > 20);
     QCOMPARE(in_legends, 0);
+  }
+
+  /// Item 7, exporting: on b6cbc58 every figure of corridor included a line-2-convergence.* of
+  /// the tuning run before corridor was loaded, and the export dialog forgot its ticks (PNG
+  /// alone again) after an export that did not happen.
+  void exportingFiguresWritesThisCasesOnlyAndTheDialogKeepsItsChoices() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QVERIFY(w.loadCase("line-2"));
+    QTRY_VERIFY(w.currentResult()->scenario.name == "line-2");
+    w.psoPanel()->particlesBox()->setValue(4);
+    w.psoPanel()->iterationsBox()->setValue(2);
+    QSignalSpy finished(&w, &MainWindow::psoFinished);
+    QVERIFY(w.startPso());
+    QVERIFY(finished.wait(30000));
+    FigureOptions options;
+    options.render.size = QSize(320, 240);
+    QTemporaryDir tuned;
+    QVERIFY(w.exportFigures(tuned.path(), options));
+    QVERIFY(QFile::exists(tuned.path() + "/line-2-convergence.png"));  // its own case's record
+    QVERIFY(w.openFile(QString(WMR_SOURCE_SCENARIO_DIR) + "/corridor.json"));
+    QTRY_VERIFY(w.currentResult()->scenario.name == "corridor");
+    QTemporaryDir dir;
+    QVERIFY(w.exportFigures(dir.path(), options));
+    const QStringList files = QDir(dir.path()).entryList(QDir::Files);
+    QVERIFY(!files.isEmpty());
+    for (const QString& f : files) QVERIFY2(f.startsWith("corridor-"), qPrintable(f));
+    // The dialog: SVG and PDF ticked, 800 × 600, accepted; the folder dialog cancelled; the next
+    // dialog opens with the same choices.
+    int opened = 0;
+    FigureOptions seen;
+    QString seen_figure;
+    w.setExportDialogHook([&](ExportFiguresDialog& dialog) -> int {
+      if (++opened == 1) {
+        FigureOptions choice;
+        choice.formats = {ImageFormat::Svg, ImageFormat::Pdf};
+        choice.render.size = QSize(800, 600);
+        choice.render.dpi = 150;
+        dialog.setChoice("trajectory", choice);
+        return int(QDialog::Accepted);
+      }
+      seen = dialog.options();
+      seen_figure = dialog.figure();
+      return int(QDialog::Rejected);
+    });
+    QTimer closer;
+    closer.setInterval(20);
+    QObject::connect(&closer, &QTimer::timeout, [&] {
+      if (QWidget* modal = QApplication::activeModalWidget()) modal->close();
+    });
+    closer.start();
+    actionNamed(w, "Export &figures…")->trigger();
+    QTest::qWait(50);
+    actionNamed(w, "Export &figures…")->trigger();
+    QCOMPARE(opened, 2);
+    QVERIFY(seen.formats == std::vector<ImageFormat>({ImageFormat::Svg, ImageFormat::Pdf}));
+    QCOMPARE(seen.render.size, QSize(800, 600));
+    QCOMPARE(seen.render.dpi, 150);
+    QCOMPARE(seen_figure, QString("trajectory"));
   }
 };
 

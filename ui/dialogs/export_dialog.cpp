@@ -1,5 +1,7 @@
 #include "dialogs/export_dialog.hpp"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -46,6 +48,19 @@ ExportFiguresDialog::ExportFiguresDialog(bool has_tuning_record, QWidget* parent
   form->addRow(buttons);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+}
+
+void ExportFiguresDialog::setChoice(const QString& figure, const FigureOptions& options) {
+  if (const int i = which_->findData(figure); i >= 0) which_->setCurrentIndex(i);
+  const auto has = [&](ImageFormat f) {
+    return std::find(options.formats.begin(), options.formats.end(), f) != options.formats.end();
+  };
+  png_->setChecked(has(ImageFormat::Png));
+  svg_->setChecked(has(ImageFormat::Svg));
+  pdf_->setChecked(has(ImageFormat::Pdf));
+  width_->setValue(options.render.size.width());
+  height_->setValue(options.render.size.height());
+  dpi_->setValue(options.render.dpi);
 }
 
 QString ExportFiguresDialog::figure() const { return which_->currentData().toString(); }

@@ -20,6 +20,9 @@ class ExportFiguresDialog : public QDialog {
   /// "all" or one figure's id (trajectory … lyapunov, robot, convergence).
   QString figure() const;
   FigureOptions options() const;
+  /// The choices of the last export, kept whether it worked or not (a failed export asked them all
+  /// again, PNG alone ticked).
+  void setChoice(const QString& figure, const FigureOptions& options);
 
  private:
   QComboBox* which_;
