@@ -43,6 +43,7 @@
 #include "plots/figure_widget.hpp"
 #include "panels/number_box.hpp"
 #include "panels/pso_panel.hpp"
+#include "panels/robot_view.hpp"
 #include "panels/scenario_panel.hpp"
 #include "panels/uncertainty_panel.hpp"
 
@@ -575,6 +576,37 @@ class NewUserTest : public QObject {
     QCOMPARE(seen.render.size, QSize(800, 600));
     QCOMPARE(seen.render.dpi, 150);
     QCOMPARE(seen_figure, QString("trajectory"));
+  }
+
+  /// Item 7: the cursor's box of values jumped corners between identical runs (on b6cbc58 it kept
+  /// the corner an earlier, other run had put it in). A new run chooses its corner from the run
+  /// and the cursor's time alone; while the cursor plays it keeps its corner on a tie.
+  void theCursorBoxTakesTheSameCornerForTheSameRun() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.resize(1366, 768);
+    QTest::qWait(200);
+    const auto rerun = [&](double k1) {
+      const CaseRunPtr last = w.currentResult();
+      w.gainsPanel()->spinBox(kK1)->setValue(k1);
+      QTRY_VERIFY(w.currentResult()->scenario.gains.k1 == k1 && w.currentResult() != last);
+      QTest::qWait(100);
+    };
+    for (const int t : {50, 200, 390}) {
+      w.robotView()->timeSlider()->setValue(t);
+      QTest::qWait(50);
+      rerun(0.35);
+      rerun(0.3);
+      std::vector<QRectF> first;
+      for (const FigureWidget* f : w.figures()) first.push_back(f->cursorBox());
+      rerun(0.6);  // another run between: its own corners
+      rerun(0.3);
+      if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty())
+        w.grab().save(QString("%1/cursor-box-t%2.png").arg(QString(dir)).arg(t));
+      for (std::size_t i = 0; i < w.figures().size(); ++i)
+        QVERIFY2(w.figures()[i]->cursorBox() == first[i],
+                 qPrintable(QString("t %1, figure %2").arg(t).arg(QString::fromStdString(w.figures()[i]->spec().id))));
+    }
   }
 };
 

@@ -160,8 +160,15 @@ class CursorBox final : public QwtPlotTextLabel {
  public:
   /// The corners in the order preferred when they hide as much.
   void setPreference(const std::array<Qt::Alignment, 4>& order) { order_ = order; }
-  /// The curves' data changed (a new run, a baseline, a band): the cells are marked again.
-  void invalidate() { key_.clear(); }
+  /// The curves' data changed (a new run, a baseline, a band): the cells are marked again, and the
+  /// box chooses afresh, so that the same run with the cursor at the same time puts it in the same
+  /// corner whatever ran before (it kept the corner of an earlier run on a tie, issue 27).
+  void invalidate() {
+    key_.clear();
+    last_corner_.reset();
+    variant_.reset();
+    held_size_ = {};
+  }
   /// Texts to draw instead of text(), in the order tried: the first that fits inside the canvas
   /// (else the one that overflows it least).
   void setVariants(std::vector<QwtText> variants) { variants_ = std::move(variants); }
