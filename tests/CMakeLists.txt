@@ -108,7 +108,7 @@ if(WMR_BUILD_APP)
       endif()
       # Under TSan, the tests that open a QFileDialog are left out: its QFileInfoGatherer thread
       # hands data over through Qt's futex-based mutex, which TSan cannot see (tests/tsan/README.md).
-      if(WMR_TSAN AND fn MATCHES "^(theFileDialogsOpenInTheFolderLastUsed|theWindowsShortcutsWorkWhileABoxHasTheFocusAndSpaceTicksAFocusedBox)$")
+      if(WMR_TSAN AND fn MATCHES "^(theFileDialogsOpenInTheFolderLastUsed|theWindowsShortcutsWorkWhileABoxHasTheFocusAndSpaceTicksAFocusedBox|saveNeverReplacesASessionOfAnotherCaseWithoutAsking|exportingFiguresWritesThisCasesOnlyAndTheDialogKeepsItsChoices)$")
         continue()
       endif()
       add_test(NAME ${class}.${fn} COMMAND ${target} ${fn})
