@@ -183,6 +183,11 @@ class NewUserTest : public QObject {
     QVERIFY(mass->property("refused").toBool());
     QVERIFY2(mass->toolTip().startsWith("'1e308' refused: expected a number 0 … "), qPrintable(mass->toolTip()));
     QVERIFY2(w.statusBar()->currentMessage().startsWith("'1e308' refused"), qPrintable(w.statusBar()->currentMessage()));
+    if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) {
+      w.findChild<QDockWidget*>("dock-scenario")->raise();
+      QTest::qWait(100);
+      w.grab().save(QString(dir) + "/refused-box.png");
+    }
     QTest::qWait(100);
     QCOMPARE(w.currentResult()->scenario.robot.mass_kg, mass_before);
     // The next value taken clears the mark.
