@@ -29,6 +29,7 @@
 #include <QtTest>
 #include <qwt_legend.h>
 #include <qwt_plot.h>
+#include <qwt_plot_curve.h>
 #include <qwt_scale_map.h>
 #include <QtTest/qtestspontaneevent.h>
 
@@ -611,6 +612,35 @@ class NewUserTest : public QObject {
       for (std::size_t i = 0; i < w.figures().size(); ++i)
         QVERIFY2(w.figures()[i]->cursorBox() == first[i],
                  qPrintable(QString("t %1, figure %2").arg(t).arg(QString::fromStdString(w.figures()[i]->spec().id))));
+    }
+  }
+
+  /// Item 7: the cursor's box covered the start of curves. On circle-1 at t = 39 s the top right
+  /// corner of V* would cover the cursor's line, so the box went to the top left, over V*'s start
+  /// (0.33 m² falling): it now may sit beside the cursor's line too, where it hides least.
+  void theCursorBoxLeavesTheStartOfTheCurvesInSight() {
+    MainWindow& w = fx_.open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.resize(1366, 768);
+    QTest::qWait(200);
+    w.robotView()->timeSlider()->setValue(390);
+    QTest::qWait(200);
+    for (const FigureWidget* f : w.figures()) {
+      if (f->spec().trajectory) continue;
+      const QwtPlot* plot = f->plot();
+      const QRectF box = f->cursorBox();
+      QVERIFY(!box.isNull());
+      // The first second of every curve is in sight.
+      for (const QwtPlotCurve* curve : testing::curvesOf(f)) {
+        if (!curve->isVisible() || curve->dataSize() < 12) continue;
+        const QwtScaleMap cx = plot->canvasMap(curve->xAxis()), cy = plot->canvasMap(curve->yAxis());
+        for (int i = 0; i <= 10; ++i) {
+          const QPointF p = curve->sample(i);
+          const QPointF px(cx.transform(p.x()), cy.transform(p.y()));
+          QVERIFY2(!box.contains(px), qPrintable(QString("%1: %2 at t = %3").arg(QString::fromStdString(f->spec().id),
+                                                                                  curve->title().text()).arg(p.x())));
+        }
+      }
     }
   }
 };

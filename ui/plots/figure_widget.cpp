@@ -149,8 +149,9 @@ const std::vector<FigureSpec>& runFigures() {
 namespace {
 const QColor kCursorColour(200, 30, 30);
 
-/// The cursor's box of values, in the corner of the canvas that hides the least. Each paint scores
-/// the four corners: first by the markers under them (a start marker, the robot at t, the
+/// The cursor's box of values, in the corner of the canvas that hides the least (or beside the
+/// cursor's line, where that hides less still). Each paint scores the four corners and the places
+/// beside the line: first by the markers under them (a start marker, the robot at t, the
 /// cursor's line), then by the 6-pixel cells under them that the plot's visible curves pass
 /// through; the lowest wins, ties going to the corner the box is in (it does not jump while the
 /// cursor plays), then to the preferred order. The cells are marked again only when a curve's
@@ -216,23 +217,34 @@ class CursorBox final : public QwtPlotTextLabel {
       held_lines_ = lines;
     }
     fillGrid(x_map, y_map, canvas_rect);
-    std::optional<std::pair<int, double>> best;
-    Qt::Alignment chosen = order_[0];
-    // The corner it is in first, so that it wins a tie; then the preferred order.
-    std::vector<Qt::Alignment> corners;
-    if (last_corner_) corners.push_back(*last_corner_);
+    // The places tried: the corner it is in first, so that it wins a tie; then the preferred
+    // order; then, along the top and the bottom edge, just beside each vertical line (the
+    // cursor's), taken only when it hides strictly less than every corner: a corner that would
+    // cover the cursor's line sent the box to the other side, over the start of the curves.
+    std::vector<std::pair<QRectF, Qt::Alignment>> places;
+    if (last_corner_) places.emplace_back(boxAt(inner, size, *last_corner_), *last_corner_);
     for (const Qt::Alignment a : order_)
-      if (!last_corner_ || a != *last_corner_) corners.push_back(a);
-    for (const Qt::Alignment corner : corners) {
-      const auto score = covered(boxAt(inner, size, corner), canvas_rect);
+      if (!last_corner_ || a != *last_corner_) places.emplace_back(boxAt(inner, size, a), a);
+    const std::size_t corners = places.size();
+    for (const double line : marker_lines_)
+      for (const Qt::Alignment v : {Qt::AlignTop, Qt::AlignBottom}) {
+        const QRectF at_left = boxAt(inner, size, Qt::AlignLeft | v);
+        for (const double left : {std::floor(line - 3.0 - at_left.width()), std::ceil(line + 3.0)})
+          if (left >= inner.left() && left + at_left.width() <= inner.right())
+            places.emplace_back(QRectF(left, at_left.top(), at_left.width(), at_left.height()), Qt::AlignLeft | v);
+      }
+    std::optional<std::pair<int, double>> best;
+    std::size_t chosen = 0;
+    for (std::size_t k = 0; k < places.size(); ++k) {
+      const auto score = covered(places[k].first, canvas_rect);
       if (!best || score < *best) {
         best = score;
-        chosen = corner;
+        chosen = k;
       }
     }
-    last_corner_ = chosen;
-    last_box_ = boxAt(inner, size, chosen);
-    label.setRenderFlags(static_cast<int>(chosen));
+    last_corner_ = chosen < corners ? std::optional<Qt::Alignment>(places[chosen].second) : std::nullopt;
+    last_box_ = places[chosen].first;
+    label.setRenderFlags(static_cast<int>(places[chosen].second));
     label.draw(painter, last_box_);
   }
 
