@@ -34,6 +34,7 @@
 #include <QtTest/qtestspontaneevent.h>
 
 #include <fstream>
+#include <numbers>
 
 #include "gui_test_main.hpp"
 #include "window_fixture.hpp"
@@ -214,6 +215,38 @@ class NewUserTest : public QObject {
     QVERIFY2(members->refusal().startsWith("'2.5' refused: expected a whole number"), qPrintable(members->refusal()));
     typeInto(members, "1.2e1");
     QCOMPARE(members->value(), 12.0);
+    // A decimal comma is refused visibly, never dropped (that made "0,5" the number 5).
+    QDoubleSpinBox* k1 = w.gainsPanel()->spinBox(kK1);
+    typeInto(k1, "0.3");
+    typeInto(k1, "0,5");
+    QCOMPARE(k1->value(), 0.3);
+    QVERIFY(k1->property("refused").toBool());
+    // Return in a box not edited keeps the value it holds: circle-1's duration is 20π s, shown 62.832.
+    QDoubleSpinBox* duration = w.scenarioPanel()->durationBox();
+    duration->setFocus();
+    QTest::keyClick(duration, Qt::Key_Return);
+    QCOMPARE(w.editedScenario().simulation.duration_s, 20.0 * std::numbers::pi);
+    QVERIFY(!duration->property("refused").toBool());
+    // A box's special text ("all cores") is its value, not a refused text.
+    QSpinBox* threads = w.psoPanel()->threadsBox();
+    threads->setValue(threads->minimum());
+    threads->setFocus();
+    QTest::keyClick(threads, Qt::Key_Return);
+    QVERIFY2(!threads->property("refused").toBool(), qPrintable(threads->toolTip()));
+    QCOMPARE(threads->value(), threads->minimum());
+    // A text refused on the way (an arrow key re-read it) is forgotten once typing goes on.
+    w.psoPanel()->optimiserBox()->setCurrentText("pso");
+    QDoubleSpinBox* c1 = w.psoPanel()->c1Box();
+    QVERIFY(c1->isEnabled());
+    c1->setFocus();
+    c1->selectAll();
+    QTest::keyClicks(c1, "20");
+    QTest::keyClick(c1, Qt::Key_Up);
+    c1->selectAll();
+    QTest::keyClicks(c1, "5");
+    QTest::keyClick(c1, Qt::Key_Return);
+    QCOMPARE(c1->value(), 5.0);
+    QVERIFY(!c1->property("refused").toBool());
     // Every number box of the window is one of these.
     for (QAbstractSpinBox* b : w.findChildren<QAbstractSpinBox*>())
       QVERIFY2(qobject_cast<NumberBox*>(b) || qobject_cast<IntegerBox*>(b), qPrintable(b->objectName() + " " + b->toolTip()));

@@ -42,6 +42,9 @@ struct Read {
 Read readNumber(const QString& text) {
   static const QRegularExpression on_the_way(R"(^[+-]?\d*\.?\d*([eE][+-]?\d*)?$)");
   if (text.isEmpty()) return {Reading::Partial};
+  // A decimal comma (a German keypad's key) is kept and refused when the edit ends, never dropped
+  // keystroke by keystroke (which turned "0,5" into 5): the decimal point is '.'.
+  if (text.contains(',')) return {Reading::Partial};
   const std::string s = text.toStdString();
   if (looksDecimal(s)) {
     try {
@@ -96,6 +99,8 @@ NumberBox::NumberBox(QWidget* parent) : QDoubleSpinBox(parent) {
   // would pass through 1, 1000 … on the way to its refusal, and keep one of those.
   setKeyboardTracking(false);
   connect(this, &QAbstractSpinBox::editingFinished, this, &NumberBox::finishEdit);
+  // A text refused on the way (an arrow key re-reads the text too) is forgotten once typing goes on.
+  connect(lineEdit(), &QLineEdit::textEdited, this, [this] { refused_text_.clear(); });
 }
 
 void NumberBox::setShownDecimals(int decimals) {
@@ -105,6 +110,7 @@ void NumberBox::setShownDecimals(int decimals) {
 }
 
 QValidator::State NumberBox::validate(QString& text, int&) const {
+  if (!specialValueText().isEmpty() && text == specialValueText()) return QValidator::Acceptable;
   const Read r = readNumber(bare(text, prefix(), suffix()));
   if (r.kind == Reading::Invalid) return QValidator::Invalid;
   if (r.kind == Reading::Partial || (whole_ && r.value != std::round(r.value))) return QValidator::Intermediate;
@@ -112,6 +118,9 @@ QValidator::State NumberBox::validate(QString& text, int&) const {
 }
 
 double NumberBox::valueFromText(const QString& text) const {
+  if (!specialValueText().isEmpty() && text == specialValueText()) return minimum();
+  // Return in a box not edited re-reads its text: the value held (20π s, shown "62.832 s") stays.
+  if (bare(text, prefix(), suffix()) == textFromValue(value())) return value();
   const Read r = readNumber(bare(text, prefix(), suffix()));
   return r.kind == Reading::Number ? r.value : value();
 }
@@ -124,7 +133,9 @@ QString NumberBox::textFromValue(double v) const {
   return shown(v);
 }
 
-void NumberBox::fixup(QString& input) const { refused_text_ = input; }
+void NumberBox::fixup(QString& input) const {
+  if (specialValueText().isEmpty() || input != specialValueText()) refused_text_ = input;
+}
 
 void NumberBox::finishEdit() {
   const QString range = (whole_ ? "a whole number " : "a number ") + shown(minimum()) + " … " + shown(maximum()) + suffix() +
@@ -143,9 +154,11 @@ void setShownDecimals(QDoubleSpinBox* box, int decimals) {
 IntegerBox::IntegerBox(QWidget* parent) : QSpinBox(parent) {
   setKeyboardTracking(false);  // as NumberBox's: "2.5" would keep the 2 on the way
   connect(this, &QAbstractSpinBox::editingFinished, this, &IntegerBox::finishEdit);
+  connect(lineEdit(), &QLineEdit::textEdited, this, [this] { refused_text_.clear(); });
 }
 
 QValidator::State IntegerBox::validate(QString& text, int&) const {
+  if (!specialValueText().isEmpty() && text == specialValueText()) return QValidator::Acceptable;  // "all cores", "off"
   const Read r = readNumber(bare(text, prefix(), suffix()));
   if (r.kind == Reading::Invalid) return QValidator::Invalid;
   if (r.kind == Reading::Partial || r.value != std::round(r.value)) return QValidator::Intermediate;
@@ -153,6 +166,7 @@ QValidator::State IntegerBox::validate(QString& text, int&) const {
 }
 
 int IntegerBox::valueFromText(const QString& text) const {
+  if (!specialValueText().isEmpty() && text == specialValueText()) return minimum();
   const Read r = readNumber(bare(text, prefix(), suffix()));
   if (r.kind != Reading::Number || !(r.value >= minimum() && r.value <= maximum())) return value();
   return static_cast<int>(std::lround(r.value));
@@ -160,7 +174,9 @@ int IntegerBox::valueFromText(const QString& text) const {
 
 QString IntegerBox::textFromValue(int v) const { return QString::number(v); }
 
-void IntegerBox::fixup(QString& input) const { refused_text_ = input; }
+void IntegerBox::fixup(QString& input) const {
+  if (specialValueText().isEmpty() || input != specialValueText()) refused_text_ = input;
+}
 
 void IntegerBox::finishEdit() {
   const QString range = "a whole number " + QString::number(minimum()) + " … " + QString::number(maximum()) + suffix() +

@@ -71,6 +71,7 @@ class PsoPanel : public QWidget {
   QSpinBox* particlesBox() const { return particles_; }
   QSpinBox* iterationsBox() const { return iterations_; }
   QSpinBox* seedBox() const { return seed_; }
+  QSpinBox* threadsBox() const { return threads_; }
   QComboBox* presetBox() const { return preset_; }
   QDoubleSpinBox* c1Box() const { return c1_; }
   QDoubleSpinBox* velocityClampBox() const { return clamp_; }
