@@ -1191,6 +1191,8 @@ bool MainWindow::settleUnsaved(const QString& question) {
     QString path = doc_.path();
     if (path.isEmpty() && !ask_handler_)
       path = QFileDialog::getSaveFileName(this, "Save the session", startIn("session.json"), "Session files (*.json)");
+    else if (!path.isEmpty() && !confirmOverwrite(path))
+      return false;  // the file holds another case now, and the user keeps it
     return !path.isEmpty() && saveSessionFile(path);
   }
   return true;  // discard

@@ -34,7 +34,8 @@ CaseRun runCase(const Scenario& scenario, std::stop_token stop, std::atomic<std:
   CaseRun result;
   result.scenario = scenario;
   const CaseAssembly assembly(scenario);
-  result.summary = assembly.run(scenario.params(), &result.log, std::move(stop), samples_done);
+  result.summary = assembly.run(scenario.params(), &result.log, stop, samples_done);
+  if (result.summary.cancelled) return result;  // never shown: the reference's sweeps are not owed
   result.reference_beyond_drive = referenceBeyondDrive(assembly.scenario(), assembly.trajectory());
   const SimulationSettings& sim = assembly.scenario().simulation;
   for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {

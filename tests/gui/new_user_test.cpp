@@ -272,6 +272,9 @@ class NewUserTest : public QObject {
       for (QWidget* box : dock->findChildren<QWidget*>()) {
         const bool wheel_box = qobject_cast<QAbstractSpinBox*>(box) || qobject_cast<QComboBox*>(box) || qobject_cast<QSlider*>(box);
         if (!wheel_box || !box->isVisible()) continue;
+        bool scrolls = false;  // the robot view's time slider, in no scroll area, keeps its wheel
+        for (QWidget* p = box->parentWidget(); p; p = p->parentWidget()) scrolls = scrolls || qobject_cast<QScrollArea*>(p);
+        if (qobject_cast<QSlider*>(box) && !scrolls) continue;
         QVERIFY2((box->focusPolicy() & Qt::WheelFocus) != Qt::WheelFocus, qPrintable(dock->objectName() + ": " + box->objectName()));
         const QString text = qobject_cast<QComboBox*>(box) ? qobject_cast<QComboBox*>(box)->currentText()
                              : qobject_cast<QSlider*>(box)  ? QString::number(qobject_cast<QSlider*>(box)->value())

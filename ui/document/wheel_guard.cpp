@@ -46,7 +46,9 @@ bool WheelGuard::eventFilter(QObject* watched, QEvent* event) {
       QCoreApplication::sendEvent(area->viewport(), event);
       return true;
     }
-  return true;  // in no scroll area (the robot view's speed): nobody's wheel, not the box's
+  // In no scroll area: a box's wheel is nobody's (the robot view's speed); a slider there (its
+  // time) keeps its own, as nothing else would take it.
+  return qobject_cast<QSlider*>(box) ? QObject::eventFilter(watched, event) : true;
 }
 
 }  // namespace wmr::ui

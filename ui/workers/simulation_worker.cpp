@@ -91,7 +91,9 @@ void SimulationWorker::loop(std::stop_token stop) {
       delivery.error = e.what();
     }
     // A failure is never lost and never fatal: the window says why and keeps the last run on screen.
-    const bool outdated = delivery.result && (generation != latest_.load() || delivery.result->summary.cancelled);
+    // Stopped after its last sample is stopped all the same: never shown over "run stopped".
+    const bool outdated = delivery.result &&
+                          (generation != latest_.load() || delivery.result->summary.cancelled || job_stop.stop_requested());
     const bool population = delivery.result && !outdated && job.second.uncertainty.has_value();
     if (outdated)
       dropped_.fetch_add(1);
