@@ -741,13 +741,19 @@ bool MainWindow::openRecordedPath(const QString& path) {
         if (s.uncertainty) {
           const nlohmann::json as_file = scenarioToJson(s);
           auto& p = s.uncertainty->parameters;
-          for (auto it = p.begin(); it != p.end();)
-            if (scenarioNumberAt(as_file, it->key)) {
+          for (auto it = p.begin(); it != p.end();) {
+            // The start moved to the recording's first sample: a start setting drawn around
+            // absolute values (uniform bounds, a normal's own mean) would draw around the old one.
+            const Distribution& d = it->distribution;
+            const bool absolute_start = it->key.rfind("initial.", 0) == 0 &&
+                                        (d.kind == Distribution::Kind::Uniform || d.mean.has_value());
+            if (scenarioNumberAt(as_file, it->key) && !absolute_start) {
               ++it;
             } else {
               dropped << QString::fromStdString(it->key);
               it = p.erase(it);
             }
+          }
           if (p.empty()) s.uncertainty.reset();
         }
         s.validate();
@@ -764,7 +770,8 @@ bool MainWindow::openRecordedPath(const QString& path) {
   statusBar()->showMessage("opened the recorded path " + path + " (" + QString::number(s.trajectory.points.size()) +
                            " samples, " + QString::number(s.simulation.duration_s, 'g', 6) + " s)" +
                            (dropped.isEmpty() ? QString()
-                                              : " · dropped from the uncertainty, as a recorded path has no such number: " +
+                                              : " · dropped from the uncertainty (no such number on a recorded path, or a "
+                                                "start drawn around the old one): " +
                                                     dropped.join(", ")));
   return true;
 }

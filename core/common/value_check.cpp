@@ -78,10 +78,17 @@ std::string quotedText(std::string_view text, std::size_t most) {
   };
   while (i < text.size() && shown < most) {
     const auto c = static_cast<unsigned char>(text[i]);
-    // The length of a well-formed UTF-8 sequence starting here (0: none).
+    // The length of a well-formed UTF-8 sequence starting here (0: none): no overlong form, no
+    // surrogate, nothing above U+10FFFF (the second byte's range depends on the first).
     std::size_t length = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 && c >= 0xC2 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 && c <= 0xF4 ? 4 : 0;
     for (std::size_t k = 1; k < length; ++k)
       if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) length = 0;
+    if (length >= 3) {
+      const auto second = static_cast<unsigned char>(text[i + 1]);
+      const bool bad = (c == 0xE0 && second < 0xA0) || (c == 0xED && second >= 0xA0) || (c == 0xF0 && second < 0x90) ||
+                       (c == 0xF4 && second >= 0x90);
+      if (bad) length = 0;
+    }
     if (length == 1 && (c < 0x20 || c == 0x7F)) length = 0;
     if (length == 0) {
       hex(c);

@@ -364,7 +364,8 @@ std::string noNumberAt(const nlohmann::json& scenario, const std::string& key) {
     const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     const std::string bare = part.substr(0, part.find('['));
     const std::string here = path.empty() ? bare : path + "." + bare;
-    if (!node->is_object()) return prefix + path + " is a number, with nothing inside it)";
+    if (!node->is_object())
+      return prefix + path + (node->is_number() ? " is a number, with nothing inside it)" : " is not an object)");
     if (!node->contains(bare)) {
       // A plant's parts (docs/model.md §10), which a scenario may leave out.
       static const std::vector<std::string> parts = {"robot", "friction", "disturbance", "actuator", "sensing"};

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 #include <utility>
 
 #include "common/demand.hpp"
@@ -52,9 +52,11 @@ std::vector<RunRemark> runRemarks(const CaseRun& run) {
   if (run.scenario.plant.actuator) {
     const double share = s.saturationFraction();
     const RemarkWeight weight = share >= 0.2 ? RemarkWeight::Severe : share >= 0.02 ? RemarkWeight::Warning : RemarkWeight::Note;
-    char percent[32];
-    std::snprintf(percent, sizeof percent, "%.*f %%", share < 0.1 ? 1 : 0, 100.0 * share);
-    out.push_back({std::string("drives saturated ") + percent + " of the time", weight, std::string("saturated ") + percent});
+    // std::to_chars: a '.' whatever locale the process runs in (snprintf follows Qt's setlocale).
+    char digits[32];
+    const auto end = std::to_chars(digits, digits + sizeof digits, 100.0 * share, std::chars_format::fixed, share < 0.1 ? 1 : 0).ptr;
+    const std::string percent = std::string(digits, end) + " %";
+    out.push_back({"drives saturated " + percent + " of the time", weight, "saturated " + percent});
   }
   if (s.status != RunStatus::Ok) return out;  // a diverged run's peaks are the divergence's
   const auto peak = [&](const char* name, const char* unit, double value, double reference, double floor) {

@@ -253,16 +253,16 @@ class WaypointCauses {
   }
   /// The cause nearest waypoint `index` (fractional: between two), or an empty one.
   SplineReference::Where::Cause nearest(double index) const {
+    // The nearest, then the sharpest of those within half a waypoint of it.
+    const auto distance_of = [&](const Found& f) {
+      const double d = std::abs(f.index - index);
+      return closed_ ? std::min(d, static_cast<double>(n_) - d) : d;
+    };
+    double least = std::numeric_limits<double>::infinity();
+    for (const Found& f : found_) least = std::min(least, distance_of(f));
     const Found* best = nullptr;
-    double best_distance = 0.0;
-    for (const Found& f : found_) {
-      double distance = std::abs(f.index - index);
-      if (closed_) distance = std::min(distance, static_cast<double>(n_) - distance);
-      if (!best || distance < best_distance - 0.5 || (distance <= best_distance + 0.5 && f.severity > best->severity)) {
-        best = &f;
-        best_distance = distance;
-      }
-    }
+    for (const Found& f : found_)
+      if (distance_of(f) <= least + 0.5 && (!best || f.severity > best->severity)) best = &f;
     return best ? SplineReference::Where::Cause{best->reason, best->hint} : SplineReference::Where::Cause{};
   }
   /// The closest pair alone (a spline system that cannot be solved), or an empty one.

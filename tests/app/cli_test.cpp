@@ -368,6 +368,7 @@ TEST_F(CliTest, BadUncertaintyIsOneLineNamingTheFlagOrTheKey) {
            {"--plant realistic --uncertain plant.friction.x=relative:0.1 --monte-carlo 3",
             "(plant.friction has no x; the numbers of plant.friction: coulomb_Nm, smoothing_radps, viscous_Nms)"},
            {"--uncertain robot.mass_kg.x=relative:0.1 --monte-carlo 3", "(robot.mass_kg is a number, with nothing inside it)"},
+           {"--uncertain trajectory.type.x=relative:0.1 --monte-carlo 3", "(trajectory.type is not an object)"},
            {"--uncertain robot=relative:0.1 --monte-carlo 3", "(robot is an object; the numbers of robot: com_offset_m, "},
            {"--uncertain robot.mass_kg=normal:2 --monte-carlo 50", "circle-1: uncertainty sample"},
            {"--uncertainty nosuch", "--uncertainty: expected realistic, none or a JSON file holding an uncertainty object"},

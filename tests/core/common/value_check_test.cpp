@@ -47,6 +47,11 @@ TEST(QuotedTextTest, ShowsEveryByteAsTextAndCutsBetweenCharacters) {
   // UTF-8 whole; a lone continuation byte, an overlong lead and a sequence cut short are bytes.
   EXPECT_EQ(quotedText("±1e6 m → é"), "'±1e6 m → é'");
   EXPECT_EQ(quotedText("\x80\xc0\xaf\xe2\x86"), "'\\x80\\xc0\\xaf\\xe2\\x86'");
+  // An overlong three-byte form, a surrogate and a code point above U+10FFFF: bytes too.
+  EXPECT_EQ(quotedText("\xe0\x80\x80"), "'\\xe0\\x80\\x80'");
+  EXPECT_EQ(quotedText("\xed\xa0\x80"), "'\\xed\\xa0\\x80'");
+  EXPECT_EQ(quotedText("\xf4\x90\x80\x80"), "'\\xf4\\x90\\x80\\x80'");
+  EXPECT_EQ(quotedText("\xf0\x9f\x98\x80"), "'\xf0\x9f\x98\x80'");  // U+1F600, whole
   // At most `most` characters, counted as characters (an escaped byte is one).
   EXPECT_EQ(quotedText("ééééé", 3), "'ééé…'");
   EXPECT_EQ(quotedText("\x01\x02\x03\x04", 2), "'\\x01\\x02…'");
