@@ -617,6 +617,26 @@ class NewUserTest : public QObject {
     QVERIFY(seen.formats == std::vector<ImageFormat>({ImageFormat::Svg, ImageFormat::Pdf}));
     QCOMPARE(seen.render.size, QSize(800, 600));
     QCOMPARE(seen.render.dpi, 150);
+    // Return on a refused width is taken by the box: the dialog is not accepted with the old width.
+    {
+      ExportFiguresDialog dialog(false, &w);
+      dialog.show();
+      QTest::qWait(20);
+      IntegerBox* width = nullptr;
+      for (IntegerBox* b : dialog.findChildren<IntegerBox*>())
+        if (b->suffix() == " px" && !width) width = b;
+      QVERIFY(width != nullptr);
+      const int before = width->value();
+      typeInto(width, "20000");
+      QCOMPARE(width->value(), before);
+      QVERIFY(width->property("refused").toBool());
+      QVERIFY(dialog.isVisible());
+      QCOMPARE(dialog.result(), int(QDialog::Rejected));
+      typeInto(width, "900");  // a good value: Return accepts
+      QTRY_VERIFY(!dialog.isVisible());
+      QCOMPARE(dialog.result(), int(QDialog::Accepted));
+      QCOMPARE(dialog.options().render.size.width(), 900);
+    }
     QCOMPARE(seen_figure, QString("trajectory"));
   }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <QCoreApplication>
+#include <QKeyEvent>
 #include <QLineEdit>
 #include <QPalette>
 #include <QRegularExpression>
@@ -133,6 +134,11 @@ QString NumberBox::textFromValue(double v) const {
   return shown(v);
 }
 
+void NumberBox::keyPressEvent(QKeyEvent* event) {
+  QDoubleSpinBox::keyPressEvent(event);  // Return: interprets the text and ends the edit
+  if ((event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) && !refusal_.isEmpty()) event->accept();
+}
+
 void NumberBox::fixup(QString& input) const {
   if (specialValueText().isEmpty() || input != specialValueText()) refused_text_ = input;
 }
@@ -173,6 +179,11 @@ int IntegerBox::valueFromText(const QString& text) const {
 }
 
 QString IntegerBox::textFromValue(int v) const { return QString::number(v); }
+
+void IntegerBox::keyPressEvent(QKeyEvent* event) {
+  QSpinBox::keyPressEvent(event);
+  if ((event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) && !refusal_.isEmpty()) event->accept();
+}
 
 void IntegerBox::fixup(QString& input) const {
   if (specialValueText().isEmpty() || input != specialValueText()) refused_text_ = input;

@@ -33,6 +33,10 @@ class NumberBox : public QDoubleSpinBox {
  Q_SIGNALS:
   void refused(const QString& why);
 
+ protected:
+  /// Return on a refused text is taken here: a dialog's default button would accept the old value.
+  void keyPressEvent(QKeyEvent* event) override;
+
  private:
   void finishEdit();
   int shown_decimals_ = 2;
@@ -55,6 +59,9 @@ class IntegerBox : public QSpinBox {
 
  Q_SIGNALS:
   void refused(const QString& why);
+
+ protected:
+  void keyPressEvent(QKeyEvent* event) override;  ///< as NumberBox's
 
  private:
   void finishEdit();
