@@ -192,6 +192,21 @@ class NewUserTest : public QObject {
     }
     QTest::qWait(100);
     QCOMPARE(w.currentResult()->scenario.robot.mass_kg, mass_before);
+    // A value set from elsewhere (here a scenario file's) clears the mark too.
+    {
+      nlohmann::json j = scenarioToJson(testing::loadPaperCase("circle-1"));
+      j["robot"]["mass_kg"] = 0.8;
+      QTemporaryDir dir;
+      std::ofstream((dir.path() + "/heavier.json").toStdString()) << j.dump();
+      fx_.answer = QMessageBox::Discard;
+      QVERIFY(w.openFile(dir.path() + "/heavier.json"));
+      QCOMPARE(mass->value(), 0.8);
+      w.findChild<QDockWidget*>("dock-scenario")->raise();  // the mark goes when the box is drawn again
+      QTRY_VERIFY(!mass->property("refused").toBool());
+      QVERIFY2(!mass->toolTip().contains("refused"), qPrintable(mass->toolTip()));
+      typeInto(mass, "1e308");
+      QVERIFY(mass->property("refused").toBool());
+    }
     // The next value taken clears the mark.
     typeInto(mass, "0.7");
     QCOMPARE(mass->value(), 0.7);

@@ -102,6 +102,7 @@ NumberBox::NumberBox(QWidget* parent) : QDoubleSpinBox(parent) {
   connect(this, &QAbstractSpinBox::editingFinished, this, &NumberBox::finishEdit);
   // A text refused on the way (an arrow key re-reads the text too) is forgotten once typing goes on.
   connect(lineEdit(), &QLineEdit::textEdited, this, [this] { refused_text_.clear(); });
+
 }
 
 void NumberBox::setShownDecimals(int decimals) {
@@ -134,6 +135,16 @@ QString NumberBox::textFromValue(double v) const {
   return shown(v);
 }
 
+void NumberBox::paintEvent(QPaintEvent* event) {
+  // A value set from elsewhere (a case loaded, an undo; Qt updates the text with its signals
+  // blocked) ends the refusal: its mark would name a value the box no longer keeps.
+  if (!refusal_.isEmpty() && value() != kept_) {
+    refusal_.clear();
+    mark(this, lineEdit(), refusal_, tip_);
+  }
+  QDoubleSpinBox::paintEvent(event);
+}
+
 void NumberBox::keyPressEvent(QKeyEvent* event) {
   QDoubleSpinBox::keyPressEvent(event);  // Return: interprets the text and ends the edit
   if ((event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) && !refusal_.isEmpty()) event->accept();
@@ -147,6 +158,7 @@ void NumberBox::finishEdit() {
   const QString range = (whole_ ? "a whole number " : "a number ") + shown(minimum()) + " … " + shown(maximum()) + suffix() +
                         (whole_ ? " (e.g. 50 or 1e3)" : " (e.g. 0.5, -3 or 5e-5)");
   const QString why = endEdit(this, lineEdit(), refused_text_, refusal_, tip_, range, textFromValue(value()) + suffix());
+  kept_ = value();
   if (!why.isEmpty()) Q_EMIT refused(why);
 }
 
@@ -161,6 +173,7 @@ IntegerBox::IntegerBox(QWidget* parent) : QSpinBox(parent) {
   setKeyboardTracking(false);  // as NumberBox's: "2.5" would keep the 2 on the way
   connect(this, &QAbstractSpinBox::editingFinished, this, &IntegerBox::finishEdit);
   connect(lineEdit(), &QLineEdit::textEdited, this, [this] { refused_text_.clear(); });
+
 }
 
 QValidator::State IntegerBox::validate(QString& text, int&) const {
@@ -180,6 +193,14 @@ int IntegerBox::valueFromText(const QString& text) const {
 
 QString IntegerBox::textFromValue(int v) const { return QString::number(v); }
 
+void IntegerBox::paintEvent(QPaintEvent* event) {
+  if (!refusal_.isEmpty() && value() != kept_) {  // as NumberBox's
+    refusal_.clear();
+    mark(this, lineEdit(), refusal_, tip_);
+  }
+  QSpinBox::paintEvent(event);
+}
+
 void IntegerBox::keyPressEvent(QKeyEvent* event) {
   QSpinBox::keyPressEvent(event);
   if ((event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) && !refusal_.isEmpty()) event->accept();
@@ -193,6 +214,7 @@ void IntegerBox::finishEdit() {
   const QString range = "a whole number " + QString::number(minimum()) + " … " + QString::number(maximum()) + suffix() +
                         " (e.g. 50 or 1e3)";
   const QString why = endEdit(this, lineEdit(), refused_text_, refusal_, tip_, range, QString::number(value()) + suffix());
+  kept_ = value();
   if (!why.isEmpty()) Q_EMIT refused(why);
 }
 

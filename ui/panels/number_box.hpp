@@ -36,9 +36,11 @@ class NumberBox : public QDoubleSpinBox {
  protected:
   /// Return on a refused text is taken here: a dialog's default button would accept the old value.
   void keyPressEvent(QKeyEvent* event) override;
+  void paintEvent(QPaintEvent* event) override;
 
  private:
   void finishEdit();
+  double kept_ = 0.0;  ///< the value kept at the last refusal
   int shown_decimals_ = 2;
   bool whole_ = false;
   mutable QString refused_text_;
@@ -62,9 +64,11 @@ class IntegerBox : public QSpinBox {
 
  protected:
   void keyPressEvent(QKeyEvent* event) override;  ///< as NumberBox's
+  void paintEvent(QPaintEvent* event) override;
 
  private:
   void finishEdit();
+  int kept_ = 0;
   mutable QString refused_text_;
   QString refusal_;
   QString tip_;
