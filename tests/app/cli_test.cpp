@@ -745,7 +745,10 @@ TEST_F(CliTest, BadTuningOptionsAreOneLineAndExitTwo) {
 
 TEST_F(CliTest, InterruptStopsTuningAndStillWritesTheBestSoFar) {
   const fs::path out = dir_ / "out";
-  const Result r = run("--headless --tune --scenario circle-2 --iterations 100000 --threads 1 --out '" + out.string() + "'",
+  // 10 particles: an iteration well under the 3 s even on a loaded machine (50 let a run under
+  // ctest -j2 beside the window tests reach the signal with no iteration done).
+  const Result r = run("--headless --tune --scenario circle-2 --particles 10 --iterations 100000 --threads 1 --out '" +
+                           out.string() + "'",
                        "timeout --preserve-status -s INT 3");  // 3 s: the handler is installed long before
   EXPECT_EQ(r.code, 130) << r.err;
   const nlohmann::json c = reportIn(out)["cases"][0];
