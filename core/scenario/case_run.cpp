@@ -15,6 +15,23 @@ Scenario validated(Scenario scenario) {
   scenario.validate();
   return scenario;
 }
+
+/// One pass over the reference at the sample times of the whole duration, t_0 … t_N as the run
+/// logs them (whether or not the run got there): its peaks |v_r|, |ω_r|, and where following it
+/// alone needs a wheel rate (|v_r| + b |ω_r|)/r above the plant's no-load speed (docs/model.md §13).
+void sweepReference(const Scenario& scenario, const Trajectory& reference, CaseRun& out) {
+  const PlantSettings& plant = scenario.plant;
+  const std::optional<double> limit = plant.actuator ? plant.actuator->no_load_speed_radps : std::nullopt;
+  const RobotParams& robot = plant.robot ? *plant.robot : scenario.robot;  // the simulated robot's wheels
+  const SimulationSettings& sim = scenario.simulation;
+  for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {
+    const ReferenceSample r = reference.at(static_cast<double>(k) * sim.sample_period_s);
+    out.reference_peak_v = std::max(out.reference_peak_v, std::abs(r.v));
+    out.reference_peak_omega = std::max(out.reference_peak_omega, std::abs(r.omega));
+    if (limit && (std::abs(r.v) + robot.half_track_m * std::abs(r.omega)) / robot.wheel_radius_m > *limit)
+      out.reference_beyond_drive.emplace_back(r.x, r.y);
+  }
+}
 }  // namespace
 
 CaseAssembly::CaseAssembly(Scenario scenario)
@@ -36,13 +53,7 @@ CaseRun runCase(const Scenario& scenario, std::stop_token stop, std::atomic<std:
   const CaseAssembly assembly(scenario);
   result.summary = assembly.run(scenario.params(), &result.log, stop, samples_done);
   if (result.summary.cancelled) return result;  // never shown: the reference's sweeps are not owed
-  result.reference_beyond_drive = referenceBeyondDrive(assembly.scenario(), assembly.trajectory());
-  const SimulationSettings& sim = assembly.scenario().simulation;
-  for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {
-    const ReferenceSample r = assembly.trajectory().at(static_cast<double>(k) * sim.sample_period_s);
-    result.reference_peak_v = std::max(result.reference_peak_v, std::abs(r.v));
-    result.reference_peak_omega = std::max(result.reference_peak_omega, std::abs(r.omega));
-  }
+  sweepReference(assembly.scenario(), assembly.trajectory(), result);
   return result;
 }
 
@@ -73,20 +84,6 @@ std::vector<RunRemark> runRemarks(const CaseRun& run) {
   };
   peak("|v|", "m/s", s.metrics.peak_v, run.reference_peak_v, 0.1);
   peak("|ω|", "rad/s", s.metrics.peak_omega, run.reference_peak_omega, 1.0);
-  return out;
-}
-
-std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scenario, const Trajectory& reference) {
-  std::vector<std::pair<double, double>> out;
-  const PlantSettings& plant = scenario.plant;
-  if (!plant.actuator || !plant.actuator->no_load_speed_radps) return out;
-  const double limit = *plant.actuator->no_load_speed_radps;
-  const RobotParams& robot = plant.robot ? *plant.robot : scenario.robot;  // the simulated robot's wheels
-  const SimulationSettings& sim = scenario.simulation;
-  for (std::size_t k = 0; k <= sim.sampleCount(); ++k) {  // t_0 … t_N, as the run logs them
-    const ReferenceSample r = reference.at(static_cast<double>(k) * sim.sample_period_s);
-    if ((std::abs(r.v) + robot.half_track_m * std::abs(r.omega)) / robot.wheel_radius_m > limit) out.emplace_back(r.x, r.y);
-  }
   return out;
 }
 

@@ -47,8 +47,6 @@ struct RunRemark {
 /// against at least 0.1 m/s and 1 rad/s, so that a straight line's ω_r = 0 is no divisor).
 std::vector<RunRemark> runRemarks(const CaseRun& run);
 
-/// That check for a scenario and its reference (runCase fills CaseRun::reference_beyond_drive).
-std::vector<std::pair<double, double>> referenceBeyondDrive(const Scenario& scenario, const Trajectory& reference);
 
 /// Simulates one scenario with its own controller and a full log (the scenario must be valid).
 /// A stop request ends it early with summary.cancelled set.
