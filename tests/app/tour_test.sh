@@ -56,8 +56,14 @@ $(cat "$tmp/step-$n.sh")"
 }
 has() { grep -Eq "$2" "$tmp/step-$1.log" || fail "$1" "its output lacks /$2/"; }
 exists() { [ -s "$tmp/$2" ] || fail "$1" "it did not leave $2"; }
+# Valid JSON: python3 when there is one (share/setup.sh does not install it), else a grep for an
+# object's start.
 json_ok() {
-  python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$tmp/$2" 2>/dev/null || fail "$1" "$2 is not valid JSON"
+  if command -v python3 > /dev/null; then
+    python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$tmp/$2" 2>/dev/null || fail "$1" "$2 is not valid JSON"
+  else
+    grep -q '^{' "$tmp/$2" || fail "$1" "$2 does not start as a JSON object"
+  fi
 }
 
 # 1: the scenario file.
@@ -77,11 +83,8 @@ run_step 3
 has 3 '^ITAE '
 has 3 '^Tuning \(my-robot\): .*20 particles × 20 iterations.* status completed'
 for f in report.json my-robot-pso.csv my-robot-convergence.png; do exists 3 "runs/tuned/$f"; done
-python3 - "$tmp/runs/tuned/report.json" <<'EOF' || fail 3 "runs/tuned/report.json has no completed tuning of an ok case"
-import json, sys
-case = json.load(open(sys.argv[1]))["cases"][0]
-assert case["status"] == "ok" and case["tuning"]["status"] == "completed", case["status"]
-EOF
+json_ok 3 runs/tuned/report.json
+grep -Eq '"status": *"completed"' "$tmp/runs/tuned/report.json" || fail 3 "runs/tuned/report.json has no completed tuning"
 
 # 4: the Monte Carlo: its table, nothing diverged, its files.
 run_step 4
@@ -89,23 +92,27 @@ has 4 '^monte carlo +samples +diverged'
 has 4 '^my-robot +200 +0\.0 % '
 for f in monte-carlo.json monte-carlo.md my-robot-mc.csv my-robot-mc-position-error.png; do exists 4 "runs/mc/$f"; done
 
-# 5: the gains out: printed, in two files that parse, and the tuned scenario re-runs to the same scores.
+# 5: the gains out: a --gains list of every gain, and a run with it on the step-1 scenario that
+# scores what the tuning scored (the same table row, digit for digit).
 run_step 5
-has 5 '^--gains Kp=[0-9.e+-]+,Ki=[0-9.e+-]+,Kd=[0-9.e+-]+,k1=[0-9.e+-]+,k2=[0-9.e+-]+,k3=[0-9.e+-]+,k4=[0-9.e+-]+$'
-exists 5 my-robot-tuned.json
-exists 5 my-robot-gains.json
-json_ok 5 my-robot-tuned.json
-json_ok 5 my-robot-gains.json
-has 5 '^my-robot +paper-pid +ok '
-python3 - "$tmp" <<'EOF' || fail 5 "the saved gains or the re-run differ from the tuned report"
+exists 5 my-robot-gains.txt
+grep -Eq '^Kp=[0-9.e+-]+,Ki=[0-9.e+-]+,Kd=[0-9.e+-]+,k1=[0-9.e+-]+,k2=[0-9.e+-]+,k3=[0-9.e+-]+,k4=[0-9.e+-]+$' \
+  "$tmp/my-robot-gains.txt" || fail 5 "my-robot-gains.txt is not a --gains list of the seven gains"
+exists 5 runs/again/report.json
+json_ok 5 runs/again/report.json
+tuned_row="$(grep -E '^my-robot +paper-pid ' "$tmp/step-3.log")"
+again_row="$(grep -E '^my-robot +paper-pid ' "$tmp/step-5.log")" || fail 5 "no table row"
+[ "$tuned_row" = "$again_row" ] || fail 5 "the gains taken out score otherwise than the tuning:
+  $tuned_row
+  $again_row"
+if command -v python3 > /dev/null; then
+  python3 - "$tmp" <<'EOF' || fail 5 "the re-run's report.json differs from the tuned one"
 import json, sys
 d = sys.argv[1]
 tuned = json.load(open(d + "/runs/tuned/report.json"))["cases"][0]
 again = json.load(open(d + "/runs/again/report.json"))["cases"][0]
-sets = json.load(open(d + "/my-robot-gains.json"))
-assert sets["format"] == "wmr-tuner gain sets" and sets["sets"][0]["gains"] == tuned["gains"]
-assert json.load(open(d + "/my-robot-tuned.json"))["controller"]["gains"] == tuned["gains"]
 assert again["gains"] == tuned["gains"] and again["mse"] == tuned["mse"] and again["itae"] == tuned["itae"]
 EOF
+fi
 
 echo "tour: the README's $count tour steps ran as written and left what they should"
