@@ -10,12 +10,13 @@ WMR_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # (Qwt plots, the OSMesa robot view, and a font so that figures have text: without one, offscreen rendering draws no text at all).
 WMR_BUILD_PACKAGES=(g++ make cmake pkg-config libeigen3-dev nlohmann-json3-dev libboost-dev libpagmo-dev libnlopt-cxx-dev qtbase5-dev libqt5svg5-dev
   libqwt-qt5-dev libosmesa6-dev fonts-dejavu-core)
-# What the tests, benchmarks and fuzz targets need on top. libclang-rt-14-dev holds clang's
-# ASan/UBSan and libFuzzer runtimes (libclang_rt.fuzzer-x86_64.a, libclang_rt.asan-*.a): clang-14
-# only recommends it, so an install with --no-install-recommends (as here) lacks it and the fuzz
-# targets fail to link on a fresh Debian 12.
-WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev xvfb xauth clang-14 libclang-rt-14-dev libfuzzer-14-dev)
-
+# What the tests and benchmarks need on top (share/test.sh).
+WMR_TEST_PACKAGES=(libgtest-dev libbenchmark-dev xvfb xauth)
+# What share/test.sh --all needs on top: clang-14 for the libFuzzer targets. libclang-rt-14-dev
+# holds clang's ASan/UBSan and libFuzzer runtimes (libclang_rt.fuzzer-x86_64.a,
+# libclang_rt.asan-*.a): clang-14 only recommends it, so an install with --no-install-recommends
+# (as here) lacks it and the fuzz targets fail to link on a fresh Debian 12.
+WMR_SANITIZER_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 wmr_missing_packages() {
   local pkg
   for pkg in "$@"; do

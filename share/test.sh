@@ -1,20 +1,36 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds with tests in build/ (Release) and runs
-# ctest; then builds the core tests with AddressSanitizer + UBSan in build-asan/ and runs them;
-# then builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs each over its
-# regression inputs and for 6 s from its seed corpus (tests/fuzz/README.md); then builds the tests
-# that start threads with ThreadSanitizer in build-tsan/ and runs them (tests/tsan/README.md).
-# Exit code non-zero on any failure.
+# The test suite. Installs what is missing, builds with tests in build/ (Release) and runs ctest:
+# the unit, command-line and window tests, the golden outputs, the README's tour and every fuzz
+# target's regression inputs and seed corpus, replayed without clang (tests/fuzz/README.md).
+#   share/test.sh --all   then also: the core tests under AddressSanitizer + UBSan (build-asan/);
+#                         the libFuzzer targets (clang, ASan + UBSan, build-fuzz/) over their
+#                         regression inputs and for 6 s each from the seed corpus; and the tests
+#                         that start threads under ThreadSanitizer (build-tsan/, zero reports:
+#                         tests/tsan/README.md). CI (.ci/run) runs --all.
+# Exit code non-zero on any failure; 2 on an unknown argument.
 set -euo pipefail
+all=0
+for arg in "$@"; do
+  case "$arg" in
+    --all) all=1 ;;
+    -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "test.sh: unknown argument '$arg' (expected --all, or nothing)" >&2; exit 2 ;;
+  esac
+done
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
-wmr_install_packages "${WMR_BUILD_PACKAGES[@]}" "${WMR_TEST_PACKAGES[@]}"
+if [ "$all" = 1 ]; then
+  wmr_install_packages "${WMR_BUILD_PACKAGES[@]}" "${WMR_TEST_PACKAGES[@]}" "${WMR_SANITIZER_PACKAGES[@]}"
+else
+  wmr_install_packages "${WMR_BUILD_PACKAGES[@]}" "${WMR_TEST_PACKAGES[@]}"
+fi
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 700 "$XDG_RUNTIME_DIR"
 
 echo "== Release build with tests (build/)" >&2
 wmr_build "$WMR_ROOT/build" all -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_TESTS=ON
 ctest --test-dir "$WMR_ROOT/build" --output-on-failure -j "$(wmr_jobs)"
+[ "$all" = 1 ] || exit 0
 
 echo "== AddressSanitizer + UBSan build of the core tests (build-asan/)" >&2
 wmr_build "$WMR_ROOT/build-asan" wmr_core_tests -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWMR_BUILD_TESTS=ON \
