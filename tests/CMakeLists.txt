@@ -19,6 +19,7 @@ add_executable(wmr_core_tests
   core/optim/pagmo_optimiser_test.cpp
   core/optim/pso_test.cpp
   core/scenario/case_run_test.cpp
+  core/scenario/parameter_paths_test.cpp
   core/scenario/registry_test.cpp
   core/study/study_test.cpp
   core/uncertainty/uncertainty_test.cpp
@@ -49,7 +50,7 @@ set_tests_properties(core_layering core_layering_self_test PROPERTIES LABELS cor
 # the UI and the window tests (offscreen), and the canary that shows the step can fail
 # (tests/tsan/README.md). The command-line tests run wmr-tuner as a child process, whose only
 # threads are the core's parallel PSO (covered by the core tests); the Xvfb window tests are left
-# out because Qt's xcb platform has threads of its own (see the README).
+# out because Qt's xcb platform has threads of its own (tests/tsan/README.md).
 if(WMR_BUILD_APP AND NOT WMR_TSAN)
   add_executable(wmr_app_tests app/cli_test.cpp)
   target_link_libraries(wmr_app_tests PRIVATE wmr_core GTest::gtest_main wmr_warnings)
@@ -61,6 +62,9 @@ if(WMR_BUILD_APP AND NOT WMR_TSAN)
   # Behaviour kept to the byte across refactors: reports, CSVs, PSO histories and comparisons.
   add_test(NAME golden_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:wmr-tuner>)
   set_tests_properties(golden_outputs PROPERTIES LABELS app)
+  # The README's tour, run as written.
+  add_test(NAME readme_tour COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/tour_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(readme_tour PROPERTIES LABELS app)
 endif()
 
 if(WMR_BUILD_APP)
@@ -189,6 +193,11 @@ if(WMR_TSAN)
   set_tests_properties(tsan_canary_thread_wake_is_clean PROPERTIES LABELS tsan ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        PASS_REGULAR_EXPRESSION "sum 499500" FAIL_REGULAR_EXPRESSION "ThreadSanitizer")
   add_custom_target(wmr_tsan_tests DEPENDS wmr_core_tests wmr_ui_tests wmr_gui_tests wmr_workbench_tests wmr_new_user_tests wmr_path_editing_tests tsan_canary)
+endif()
+
+# Every fuzz target's regression inputs and seed corpus, replayed without clang (tests/fuzz/).
+if(NOT WMR_FUZZ AND NOT WMR_TSAN AND NOT WMR_SANITIZE AND WMR_BUILD_APP)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz-replay)
 endif()
 
 find_package(benchmark QUIET)
