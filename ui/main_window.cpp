@@ -5,6 +5,7 @@
 #include "plots/path_editor.hpp"
 #include "trajectory/user_path.hpp"
 #include "io/recorded_csv.hpp"
+#include "scenario/parameter_paths.hpp"
 #include "document/shortcut_router.hpp"
 #include "document/wheel_guard.hpp"
 
@@ -542,9 +543,7 @@ void MainWindow::requestRun() {
     std::optional<UncertaintySettings> u = uncertainty_->uncertainty();
     if (u) {
       u->validate();
-      Scenario probe = s;
-      probe.uncertainty = u;
-      checkUncertainKeys(scenarioToJson(probe), *u);
+      checkUncertainKeys(s, *u);
     }
     uncertainty_->showError({});
     valid_uncertainty_ = u;
@@ -739,7 +738,6 @@ bool MainWindow::openRecordedPath(const QString& path) {
         // The uncertainty keeps the settings that are still numbers of this scenario (the robot's,
         // the start's); another reference's (a circle's radius) are dropped, and said so below.
         if (s.uncertainty) {
-          const nlohmann::json as_file = scenarioToJson(s);
           auto& p = s.uncertainty->parameters;
           for (auto it = p.begin(); it != p.end();) {
             // The start moved to the recording's first sample: a start setting drawn around
@@ -747,7 +745,8 @@ bool MainWindow::openRecordedPath(const QString& path) {
             const Distribution& d = it->distribution;
             const bool absolute_start = it->key.rfind("initial.", 0) == 0 &&
                                         (d.kind == Distribution::Kind::Uniform || d.mean.has_value());
-            if (scenarioNumberAt(as_file, it->key) && !absolute_start) {
+            const std::optional<ScenarioParameter> parameter = findParameter(s, it->key);
+            if (parameter && parameter->info.sampled && !absolute_start) {
               ++it;
             } else {
               dropped << QString::fromStdString(it->key);
@@ -942,7 +941,7 @@ bool MainWindow::startPso() {
   try {
     Scenario current = editedScenario();
     current.validate();
-    if (current.uncertainty) checkUncertainKeys(scenarioToJson(current), *current.uncertainty);
+    if (current.uncertainty) checkUncertainKeys(current, *current.uncertainty);
     job.scenarios = doc_.tuningScenarios(current, job.request);
     job.request.tuning.validate();
     validateOptimiserChoice(job.request);  // refused here, the last run's results stay on screen

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/json_reader.hpp"
+#include "scenario/parameter_paths.hpp"
 #include "io/recorded_csv.hpp"
 #include "common/value_check.hpp"
 
@@ -325,24 +326,7 @@ void setScenarioNumber(nlohmann::json& scenario, const std::string& key, double 
   (*node)[key.substr(start)] = value;
 }
 
-std::vector<std::string> uncertainKeys(const Scenario& scenario) {
-  nlohmann::json j = scenarioToJson(scenario);
-  if (!j.contains("plant") || !j["plant"].contains("robot")) j["plant"]["robot"] = j["robot"];
-  std::vector<std::string> keys;
-  const std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& node,
-                                                                                  const std::string& path) {
-    if (node.is_number()) {
-      if (path != "plant.seed") keys.push_back(path);  // a seed is no physical quantity
-      return;
-    }
-    if (!node.is_object()) return;
-    for (auto it = node.begin(); it != node.end(); ++it) walk(it.value(), path + "." + it.key());
-  };
-  for (const std::string& root : uncertainRoots())
-    if (j.contains(root))
-      for (auto it = j[root].begin(); it != j[root].end(); ++it) walk(it.value(), root + "." + it.key());
-  return keys;
-}
+std::vector<std::string> uncertainKeys(const Scenario& scenario) { return sampledKeys(scenario); }
 
 namespace {
 
@@ -389,7 +373,8 @@ std::string noNumberAt(const nlohmann::json& scenario, const std::string& key) {
 
 }  // namespace
 
-void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty) {
+void checkUncertainKeys(const Scenario& scenario, const UncertaintySettings& uncertainty) {
+  std::optional<nlohmann::json> as_file;  // only for a message
   for (const UncertainParameter& p : uncertainty.parameters) {
     const std::string path = "uncertainty.parameters." + p.key;
     const std::string root = p.key.substr(0, p.key.find('.'));
@@ -398,7 +383,10 @@ void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySetting
                    "'" + p.key + "'");
     if (p.key == "plant.seed")
       throwInvalid(path, "a physical quantity (each sample draws its own noise seed)", "'plant.seed'");
-    if (!scenarioNumberAt(scenario, p.key)) throwInvalid(path, noNumberAt(scenario, p.key), "'" + p.key + "'");
+    const std::optional<ScenarioParameter> parameter = findParameter(scenario, p.key);
+    if (parameter && parameter->info.sampled) continue;
+    if (!as_file) as_file = scenarioToJson(scenario);
+    throwInvalid(path, noNumberAt(*as_file, p.key), "'" + p.key + "'");
   }
 }
 
@@ -476,7 +464,7 @@ Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry, 
   if (auto u = top.optionalObject("uncertainty")) s.uncertainty = readUncertainty(*u);
   top.finish();
   s.validate();
-  if (s.uncertainty) checkUncertainKeys(scenarioToJson(s), *s.uncertainty);
+  if (s.uncertainty) checkUncertainKeys(s, *s.uncertainty);
   return s;
 }
 

@@ -62,11 +62,13 @@ const std::vector<std::string>& uncertainRoots();
 std::optional<double> scenarioNumberAt(const nlohmann::json& scenario, const std::string& key);
 /// Sets the number at KEY.PATH, creating the objects on the way (for plant.robot).
 void setScenarioNumber(nlohmann::json& scenario, const std::string& key, double value);
-/// Every key an uncertainty may name in this scenario, in the file's order of objects: the numbers
-/// under robot, plant, trajectory and initial, and plant.robot.* (also when the plant has no robot).
+/// Every key an uncertainty may name in this scenario, in the file's order (sampledKeys of
+/// scenario/parameter_paths.hpp): the numbers under robot, plant, trajectory and initial but the
+/// seed, and plant.robot.* (also when the plant has no robot).
 std::vector<std::string> uncertainKeys(const Scenario& scenario);
-/// Throws naming "uncertainty.parameters.KEY" for a key that is not a number of the scenario.
-void checkUncertainKeys(const nlohmann::json& scenario, const UncertaintySettings& uncertainty);
+/// Throws naming "uncertainty.parameters.KEY" for a key that is not one of uncertainKeys, saying
+/// what the scenario holds there instead.
+void checkUncertainKeys(const Scenario& scenario, const UncertaintySettings& uncertainty);
 
 /// Reads and checks a file: a scenario, or a report.json of this program, whose every case is
 /// the scenario it ran with the gains as run (a case's `gains` must match its scenario's). Errors

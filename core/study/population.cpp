@@ -4,6 +4,7 @@
 
 #include "common/value_check.hpp"
 #include "io/scenario_io.hpp"
+#include "scenario/parameter_paths.hpp"
 
 namespace wmr {
 
@@ -15,43 +16,50 @@ Population samplePopulation(const Scenario& scenario, std::size_t count, std::ui
     throwInvalid("samples", "a whole number 1 … " + std::to_string(kMaxSamples), std::to_string(count));
   Population population;
   population.seed = seed;
-  nlohmann::json nominal = scenarioToJson(scenario);
-  nominal.erase("uncertainty");
+  Scenario nominal = scenario;
+  nominal.uncertainty.reset();
   // Checked when a scenario is read; checked again for one built in code (the window's panels).
   checkUncertainKeys(nominal, u);
+  // Each key's typed accessor (scenario/parameter_paths.hpp), and the value it is drawn around.
+  std::vector<ScenarioParameter> parameters;
   std::vector<double> centre;
   // robot.KEY changes the controller's model and the simulated robot alike: where the plant has
   // a robot of its own whose KEY is the nominal one (a key its file left out, or set equal), that
   // KEY follows the sample too.
-  std::vector<bool> follows;
+  std::vector<std::optional<ScenarioParameter>> follows;
   for (const UncertainParameter& p : u.parameters) {
     population.keys.push_back(p.key);
-    centre.push_back(*scenarioNumberAt(nominal, p.key));
-    bool plant_follows = false;
-    if (p.key.rfind("robot.", 0) == 0 && nominal.contains("plant") && nominal["plant"].contains("robot")) {
-      const std::optional<double> own = scenarioNumberAt(nominal, "plant." + p.key);
-      plant_follows = own && *own == centre.back();
+    parameters.push_back(*findParameter(nominal, p.key));
+    centre.push_back(*parameters.back().get(nominal));
+    std::optional<ScenarioParameter> plant_follows;
+    if (p.key.rfind("robot.", 0) == 0 && nominal.plant.robot) {
+      std::optional<ScenarioParameter> own = findParameter(nominal, "plant." + p.key);
+      if (own && own->get(nominal) == centre.back()) plant_follows = std::move(own);
     }
-    follows.push_back(plant_follows);
+    follows.push_back(std::move(plant_follows));
   }
   const std::vector<std::vector<double>> unit = unitSamples(u.sampling, u.parameters.size(), count, seed);
   population.values.resize(count);
   population.scenarios.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
-    nlohmann::json j = nominal;
+    Scenario sample = nominal;
     for (std::size_t k = 0; k < u.parameters.size(); ++k) {
       const double value = u.parameters[k].distribution.valueAt(unit[i][k], centre[k]);
       population.values[i].push_back(value);
-      setScenarioNumber(j, u.parameters[k].key, value);
-      if (follows[k]) setScenarioNumber(j, "plant." + u.parameters[k].key, value);
+      parameters[k].set(sample, value);
+      if (follows[k]) follows[k]->set(sample, value);
     }
-    if (j.contains("plant")) j["plant"]["seed"] = sampleNoiseSeed(seed, i);
+    if (sample.plant.any()) sample.plant.seed = sampleNoiseSeed(seed, i);
     try {
-      population.scenarios.push_back(scenarioFromJson(j));
+      sample.validate();
+      // A user's path is fitted as the file reader fits it, so that a sample it cannot make smooth
+      // is named here (a sampled speed or acceleration changes the fit).
+      if (sample.trajectory.type->points != PathPoints::None) (void)sample.trajectory.shared();
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(scenario.name + ": uncertainty sample " + std::to_string(i) + " (" +
                                   sampleText(population, i) + "): " + e.what());
     }
+    population.scenarios.push_back(std::move(sample));
   }
   return population;
 }
