@@ -170,7 +170,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption optimizer_opt("optimizer", "With --tune: the optimiser, " + optimiser_help + ".", "NAME");
   const QCommandLineOption optimizer_option_opt(
       "optimizer-option", "With --optimizer other than pso: one of its options, e.g. members=12, evaluations=2500, "
-                          "sigma0=0.3 (README: every optimiser's options). Repeatable.", "KEY=VALUE");
+                          "sigma0=0.3 (docs/tuning.md: every optimiser's options). Repeatable.", "KEY=VALUE");
   QString polish_help;
   for (const PolishMethod& m : polishMethods())
     polish_help += (polish_help.isEmpty() ? "" : ", ") + QString::fromStdString(m.name);
@@ -193,7 +193,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
   // Not "--session": QGuiApplication takes -session/--session (X11 session management) out of the arguments.
   const QCommandLineOption plant_opt(
       "plant", "The simulated robot of every scenario (docs/model.md §10): realistic (friction, disturbance, drive "
-               "limits, sensor noise, delay and model error at the README's levels), ideal (none), or a JSON file "
+               "limits, sensor noise, delay and model error at the levels of docs/real-robot.md), ideal (none), or a JSON file "
                "holding a plant object. Applied before --set.", "NAME|FILE");
   const QCommandLineOption uncertainty_opt(
       "uncertainty", "The uncertainty of every scenario (docs/model.md §11): realistic (mass and inertia ±20 %, wheel "

@@ -24,7 +24,7 @@ endforeach()
 # share/plants/realistic.json, the plant of docs/model.md §10 with plausible levels, compiled in so
 # that the program and the window have it without a file beside them (one source: the JSON file).
 file(READ "${PROJECT_SOURCE_DIR}/share/plants/realistic.json" WMR_REALISTIC_PLANT_JSON)
-# And share/uncertainty/realistic.json, the uncertainty of docs/model.md §11 (the README's study).
+# And share/uncertainty/realistic.json, the uncertainty of docs/model.md §11 (the study of docs/uncertainty.md).
 file(READ "${PROJECT_SOURCE_DIR}/share/uncertainty/realistic.json" WMR_REALISTIC_UNCERTAINTY_JSON)
 configure_file(io/builtin_plants.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_plants.cpp" @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/share/plants/realistic.json"

@@ -488,7 +488,7 @@ void MainWindow::buildMenus() {
                                "backstepping + PID, gains tuned by Particle Swarm Optimisation.</p>"
                                "<p>Built from the paper <i>Motion Control of Non-Holonomic Wheeled Mobile Robot Based "
                                "on Particle Swarm Optimization Method (PSO)</i>, published online 31 March 2019. "
-                               "Equation numbers in the source and the README are the paper's.</p>"
+                               "Equation numbers in the source and in docs/ are the paper's.</p>"
                                "<p>Robot view: %2.</p>")
                            .arg(QString::fromStdString(version_), robot_->backend().description.toHtmlEscaped()));
   });

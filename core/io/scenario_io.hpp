@@ -82,13 +82,13 @@ Scenario loadScenarioFile(const std::filesystem::path& file, const Registry& reg
 /// object. VALUE is read as JSON; a number JSON does not spell (.5, +1, 5.) is a number too, a
 /// bare word is a string, and null removes the key (an optional one then takes its default).
 /// share/plants/realistic.json as compiled in: a `plant` object with the plausible levels of
-/// docs/model.md §10 (the README says where each comes from).
+/// docs/model.md §10 (docs/real-robot.md says where each comes from).
 const char* realisticPlantJson();
 /// --plant's argument as a setting of the key "plant": "realistic" (the built-in), "ideal" (none:
 /// removes the scenario's plant) or a JSON file holding a plant object. Throws naming --plant.
 struct ScenarioSetting;
 ScenarioSetting plantSetting(const std::string& name_or_file);
-/// share/uncertainty/realistic.json as compiled in (docs/model.md §11, the README's study).
+/// share/uncertainty/realistic.json as compiled in (docs/model.md §11, the study of docs/uncertainty.md).
 const char* realisticUncertaintyJson();
 /// --uncertainty's argument as a setting of the key "uncertainty": "realistic", "none" (removes
 /// it) or a JSON file holding an uncertainty object. Throws naming --uncertainty.

@@ -26,7 +26,7 @@ namespace wmr {
 
 namespace {
 
-// The algorithms that earned their place on the protocol (README; xNES and DE1220 were measured
+// The algorithms that earned their place on the protocol (docs/tuning.md; xNES and DE1220 were measured
 // and left out). Every option a pagmo algorithm takes here is a number; the constructor's other
 // arguments are fixed: ftol = xtol = 0, bounds forced, and one generation per evolve() call with
 // memory on, except pagmo-pso: pso_gen restarts its particles from their personal bests at every

@@ -1,5 +1,5 @@
 #pragma once
-// Monte Carlo and robust-tuning results to files (docs/model.md §11; the README shows each):
+// Monte Carlo and robust-tuning results to files (docs/model.md §11; docs/uncertainty.md shows each):
 // monte-carlo.json/.md, <case>-mc.csv, robust.json/.md. A score over a population that had no run
 // left (all diverged) is null in JSON and "diverged" in text: never a number.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's "A real robot" study (docs/model.md §10), reproducible with one command:
+"""The "A real robot" study of docs/real-robot.md (docs/model.md §10), reproducible with one command:
 
     share/studies/plant_study.py build/app/wmr-tuner OUT_DIR
 
@@ -69,7 +69,7 @@ def main():
     run(binary, ["--tune", "--preset", "paper", "--seed", "1", "--out", str(out / "tuned-ideal")])
     ideal_files = []
     for case in cases_of(out / "tuned-ideal"):
-        # Beside the run's folder, not in it: a run's folder holds only that run (README, Files).
+        # Beside the run's folder, not in it: a run's folder holds only that run (docs/file-formats.md, the output folder).
         f = out / "scenarios" / f"tuned-ideal-{case['name']}.json"
         f.parent.mkdir(exist_ok=True)
         f.write_text(json.dumps(case["scenario"], indent=2))

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's robust-tuning tables from a --robust run's robust.json.
+"""The robust-tuning tables of docs/uncertainty.md from a --robust run's robust.json.
 
 Usage: share/studies/robust_table.py OUT/robust.json
 

@@ -666,7 +666,7 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(w.currentResult() != nullptr);
     QVERIFY(w.loadCase("line-2"));
     QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("line-2"));
-    w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // diverges on line-2 (README: the edge is not monotone)
+    w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // diverges on line-2 (docs/reading-the-paper.md: the edge is not monotone)
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
     QVERIFY(w.currentResult()->summary.status == RunStatus::Diverged);
     QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kThisRun)->text(), QString("diverged"));

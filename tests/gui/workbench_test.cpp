@@ -589,7 +589,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(CasesPanel::cellText(0.0573214), QString("0.0573"));
     QCOMPARE(CasesPanel::cellText(8.09999998e-06), QString("8.10e-6"));
     check(0.45);
-    w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // line-2 diverges at k1 = 0.5 (README)
+    w.gainsPanel()->spinBox(kK1)->setValue(0.5);  // line-2 diverges at k1 = 0.5 (docs/reading-the-paper.md)
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.5);
     check(0.5);
   }
@@ -675,7 +675,7 @@ class WorkbenchTest : public QObject {
     QVERIFY(third.importGainSets(library));
     QVERIFY(third.importGainSets(library));
     QCOMPARE(third.gainSetsPanel()->sets(), loadGainLibraryFile(library.toStdString()));
-    // The shipped library of the README's tuned sets imports too, and a bad file is one message.
+    // The shipped library of docs/tuning.md's tuned sets imports too, and a bad file is one message.
     QVERIFY(third.importGainSets(QString(WMR_SOURCE_SCENARIO_DIR) + "/../gain-sets/paper-itae-seed1.json"));
     QCOMPARE(third.gainSetsPanel()->sets().size(), 2u + 6u);
     QFile bad(dir.filePath("bad.json"));

@@ -57,7 +57,7 @@ GainSetsPanel::GainSetsPanel(QWidget* parent) : QWidget(parent) {
   apply_->setToolTip("Put the selected set on the sliders (exactly), with its controller");
   delete_ = new QPushButton("Delete", this);
   import_ = new QPushButton("Import…", this);
-  import_->setToolTip("Add the sets of a gain-set file (share/gain-sets/ has the README's tuned sets)");
+  import_->setToolTip("Add the sets of a gain-set file (share/gain-sets/ has the tuned sets of docs/tuning.md)");
   export_ = new QPushButton("Export…", this);
   export_->setToolTip("Write every set to a gain-set file");
   buttons->addWidget(apply_, 0, 0);

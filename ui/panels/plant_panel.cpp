@@ -51,7 +51,7 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
   layout->addWidget(intro);
   auto* buttons = new QHBoxLayout();
   realistic_ = new QPushButton("Realistic", this);
-  realistic_->setToolTip("Every effect on, at the README's levels for this robot (share/plants/realistic.json)");
+  realistic_->setToolTip("Every effect on, at the levels of docs/real-robot.md for this robot (share/plants/realistic.json)");
   ideal_ = new QPushButton("Ideal", this);
   ideal_->setToolTip("Every effect off: the paper's robot");
   buttons->addWidget(realistic_);

@@ -3,7 +3,7 @@
 // Each effect is a checkable group (checked: on): the plant's own robot parameters (model error),
 // wheel friction, the disturbance per channel, the drives' torque limits and the sensing (noise,
 // encoders, delay), with the seed of every random stream. Unchecked groups keep their numbers for
-// when they are switched on again; a group switched on for the first time starts at the README's
+// when they are switched on again; a group switched on for the first time starts at docs/real-robot.md's
 // realistic levels. "Realistic" switches everything on at those levels, "Ideal" everything off.
 
 #include <functional>

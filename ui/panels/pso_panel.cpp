@@ -53,7 +53,7 @@ PsoPanel::PsoPanel(const std::vector<std::string>& case_names, QWidget* parent) 
     optimiser_->addItem(QString::fromStdString(o.name));
     optimiser_tips << QString::fromStdString(o.name + ": " + o.description);
   }
-  optimiser_->setToolTip("The optimiser (README: Optimisers)\n" + optimiser_tips.join("\n"));
+  optimiser_->setToolTip("The optimiser (docs/tuning.md: Optimisers)\n" + optimiser_tips.join("\n"));
   polish_ = new QComboBox(this);
   QStringList polish_tips;
   for (const PolishMethod& m : polishMethods()) {

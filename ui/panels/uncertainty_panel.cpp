@@ -92,7 +92,7 @@ UncertaintyPanel::UncertaintyPanel(QWidget* parent) : QWidget(parent) {
   remove_ = new QPushButton("Remove", this);
   remove_->setToolTip("Remove the selected setting");
   realistic_ = new QPushButton("Realistic", this);
-  realistic_->setToolTip("The README's study: mass and inertia ±20 %, wheel radius ±3 %, the start pose within 1 cm "
+  realistic_->setToolTip("The study of docs/uncertainty.md: mass and inertia ±20 %, wheel radius ±3 %, the start pose within 1 cm "
                          "and 0.02 rad (share/uncertainty/realistic.json)");
   buttons->addWidget(add_);
   buttons->addWidget(remove_);

@@ -41,7 +41,7 @@ TEST(ReportIoTest, CsvHasTheExactHeaderAndOneRowPerSample) {
 }
 
 TEST(ReportIoTest, ThePeaksInEveryReportAreTheTimeSeriesMaxima) {
-  // The paper preset's tuned circle-1 gains (README): far faster than the 0.1 m/s reference.
+  // The paper preset's tuned circle-1 gains (docs/tuning.md): far faster than the 0.1 m/s reference.
   Scenario s = loadPaperCase("circle-1");
   s.gains = {0.6981194739434561, 0, 0.0043503523765886735, 4.613783330334557, 65.32789623935453, 28.87926331172918,
              4.32100697220918};

@@ -85,7 +85,7 @@ TEST(IntegrationEdgesTest, EveryShippedScenarioOnBothPlantsAndIntegratorsEndsWit
   // Every scenario of share/scenarios × {ideal with steps at sample instants, realistic (whose
   // step is at 20 s)} × {RK4, RK45 at the tightest tolerances allowed}: each ends (RK45 at 20 s
   // ran forever) within the documented bound of plant right-hand-side evaluations per simulated
-  // second (README, Limits), work counted rather than time so that the test is the same on any
+  // second (docs/file-formats.md, Limits), work counted rather than time so that the test is the same on any
   // machine. The largest here: line-2 on the realistic plant with RK45, 2.8e6 (its stiff friction:
   // an explicit method at tolerances of 1e-13 crawls where a wheel is near rest).
   const nlohmann::json realistic = readJsonFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/../plants/realistic.json", "plant");
