@@ -86,6 +86,13 @@ if(WMR_BUILD_APP)
   target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")
   gtest_discover_tests(wmr_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # ui/'s folders (ui/layers.txt): the document and the workers include no widget, and no folder
+  # includes one the table does not allow.
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+  find_path(WMR_QTCORE_DIR QObject PATHS ${Qt5Core_INCLUDE_DIRS} NO_DEFAULT_PATH REQUIRED)
+  add_test(NAME ui_layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.sh --ui
+           ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core ${WMR_QTCORE_DIR})
+  set_tests_properties(ui_layering PROPERTIES LABELS ui)
   # The window (QtTest): each test function is a ctest test of its own.
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   # A skipped window test fails (QtTest prints "SKIP  "); under TSan, so does any report in the

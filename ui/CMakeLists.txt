@@ -10,8 +10,8 @@ add_library(wmr_ui STATIC
   document/recovery_file.cpp
   document/session_document.cpp
   document/edit_history.cpp
-  document/shortcut_router.cpp
-  document/wheel_guard.cpp
+  input/shortcut_router.cpp
+  input/wheel_guard.cpp
   panels/cases_panel.cpp
   panels/gain_sets_panel.cpp
   panels/gains_panel.cpp

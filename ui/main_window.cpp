@@ -6,8 +6,8 @@
 #include "trajectory/user_path.hpp"
 #include "io/recorded_csv.hpp"
 #include "scenario/parameter_paths.hpp"
-#include "document/shortcut_router.hpp"
-#include "document/wheel_guard.hpp"
+#include "input/shortcut_router.hpp"
+#include "input/wheel_guard.hpp"
 
 #include <algorithm>
 #include <filesystem>

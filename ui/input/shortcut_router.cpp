@@ -1,4 +1,4 @@
-#include "document/shortcut_router.hpp"
+#include "input/shortcut_router.hpp"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>

@@ -1,4 +1,4 @@
-#include "document/wheel_guard.hpp"
+#include "input/wheel_guard.hpp"
 
 #include <QAbstractScrollArea>
 #include <QAbstractSpinBox>
