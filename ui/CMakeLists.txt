@@ -32,12 +32,16 @@ add_library(wmr_ui STATIC
   arena/gl_functions.cpp
   arena/offscreen_renderer.cpp
   plots/comparison_widget.cpp
+  plots/cursor_box.cpp
   plots/figure_set.cpp
   plots/figure_widget.cpp
   plots/image_document.cpp
   plots/path_editor.cpp
   plots/plot_exporter.cpp
+  plots/plot_items.cpp
+  plots/plot_style.cpp
   plots/run_series.cpp
+  plots/study_plots.cpp
 )
 # The GUI's QObjects (panels, workers, window) declare signals: moc runs on them.
 set_target_properties(wmr_ui PROPERTIES AUTOMOC ON)

@@ -45,6 +45,7 @@
 #include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
 #include "panels/plant_panel.hpp"
+#include "plots/study_plots.hpp"
 #include "panels/uncertainty_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"

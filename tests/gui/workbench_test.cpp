@@ -42,6 +42,7 @@
 #include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
 #include "plots/figure_widget.hpp"
+#include "plots/study_plots.hpp"
 #include "scenario/case_run.hpp"
 #include "arena/arena_scene.hpp"
 #include "control/parameters.hpp"

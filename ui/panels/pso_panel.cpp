@@ -33,7 +33,8 @@
 #include "panels/exact_value.hpp"
 #include "tuning/optimisers.hpp"
 #include "common/value_check.hpp"
-#include "plots/figure_widget.hpp"
+#include "plots/plot_style.hpp"
+#include "plots/study_plots.hpp"
 
 namespace wmr::ui {
 

@@ -21,7 +21,8 @@
 #include "common/value_check.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
-#include "plots/figure_widget.hpp"
+#include "plots/plot_style.hpp"
+#include "plots/study_plots.hpp"
 
 namespace wmr::ui {
 

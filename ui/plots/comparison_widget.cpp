@@ -8,7 +8,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 
-#include "plots/figure_widget.hpp"
+#include "plots/plot_style.hpp"
 #include "plots/run_series.hpp"
 
 #include "common/demand.hpp"

@@ -13,6 +13,7 @@
 #include "arena/offscreen_renderer.hpp"
 #include "plots/figure_widget.hpp"
 #include "plots/image_document.hpp"
+#include "plots/study_plots.hpp"
 
 namespace wmr::ui {
 

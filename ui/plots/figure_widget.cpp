@@ -1,22 +1,15 @@
 #include "plots/figure_widget.hpp"
 
-#include "plots/plot_exporter.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 
-#include <QFontMetricsF>
 #include <QLayout>
-#include <QPainter>
 #include <QVBoxLayout>
 #include <QResizeEvent>
 #include <qwt_legend.h>
-#include <qwt_graphic.h>
 #include <qwt_legend_label.h>
 #include <qwt_picker_machine.h>
-#include <qwt_plot_magnifier.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_picker.h>
 #include <qwt_plot_textlabel.h>
@@ -24,101 +17,22 @@
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
-#include <qwt_plot_grid.h>
 #include <qwt_plot_intervalcurve.h>
-#include <qwt_plot_histogram.h>
-#include <qwt_plot_layout.h>
 #include <qwt_plot_marker.h>
-#include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
 #include <qwt_text.h>
+
+#include "plots/cursor_box.hpp"
+#include "plots/plot_items.hpp"
+#include "plots/plot_style.hpp"
 
 namespace wmr::ui {
 
 namespace {
-
-// Colours that stay apart in grey print: a dark blue and a light orange, with black for the
-// reference; second curves are dashed as well as differently coloured.
-const QColor kBlue(31, 78, 156);
-const QColor kOrange(230, 120, 20);
-const QColor kBlack(0, 0, 0);
-const QColor kGrey(120, 120, 120);
-// A commanded value beside the actual one: the same hue, lighter, and dashed.
-const QColor kLightBlue(110, 160, 225);
-const QColor kLightOrange(245, 175, 105);
-
 using namespace sample_value;
 
-void setTexts(QwtPlot* plot, const QString& title, const QString& x_title, const QString& y_title,
-              const QString& y2_title, bool visible) {
-  plot->setTitle(visible ? title : QString());
-  plot->setAxisTitle(QwtPlot::xBottom, visible ? x_title : QString());
-  plot->setAxisTitle(QwtPlot::yLeft, visible ? y_title : QString());
-  plot->setAxisTitle(QwtPlot::yRight, visible ? y2_title : QString());
-  if (visible && plot->legend() == nullptr) {
-    plot->insertLegend(new QwtLegend(), QwtPlot::BottomLegend);
-  } else if (!visible && plot->legend() != nullptr) {
-    plot->insertLegend(nullptr);
-  }
-}
-
+const QColor kCursorColour(200, 30, 30);
 }  // namespace
-
-void useScreenFonts(QwtPlot& plot) {
-  const QFont tick("DejaVu Sans", 8), label("DejaVu Sans", 8), heading("DejaVu Sans", 9, QFont::Bold);
-  QwtText title = plot.title();
-  title.setFont(heading);
-  plot.setTitle(title);
-  for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) {
-    QwtText t = plot.axisTitle(axis);
-    t.setFont(label);
-    plot.setAxisTitle(axis, t);
-    plot.setAxisFont(axis, tick);
-  }
-  if (plot.legend()) plot.legend()->setFont(label);
-}
-
-namespace {
-/// The canvas of every figure, with its plain box frame drawn as four filled strips. The style
-/// draws it as one-pixel rectangles, whose upright sides the raster engine blends a pixel span
-/// per row: about 0.12 ms per canvas and paint, a tenth of the window's drawing on a slider move.
-/// The strips cover the same pixels in the same colour (a window test compares them).
-class FramedCanvas final : public QwtPlotCanvas {
- public:
-  using QwtPlotCanvas::QwtPlotCanvas;
-
- protected:
-  void drawBorder(QPainter* painter) override {
-    const bool plain_box = (frameStyle() & QFrame::Shape_Mask) == QFrame::Box &&
-                           (frameStyle() & QFrame::Shadow_Mask) == QFrame::Plain && borderRadius() == 0.0;
-    if (!plain_box) return QwtPlotCanvas::drawBorder(painter);
-    const QRect r = rect();
-    const int w = std::min({lineWidth(), r.width() / 2, r.height() / 2});
-    if (w <= 0) return;
-    const QColor c = palette().color(QPalette::WindowText);
-    painter->fillRect(QRect(r.left(), r.top(), r.width(), w), c);
-    painter->fillRect(QRect(r.left(), r.bottom() - w + 1, r.width(), w), c);
-    painter->fillRect(QRect(r.left(), r.top() + w, w, r.height() - 2 * w), c);
-    painter->fillRect(QRect(r.right() - w + 1, r.top() + w, w, r.height() - 2 * w), c);
-  }
-};
-}  // namespace
-
-void styleFigure(QwtPlot* plot) {
-  plot->setCanvas(new FramedCanvas(plot));
-  QFont font("DejaVu Sans", 10);
-  plot->setFont(font);
-  plot->setCanvasBackground(Qt::white);
-  plot->setAutoFillBackground(true);
-  QPalette palette = plot->palette();
-  palette.setColor(QPalette::Window, Qt::white);
-  plot->setPalette(palette);
-  for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot->setAxisFont(axis, font);
-  if (auto* canvas = qobject_cast<QwtPlotCanvas*>(plot->canvas())) canvas->setFrameStyle(static_cast<int>(QFrame::Box) | static_cast<int>(QFrame::Plain));
-  auto* grid = new QwtPlotGrid();
-  grid->setMajorPen(QPen(QColor(210, 210, 210), 0.0, Qt::DotLine));
-  grid->attach(plot);
-}
 
 const std::vector<FigureSpec>& runFigures() {
   // Immutable after first use; built on demand because QColor/QString need no QApplication.
@@ -145,231 +59,6 @@ const std::vector<FigureSpec>& runFigures() {
   };
   return figures;
 }
-
-namespace {
-const QColor kCursorColour(200, 30, 30);
-
-/// The cursor's box of values, in the corner of the canvas that hides the least (or beside the
-/// cursor's line, where that hides less still). Each paint scores the four corners and the places
-/// beside the line: first by the markers under them (a start marker, the robot at t, the
-/// cursor's line), then by the 6-pixel cells under them that the plot's visible curves pass
-/// through; the lowest wins, ties going to the corner the box is in (it does not jump while the
-/// cursor plays), then to the preferred order. The cells are marked again only when a curve's
-/// data changes (FigureWidget calls invalidate()), a scale or the canvas does; markers are looked
-/// at on every paint, as they move every frame of playback.
-class CursorBox final : public QwtPlotTextLabel {
- public:
-  /// The corners in the order preferred when they hide as much.
-  void setPreference(const std::array<Qt::Alignment, 4>& order) { order_ = order; }
-  /// The curves' data changed (a new run, a baseline, a band): the cells are marked again, and the
-  /// box chooses afresh, so that the same run with the cursor at the same time puts it in the same
-  /// corner whatever ran before (it kept the corner of an earlier run on a tie, issue 27).
-  void invalidate() {
-    key_.clear();
-    last_corner_.reset();
-    variant_.reset();
-    held_size_ = {};
-  }
-  /// Texts to draw instead of text(), in the order tried: the first that fits inside the canvas
-  /// (else the one that overflows it least).
-  void setVariants(std::vector<QwtText> variants) { variants_ = std::move(variants); }
-  QRectF lastBox() const { return last_box_; }
-
- protected:
-  void draw(QPainter* painter, const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas_rect) const override {
-    QwtText label = text();
-    if (label.isEmpty()) return;
-    const QRectF inner = canvas_rect.adjusted(margin(), margin(), -margin(), -margin());
-    QSizeF size = label.textSize(painter->font());
-    const auto overflow_of = [&](const QSizeF& s) {
-      return std::max(s.width() / std::max(1.0, inner.width()), s.height() / std::max(1.0, inner.height()));
-    };
-    // The text and its size stay while the cursor plays: the variant chosen is kept while it fits
-    // the same canvas with as many lines, and the box never narrows by a digit (it would switch
-    // fonts, or step off and back onto the cursor's line, from one frame to the next).
-    const int lines = variants_.empty() ? 0 : static_cast<int>(variants_.front().text().count('\n'));
-    const bool same_layout = variant_ && *variant_ < variants_.size() && canvas_rect.size() == held_canvas_ && lines == held_lines_;
-    const QSizeF now = same_layout ? variants_[*variant_].textSize(painter->font()) : QSizeF();
-    if (same_layout && overflow_of(now) <= 1.0) {
-      label = variants_[*variant_];
-      size = held_size_ = now.expandedTo(held_size_).boundedTo(inner.size());
-    } else {
-      variant_.reset();
-    }
-    if (!variant_ && !variants_.empty()) {
-      double least_overflow = 0.0;
-      for (std::size_t k = 0; k < variants_.size(); ++k) {
-        const QSizeF s = variants_[k].textSize(painter->font());
-        // Chosen with room for two more digits, kept while the text itself fits: a value that
-        // gains a digit while the cursor plays ("1.002" → "0.9927") does not switch the type.
-        const double digit = QFontMetricsF(variants_[k].font()).horizontalAdvance('0');
-        const double overflow = overflow_of(QSizeF(s.width() + 2.0 * digit, s.height()));
-        if (k == 0 || overflow < least_overflow) {
-          least_overflow = overflow;
-          label = variants_[k];
-          size = s;
-          variant_ = k;
-        }
-        if (overflow <= 1.0) break;  // fits: the first that does
-      }
-      held_size_ = size;
-      held_canvas_ = canvas_rect.size();
-      held_lines_ = lines;
-    }
-    fillGrid(x_map, y_map, canvas_rect);
-    // The places tried: the corner it is in first, so that it wins a tie; then the preferred
-    // order; then, along the top and the bottom edge, just beside each vertical line (the
-    // cursor's), taken only when it hides strictly less than every corner: a corner that would
-    // cover the cursor's line sent the box to the other side, over the start of the curves.
-    std::vector<std::pair<QRectF, Qt::Alignment>> places;
-    if (last_corner_) places.emplace_back(boxAt(inner, size, *last_corner_), *last_corner_);
-    for (const Qt::Alignment a : order_)
-      if (!last_corner_ || a != *last_corner_) places.emplace_back(boxAt(inner, size, a), a);
-    const std::size_t corners = places.size();
-    for (const double line : marker_lines_)
-      for (const Qt::Alignment v : {Qt::AlignTop, Qt::AlignBottom}) {
-        const QRectF at_left = boxAt(inner, size, Qt::AlignLeft | v);
-        for (const double left : {std::floor(line - 3.0 - at_left.width()), std::ceil(line + 3.0)})
-          if (left >= inner.left() && left + at_left.width() <= inner.right())
-            places.emplace_back(QRectF(left, at_left.top(), at_left.width(), at_left.height()), Qt::AlignLeft | v);
-      }
-    std::optional<std::pair<int, double>> best;
-    std::size_t chosen = 0;
-    for (std::size_t k = 0; k < places.size(); ++k) {
-      const auto score = covered(places[k].first, canvas_rect);
-      if (!best || score < *best) {
-        best = score;
-        chosen = k;
-      }
-    }
-    last_corner_ = chosen < corners ? std::optional<Qt::Alignment>(places[chosen].second) : std::nullopt;
-    last_box_ = places[chosen].first;
-    label.setRenderFlags(static_cast<int>(places[chosen].second));
-    label.draw(painter, last_box_);
-  }
-
- private:
-  static constexpr double kCell = 6.0;  ///< [px]
-
-  /// The box in a corner, on whole pixels (a crisp border and text, as Qwt's own label draws).
-  static QRectF boxAt(const QRectF& inner, const QSizeF& size, Qt::Alignment corner) {
-    const double w = std::ceil(size.width()), h = std::ceil(size.height());
-    // Wider or taller than the canvas (no text fitted): from its left and top edge, where the
-    // lines begin, so that what is cut is the ends of the lines.
-    const double x = (corner & Qt::AlignLeft) || w > inner.width() ? std::ceil(inner.left()) : std::floor(inner.right() - w);
-    const double y = (corner & Qt::AlignTop) || h > inner.height() ? std::ceil(inner.top()) : std::floor(inner.bottom() - h);
-    return QRectF(x, y, w, h);
-  }
-
-  /// (markers under the box, curve cells under it).
-  std::pair<int, double> covered(const QRectF& box, const QRectF& canvas) const {
-    int markers = 0;
-    for (const QPointF& p : marker_points_) markers += box.adjusted(-kCell, -kCell, kCell, kCell).contains(p);
-    for (const double x : marker_lines_) markers += x >= box.left() - 2.0 && x <= box.right() + 2.0;
-    if (columns_ <= 0 || rows_ <= 0) return {markers, 0.0};
-    const auto cell = [&](double v, double origin, int count) {
-      return static_cast<int>(std::clamp(std::floor((v - origin) / kCell), 0.0, static_cast<double>(count - 1)));
-    };
-    const int c0 = cell(box.left(), canvas.left(), columns_), c1 = cell(box.right(), canvas.left(), columns_);
-    const int r0 = cell(box.top(), canvas.top(), rows_), r1 = cell(box.bottom(), canvas.top(), rows_);
-    double cells = 0.0;
-    for (int r = r0; r <= r1; ++r)
-      for (int c = c0; c <= c1; ++c) cells += grid_[static_cast<std::size_t>(r * columns_ + c)];
-    return {markers, cells};
-  }
-
-  void fillGrid(const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas) const {
-    const QwtPlot* plot = this->plot();
-    if (plot == nullptr) return;
-    // The maps of every axis, on this paint's pixels (the renderer's, when a file is drawn).
-    const auto map_of = [&](int axis) {
-      if (axis == xAxis()) return x_map;
-      if (axis == yAxis()) return y_map;
-      QwtScaleMap m = plot->canvasMap(axis);
-      const QwtScaleMap& like = axis == QwtPlot::yLeft || axis == QwtPlot::yRight ? y_map : x_map;
-      m.setPaintInterval(like.p1(), like.p2());
-      return m;
-    };
-    std::vector<double> key{canvas.left(), canvas.top(), canvas.width(), canvas.height()};
-    for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) {
-      const QwtScaleMap m = map_of(axis);
-      key.insert(key.end(), {m.s1(), m.s2(), m.p1(), m.p2()});
-    }
-    std::vector<const QwtPlotCurve*> curves;
-    marker_points_.clear();
-    marker_lines_.clear();
-    for (const QwtPlotItem* item : plot->itemList()) {
-      if (!item->isVisible() || item == this) continue;
-      if (item->rtti() == QwtPlotItem::Rtti_PlotCurve) {
-        curves.push_back(static_cast<const QwtPlotCurve*>(item));
-        // Which curves are shown (an address converts to a double exactly); their data: invalidate().
-        key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item)));
-      } else if (item->rtti() == QwtPlotItem::Rtti_PlotMarker) {
-        const auto* marker = static_cast<const QwtPlotMarker*>(item);
-        const double px = map_of(item->xAxis()).transform(marker->xValue());
-        if (marker->lineStyle() == QwtPlotMarker::VLine)
-          marker_lines_.push_back(px);
-        else
-          marker_points_.emplace_back(px, map_of(item->yAxis()).transform(marker->yValue()));
-      }
-    }
-    if (key == key_) return;
-    key_ = std::move(key);
-    columns_ = std::max(1, static_cast<int>(std::ceil(canvas.width() / kCell)));
-    rows_ = std::max(1, static_cast<int>(std::ceil(canvas.height() / kCell)));
-    grid_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), 0.0);
-    const auto mark = [&](double px, double py) {
-      const double c = std::floor((px - canvas.left()) / kCell), r = std::floor((py - canvas.top()) / kCell);
-      if (!(c >= 0 && r >= 0 && c < columns_ && r < rows_)) return;  // outside, or not a number
-      grid_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)] = 1.0;
-    };
-    // About two samples per pixel column of each curve, and between two a step per cell, so that a
-    // steep or sparse line marks every cell it crosses: the cost follows the canvas, not the run.
-    const std::size_t per_curve = 2 * static_cast<std::size_t>(std::max(100.0, canvas.width()));
-    for (const QwtPlotCurve* curve : curves) {
-      const QwtScaleMap xm = map_of(curve->xAxis()), ym = map_of(curve->yAxis());
-      const std::size_t n = curve->dataSize();
-      const std::size_t stride = std::max<std::size_t>(1, n / per_curve);
-      bool has_last = false;
-      double lx = 0, ly = 0;
-      for (std::size_t i = 0; i < n; i += stride) {
-        const QPointF p = curve->sample(static_cast<int>(i));
-        const double px = xm.transform(p.x()), py = ym.transform(p.y());
-        if (!std::isfinite(px) || !std::isfinite(py)) {
-          has_last = false;
-          continue;
-        }
-        if (has_last) {
-          const double cells = std::min(200.0, std::max(std::abs(px - lx), std::abs(py - ly)) / kCell);
-          const int steps = static_cast<int>(cells);
-          for (int k = 1; k < steps; ++k) {
-            const double f = static_cast<double>(k) / steps;
-            mark(lx + f * (px - lx), ly + f * (py - ly));
-          }
-        }
-        mark(px, py);
-        lx = px;
-        ly = py;
-        has_last = true;
-      }
-    }
-  }
-
-  std::array<Qt::Alignment, 4> order_{Qt::AlignRight | Qt::AlignTop, Qt::AlignRight | Qt::AlignBottom,
-                                      Qt::AlignLeft | Qt::AlignTop, Qt::AlignLeft | Qt::AlignBottom};
-  std::vector<QwtText> variants_;
-  mutable std::optional<std::size_t> variant_;  ///< the one drawn, kept while it fits
-  mutable QSizeF held_size_, held_canvas_;       ///< its widest so far, on this canvas size
-  mutable int held_lines_ = 0;                   ///< with this many lines
-  mutable std::optional<Qt::Alignment> last_corner_;
-  mutable QRectF last_box_;
-  mutable std::vector<double> key_;
-  mutable std::vector<double> grid_;  ///< 1 where a curve passes, per cell (row-major)
-  mutable int columns_ = 0, rows_ = 0;
-  mutable std::vector<QPointF> marker_points_;  ///< this paint's markers [px]
-  mutable std::vector<double> marker_lines_;    ///< this paint's vertical lines [px]
-};
-}  // namespace
 
 FigureWidget::FigureWidget(const FigureSpec& spec, QWidget* parent) : QWidget(parent), spec_(spec) {
   auto* layout = new QVBoxLayout(this);
@@ -525,34 +214,39 @@ namespace {
 /// The baseline's one legend entry: every ghost curve hides and shows with it, so that a pinned
 /// run adds one entry to a legend instead of one per curve.
 const QString kBaselineEntry = "baseline (faded)";
-constexpr int kLegendEntryRtti = QwtPlotItem::Rtti_PlotUserItem + 1;
-
-class LegendEntry : public QwtPlotItem {
- public:
-  LegendEntry(const QString& title, const QColor& colour) : QwtPlotItem(QwtText(title)), colour_(colour) {
-    setItemAttribute(QwtPlotItem::Legend, true);
-    setItemAttribute(QwtPlotItem::AutoScale, false);
-    setLegendIconSize(QSize(16, 8));
-  }
-  int rtti() const override { return kLegendEntryRtti; }
-  void draw(QPainter*, const QwtScaleMap&, const QwtScaleMap&, const QRectF&) const override {}
-  QwtGraphic legendIcon(int, const QSizeF& size) const override {
-    QwtGraphic icon;
-    icon.setDefaultSize(size);
-    QPainter painter(&icon);
-    painter.setPen(QPen(colour_, 2.0));
-    painter.drawLine(QPointF(0.0, size.height() / 2), QPointF(size.width(), size.height() / 2));
-    return icon;
-  }
-
- private:
-  QColor colour_;
-};
 
 bool isGhost(const QString& title) { return title.endsWith(" (baseline)"); }
+
+/// A curve's colour and title among a run's items: the baseline's ghost is faded and named so.
+QColor runColour(const CurveSpec& c, bool ghost) {
+  QColor colour = c.color;
+  if (ghost) colour.setAlpha(90);
+  return colour;
+}
+QString runTitle(const CurveSpec& c, bool ghost) { return ghost ? c.title + " (baseline)" : c.title; }
 }  // namespace
 
 void FigureWidget::rebuild() {
+  clearItems();
+  addUncertaintyItems();
+  // The baseline first, so that the current run is drawn over its ghost.
+  for (const bool ghost : {true, false}) {
+    const std::shared_ptr<const RunLog>& log = ghost ? baseline_ : log_;
+    if (!log) continue;
+    if (spec_.trajectory)
+      addTrajectoryItems(log, ghost);
+    else
+      addTimeItems(log, ghost);
+  }
+  if (baseline_) (new LegendEntry(kBaselineEntry, QColor(90, 90, 90, 110)))->attach(plot_);
+  if (compact_) useCompactPens();
+  applyHiddenCurves();
+  createCursor();
+  updateCursor();
+  autoscale();
+}
+
+void FigureWidget::clearItems() {
   plot_->detachItems(kLegendEntryRtti, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
@@ -561,95 +255,93 @@ void FigureWidget::rebuild() {
   run_curves_.clear();
   cursor_ = {};
   start_markers_ = {nullptr, nullptr};
-  addUncertaintyItems();
-  // The baseline first, so that the current run is drawn over its ghost.
-  for (const bool ghost : {true, false}) {
-    const std::shared_ptr<const RunLog>& log = ghost ? baseline_ : log_;
-    if (!log) continue;
-    const auto colourOf = [&](const CurveSpec& c) {
-      QColor colour = c.color;
-      if (ghost) colour.setAlpha(90);
-      return colour;
-    };
-    const auto titleOf = [&](const CurveSpec& c) { return ghost ? c.title + " (baseline)" : c.title; };
-    if (spec_.trajectory) {
-      const SampleValue xs[2] = {xRef, sample_value::x}, ys[2] = {yRef, sample_value::y};
-      for (std::size_t i = 0; i < 2; ++i) {
-        QwtPlotCurve* curve = addCurve(plot_, titleOf(spec_.curves[i]), new RunSeries(RunColumns::of(log), log, xs[i], ys[i]),
-                                       colourOf(spec_.curves[i]), spec_.curves[i].style);
-        if (!ghost) run_curves_.push_back({curve, xs[i], ys[i]});
-        showInLegend(plot_, curve, !ghost);
-      }
-      if (!ghost && !log->samples.empty()) {
-        const Sample& first = log->samples.front();
-        const auto marker = [&](double mx, double my, QwtSymbol::Style style, const QColor& color, const QString& label) {
-          auto* m = new QwtPlotMarker(label);
-          m->setSymbol(new QwtSymbol(style, QBrush(color), QPen(Qt::black, 1.0), QSize(10, 10)));
-          m->setValue(mx, my);
-          m->setItemAttribute(QwtPlotItem::Legend, true);
-          m->attach(plot_);
-          return m;
-        };
-        start_markers_[0] = marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
-        start_markers_[1] = marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
-      }
-      if (!ghost && measured_pose_) {
-        // What the controller saw: the noisy positions, as dots under the true path.
-        QwtPlotCurve* measured = addCurve(plot_, "robot (measured)",
-                                          new RunSeries(RunColumns::of(log), log, sample_value::xMeasured, sample_value::yMeasured),
-                                          QColor(31, 78, 156, 110), Qt::NoPen);
-        measured->setStyle(QwtPlotCurve::Dots);
-        measured->setPen(QPen(QColor(31, 78, 156, 110), 3.0));
-        measured->setZ(measured->z() - 1);
-        run_curves_.push_back({measured, sample_value::xMeasured, sample_value::yMeasured});
-      }
-    } else {
-      for (const CurveSpec& c : spec_.curves) {
-        QwtPlotCurve* curve = addCurve(plot_, titleOf(c), new RunSeries(RunColumns::of(log), log, time, c.y), colourOf(c), c.style,
-                                       c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
-        if (!ghost) run_curves_.push_back({curve, time, c.y});
-        showInLegend(plot_, curve, !ghost);
-      }
-      if (!ghost && torque_limit_ && spec_.id == "torque" && !log->samples.empty()) {
-        // The drives' bounds as curves over the run (so that the axis always shows them) and what
-        // the controller asked for where they clamped it.
-        const double t0 = log->samples.front().t, t1 = log->samples.back().t;
-        // The bounds widen the axis only where the torques come near them (a quarter of τ_max):
-        // far below, they would flatten the torques into a line; the legend and the scores still say.
-        double peak = 0.0;
-        for (const Sample& k : log->samples)
-          peak = std::max({peak, std::abs(k.tau_r), std::abs(k.tau_l), std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
-        for (const double sign : {1.0, -1.0}) {
-          auto* bound = new QwtPlotCurve(sign > 0 ? "drive limit ±τ_max" : "−τ_max");
-          bound->setSamples(QVector<QPointF>{{t0, sign * *torque_limit_}, {t1, sign * *torque_limit_}});
-          bound->setPen(QPen(QColor(190, 30, 30), 1.5, Qt::DotLine));
-          bound->setItemAttribute(QwtPlotItem::Legend, sign > 0);
-          bound->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-          bound->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * *torque_limit_);
-          bound->attach(plot_);
-        }
-        const SampleValue commanded[2] = {sample_value::tauRCommanded, sample_value::tauLCommanded};
-        const char* names[2] = {"τ_r commanded", "τ_l commanded"};
-        const QColor colours[2] = {QColor(31, 78, 156, 100), QColor(230, 120, 20, 100)};
-        for (int i = 0; i < 2; ++i) {
-          QwtPlotCurve* c = addCurve(plot_, names[i], new RunSeries(RunColumns::of(log), log, time, commanded[i]), colours[i], Qt::DotLine);
-          c->setPen(QPen(colours[i], 1.0, Qt::DotLine));
-          c->setZ(c->z() - 1);
-          run_curves_.push_back({c, time, commanded[i]});
-        }
-      }
-    }
+}
+
+void FigureWidget::addTrajectoryItems(const std::shared_ptr<const RunLog>& log, bool ghost) {
+  const SampleValue xs[2] = {xRef, sample_value::x}, ys[2] = {yRef, sample_value::y};
+  for (std::size_t i = 0; i < 2; ++i) {
+    QwtPlotCurve* curve = addCurve(plot_, runTitle(spec_.curves[i], ghost), new RunSeries(RunColumns::of(log), log, xs[i], ys[i]),
+                                   runColour(spec_.curves[i], ghost), spec_.curves[i].style);
+    if (!ghost) run_curves_.push_back({curve, xs[i], ys[i]});
+    showInLegend(plot_, curve, !ghost);
   }
-  if (baseline_) (new LegendEntry(kBaselineEntry, QColor(90, 90, 90, 110)))->attach(plot_);
-  if (compact_)  // a small multiple: one-pixel plain lines, which the raster engine draws without its path
-                 // stroker (several times faster than 2-pixel antialiased ones, dashes included)
-    for (QwtPlotItem* item : plot_->itemList(QwtPlotItem::Rtti_PlotCurve)) {
-      auto* curve = static_cast<QwtPlotCurve*>(item);
-      curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
-      QPen pen = curve->pen();
-      pen.setWidthF(1.0);
-      curve->setPen(pen);
-    }
+  if (!ghost && !log->samples.empty()) {
+    const Sample& first = log->samples.front();
+    const auto marker = [&](double mx, double my, QwtSymbol::Style style, const QColor& color, const QString& label) {
+      auto* m = new QwtPlotMarker(label);
+      m->setSymbol(new QwtSymbol(style, QBrush(color), QPen(Qt::black, 1.0), QSize(10, 10)));
+      m->setValue(mx, my);
+      m->setItemAttribute(QwtPlotItem::Legend, true);
+      m->attach(plot_);
+      return m;
+    };
+    start_markers_[0] = marker(first.x_r, first.y_r, QwtSymbol::Rect, kGrey, "reference start");
+    start_markers_[1] = marker(first.x, first.y, QwtSymbol::Ellipse, kBlue, "robot start");
+  }
+  if (!ghost && measured_pose_) {
+    // What the controller saw: the noisy positions, as dots under the true path.
+    QwtPlotCurve* measured = addCurve(plot_, "robot (measured)",
+                                      new RunSeries(RunColumns::of(log), log, sample_value::xMeasured, sample_value::yMeasured),
+                                      QColor(31, 78, 156, 110), Qt::NoPen);
+    measured->setStyle(QwtPlotCurve::Dots);
+    measured->setPen(QPen(QColor(31, 78, 156, 110), 3.0));
+    measured->setZ(measured->z() - 1);
+    run_curves_.push_back({measured, sample_value::xMeasured, sample_value::yMeasured});
+  }
+}
+
+void FigureWidget::addTimeItems(const std::shared_ptr<const RunLog>& log, bool ghost) {
+  for (const CurveSpec& c : spec_.curves) {
+    QwtPlotCurve* curve = addCurve(plot_, runTitle(c, ghost), new RunSeries(RunColumns::of(log), log, time, c.y),
+                                   runColour(c, ghost), c.style, c.right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+    if (!ghost) run_curves_.push_back({curve, time, c.y});
+    showInLegend(plot_, curve, !ghost);
+  }
+  if (!ghost && torque_limit_ && spec_.id == "torque" && !log->samples.empty()) addDriveLimitItems(log);
+}
+
+void FigureWidget::addDriveLimitItems(const std::shared_ptr<const RunLog>& log) {
+  // The drives' bounds as curves over the run (so that the axis always shows them) and what
+  // the controller asked for where they clamped it.
+  const double t0 = log->samples.front().t, t1 = log->samples.back().t;
+  // The bounds widen the axis only where the torques come near them (a quarter of τ_max):
+  // far below, they would flatten the torques into a line; the legend and the scores still say.
+  double peak = 0.0;
+  for (const Sample& k : log->samples)
+    peak = std::max({peak, std::abs(k.tau_r), std::abs(k.tau_l), std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
+  for (const double sign : {1.0, -1.0}) {
+    auto* bound = new QwtPlotCurve(sign > 0 ? "drive limit ±τ_max" : "−τ_max");
+    bound->setSamples(QVector<QPointF>{{t0, sign * *torque_limit_}, {t1, sign * *torque_limit_}});
+    bound->setPen(QPen(QColor(190, 30, 30), 1.5, Qt::DotLine));
+    bound->setItemAttribute(QwtPlotItem::Legend, sign > 0);
+    bound->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+    bound->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * *torque_limit_);
+    bound->attach(plot_);
+  }
+  const SampleValue commanded[2] = {sample_value::tauRCommanded, sample_value::tauLCommanded};
+  const char* names[2] = {"τ_r commanded", "τ_l commanded"};
+  const QColor colours[2] = {QColor(31, 78, 156, 100), QColor(230, 120, 20, 100)};
+  for (int i = 0; i < 2; ++i) {
+    QwtPlotCurve* c = addCurve(plot_, names[i], new RunSeries(RunColumns::of(log), log, time, commanded[i]), colours[i], Qt::DotLine);
+    c->setPen(QPen(colours[i], 1.0, Qt::DotLine));
+    c->setZ(c->z() - 1);
+    run_curves_.push_back({c, time, commanded[i]});
+  }
+}
+
+void FigureWidget::useCompactPens() {
+  // A small multiple: one-pixel plain lines, which the raster engine draws without its path
+  // stroker (several times faster than 2-pixel antialiased ones, dashes included)
+  for (QwtPlotItem* item : plot_->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+    auto* curve = static_cast<QwtPlotCurve*>(item);
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+    QPen pen = curve->pen();
+    pen.setWidthF(1.0);
+    curve->setPen(pen);
+  }
+}
+
+void FigureWidget::applyHiddenCurves() {
   auto* legend = qobject_cast<QwtLegend*>(plot_->legend());
   // A legend entry takes the focus by a click, never by Tab: Tab walked into every entry of every
   // plot (issue 27) on its way from one panel to the next.
@@ -672,9 +364,6 @@ void FigureWidget::rebuild() {
         label->setPalette(palette);
       }
   }
-  createCursor();
-  updateCursor();
-  autoscale();
 }
 
 namespace {
@@ -697,24 +386,6 @@ QString shortTitle(const QString& title) {
   }
   return t;
 }
-
-/// Wheel zoom that tells when the user changed the view.
-class Magnifier final : public QwtPlotMagnifier {
- public:
-  Magnifier(QWidget* canvas, std::function<void()> on_change) : QwtPlotMagnifier(canvas), on_change_(std::move(on_change)) {
-    setMouseButton(Qt::NoButton);  // the right button is the zoomer's "back to the whole run"
-    setWheelFactor(1.1);           // wheel forward zooms in
-  }
-
- protected:
-  void rescale(double factor) override {
-    QwtPlotMagnifier::rescale(factor);
-    on_change_();
-  }
-
- private:
-  std::function<void()> on_change_;
-};
 }  // namespace
 
 void FigureWidget::setTimeCursor(std::optional<double> t_s, std::optional<double> chosen_s) {
@@ -1010,55 +681,6 @@ void FigureWidget::setCompact() {
   for (const int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight}) plot_->enableAxis(axis, false);
 }
 
-namespace {
-/// Sets the ranges to cover `data` with a margin and one metre as long on both axes, for the
-/// canvas maps `geometry` gives for the ranges set: tick labels' widths depend on the ranges, so
-/// it settles in two rounds.
-template <class Geometry>
-void fitEqualScalesWith(QwtPlot& plot, QRectF data, Geometry geometry) {
-  const double margin = 0.05 * std::max({data.width(), data.height(), 0.1});
-  const double x0 = data.left() - margin, x1 = data.right() + margin;
-  const double y0 = data.top() - margin, y1 = data.bottom() + margin;
-  plot.setAxisScale(QwtPlot::xBottom, x0, x1);
-  plot.setAxisScale(QwtPlot::yLeft, y0, y1);
-  for (int round = 0; round < 2; ++round) {
-    plot.updateAxes();
-    const CanvasGeometry g = geometry();
-    const double px_w = std::max(1.0, std::abs(g.x.p2() - g.x.p1()));
-    const double px_h = std::max(1.0, std::abs(g.y.p2() - g.y.p1()));
-    const double metres_per_px = std::max((x1 - x0) / px_w, (y1 - y0) / px_h);
-    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-    plot.setAxisScale(QwtPlot::xBottom, cx - 0.5 * metres_per_px * px_w, cx + 0.5 * metres_per_px * px_w);
-    plot.setAxisScale(QwtPlot::yLeft, cy - 0.5 * metres_per_px * px_h, cy + 0.5 * metres_per_px * px_h);
-  }
-}
-}  // namespace
-
-void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size) {
-  // Where the renderer puts the canvas in a rectangle of this size (a file's layout).
-  fitEqualScalesWith(plot, data, [&] { return canvasGeometryFor(plot, logical_size); });
-}
-
-void fitEqualScalesOnScreen(QwtPlot& plot, QRectF data) {
-  // The plot's own layout: the maps its canvas paints with. (The renderer's probe draws the whole
-  // plot into a scratch image twice; on every run, in the window, that was a millisecond.)
-  fitEqualScalesWith(plot, data, [&] {
-    plot.updateLayout();
-    return CanvasGeometry{plot.canvasMap(QwtPlot::xBottom), plot.canvasMap(QwtPlot::yLeft)};
-  });
-}
-
-QRectF pathBounds(const RunLog& log) {
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const Sample& s : log.samples) {
-    x0 = std::min({x0, s.x, s.x_r});
-    x1 = std::max({x1, s.x, s.x_r});
-    y0 = std::min({y0, s.y, s.y_r});
-    y1 = std::max({y1, s.y, s.y_r});
-  }
-  return QRectF(QPointF(x0, y0), QPointF(x1, y1));
-}
-
 void FigureWidget::prepareFor(const QSizeF& logical_size) {
   fitted_.reset();  // a file's layout: the window's fit is made again next time
   resize(logical_size.toSize());
@@ -1068,222 +690,5 @@ void FigureWidget::prepareFor(const QSizeF& logical_size) {
   }
   plot_->replot();
 }
-
-namespace {
-/// A styled plot filling `owner`, with a logarithmic scale on `log_axis`.
-QwtPlot* addLogPlot(QWidget* owner, int log_axis) {
-  auto* layout = new QVBoxLayout(owner);
-  layout->setContentsMargins(0, 0, 0, 0);
-  auto* plot = new QwtPlot(owner);
-  layout->addWidget(plot);
-  styleFigure(plot);
-  plot->setAxisScaleEngine(log_axis, new QwtLogScaleEngine());
-  return plot;
-}
-}  // namespace
-
-DistributionWidget::DistributionWidget(QWidget* parent) : QWidget(parent), plot_(addLogPlot(this, QwtPlot::xBottom)) {
-  title_ = "MSE over the sampled robots";
-  setTexts(plot_, title_, "MSE [m² for x and y, rad² for θ]", "robots", "", true);
-}
-
-DistributionWidget::~DistributionWidget() = default;
-
-void DistributionWidget::setResult(const MonteCarloResult& result) {
-  plot_->detachItems(QwtPlotItem::Rtti_PlotHistogram, true);
-  plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
-  plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
-  const std::size_t ok = result.size() - result.diverged;
-  title_ = QString("MSE over %1 sampled robots").arg(result.size());
-  if (result.diverged > 0) title_ += QString(" (%1 diverged, not shown)").arg(result.diverged);
-  plot_->setTitle(plot_->legend() ? title_ : QString());
-  double lo = 0.0, hi = 0.0;
-  for (const RunSummary& r : result.runs) {
-    if (r.status != RunStatus::Ok) continue;
-    for (const double v : {r.metrics.mse_x, r.metrics.mse_y, r.metrics.mse_theta})
-      if (v > 0.0) {
-        lo = lo == 0.0 ? v : std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-  }
-  if (ok == 0 || lo <= 0.0) {
-    auto* label = new QwtPlotTextLabel();
-    label->setText(QwtText(ok == 0 ? "every run diverged" : "every MSE is 0"));
-    label->attach(plot_);
-    plot_->replot();
-    return;
-  }
-  // 40 bins, equal in log MSE, from just below the least value to just above the largest.
-  const double a = std::log10(lo) - 0.05, b = std::log10(hi) + 0.05;
-  constexpr int kBins = 40;
-  const std::pair<QString, std::pair<QColor, double TrackingMetrics::*>> channels[] = {
-      {"MSE x", {kBlue, &TrackingMetrics::mse_x}},
-      {"MSE y", {kOrange, &TrackingMetrics::mse_y}},
-      {"MSE θ", {QColor(20, 120, 60), &TrackingMetrics::mse_theta}}};
-  const std::optional<ScoreDistribution>* p95s[] = {&result.mse_x, &result.mse_y, &result.mse_theta};
-  for (std::size_t c = 0; c < 3; ++c) {
-    const auto& [name, style] = channels[c];
-    std::vector<double> counts(kBins, 0.0);
-    for (const RunSummary& r : result.runs) {
-      if (r.status != RunStatus::Ok) continue;
-      const double v = r.metrics.*(style.second);
-      if (!(v > 0.0)) continue;
-      const int bin = std::clamp(static_cast<int>((std::log10(v) - a) / (b - a) * kBins), 0, kBins - 1);
-      counts[static_cast<std::size_t>(bin)] += 1.0;
-    }
-    QVector<QwtIntervalSample> bins;
-    for (int k = 0; k < kBins; ++k)
-      bins.append(QwtIntervalSample(counts[static_cast<std::size_t>(k)], std::pow(10.0, a + (b - a) * k / kBins),
-                                    std::pow(10.0, a + (b - a) * (k + 1) / kBins)));
-    QColor fill = style.first;
-    fill.setAlpha(110);
-    auto* h = new QwtPlotHistogram(name);
-    h->setSamples(bins);
-    h->setBrush(fill);
-    h->setPen(QPen(style.first, 1.0));
-    h->setStyle(QwtPlotHistogram::Columns);
-    h->attach(plot_);
-    if (*p95s[c]) {
-      auto* m = new QwtPlotMarker(name + " p95");
-      m->setLineStyle(QwtPlotMarker::VLine);
-      m->setLinePen(QPen(style.first, 1.5, Qt::DashLine));
-      m->setXValue((*p95s[c])->p95);
-      m->setItemAttribute(QwtPlotItem::Legend, c == 0);
-      if (c == 0) m->setTitle("p95 of each");
-      m->attach(plot_);
-    }
-  }
-  plot_->setAxisAutoScale(QwtPlot::xBottom, true);
-  plot_->setAxisAutoScale(QwtPlot::yLeft, true);
-  plot_->replot();
-}
-
-void DistributionWidget::setTextVisible(bool visible) {
-  setTexts(plot_, title_, "MSE [m² for x and y, rad² for θ]", "robots", "", visible);
-}
-
-ConvergenceWidget::ConvergenceWidget(QWidget* parent) : QWidget(parent), plot_(addLogPlot(this, QwtPlot::yLeft)) {
-  setTexts(plot_, "PSO convergence", "iteration", "fitness", "", true);
-  // Idle: plain axes until the first run (setHistory); the autoscaler's empty log range is 1e-100 … 1.
-  plot_->setAxisScale(QwtPlot::xBottom, 0.0, 10.0);
-  plot_->setAxisScale(QwtPlot::yLeft, 0.1, 10.0);
-}
-
-ConvergenceWidget::~ConvergenceWidget() = default;
-
-void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& history, double infeasible_from,
-                                   const QString& objective) {
-  plot_->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
-  QVector<QPointF> best, mean;
-  for (const OptimiserIteration& it : history) {
-    const double i = static_cast<double>(it.iteration);
-    if (it.global_best_fitness < infeasible_from && it.global_best_fitness > 0) best.append({i, it.global_best_fitness});
-    if (it.mean_fitness && *it.mean_fitness > 0) mean.append({i, *it.mean_fitness});
-  }
-  addCurve(plot_, "best", new QwtPointSeriesData(best), kBlue, Qt::SolidLine);
-  addCurve(plot_, mean_label_, new QwtPointSeriesData(mean), kOrange, Qt::DashLine);
-  // With nothing to draw yet, plain axes (iterations 0-10, fitness 0.1-10) rather than the
-  // autoscaler's empty log range of 1e-100 … 1 (issue 15); they autoscale with the first points.
-  const bool empty = best.isEmpty() && mean.isEmpty();
-  if (empty) {
-    plot_->setAxisScale(QwtPlot::xBottom, 0.0, 10.0);
-    plot_->setAxisScale(QwtPlot::yLeft, 0.1, 10.0);
-  } else {
-    plot_->setAxisAutoScale(QwtPlot::xBottom, true);
-    plot_->setAxisAutoScale(QwtPlot::yLeft, true);
-  }
-  y_title_ = "fitness (" + objective + ")";
-  QwtText title = plot_->axisTitle(QwtPlot::yLeft);  // keeps its font
-  title.setText(y_title_);
-  plot_->setAxisTitle(QwtPlot::yLeft, title);
-  plot_->replot();
-}
-
-void ConvergenceWidget::setOptimiser(const std::string& name) {
-  const bool pso = name == "pso";
-  title_ = pso ? QString("PSO convergence") : QString::fromStdString(name) + " convergence";
-  mean_label_ = pso ? "mean of the swarm" : "mean of the population";
-  QwtText title = plot_->title();  // keeps its font
-  if (title.isEmpty()) return;       // texts hidden (setTextVisible(false)) stay hidden
-  title.setText(title_);
-  plot_->setTitle(title);
-}
-
-void ConvergenceWidget::setTextVisible(bool visible) {
-  setTexts(plot_, title_, "iteration", y_title_, "", visible);
-}
-
-namespace {
-/// A curve whose run series is decimated to its plot's pixel columns while it is painted
-/// (RunSeries::beginView): the cost of a paint follows the plot's width, not the run's length.
-class DecimatedCurve final : public QwtPlotCurve {
- public:
-  using QwtPlotCurve::QwtPlotCurve;
-
- protected:
-  void drawSeries(QPainter* painter, const QwtScaleMap& x_map, const QwtScaleMap& y_map, const QRectF& canvas_rect, int from,
-                  int to) const override {
-    const auto* series = dynamic_cast<const RunSeries*>(data());
-    if (series == nullptr || from != 0 || to != -1) return QwtPlotCurve::drawSeries(painter, x_map, y_map, canvas_rect, from, to);
-    series->beginView(x_map, y_map);
-    QwtPlotCurve::drawSeries(painter, x_map, y_map, canvas_rect, 0, -1);
-    series->endView();
-  }
-};
-}  // namespace
-
-QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
-                       Qt::PenStyle style, int y_axis) {
-  auto* curve = new DecimatedCurve(title);
-  curve->setPen(QPen(color, 2.0, style));
-  curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-  // Several samples per pixel are common (6 000 samples on a 300 px plot): drawn once each.
-  curve->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
-  curve->setData(data);
-  curve->setYAxis(y_axis);
-  curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-  curve->setLegendIconSize(QSize(20, 8));  // wide enough to show a dash
-  curve->attach(plot);
-  return curve;
-}
-
-CloudWidget::CloudWidget(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  plot_ = new QwtPlot(this);
-  layout->addWidget(plot_);
-  styleFigure(plot_);
-  useScreenFonts(*plot_);
-  members_ = new QwtPlotCurve("members");
-  members_->setStyle(QwtPlotCurve::NoCurve);
-  members_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(31, 78, 156, 140)), QPen(Qt::NoPen), QSize(6, 6)));
-  members_->attach(plot_);
-  best_ = new QwtPlotMarker("best so far");
-  best_->setSymbol(new QwtSymbol(QwtSymbol::Star1, QBrush(QColor(200, 30, 30)), QPen(QColor(200, 30, 30), 2.0), QSize(14, 14)));
-  best_->setVisible(false);
-  best_->attach(plot_);
-}
-
-CloudWidget::~CloudWidget() = default;
-
-void CloudWidget::setAxes(const QString& x_title, double x_lower, double x_upper, const QString& y_title, double y_lower,
-                          double y_upper) {
-  for (const auto& [axis, title] : {std::pair{QwtPlot::xBottom, x_title}, std::pair{QwtPlot::yLeft, y_title}}) {
-    QwtText text = plot_->axisTitle(axis);  // keeps its font
-    text.setText(title);
-    plot_->setAxisTitle(axis, text);
-  }
-  plot_->setAxisScale(QwtPlot::xBottom, x_lower, x_upper);
-  plot_->setAxisScale(QwtPlot::yLeft, y_lower, y_upper);
-}
-
-void CloudWidget::setCloud(const QVector<QPointF>& members, std::optional<QPointF> best) {
-  members_->setSamples(members);
-  best_->setVisible(best.has_value());
-  if (best) best_->setValue(*best);
-  plot_->replot();
-}
-
-std::size_t CloudWidget::points() const { return members_->dataSize(); }
 
 }  // namespace wmr::ui

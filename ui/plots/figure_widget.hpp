@@ -1,6 +1,7 @@
 #pragma once
 // The plot set: one widget per figure, each a QWidget owning a QwtPlot (PlotJuggler's pattern).
-// The GUI shows these widgets; the headless mode renders the very same widgets to files.
+// The GUI shows these widgets; the headless mode renders the very same widgets to files. Their
+// style is plot_style.hpp's, the study's other plots are study_plots.hpp's.
 
 #include <array>
 #include <functional>
@@ -19,7 +20,6 @@
 #include <qwt_interval.h>
 
 #include "model/plant_settings.hpp"
-#include "optim/pso.hpp"
 #include "plots/run_series.hpp"
 #include "study/monte_carlo.hpp"
 
@@ -28,9 +28,6 @@ class QwtPlotCurve;
 class QwtPlotIntervalCurve;
 class QwtPlotItem;
 class QwtPlotMarker;
-template <typename T>
-class QwtSeriesData;
-class QwtPlotCurve;
 class QwtPlotTextLabel;
 class QwtPlotZoomer;
 
@@ -124,7 +121,16 @@ class FigureWidget : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  /// Makes the plot's items anew: the band, the baseline's and the run's, the cursor's.
   void rebuild();
+  void clearItems();  ///< rebuild's first step: detaches the last items (all but the grid)
+  /// A run's (or, `ghost`, the baseline's) paths, and for the run its start markers and measured positions.
+  void addTrajectoryItems(const std::shared_ptr<const RunLog>& log, bool ghost);
+  /// A run's (or, `ghost`, the baseline's) curves against time; on the torque plot the drives' limits.
+  void addTimeItems(const std::shared_ptr<const RunLog>& log, bool ghost);
+  void addDriveLimitItems(const std::shared_ptr<const RunLog>& log);  ///< ±τ_max and the commanded torques
+  void useCompactPens();     ///< setCompact()'s thin curves
+  void applyHiddenCurves();  ///< hides the items hidden_ names, and marks their legend entries so
   void createCursor();  ///< the cursor's items, hidden, once per rebuild
   void updateCursor();  ///< moves them to cursor_t_ (or hides them)
   /// A sample's lines of the cursor box, each title with `suffix` (the run's: its visible curves).
@@ -185,76 +191,5 @@ class FigureWidget : public QWidget {
   bool user_view_ = false;
   bool interactive_ = false;
 };
-
-/// A Monte Carlo evaluation's scores: histograms of MSE x, y and θ over the runs that did not
-/// diverge (logarithmic bins), each channel's p95 marked.
-class DistributionWidget : public QWidget {
- public:
-  explicit DistributionWidget(QWidget* parent = nullptr);
-  ~DistributionWidget() override;
-  void setResult(const MonteCarloResult& result);
-  QwtPlot* plot() const { return plot_; }
-  void setTextVisible(bool visible);
-
- private:
-  QwtPlot* plot_;
-  QString title_;
-};
-
-/// The PSO convergence figure (the paper's Fig. 4): best and mean fitness per iteration, log scale.
-class ConvergenceWidget : public QWidget {
- public:
-  explicit ConvergenceWidget(QWidget* parent = nullptr);
-  ~ConvergenceWidget() override;
-  QwtPlot* plot() const { return plot_; }
-  /// iterations' best and mean fitness; values at or above infeasible_from (diverged) are left out.
-  void setHistory(const std::vector<OptimiserIteration>& history, double infeasible_from, const QString& objective);
-  /// The optimiser the history comes from (a name of optimisers()): "PSO convergence" and "mean of
-  /// the swarm" for pso, "cmaes convergence" and "mean of the population" for another.
-  void setOptimiser(const std::string& name);
-  void setTextVisible(bool visible);
-
- private:
-  QwtPlot* plot_;
-  QString y_title_ = "fitness";
-  QString title_ = "PSO convergence";
-  QString mean_label_ = "mean of the swarm";
-};
-
-/// The optimiser's members on two of the tuned parameters inside their search box, the best so
-/// far as a red star: the live particle cloud of the PSO panel.
-class CloudWidget : public QWidget {
- public:
-  explicit CloudWidget(QWidget* parent = nullptr);
-  ~CloudWidget() override;
-  QwtPlot* plot() const { return plot_; }
-  /// The two parameters' names and search boxes.
-  void setAxes(const QString& x_title, double x_lower, double x_upper, const QString& y_title, double y_lower,
-               double y_upper);
-  void setCloud(const QVector<QPointF>& members, std::optional<QPointF> best);
-  std::size_t points() const;  ///< members drawn
-
- private:
-  QwtPlot* plot_;
-  QwtPlotCurve* members_;
-  QwtPlotMarker* best_;
-};
-
-/// A curve as every figure draws it (2 px, antialiased, one point per pixel, in the legend).
-QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, QwtSeriesData<QPointF>* data, const QColor& color,
-                       Qt::PenStyle style, int y_axis = 0 /* QwtPlot::yLeft */);
-
-/// Fonts, colours and the canvas used by every figure, so that print and screen agree.
-void styleFigure(QwtPlot* plot);
-/// Smaller type for plots on screen (titles 9 pt, axes and legend 8 pt); files keep the print sizes.
-void useScreenFonts(QwtPlot& plot);
-
-/// Sets the x and y ranges to cover `data` (plus a margin) with one metre as long on both axes
-/// when the plot is rendered into a rectangle of this logical size.
-void fitEqualScales(QwtPlot& plot, QRectF data, const QSizeF& logical_size);
-/// The same for the plot as laid out on screen (its canvas's own maps).
-void fitEqualScalesOnScreen(QwtPlot& plot, QRectF data);
-/// The rectangle covering the robot's and the reference's paths.
-QRectF pathBounds(const RunLog& log);
 
 }  // namespace wmr::ui

@@ -15,6 +15,8 @@
 #include <qwt_scale_map.h>
 
 #include "plots/plot_exporter.hpp"
+#include "plots/plot_style.hpp"
+#include "plots/study_plots.hpp"
 #include "support/paper_cases.hpp"
 #include "tuning/tuning_run.hpp"
 
