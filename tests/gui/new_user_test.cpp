@@ -453,6 +453,16 @@ class NewUserTest : public QObject {
     QCOMPARE(key->currentText(), QString("plant.robot.mass_kg"));
     QTest::qWait(100);
     QCOMPARE(key->lineEdit()->cursorPosition(), 0);  // scrolled to its start
+    // The keys a row may name, in the scenario file's order (scenario/parameter_paths.hpp).
+    QCOMPARE(key->itemText(0), QString("robot.mass_kg"));
+    // and each whole in the list, however narrow the cell.
+    QVERIFY(key->view()->minimumWidth() >= key->view()->sizeHintForColumn(0));
+    if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) {
+      key->showPopup();
+      QTest::qWait(200);
+      key->view()->window()->grab().save(QString(dir) + "/uncertainty-keys.png");
+      key->hidePopup();
+    }
     u->setRow(rows, "trajectory.radius_m", "relative", "0.1");  // a circle's: a recorded path has none
     QTRY_VERIFY(w.currentResult()->scenario.uncertainty.has_value());
     QTRY_COMPARE(static_cast<int>(w.currentResult()->scenario.uncertainty->parameters.size()), rows + 1);

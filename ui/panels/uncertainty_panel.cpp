@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <QAbstractItemView>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QFormLayout>
@@ -13,6 +14,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -196,6 +198,10 @@ void UncertaintyPanel::addRow(const UncertainParameter& p) {
   for (const std::string& k : keys_) key->addItem(QString::fromStdString(k));
   key->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   key->setMinimumContentsLength(8);
+  // The list shows every key whole, however narrow the cell: elided in the middle, the keys of
+  // one part ("plan...s_kg", "plan...kgm2") could not be told apart.
+  key->view()->setTextElideMode(Qt::ElideNone);
+  key->view()->setMinimumWidth(key->view()->sizeHintForColumn(0) + key->view()->verticalScrollBar()->sizeHint().width() + 8);
   key->setCurrentText(QString::fromStdString(p.key));
   // A key too long for its cell shows its start, not its end: "robot.mass_kg" is another setting
   // than "plant.robot.mass_kg" (issue 27); the tooltip has it whole.
