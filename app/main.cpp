@@ -30,6 +30,7 @@
 #include <QTimer>
 
 #include "main_window.hpp"
+#include "common/demand.hpp"
 #include "io/output_folder.hpp"
 #include "io/session_io.hpp"
 
@@ -230,6 +231,9 @@ int main(int argc, char** argv) {
   QCoreApplication::setApplicationVersion(WMR_VERSION);
   try {
     return run(app);
+  } catch (const wmr::InternalError& e) {
+    std::fprintf(stderr, "wmr-tuner: %s\n", wmr::failureText(e).c_str());
+    return 70;  // EX_SOFTWARE: a bug of this program, not a mistake in the input (exit 2)
   } catch (const std::exception& e) {
     return fail(e.what());
   }

@@ -1,5 +1,6 @@
 #include "main_window.hpp"
 
+#include "common/demand.hpp"
 #include "dialogs/export_dialog.hpp"
 #include "document/edit_history.hpp"
 #include "plots/path_editor.hpp"
@@ -679,7 +680,7 @@ bool MainWindow::guarded(const std::function<void()>& action) {
     action();
     return true;
   } catch (const std::exception& e) {
-    showError(QString::fromStdString(e.what()));
+    showError(QString::fromStdString(failureText(e)));
     return false;
   }
 }

@@ -39,6 +39,8 @@ bool BatchEvaluator::operator()(const std::vector<Point>& points, std::vector<do
     try {
       f = problem_.fitness(points[i]);
       if (std::isnan(f)) failure = "fitness returned NaN";
+    } catch (const InternalError&) {
+      throw;  // a bug is not a failed point: it ends the run and is shown as one
     } catch (const std::exception& e) {
       failure = std::string("fitness threw: ") + e.what();
     }

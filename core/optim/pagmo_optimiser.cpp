@@ -19,6 +19,7 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
+#include "common/demand.hpp"
 #include "common/value_check.hpp"
 #include "optim/parallel_for.hpp"
 
@@ -258,6 +259,8 @@ OptimiserResult PagmoOptimiser::run(const Problem& problem, std::uint64_t seed, 
       return OptimiserStatus::Cancelled;
     } catch (const BudgetSpent&) {
       return OptimiserStatus::Completed;
+    } catch (const InternalError&) {
+      throw;  // a bug stays one, not an error of the algorithm
     } catch (const std::exception& e) {
       throw std::runtime_error(options_.algorithm + ": " + pagmoMessage(e));
     }

@@ -3,6 +3,7 @@
 #include <QStandardPaths>
 #include <QString>
 
+#include "common/demand.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_reader.hpp"
 
@@ -51,7 +52,7 @@ std::optional<Session> RecoveryFile::load(std::string* error) const {
   try {
     return loadSessionFile(file_);
   } catch (const std::exception& e) {
-    if (error) *error = e.what();
+    if (error) *error = failureText(e);
     return std::nullopt;
   }
 }

@@ -7,6 +7,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "common/demand.hpp"
 #include "plots/figure_set.hpp"
 #include "plots/figure_widget.hpp"
 
@@ -97,7 +98,7 @@ void CasesPanel::request(const Scenario& edited) {
       s.validate();
     } catch (const std::exception& e) {
       table_->item(static_cast<int>(i), kStatus)->setText("not run");
-      table_->item(static_cast<int>(i), kStatus)->setToolTip(QString::fromStdString(e.what()));
+      table_->item(static_cast<int>(i), kStatus)->setToolTip(QString::fromStdString(failureText(e)));
       continue;
     }
     workers_[i]->request(std::move(s));

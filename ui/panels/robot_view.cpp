@@ -18,6 +18,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "common/demand.hpp"
 #include "arena/arena_scene.hpp"
 #include "arena/arena_widget.hpp"
 #include "arena/offscreen_renderer.hpp"
@@ -43,7 +44,7 @@ void ImageArena::paintEvent(QPaintEvent*) {
     draw();
   } catch (const std::exception& e) {
     // An exception must not leave a paint event (Qt does not allow it): say why in the view.
-    failure = QString::fromStdString(e.what());
+    failure = QString::fromStdString(failureText(e));
   }
   QPainter painter(this);
   if (failure.isEmpty()) {

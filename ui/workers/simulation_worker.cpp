@@ -1,5 +1,6 @@
 #include "workers/simulation_worker.hpp"
 
+#include "common/demand.hpp"
 #include "study/population.hpp"
 
 namespace wmr::ui {
@@ -88,7 +89,7 @@ void SimulationWorker::loop(std::stop_token stop) {
                        std::to_string(job.second.simulation.sampleCount() + 1) +
                        " samples): shorten the duration or lengthen T0";
     } catch (const std::exception& e) {
-      delivery.error = e.what();
+      delivery.error = failureText(e);
     }
     // A failure is never lost and never fatal: the window says why and keeps the last run on screen.
     // Stopped after its last sample is stopped all the same: never shown over "run stopped".
@@ -122,7 +123,7 @@ void SimulationWorker::runPopulation(const Scenario& scenario, std::uint64_t gen
   } catch (const std::bad_alloc&) {
     delivery.error = "not enough memory for the population's runs: fewer robots, a shorter duration or a longer T0";
   } catch (const std::exception& e) {
-    delivery.error = e.what();
+    delivery.error = failureText(e);
   }
   deliver(std::move(delivery));
 }

@@ -3,6 +3,7 @@
 #include <exception>
 #include <utility>
 
+#include "common/demand.hpp"
 #include "study/robust_tuning.hpp"
 
 namespace wmr::ui {
@@ -61,7 +62,7 @@ bool TuningWorker::start(TuningJob job) {
       outcome.record =
           std::make_shared<const TuningRecord>(tuneUnderUncertainty(job.scenarios, job.request, observer, stop));
     } catch (const std::exception& e) {
-      outcome.error = e.what();
+      outcome.error = failureText(e);
     }
     {
       const std::lock_guard lock(mutex_);

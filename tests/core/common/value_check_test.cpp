@@ -26,6 +26,25 @@ TEST(DemandTest, ABrokenInvariantThrowsALogicErrorNamingTheFileTheLineAndTheCond
   EXPECT_NO_THROW(WMR_DEMAND(2 > 1));
 }
 
+TEST(DemandTest, ABrokenInvariantIsShownAsABugNeverAsBadInput) {
+  // No handler of bad input (std::invalid_argument) takes it; shown, it says it is a bug.
+  bool as_bad_input = false;
+  try {
+    try {
+      WMR_DEMAND(false);
+    } catch (const std::invalid_argument&) {
+      as_bad_input = true;
+    }
+  } catch (const std::exception& e) {
+    EXPECT_TRUE(isInternalError(e));
+    EXPECT_EQ(failureText(e).rfind("internal error (a bug of WMR Tuner, please report it): ", 0), 0u) << failureText(e);
+  }
+  EXPECT_FALSE(as_bad_input);
+  const std::invalid_argument bad("robot.mass_kg: expected a number > 0, got -1");
+  EXPECT_FALSE(isInternalError(bad));
+  EXPECT_EQ(failureText(bad), "robot.mass_kg: expected a number > 0, got -1");
+}
+
 TEST(ValueRuleTest, EachRuleNamesTheFieldAndTheValue) {
   const auto message = [](ValueRule rule, double v) {
     return testing::invalidArgumentMessage([&] { requireRule("f", rule, v); });

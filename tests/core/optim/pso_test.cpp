@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/demand.hpp"
+
 #include "support/paper_cases.hpp"
 
 namespace wmr {
@@ -170,6 +172,19 @@ TEST(PsoTest, NaNAndThrowingFitnessCountAsInfinityAndAreLogged) {
   EXPECT_TRUE(saw_nan);
   for (const OptimiserIteration& it : r.history)
     for (double f : it.fitness) EXPECT_FALSE(std::isnan(f));
+}
+
+TEST(PsoTest, ABrokenInvariantInTheFitnessEndsTheRunAsAnInternalErrorNotAFailedPoint) {
+  struct Buggy : Sphere {
+    Buggy() : Sphere(2) {}
+    double fitness(std::span<const double> x) const override {
+      WMR_DEMAND(x[0] <= 3.0);  // a bug met at some points of the box
+      return Sphere::fitness(x);
+    }
+  };
+  PsoOptions o;
+  o.iterations = 20;
+  EXPECT_THROW(minimise(Buggy(), o), InternalError);
 }
 
 TEST(PsoTest, AnExceptionOfTheProblemItselfReachesTheCaller) {
