@@ -131,7 +131,7 @@ int runWindow(QApplication& app, const wmr::CommandLine& cl, const wmr::Scenario
     writeFileAtomic(cl.screenshot, "");
     std::filesystem::remove(cl.screenshot);
   }
-  ui::MainWindow window(std::move(builtins), WMR_VERSION, first_case);
+  ui::MainWindow window(std::move(builtins), WMR_VERSION, builtinRegistry(), first_case);
   if (scenario_file) window.openScenario(*scenario_file, QString::fromStdString(cl.scenarios.front()));
   if (session) window.openSession(*session, QString::fromStdString(cl.session));
   window.show();

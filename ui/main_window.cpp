@@ -117,8 +117,9 @@ std::filesystem::path toPath(const QString& path) { return std::filesystem::path
 
 }  // namespace
 
-MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, const std::string& first_case, QWidget* parent)
-    : QMainWindow(parent), doc_(std::move(builtins)), version_(std::move(version)) {
+MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, const Registry& registry,
+                       const std::string& first_case, QWidget* parent)
+    : QMainWindow(parent), registry_(registry), doc_(std::move(builtins)), version_(std::move(version)) {
   setObjectName("main-window");
   sim_ = new SimulationWorker(this);
   baseline_sim_ = new SimulationWorker(this);
@@ -203,7 +204,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     addDockWidget(area, d);
     return d;
   };
-  scenario_ = new ScenarioPanel(doc_.builtinNames(), this);
+  scenario_ = new ScenarioPanel(doc_.builtinNames(), registry_, this);
   gains_ = new GainsPanel(this);
   plant_ = new PlantPanel(this);
   uncertainty_ = new UncertaintyPanel(this);
@@ -701,7 +702,7 @@ bool MainWindow::openFile(const QString& path) {
 
 bool MainWindow::openScenarioFile(const QString& path) {
   Scenario s;
-  if (!guarded([&] { s = loadScenarioFile(toPath(path)); })) return false;
+  if (!guarded([&] { s = loadScenarioFile(toPath(path), registry_); })) return false;
   return openScenario(s, path);
 }
 
@@ -724,7 +725,7 @@ bool MainWindow::openRecordedPath(const QString& path) {
         const std::string name = QFileInfo(path).fileName().toStdString();
         std::vector<PathPoint> samples = readRecordedCsv(toPath(path), name);
         if (s.trajectory.typeName() != "recorded")
-          s.trajectory = TrajectorySpec::defaults(builtinRegistry().trajectory("recorded"));
+          s.trajectory = TrajectorySpec::defaults(registry_.trajectory("recorded"));
         s.trajectory.points = std::move(samples);
         // Validated and fitted: throws for bad points or a path no spline follows.
         const std::shared_ptr<const Trajectory> reference = s.trajectory.shared();
@@ -790,7 +791,7 @@ bool MainWindow::saveScenarioFile(const QString& path) {
 
 bool MainWindow::openSessionFile(const QString& path) {
   Session session;
-  if (!guarded([&] { session = loadSessionFile(toPath(path)); })) return false;
+  if (!guarded([&] { session = loadSessionFile(toPath(path), registry_); })) return false;
   return openSession(session, path);
 }
 
@@ -1016,7 +1017,7 @@ void MainWindow::applyGainSet(int index) {
   if (index < 0 || index >= static_cast<int>(gain_sets_->sets().size())) return;
   const GainSet set = gain_sets_->sets()[static_cast<std::size_t>(index)];
   // The set's controller and gains in one edit (one undo step).
-  const std::shared_ptr<const ControllerType> controller = builtinRegistry().controller(set.controller);
+  const std::shared_ptr<const ControllerType> controller = registry_.controller(set.controller);
   {
     const QSignalBlocker block(scenario_->controllerBox());
     scenario_->controllerBox()->setCurrentText(QString::fromStdString(set.controller));
@@ -1138,7 +1139,7 @@ bool MainWindow::confirmOverwrite(const QString& path) {
   // The file as it is now: another window or program may have saved another case there.
   std::string held;
   try {
-    held = loadSessionFile(toPath(path)).scenario.name;
+    held = loadSessionFile(toPath(path), registry_).scenario.name;
   } catch (const std::exception&) {
     if (!QFileInfo::exists(path)) return true;  // gone: nothing to lose
     held = "something other than a session of this window";
@@ -1242,7 +1243,7 @@ void MainWindow::saveRecoveryNow() {
 bool MainWindow::offerRecovery() {
   if (!recovery_->exists()) return false;
   std::string error;
-  const std::optional<Session> session = recovery_->load(&error);
+  const std::optional<Session> session = recovery_->load(registry_, &error);
   if (!session) {
     showError(QString::fromStdString("the recovery file of the last session does not read, and is left as it is: " + error));
     return false;

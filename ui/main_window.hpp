@@ -52,8 +52,10 @@ class MainWindow : public QMainWindow {
  public:
   /// builtins: the six paper cases (their order is the menu's); the window opens with
   /// `first_case` loaded and simulated.
-  MainWindow(std::vector<Scenario> builtins, std::string version, const std::string& first_case = "circle-1",
-             QWidget* parent = nullptr);
+  /// registry: the controllers and path types the window offers and reads files with (app/ passes
+  /// the built-in one; ui/ never reaches for a global registry).
+  MainWindow(std::vector<Scenario> builtins, std::string version, const Registry& registry,
+             const std::string& first_case = "circle-1", QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // The actions. Each shows its own error (message box) and returns false on failure, keeping
@@ -219,6 +221,7 @@ class MainWindow : public QMainWindow {
   void exportFiguresDialog();
   void saveScenarioDialog();
 
+  const Registry& registry_;
   SessionDocument doc_;
   std::string version_;
   std::size_t runs_shown_ = 0, tuning_draws_ = 0, bands_shown_ = 0;

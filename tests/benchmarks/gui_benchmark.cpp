@@ -278,7 +278,7 @@ int main(int argc, char** argv) {
   QApplication::setFont(QFont("DejaVu Sans", 10));
   std::vector<Scenario> builtins;
   for (const std::string& name : testing::kPaperCaseNames) builtins.push_back(testing::loadPaperCase(name));
-  MainWindow w(builtins, "bench");
+  MainWindow w(builtins, "bench", builtinRegistry());
   w.setDialogHandlers([](const QString& m) { std::fprintf(stderr, "error: %s\n", m.toLocal8Bit().constData()); },
                       [](const QString&) { return QMessageBox::Discard; });
   w.resize(1400, 900);

@@ -491,7 +491,7 @@ class NewUserTest : public QObject {
       settings.remove("window/state");
     }
     const auto start = [] {
-      auto w = std::make_unique<MainWindow>(testing::builtins(), "test");
+      auto w = std::make_unique<MainWindow>(testing::builtins(), "test", builtinRegistry());
       w->setDialogHandlers([](const QString&) {}, [](const QString&) { return QMessageBox::Discard; });
       w->show();
       QTest::qWait(50);

@@ -36,7 +36,7 @@ class WindowFixture {
     errors.clear();
     questions.clear();
     answer = QMessageBox::Discard;
-    window_ = std::make_unique<ui::MainWindow>(builtins(), "test");
+    window_ = std::make_unique<ui::MainWindow>(builtins(), "test", builtinRegistry());
     window_->setDialogHandlers([this](const QString& m) { errors << m; },
                                [this](const QString& q) {
                                  questions << q;

@@ -89,6 +89,11 @@ check_ui() {
       done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*<\([^>]*\)>.*/\1/p' "$file")
     done
   done
+  # The window is given its registry (app/ passes the built-in one): nothing in ui/ reaches for it.
+  while IFS= read -r line; do
+    echo "layering: ${line#"$ui"/} calls builtinRegistry(): ui/ takes the registry it is given" >&2
+    bad=1
+  done < <(grep -rn --include='*.hpp' --include='*.cpp' 'builtinRegistry()' "$ui" | cut -d: -f1,2)
   return $bad
 }
 
@@ -124,6 +129,8 @@ if [[ "${1:-}" == "--self-test" ]]; then
   if check_ui "$tmp/ui" "$tmp/core" "$tmp/qt/QtCore" 2>/dev/null; then echo "layering self-test: an include of a ui folder not allowed passed" >&2; exit 1; fi
   printf '#include "main_window.hpp"\n' > "$tmp/ui/doc/d.hpp"
   if check_ui "$tmp/ui" "$tmp/core" "$tmp/qt/QtCore" 2>/dev/null; then echo "layering self-test: a window header in a ui folder passed" >&2; exit 1; fi
+  printf '#include <QObject>\nint n = builtinRegistry().controllers().size();\n' > "$tmp/ui/doc/d.hpp"
+  if check_ui "$tmp/ui" "$tmp/core" "$tmp/qt/QtCore" 2>/dev/null; then echo "layering self-test: builtinRegistry() in ui/ passed" >&2; exit 1; fi
   echo "layering self-test: upward and Qt includes are caught, in core/ and in ui/'s folders"
   exit 0
 fi

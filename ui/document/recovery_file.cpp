@@ -47,10 +47,10 @@ bool RecoveryFile::exists() const {
   return std::filesystem::is_regular_file(file_, ec);
 }
 
-std::optional<Session> RecoveryFile::load(std::string* error) const {
+std::optional<Session> RecoveryFile::load(const Registry& registry, std::string* error) const {
   if (!exists()) return std::nullopt;
   try {
-    return loadSessionFile(file_);
+    return loadSessionFile(file_, registry);
   } catch (const std::exception& e) {
     if (error) *error = failureText(e);
     return std::nullopt;

@@ -33,7 +33,7 @@ class RecoveryFile {
   void remove();
   /// The session a previous run left, if its file is there and reads; a file that does not read
   /// is reported in `error` and left for the user to look at.
-  std::optional<Session> load(std::string* error = nullptr) const;
+  std::optional<Session> load(const Registry& registry, std::string* error = nullptr) const;
   bool exists() const;
   /// Blocks until every posted text is on disk (tests).
   void flush();

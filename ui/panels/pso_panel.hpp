@@ -141,7 +141,12 @@ class PsoPanel : public QWidget {
   TuningSnapshot last_;
   PsoOptions kept_;  ///< the request's options as last set: those the panel has no box for are kept
   std::string current_case_;
-  ParameterMask used_ = builtinRegistry().controllers().front()->reads;  ///< by the controller being tuned
+  /// By the controller being tuned (setController; until then the seven gains).
+  ParameterMask used_ = [] {
+    ParameterMask m{};
+    for (std::size_t i = 0; i < Gains::kCount; ++i) m[i] = true;
+    return m;
+  }();
 };
 
 }  // namespace wmr::ui

@@ -33,7 +33,8 @@ QDoubleSpinBox* numberBox(QWidget* parent, double max, int decimals, const QStri
 }
 }  // namespace
 
-ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget* parent) : QWidget(parent) {
+ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, const Registry& registry, QWidget* parent)
+    : QWidget(parent), registry_(registry) {
   auto* layout = new QVBoxLayout(this);
   auto* top = new QHBoxLayout();
   case_ = new QComboBox(this);
@@ -53,7 +54,7 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
   auto* form = new QFormLayout();
   controller_ = new QComboBox(this);
   QStringList tips;
-  for (const auto& type : builtinRegistry().controllers()) {
+  for (const auto& type : registry_.controllers()) {
     controller_->addItem(QString::fromStdString(type->name));
     tips << QString::fromStdString(type->name + ": " + type->description);
   }
@@ -124,7 +125,7 @@ ScenarioPanel::ScenarioPanel(const std::vector<std::string>& case_names, QWidget
 }
 
 std::shared_ptr<const ControllerType> ScenarioPanel::controller() const {
-  return builtinRegistry().controller(controller_->currentText().toStdString());
+  return registry_.controller(controller_->currentText().toStdString());
 }
 
 void ScenarioPanel::buildReferenceRows(const TrajectoryType& type) {

@@ -27,7 +27,8 @@ class ScenarioPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit ScenarioPanel(const std::vector<std::string>& case_names, QWidget* parent = nullptr);
+  /// registry: the controllers the panel offers (the window's, never a global one).
+  ScenarioPanel(const std::vector<std::string>& case_names, const Registry& registry, QWidget* parent = nullptr);
 
   /// Shows the scenario (no edited()). `case_name` selects the built-in entry; empty: a file's.
   void setScenario(const Scenario& scenario, const std::string& case_name);
@@ -67,6 +68,7 @@ class ScenarioPanel : public QWidget {
   void saveRequested();
 
  private:
+  const Registry& registry_;
   /// A form row whose box sets the file key `key`: errors on that key are told by `label`.
   void addKeyedRow(QFormLayout* form, const QString& label, QWidget* box, const QString& key);
 
