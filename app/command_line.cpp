@@ -323,7 +323,7 @@ CommandLine parseCommandLine(const QStringList& arguments) {
     t.optimiser_options[key] = value;
     validateOptions(optimiser_type.options, t.optimiser_options, "--optimizer-option", " ");
   }
-  if (t.optimiser != "pso")
+  if (!optimiser_type.uses_pso_options)
     for (const auto* opt : {&preset_opt, &particles_opt, &iterations_opt, &c1_opt, &c2_opt, &inertia_opt, &stall_opt, &clamp_opt})
       if (parser.isSet(*opt))
         throwInvalid("--" + opt->names().front().toStdString(), "--optimizer pso with it (a PSO setting)",

@@ -217,7 +217,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   history_view->setToolTip("Every change of the gains and the settings since the case was loaded: click one to go back "
                            "to it (Ctrl+Z undoes, Ctrl+Shift+Z redoes)");
   scenario_dock_ = dock("Scenario", "dock-scenario", scenario_, Qt::LeftDockWidgetArea, true);
-  gain_sets_ = new GainSetsPanel(this);
+  gain_sets_ = new GainSetsPanel(registry_, this);
   auto* gains_column = new QWidget(this);
   auto* gains_layout = new QVBoxLayout(gains_column);
   gains_layout->setContentsMargins(0, 0, 0, 0);

@@ -129,7 +129,7 @@ nlohmann::json tuningJson(const TuningRecord& t) {
       {"joint", t.scenarios.size() > 1},
       {"optimiser", t.request.optimiser},
       {"preset", presetName(t.request.preset)},
-      {"options", t.request.optimiser == "pso" ? optimiserOptionsJson(t.request.pso) : nlohmann::json(resolvedOptions(t.request))},
+      {"options", optimiserNamed(t.request.optimiser, "optimiser").uses_pso_options ? optimiserOptionsJson(t.request.pso) : nlohmann::json(resolvedOptions(t.request))},
       {"seed", t.request.seed},
       {"objective", to.objective},
       {"effort_weight", to.effort_weight},

@@ -15,7 +15,7 @@ namespace {
 constexpr double kMaxEvaluations = 10000000;  // the largest budget a request may plan
 
 OptimiserType psoType() {
-  return {"pso", "particle swarm, eq. (40-41): the paper's optimiser, with its presets",
+  OptimiserType t{"pso", "particle swarm, eq. (40-41): the paper's optimiser, with its presets",
           {},
           [](const TuningRequest& r) { return r.pso.particles * r.pso.iterations; },
           [](const TuningRequest& request, const Point& start, std::size_t cap) -> std::unique_ptr<Optimiser> {
@@ -35,7 +35,11 @@ OptimiserType psoType() {
           [](const TuningRequest& r) {
             return presetName(r.preset) + " " + std::to_string(r.pso.particles) + " × " + std::to_string(r.pso.iterations);
           },
-          [](const TuningRequest& r) { return r.pso.particles; }};
+          [](const TuningRequest& r) { return r.pso.particles; },
+          /*uses_pso_options=*/true,
+          /*title=*/"PSO",
+          /*members_word=*/"swarm"};
+  return t;
 }
 
 // A pagmo algorithm's options: its population and budget, then its own.
@@ -164,7 +168,9 @@ std::unique_ptr<Optimiser> makeOptimiser(const TuningRequest& request, const Poi
 }
 
 std::string methodText(const TuningRequest& request) {
-  std::string text = request.optimiser == "pso" ? "pso " + presetName(request.preset) : request.optimiser;
+  std::string text = optimiserNamed(request.optimiser, "optimiser").uses_pso_options
+                         ? request.optimiser + " " + presetName(request.preset)
+                         : request.optimiser;
   if (request.polish.on()) text += " + " + request.polish.method + " (" + percent(request.polish.share) + ")";
   return text;
 }
@@ -178,7 +184,7 @@ std::string settingsText(const TuningRequest& request) {
   if (!request.polish.on()) return type.settings(request);
   const auto [global, polish] = stages(request, Point(request.tuning.bounds.lower.size(), 0.0));
   TuningRequest cut = request;  // the global stage as it runs: its share of the budget
-  if (request.optimiser == "pso") cut.pso.iterations = global->plannedIterations();
+  if (optimiserNamed(request.optimiser, "optimiser").uses_pso_options) cut.pso.iterations = global->plannedIterations();
   else cut.optimiser_options["evaluations"] = static_cast<double>(type.evaluations(request) - polish);
   return type.settings(cut) + ", then " + request.polish.method + " on the last " + std::to_string(polish) +
          " simulations (" + percent(request.polish.share) + " of " + std::to_string(type.evaluations(request)) +

@@ -36,6 +36,14 @@ struct OptimiserType {
   std::function<std::string(const TuningRequest&)> budget;
   /// The simulations of one generation (what a polish reports at a time).
   std::function<std::size_t(const TuningRequest&)> generation_size;
+  /// Its options are the request's `pso` fields (preset, particles, iterations, c1, …) rather than
+  /// `options`: the PSO flags, the dock's swarm boxes and the report's options are its.
+  bool uses_pso_options = false;
+  /// As figures title it ("PSO convergence"); empty: the name.
+  std::string title;
+  /// What its generation is called in figures ("swarm", "population").
+  std::string members_word = "population";
+  const std::string& shownTitle() const { return title.empty() ? name : title; }
 };
 
 /// Every optimiser, the default first; immutable.

@@ -16,20 +16,21 @@
 namespace wmr::ui {
 
 namespace {
-QString setTip(const GainSet& g) {
+QString setTip(const GainSet& g, const Registry& registry) {
   QStringList gains;
   for (std::size_t i = 0; i < Gains::kCount; ++i)
     gains << QString::fromUtf8(kParameters[i].label.data(), static_cast<int>(kParameters[i].label.size())) + " = " +
                  QString::number(g.params.gains[i], 'g', 17);
   QString tip = QString::fromStdString(g.controller) + ": " + gains.join(", ");
-  if (g.controller == "fopid")
+  const std::shared_ptr<const ControllerType> type = registry.findController(g.controller);
+  if ((type && type->fractional) || !(g.params.fractional == FractionalParams{}))
     tip += QString(", λ = %1, μ = %2").arg(g.params.fractional.lambda, 0, 'g', 17).arg(g.params.fractional.mu, 0, 'g', 17);
   if (!g.note.empty()) tip += "\n" + QString::fromStdString(g.note);
   return tip;
 }
 }  // namespace
 
-GainSetsPanel::GainSetsPanel(QWidget* parent) : QWidget(parent) {
+GainSetsPanel::GainSetsPanel(const Registry& registry, QWidget* parent) : QWidget(parent), registry_(registry) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   auto* title = new QLabel("<b>Gain sets</b>", this);
@@ -164,7 +165,7 @@ void GainSetsPanel::rebuild() {
   for (const GainSet& g : sets_) {
     auto* item = new QListWidgetItem(QString::fromStdString(g.name), list_);
     item->setFlags(item->flags() | Qt::ItemIsEditable);
-    item->setToolTip(setTip(g));
+    item->setToolTip(setTip(g, registry_));
   }
   list_->setCurrentRow(std::min(row, list_->count() - 1));
   apply_->setEnabled(list_->currentRow() >= 0);

@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include "io/gain_sets.hpp"
+#include "scenario/registry.hpp"
 
 class QLineEdit;
 class QListWidget;
@@ -18,7 +19,8 @@ class GainSetsPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit GainSetsPanel(QWidget* parent = nullptr);
+  /// registry: tells which controllers read λ and μ (shown in a set's tooltip).
+  explicit GainSetsPanel(const Registry& registry, QWidget* parent = nullptr);
 
   const GainLibrary& sets() const { return sets_; }
   void setSets(GainLibrary sets);
@@ -43,6 +45,7 @@ class GainSetsPanel : public QWidget {
   void changed();                  ///< the library changed (for the session's "modified")
 
  private:
+  const Registry& registry_;
   void rebuild();
   void showMessage(const QString& text);
   /// Whether a set other than `except` is called `name`.

@@ -497,7 +497,8 @@ void PsoPanel::showOptimiserOptions(const OptionValues& values) {
 
 void PsoPanel::enableForOptimiser(bool running) {
   // The swarm's boxes are pso's options; another optimiser has its own group above them.
-  const bool pso = optimiser_->currentText() == "pso";
+  const OptimiserType& type = optimiserNamed(optimiser_->currentText().toStdString(), "optimiser");
+  const bool pso = type.uses_pso_options;
   for (QWidget* w : std::initializer_list<QWidget*>{preset_, particles_, iterations_, c1_, c2_, inertia_, inertia_end_,
                                                      constriction_, clamp_, stall_})
     w->setEnabled(!running && pso);
@@ -505,7 +506,7 @@ void PsoPanel::enableForOptimiser(bool running) {
   optimiser_->setEnabled(!running);
   polish_->setEnabled(!running);
   polish_share_->setEnabled(!running && polish_->currentText() != "none");
-  start_->setText(pso ? "Start PSO" : "Start " + optimiser_->currentText());
+  start_->setText("Start " + QString::fromStdString(type.shownTitle()));
 }
 
 void PsoPanel::resizeEvent(QResizeEvent* event) {
@@ -529,7 +530,8 @@ void PsoPanel::setRunning(bool running) {
   if (running) {
     apply_->setEnabled(false);
     // pso plans its iterations; another optimiser's count comes with the first generation.
-    progress_->setRange(0, optimiser_->currentText() == "pso" ? iterations_->value() : 1);
+    const bool pso = optimiserNamed(optimiser_->currentText().toStdString(), "optimiser").uses_pso_options;
+    progress_->setRange(0, pso ? iterations_->value() : 1);
     progress_->setValue(0);
     status_->setText("starting…");
     convergence_->setOptimiser(optimiser_->currentText().toStdString());

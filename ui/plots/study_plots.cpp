@@ -20,6 +20,7 @@
 #include <qwt_text.h>
 
 #include "plots/plot_style.hpp"
+#include "tuning/optimisers.hpp"
 
 namespace wmr::ui {
 
@@ -154,9 +155,11 @@ void ConvergenceWidget::setHistory(const std::vector<OptimiserIteration>& histor
 }
 
 void ConvergenceWidget::setOptimiser(const std::string& name) {
-  const bool pso = name == "pso";
-  title_ = pso ? QString("PSO convergence") : QString::fromStdString(name) + " convergence";
-  mean_label_ = pso ? "mean of the swarm" : "mean of the population";
+  // An optimiser this program no longer has (an old session's) is titled by its name.
+  const std::vector<OptimiserType>& all = optimisers();
+  const auto it = std::find_if(all.begin(), all.end(), [&](const OptimiserType& t) { return t.name == name; });
+  title_ = QString::fromStdString(it != all.end() ? it->shownTitle() : name) + " convergence";
+  mean_label_ = QString::fromStdString("mean of the " + (it != all.end() ? it->members_word : std::string("population")));
   QwtText title = plot_->title();  // keeps its font
   if (title.isEmpty()) return;       // texts hidden (setTextVisible(false)) stay hidden
   title.setText(title_);
