@@ -29,13 +29,214 @@ Simulator::Simulator(const Trajectory& trajectory, const Controller& controller,
   plant.settings().validateFor(settings_.duration_s, settings_.sample_period_s);
 }
 
+namespace {
+
+/// The plant's integration over one run (docs/model.md §7, §10): the state, the torque acting on
+/// it, the integrators and the disturbance's edges. Each path of the integration is a named
+/// function: the paper's plant, the kinematic (velocity-actuated) model, the plant with forces
+/// (and its stiff friction pieces), over an interval cut at the disturbance's edges.
+class PlantIntegration {
+ public:
+  PlantIntegration(const Plant& plant, const SimulationSettings& settings, bool velocity_actuated,
+                   const PlantState& initial, RunSummary& summary)
+      : state(initial), plant_(plant), settings_(settings), velocity_actuated_(velocity_actuated),
+        friction_(plant.hasFriction()), substeps_(settings.substeps()), t0_(settings.sample_period_s),
+        limits_(settings.limits), adaptive_(settings.tolerance, settings.step_s), edges_(plant.disturbanceEdges()),
+        summary_(summary) {}
+
+  /// Integrates [t_start, t_start + span), cut at the disturbance's steps inside it (integration
+  /// edges: each piece's stages see the step on the piece's side, the piece's end stage included;
+  /// at its end the step is the next piece's). Returns the time a check failed, if one did.
+  std::optional<double> integrate(double t_start, double span) {
+    double a = t_start;
+    const double b = t_start + span;
+    // An edge within rounding of an end is at that end: the piece's side alone decides it.
+    const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * (1.0 + std::abs(y)); };
+    if (!velocity_actuated_)
+      for (const double e : edges_) {
+        if (e <= a || e >= b || near(e, a) || near(e, b)) continue;
+        piece_side_ = 0.5 * (a + e);
+        if (const std::optional<double> failed = integratePiece(a, e - a)) return failed;
+        a = e;
+      }
+    piece_side_ = 0.5 * (a + b);
+    return integratePiece(a, a == t_start ? span : b - a);
+  }
+  std::size_t adaptiveEvaluations() const { return adaptive_.evaluations(); }
+
+  PlantState state;
+  WheelTorque tau = WheelTorque::Zero();  ///< the torque acting on the plant now
+
+ private:
+  std::optional<double> integratePiece(double t_start, double span) {
+    // The paper's plant gets a right-hand side of its own: through Plant::derivative's branch the
+    // returned state is copied through memory, which stalls (measured: 0.86 ms against 0.43 ms).
+    if (velocity_actuated_) return advance(kinematicRhs, t_start, span);
+    if (plant_.hasForces()) return advanceForced(t_start, span);
+    const RobotDynamics& dynamics = plant_.dynamics();
+    return advance([&](double, const PlantState& s) { return dynamics.derivative(s, tau); }, t_start, span);
+  }
+
+  static PlantState kinematicRhs(double, const PlantState& s) {
+    using namespace state_index;
+    PlantState d;
+    d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0, s[kV];
+    return d;
+  }
+  /// With friction or disturbance (docs/model.md §10); `piece_side_` is a time inside the piece.
+  PlantState forcedRhs(double t, const PlantState& s) const { return plant_.forcedDerivative(t, piece_side_, s, tau, true); }
+  PlantState smoothRhs(double t, const PlantState& s) const { return plant_.forcedDerivative(t, piece_side_, s, tau, false); }
+
+  /// Inside a hold the yaw coupling can grow ω by orders of magnitude (docs/model.md §8), so the
+  /// velocity limits are checked after every RK4 substep, not only at the samples: a run stops
+  /// before its numbers become meaningless.
+  bool outOfBounds(const PlantState& s) const {
+    using namespace state_index;
+    return !s.allFinite() || std::abs(s[kV]) > limits_.max_speed_mps || std::abs(s[kOmega]) > limits_.max_yaw_rate_radps;
+  }
+  /// A whole period takes the settings' n substeps, a part of one (the two sides of a delay) the
+  /// fewest of at most step_s.
+  std::size_t stepsFor(double span) const {
+    return span == t0_ ? substeps_ : static_cast<std::size_t>(std::max(1.0, std::ceil(span / settings_.step_s - 1e-9)));
+  }
+
+  /// RK4 (or RK45) of a right-hand side over [t_start, t_start + span).
+  template <typename Rhs>
+  std::optional<double> advance(const Rhs& rhs, double t_start, double span) {
+    if (span <= 0.0) return std::nullopt;
+    if (settings_.integrator == Integrator::Rk45) {
+      if (!adaptive_.integrateAt(rhs, state, t_start, span) || outOfBounds(state)) return t_start + span;
+      return std::nullopt;
+    }
+    const std::size_t steps = stepsFor(span);
+    const double h = span / static_cast<double>(steps);
+    for (std::size_t j = 0; j < steps; ++j) {
+      state = rk4StepAt(rhs, t_start + static_cast<double>(j) * h, state, h);
+      summary_.rhs_evaluations += 4;
+      if (outOfBounds(state)) return t_start + static_cast<double>(j + 1) * h;
+    }
+    return std::nullopt;
+  }
+
+  /// Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): such a
+  /// substep is cut into pieces of at most kStiffPiece_s; a piece still stiff on its own is split
+  /// (Strang): half the rest by RK4, the friction by backward Euler, the other half by RK4.
+  void stiffSubstep(double t, double h) {
+    const auto forced = [this](double tt, const PlantState& s) { return forcedRhs(tt, s); };
+    const auto smooth = [this](double tt, const PlantState& s) { return smoothRhs(tt, s); };
+    const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(h / kStiffPiece_s - 1e-9)));
+    const double piece = h / static_cast<double>(pieces);
+    for (std::size_t p = 0; p < pieces; ++p) {
+      const double tp = t + static_cast<double>(p) * piece;
+      const PlantState rate = forced(tp, state);
+      if (!plant_.frictionStiff(state, rate, piece)) {
+        state = rk4StepFrom(forced, tp, state, rate, piece);
+        summary_.rhs_evaluations += 4;
+      } else {
+        state = rk4StepAt(smooth, tp, state, 0.5 * piece);
+        plant_.frictionImplicitStep(state, piece);
+        state = rk4StepAt(smooth, tp + 0.5 * piece, state, 0.5 * piece);
+        summary_.rhs_evaluations += 9;
+      }
+    }
+  }
+
+  /// Whether two pieces' sides see the same steps (no edge between them).
+  bool sameSide(double a, double b) const {
+    for (const double e : edges_)
+      if ((a >= e) != (b >= e)) return false;
+    return true;
+  }
+
+  /// RK4 on the plant with forces. The disturbance depends on time only, so it is taken once per
+  /// stage time, t, t + h/2 and t + h (the next substep's t), not once per stage. Flattened, so
+  /// that its RK4 stages are inlined as they were when this was a lambda inside Simulator::run
+  /// (without it the forced plants ran 10-20 % slower, BM_PlantEffectsCircleOne); the state and
+  /// the torque are locals for the same reason.
+  [[gnu::flatten]] std::optional<double> advanceForced(double t_start, double span) {
+    if (span <= 0.0) return std::nullopt;
+    if (settings_.integrator == Integrator::Rk45)
+      return advance([this](double t, const PlantState& s) { return forcedRhs(t, s); }, t_start, span);
+    const Plant& plant = plant_;
+    const WheelTorque torque = tau;
+    const double side = piece_side_;
+    const bool friction = friction_;
+    const std::size_t steps = stepsFor(span);
+    const double h = span / static_cast<double>(steps);
+    const auto f = [&](const PlantState& y, const Eigen::Vector2d& d) {
+      return plant.forcedDerivative(y, torque, true, d[0], d[1]);
+    };
+    // A segment starting where the last one ended (the two sides of a delay, the next sample)
+    // reuses its end value: the two times differ by rounding at most.
+    Eigen::Vector2d d0 = std::abs(t_start - last_end_t_) <= 1e-12 * (1.0 + t_start) && sameSide(last_end_side_, side)
+                             ? last_end_accel_
+                             : plant.disturbanceAcceleration(t_start, side);
+    PlantState y = state;
+    std::size_t evaluations = 0;
+    std::optional<double> failed;
+    for (std::size_t j = 0; j < steps; ++j) {
+      const double t = t_start + static_cast<double>(j) * h, t_end = t_start + static_cast<double>(j + 1) * h;
+      const Eigen::Vector2d d1 = plant.disturbanceAcceleration(t_end, side);
+      const PlantState k1 = f(y, d0);
+      if (friction && plant.frictionStiff(y, k1, h)) {
+        state = y;
+        stiffSubstep(t, h);
+        y = state;
+        evaluations += 1;
+      } else {
+        // RK4's later stages are at t + h/2 (twice) and t + h: each takes its disturbance here.
+        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h, side);
+        const auto at = [&](double stage) -> const Eigen::Vector2d& { return stage == t + h ? d1 : dh; };
+        if (friction && plant.slipping(y, k1, h)) {
+          // The usual case: the Coulomb part is constant over the substep (the same numbers as
+          // tanh's ±1 gives, up to the order of the additions).
+          const WheelTorque net = plant.lessCoulomb(y, torque);
+          y = rk4StepFrom([&](double stage, const PlantState& x) {
+            const Eigen::Vector2d& d = at(stage);
+            return plant.slippingDerivative(x, net, d[0], d[1]);
+          }, t, y, k1, h);
+        } else {
+          y = rk4StepFrom([&](double stage, const PlantState& x) { return f(x, at(stage)); }, t, y, k1, h);
+        }
+        evaluations += 4;
+      }
+      d0 = d1;
+      if (outOfBounds(y)) {
+        failed = t_end;
+        break;
+      }
+    }
+    state = y;
+    summary_.rhs_evaluations += evaluations;
+    if (failed) return failed;
+    last_end_t_ = t_start + static_cast<double>(steps) * h;
+    last_end_side_ = side;
+    last_end_accel_ = d0;
+    return std::nullopt;
+  }
+
+  const Plant& plant_;
+  const SimulationSettings& settings_;
+  const bool velocity_actuated_, friction_;
+  const std::size_t substeps_;
+  const double t0_;
+  const DivergenceLimits& limits_;
+  DormandPrince adaptive_;
+  const std::vector<double> edges_;  ///< the disturbance's steps (Plant::disturbanceEdges)
+  double piece_side_ = 0.0;
+  double last_end_t_ = std::nan(""), last_end_side_ = std::nan("");
+  Eigen::Vector2d last_end_accel_ = Eigen::Vector2d::Zero();
+  RunSummary& summary_;
+};
+
+}  // namespace
+
 RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_token stop,
                           std::atomic<std::size_t>* samples_done) const {
   clearUpperVectorState();  // this thread may have inherited a creator's dirty vector state
   using namespace state_index;
   const std::size_t n = settings_.sampleCount();
   const double t0 = settings_.sample_period_s;
-  const std::size_t substeps = settings_.substeps();
   const DivergenceLimits& limits = settings_.limits;
   const Plant& plant = *plant_;
   const bool velocity_actuated = controller_.actuation() == Actuation::Velocity;
@@ -54,154 +255,10 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
   RunSummary summary;
   MetricsAccumulator metrics(t0);
   const std::unique_ptr<ControllerState> memory = controller_.makeState();
-  DormandPrince adaptive(settings_.tolerance, settings_.step_s);
-  PlantState state = initial;
-  WheelTorque tau = WheelTorque::Zero();  // the torque acting on the plant now
-
-  // The paper's plant gets a right-hand side of its own: through Plant::derivative's branch the
-  // returned state is copied through memory, which stalls (measured: 0.86 ms against 0.43 ms).
-  const RobotDynamics& dynamics = plant.dynamics();
-  const auto ideal_rhs = [&](double, const PlantState& s) { return dynamics.derivative(s, tau); };
-  // With friction or disturbance (docs/model.md §10).
-  // The disturbance's steps are integration edges (docs/model.md §10): an interval is cut at a
-  // step inside it, and each piece's stages see the step on the piece's side, the piece's end
-  // stage included (at its end the step is the next piece's). `piece_side` is a time inside the
-  // piece being integrated.
-  const std::vector<double> edges = plant.disturbanceEdges();
-  double piece_side = 0.0;
-  const auto forced_rhs = [&](double t, const PlantState& s) {
-    return plant.forcedDerivative(t, piece_side, s, tau, true);
-  };
-  const auto smooth_rhs = [&](double t, const PlantState& s) {
-    return plant.forcedDerivative(t, piece_side, s, tau, false);
-  };
-  const auto kinematic_rhs = [](double, const PlantState& s) {
-    PlantState d;
-    d << s[kV] * std::cos(s[kTheta]), s[kV] * std::sin(s[kTheta]), s[kOmega], 0.0, 0.0, s[kV];
-    return d;
-  };
-  // Inside a hold the yaw coupling can grow ω by orders of magnitude (docs/model.md §8), so the
-  // velocity limits are checked after every RK4 substep, not only at the samples: a run stops
-  // before its numbers become meaningless. Returns the time the check failed, if it did.
-  const auto out_of_bounds = [&](const PlantState& s) {
-    return !s.allFinite() || std::abs(s[kV]) > limits.max_speed_mps ||
-           std::abs(s[kOmega]) > limits.max_yaw_rate_radps;
-  };
-  // Integrates [t_start, t_start + span): a whole period takes the settings' n substeps, a part of
-  // one (the two sides of a delay) the fewest of at most step_s.
-  const auto steps_for = [&](double span) {
-    return span == t0 ? substeps : static_cast<std::size_t>(std::max(1.0, std::ceil(span / settings_.step_s - 1e-9)));
-  };
-  const auto advance = [&](const auto& rhs, double t_start, double span) -> std::optional<double> {
-    if (span <= 0.0) return std::nullopt;
-    if (settings_.integrator == Integrator::Rk45) {
-      if (!adaptive.integrateAt(rhs, state, t_start, span) || out_of_bounds(state)) return t_start + span;
-      return std::nullopt;
-    }
-    const std::size_t steps = steps_for(span);
-    const double h = span / static_cast<double>(steps);
-    for (std::size_t j = 0; j < steps; ++j) {
-      state = rk4StepAt(rhs, t_start + static_cast<double>(j) * h, state, h);
-      summary.rhs_evaluations += 4;
-      if (out_of_bounds(state)) return t_start + static_cast<double>(j + 1) * h;
-    }
-    return std::nullopt;
-  };
-  // Near zero wheel speed the smoothed Coulomb friction is stiff (docs/model.md §10): such a
-  // substep is cut into pieces of at most kStiffPiece_s; a piece still stiff on its own is split
-  // (Strang): half the rest by RK4, the friction by backward Euler, the other half by RK4.
-  const auto stiff_substep = [&](double t, double h) {
-    const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(h / kStiffPiece_s - 1e-9)));
-    const double piece = h / static_cast<double>(pieces);
-    for (std::size_t p = 0; p < pieces; ++p) {
-      const double tp = t + static_cast<double>(p) * piece;
-      const PlantState rate = forced_rhs(tp, state);
-      if (!plant.frictionStiff(state, rate, piece)) {
-        state = rk4StepFrom(forced_rhs, tp, state, rate, piece);
-        summary.rhs_evaluations += 4;
-      } else {
-        state = rk4StepAt(smooth_rhs, tp, state, 0.5 * piece);
-        plant.frictionImplicitStep(state, piece);
-        state = rk4StepAt(smooth_rhs, tp + 0.5 * piece, state, 0.5 * piece);
-        summary.rhs_evaluations += 9;
-      }
-    }
-  };
-  // RK4 on the plant with forces. The disturbance depends on time only, so it is taken once per
-  // stage time, t, t + h/2 and t + h (the next substep's t), not once per stage.
-  double last_end_t = std::nan("");
-  double last_end_side = std::nan("");
-  Eigen::Vector2d last_end_accel = Eigen::Vector2d::Zero();
-  // Whether two pieces' sides see the same steps (no edge between them).
-  const auto same_side = [&](double a, double b) {
-    for (const double e : edges)
-      if ((a >= e) != (b >= e)) return false;
-    return true;
-  };
-  const auto advance_forced = [&](double t_start, double span) -> std::optional<double> {
-    if (span <= 0.0) return std::nullopt;
-    if (settings_.integrator == Integrator::Rk45) return advance(forced_rhs, t_start, span);
-    const std::size_t steps = steps_for(span);
-    const double h = span / static_cast<double>(steps);
-    const auto f = [&](const PlantState& y, const Eigen::Vector2d& d) {
-      return plant.forcedDerivative(y, tau, true, d[0], d[1]);
-    };
-    // A segment starting where the last one ended (the two sides of a delay, the next sample)
-    // reuses its end value: the two times differ by rounding at most.
-    Eigen::Vector2d d0 = std::abs(t_start - last_end_t) <= 1e-12 * (1.0 + t_start) && same_side(last_end_side, piece_side)
-                             ? last_end_accel
-                             : plant.disturbanceAcceleration(t_start, piece_side);
-    for (std::size_t j = 0; j < steps; ++j) {
-      const double t = t_start + static_cast<double>(j) * h, t_end = t_start + static_cast<double>(j + 1) * h;
-      const Eigen::Vector2d d1 = plant.disturbanceAcceleration(t_end, piece_side);
-      const PlantState k1 = f(state, d0);
-      if (friction && plant.frictionStiff(state, k1, h)) {
-        stiff_substep(t, h);
-        summary.rhs_evaluations += 1;
-      } else {
-        // RK4's later stages are at t + h/2 (twice) and t + h: each takes its disturbance here.
-        const Eigen::Vector2d dh = plant.disturbanceAcceleration(t + 0.5 * h, piece_side);
-        const auto at = [&](double stage) -> const Eigen::Vector2d& { return stage == t + h ? d1 : dh; };
-        if (friction && plant.slipping(state, k1, h)) {
-          // The usual case: the Coulomb part is constant over the substep (the same numbers as
-          // tanh's ±1 gives, up to the order of the additions).
-          const WheelTorque net = plant.lessCoulomb(state, tau);
-          state = rk4StepFrom([&](double stage, const PlantState& y) {
-            const Eigen::Vector2d& d = at(stage);
-            return plant.slippingDerivative(y, net, d[0], d[1]);
-          }, t, state, k1, h);
-        } else {
-          state = rk4StepFrom([&](double stage, const PlantState& y) { return f(y, at(stage)); }, t, state, k1, h);
-        }
-        summary.rhs_evaluations += 4;
-      }
-      d0 = d1;
-      if (out_of_bounds(state)) return t_end;
-    }
-    last_end_t = t_start + static_cast<double>(steps) * h;
-    last_end_side = piece_side;
-    last_end_accel = d0;
-    return std::nullopt;
-  };
-  const auto integrate_piece = [&](double t_start, double span) {
-    if (velocity_actuated) return advance(kinematic_rhs, t_start, span);
-    return plant.hasForces() ? advance_forced(t_start, span) : advance(ideal_rhs, t_start, span);
-  };
-  const auto integrate = [&](double t_start, double span) -> std::optional<double> {
-    double a = t_start;
-    const double b = t_start + span;
-    // An edge within rounding of an end is at that end: the piece's side alone decides it.
-    const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * (1.0 + std::abs(y)); };
-    if (!velocity_actuated)
-      for (const double e : edges) {
-        if (e <= a || e >= b || near(e, a) || near(e, b)) continue;
-        piece_side = 0.5 * (a + e);
-        if (const std::optional<double> failed = integrate_piece(a, e - a)) return failed;
-        a = e;
-      }
-    piece_side = 0.5 * (a + b);
-    return integrate_piece(a, a == t_start ? span : b - a);
-  };
+  PlantIntegration plant_run(plant, settings_, velocity_actuated, initial, summary);
+  PlantState& state = plant_run.state;
+  WheelTorque& tau = plant_run.tau;
+  const auto integrate = [&](double t_start, double span) { return plant_run.integrate(t_start, span); };
   const auto diverge = [&](double t) {
     summary.status = RunStatus::Diverged;
     summary.diverged_at_s = t;
@@ -290,7 +347,7 @@ RunSummary Simulator::run(const PlantState& initial, RunLog* log, std::stop_toke
       break;
     }
   }
-  summary.rhs_evaluations += adaptive.evaluations();
+  summary.rhs_evaluations += plant_run.adaptiveEvaluations();
   summary.metrics = metrics.result();
   return summary;
 }
