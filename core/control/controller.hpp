@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "common/demand.hpp"
 #include "control/backstepping_law.hpp"
 #include "control/controller_params.hpp"
 #include "model/robot_dynamics.hpp"
@@ -25,6 +26,15 @@ enum class Actuation { Torque, Velocity };
 struct ControllerState {
   virtual ~ControllerState() = default;
 };
+
+/// A controller's own state from the base it is handed, checked: a state that another controller
+/// made (makeState) is a broken invariant (InternalError), never undefined behaviour.
+template <typename State>
+State& stateAs(ControllerState& state) {
+  State* own = dynamic_cast<State*>(&state);
+  WMR_DEMAND(own != nullptr && "a controller given a state another controller made");
+  return *own;
+}
 
 /// The discrete PID's memory of docs/model.md §7.
 struct PidState final : ControllerState {

@@ -23,7 +23,7 @@ std::unique_ptr<ControllerState> Fopid::makeState() const {
 
 WheelTorque Fopid::torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                           ControllerState& base_state) const {
-  auto& memory = static_cast<FopidState&>(base_state);
+  auto& memory = stateAs<FopidState>(base_state);
   const std::size_t m = fractional_.memory;
   WMR_DEMAND(memory.history.size() == m);
   const Eigen::Vector2d e = law.u1;  // ē = u1, eq. (36)

@@ -6,7 +6,7 @@ namespace wmr {
 
 WheelTorque PaperPid::torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                              ControllerState& state) const {
-  const Eigen::Vector2d u2 = pid(law.u1, sample_period_s, static_cast<PidState&>(state));  // eq. (35-36), ē = u1
+  const Eigen::Vector2d u2 = pid(law.u1, sample_period_s, stateAs<PidState>(state));  // eq. (35-36), ē = u1
   return torqueFor(plant, u2);                                                             // eq. (39)
 }
 

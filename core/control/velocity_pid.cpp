@@ -7,7 +7,7 @@ namespace wmr {
 WheelTorque VelocityPid::torque(const BacksteppingOutput& law, const PlantState& plant, double sample_period_s,
                                 ControllerState& state) const {
   const Eigen::Vector2d e_c = law.v_c - plant.segment<2>(state_index::kV);
-  const Eigen::Vector2d u2 = law.v_c_dot + pid(e_c, sample_period_s, static_cast<PidState&>(state));
+  const Eigen::Vector2d u2 = law.v_c_dot + pid(e_c, sample_period_s, stateAs<PidState>(state));
   return torqueFor(plant, u2);
 }
 

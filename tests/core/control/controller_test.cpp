@@ -103,6 +103,19 @@ TEST(ControllerTest, OneDescriptionServesManyRunsBecauseMemoryIsPerRun) {
   EXPECT_TRUE(bitIdentical(first, second));
 }
 
+TEST(ControllerTest, AStateAnotherControllerMadeIsAnInternalErrorNotUndefinedBehaviour) {
+  const RobotDynamics model{RobotParams{}};
+  const auto pid = builtinRegistry().controller("paper-pid")->make(ControllerParams{}, model);
+  const auto fopid = builtinRegistry().controller("fopid")->make(ControllerParams{}, model);
+  const ReferenceSample ref{};
+  const PlantState measured = PlantState::Zero();
+  const std::unique_ptr<ControllerState> pid_state = pid->makeState(), fopid_state = fopid->makeState();
+  EXPECT_NO_THROW((void)pid->compute(ref, measured, 0.1, *pid_state));
+  EXPECT_NO_THROW((void)fopid->compute(ref, measured, 0.1, *fopid_state));
+  EXPECT_THROW((void)pid->compute(ref, measured, 0.1, *fopid_state), InternalError);
+  EXPECT_THROW((void)fopid->compute(ref, measured, 0.1, *pid_state), InternalError);
+}
+
 TEST(ControllerTest, UnknownNameIsRejectedWithTheChoices) {
   const RobotDynamics model{RobotParams{}};
   EXPECT_EQ(testing::invalidArgumentMessage([&] { makeController("pid", Gains{}, model); }),
