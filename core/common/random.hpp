@@ -14,6 +14,8 @@ namespace wmr {
 /// 2^53: every seed below it is a whole number a double (and so a JSON file) holds exactly; the
 /// bound of plant.seed and uncertainty.seed.
 inline constexpr double kMaxSeed = 9007199254740992.0;
+/// The largest whole seed below kMaxSeed (2^53 − 1: a double holds it exactly).
+inline constexpr std::uint64_t kHighestSeed = static_cast<std::uint64_t>(kMaxSeed) - 1;
 
 /// SplitMix64's finaliser: a bijection of 64-bit words with good avalanche.
 constexpr std::uint64_t mix64(std::uint64_t z) {
