@@ -749,7 +749,10 @@ TEST_F(CliTest, InterruptStopsTuningAndStillWritesTheBestSoFar) {
   // ctest -j2 beside the window tests reach the signal with no iteration done).
   const Result r = run("--headless --tune --scenario circle-2 --particles 10 --iterations 100000 --threads 1 --out '" +
                            out.string() + "'",
-                       "timeout --preserve-status -s INT 3");  // 3 s: the handler is installed long before
+                       // --foreground: one SIGINT, as one Ctrl-C. Without it timeout signals the child and
+                       // then its whole process group, so the program got a second SIGINT in about half
+                       // the runs, which rightly quits at once without writing (a second Ctrl-C).
+                       "timeout --foreground --preserve-status -s INT 3");  // 3 s: the handler is installed long before
   EXPECT_EQ(r.code, 130) << r.err;
   const nlohmann::json c = reportIn(out)["cases"][0];
   EXPECT_EQ(c["tuning"]["status"], "cancelled");
