@@ -22,10 +22,9 @@ void applyOverrides(Scenario& s, const RunOverrides& o) {
     throw std::invalid_argument(s.name + ": " + e.what());
   }
   if (o.controller) s.controller = o.controller;
-  ControllerParams params{s.gains, s.fractional};
+  ControllerParams params = s.params();
   for (const auto& [index, value] : o.gains) params.set(index, value);
-  s.gains = params.gains;
-  s.fractional = params.fractional;
+  s.setTunable(params);
   if (o.duration_s) s.simulation.duration_s = *o.duration_s;
   if (o.sample_period_s) s.simulation.sample_period_s = *o.sample_period_s;
   if (o.step_s) s.simulation.step_s = *o.step_s;
@@ -79,8 +78,7 @@ std::vector<CaseResult> tuneCases(const std::vector<Scenario>& scenarios, const 
         tuneUnderUncertainty(group, request, observer, stop));
     if (progress_is_terminal && record->result.status != OptimiserStatus::Completed) progress << '\n';
     for (Scenario s : group) {
-      s.gains = record->best.gains;
-      s.fractional = record->best.fractional;
+      s.setTunable(record->best);  // each case keeps its own FOPID memory in a joint tuning
       results.emplace_back(runCase(s), record);
     }
   }

@@ -516,10 +516,7 @@ Scenario MainWindow::editedScenario() const {
   // The last uncertainty the panel held that was valid for the scenario: a row being typed, or a
   // key the scenario lacks, never reaches a run, a session or the recovery file.
   s.uncertainty = valid_uncertainty_;
-  const ControllerParams p = gains_->params();
-  s.gains = p.gains;
-  s.fractional.lambda = p.fractional.lambda;
-  s.fractional.mu = p.fractional.mu;
+  s.setTunable(gains_->params());
   return s;
 }
 

@@ -64,6 +64,14 @@ struct Scenario {
     gains = p.gains;
     fractional = p.fractional;
   }
+  /// The tunable parameters of p (kParameters: the gains, λ and μ) on this scenario, its own
+  /// settings kept: the FOPID's memory is the scenario's, never tuned nor taken from another case.
+  /// What the window's gains, the all-cases table, --gains and a tuning's best gains put on a case.
+  void setTunable(const ControllerParams& p) {
+    gains = p.gains;
+    fractional.lambda = p.fractional.lambda;
+    fractional.mu = p.fractional.mu;
+  }
 
   /// Checks every part (throws std::invalid_argument naming the field).
   void validate() const;

@@ -79,9 +79,7 @@ QString CasesPanel::cellText(double value) { return compactScore(value); }
 Scenario CasesPanel::caseWith(const Scenario& builtin, const Scenario& edited) {
   Scenario s = builtin;
   s.controller = edited.controller;
-  s.gains = edited.gains;
-  s.fractional.lambda = edited.fractional.lambda;
-  s.fractional.mu = edited.fractional.mu;
+  s.setTunable(edited.params());
   s.uncertainty.reset();  // one run per case: the Uncertainty panel's band is the case on screen's
   return s;
 }
