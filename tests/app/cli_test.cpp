@@ -1,6 +1,7 @@
 // End-to-end tests of the wmr-tuner executable: exit codes, the one-line errors, and the files.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "io/scenario_io.hpp"
 
 namespace {
 
@@ -37,7 +40,9 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("wmr_cli_test_" + std::string(info->name()));
+    // The process id too: two trees' suites run at once on one machine (a clone's CI beside a
+    // developer's ctest) must not share, and remove, each other's folders.
+    dir_ = fs::temp_directory_path() / ("wmr_cli_test_" + std::string(info->name()) + "_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -708,6 +713,29 @@ TEST_F(CliTest, JointTuningGivesOneGainSetAndOneHistory) {
   EXPECT_EQ(cases[0]["gains"]["k2"], 5.0);  // not tuned
   EXPECT_TRUE(fs::exists(out / "joint-pso.csv"));
   EXPECT_FALSE(fs::exists(out / "circle-1-pso.csv"));
+}
+
+TEST_F(CliTest, AJointTuningOfFopidCasesKeepsEachCasesOwnMemory) {
+  // The memory is a setting of the case, not a tuned parameter: the joint best gains go on each
+  // case with its own (before, every case took the first one's).
+  const fs::path out = dir_ / "out";
+  for (const auto& [name, memory] : {std::pair{"short", 50}, std::pair{"long", 400}}) {
+    nlohmann::json j = wmr::scenarioToJson(wmr::loadScenarioFile(std::string(WMR_SOURCE_SCENARIO_DIR) + "/circle-1.json"));
+    j["name"] = name;
+    j["controller"]["name"] = "fopid";
+    j["controller"]["fractional"] = {{"lambda", 1.0}, {"mu", 1.0}, {"memory", memory}};
+    j["simulation"]["duration_s"] = 10.0;
+    std::ofstream(dir_ / (std::string(name) + ".json")) << j.dump();
+  }
+  const Result r = run("--headless --no-figures --tune --joint --scenario '" + (dir_ / "short.json").string() +
+                       "' --scenario '" + (dir_ / "long.json").string() +
+                       "' --particles 4 --iterations 2 --tune-gains k1,lambda --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json cases = reportIn(out)["cases"];
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0]["scenario"]["controller"]["fractional"]["memory"], 50);
+  EXPECT_EQ(cases[1]["scenario"]["controller"]["fractional"]["memory"], 400);
+  EXPECT_EQ(cases[0]["scenario"]["controller"]["fractional"]["lambda"], cases[1]["scenario"]["controller"]["fractional"]["lambda"]);
 }
 
 TEST_F(CliTest, StallEndsATuningRunEarly) {

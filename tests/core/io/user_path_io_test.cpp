@@ -1,6 +1,8 @@
 // A user's path in scenario files, settings and CSV recordings (docs/model.md §13): round trips,
 // the file beside the scenario, and every error naming the key or the row.
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -79,7 +81,8 @@ TEST(UserPathIoTest, AMalformedPointNamesItsIndexAndValue) {
 class RecordedFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("wmr_recorded_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() / ("wmr_recorded_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "cases");
   }
