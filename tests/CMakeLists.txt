@@ -72,6 +72,7 @@ if(WMR_BUILD_APP)
     ui/ui_test_main.cpp
     ui/arena/arena_widget_test.cpp
     ui/arena/offscreen_renderer_test.cpp
+    ui/document/case_document_test.cpp
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
     ui/panels/pso_panel_test.cpp
@@ -79,6 +80,7 @@ if(WMR_BUILD_APP)
     ui/panels/uncertainty_panel_test.cpp
     ui/plots/figure_widget_test.cpp
     ui/plots/run_series_test.cpp
+    ui/workers/run_coordinator_test.cpp
     ui/workers/workers_test.cpp
     support/paper_cases.cpp)
   target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 add_library(wmr_ui STATIC
   main_window.cpp
   dialogs/export_dialog.cpp
+  document/case_document.cpp
   document/recovery_file.cpp
   document/session_document.cpp
   document/edit_history.cpp
@@ -21,6 +22,7 @@ add_library(wmr_ui STATIC
   panels/plant_panel.cpp
   panels/uncertainty_panel.cpp
   panels/scenario_panel.cpp
+  workers/run_coordinator.cpp
   workers/simulation_worker.cpp
   workers/thread_wake.cpp
   workers/draw_throttle.cpp

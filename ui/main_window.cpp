@@ -2,7 +2,6 @@
 
 #include "common/demand.hpp"
 #include "dialogs/export_dialog.hpp"
-#include "document/edit_history.hpp"
 #include "plots/path_editor.hpp"
 #include "trajectory/user_path.hpp"
 #include "io/recorded_csv.hpp"
@@ -121,9 +120,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
                        const std::string& first_case, QWidget* parent)
     : QMainWindow(parent), registry_(registry), doc_(std::move(builtins)), version_(std::move(version)) {
   setObjectName("main-window");
-  sim_ = new SimulationWorker(this);
-  baseline_sim_ = new SimulationWorker(this);
-  tuner_ = new TuningWorker(this);
+  runs_ = new RunCoordinator(doc_.builtins(), this);
 
   auto* central = new QWidget(this);
   auto* grid = new QGridLayout(central);
@@ -169,9 +166,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   progress_timer_->setInterval(200);
   connect(progress_timer_, &QTimer::timeout, this, &MainWindow::showRunProgress);
   connect(stop_run_, &QPushButton::clicked, this, [this] {
-    if (!sim_->progress().running) return;
-    const SimulationWorker::Progress p = sim_->progress();
-    sim_->stopRun();
+    if (!runs_->progress().running) return;
+    const SimulationWorker::Progress p = runs_->progress();
+    runs_->stopRun();
     statusBar()->showMessage(QString("run stopped at t = %1 s of %2 s: the plots show the last run that finished")
                                  .arg(static_cast<double>(p.done) * p.sample_period_s, 0, 'f', 1)
                                  .arg(static_cast<double>(p.total - 1) * p.sample_period_s, 0, 'f', 1));
@@ -210,8 +207,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   uncertainty_ = new UncertaintyPanel(this);
   pso_ = new PsoPanel(doc_.builtinNames(), this);
   robot_ = new RobotView(this);
-  history_ = new EditHistory([this](const Scenario& s) { restoreEdit(s); }, this);
-  auto* history_view = new QUndoView(history_->stack(), this);
+  auto* history_view = new QUndoView(doc_.edits().undoStack(), this);
   history_view->setEmptyLabel("as loaded");
   history_view->setObjectName("history-view");
   history_view->setToolTip("Every change of the gains and the settings since the case was loaded: click one to go back "
@@ -232,7 +228,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   history_dock_ = dock("History", "dock-history", history_view, Qt::RightDockWidgetArea);
   cases_ = new CasesPanel(doc_.builtins(), this);
   cases_dock_ = dock("All cases", "dock-cases", cases_, Qt::RightDockWidgetArea, true);
-  connect(cases_dock_, &QDockWidget::visibilityChanged, cases_, &CasesPanel::setActive);
+  connect(cases_dock_, &QDockWidget::visibilityChanged, runs_, &RunCoordinator::setCasesActive);
+  connect(runs_, &RunCoordinator::caseRowFinished, cases_, &CasesPanel::showResult);
+  connect(runs_, &RunCoordinator::caseRowFailed, cases_, &CasesPanel::showFailure);
   tabifyDockWidget(scenario_dock_, gains_dock_);
   tabifyDockWidget(gains_dock_, plant_dock_);
   tabifyDockWidget(plant_dock_, uncertainty_dock_);
@@ -250,30 +248,53 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   buildMenus();
   statusBar()->showMessage("ready");
 
-  connect(sim_, &SimulationWorker::finished, this, &MainWindow::onRunFinished);
+  SimulationWorker* sim = runs_->caseWorker();
+  connect(sim, &SimulationWorker::finished, this, &MainWindow::onRunFinished);
   // A run the scenario cannot make (a path dragged into a reversal) is told inline, as a value
   // being typed is: a dialog at every move of a drag would stop the drag.
-  connect(sim_, &SimulationWorker::failed, this, [this](const QString& message, quint64) {
+  connect(sim, &SimulationWorker::failed, this, [this](const QString& message, quint64) {
     scenario_->showError(message);
     statusBar()->showMessage("not simulated: " + message);
   });
-  connect(baseline_sim_, &SimulationWorker::failed, this,
+  connect(runs_->baselineWorker(), &SimulationWorker::failed, this,
           [this](const QString& message, quint64) { showError("the session's baseline: " + message); });
-  connect(baseline_sim_, &SimulationWorker::finished, this, [this](const CaseRunPtr& r, quint64) {
+  connect(runs_->baselineWorker(), &SimulationWorker::finished, this, [this](const CaseRunPtr& r, quint64) {
     doc_.setBaseline(r);
     for (FigureWidget* f : figures_) f->setBaseline(logOf(doc_.baseline()));
     gains_->showScores(doc_.result().get(), doc_.baseline().get());
   });
+  // The panels' edits go to the document; what it holds after each is run (and what an undo or
+  // redo restores is shown on the panels first).
+  CaseDocument& edits = doc_.edits();
+  connect(&edits, &CaseDocument::changed, this, [this] {
+    markEdited();
+    requestRun();
+  });
+  connect(&edits, &CaseDocument::restored, this, [this] {
+    showEdited();
+    markEdited();
+    requestRun();
+  });
   connect(scenario_, &ScenarioPanel::edited, this, [this] {
     const std::shared_ptr<const ControllerType> controller = scenario_->controller();
     gains_->setController(*controller);
-    pso_->setContext(*controller, doc_.caseName());
-    runEdit();
+    pso_->setContext(*controller, doc_.edits().caseName());
+    doc_.edits().edit([this](Scenario& s) { s = scenario_->applyTo(std::move(s)); });
   });
-  connect(plant_, &PlantPanel::edited, this, [this] { runEdit(); });
-  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] { runEdit(); });
-  connect(sim_, &SimulationWorker::bandFinished, this, &MainWindow::onBandFinished);
-  connect(sim_, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {
+  connect(plant_, &PlantPanel::edited, this, [this] { doc_.edits().setPlant(plant_->plant()); });
+  // The Uncertainty panel as it is now: taken on when it parses and fits the case, else named
+  // under its table (the case, its runs and its files keep the last valid one).
+  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] {
+    try {
+      doc_.edits().setUncertainty(uncertainty_->uncertainty());
+      uncertainty_->showError({});
+    } catch (const std::invalid_argument& e) {
+      uncertainty_->showError(QString::fromStdString(e.what()));
+      statusBar()->showMessage(QString("not simulated: ") + e.what());
+    }
+  });
+  connect(sim, &SimulationWorker::bandFinished, this, &MainWindow::onBandFinished);
+  connect(sim, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {
     uncertainty_->showError("not sampled: " + message);
     uncertainty_->showStatus({});
     uncertainty_->showDistribution(nullptr);
@@ -290,35 +311,28 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     if (!path.isEmpty()) openScenarioFile(path);
   });
   connect(scenario_, &ScenarioPanel::saveRequested, this, &MainWindow::saveScenarioDialog);
-  connect(gains_, &GainsPanel::paramsChanged, this, [this] { runEdit(); });
+  connect(gains_, &GainsPanel::paramsChanged, this, [this] { doc_.edits().setTunable(gains_->params()); });
   // A waypoint edited on the trajectory plot: each move of a drag runs (latest wins), the history
   // takes the edit once it is finished.
   connect(path_editor_, &PathEditor::changed, this, [this](const QString& action, bool finished) {
     scenario_->setPoints(path_editor_->points());
     trajectory_figure_->holdView(!finished);
-    if (!finished) {
-      markEdited();
-      requestRun();
-      return;
-    }
     // An edit is kept only if a spline can follow the path (no reversal, no stop): else the path
-    // goes back to where it was, and the message says why. The path is fitted once, for this
-    // check, the dock's summary and the run (TrajectorySpec::shared).
-    const Scenario edited = editedScenario();
+    // goes back to where it was (and that runs), and the message says why. The path is fitted
+    // once, for this check, the dock's summary and the run (TrajectorySpec::shared).
     std::shared_ptr<const Trajectory> made;
     try {
-      made = edited.trajectory.shared();
+      made = doc_.edits().setPoints(path_editor_->points(), action.toStdString(), finished);
     } catch (const std::invalid_argument& e) {
       path_editor_->revert();
       scenario_->setPoints(path_editor_->points());
       scenario_->showError({});
       statusBar()->showMessage(QString("not changed: ") + e.what());
-      requestRun();  // the last path that runs, on screen again
       return;
     }
-    scenario_->setPathSummary(pathSummary(edited, *made));
+    if (!made) return;  // a drag goes on
+    scenario_->setPathSummary(pathSummary(doc_.edits().scenario(), *made));
     showWaypointBounds();
-    runEdit(action.toStdString());
   });
   connect(path_editor_, &PathEditor::refused, this, [this](const QString& why) { statusBar()->showMessage(why); });
   connect(gains_, &GainsPanel::resetRequested, this, &MainWindow::resetGains);
@@ -341,9 +355,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(pso_, &PsoPanel::settingsChanged, this, [this] { markModified(); });
   connect(robot_, &RobotView::timeChanged, this, [this](double) { moveTimeCursors(); });
   tuning_throttle_ = new DrawThrottle(kDrawIntervalMs, [this] { drawTuning(); }, this);
-  connect(tuner_, &TuningWorker::progress, tuning_throttle_, &DrawThrottle::request);
-  connect(tuner_, &TuningWorker::finished, this, &MainWindow::onTuningFinished);
-  connect(tuner_, &TuningWorker::failed, this, [this](const QString& message) {
+  connect(runs_->tuner(), &TuningWorker::progress, tuning_throttle_, &DrawThrottle::request);
+  connect(runs_->tuner(), &TuningWorker::finished, this, &MainWindow::onTuningFinished);
+  connect(runs_->tuner(), &TuningWorker::failed, this, [this](const QString& message) {
     pso_->showFailure(message);
     showError("PSO: " + message);
   });
@@ -414,7 +428,7 @@ void MainWindow::buildMenus() {
   });
   action(file, "Export &time series (CSV)…", QKeySequence("Ctrl+T"), [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Export the run's time series",
-                                                      startIn(QString::fromStdString(doc_.base().name + ".csv")), "CSV (*.csv)");
+                                                      startIn(QString::fromStdString(doc_.edits().loaded().name + ".csv")), "CSV (*.csv)");
     if (!path.isEmpty()) exportTimeSeries(path);
   });
   action(file, "Export &PSO history (CSV)…", QKeySequence("Ctrl+H"), [this] {
@@ -426,7 +440,8 @@ void MainWindow::buildMenus() {
 
   QMenu* edit = menuBar()->addMenu("&Edit");
   for (const bool is_undo : {true, false}) {
-    QAction* a = is_undo ? history_->stack()->createUndoAction(this, "&Undo") : history_->stack()->createRedoAction(this, "&Redo");
+    QUndoStack* stack = doc_.edits().undoStack();
+    QAction* a = is_undo ? stack->createUndoAction(this, "&Undo") : stack->createRedoAction(this, "&Redo");
     a->setObjectName(is_undo ? "action-undo" : "action-redo");
     // Spelled out: the standard keys are empty on platforms without a theme; Ctrl+Y redoes too.
     a->setShortcuts(is_undo ? QList<QKeySequence>{QKeySequence("Ctrl+Z")}
@@ -510,20 +525,10 @@ void MainWindow::showError(const QString& message) {
     QMessageBox::warning(this, "WMR Tuner", message);
 }
 
-Scenario MainWindow::editedScenario() const {
-  Scenario s = scenario_->applyTo(doc_.base());
-  s.plant = plant_->plant();
-  // The last uncertainty the panel held that was valid for the scenario: a row being typed, or a
-  // key the scenario lacks, never reaches a run, a session or the recovery file.
-  s.uncertainty = valid_uncertainty_;
-  s.setTunable(gains_->params());
-  return s;
-}
-
 void MainWindow::showRunProgress() {
-  const SimulationWorker::Progress p = sim_->progress();
+  const SimulationWorker::Progress p = runs_->progress();
   const bool show = p.running && p.elapsed_s >= 0.5 && p.total > 0;
-  if (!p.running && !sim_->busy()) progress_timer_->stop();
+  if (!p.running && !runs_->busy()) progress_timer_->stop();
   run_progress_->setVisible(show);
   stop_run_->setVisible(show);
   if (!show) return;
@@ -535,23 +540,7 @@ void MainWindow::showRunProgress() {
 }
 
 void MainWindow::requestRun() {
-  Scenario s = editedScenario();
-  // The Uncertainty panel as it is now: taken on when it parses and fits this scenario, else
-  // named under its table (the run and the files keep the last valid one).
-  try {
-    std::optional<UncertaintySettings> u = uncertainty_->uncertainty();
-    if (u) {
-      u->validate();
-      checkUncertainKeys(s, *u);
-    }
-    uncertainty_->showError({});
-    valid_uncertainty_ = u;
-    s.uncertainty = std::move(u);
-  } catch (const std::invalid_argument& e) {
-    uncertainty_->showError(QString::fromStdString(e.what()));
-    statusBar()->showMessage(QString("not simulated: ") + e.what());
-    return;
-  }
+  const Scenario& s = doc_.edits().scenario();
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {
@@ -561,8 +550,16 @@ void MainWindow::requestRun() {
     return;
   }
   scenario_->showError({});
-  cases_->request(s);  // every built-in case with these gains, while its dock is shown
-  sim_->request(s);
+  try {
+    runs_->runEdited(s);  // and every built-in case with these gains, while its dock is shown
+  } catch (const std::invalid_argument& e) {
+    // Valid, but its uncertainty names a number it no longer has (friction switched off).
+    uncertainty_->showError(QString::fromStdString(e.what()));
+    statusBar()->showMessage(QString("not simulated: ") + e.what());
+    uncertainty_refused_ = true;
+    return;
+  }
+  if (std::exchange(uncertainty_refused_, false)) uncertainty_->showError({});
   progress_timer_->start();
 }
 
@@ -645,18 +642,10 @@ void MainWindow::onBandFinished(const MonteCarloPtr& result, quint64 generation)
 }
 
 void MainWindow::showScenario(const Scenario& scenario, const std::string& case_name) {
-  doc_.load(scenario, case_name);
-  scenario_->setScenario(scenario, case_name);
-  plant_->setPlant(scenario.plant, scenario.robot);
-  uncertainty_->setScenario(scenario);
-  valid_uncertainty_ = scenario.uncertainty;
-  gains_->setParams(scenario.params());
-  gains_->setController(*scenario.controller);
-  pso_->setContext(*scenario.controller, case_name);
-  showPath(scenario);
+  doc_.load(scenario, case_name);  // a new document: a new history
+  showEdited();
   updateTitle();
   requestRun();
-  history_->reset(editedScenario());  // a new document: a new history
 }
 
 bool MainWindow::loadCase(const std::string& name) {
@@ -718,7 +707,7 @@ bool MainWindow::openRecordedPath(const QString& path) {
   Scenario s;
   QStringList dropped;
   if (!guarded([&] {
-        s = editedScenario();
+        s = doc_.edits().scenario();
         const std::string name = QFileInfo(path).fileName().toStdString();
         std::vector<PathPoint> samples = readRecordedCsv(toPath(path), name);
         if (s.trajectory.typeName() != "recorded")
@@ -776,7 +765,7 @@ bool MainWindow::openRecordedPath(const QString& path) {
 
 bool MainWindow::saveScenarioFile(const QString& path) {
   if (!guarded([&] {
-        const Scenario s = editedScenario();
+        const Scenario& s = doc_.edits().scenario();
         s.validate();
         writeFileAtomic(toPath(path), scenarioToJson(s).dump(2) + "\n");
       }))
@@ -800,10 +789,7 @@ void MainWindow::showSession(const Session& session) {
   doc_.setBaseline(nullptr);
   for (FigureWidget* f : figures_) f->setBaseline(nullptr);
   if (session.baseline) {
-    // The baseline is one run: its population would only compete with the live band.
-    Scenario baseline = *session.baseline;
-    baseline.uncertainty.reset();
-    baseline_sim_->request(std::move(baseline));
+    runs_->runBaseline(*session.baseline);
   }
 }
 
@@ -934,14 +920,12 @@ void MainWindow::unpinBaseline() {
 }
 
 bool MainWindow::startPso() {
-  if (tuner_->isRunning()) return false;
+  if (runs_->tuner()->isRunning()) return false;
   TuningJob job;
   job.request = pso_->request();
   try {
-    Scenario current = editedScenario();
-    current.validate();
-    if (current.uncertainty) checkUncertainKeys(current, *current.uncertainty);
-    job.scenarios = doc_.tuningScenarios(current, job.request);
+    (void)RunCoordinator::runnable(doc_.edits().scenario());
+    job.scenarios = doc_.tuningScenarios(job.request);
     job.request.tuning.validate();
     validateOptimiserChoice(job.request);  // refused here, the last run's results stay on screen
   } catch (const std::invalid_argument& e) {
@@ -952,7 +936,7 @@ bool MainWindow::startPso() {
   pso_dock_->raise();
   tuning_throttle_->reset();
   const QString method = QString::fromStdString(methodText(job.request));
-  tuner_->start(std::move(job));
+  runs_->tuner()->start(std::move(job));
   statusBar()->showMessage(method + " running… (Shift+F5 stops it with the best so far)");
   return true;
 }
@@ -965,13 +949,13 @@ void MainWindow::moveTimeCursors() {
 }
 
 void MainWindow::stopPso() {
-  if (!tuner_->isRunning()) return;
-  tuner_->stop();
+  if (!runs_->tuner()->isRunning()) return;
+  runs_->tuner()->stop();
   statusBar()->showMessage("stopping the tuning…");
 }
 
 void MainWindow::drawTuning() {
-  pso_->showSnapshot(tuner_->snapshot());
+  pso_->showSnapshot(runs_->tuner()->snapshot());
   ++tuning_draws_;
 }
 
@@ -985,18 +969,19 @@ void MainWindow::onTuningFinished(const TuningRecordPtr& record) {
 
 void MainWindow::applyBest() {
   if (!doc_.tuning() || doc_.tuning()->result.history.empty()) return;
-  ControllerParams best = doc_.tuning()->best;
+  const ControllerParams best = doc_.tuning()->best;
   gains_->setParams(best);
-  runEdit("Apply best gains");
+  doc_.edits().setTunable(best, "Apply best gains");
 }
 
 void MainWindow::resetGains() {
-  gains_->setParams(doc_.base().params());
-  runEdit("Reset gains");
+  const ControllerParams loaded = doc_.edits().loaded().params();
+  gains_->setParams(loaded);
+  doc_.edits().setTunable(loaded, "Reset gains");
 }
 
 Session MainWindow::currentSession() const {
-  Session session = doc_.session(editedScenario(), pso_->request(), pso_->cloudAxes());
+  Session session = doc_.session(pso_->request(), pso_->cloudAxes());
   session.gain_sets = gain_sets_->sets();
   return session;
 }
@@ -1020,9 +1005,9 @@ void MainWindow::applyGainSet(int index) {
     scenario_->controllerBox()->setCurrentText(QString::fromStdString(set.controller));
   }
   gains_->setController(*controller);
-  pso_->setContext(*controller, doc_.caseName());
+  pso_->setContext(*controller, doc_.edits().caseName());
   gains_->setParams(set.params);
-  runEdit("Apply gain set '" + set.name + "'");
+  doc_.edits().setControllerAndGains(controller, set.params, "Apply gain set '" + set.name + "'");
   statusBar()->showMessage("applied the gain set '" + QString::fromStdString(set.name) + "'");
 }
 
@@ -1043,25 +1028,18 @@ bool MainWindow::exportGainSets(const QString& path) {
   });
 }
 
-void MainWindow::runEdit(const std::string& action) {
-  markEdited();
-  requestRun();  // takes on a valid uncertainty first: the history records what runs
-  history_->record(editedScenario(), action);
-}
-
-void MainWindow::restoreEdit(const Scenario& s) {
-  // The panels show the state without emitting their edits; the document's loaded scenario (what
-  // Reset gains returns to) stays.
-  scenario_->setScenario(s, doc_.caseName());
+void MainWindow::showEdited() {
+  // The panels show the case without sending edits back; what Reset gains returns to stays.
+  const Scenario& s = doc_.edits().scenario();
+  const std::string& case_name = doc_.edits().caseName();
+  scenario_->setScenario(s, case_name);
   plant_->setPlant(s.plant, s.robot);
   uncertainty_->setScenario(s);
-  valid_uncertainty_ = s.uncertainty;
+  uncertainty_->showError({});
   gains_->setParams(s.params());
   gains_->setController(*s.controller);
-  pso_->setContext(*s.controller, doc_.caseName());
+  pso_->setContext(*s.controller, case_name);
   showPath(s);
-  markEdited();
-  requestRun();
 }
 
 void MainWindow::showPath(const Scenario& s) {
@@ -1086,20 +1064,12 @@ void MainWindow::showWaypointBounds() {
   trajectory_figure_->setExtraBounds(bounds);
 }
 
-bool MainWindow::undo() {
-  if (!history_->stack()->canUndo()) return false;
-  history_->stack()->undo();
-  return true;
-}
+bool MainWindow::undo() { return doc_.edits().undo(); }
 
-bool MainWindow::redo() {
-  if (!history_->stack()->canRedo()) return false;
-  history_->stack()->redo();
-  return true;
-}
+bool MainWindow::redo() { return doc_.edits().redo(); }
 
 void MainWindow::saveScenarioDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, "Save the scenario", startIn(QString::fromStdString(doc_.base().name + ".json")),
+  const QString path = QFileDialog::getSaveFileName(this, "Save the scenario", startIn(QString::fromStdString(doc_.edits().loaded().name + ".json")),
                                                     "Scenario files (*.json)");
   if (!path.isEmpty()) saveScenarioFile(path);
 }
@@ -1129,7 +1099,7 @@ void MainWindow::bringDock(QDockWidget* dock) {
 void MainWindow::updateTitle() {
   // Which file Ctrl+S writes, always: the session's, or none yet.
   const QString file = doc_.path().isEmpty() ? QString("unsaved session") : QFileInfo(doc_.path()).fileName();
-  setWindowTitle("WMR Tuner — " + doc_.title() + " — " + file + "[*]");
+  setWindowTitle("WMR Tuner — " + doc_.edits().title() + " — " + file + "[*]");
 }
 
 bool MainWindow::confirmOverwrite(const QString& path) {
@@ -1141,7 +1111,7 @@ bool MainWindow::confirmOverwrite(const QString& path) {
     if (!QFileInfo::exists(path)) return true;  // gone: nothing to lose
     held = "something other than a session of this window";
   }
-  const std::string current = editedScenario().name;
+  const std::string current = doc_.edits().scenario().name;
   if (held == current) return true;
   const QString question = QString("%1 now holds %2, not %3. Replace it with this session?")
                                .arg(QFileInfo(path).fileName(),
@@ -1292,7 +1262,7 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (doc_.modified() && !settleUnsaved("The session has changes that are not saved. Save them before closing?"))
     return event->ignore();
-  tuner_->stop();
+  runs_->tuner()->stop();
   robot_->setPlaying(false);
   recovery_timer_->stop();
   recovery_->remove();  // a clean exit: nothing to recover

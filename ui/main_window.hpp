@@ -1,7 +1,9 @@
 #pragma once
-// The desktop window: layout and actions only. Every simulation runs on the SimulationWorker and
-// every PSO run on the TuningWorker; this class wires the panels to them. The file actions are
-// public methods (the menus add the dialogs), so that tests drive them without dialogs.
+// The desktop window: layout and actions only. The case being edited is the document's
+// (CaseDocument: the panels show it and send it their edits, each an undo step); every simulation
+// and tuning is the RunCoordinator's, on its workers; this class wires the panels to them. The
+// file actions are public methods (the menus add the dialogs), so that tests drive them without
+// dialogs.
 
 #include <functional>
 #include <memory>
@@ -16,8 +18,7 @@
 #include "document/session_document.hpp"
 #include "plots/figure_set.hpp"
 #include "workers/draw_throttle.hpp"
-#include "workers/simulation_worker.hpp"
-#include "workers/tuning_worker.hpp"
+#include "workers/run_coordinator.hpp"
 
 class QDockWidget;
 class QMenu;
@@ -41,7 +42,6 @@ class RobotView;
 class ScenarioPanel;
 class ShortcutRouter;
 class WheelGuard;
-class EditHistory;
 class CasesPanel;
 class GainSetsPanel;
 class PathEditor;
@@ -101,15 +101,16 @@ class MainWindow : public QMainWindow {
   bool importGainSets(const QString& path);
   bool exportGainSets(const QString& path);
   GainSetsPanel* gainSetsPanel() const { return gain_sets_; }
-  EditHistory* history() const { return history_; }
+  /// The case being edited, its edits and their undo history.
+  const CaseDocument& caseDocument() const { return doc_.edits(); }
 
   // State, for tests and benchmarks.
   CaseRunPtr currentResult() const { return doc_.result(); }
   CaseRunPtr baselineResult() const { return doc_.baseline(); }
   TuningRecordPtr tuningRecord() const { return doc_.tuning(); }
   const SessionDocument& document() const { return doc_; }
-  /// The scenario as the panels edit it (not validated).
-  Scenario editedScenario() const;
+  /// The case as edited (not validated): the document's.
+  const Scenario& editedScenario() const { return doc_.edits().scenario(); }
   bool isModified() const { return doc_.modified(); }
   std::size_t runsShown() const { return runs_shown_; }
   /// Populations drawn as bands (the Uncertainty panel on).
@@ -132,8 +133,9 @@ class MainWindow : public QMainWindow {
   QPushButton* stopRunButton() const { return stop_run_; }
   const std::vector<FigureWidget*>& figures() const { return figures_; }
   PathEditor* pathEditor() const { return path_editor_; }
-  SimulationWorker* simulationWorker() const { return sim_; }
-  TuningWorker* tuningWorker() const { return tuner_; }
+  const RunCoordinator& runs() const { return *runs_; }
+  SimulationWorker* simulationWorker() const { return runs_->caseWorker(); }
+  TuningWorker* tuningWorker() const { return runs_->tuner(); }
   QStringList recentFiles() const;
 
   /// After a crash or a kill: if the last run left a recovery file, asks Restore / Discard and does
@@ -167,14 +169,11 @@ class MainWindow : public QMainWindow {
   /// The side columns (the Gains and the Robot view docks' areas) at their share of the window's
   /// width; only those narrower than it unless `always`.
   void fitDocks(bool always);
-  /// After the user edited the gains or a setting: marks the document, runs, records it for undo
-  /// (`action` names a change of several settings at once).
-  void runEdit(const std::string& action = {});
   /// The trajectory plot's waypoint handles for this scenario (none for the paper's shapes).
   void showPath(const Scenario& scenario);
   void showWaypointBounds();  ///< the trajectory plot covers every waypoint
-  /// Puts an undone or redone state on the panels and runs it.
-  void restoreEdit(const Scenario& s);
+  /// Puts the document's case on the panels (an undo or redo): no edit is sent back.
+  void showEdited();
   /// The session as it would be saved now (the document's, with the gain sets).
   Session currentSession() const;
   void onRunFinished(const CaseRunPtr& result, quint64 generation);
@@ -226,7 +225,7 @@ class MainWindow : public QMainWindow {
   std::string version_;
   std::size_t runs_shown_ = 0, tuning_draws_ = 0, bands_shown_ = 0;
   MonteCarloPtr band_;                      ///< the population drawn, if any
-  std::optional<UncertaintySettings> valid_uncertainty_;  ///< the panel's last valid uncertainty
+  bool uncertainty_refused_ = false;  ///< the last run was refused for its uncertainty (said under it)
   quint64 band_generation_ = 0, run_generation_ = 0;  ///< whose runs: the band is the run's when equal
 
   ScenarioPanel* scenario_;
@@ -249,14 +248,11 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   ShortcutRouter* shortcuts_ = nullptr;
   WheelGuard* wheel_guard_ = nullptr;  ///< the scrolling docks' boxes take the wheel only with the focus
-  EditHistory* history_ = nullptr;        ///< undo and redo of the edits
   CasesPanel* cases_ = nullptr;           ///< every built-in case with the current gains
   GainSetsPanel* gain_sets_ = nullptr;    ///< the named gain sets, under the gains
   QDockWidget* cases_dock_ = nullptr;
   QDockWidget* history_dock_ = nullptr;   ///< the history's list  ///< the menu commands' keys against a focused box's
-  SimulationWorker* sim_;
-  SimulationWorker* baseline_sim_;  ///< re-simulates a session's baseline
-  TuningWorker* tuner_;
+  RunCoordinator* runs_;  ///< the workers: the case on screen, the baseline, the All cases view, the tuning
   DrawThrottle* tuning_throttle_ = nullptr;
   std::unique_ptr<RecoveryFile> recovery_;
   QTimer* recovery_timer_ = nullptr;

@@ -101,7 +101,7 @@ int benchCases(MainWindow& w, int moves) {
   dock->show();
   dock->raise();
   CasesPanel* cases = w.casesPanel();
-  if (!waitFor([&] { return cases->isActive(); }, 5000)) return 1;
+  if (!waitFor([&] { return w.runs().casesActive(); }, 5000)) return 1;
   QSlider* slider = w.gainsPanel()->slider(3);  // k1
   const int base = slider->value();
   std::vector<double> ms;

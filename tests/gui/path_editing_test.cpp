@@ -102,7 +102,7 @@ class PathEditingTest : public QObject {
     QVERIFY(moved.x() > 1.52);
     QTRY_VERIFY(w.runsShown() > shown && w.currentResult()->scenario.trajectory.points == editor->points());
     QVERIFY2(referenceDistance(w.currentResult()->log, moved) < 0.005, "the reference passes the moved waypoint");
-    QUndoStack* stack = w.history()->stack();
+    QUndoStack* stack = w.caseDocument().undoStack();
     QCOMPARE(stack->text(stack->index() - 1), QString("move waypoint 9"));
 
     // A click on the canvas away from the handles adds a waypoint where it lengthens the path

@@ -356,7 +356,7 @@ class WorkbenchTest : public QObject {
     MainWindow& w = fx_.open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     const Scenario start = w.currentResult()->scenario;
-    QUndoStack* stack = w.history()->stack();
+    QUndoStack* stack = w.caseDocument().undoStack();
     QCOMPARE(stack->count(), 0);
     QVERIFY(!w.undo());
 
@@ -548,13 +548,13 @@ class WorkbenchTest : public QObject {
     MainWindow& w = fx_.open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     CasesPanel* cases = w.casesPanel();
-    QVERIFY(!cases->isActive());  // a tab behind the robot view
+    QVERIFY(!w.runs().casesActive());  // a tab behind the robot view
     w.gainsPanel()->spinBox(kK1)->setValue(0.45);
     QTRY_COMPARE(w.currentResult()->scenario.gains.k1, 0.45);
     QCOMPARE(cases->rowsShown(), 0u);  // hidden: nothing simulated
     w.findChild<QDockWidget*>("dock-cases")->show();
     w.findChild<QDockWidget*>("dock-cases")->raise();
-    QTRY_VERIFY_WITH_TIMEOUT(cases->isActive() && cases->rowsShown() >= 6, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.runs().casesActive() && cases->rowsShown() >= 6, 20000);
     const auto check = [&](double k1) {
       QTRY_VERIFY_WITH_TIMEOUT(std::all_of(cases->results().begin(), cases->results().end(),
                                            [&](const CaseRunPtr& r) { return r && r->scenario.gains.k1 == k1; }),
@@ -664,7 +664,7 @@ class WorkbenchTest : public QObject {
     QTest::mouseClick(reloaded->applyButton(), Qt::LeftButton);
     QTRY_VERIFY(again.currentResult()->scenario.gains == tuned);
     QVERIFY(again.gainsPanel()->params().gains == tuned);
-    QVERIFY(again.history()->stack()->text(again.history()->stack()->count() - 1).startsWith("Apply gain set 'quick tune'"));
+    QVERIFY(again.caseDocument().undoStack()->text(again.caseDocument().undoStack()->count() - 1).startsWith("Apply gain set 'quick tune'"));
 
     // Exported, then imported into a window with none: the same sets; importing twice adds nothing.
     const QString library = dir.filePath("library.json");

@@ -35,9 +35,10 @@ std::string valueText(const nlohmann::json& v) {
 /// One change: the whole edited scenario before and after it.
 class EditCommand : public QUndoCommand {
  public:
-  EditCommand(EditHistory* history, Scenario before, Scenario after, const QString& text, QString keys)
+  EditCommand(EditHistory* history, Scenario before, Scenario after, const QString& text, QString keys,
+              std::function<std::string(const Scenario&, const Scenario&)> describe)
       : QUndoCommand(text), history_(history), before_(std::move(before)), after_(std::move(after)),
-        keys_(std::move(keys)), when_(QDateTime::currentMSecsSinceEpoch()) {}
+        keys_(std::move(keys)), describe_(std::move(describe)), when_(QDateTime::currentMSecsSinceEpoch()) {}
   int id() const override { return 1; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* next = static_cast<const EditCommand*>(other);
@@ -45,7 +46,7 @@ class EditCommand : public QUndoCommand {
     after_ = next->after_;
     when_ = next->when_;
     // The drag's whole change: from where it started to where it ended.
-    const std::string text = EditHistory::describe(before_, after_);
+    const std::string text = describe_ ? describe_(before_, after_) : EditHistory::describe(before_, after_);
     setText(QString::fromStdString(text));
     if (text.empty()) setObsolete(true);  // dragged back to where it started
     return true;
@@ -63,6 +64,7 @@ class EditCommand : public QUndoCommand {
   EditHistory* history_;
   Scenario before_, after_;
   QString keys_;
+  std::function<std::string(const Scenario&, const Scenario&)> describe_;  ///< a typed edit's, else none
   qint64 when_;
   bool first_ = true;
 };
@@ -94,10 +96,10 @@ std::string EditHistory::describe(const Scenario& before, const Scenario& after,
   return std::to_string(changed.size()) + " settings";
 }
 
-void EditHistory::record(const Scenario& now, const std::string& action) {
+void EditHistory::record(const Scenario& now, const std::string& action, const Change& change) {
   if (restoring_) return;
-  std::string keys;
-  const std::string text = describe(state_, now, &keys);
+  std::string keys = change.keys;
+  const std::string text = change.describe ? change.describe(state_, now) : describe(state_, now, &keys);
   if (text.empty()) return;
   // A named action is never merged: two Resets in a row are two entries. An edit of a path's
   // points is told by its action alone ("move waypoint 3"), not by the coordinates it moved.
@@ -106,7 +108,8 @@ void EditHistory::record(const Scenario& now, const std::string& action) {
     points_only = keys.compare(at, 19, "/trajectory/points/") == 0;
   const QString label = QString::fromStdString(action.empty() ? text : points_only ? action : action + ": " + text);
   Scenario before = std::exchange(state_, now);
-  stack_->push(new EditCommand(this, std::move(before), now, label, action.empty() ? QString::fromStdString(keys) : QString()));
+  stack_->push(new EditCommand(this, std::move(before), now, label, action.empty() ? QString::fromStdString(keys) : QString(),
+                               change.describe));
 }
 
 void EditHistory::apply(const Scenario& state) {

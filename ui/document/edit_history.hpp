@@ -30,9 +30,17 @@ class EditHistory : public QObject {
   QUndoStack* stack() const { return stack_; }
   /// A new document: `state` is where the history starts, with no entries.
   void reset(const Scenario& state);
+  /// What an edit that knows what it changed tells the history (a typed edit: a gain, a number
+  /// by its key path): the keys it changed, for merging ("controller.gains.k1"), and the text
+  /// of a change from `before` to `after` (also for a merged drag). Without one the history finds
+  /// both in the scenario files' difference (describe()).
+  struct Change {
+    std::string keys;
+    std::function<std::string(const Scenario& before, const Scenario& after)> describe;
+  };
   /// After an edit: records the change from the last state to `now`, if anything changed.
   /// `action` names a change of many settings at once ("Reset gains", "Apply best gains").
-  void record(const Scenario& now, const std::string& action = {});
+  void record(const Scenario& now, const std::string& action = {}, const Change& change = {});
   /// The state the panels hold as far as the history knows.
   const Scenario& state() const { return state_; }
   /// True while a state is being restored (the panels' edits then are not recorded).

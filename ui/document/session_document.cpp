@@ -9,7 +9,7 @@ namespace wmr::ui {
 
 SessionDocument::SessionDocument(std::vector<Scenario> builtins) : builtins_(std::move(builtins)) {
   if (builtins_.empty()) throw std::invalid_argument("no built-in scenarios: the six paper cases are needed");
-  base_ = builtins_.front();
+  case_.load(builtins_.front(), builtins_.front().name);
 }
 
 std::vector<std::string> SessionDocument::builtinNames() const {
@@ -24,13 +24,8 @@ const Scenario* SessionDocument::builtin(const std::string& name) const {
 }
 
 void SessionDocument::load(const Scenario& scenario, std::string case_name) {
-  base_ = scenario;
-  case_name_ = std::move(case_name);
+  case_.load(scenario, std::move(case_name));
   edited_ = false;
-}
-
-QString SessionDocument::title() const {
-  return case_name_.empty() ? "file: " + QString::fromStdString(base_.name) : QString::fromStdString(case_name_);
 }
 
 void SessionDocument::markSaved(const QString& path) {
@@ -38,10 +33,9 @@ void SessionDocument::markSaved(const QString& path) {
   modified_ = edited_ = false;
 }
 
-Session SessionDocument::session(const Scenario& edited, const TuningRequest& request,
-                                 const std::array<std::size_t, 2>& cloud) const {
+Session SessionDocument::session(const TuningRequest& request, const std::array<std::size_t, 2>& cloud) const {
   Session session;
-  session.scenario = edited;
+  session.scenario = case_.scenario();
   if (baseline_) session.baseline = baseline_->scenario;
   session.tuning = request;
   session.cloud = cloud;
@@ -55,7 +49,8 @@ CaseResult SessionDocument::reportCase() const {
   return c;
 }
 
-std::vector<Scenario> SessionDocument::tuningScenarios(const Scenario& current, const TuningRequest& request) const {
+std::vector<Scenario> SessionDocument::tuningScenarios(const TuningRequest& request) const {
+  const Scenario& current = case_.scenario();
   std::vector<Scenario> scenarios{current};
   for (const std::string& name : request.joint_with) {
     const Scenario* joint = builtin(name);

@@ -1,8 +1,9 @@
 #pragma once
-// The window's document: what is loaded (a built-in case or a file), the run on screen, the
-// pinned baseline, the last tuning record, the session file, and what is unsaved. The window
-// shows it and its panels edit it; everything here is plain state and decisions with no widget
-// (so a test can drive it without a window).
+// The window's document: the case being edited (CaseDocument: the one edited scenario, what it
+// was when loaded, its undo history), the run on screen, the pinned baseline, the last tuning
+// record, the session file, and what is unsaved. The window shows it and its panels edit it;
+// everything here is plain state and decisions with no widget (so a test can drive it without a
+// window).
 
 #include <array>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include <QString>
 
+#include "document/case_document.hpp"
 #include "io/report_io.hpp"
 #include "io/session_io.hpp"
 #include "scenario/case_run.hpp"
@@ -31,13 +33,12 @@ class SessionDocument {
   std::vector<std::string> builtinNames() const;
   const Scenario* builtin(const std::string& name) const;  ///< nullptr if there is none of that name
 
-  /// A scenario replaces the one being tuned: its fields the panels do not edit, and what "reset
-  /// gains" goes back to. case_name: the built-in case, or empty for a file. Clears "edited".
+  /// A scenario replaces the one being edited (CaseDocument::load: a new history). case_name: the
+  /// built-in case, or empty for a file. Clears "edited".
   void load(const Scenario& scenario, std::string case_name);
-  const Scenario& base() const { return base_; }
-  const std::string& caseName() const { return case_name_; }
-  /// "circle-1" or "file: NAME", for the title.
-  QString title() const;
+  /// The case being edited, and its edits.
+  CaseDocument& edits() { return case_; }
+  const CaseDocument& edits() const { return case_; }
 
   void setResult(CaseRunPtr result) { result_ = std::move(result); }
   const CaseRunPtr& result() const { return result_; }
@@ -59,18 +60,18 @@ class SessionDocument {
   /// Another case or file replaced the session's: Ctrl+S has no file to write until saved as one.
   void forgetPath() { path_.clear(); }
 
-  /// The session file's content for the scenario as edited and the PSO panel's request.
-  Session session(const Scenario& edited, const TuningRequest& request, const std::array<std::size_t, 2>& cloud) const;
+  /// The session file's content: the case as edited, the baseline, and the PSO panel's request.
+  Session session(const TuningRequest& request, const std::array<std::size_t, 2>& cloud) const;
   /// The report's case: the run on screen, with the tuning record when its gains are the best found.
   CaseResult reportCase() const;
-  /// The scenarios a PSO run tunes: the current one, then each built-in case of request.joint_with
-  /// (not the current one again) with its own file's settings and the current controller and gains.
-  std::vector<Scenario> tuningScenarios(const Scenario& current, const TuningRequest& request) const;
+  /// The scenarios a PSO run tunes: the case as edited, then each built-in case of
+  /// request.joint_with (not the edited one again) with its own file's settings and the edited
+  /// controller and gains.
+  std::vector<Scenario> tuningScenarios(const TuningRequest& request) const;
 
  private:
   std::vector<Scenario> builtins_;
-  Scenario base_;
-  std::string case_name_;
+  CaseDocument case_;
   CaseRunPtr result_, baseline_;
   TuningRecordPtr tuning_;
   QString path_;

@@ -63,52 +63,13 @@ CasesPanel::CasesPanel(std::vector<Scenario> cases, QWidget* parent) : QWidget(p
   layout->addLayout(grid, 1);
 
   results_.resize(cases_.size());
-  for (int r = 0; r < rows; ++r) {
-    auto* worker = new SimulationWorker(this);
-    connect(worker, &SimulationWorker::finished, this, [this, r](const CaseRunPtr& result, quint64) { showResult(r, result); });
-    connect(worker, &SimulationWorker::failed, this, [this, r](const QString& message, quint64) {
-      table_->item(r, kStatus)->setText("not run");
-      table_->item(r, kStatus)->setToolTip(message);
-    });
-    workers_.push_back(worker);
-  }
 }
 
 QString CasesPanel::cellText(double value) { return compactScore(value); }
 
-Scenario CasesPanel::caseWith(const Scenario& builtin, const Scenario& edited) {
-  Scenario s = builtin;
-  s.controller = edited.controller;
-  s.setTunable(edited.params());
-  s.uncertainty.reset();  // one run per case: the Uncertainty panel's band is the case on screen's
-  return s;
-}
-
-void CasesPanel::request(const Scenario& edited) {
-  if (!active_) {
-    pending_ = std::make_unique<Scenario>(edited);
-    return;
-  }
-  pending_.reset();
-  for (std::size_t i = 0; i < cases_.size(); ++i) {
-    Scenario s = caseWith(cases_[i], edited);
-    try {
-      s.validate();
-    } catch (const std::exception& e) {
-      table_->item(static_cast<int>(i), kStatus)->setText("not run");
-      table_->item(static_cast<int>(i), kStatus)->setToolTip(QString::fromStdString(failureText(e)));
-      continue;
-    }
-    workers_[i]->request(std::move(s));
-  }
-}
-
-void CasesPanel::setActive(bool active) {
-  active_ = active;
-  if (!active_ || !pending_) return;
-  // Taken out first: request() drops what is pending, and `edited` must outlive the call.
-  const std::unique_ptr<Scenario> edited = std::move(pending_);
-  request(*edited);
+void CasesPanel::showFailure(int row, const QString& message) {
+  table_->item(row, kStatus)->setText("not run");
+  table_->item(row, kStatus)->setToolTip(message);
 }
 
 void CasesPanel::showResult(int row, const CaseRunPtr& result) {

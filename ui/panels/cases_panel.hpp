@@ -1,9 +1,9 @@
 #pragma once
 // All six cases at once (issue 15): the gains on the sliders scored on every built-in case, in one
-// table and a small multiple of the trajectories, updated live like the case on screen. Each case
-// runs on a simulation worker of its own (latest wins, as for the main run), with the window's
-// controller, gains and fractional orders and the case's own robot, reference, start, timing and
-// plant; the panel asks for runs only while it is in view (setActive).
+// table and a small multiple of the trajectories, updated live like the case on screen. The panel
+// only shows runs: RunCoordinator runs each case (with the window's controller, gains and
+// fractional orders and the case's own robot, reference, start, timing and plant) while the
+// panel's dock is in view.
 
 #include <memory>
 #include <string>
@@ -30,17 +30,12 @@ class CasesPanel : public QWidget {
   /// One row and one small trajectory per case, in this order.
   CasesPanel(std::vector<Scenario> cases, QWidget* parent = nullptr);
 
-  /// The scenario each case runs for these settings of the window: the case's own, with the
-  /// window's controller, gains and fractional orders.
-  static Scenario caseWith(const Scenario& builtin, const Scenario& edited);
   /// A score as its cell shows it: three significant digits in at most seven characters
   /// ("0.0573", "28.6", "3.1e-4"); the exact value is in the cell's tooltip.
   static QString cellText(double value);
-  /// Runs every case with the window's edited scenario (when active; else when next active).
-  void request(const Scenario& edited);
-  /// Whether the panel is in view (its dock's tab raised): only then does it simulate.
-  void setActive(bool active);
-  bool isActive() const { return active_; }
+  /// Row `row` shows this run of its case, or why the case could not be run.
+  void showResult(int row, const CaseRunPtr& result);
+  void showFailure(int row, const QString& message);
 
   QTableWidget* table() const { return table_; }
   const std::vector<FigureWidget*>& trajectories() const { return trajectories_; }
@@ -54,16 +49,11 @@ class CasesPanel : public QWidget {
   void rowShown(int row);
 
  private:
-  void showResult(int row, const CaseRunPtr& result);
-
   std::vector<Scenario> cases_;
-  std::vector<SimulationWorker*> workers_;
   std::vector<CaseRunPtr> results_;
   std::vector<FigureWidget*> trajectories_;
   QTableWidget* table_;
-  std::unique_ptr<Scenario> pending_;  ///< the last edited scenario asked for while hidden
   std::size_t rows_shown_ = 0;
-  bool active_ = false;
 };
 
 }  // namespace wmr::ui

@@ -162,10 +162,9 @@ void ScenarioPanel::setPathSummary(const QString& text) {
   path_summary_->setStyleSheet(text.contains("before the") ? "color: rgb(170, 40, 40);" : "");
 }
 
-void ScenarioPanel::setPoints(std::vector<PathPoint> points) {
-  points_ = std::move(points);
+void ScenarioPanel::setPoints(const std::vector<PathPoint>& points) {
   if (!points_label_) return;
-  const QString count = QString::number(points_.size());
+  const QString count = QString::number(points.size());
   points_label_->setText(shown_.trajectory.type->points == PathPoints::Waypoints
                              ? count + " (on the trajectory plot: click to add, drag to move, right-click or Delete to remove)"
                              : count + " recorded (t, x, y)");
@@ -223,7 +222,6 @@ Scenario ScenarioPanel::applyTo(Scenario s) const {
   if (s.trajectory.typeName() == reference_type_ && shown_.trajectory.typeName() == reference_type_)
     for (std::size_t i = 0; i < reference_.size(); ++i)
       s.trajectory.values[i] = exactOr(reference_[i], shown_.trajectory.values[i]);
-  if (s.trajectory.typeName() == reference_type_ && s.trajectory.type->points != PathPoints::None) s.trajectory.points = points_;
   s.initial.x_m = exactOr(initial_x_, shown_.initial.x_m);
   s.initial.y_m = exactOr(initial_y_, shown_.initial.y_m);
   s.initial.theta_rad = exactOr(initial_theta_, shown_.initial.theta_rad);

@@ -32,7 +32,8 @@ class ScenarioPanel : public QWidget {
 
   /// Shows the scenario (no edited()). `case_name` selects the built-in entry; empty: a file's.
   void setScenario(const Scenario& scenario, const std::string& case_name);
-  /// The scenario with the panel's controller, robot and timing (the gains are the caller's).
+  /// The scenario with the panel's controller, robot, reference numbers, start and timing (the
+  /// gains, the plant, the uncertainty and a path's points are the other panels').
   Scenario applyTo(Scenario scenario) const;
   /// The first problem of the scenario being edited, or empty when it is valid.
   /// Shows a scenario error under the panel; one that starts with a file key this panel has a box
@@ -40,9 +41,8 @@ class ScenarioPanel : public QWidget {
   void showError(const QString& message);
   /// Back to the case entry last set (after a choice that was not carried out).
   void revertCaseChoice();
-  /// A user path's points as edited on the trajectory plot (no edited(): the caller runs them).
-  void setPoints(std::vector<PathPoint> points);
-  const std::vector<PathPoint>& points() const { return points_; }
+  /// How many points a user path has (the points are the document's, edited on the trajectory plot).
+  void setPoints(const std::vector<PathPoint>& points);
   /// A line under the points' count: the path's length and time, and whether the run is shorter.
   void setPathSummary(const QString& text);
 
@@ -88,7 +88,6 @@ class ScenarioPanel : public QWidget {
   std::vector<QDoubleSpinBox*> reference_;    ///< one per field of the reference's type
   QLabel* points_label_ = nullptr;            ///< a user path's: how many points, how to edit them
   QLabel* path_summary_ = nullptr;            ///< a user path's length and time
-  std::vector<PathPoint> points_;             ///< a user path's points, as edited
   QDoubleSpinBox *initial_x_, *initial_y_, *initial_theta_;
   QComboBox* integrator_;
   QLabel* description_;

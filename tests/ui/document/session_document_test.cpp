@@ -16,13 +16,13 @@ SessionDocument paperDocument() {
 TEST(SessionDocumentTest, LoadingClearsTheEditsAndSavingClearsEverythingUnsaved) {
   SessionDocument doc = paperDocument();
   doc.load(*doc.builtin("line-1"), "line-1");
-  EXPECT_EQ(doc.title(), "line-1");
+  EXPECT_EQ(doc.edits().title(), "line-1");
   doc.markEdited();
   EXPECT_TRUE(doc.edited());
   EXPECT_TRUE(doc.modified());
   doc.load(*doc.builtin("circle-2"), "");
   EXPECT_FALSE(doc.edited());
-  EXPECT_EQ(doc.title(), "file: circle-2");
+  EXPECT_EQ(doc.edits().title(), "file: circle-2");
   doc.markModified();
   EXPECT_FALSE(doc.edited());
   doc.markSaved("/tmp/s.json");
@@ -32,14 +32,15 @@ TEST(SessionDocumentTest, LoadingClearsTheEditsAndSavingClearsEverythingUnsaved)
 }
 
 TEST(SessionDocumentTest, JointTuningTakesEachOtherCaseWithItsOwnSettingsAndTheCurrentControllerAndGains) {
-  const SessionDocument doc = paperDocument();
+  SessionDocument doc = paperDocument();
   Scenario current = testing::loadPaperCase("circle-1");
   current.controller = builtinRegistry().controller("fopid");
   current.gains.k1 = 0.77;
   current.fractional.mu = 0.9;
   TuningRequest request;
   request.joint_with = {"line-2", "circle-1", "nowhere"};  // the current case and unknown names are skipped
-  const std::vector<Scenario> scenarios = doc.tuningScenarios(current, request);
+  doc.load(current, "circle-1");
+  const std::vector<Scenario> scenarios = doc.tuningScenarios(request);
   ASSERT_EQ(scenarios.size(), 2u);
   EXPECT_EQ(scenarios[0].name, "circle-1");
   EXPECT_EQ(scenarios[1].name, "line-2");
