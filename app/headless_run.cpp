@@ -220,12 +220,8 @@ std::string HeadlessRun::monteCarlo(const std::vector<CaseResult>& results, std:
   for (const CaseResult& r : results) {
     if (stop.stop_requested()) break;
     const Population population = samplePopulation(r.scenario, cl_.monte_carlo, r.scenario.uncertainty->seed);
-    MonteCarloCase c;
-    c.scenario = r.scenario;
-    c.nominal = r.summary;
-    c.log = std::make_shared<const RunLog>(r.log);
-    c.seed = population.seed;
-    c.result = runMonteCarlo(population, r.scenario.params(), options, stop);
+    MonteCarloCase c = monteCarloCaseOf(r, std::make_shared<const RunLog>(r.log),
+                                        runMonteCarlo(population, r.scenario.params(), options, stop), population.seed);
     if (c.result.cancelled) break;
     files.push_back({r.scenario.name + "-mc.csv", monteCarloCsv(c.result)});
     cases.push_back(std::move(c));

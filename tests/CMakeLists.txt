@@ -20,6 +20,7 @@ add_executable(wmr_core_tests
   core/optim/pso_test.cpp
   core/scenario/case_run_test.cpp
   core/scenario/parameter_paths_test.cpp
+  core/scenario/recorded_case_test.cpp
   core/scenario/registry_test.cpp
   core/study/study_test.cpp
   core/uncertainty/uncertainty_test.cpp
@@ -76,6 +77,7 @@ if(WMR_BUILD_APP)
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
     ui/panels/pso_panel_test.cpp
+    ui/panels/run_verdict_test.cpp
     ui/panels/gains_panel_test.cpp
     ui/panels/uncertainty_panel_test.cpp
     ui/plots/figure_widget_test.cpp

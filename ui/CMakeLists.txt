@@ -19,6 +19,7 @@ add_library(wmr_ui STATIC
   panels/pso_panel.cpp
   panels/number_box.cpp
   panels/robot_view.cpp
+  panels/run_verdict.cpp
   panels/plant_panel.cpp
   panels/uncertainty_panel.cpp
   panels/scenario_panel.cpp

@@ -3,9 +3,8 @@
 #include "common/demand.hpp"
 #include "dialogs/export_dialog.hpp"
 #include "plots/path_editor.hpp"
-#include "trajectory/user_path.hpp"
 #include "io/recorded_csv.hpp"
-#include "scenario/parameter_paths.hpp"
+#include "scenario/recorded_case.hpp"
 #include "input/shortcut_router.hpp"
 #include "input/wheel_guard.hpp"
 
@@ -59,6 +58,7 @@
 #include "panels/gains_panel.hpp"
 #include "panels/pso_panel.hpp"
 #include "panels/robot_view.hpp"
+#include "panels/run_verdict.hpp"
 #include "panels/plant_panel.hpp"
 #include "panels/uncertainty_panel.hpp"
 #include "panels/scenario_panel.hpp"
@@ -88,23 +88,21 @@ QString pathSummary(const Scenario& s) {
 
 /// The same for the reference already made from s.
 QString pathSummary(const Scenario& s, const Trajectory& made) {
+  const std::optional<PathExtent> e = made.extent();
+  if (!e) return {};
   const double duration = s.simulation.duration_s;
   const auto seconds = [](double t) { return QString::number(t, 'f', 1) + " s"; };
-  QString text, late;
-  if (const auto* path = dynamic_cast<const WaypointPath*>(&made)) {
-    const double end = path->profile().endTime();
-    if (std::isfinite(end)) {
-      text = QString("%1 m, %2 from rest to rest").arg(path->length(), 0, 'f', 2).arg(seconds(end));
-      if (end > duration) late = " — the run ends at " + seconds(duration) + ", before the path does";
-    } else {
-      const double lap = path->length() / path->profile().peakSpeed();
-      text = QString("one lap %1 m, %2 a lap at speed").arg(path->length(), 0, 'f', 2).arg(seconds(lap));
-    }
-  } else if (const auto* recorded = dynamic_cast<const RecordedPath*>(&made)) {
-    text = "recorded over " + seconds(recorded->duration());
-    if (recorded->duration() > duration) late = " — the run ends at " + seconds(duration) + ", before the recording does";
+  const QString late = " — the run ends at " + seconds(duration) + ", before the ";
+  switch (e->kind) {
+    case PathExtent::Kind::Path:
+      return QString("%1 m, %2 from rest to rest").arg(e->length_m, 0, 'f', 2).arg(seconds(e->end_s)) +
+             (e->end_s > duration ? late + "path does" : QString());
+    case PathExtent::Kind::Lap:
+      return QString("one lap %1 m, %2 a lap at speed").arg(e->length_m, 0, 'f', 2).arg(seconds(e->lap_s));
+    case PathExtent::Kind::Recording:
+      return "recorded over " + seconds(e->end_s) + (e->end_s > duration ? late + "recording does" : QString());
   }
-  return text + late;
+  return {};
 }
 
 std::shared_ptr<const RunLog> logOf(const CaseRunPtr& result) {
@@ -592,33 +590,10 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
       if (f->hasUncertainty()) f->setUncertainty(nullptr);
   }
   ++runs_shown_;
-  const RunSummary& r = doc_.result()->summary;
-  QString text = QString::fromStdString(doc_.result()->scenario.name + " · " + doc_.result()->scenario.controllerName()) + " · ";
-  if (r.status == RunStatus::Ok)
-    text += QString("ok · MSE x %1, y %2, θ %3 · ITAE %4")
-                .arg(QString::fromStdString(formatScientific(r.metrics.mse_x)),
-                     QString::fromStdString(formatScientific(r.metrics.mse_y)),
-                     QString::fromStdString(formatScientific(r.metrics.mse_theta)),
-                     QString::fromStdString(formatScientific(r.metrics.itae)));
-  else
-    text += QString("DIVERGED at t = %1 s: these gains do not track the reference").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 2);
-  if (!beyond.empty())
-    text += QString(" · the reference asks more than the drive's wheel speed at %1 samples (red on the trajectory)").arg(beyond.size());
-  // Beside the status, in the colour of their weight: what an "ok" alone would hide.
-  QString verdict = r.status == RunStatus::Ok ? QString("ok") : QString("<b style=\"color:#c0392b\">diverged</b>");
-  QStringList said;
-  for (const RunRemark& remark : runRemarks(*doc_.result())) {
-    said << QString::fromStdString(remark.text);
-    const QString words = QString::fromStdString(remark.brief).toHtmlEscaped();
-    verdict += " · " + (remark.weight == RemarkWeight::Severe  ? "<b style=\"color:#c0392b\">" + words + "</b>"
-                        : remark.weight == RemarkWeight::Warning ? "<span style=\"color:#b9770e\">" + words + "</span>"
-                                                                 : words);
-  }
-  verdict_->setText(verdict);
-  verdict_->setToolTip((r.status == RunStatus::Ok ? QString("ok") : QString("diverged")) + (said.isEmpty() ? "" : " · ") +
-                       said.join(" · ") + "\n\nAmber: beyond 3 times the reference's peak, or 2 % saturation; red: beyond 10 "
-                       "times, or 20 % saturation. An \"ok\" run can still ask what no robot gives.");
-  statusBar()->showMessage(text);
+  const RunVerdict verdict = runVerdict(*doc_.result());
+  verdict_->setText(verdict.html);
+  verdict_->setToolTip(verdict.tooltip);
+  statusBar()->showMessage(verdict.status_line);
   Q_EMIT runShown(generation);
 }
 
@@ -704,48 +679,15 @@ bool MainWindow::openScenario(const Scenario& s, const QString& path) {
 }
 
 bool MainWindow::openRecordedPath(const QString& path) {
-  Scenario s;
-  QStringList dropped;
+  RecordedCase recorded;
   if (!guarded([&] {
-        s = doc_.edits().scenario();
         const std::string name = QFileInfo(path).fileName().toStdString();
-        std::vector<PathPoint> samples = readRecordedCsv(toPath(path), name);
-        if (s.trajectory.typeName() != "recorded")
-          s.trajectory = TrajectorySpec::defaults(registry_.trajectory("recorded"));
-        s.trajectory.points = std::move(samples);
-        // Validated and fitted: throws for bad points or a path no spline follows.
-        const std::shared_ptr<const Trajectory> reference = s.trajectory.shared();
-        s.simulation.duration_s = s.trajectory.points.back().t - s.trajectory.points.front().t;
-        const ReferenceSample start = reference->at(0.0);
-        s.initial = {start.x, start.y, start.theta, 0.0, 0.0};
-        // Another path: the paper's MSE (and a target taken from it) are not this one's.
-        s.name = QFileInfo(path).completeBaseName().toStdString();
-        s.description = "The recorded path " + name + ".";
-        s.paper_mse.reset();
-        s.target_mse.reset();
-        // The uncertainty keeps the settings that are still numbers of this scenario (the robot's,
-        // the start's); another reference's (a circle's radius) are dropped, and said so below.
-        if (s.uncertainty) {
-          auto& p = s.uncertainty->parameters;
-          for (auto it = p.begin(); it != p.end();) {
-            // The start moved to the recording's first sample: a start setting drawn around
-            // absolute values (uniform bounds, a normal's own mean) would draw around the old one.
-            const Distribution& d = it->distribution;
-            const bool absolute_start = it->key.rfind("initial.", 0) == 0 &&
-                                        (d.kind == Distribution::Kind::Uniform || d.mean.has_value());
-            const std::optional<ScenarioParameter> parameter = findParameter(s, it->key);
-            if (parameter && parameter->info.sampled && !absolute_start) {
-              ++it;
-            } else {
-              dropped << QString::fromStdString(it->key);
-              it = p.erase(it);
-            }
-          }
-          if (p.empty()) s.uncertainty.reset();
-        }
-        s.validate();
+        recorded = recordedCase(doc_.edits().scenario(), readRecordedCsv(toPath(path), name), name, registry_);
       }))
     return false;
+  const Scenario& s = recorded.scenario;
+  QStringList dropped;
+  for (const std::string& key : recorded.dropped) dropped << QString::fromStdString(key);
   if (!confirmReplace()) return false;
   if (doc_.baseline()) unpinBaseline();
   doc_.forgetPath();
@@ -836,12 +778,8 @@ bool MainWindow::exportFigures(const QString& dir, const FigureOptions& options,
     }
     if (const MonteCarloPtr band = currentBand(); band && doc_.result()->scenario.uncertainty) {
       // The population drawn on screen, as the headless --monte-carlo figures draw it.
-      MonteCarloCase mc;
-      mc.scenario = doc_.result()->scenario;
-      mc.nominal = doc_.result()->summary;
-      mc.log = logOf(doc_.result());
-      mc.result = *band;
-      mc.seed = doc_.result()->scenario.uncertainty->seed;
+      const MonteCarloCase mc =
+          monteCarloCaseOf(*doc_.result(), logOf(doc_.result()), *band, doc_.result()->scenario.uncertainty->seed);
       std::vector<FigureFile> more = renderMonteCarloFigures(mc, options);
       files.insert(files.end(), more.begin(), more.end());
     }
@@ -1045,7 +983,7 @@ void MainWindow::showEdited() {
 void MainWindow::showPath(const Scenario& s) {
   const TrajectoryType& type = *s.trajectory.type;
   if (type.points == PathPoints::Waypoints)
-    path_editor_->setPath(s.trajectory.points, type.name == "lap", type.min_points);
+    path_editor_->setPath(s.trajectory.points, type.closed, type.min_points);
   else
     path_editor_->setPath({}, false, 0);
   showWaypointBounds();
@@ -1103,23 +1041,11 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::confirmOverwrite(const QString& path) {
-  // The file as it is now: another window or program may have saved another case there.
-  std::string held;
-  try {
-    held = loadSessionFile(toPath(path), registry_).scenario.name;
-  } catch (const std::exception&) {
-    if (!QFileInfo::exists(path)) return true;  // gone: nothing to lose
-    held = "something other than a session of this window";
-  }
-  const std::string current = doc_.edits().scenario().name;
-  if (held == current) return true;
-  const QString question = QString("%1 now holds %2, not %3. Replace it with this session?")
-                               .arg(QFileInfo(path).fileName(),
-                                    QString::fromStdString(held.rfind("something", 0) == 0 ? held : "the session of " + held),
-                                    QString::fromStdString(current));
+  const std::optional<QString> question = doc_.overwriteQuestion(path, registry_);
+  if (!question) return true;
   const QMessageBox::StandardButton answer =
-      ask_handler_ ? ask_handler_(question)
-                   : QMessageBox::question(this, "WMR Tuner", question, QMessageBox::Save | QMessageBox::Cancel, QMessageBox::Cancel);
+      ask_handler_ ? ask_handler_(*question)
+                   : QMessageBox::question(this, "WMR Tuner", *question, QMessageBox::Save | QMessageBox::Cancel, QMessageBox::Cancel);
   return answer == QMessageBox::Save;
 }
 
@@ -1180,13 +1106,11 @@ bool MainWindow::confirmReplace() {
 
 void MainWindow::markEdited() {
   doc_.markEdited();
-  ++changes_;
   showModified();
 }
 
 void MainWindow::markModified() {
   doc_.markModified();
-  ++changes_;
   showModified();
 }
 
@@ -1195,11 +1119,11 @@ void MainWindow::updateRecovery(bool force) {
     if (recovery_->exists()) recovery_->remove();
     return;
   }
-  if (!force && changes_ == recovered_changes_ && recovery_->exists()) return;
+  if (!doc_.recoveryDue(force, recovery_->exists())) return;
   // Building the session's text is the GUI thread's share (well under a millisecond); the file is
   // written on the recovery file's own thread.
   recovery_->post(currentSession());
-  recovered_changes_ = changes_;
+  doc_.markRecovered();
 }
 
 void MainWindow::saveRecoveryNow() {

@@ -256,7 +256,6 @@ class MainWindow : public QMainWindow {
   DrawThrottle* tuning_throttle_ = nullptr;
   std::unique_ptr<RecoveryFile> recovery_;
   QTimer* recovery_timer_ = nullptr;
-  std::uint64_t changes_ = 0, recovered_changes_ = 0;  ///< edits so far, and as of the last recovery write  ///< the PSO views redraw at most every kDrawIntervalMs
   std::function<void(const QString&)> error_handler_;
   std::function<QMessageBox::StandardButton(const QString&)> ask_handler_;
 };

@@ -72,6 +72,15 @@ struct Scenario {
     fractional.lambda = p.fractional.lambda;
     fractional.mu = p.fractional.mu;
   }
+  /// This case with the controller and the tunable parameters of `tuned` (setTunable: its own
+  /// settings kept): what another case runs when one case's gains are tried on it (the window's
+  /// All cases view, a joint tuning in the window).
+  Scenario withTuningOf(const Scenario& tuned) const {
+    Scenario s = *this;
+    s.controller = tuned.controller;
+    s.setTunable(tuned.params());
+    return s;
+  }
 
   /// Checks every part (throws std::invalid_argument naming the field).
   void validate() const;

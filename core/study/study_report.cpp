@@ -101,6 +101,17 @@ std::string parametersList(const Scenario& s) {
 
 }  // namespace
 
+MonteCarloCase monteCarloCaseOf(const CaseRun& nominal, std::shared_ptr<const RunLog> log, MonteCarloResult result,
+                                std::uint64_t seed) {
+  MonteCarloCase c;
+  c.scenario = nominal.scenario;
+  c.nominal = nominal.summary;
+  c.log = std::move(log);
+  c.result = std::move(result);
+  c.seed = seed;
+  return c;
+}
+
 std::string monteCarloCsv(const MonteCarloResult& r) {
   std::string out = "sample";
   for (const std::string& k : r.keys) out += "," + k;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario/case_run.hpp"
 #include "scenario/scenario.hpp"
 #include "study/monte_carlo.hpp"
 #include "tuning/tuning_run.hpp"
@@ -23,6 +24,11 @@ struct MonteCarloCase {
   MonteCarloResult result;   ///< on the population
   std::uint64_t seed = 0;    ///< the population's
 };
+
+/// A population's result beside the nominal run it belongs to (the window's band, a
+/// --monte-carlo case): the run's scenario and summary, its log (may be null), the population's seed.
+MonteCarloCase monteCarloCaseOf(const CaseRun& nominal, std::shared_ptr<const RunLog> log, MonteCarloResult result,
+                                std::uint64_t seed);
 
 /// <case>-mc.csv: sample,KEY…,status,diverged_at_s,mse_x,mse_y,mse_theta,itae,saturation; the
 /// scores of a diverged sample are empty cells.

@@ -362,6 +362,11 @@ void WaypointPath::build(std::span<const PathPoint> points, double speed, double
                  formatNumber(accel) + " m/s² for " + formatNumber(speed) + " m/s");
 }
 
+std::optional<PathExtent> WaypointPath::extent() const {
+  if (closed_) return PathExtent{PathExtent::Kind::Lap, length_, profile_.endTime(), length_ / profile_.peakSpeed()};
+  return PathExtent{PathExtent::Kind::Path, length_, profile_.endTime(), 0.0};
+}
+
 ReferenceSample WaypointPath::at(double t) const {
   const SpeedProfile::State state = profile_.at(t);
   if (!closed_) return reference_->at(reference_->from() + state.s, state.s_dot, state.s_ddot);

@@ -93,6 +93,7 @@ class WaypointPath final : public Trajectory {
   WaypointPath(std::span<const PathPoint> points, bool closed, double speed, double accel);
   std::string type() const override { return closed_ ? "lap" : "waypoints"; }
   ReferenceSample at(double t) const override;
+  std::optional<PathExtent> extent() const override;
   double length() const { return length_; }  ///< m: the path, or one lap
   const SpeedProfile& profile() const { return profile_; }
   /// The arc length of each waypoint along the path (the first at 0).
@@ -115,6 +116,9 @@ class RecordedPath final : public Trajectory {
   RecordedPath(std::span<const PathPoint> samples, double smoothing);
   std::string type() const override { return "recorded"; }
   ReferenceSample at(double t) const override;
+  std::optional<PathExtent> extent() const override {
+    return PathExtent{PathExtent::Kind::Recording, 0.0, duration_, 0.0};
+  }
   double duration() const { return duration_; }
 
  private:

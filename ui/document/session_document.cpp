@@ -1,6 +1,7 @@
 #include "document/session_document.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include <QFileInfo>
@@ -31,6 +32,24 @@ void SessionDocument::load(const Scenario& scenario, std::string case_name) {
 void SessionDocument::markSaved(const QString& path) {
   path_ = path;
   modified_ = edited_ = false;
+}
+
+std::optional<QString> SessionDocument::overwriteQuestion(const QString& path, const Registry& registry) const {
+  // The file as it is now: another window or program may have saved another case there.
+  std::string held;
+  try {
+    held = loadSessionFile(std::filesystem::path(path.toStdString()), registry).scenario.name;
+  } catch (const std::exception&) {
+    if (!QFileInfo::exists(path)) return std::nullopt;  // gone: nothing to lose
+    held.clear();
+  }
+  const std::string& current = case_.scenario().name;
+  if (!held.empty() && held == current) return std::nullopt;
+  return QString("%1 now holds %2, not %3. Replace it with this session?")
+      .arg(QFileInfo(path).fileName(),
+           held.empty() ? QString("something other than a session of this window")
+                        : QString::fromStdString("the session of " + held),
+           QString::fromStdString(current));
 }
 
 Session SessionDocument::session(const TuningRequest& request, const std::array<std::size_t, 2>& cloud) const {

@@ -6,6 +6,7 @@
 // window).
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,8 +52,25 @@ class SessionDocument {
   /// `edited` is a change of the gains or the scenario (asked about before loading another).
   bool modified() const { return modified_; }
   bool edited() const { return edited_; }
-  void markModified() { modified_ = true; }
-  void markEdited() { edited_ = modified_ = true; }
+  void markModified() {
+    modified_ = true;
+    ++changes_;
+  }
+  void markEdited() {
+    edited_ = modified_ = true;
+    ++changes_;
+  }
+  /// The recovery file (RecoveryFile) after a crash: whether it is to be written now — something
+  /// is unsaved and it changed since the last write (or `force`, or the file is gone) — and that
+  /// it was. Removing it is due when nothing is unsaved.
+  bool recoveryDue(bool force, bool file_exists) const {
+    return modified_ && (force || changes_ != recovered_changes_ || !file_exists);
+  }
+  void markRecovered() { recovered_changes_ = changes_; }
+  /// Before Ctrl+S writes the session's file: the question to ask when the file holds another
+  /// case now (another window or program saved it there), else none (it holds this case, or
+  /// nothing: gone). `registry` reads the file.
+  std::optional<QString> overwriteQuestion(const QString& path, const Registry& registry) const;
   /// Loaded or saved as this session file: nothing unsaved.
   void markSaved(const QString& path);
   void markClean() { modified_ = edited_ = false; }
@@ -77,6 +95,7 @@ class SessionDocument {
   QString path_;
   bool modified_ = false;
   bool edited_ = false;
+  std::uint64_t changes_ = 0, recovered_changes_ = 0;  ///< marks so far, and as of the last recovery write
 };
 
 /// A report's text in the format its file name's extension says: .json, .md or .csv. Throws

@@ -28,9 +28,7 @@ Scenario RunCoordinator::runnable(const Scenario& edited) {
 }
 
 Scenario RunCoordinator::caseWith(const Scenario& builtin, const Scenario& edited) {
-  Scenario s = builtin;
-  s.controller = edited.controller;
-  s.setTunable(edited.params());
+  Scenario s = builtin.withTuningOf(edited);
   s.uncertainty.reset();
   return s;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -202,6 +203,28 @@ TEST(WaypointPathTest, AnOpenPathGoesFromRestToRestThroughItsWaypointsAtConstant
   expectRatesMatchDifferences(path, 0.1, 3.6, "ramp up");
   expectRatesMatchDifferences(path, 4.0, profile.endTime() - 4.0, "cruise");
   expectRatesMatchDifferences(path, profile.endTime() - 3.7, profile.endTime() - 0.05, "ramp down");
+}
+
+TEST(WaypointPathTest, APathsExtentIsItsLengthAndItsTimeAsTheSpeedProfileGivesThem) {
+  // Along x, 1.25 m: a ramp of 15 v / (8 A) = 3.75 s covers v T / 2 = 0.1875 m (a quintic
+  // smoothstep peaks at 15/8 of its mean acceleration), so 0.875 m at 0.1 m/s between: 16.25 s.
+  const WaypointPath straight(xyPoints({{0, 0}, {0.25, 0}, {0.5, 0}, {0.75, 0}, {1.0, 0}, {1.25, 0}}), false, 0.1, 0.05);
+  const std::optional<PathExtent> e = straight.extent();
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->kind, PathExtent::Kind::Path);
+  EXPECT_NEAR(e->length_m, 1.25, 1e-12);
+  EXPECT_NEAR(e->end_s, 16.25, 1e-9);
+  const WaypointPath lap(builtinRegistry().trajectory("lap", "t")->default_points, true, 0.1, 0.0);
+  ASSERT_TRUE(lap.extent());
+  EXPECT_EQ(lap.extent()->kind, PathExtent::Kind::Lap);
+  EXPECT_EQ(lap.extent()->end_s, std::numeric_limits<double>::infinity());
+  EXPECT_DOUBLE_EQ(lap.extent()->lap_s, lap.length() / 0.1);
+  const std::vector<PathPoint> samples = builtinRegistry().trajectory("recorded", "t")->default_points;
+  const RecordedPath recorded(samples, 0.0);
+  ASSERT_TRUE(recorded.extent());
+  EXPECT_EQ(recorded.extent()->kind, PathExtent::Kind::Recording);
+  EXPECT_EQ(recorded.extent()->end_s, samples.back().t - samples.front().t);
+  EXPECT_FALSE(testing::loadPaperCase("circle-1").trajectory.make()->extent()) << "the paper's shapes never end";
 }
 
 TEST(WaypointPathTest, AShortPathPeaksBelowItsSpeedAndStillStopsWithinItsLimit) {

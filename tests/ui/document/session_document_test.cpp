@@ -1,6 +1,12 @@
 #include "document/session_document.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
+
+#include "io/session_io.hpp"
 
 #include "support/paper_cases.hpp"
 
@@ -29,6 +35,44 @@ TEST(SessionDocumentTest, LoadingClearsTheEditsAndSavingClearsEverythingUnsaved)
   EXPECT_FALSE(doc.modified());
   EXPECT_EQ(doc.path(), "/tmp/s.json");
   EXPECT_EQ(doc.builtin("nowhere"), nullptr);
+}
+
+TEST(SessionDocumentTest, TheRecoveryFileIsDueOnlyWhenSomethingUnsavedChangedSinceItWasWritten) {
+  SessionDocument doc = paperDocument();
+  EXPECT_FALSE(doc.recoveryDue(true, false)) << "nothing unsaved: nothing to recover";
+  doc.markEdited();
+  EXPECT_TRUE(doc.recoveryDue(false, false));
+  doc.markRecovered();
+  EXPECT_FALSE(doc.recoveryDue(false, true));
+  EXPECT_TRUE(doc.recoveryDue(false, false)) << "the file is gone";
+  EXPECT_TRUE(doc.recoveryDue(true, true));
+  doc.markModified();  // a baseline pinned
+  EXPECT_TRUE(doc.recoveryDue(false, true));
+  doc.markRecovered();
+  doc.markSaved("/tmp/s.json");
+  EXPECT_FALSE(doc.recoveryDue(true, true));
+}
+
+TEST(SessionDocumentTest, CtrlSAsksBeforeReplacingAFileThatHoldsAnotherCaseNow) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("wmr_overwrite_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  SessionDocument doc = paperDocument();
+  doc.load(*doc.builtin("circle-1"), "circle-1");
+  const QString file = QString::fromStdString((dir / "s.json").string());
+  {
+    std::ofstream(file.toStdString()) << sessionToJson(doc.session({}, {0, 1})).dump(2);
+  }
+  EXPECT_EQ(doc.overwriteQuestion(file, builtinRegistry()), std::nullopt) << "it holds this case";
+  doc.load(*doc.builtin("line-1"), "line-1");
+  EXPECT_EQ(doc.overwriteQuestion(file, builtinRegistry()),
+            QString("s.json now holds the session of circle-1, not line-1. Replace it with this session?"));
+  {
+    std::ofstream(file.toStdString()) << "{not a session";
+  }
+  EXPECT_EQ(doc.overwriteQuestion(file, builtinRegistry()),
+            QString("s.json now holds something other than a session of this window, not line-1. Replace it with this session?"));
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(doc.overwriteQuestion(file, builtinRegistry()), std::nullopt) << "gone: nothing to lose";
 }
 
 TEST(SessionDocumentTest, JointTuningTakesEachOtherCaseWithItsOwnSettingsAndTheCurrentControllerAndGains) {
