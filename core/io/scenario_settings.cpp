@@ -1,5 +1,6 @@
 #include "io/scenario_settings.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include "common/value_check.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
+#include "scenario/parameter_paths.hpp"
 
 namespace wmr {
 
@@ -146,9 +148,47 @@ ScenarioSetting uncertainParametersSetting(const std::vector<std::string>& items
   return setting;
 }
 
+namespace {
+
+/// A setting of one number the parameter table has (scenario/parameter_paths.hpp), applied through
+/// it; false, with `s` unchanged, for any other (an object, a string, null, a key the table lacks
+/// in this scenario, a value outside the number's range).
+bool setThroughTable(Scenario& s, const ScenarioSetting& setting) {
+  if (!setting.value.is_number()) return false;
+  std::string key;
+  for (const std::string& part : setting.path) key += (key.empty() ? "" : ".") + part;
+  const std::optional<ScenarioParameter> parameter = findParameter(s, key);
+  if (!parameter) return false;
+  const double value = setting.value.get<double>();
+  if (!parameter->info.range.contains(value)) return false;
+  parameter->set(s, value);
+  return true;
+}
+
+}  // namespace
+
 Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<ScenarioSetting>& settings,
                                const Registry& registry) {
   if (settings.empty()) return scenario;
+  // Settings of numbers go through the parameter table, with no JSON: the table and the file mean
+  // the same by a key (ParameterPathsTest). Anything else, or a case that is then not valid,
+  // takes the file's route from the start, which judges and names every setting as a file's.
+  // A plant robot's keys not set are the nominal robot's, as in a file, so its settings come last
+  // (the table makes a plant robot from the nominal one as it stands); the order among the
+  // settings of one key stays.
+  std::vector<ScenarioSetting> ordered = settings;
+  std::stable_partition(ordered.begin(), ordered.end(), [](const ScenarioSetting& setting) {
+    return !(setting.path.size() > 2 && setting.path[0] == "plant" && setting.path[1] == "robot");
+  });
+  Scenario typed = scenario;
+  if (std::all_of(ordered.begin(), ordered.end(), [&](const ScenarioSetting& setting) { return setThroughTable(typed, setting); })) {
+    try {
+      typed.validate();
+      return typed;
+    } catch (const std::invalid_argument&) {
+      // The file's route below says which setting and why.
+    }
+  }
   nlohmann::json j = scenarioToJson(scenario);
   for (const ScenarioSetting& setting : settings) {
     nlohmann::json* node = &j;

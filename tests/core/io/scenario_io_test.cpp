@@ -249,6 +249,34 @@ TEST(ScenarioIoTest, SettingsChangeExactlyTheKeysTheyNameAndReadBackStrictly) {
   EXPECT_EQ(applyScenarioSettings(base, {}).robot.mass_kg, base.robot.mass_kg);
 }
 
+// Settings of numbers only are set through the parameter table (no JSON): the case they give is
+// the file's with the same keys. As in a file, a plant robot's keys not set are the nominal
+// robot's, whatever the order of the settings.
+TEST(ScenarioIoTest, NumberSettingsGiveTheCaseAFileWithTheSameKeysGives) {
+  const Scenario base = loadPaperCase("circle-1");
+  const std::vector<ScenarioSetting> settings{
+      parseScenarioSetting("robot.mass_kg=0.8"), parseScenarioSetting("plant.robot.inertia_c_kgm2=2e-5"),
+      parseScenarioSetting("robot.mass_kg=0.9"), parseScenarioSetting("controller.gains.k1=2.5"),
+      parseScenarioSetting("initial.theta_rad=-0.25"), parseScenarioSetting("simulation.step_s=0.005")};
+  const Scenario s = applyScenarioSettings(base, settings);
+  nlohmann::json file = scenarioToJson(base);
+  file["robot"]["mass_kg"] = 0.9;
+  file["plant"]["robot"] = {{"inertia_c_kgm2", 2e-5}};
+  file["controller"]["gains"]["k1"] = 2.5;
+  file["initial"]["theta_rad"] = -0.25;
+  file["simulation"]["step_s"] = 0.005;
+  EXPECT_EQ(scenarioToJson(s), scenarioToJson(scenarioFromJson(file)));
+  ASSERT_TRUE(s.plant.robot);
+  EXPECT_EQ(s.plant.robot->mass_kg, 0.9);
+  // A number the case then refuses (a step longer than T0) is named as a file's would be.
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { applyScenarioSettings(base, {parseScenarioSetting("simulation.step_s=0.3")}); }),
+            testing::invalidArgumentMessage([&] {
+              nlohmann::json j = scenarioToJson(base);
+              j["simulation"]["step_s"] = 0.3;
+              (void)scenarioFromJson(j);
+            }).insert(0, "--set simulation.step_s=0.3: "));
+}
+
 TEST(ScenarioIoTest, ABadSettingIsOneMessageNamingTheSettingAndTheKey) {
   const Scenario base = loadPaperCase("circle-1");
   const auto applyError = [&](const std::string& text) {
