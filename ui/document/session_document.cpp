@@ -74,10 +74,7 @@ std::vector<Scenario> SessionDocument::tuningScenarios(const TuningRequest& requ
   for (const std::string& name : request.joint_with) {
     const Scenario* joint = builtin(name);
     if (joint == nullptr || name == current.name) continue;
-    Scenario other = *joint;
-    other.controller = current.controller;
-    other.setParams(current.params());
-    scenarios.push_back(other);
+    scenarios.push_back(joint->withTuningOf(current));
   }
   return scenarios;
 }

@@ -83,8 +83,8 @@ class SessionDocument {
   /// The report's case: the run on screen, with the tuning record when its gains are the best found.
   CaseResult reportCase() const;
   /// The scenarios a PSO run tunes: the case as edited, then each built-in case of
-  /// request.joint_with (not the edited one again) with its own file's settings and the edited
-  /// controller and gains.
+  /// request.joint_with (not the edited one again) with its own file's settings (its FOPID memory
+  /// too) and the edited controller and gains (Scenario::withTuningOf).
   std::vector<Scenario> tuningScenarios(const TuningRequest& request) const;
 
  private:

@@ -76,11 +76,16 @@ TEST(SessionDocumentTest, CtrlSAsksBeforeReplacingAFileThatHoldsAnotherCaseNow) 
 }
 
 TEST(SessionDocumentTest, JointTuningTakesEachOtherCaseWithItsOwnSettingsAndTheCurrentControllerAndGains) {
-  SessionDocument doc = paperDocument();
+  std::vector<Scenario> cases;
+  for (const std::string& name : testing::kPaperCaseNames) cases.push_back(testing::loadPaperCase(name));
+  for (Scenario& c : cases)
+    if (c.name == "line-2") c.fractional.memory = 400;
+  SessionDocument doc(std::move(cases));
   Scenario current = testing::loadPaperCase("circle-1");
   current.controller = builtinRegistry().controller("fopid");
   current.gains.k1 = 0.77;
   current.fractional.mu = 0.9;
+  current.fractional.memory = 50;
   TuningRequest request;
   request.joint_with = {"line-2", "circle-1", "nowhere"};  // the current case and unknown names are skipped
   doc.load(current, "circle-1");
@@ -91,6 +96,8 @@ TEST(SessionDocumentTest, JointTuningTakesEachOtherCaseWithItsOwnSettingsAndTheC
   EXPECT_EQ(scenarios[1].controllerName(), "fopid");
   EXPECT_EQ(scenarios[1].gains.k1, 0.77);
   EXPECT_EQ(scenarios[1].fractional.mu, 0.9);
+  EXPECT_EQ(scenarios[0].fractional.memory, 50u);
+  EXPECT_EQ(scenarios[1].fractional.memory, 400u) << "each case's own FOPID memory, as a joint tuning on the command line";
   EXPECT_EQ(scenarios[1].simulation.duration_s, testing::loadPaperCase("line-2").simulation.duration_s);
 }
 
