@@ -28,12 +28,14 @@ add_executable(wmr_core_tests
   core/sim/integration_edges_test.cpp
   core/sim/integrators_test.cpp
   core/sim/plant_effects_test.cpp
+  core/sim/plant_module_test.cpp
   core/sim/simulator_test.cpp
   core/sim/tracking_metrics_test.cpp
   core/trajectory/trajectory_test.cpp
   core/trajectory/user_path_test.cpp
   core/tuning/tuning_problem_test.cpp
   support/paper_cases.cpp
+  support/test_effects.cpp
   support/vector_state_probe.cpp
 )
 target_include_directories(wmr_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -76,6 +78,7 @@ if(WMR_BUILD_APP)
     ui/document/case_document_test.cpp
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
+    ui/panels/plant_panel_test.cpp
     ui/panels/pso_panel_test.cpp
     ui/panels/run_verdict_test.cpp
     ui/panels/gains_panel_test.cpp
@@ -84,7 +87,8 @@ if(WMR_BUILD_APP)
     ui/plots/run_series_test.cpp
     ui/workers/run_coordinator_test.cpp
     ui/workers/workers_test.cpp
-    support/paper_cases.cpp)
+    support/paper_cases.cpp
+    support/test_effects.cpp)
   target_include_directories(wmr_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wmr_ui_tests PRIVATE wmr_ui GTest::gtest wmr_warnings)
   target_compile_definitions(wmr_ui_tests PRIVATE WMR_SOURCE_SCENARIO_DIR="${WMR_SOURCE_SCENARIO_DIR}")

@@ -201,7 +201,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   };
   scenario_ = new ScenarioPanel(doc_.builtinNames(), registry_, this);
   gains_ = new GainsPanel(this);
-  plant_ = new PlantPanel(this);
+  plant_ = new PlantPanel(registry_, this);
   uncertainty_ = new UncertaintyPanel(this);
   pso_ = new PsoPanel(doc_.builtinNames(), this);
   robot_ = new RobotView(this);

@@ -57,6 +57,17 @@ enum class ValueRule {
 /// Throws std::invalid_argument "FIELD: expected …, got VALUE" when value breaks the rule.
 void requireRule(std::string_view field, ValueRule rule, double value);
 
+/// One number of a registry entry's table (a trajectory type's, a plant effect's): its key in
+/// scenario files, with its unit ("radius_m"), as the window labels it ("radius"), its unit
+/// ("m"), the value a new entry takes, and its rule.
+struct NumberField {
+  std::string key;
+  std::string label;
+  std::string unit;
+  double default_value = 0.0;
+  ValueRule rule = ValueRule::Finite;
+};
+
 /// The entry of a registry table whose `name` is `name`; throws std::invalid_argument
 /// "FIELD: expected PREFIXa, b or c, got 'NAME'" listing the table's names.
 template <typename Entry>

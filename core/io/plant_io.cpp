@@ -45,7 +45,7 @@ nlohmann::json profileJson(const DisturbanceProfile& p) {
 
 // docs/model.md §10: every part is optional and on when present; a key left out takes its default
 // (for plant.robot: the nominal robot's value).
-PlantSettings readPlant(JsonObjectReader r, const RobotParams& nominal) {
+PlantSettings readPlant(JsonObjectReader r, const RobotParams& nominal, const Registry& registry) {
   PlantSettings p;
   if (auto robot = r.optionalObject("robot")) {
     RobotParams q = nominal;
@@ -94,6 +94,14 @@ PlantSettings readPlant(JsonObjectReader r, const RobotParams& nominal) {
     sn->finish();
     p.sensing = sp;
   }
+  for (const std::shared_ptr<const PlantEffectType>& type : registry.plantEffects())
+    if (auto e = r.optionalObject(type->name)) {
+      EffectSpec spec = EffectSpec::defaults(type);
+      for (std::size_t i = 0; i < spec.values.size(); ++i)
+        spec.values[i] = e->optionalNumber(type->fields[i].key).value_or(spec.values[i]);
+      e->finish();
+      p.effects.push_back(std::move(spec));
+    }
   if (const auto seed = r.optionalWholeNumber("seed", 0, kHighestSeed, "a whole number 0 … 2^53")) p.seed = *seed;
   r.finish();
   return p;
@@ -131,6 +139,11 @@ nlohmann::json plantJson(const PlantSettings& p) {
                       {"omega_radps", sn.noise_omega_radps}}},
                     {"delay_s", sn.delay_s}};
     if (sn.encoder_counts_per_rev) j["sensing"]["encoder_counts_per_rev"] = *sn.encoder_counts_per_rev;
+  }
+  for (const EffectSpec& e : p.effects) {
+    nlohmann::json fields = nlohmann::json::object();
+    for (std::size_t i = 0; i < e.values.size(); ++i) fields[e.type->fields[i].key] = e.values[i];
+    j[e.name()] = std::move(fields);
   }
   j["seed"] = p.seed;
   return j;

@@ -106,7 +106,7 @@ Scenario scenarioFromJson(const nlohmann::json& json, const Registry& registry, 
     s.robot.com_offset_m = r.number("com_offset_m");
     r.finish();
   }
-  if (auto plant = top.optionalObject("plant")) s.plant = readPlant(*plant, s.robot);
+  if (auto plant = top.optionalObject("plant")) s.plant = readPlant(*plant, s.robot, registry);
   s.trajectory = readTrajectory(top.object("trajectory"), registry, base_dir);
   {
     JsonObjectReader r = top.object("initial");

@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 
+#include "common/demand.hpp"
 #include "common/random.hpp"
 #include "common/value_check.hpp"
 
@@ -71,6 +72,10 @@ Plant::Plant(const RobotParams& nominal, const PlantSettings& settings, double d
     inv_eps_ = 1.0 / settings_.friction->smoothing_radps;
     viscous_stiffness_ = stiffness_gain_ * viscous_;
     far_speed_ = 40.0 * settings_.friction->smoothing_radps * p.wheel_radius_m;
+  }
+  for (const EffectSpec& e : settings_.effects) {
+    modules_.push_back(e.type->make(e.values, p));
+    WMR_DEMAND(modules_.back() != nullptr);
   }
   if (settings_.disturbance) {
     force_ = DisturbanceSignal(settings_.disturbance->force_N, settings_.seed, kForceStream, duration_s);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -79,8 +80,21 @@ class Plant {
 
   const RobotDynamics& dynamics() const { return dynamics_; }
   const PlantSettings& settings() const { return settings_; }
-  /// Friction or disturbance present: the right-hand side is no longer the paper's.
-  bool hasForces() const { return friction_ || disturbed_; }
+  /// Friction, disturbance or a module effect present: the right-hand side is no longer the paper's.
+  bool hasForces() const { return friction_ || disturbed_ || !modules_.empty(); }
+  /// Module effects present (model/plant_effect.hpp).
+  bool hasModules() const { return !modules_.empty(); }
+  /// Adds the module effects' terms at (t, s): their wheel torques to `tau`, their body forces
+  /// and torques, as accelerations M̄⁻¹ f_e, to `accel` [m/s², rad/s²].
+  void addModules(double t, const PlantState& s, WheelTorque& tau, Eigen::Vector2d& accel) const {
+    const WheelSpeeds w = wheelSpeeds(s);
+    for (const auto& m : modules_) {
+      const EffectTerm e = m->at(t, s, w);
+      tau += e.wheel_torque_Nm;
+      accel[0] += e.body[0] * inv_m_;
+      accel[1] += e.body[1] * inv_i_;
+    }
+  }
   bool limited() const { return settings_.actuator.has_value(); }
 
   /// φ̇_r,l = (v ± L ω)/r with the plant's geometry [rad/s].
@@ -131,11 +145,13 @@ class Plant {
   /// The same with the disturbance's steps taken at `step_t` (an integration piece's own side).
   PlantState forcedDerivative(double t, double step_t, const PlantState& s, const WheelTorque& tau,
                               bool with_friction) const {
-    const Eigen::Vector2d accel = disturbanceAcceleration(t, step_t);
-    return forcedDerivative(s, tau, with_friction, accel[0], accel[1]);
+    Eigen::Vector2d accel = disturbanceAcceleration(t, step_t);
+    WheelTorque total = tau;
+    if (!modules_.empty()) addModules(t, s, total, accel);
+    return forcedDerivative(s, total, with_friction, accel[0], accel[1]);
   }
   /// The same with the disturbance's accelerations given (a run memoises them by time: the RK4
-  /// stages share their times).
+  /// stages share their times), and the module effects' terms left to the caller (addModules).
   PlantState forcedDerivative(const PlantState& s, const WheelTorque& tau, bool with_friction, double accel_v,
                               double accel_omega) const {
     double tau_r = tau[0], tau_l = tau[1];
@@ -208,6 +224,7 @@ class Plant {
 
   PlantSettings settings_;
   RobotDynamics dynamics_;
+  std::vector<std::shared_ptr<const PlantForce>> modules_;  // the module effects' terms
   bool friction_ = false, disturbed_ = false;
   DisturbanceSignal force_, torque_;
   double inv_m_ = 0.0, inv_i_ = 0.0;

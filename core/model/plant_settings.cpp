@@ -67,7 +67,24 @@ void PlantSettings::validate() const {
   if (disturbance) disturbance->validate("plant.disturbance");
   if (actuator) actuator->validate("plant.actuator");
   if (sensing) sensing->validate("plant.sensing");
+  for (std::size_t i = 0; i < effects.size(); ++i) {
+    effects[i].validate();
+    for (std::size_t j = 0; j < i; ++j)
+      if (effects[j].name() == effects[i].name()) throwInvalid("plant." + effects[i].name(), "one of a kind", "two");
+  }
   if (static_cast<double>(seed) >= kMaxSeed) throwInvalid("plant.seed", "a whole number 0 … 2^53", std::to_string(seed));
+}
+
+const EffectSpec* PlantSettings::effect(std::string_view name) const {
+  for (const EffectSpec& e : effects)
+    if (e.name() == name) return &e;
+  return nullptr;
+}
+
+EffectSpec* PlantSettings::effect(std::string_view name) {
+  for (EffectSpec& e : effects)
+    if (e.name() == name) return &e;
+  return nullptr;
 }
 
 void PlantSettings::validateFor(double duration_s, double sample_period_s) const {

@@ -7,8 +7,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "common/random.hpp"
+#include "model/plant_effect.hpp"
 #include "model/robot_params.hpp"
 
 namespace wmr {
@@ -95,9 +98,14 @@ struct PlantSettings {
   std::optional<DisturbanceParams> disturbance;
   std::optional<ActuatorLimits> actuator;
   std::optional<SensingParams> sensing;
+  /// The effects of modules (model/plant_effect.hpp), one of a type at most, in the file's order.
+  std::vector<EffectSpec> effects;
   std::uint64_t seed = 1;  ///< of every random stream of the plant (disturbance and sensor noise)
 
-  bool any() const { return robot || friction || disturbance || actuator || sensing; }
+  bool any() const { return robot || friction || disturbance || actuator || sensing || !effects.empty(); }
+  /// The module effect of that type, or nullptr.
+  const EffectSpec* effect(std::string_view name) const;
+  EffectSpec* effect(std::string_view name);
   void validate() const;  ///< names "plant.…"
   /// Also the checks that need the run: the delay within T0, the noise knots within kMaxNoiseKnots.
   void validateFor(double duration_s, double sample_period_s) const;

@@ -222,6 +222,25 @@ std::vector<ScenarioParameter> scenarioParameters(const Scenario& s) {
   all.push_back(optionalMember(info("plant.sensing.encoder_counts_per_rev", "encoder counts per revolution", "-",
                                     wholeRange(1.0, kMaxEncoderCounts), true),
                                &PlantSettings::sensing, &SensingParams::encoder_counts_per_rev));
+  // The module effects the plant has (model/plant_effect.hpp): their types' fields, by name.
+  for (const EffectSpec& e : s.plant.effects)
+    for (const NumberField& f : e.type->fields) {
+      ScenarioParameter p;
+      p.info = info("plant." + e.name() + "." + f.key, e.type->title + " " + f.label, f.unit, ValueRange::of(f.rule), true);
+      const std::string name = e.name();
+      const std::size_t i = static_cast<std::size_t>(&f - e.type->fields.data());
+      p.get = [name, i](const Scenario& x) -> std::optional<double> {
+        const EffectSpec* spec = x.plant.effect(name);
+        if (!spec) return std::nullopt;
+        return spec->values[i];
+      };
+      p.set = [name, i](Scenario& x, double value) {
+        EffectSpec* spec = x.plant.effect(name);
+        WMR_DEMAND(spec != nullptr && "a module effect's number set where the plant lacks it");
+        spec->values[i] = value;
+      };
+      all.push_back(std::move(p));
+    }
   {
     ScenarioParameter seed;
     seed.info = info("plant.seed", "plant seed", "-", wholeRange(0.0, kMaxSeed, true), false);

@@ -50,6 +50,7 @@ std::vector<std::string> plantEffectNames(const PlantSettings& plant) {
   if (plant.disturbance) names.push_back("disturbance");
   if (plant.actuator) names.push_back("actuator limits");
   if (plant.sensing) names.push_back("sensing");
+  for (const EffectSpec& e : plant.effects) names.push_back(e.type->title);
   return names;
 }
 
@@ -92,6 +93,14 @@ std::string plantSettingsText(const PlantSettings& plant) {
                        " rad/s";
     if (s.encoder_counts_per_rev) text += ", encoders " + n(*s.encoder_counts_per_rev) + " counts/rev";
     text += ", delay " + n(s.delay_s) + " s";
+    parts.push_back(text);
+  }
+  for (const EffectSpec& e : plant.effects) {
+    std::string text = e.type->title;
+    for (std::size_t i = 0; i < e.values.size(); ++i) {
+      const NumberField& f = e.type->fields[i];
+      text += (i == 0 ? " " : ", ") + f.label + " " + n(e.values[i]) + (f.unit.empty() || f.unit == "-" ? "" : " " + f.unit);
+    }
     parts.push_back(text);
   }
   if (parts.empty()) return {};

@@ -160,11 +160,15 @@ class PlantIntegration {
     const Plant& plant = plant_;
     const WheelTorque torque = tau;
     const double side = piece_side_;
-    const bool friction = friction_;
+    const bool friction = friction_, modules = plant.hasModules();
     const std::size_t steps = stepsFor(span);
     const double h = span / static_cast<double>(steps);
-    const auto f = [&](const PlantState& y, const Eigen::Vector2d& d) {
-      return plant.forcedDerivative(y, torque, true, d[0], d[1]);
+    // A module effect's term is added to the torque and the disturbance's accelerations at the
+    // stage's time (one return path either way: the state is built in place).
+    const auto f = [&](double stage, const PlantState& y, Eigen::Vector2d d) {
+      WheelTorque total = torque;
+      if (modules) plant.addModules(stage, y, total, d);
+      return plant.forcedDerivative(y, total, true, d[0], d[1]);
     };
     // A segment starting where the last one ended (the two sides of a delay, the next sample)
     // reuses its end value: the two times differ by rounding at most.
@@ -177,7 +181,7 @@ class PlantIntegration {
     for (std::size_t j = 0; j < steps; ++j) {
       const double t = t_start + static_cast<double>(j) * h, t_end = t_start + static_cast<double>(j + 1) * h;
       const Eigen::Vector2d d1 = plant.disturbanceAcceleration(t_end, side);
-      const PlantState k1 = f(y, d0);
+      const PlantState k1 = f(t, y, d0);
       if (friction && plant.frictionStiff(y, k1, h)) {
         state = y;
         stiffSubstep(t, h);
@@ -192,11 +196,13 @@ class PlantIntegration {
           // tanh's ±1 gives, up to the order of the additions).
           const WheelTorque net = plant.lessCoulomb(y, torque);
           y = rk4StepFrom([&](double stage, const PlantState& x) {
-            const Eigen::Vector2d& d = at(stage);
-            return plant.slippingDerivative(x, net, d[0], d[1]);
+            Eigen::Vector2d d = at(stage);
+            WheelTorque total = net;
+            if (modules) plant.addModules(stage, x, total, d);
+            return plant.slippingDerivative(x, total, d[0], d[1]);
           }, t, y, k1, h);
         } else {
-          y = rk4StepFrom([&](double stage, const PlantState& x) { return f(x, at(stage)); }, t, y, k1, h);
+          y = rk4StepFrom([&](double stage, const PlantState& x) { return f(stage, x, at(stage)); }, t, y, k1, h);
         }
         evaluations += 4;
       }

@@ -25,13 +25,8 @@ namespace wmr {
 /// seconds), near enough that squares and sums stay exact enough for the spline's solve.
 inline constexpr double kMaxPathCoordinate = 1e6;
 
-struct TrajectoryField {
-  std::string key;    ///< "radius_m": the key in scenario files, with its unit
-  std::string label;  ///< "radius", as the window shows it
-  std::string unit;   ///< "m"
-  double default_value = 0.0;
-  ValueRule rule = ValueRule::Finite;
-};
+/// A trajectory type's number ("radius_m", "radius", "m", its default, its rule).
+using TrajectoryField = NumberField;
 
 /// One point of a user's path: a waypoint (x, y; t unused) or a recorded sample (t, x, y).
 struct PathPoint {

@@ -42,7 +42,8 @@ const DisturbanceProfile& channel(const PlantSettings& p, bool torque) {
 
 }  // namespace
 
-PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(realisticLevels()) {
+PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
+    : QWidget(parent), modules_(registry.plantEffects()), realistic_levels_(realisticLevels()) {
   auto* layout = new QVBoxLayout(this);
   auto* intro = new QLabel("The simulated robot: each effect checked is on (docs/model.md §10). The controller "
                            "keeps the nominal model of the Scenario panel.", this);
@@ -70,14 +71,20 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
       "τ ≤ τ_max (1 − φ̇/φ̇₀); the PID's integral stops while the torque is clamped",
       "What the controller reads: Gaussian noise on the pose and velocities, wheel speeds from quantised encoders "
       "(0: exact), and a delay before the torque acts; the scores use the true state"};
-  for (int g = 0; g < kGroups; ++g) {
-    groups_[g] = new QGroupBox(titles[g], this);
-    groups_[g]->setCheckable(true);
-    groups_[g]->setChecked(false);
-    groups_[g]->setToolTip(tips[g]);
-    groups_[g]->setLayout(new QFormLayout());
-    layout->addWidget(groups_[g]);
-    connect(groups_[g], &QGroupBox::toggled, this, [this] { Q_EMIT edited(); });
+  const auto addGroup = [&](const QString& title, const QString& tip) {
+    auto* g = new QGroupBox(title, this);
+    g->setCheckable(true);
+    g->setChecked(false);
+    g->setToolTip(tip);
+    g->setLayout(new QFormLayout());
+    layout->addWidget(g);
+    connect(g, &QGroupBox::toggled, this, [this] { Q_EMIT edited(); });
+    groups_.push_back(g);
+  };
+  for (int g = 0; g < kGroups; ++g) addGroup(titles[g], tips[g]);
+  for (const auto& type : modules_) {
+    addGroup(QString::fromStdString(type->title), QString::fromStdString(type->description));
+    groups_.back()->setObjectName(QString::fromStdString("plant-effect-" + type->name));
   }
 
   using P = PlantSettings;
@@ -209,6 +216,28 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
     addField(kSensing, "sensing.delay_s", "Delay", " s", 10, 4, g, s, "plant.sensing.delay_s: 0 … T0");
   }
 
+  // The module effects: a box per field of each one's table.
+  for (std::size_t m = 0; m < modules_.size(); ++m) {
+    const std::shared_ptr<const PlantEffectType> type = modules_[m];
+    for (std::size_t i = 0; i < type->fields.size(); ++i) {
+      const NumberField& f = type->fields[i];
+      const std::string name = type->name;
+      const double fallback = f.default_value;
+      addField(kGroups + m, QString::fromStdString(name + "." + f.key), QString::fromStdString(f.label),
+               f.unit.empty() || f.unit == "-" ? QString() : QString::fromStdString(" " + f.unit), 1e6, 6,
+               [name, i, fallback](const P& p) {
+                 const EffectSpec* e = p.effect(name);
+                 return e ? e->values[i] : fallback;
+               },
+               [type, name, i](P& p, double v) {
+                 if (!p.effect(name)) p.effects.push_back(EffectSpec::defaults(type));
+                 p.effect(name)->values[i] = v;
+               },
+               QString::fromStdString("plant." + name + "." + f.key));
+      if (f.rule == ValueRule::Finite) fields_.back().box->setMinimum(-1e6);
+    }
+  }
+
   auto* seed_row = new QFormLayout();
   seed_ = new IntegerBox(this);
   seed_->setRange(0, 2147483647);
@@ -219,7 +248,12 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
   layout->addStretch(1);
 
   connect(realistic_, &QPushButton::clicked, this, [this] {
-    show(realistic_levels_, std::vector<bool>(kGroups, true));
+    // The built-in effects on at their levels; the module effects as they are.
+    PlantSettings levels = realistic_levels_;
+    for (const auto& type : modules_) levels.effects.push_back(shownEffect(type));
+    std::vector<bool> on(groups_.size(), true);
+    for (std::size_t m = 0; m < modules_.size(); ++m) on[kGroups + m] = groups_[kGroups + m]->isChecked();
+    show(levels, on);
     Q_EMIT edited();
   });
   connect(ideal_, &QPushButton::clicked, this, [this] {
@@ -231,7 +265,7 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent), realistic_levels_(rea
   });
 }
 
-void PlantPanel::addField(Group g, const QString& key, const QString& label, const QString& unit, double max,
+void PlantPanel::addField(std::size_t g, const QString& key, const QString& label, const QString& unit, double max,
                           int decimals, std::function<double(const PlantSettings&)> get,
                           std::function<void(PlantSettings&, double)> set, const QString& tip) {
   auto* box = new NumberBox(groups_[g]);
@@ -246,6 +280,19 @@ void PlantPanel::addField(Group g, const QString& key, const QString& label, con
   fields_.push_back({key, box, std::move(get), std::move(set)});
 }
 
+QGroupBox* PlantPanel::effectGroup(const std::string& name) const {
+  for (std::size_t m = 0; m < modules_.size(); ++m)
+    if (modules_[m]->name == name) return groups_[kGroups + m];
+  return nullptr;
+}
+
+EffectSpec PlantPanel::shownEffect(const std::shared_ptr<const PlantEffectType>& type) const {
+  PlantSettings values = shown_;
+  for (const Field& f : fields_) f.set(values, exactOr(f.box, f.get(shown_)));
+  const EffectSpec* e = values.effect(type->name);
+  return e ? *e : EffectSpec::defaults(type);
+}
+
 QDoubleSpinBox* PlantPanel::box(const QString& key) const {
   for (const Field& f : fields_)
     if (f.key == key) return f.box;
@@ -258,7 +305,7 @@ void PlantPanel::show(const PlantSettings& values, const std::vector<bool>& on) 
     const QSignalBlocker block(f.box);
     f.box->setValue(f.get(shown_));
   }
-  for (int g = 0; g < kGroups; ++g) {
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
     const QSignalBlocker block(groups_[g]);
     groups_[g]->setChecked(on[g]);
   }
@@ -274,8 +321,14 @@ void PlantPanel::setPlant(const PlantSettings& plant, const RobotParams& nominal
   if (!values.disturbance) values.disturbance = realistic_levels_.disturbance;
   if (!values.actuator) values.actuator = realistic_levels_.actuator;
   if (!values.sensing) values.sensing = realistic_levels_.sensing;
-  show(values, {plant.robot.has_value(), plant.friction.has_value(), plant.disturbance.has_value(),
-                plant.actuator.has_value(), plant.sensing.has_value()});
+  std::vector<bool> on{plant.robot.has_value(), plant.friction.has_value(), plant.disturbance.has_value(),
+                       plant.actuator.has_value(), plant.sensing.has_value()};
+  // A module effect that is off shows its defaults.
+  for (const auto& type : modules_) {
+    on.push_back(plant.effect(type->name) != nullptr);
+    if (!values.effect(type->name)) values.effects.push_back(EffectSpec::defaults(type));
+  }
+  show(values, on);
 }
 
 PlantSettings PlantPanel::plant() const {
@@ -287,6 +340,8 @@ PlantSettings PlantPanel::plant() const {
   if (groups_[kDisturbance]->isChecked()) p.disturbance = values.disturbance ? values.disturbance : DisturbanceParams{};
   if (groups_[kActuator]->isChecked()) p.actuator = values.actuator;
   if (groups_[kSensing]->isChecked()) p.sensing = values.sensing;
+  for (std::size_t m = 0; m < modules_.size(); ++m)
+    if (groups_[kGroups + m]->isChecked()) p.effects.push_back(*values.effect(modules_[m]->name));
   p.seed = seed_->value() == static_cast<int>(std::min<std::uint64_t>(shown_.seed, 2147483647u))
                ? shown_.seed
                : static_cast<std::uint64_t>(seed_->value());

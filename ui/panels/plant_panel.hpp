@@ -5,6 +5,8 @@
 // encoders, delay), with the seed of every random stream. Unchecked groups keep their numbers for
 // when they are switched on again; a group switched on for the first time starts at docs/real-robot.md's
 // realistic levels. "Realistic" switches everything on at those levels, "Ideal" everything off.
+// Every module effect of the registry (model/plant_effect.hpp) has a group too, with a box per field
+// of its table, starting at the fields' defaults; Realistic leaves those as they are.
 
 #include <functional>
 #include <tuple>
@@ -13,6 +15,7 @@
 #include <QWidget>
 
 #include "model/plant_settings.hpp"
+#include "scenario/registry.hpp"
 
 class QDoubleSpinBox;
 class QGroupBox;
@@ -26,7 +29,8 @@ class PlantPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit PlantPanel(QWidget* parent = nullptr);
+  /// registry: the module effects it has a group for (the window's registry).
+  explicit PlantPanel(const Registry& registry, QWidget* parent = nullptr);
 
   /// Shows a scenario's plant (no edited()); `nominal` fills the model-error group when it is off.
   void setPlant(const PlantSettings& plant, const RobotParams& nominal);
@@ -35,6 +39,8 @@ class PlantPanel : public QWidget {
 
   enum Group { kModelError, kFriction, kDisturbance, kActuator, kSensing, kGroups };
   QGroupBox* group(Group g) const { return groups_[g]; }
+  /// A module effect's group, by its name ("rolling_drag"); nullptr if the registry has none.
+  QGroupBox* effectGroup(const std::string& name) const;
   QPushButton* realisticButton() const { return realistic_; }
   QPushButton* idealButton() const { return ideal_; }
   /// The box of a field by its scenario key below "plant", e.g. "friction.coulomb_Nm"; nullptr if none.
@@ -50,12 +56,15 @@ class PlantPanel : public QWidget {
     std::function<double(const PlantSettings&)> get;
     std::function<void(PlantSettings&, double)> set;
   };
-  void addField(Group g, const QString& key, const QString& label, const QString& unit, double max, int decimals,
+  void addField(std::size_t g, const QString& key, const QString& label, const QString& unit, double max, int decimals,
                 std::function<double(const PlantSettings&)> get, std::function<void(PlantSettings&, double)> set,
                 const QString& tip);
   void show(const PlantSettings& values, const std::vector<bool>& on);
+  /// A module effect as its boxes show it (on or off).
+  EffectSpec shownEffect(const std::shared_ptr<const PlantEffectType>& type) const;
 
-  QGroupBox* groups_[kGroups] = {};
+  std::vector<QGroupBox*> groups_;  ///< the built-in effects' (Group order), then the modules'
+  std::vector<std::shared_ptr<const PlantEffectType>> modules_;
   std::vector<Field> fields_;
   QSpinBox* seed_ = nullptr;
   QPushButton* realistic_ = nullptr;
