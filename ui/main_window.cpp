@@ -265,6 +265,9 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   // redo restores is shown on the panels first).
   CaseDocument& edits = doc_.edits();
   connect(&edits, &CaseDocument::changed, this, [this] {
+    // A row the case refused (a friction draw while friction is off) is tried again after every
+    // edit: taken on, it is a step of its own, which runs.
+    if (uncertainty_pending_ && takeUncertainty()) return;
     markEdited();
     requestRun();
   });
@@ -277,20 +280,11 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     const std::shared_ptr<const ControllerType> controller = scenario_->controller();
     gains_->setController(*controller);
     pso_->setContext(*controller, doc_.edits().caseName());
-    doc_.edits().edit([this](Scenario& s) { s = scenario_->applyTo(std::move(s)); });
+    doc_.edits().edit([this](Scenario& s) { s = scenario_->applyTo(s); });
   });
-  connect(plant_, &PlantPanel::edited, this, [this] { doc_.edits().setPlant(plant_->plant()); });
-  // The Uncertainty panel as it is now: taken on when it parses and fits the case, else named
-  // under its table (the case, its runs and its files keep the last valid one).
-  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] {
-    try {
-      doc_.edits().setUncertainty(uncertainty_->uncertainty());
-      uncertainty_->showError({});
-    } catch (const std::invalid_argument& e) {
-      uncertainty_->showError(QString::fromStdString(e.what()));
-      statusBar()->showMessage(QString("not simulated: ") + e.what());
-    }
-  });
+  connect(plant_, &PlantPanel::edited, this,
+          [this](const QString& action) { doc_.edits().setPlant(plant_->plant(), action.toStdString()); });
+  connect(uncertainty_, &UncertaintyPanel::edited, this, [this] { takeUncertainty(); });
   connect(sim, &SimulationWorker::bandFinished, this, &MainWindow::onBandFinished);
   connect(sim, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {
     uncertainty_->showError("not sampled: " + message);
@@ -319,12 +313,12 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     // goes back to where it was (and that runs), and the message says why. The path is fitted
     // once, for this check, the dock's summary and the run (TrajectorySpec::shared).
     std::shared_ptr<const Trajectory> made;
+    if (finished) scenario_->showError({});  // a failed run of the drag's, inline: the run below says anew
     try {
       made = doc_.edits().setPoints(path_editor_->points(), action.toStdString(), finished);
     } catch (const std::invalid_argument& e) {
       path_editor_->revert();
       scenario_->setPoints(path_editor_->points());
-      scenario_->showError({});
       statusBar()->showMessage(QString("not changed: ") + e.what());
       return;
     }
@@ -523,6 +517,22 @@ void MainWindow::showError(const QString& message) {
     QMessageBox::warning(this, "WMR Tuner", message);
 }
 
+bool MainWindow::takeUncertainty() {
+  // The Uncertainty panel as it is now: taken on when it parses and fits the case, else named
+  // under its table (the case, its runs and its files keep the last valid one).
+  uncertainty_pending_ = false;  // before the edit: its changed() must not try again
+  try {
+    doc_.edits().setUncertainty(uncertainty_->uncertainty());  // says changed(): it runs
+  } catch (const std::invalid_argument& e) {
+    uncertainty_pending_ = true;
+    uncertainty_->showError(QString::fromStdString(e.what()));
+    statusBar()->showMessage(QString("not simulated: ") + e.what());
+    return false;
+  }
+  uncertainty_->showError({});
+  return true;
+}
+
 void MainWindow::showRunProgress() {
   const SimulationWorker::Progress p = runs_->progress();
   const bool show = p.running && p.elapsed_s >= 0.5 && p.total > 0;
@@ -539,25 +549,35 @@ void MainWindow::showRunProgress() {
 
 void MainWindow::requestRun() {
   const Scenario& s = doc_.edits().scenario();
+  // Refused: said inline (the user is typing, no dialog), in the status bar, and in place of the
+  // verdict, which would otherwise still be the last run's while the boxes show another case.
+  const auto refuse = [this](const std::invalid_argument& e) {
+    statusBar()->showMessage(QString("not simulated: ") + e.what());
+    verdict_->setText("<span style=\"color:#b9770e\">not simulated</span> · the plots show the last run that was");
+    verdict_->setToolTip(QString("not simulated: ") + e.what());
+  };
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {
-    // Inline, not a dialog: the user is typing; the plots keep the last valid run.
-    scenario_->showError(QString::fromStdString(e.what()));
-    statusBar()->showMessage(QString("not simulated: ") + e.what());
+    // Under the panel whose box set it: the plant's numbers under the Plant dock's groups.
+    const QString message = QString::fromStdString(e.what());
+    const bool plant = message.startsWith("plant.");
+    scenario_->showError(plant ? QString() : message);
+    plant_->showError(plant ? message : QString());
+    refuse(e);
     return;
   }
   scenario_->showError({});
+  plant_->showError({});
   try {
     runs_->runEdited(s);  // and every built-in case with these gains, while its dock is shown
   } catch (const std::invalid_argument& e) {
     // Valid, but its uncertainty names a number it no longer has (friction switched off).
     uncertainty_->showError(QString::fromStdString(e.what()));
-    statusBar()->showMessage(QString("not simulated: ") + e.what());
-    uncertainty_refused_ = true;
+    refuse(e);
     return;
   }
-  if (std::exchange(uncertainty_refused_, false)) uncertainty_->showError({});
+  if (!uncertainty_pending_) uncertainty_->showError({});  // a refusal or a failed band of before
   progress_timer_->start();
 }
 
@@ -858,23 +878,20 @@ void MainWindow::unpinBaseline() {
 }
 
 bool MainWindow::startPso() {
-  if (runs_->tuner()->isRunning()) return false;
+  if (runs_->tuning()) return false;
   TuningJob job;
   job.request = pso_->request();
+  job.scenarios = doc_.tuningScenarios(job.request);
+  const QString method = QString::fromStdString(methodText(job.request));
   try {
-    (void)RunCoordinator::runnable(doc_.edits().scenario());
-    job.scenarios = doc_.tuningScenarios(job.request);
-    job.request.tuning.validate();
-    validateOptimiserChoice(job.request);  // refused here, the last run's results stay on screen
+    runs_->startTuning(std::move(job));  // refused here, the last run's results stay on screen
   } catch (const std::invalid_argument& e) {
     showError(QString("Tuning: ") + e.what());
     return false;
   }
+  tuning_throttle_->reset();
   pso_->setRunning(true);
   pso_dock_->raise();
-  tuning_throttle_->reset();
-  const QString method = QString::fromStdString(methodText(job.request));
-  runs_->tuner()->start(std::move(job));
   statusBar()->showMessage(method + " running… (Shift+F5 stops it with the best so far)");
   return true;
 }
@@ -887,8 +904,8 @@ void MainWindow::moveTimeCursors() {
 }
 
 void MainWindow::stopPso() {
-  if (!runs_->tuner()->isRunning()) return;
-  runs_->tuner()->stop();
+  if (!runs_->tuning()) return;
+  runs_->stopTuning();
   statusBar()->showMessage("stopping the tuning…");
 }
 
@@ -926,8 +943,8 @@ Session MainWindow::currentSession() const {
 
 void MainWindow::storeGainSet() {
   GainSet set;
-  set.controller = scenario_->controller()->name;
-  set.params = gains_->params();
+  set.controller = doc_.edits().scenario().controllerName();
+  set.params = doc_.edits().scenario().params();
   if (doc_.result() && doc_.result()->summary.status == RunStatus::Ok)
     set.note = "stored from " + doc_.result()->scenario.name + ": ITAE " + formatSignificant(doc_.result()->summary.metrics.itae);
   if (gain_sets_->store(std::move(set))) statusBar()->showMessage("stored the gains as '" + QString::fromStdString(gain_sets_->sets().back().name) + "'");
@@ -974,6 +991,7 @@ void MainWindow::showEdited() {
   plant_->setPlant(s.plant, s.robot);
   uncertainty_->setScenario(s);
   uncertainty_->showError({});
+  uncertainty_pending_ = false;  // the panel shows the case's
   gains_->setParams(s.params());
   gains_->setController(*s.controller);
   pso_->setContext(*s.controller, case_name);
@@ -1186,7 +1204,7 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (doc_.modified() && !settleUnsaved("The session has changes that are not saved. Save them before closing?"))
     return event->ignore();
-  runs_->tuner()->stop();
+  runs_->stopTuning();
   robot_->setPlaying(false);
   recovery_timer_->stop();
   recovery_->remove();  // a clean exit: nothing to recover

@@ -225,7 +225,9 @@ class MainWindow : public QMainWindow {
   std::string version_;
   std::size_t runs_shown_ = 0, tuning_draws_ = 0, bands_shown_ = 0;
   MonteCarloPtr band_;                      ///< the population drawn, if any
-  bool uncertainty_refused_ = false;  ///< the last run was refused for its uncertainty (said under it)
+  bool uncertainty_pending_ = false;  ///< the Uncertainty panel holds what the case refused (said under it)
+  /// Puts the Uncertainty panel's uncertainty on the case, or says under it why not; true if taken.
+  bool takeUncertainty();
   quint64 band_generation_ = 0, run_generation_ = 0;  ///< whose runs: the band is the run's when equal
 
   ScenarioPanel* scenario_;

@@ -4,9 +4,9 @@
 // … to an accessor on the Scenario struct, with the number's label, unit and range. The key path
 // is the scenario file's (io/scenario_io.hpp), so a key means the same in a file, in --set, in an
 // uncertainty and here; but nothing here goes through JSON. Uncertainty sampling and its key
-// checks, --set of numbers and the window's edits of a number by key address numbers through this
-// table, and constraints, margins and estimation are to; JSON stays at the file boundaries. (The
-// window's boxes do not take their ranges from it yet.)
+// checks, --set of numbers and the case document's edit of a number by key address numbers
+// through this table, and constraints, margins and estimation are to; JSON stays at the file
+// boundaries. (The window's boxes neither set numbers by key nor take their ranges from it yet.)
 //
 // A parameter is *present* in a scenario when the scenario has the part that holds it:
 // plant.friction.* only with a friction, trajectory.radius_m only on a circle, controller.

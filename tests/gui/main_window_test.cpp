@@ -662,6 +662,36 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.gainsPanel()->scores()->item(GainsPanel::kMseX, GainsPanel::kP95)->text(), QString("–"));
   }
 
+  void aRowTheCaseRefusedIsTakenOnOnceTheCaseHasItsNumberAndAPlantErrorIsToldInThePlantDock() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    UncertaintyPanel* u = w.uncertaintyPanel();
+    PlantPanel* plant = w.plantPanel();
+    const QLabel* u_error = u->findChild<QLabel*>("uncertainty-error");
+    // circle-1's plant has no friction: a friction draw is refused, named under the table.
+    u->group()->setChecked(true);
+    u->setRow(0, "plant.friction.coulomb_Nm", "relative", "0.2");
+    QTRY_VERIFY2(u_error->text().contains("coulomb_Nm"), qPrintable(u_error->text()));  // (the dots carry break points)
+    QVERIFY(!w.editedScenario().uncertainty.has_value());
+    // Friction on: the row is taken on as it stands, and runs.
+    plant->group(PlantPanel::kFriction)->setChecked(true);
+    QVERIFY(w.editedScenario().uncertainty.has_value());
+    QCOMPARE(QString::fromStdString(w.editedScenario().uncertainty->parameters[0].key), QString("plant.friction.coulomb_Nm"));
+    QVERIFY(u_error->isHidden() || u_error->text().isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(w.currentResult()->scenario.uncertainty.has_value() && w.currentResult()->scenario.plant.friction, 20000);
+    // A delay longer than T0: said under the Plant dock's groups and in place of the verdict (the
+    // plots keep the last run); a valid one runs again.
+    plant->group(PlantPanel::kSensing)->setChecked(true);
+    plant->box("sensing.delay_s")->setValue(0.5);
+    QVERIFY2(plant->errorLabel()->text().startsWith("plant.sensing.delay_s: expected at most one sample period"),
+             qPrintable(plant->errorLabel()->text()));
+    QVERIFY(w.verdictLabel()->text().startsWith("<span style=\"color:#b9770e\">not simulated</span>"));
+    plant->box("sensing.delay_s")->setValue(0.01);
+    QTRY_VERIFY_WITH_TIMEOUT(w.currentResult()->scenario.plant.sensing && w.currentResult()->scenario.plant.sensing->delay_s == 0.01, 20000);
+    QVERIFY(!w.verdictLabel()->text().contains("not simulated"));
+    QVERIFY(plant->errorLabel()->text().isEmpty());
+  }
+
   void aDivergingGainSetIsReportedAsDivergedNeverAsANumber() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);

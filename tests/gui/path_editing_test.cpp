@@ -96,6 +96,14 @@ class PathEditingTest : public QObject {
     const QPoint from = pixelOf(plot, 1.5, 0.9), to = from + QPoint(12, 0);
     QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, from);
     for (int dx = 3; dx <= 12; dx += 3) dragTo(canvas, from + QPoint(dx, 0));
+    // While the mouse holds the waypoint, each run of the drag is drawn (the axes stay): what the
+    // canvas shows is what a replot draws, not the run before the drag.
+    QTRY_VERIFY(w.currentResult()->scenario.trajectory.points == editor->points());
+    QCoreApplication::processEvents();
+    const QImage during = canvas->grab().toImage();
+    plot->replot();
+    QCoreApplication::processEvents();
+    QVERIFY2(canvas->grab().toImage() == during, "the trajectory plot shows the dragged path's run");
     QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, to);
     const QPointF moved = dataOf(plot, to);
     QVERIFY(std::abs(editor->points()[8].x - moved.x()) < 1e-9);

@@ -26,10 +26,17 @@ std::vector<std::size_t> changedTunables(const Scenario& before, const Scenario&
 std::string tunableChange(const Scenario& before, const Scenario& after) {
   const std::vector<std::size_t> changed = changedTunables(before, after);
   if (changed.empty()) return {};
-  if (changed.size() > 1) return std::to_string(changed.size()) + " settings";
+  // A gain by its name, as the Gains dock labels it; λ and μ by their file keys.
+  const auto name = [](std::size_t i) {
+    return i < Gains::kCount ? std::string(kParameters[i].name) : "controller.fractional." + std::string(kParameters[i].name);
+  };
+  if (changed.size() > 1) {
+    std::string names;
+    for (std::size_t k = 0; k < changed.size() && k < 4; ++k) names += (k == 0 ? "" : ", ") + name(changed[k]);
+    return std::to_string(changed.size()) + " settings: " + names + (changed.size() > 4 ? ", …" : "");
+  }
   const std::size_t i = changed.front();
-  return std::string(kParameters[i].name) + " " + formatSignificant(before.params().get(i)) + " → " +
-         formatSignificant(after.params().get(i));
+  return name(i) + " " + formatSignificant(before.params().get(i)) + " → " + formatSignificant(after.params().get(i));
 }
 
 }  // namespace
@@ -60,6 +67,7 @@ void CaseDocument::finishEdit(const std::string& action, const EditHistory::Chan
 }
 
 void CaseDocument::setTunable(const ControllerParams& params, const std::string& action) {
+  if (history_->restoring()) return;  // a panel echoing the state being restored: it is that state
   edited_.setTunable(params);
   // Told and merged by the parameters that changed since the last step (a drag on k1 is one step).
   std::string keys;
@@ -69,17 +77,20 @@ void CaseDocument::setTunable(const ControllerParams& params, const std::string&
 
 void CaseDocument::setControllerAndGains(std::shared_ptr<const ControllerType> controller, const ControllerParams& params,
                                          const std::string& action) {
+  if (history_->restoring()) return;
   edited_.controller = std::move(controller);
   edited_.setTunable(params);
   finishEdit(action);
 }
 
 void CaseDocument::setPlant(const PlantSettings& plant, const std::string& action) {
+  if (history_->restoring()) return;
   edited_.plant = plant;
   finishEdit(action);
 }
 
 void CaseDocument::setUncertainty(std::optional<UncertaintySettings> uncertainty, const std::string& action) {
+  if (history_->restoring()) return;
   if (uncertainty) {
     uncertainty->validate();
     checkUncertainKeys(edited_, *uncertainty);
@@ -89,6 +100,7 @@ void CaseDocument::setUncertainty(std::optional<UncertaintySettings> uncertainty
 }
 
 void CaseDocument::setParameter(std::string_view key, double value, const std::string& action) {
+  if (history_->restoring()) return;
   const std::optional<ScenarioParameter> parameter = findParameter(edited_, key);
   if (!parameter) throw std::invalid_argument(std::string(key) + ": no such number in this case");
   if (!parameter->info.range.contains(value))
@@ -106,6 +118,9 @@ void CaseDocument::setParameter(std::string_view key, double value, const std::s
 
 std::shared_ptr<const Trajectory> CaseDocument::setPoints(std::vector<PathPoint> points, const std::string& action,
                                                           bool finished) {
+  if (history_->restoring()) return nullptr;
+  // Whether the case runs points other than the last step's (a drag's moves before this one).
+  const bool moved = edited_.trajectory.points != history_->state().trajectory.points;
   edited_.trajectory.points = std::move(points);
   if (!finished) {
     Q_EMIT changed();  // the history takes the drag once it is finished
@@ -117,7 +132,7 @@ std::shared_ptr<const Trajectory> CaseDocument::setPoints(std::vector<PathPoint>
   } catch (const std::invalid_argument&) {
     // Back to the points of the last step recorded: those of before the drag.
     edited_.trajectory.points = history_->state().trajectory.points;
-    Q_EMIT changed();
+    if (moved) Q_EMIT changed();  // the run on screen is of a drag's move: back to the last step's
     throw;
   }
   finishEdit(action);
@@ -125,6 +140,7 @@ std::shared_ptr<const Trajectory> CaseDocument::setPoints(std::vector<PathPoint>
 }
 
 void CaseDocument::edit(const std::function<void(Scenario&)>& change, const std::string& action) {
+  if (history_->restoring()) return;
   change(edited_);
   finishEdit(action);
 }

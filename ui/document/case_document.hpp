@@ -8,10 +8,12 @@
 // Every edit is one undo step (EditHistory: a slider drag or a run of arrow-key steps on the same
 // setting merges into one). Values are taken as typed, valid or not: Scenario::validate() judges
 // the case before a run (RunCoordinator), so that a box being typed in never loses what it shows.
-// Only an uncertainty is checked on the way in: one that is not valid, or names a number the case
-// lacks, is refused with std::invalid_argument and changes nothing. (An edit elsewhere can still
-// leave it naming a number the case no longer has, friction switched off under a friction draw:
-// the case is kept as edited, and the run refuses it, naming the key.)
+// What is refused on the way in, with std::invalid_argument and nothing changed: an uncertainty
+// that is not valid or names a number the case lacks, a number by key the case lacks or outside
+// its range, a path no spline follows (its points go back to the last step's). An edit elsewhere
+// can still leave the uncertainty naming a number the case no longer has (friction switched off
+// under a friction draw): the case is kept as edited, and the run refuses it, naming the key. An
+// edit sent while an undo or redo puts its state on the panels is that state's echo, and ignored.
 
 #include <functional>
 #include <memory>

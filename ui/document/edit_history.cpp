@@ -93,7 +93,28 @@ std::string EditHistory::describe(const Scenario& before, const Scenario& after,
     const std::string& k = changed.front();
     return leaf(k) + " " + (a.contains(k) ? valueText(a.at(k)) : "none") + " → " + (b.contains(k) ? valueText(b.at(k)) : "none");
   }
-  return std::to_string(changed.size()) + " settings";
+  // Many: the parts they are in ("plant.friction", "k1"), each "on" when it is new, "off" when gone.
+  struct Part {
+    std::string name;
+    bool was = false, is = false;
+  };
+  std::vector<Part> parts;
+  for (const std::string& k : changed) {
+    std::string name = leaf(k);
+    if (k.find("/gains/") == std::string::npos) {
+      const std::size_t first = name.find('.');
+      const std::size_t second = first == std::string::npos ? first : name.find('.', first + 1);
+      if (second != std::string::npos) name.resize(second);
+    }
+    auto it = std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.name == name; });
+    if (it == parts.end()) it = parts.insert(parts.end(), Part{name});
+    it->was = it->was || a.contains(k);
+    it->is = it->is || b.contains(k);
+  }
+  std::string text = std::to_string(changed.size()) + " settings: ";
+  for (std::size_t i = 0; i < parts.size() && i < 4; ++i)
+    text += (i == 0 ? "" : ", ") + parts[i].name + (!parts[i].was ? " on" : !parts[i].is ? " off" : "");
+  return text + (parts.size() > 4 ? ", …" : "");
 }
 
 void EditHistory::record(const Scenario& now, const std::string& action, const Change& change) {

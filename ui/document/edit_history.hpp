@@ -46,8 +46,9 @@ class EditHistory : public QObject {
   /// True while a state is being restored (the panels' edits then are not recorded).
   bool restoring() const { return restoring_; }
 
-  /// "k1 0.3 → 0.6", "robot.mass_kg 0.65 → 0.7", or "3 settings" (the changed keys of the
-  /// scenario file); empty when nothing changed.
+  /// "k1 0.3 → 0.6", "robot.mass_kg 0.65 → 0.7", or for many keys of the scenario file the parts
+  /// they are in, "24 settings: plant.robot on, plant.friction on, plant.disturbance on, …"
+  /// ("on": new, "off": gone); empty when nothing changed.
   static std::string describe(const Scenario& before, const Scenario& after, std::string* keys = nullptr);
 
  private:

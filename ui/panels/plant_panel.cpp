@@ -245,6 +245,12 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
   seed_row->addRow("Noise seed", seed_);
   layout->addLayout(seed_row);
   connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { Q_EMIT edited(); });
+  error_ = new QLabel(this);
+  error_->setObjectName("plant-error");
+  error_->setWordWrap(true);
+  error_->setStyleSheet("color: #b00000; font-weight: bold");
+  error_->hide();
+  layout->addWidget(error_);
   layout->addStretch(1);
 
   connect(realistic_, &QPushButton::clicked, this, [this] {
@@ -254,14 +260,14 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
     std::vector<bool> on(groups_.size(), true);
     for (std::size_t m = 0; m < modules_.size(); ++m) on[kGroups + m] = groups_[kGroups + m]->isChecked();
     show(levels, on);
-    Q_EMIT edited();
+    Q_EMIT edited("Realistic plant");
   });
   connect(ideal_, &QPushButton::clicked, this, [this] {
     for (QGroupBox* g : groups_) {
       const QSignalBlocker block(g);
       g->setChecked(false);
     }
-    Q_EMIT edited();
+    Q_EMIT edited("Ideal plant");
   });
 }
 
@@ -278,6 +284,11 @@ void PlantPanel::addField(std::size_t g, const QString& key, const QString& labe
   static_cast<QFormLayout*>(groups_[g]->layout())->addRow(label, box);
   connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { Q_EMIT edited(); });
   fields_.push_back({key, box, std::move(get), std::move(set)});
+}
+
+void PlantPanel::showError(const QString& message) {
+  error_->setText(message);
+  error_->setVisible(!message.isEmpty());
 }
 
 QGroupBox* PlantPanel::effectGroup(const std::string& name) const {

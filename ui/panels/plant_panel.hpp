@@ -43,11 +43,15 @@ class PlantPanel : public QWidget {
   QGroupBox* effectGroup(const std::string& name) const;
   QPushButton* realisticButton() const { return realistic_; }
   QPushButton* idealButton() const { return ideal_; }
+  /// A problem of the plant (a delay longer than T0), under the groups; empty: none.
+  void showError(const QString& message);
+  QLabel* errorLabel() const { return error_; }
   /// The box of a field by its scenario key below "plant", e.g. "friction.coulomb_Nm"; nullptr if none.
   QDoubleSpinBox* box(const QString& key) const;
 
  Q_SIGNALS:
-  void edited();
+  /// action: "Realistic plant" or "Ideal plant" for the buttons (an undo step of its own), else empty.
+  void edited(QString action = {});
 
  private:
   struct Field {
@@ -67,6 +71,7 @@ class PlantPanel : public QWidget {
   std::vector<std::shared_ptr<const PlantEffectType>> modules_;
   std::vector<Field> fields_;
   QSpinBox* seed_ = nullptr;
+  QLabel* error_ = nullptr;
   QPushButton* realistic_ = nullptr;
   QPushButton* ideal_ = nullptr;
   PlantSettings realistic_levels_;

@@ -621,7 +621,10 @@ void FigureWidget::resetZoom() {
 }
 
 void FigureWidget::autoscale() {
-  if (view_held_) return;
+  if (view_held_) {
+    plot_->replot();  // the axes stay, the curves are the new run's (a waypoint being dragged)
+    return;
+  }
   if (!user_view_) {
     if (spec_.trajectory && (interactive_ || compact_) && (log_ || baseline_)) {
       // The paths' bounds, widened to a step of about a fiftieth of their extent: a slider step

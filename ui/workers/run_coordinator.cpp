@@ -4,6 +4,7 @@
 
 #include "common/demand.hpp"
 #include "io/uncertainty_io.hpp"
+#include "tuning/optimisers.hpp"
 
 namespace wmr::ui {
 
@@ -60,6 +61,15 @@ void RunCoordinator::runCases(const Scenario& edited) {
 void RunCoordinator::runBaseline(Scenario baseline) {
   baseline.uncertainty.reset();  // one run: its population would only compete with the live band
   baseline_->request(std::move(baseline));
+}
+
+bool RunCoordinator::startTuning(TuningJob job) {
+  if (tuner_->isRunning()) return false;
+  if (job.scenarios.empty()) throw std::invalid_argument("nothing to tune");
+  (void)runnable(job.scenarios.front());
+  job.request.tuning.validate();
+  validateOptimiserChoice(job.request);
+  return tuner_->start(std::move(job));
 }
 
 void RunCoordinator::setCasesActive(bool active) {

@@ -1,9 +1,10 @@
 #pragma once
-// Every simulation and tuning the window starts, and the workers that run them (each latest wins,
-// off the GUI thread): the case on screen (its population follows when it has an uncertainty), a
-// session's baseline, every built-in case with the edited controller and gains (the All cases
-// view, only while it is shown), and the tuning. The window asks for runs here and shows what
-// comes back; the panels own no worker. No widget is known here (tests/ui/workers drives it).
+// Every simulation and tuning the window starts, and the workers that run them (off the GUI thread;
+// each simulation latest wins): the case on screen (its population follows when it has an
+// uncertainty), a session's baseline, every built-in case with the edited controller and gains (the
+// All cases view, only while it is shown), and the tuning. The window asks for runs here, after the
+// checks here, and shows what the workers send back; the panels own no worker. No widget is known
+// here (tests/ui/workers drives it).
 
 #include <memory>
 #include <optional>
@@ -39,6 +40,13 @@ class RunCoordinator : public QObject {
   void runEdited(const Scenario& edited);
   /// A session's baseline: one run, its population left out.
   void runBaseline(Scenario baseline);
+  /// Starts a tuning of job.scenarios (the first the case on screen, runnable()) with its request
+  /// (its tuning options and optimiser checked). Throws std::invalid_argument, and starts nothing,
+  /// when one is refused; false while a tuning runs.
+  bool startTuning(TuningJob job);
+  /// Stops the tuning with the best so far (the tuner's finished() follows).
+  void stopTuning() { tuner_->stop(); }
+  bool tuning() const { return tuner_->isRunning(); }
   /// Whether the All cases view is shown: only then are its cases run.
   void setCasesActive(bool active);
   bool casesActive() const { return cases_active_; }

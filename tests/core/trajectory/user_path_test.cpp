@@ -218,7 +218,11 @@ TEST(WaypointPathTest, APathsExtentIsItsLengthAndItsTimeAsTheSpeedProfileGivesTh
   ASSERT_TRUE(lap.extent());
   EXPECT_EQ(lap.extent()->kind, PathExtent::Kind::Lap);
   EXPECT_EQ(lap.extent()->end_s, std::numeric_limits<double>::infinity());
-  EXPECT_DOUBLE_EQ(lap.extent()->lap_s, lap.length() / 0.1);
+  // A lap at speed ends where it began, and half of one does not.
+  const double lap_s = lap.extent()->lap_s;
+  EXPECT_NEAR(lap.at(lap_s).x, lap.at(0.0).x, 1e-9);
+  EXPECT_NEAR(lap.at(lap_s).y, lap.at(0.0).y, 1e-9);
+  EXPECT_GT(std::hypot(lap.at(0.5 * lap_s).x - lap.at(0.0).x, lap.at(0.5 * lap_s).y - lap.at(0.0).y), 0.5);
   const std::vector<PathPoint> samples = builtinRegistry().trajectory("recorded", "t")->default_points;
   const RecordedPath recorded(samples, 0.0);
   ASSERT_TRUE(recorded.extent());

@@ -100,6 +100,29 @@ TEST(CaseDocumentTest, ASliderDragOnOneGainIsOneStepAndANamedActionIsNeverMerged
   EXPECT_EQ(doc.undoStack()->text(1).toStdString(), "Reset gains: k1 0.34 → 0.3");
 }
 
+TEST(CaseDocumentTest, AChangeOfManySettingsIsToldByThePartsItSwitchesOnOrOff) {
+  CaseDocument doc;
+  const Scenario circle = testing::loadPaperCase("circle-1");
+  doc.load(circle, "circle-1");
+  PlantSettings plant;
+  plant.friction = FrictionParams{1e-4, 2e-3, 1e-5};
+  plant.actuator = ActuatorLimits{0.2, 33.0};
+  doc.setPlant(plant, "Realistic");
+  doc.setPlant({}, "Ideal");  // named: never merged with the one before
+  ControllerParams p = circle.params();
+  p.gains.k1 = 0.5;
+  p.gains.k2 = 6.0;
+  p.fractional.mu = 0.9;
+  doc.setTunable(p, "Apply best gains");
+  ASSERT_EQ(doc.undoStack()->count(), 3);
+  EXPECT_EQ(doc.undoStack()->text(0).toStdString(), "Realistic: 6 settings: plant.actuator on, plant.friction on, plant.seed on");
+  EXPECT_EQ(doc.undoStack()->text(1).toStdString(), "Ideal: 6 settings: plant.actuator off, plant.friction off, plant.seed off");
+  EXPECT_EQ(doc.undoStack()->text(2).toStdString(), "Apply best gains: 3 settings: k1, k2, controller.fractional.mu");
+  p.fractional.mu = 0.8;
+  doc.setTunable(p);
+  EXPECT_EQ(doc.undoStack()->text(3).toStdString(), "controller.fractional.mu 0.9 → 0.8");
+}
+
 TEST(CaseDocumentTest, GainsPutOnACaseKeepItsFopidMemoryAndAGainSetBringsItsController) {
   CaseDocument doc;
   Scenario s = testing::loadPaperCase("circle-1");
@@ -118,7 +141,7 @@ TEST(CaseDocumentTest, GainsPutOnACaseKeepItsFopidMemoryAndAGainSetBringsItsCont
   EXPECT_EQ(doc.scenario().controllerName(), "paper-pid");
   EXPECT_EQ(doc.scenario().gains.Kp, 2.0);
   ASSERT_EQ(doc.undoStack()->count(), 2);
-  EXPECT_EQ(doc.undoStack()->text(1).toStdString(), "Apply gain set 'quick': 2 settings");
+  EXPECT_EQ(doc.undoStack()->text(1).toStdString(), "Apply gain set 'quick': 2 settings: Kp, controller.name");
   doc.undo();
   EXPECT_EQ(doc.scenario().controllerName(), "fopid");  // one step: controller and gains together
   EXPECT_EQ(doc.scenario().gains.Kp, s.gains.Kp);

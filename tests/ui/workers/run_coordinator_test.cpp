@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include <QCoreApplication>
 #include <gtest/gtest.h>
 
 #include "support/paper_cases.hpp"
@@ -79,12 +80,30 @@ TEST(RunCoordinatorTest, TheAllCasesRunsWaitUntilTheViewIsShownAndThenRunTheLate
   runs.setCasesActive(true);
   ASSERT_TRUE(waitFor([&] { return std::all_of(rows.begin(), rows.end(), [](const CaseRunPtr& r) { return r != nullptr; }); },
                       60000));
+  QCoreApplication::processEvents(QEventLoop::AllEvents, 300);  // a late second run would be here by now
+  EXPECT_EQ(arrived, rows.size()) << "the latest edit, once";
   for (std::size_t i = 0; i < rows.size(); ++i) {
+    // Each case's own file with the edited gain, by hand.
+    Scenario expected = testing::loadPaperCase(testing::kPaperCaseNames[i]);
+    expected.gains.k1 = 0.35;
     EXPECT_EQ(rows[i]->scenario.name, testing::kPaperCaseNames[i]);
-    EXPECT_EQ(rows[i]->scenario.gains.k1, 0.35) << "the latest edit, once";
-    EXPECT_EQ(rows[i]->summary.metrics.mse_x, testing::simulate(RunCoordinator::caseWith(testing::loadPaperCase(testing::kPaperCaseNames[i]), edited)).metrics.mse_x);
+    EXPECT_EQ(rows[i]->scenario.gains.k1, 0.35);
+    EXPECT_EQ(rows[i]->summary.status, testing::simulate(expected).status);
+    EXPECT_EQ(rows[i]->summary.metrics.mse_x, testing::simulate(expected).metrics.mse_x);
   }
-  EXPECT_EQ(arrived, rows.size());
+}
+
+TEST(RunCoordinatorTest, ATuningThatCannotRunIsRefusedBeforeItStarts) {
+  RunCoordinator runs(paperCases());
+  TuningJob job;
+  job.scenarios = {testing::loadPaperCase("circle-1")};
+  job.scenarios.front().simulation.step_s = 1.0;  // longer than T0
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { runs.startTuning(job); }).rfind("simulation.step_s", 0), 0u);
+  job.scenarios = {testing::loadPaperCase("circle-1")};
+  job.request.optimiser = "simplex-of-doom";
+  EXPECT_NE(testing::invalidArgumentMessage([&] { runs.startTuning(job); }), "(no exception)");
+  EXPECT_THROW(runs.startTuning(TuningJob{}), std::invalid_argument);
+  EXPECT_FALSE(runs.tuning());
 }
 
 }  // namespace
