@@ -146,8 +146,9 @@ class Plant {
   PlantState forcedDerivative(double t, double step_t, const PlantState& s, const WheelTorque& tau,
                               bool with_friction) const {
     Eigen::Vector2d accel = disturbanceAcceleration(t, step_t);
+    if (modules_.empty()) return forcedDerivative(s, tau, with_friction, accel[0], accel[1]);
     WheelTorque total = tau;
-    if (!modules_.empty()) addModules(t, s, total, accel);
+    addModules(t, s, total, accel);
     return forcedDerivative(s, total, with_friction, accel[0], accel[1]);
   }
   /// The same with the disturbance's accelerations given (a run memoises them by time: the RK4

@@ -153,22 +153,35 @@ class PlantIntegration {
   /// that its RK4 stages are inlined as they were when this was a lambda inside Simulator::run
   /// (without it the forced plants ran 10-20 % slower, BM_PlantEffectsCircleOne); the state and
   /// the torque are locals for the same reason.
-  [[gnu::flatten]] std::optional<double> advanceForced(double t_start, double span) {
+  std::optional<double> advanceForced(double t_start, double span) {
     if (span <= 0.0) return std::nullopt;
     if (settings_.integrator == Integrator::Rk45)
       return advance([this](double t, const PlantState& s) { return forcedRhs(t, s); }, t_start, span);
+    // Without module effects the loop is the one it was before them, to the instruction (with a
+    // run-time test in every stage the disturbed plant ran 10 % slower, BM_PlantEffectsCircleOne).
+    return plant_.hasModules() ? advanceForcedRk4<true>(t_start, span) : advanceForcedRk4<false>(t_start, span);
+  }
+
+  template <bool kModules>
+  [[gnu::flatten]] std::optional<double> advanceForcedRk4(double t_start, double span) {
     const Plant& plant = plant_;
     const WheelTorque torque = tau;
     const double side = piece_side_;
-    const bool friction = friction_, modules = plant.hasModules();
+    const bool friction = friction_;
     const std::size_t steps = stepsFor(span);
     const double h = span / static_cast<double>(steps);
     // A module effect's term is added to the torque and the disturbance's accelerations at the
     // stage's time (one return path either way: the state is built in place).
-    const auto f = [&](double stage, const PlantState& y, Eigen::Vector2d d) {
-      WheelTorque total = torque;
-      if (modules) plant.addModules(stage, y, total, d);
-      return plant.forcedDerivative(y, total, true, d[0], d[1]);
+    const auto f = [&](double stage, const PlantState& y, const Eigen::Vector2d& d) {
+      if constexpr (kModules) {
+        WheelTorque total = torque;
+        Eigen::Vector2d accel = d;
+        plant.addModules(stage, y, total, accel);
+        return plant.forcedDerivative(y, total, true, accel[0], accel[1]);
+      } else {
+        (void)stage;
+        return plant.forcedDerivative(y, torque, true, d[0], d[1]);
+      }
     };
     // A segment starting where the last one ended (the two sides of a delay, the next sample)
     // reuses its end value: the two times differ by rounding at most.
@@ -196,10 +209,15 @@ class PlantIntegration {
           // tanh's ±1 gives, up to the order of the additions).
           const WheelTorque net = plant.lessCoulomb(y, torque);
           y = rk4StepFrom([&](double stage, const PlantState& x) {
-            Eigen::Vector2d d = at(stage);
-            WheelTorque total = net;
-            if (modules) plant.addModules(stage, x, total, d);
-            return plant.slippingDerivative(x, total, d[0], d[1]);
+            const Eigen::Vector2d& d = at(stage);
+            if constexpr (kModules) {
+              WheelTorque total = net;
+              Eigen::Vector2d accel = d;
+              plant.addModules(stage, x, total, accel);
+              return plant.slippingDerivative(x, total, accel[0], accel[1]);
+            } else {
+              return plant.slippingDerivative(x, net, d[0], d[1]);
+            }
           }, t, y, k1, h);
         } else {
           y = rk4StepFrom([&](double stage, const PlantState& x) { return f(stage, x, at(stage)); }, t, y, k1, h);
