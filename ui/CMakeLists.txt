@@ -6,6 +6,7 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(wmr_ui STATIC
   main_window.cpp
+  main_window_files.cpp
   dialogs/export_dialog.cpp
   document/case_document.cpp
   document/recovery_file.cpp

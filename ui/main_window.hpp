@@ -3,7 +3,7 @@
 // (CaseDocument: the panels show it and send it their edits, each an undo step); every simulation
 // and tuning is the RunCoordinator's, on its workers; this class wires the panels to them. The
 // file actions are public methods (the menus add the dialogs), so that tests drive them without
-// dialogs.
+// dialogs; they are in main_window_files.cpp, the layout and the wiring in main_window.cpp.
 
 #include <functional>
 #include <memory>
@@ -190,6 +190,8 @@ class MainWindow : public QMainWindow {
   /// The timer's tick: posts the session to the recovery file when it is unsaved and changed
   /// (or always, with `force`), removes the file when nothing is unsaved.
   void updateRecovery(bool force);
+  /// The session file `path` holds what is on screen now (opened or saved): nothing is unsaved.
+  void holdsSession(const QString& path);
   /// What openSession shows of a session (scenario, gains, PSO settings, baseline).
   void showSession(const Session& session);
   /// Asks Save / Discard / Cancel; true when it may go on (saved, or discarded).

@@ -94,7 +94,7 @@ void CasesPanel::showResult(int row, const CaseRunPtr& result) {
   status->setText(ok ? "ok" : QString("div. %1 s").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 1));
   status->setForeground(ok ? QColor(Qt::black) : QColor(170, 30, 30));
   status->setToolTip(ok ? QString() : QString("diverged at t = %1 s: no scores").arg(r.diverged_at_s.value_or(0.0), 0, 'f', 2));
-  trajectories_[static_cast<std::size_t>(row)]->setRun(std::shared_ptr<const RunLog>(result, &result->log));
+  trajectories_[static_cast<std::size_t>(row)]->setRun(logOf(result));
   ++rows_shown_;
   Q_EMIT rowShown(row);
 }

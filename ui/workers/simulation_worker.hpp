@@ -31,6 +31,11 @@ namespace wmr::ui {
 using CaseRunPtr = std::shared_ptr<const CaseRun>;
 using MonteCarloPtr = std::shared_ptr<const MonteCarloResult>;
 
+/// A run's log, sharing the run's ownership (null for none).
+inline std::shared_ptr<const RunLog> logOf(const CaseRunPtr& run) {
+  return run ? std::shared_ptr<const RunLog>(run, &run->log) : nullptr;
+}
+
 class SimulationWorker : public QObject {
   Q_OBJECT
 
