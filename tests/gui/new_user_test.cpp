@@ -184,6 +184,8 @@ class NewUserTest : public QObject {
     QCOMPARE(mass->value(), mass_before);
     QVERIFY(mass->property("refused").toBool());
     QVERIFY2(mass->toolTip().startsWith("'1e308' refused: expected a number 0 … "), qPrintable(mass->toolTip()));
+    // Its examples of spelling are numbers the box takes (no "-3" for a mass).
+    QVERIFY2(mass->toolTip().contains("kg (e.g. 0.5, 20 or 5e-5)"), qPrintable(mass->toolTip()));
     QVERIFY2(w.statusBar()->currentMessage().startsWith("'1e308' refused"), qPrintable(w.statusBar()->currentMessage()));
     if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) {
       w.findChild<QDockWidget*>("dock-scenario")->raise();

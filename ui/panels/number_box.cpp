@@ -156,7 +156,9 @@ void NumberBox::fixup(QString& input) const {
 
 void NumberBox::finishEdit() {
   const QString range = (whole_ ? "a whole number " : "a number ") + shown(minimum()) + " … " + shown(maximum()) + suffix() +
-                        (whole_ ? " (e.g. 50 or 1e3)" : " (e.g. 0.5, -3 or 5e-5)");
+                        // How a number is spelled, in examples the range itself takes (no "-3" for a box of
+                        // positive numbers).
+                        (whole_ ? " (e.g. 50 or 1e3)" : minimum() < 0.0 ? " (e.g. 0.5, -3 or 5e-5)" : " (e.g. 0.5, 20 or 5e-5)");
   const QString why = endEdit(this, lineEdit(), refused_text_, refusal_, tip_, range, textFromValue(value()) + suffix());
   kept_ = value();
   if (!why.isEmpty()) Q_EMIT refused(why);
