@@ -1,5 +1,7 @@
 #include "common/value_check.hpp"
 
+#include <cctype>
+
 #include "common/demand.hpp"
 
 #include <array>
@@ -29,6 +31,13 @@ std::string formatSignificant(double value) {
   std::array<char, 32> buffer{};
   std::snprintf(buffer.data(), buffer.size(), "%.4g", value);
   return buffer.data();
+}
+
+bool isFileKey(std::string_view key) {
+  if (key.empty() || key.size() > 64) return false;
+  for (const char c : key)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
 }
 
 std::string alternatives(const std::vector<std::string>& names) {

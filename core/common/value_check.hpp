@@ -40,6 +40,9 @@ std::string quotedText(std::string_view text, std::size_t most = 40);
 /// The system's reason for errno `error` ("No such file or directory").
 std::string systemReason(int error);
 
+/// A key of a scenario file (and a part of --set's KEY.PATH): 1 … 64 letters, digits and '_'.
+bool isFileKey(std::string_view key);
+
 /// "a, b or c": the choices a message lists.
 std::string alternatives(const std::vector<std::string>& names);
 

@@ -19,14 +19,13 @@ namespace {
 
 constexpr std::size_t kMaxSettingDepth = 8;
 
-bool isKey(const std::string& key) {
-  if (key.empty() || key.size() > 64) return false;
-  for (const char c : key)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
 }  // namespace
+
+std::string ScenarioSetting::key() const {
+  std::string key;
+  for (const std::string& part : path) key += (key.empty() ? "" : ".") + part;
+  return key;
+}
 
 ScenarioSetting parseScenarioSetting(const std::string& text) {
   const auto refuse = [&](const std::string& why) {
@@ -42,7 +41,7 @@ ScenarioSetting parseScenarioSetting(const std::string& text) {
   while (true) {
     const std::size_t dot = path.find('.', begin);
     const std::string key = path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
-    if (!isKey(key)) refuse("each key of KEY.PATH is letters, digits and '_'");
+    if (!isFileKey(key)) refuse("each key of KEY.PATH is letters, digits and '_'");
     setting.path.push_back(key);
     if (setting.path.size() > kMaxSettingDepth) refuse("at most " + std::to_string(kMaxSettingDepth) + " levels");
     if (dot == std::string::npos) break;
@@ -155,9 +154,7 @@ namespace {
 /// in this scenario, a value outside the number's range).
 bool setThroughTable(Scenario& s, const ScenarioSetting& setting) {
   if (!setting.value.is_number()) return false;
-  std::string key;
-  for (const std::string& part : setting.path) key += (key.empty() ? "" : ".") + part;
-  const std::optional<ScenarioParameter> parameter = findParameter(s, key);
+  const std::optional<ScenarioParameter> parameter = findParameter(s, setting.key());
   if (!parameter) return false;
   const double value = setting.value.get<double>();
   if (!parameter->info.range.contains(value)) return false;
@@ -219,8 +216,7 @@ Scenario applyScenarioSettings(const Scenario& scenario, const std::vector<Scena
     const std::string message = e.what();
     const std::string key = message.substr(0, message.find(':'));
     const auto related = [&](const ScenarioSetting& setting) {
-      std::string dotted;  // KEY.PATH
-      for (const std::string& part : setting.path) dotted += (dotted.empty() ? "" : ".") + part;
+      const std::string dotted = setting.key();
       const auto under = [](const std::string& a, const std::string& b) {
         return a == b || (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && (a[b.size()] == '.' || a[b.size()] == '['));
       };

@@ -35,6 +35,8 @@ ScenarioSetting uncertainParametersSetting(const std::vector<std::string>& items
 
 struct ScenarioSetting {
   std::vector<std::string> path;  ///< e.g. {"robot", "mass_kg"}: keys of the scenario file
+  /// The path as one key path, "robot.mass_kg".
+  std::string key() const;
   nlohmann::json value;
   std::string text;  ///< as given, for messages
   std::string flag = "--set";  ///< the option it came from, for messages ("--set", "--plant")

@@ -8,6 +8,7 @@
 #include "common/value_check.hpp"
 #include "io/scenario_io.hpp"
 #include "scenario/parameter_paths.hpp"
+#include "scenario/registry.hpp"
 
 namespace wmr {
 
@@ -149,10 +150,14 @@ std::string noNumberAt(const nlohmann::json& scenario, const std::string& key) {
       return prefix + path + (node->is_number() ? " is a number, with nothing inside it)" : " is not an object)");
     if (!node->contains(bare)) {
       // A plant's parts (docs/model.md §10), which a scenario may leave out.
-      static const std::vector<std::string> parts = {"robot", "friction", "disturbance", "actuator", "sensing"};
+      const std::vector<std::string>& parts = builtinPlantParts();
       if (here == "plant" || (path == "plant" && std::find(parts.begin(), parts.end(), bare) != parts.end()))
         return prefix + "it has no " + here + ": add it first, with --plant or --set " + here + ".KEY=VALUE)";
-      if (path == "plant") return prefix + "a plant has no " + bare + "; its parts: robot, friction, disturbance, actuator, sensing)";
+      if (path == "plant") {
+        std::string names;
+        for (const std::string& p : parts) names += (names.empty() ? "" : ", ") + p;
+        return prefix + "a plant has no " + bare + "; its parts: " + names + ")";
+      }
       return prefix + path + " has no " + bare + "; " + numbers(*node, path) + ")";
     }
     const nlohmann::json& child = (*node)[bare];

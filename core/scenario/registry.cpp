@@ -1,7 +1,6 @@
 #include "scenario/registry.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <stdexcept>
 
 #include "common/value_check.hpp"
@@ -58,15 +57,12 @@ std::shared_ptr<const T> findEntry(const std::vector<std::shared_ptr<const T>>& 
 void Registry::add(ControllerType type) { addEntry(controllers_, std::move(type), "controller"); }
 void Registry::add(TrajectoryType type) { addEntry(trajectories_, std::move(type), "trajectory type"); }
 void Registry::add(PlantEffectType type) {
-  // A file key (and a --set KEY.PATH's part): letters, digits and '_'.
-  const auto key = [](const std::string& k) {
-    return !k.empty() && std::all_of(k.begin(), k.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-  };
-  if (!key(type.name)) throw std::logic_error("registry: a plant effect's name '" + type.name + "' is not letters, digits and '_'");
+  // File keys, so that --set plant.NAME.KEY can name them.
+  if (!isFileKey(type.name)) throw std::logic_error("registry: a plant effect's name '" + type.name + "' is not letters, digits and '_'");
   for (const NumberField& f : type.fields)
-    if (!key(f.key)) throw std::logic_error("registry: the plant effect '" + type.name + "' has a field key '" + f.key + "' that is not letters, digits and '_'");
+    if (!isFileKey(f.key)) throw std::logic_error("registry: the plant effect '" + type.name + "' has a field key '" + f.key + "' that is not letters, digits and '_'");
   const auto& parts = builtinPlantParts();
-  if (std::find(parts.begin(), parts.end(), type.name) != parts.end())
+  if (type.name == "seed" || std::find(parts.begin(), parts.end(), type.name) != parts.end())
     throw std::logic_error("registry: '" + type.name + "' is a built-in part of a plant, not a module effect's name");
   addEntry(plant_effects_, std::move(type), "plant effect");
 }
@@ -76,7 +72,7 @@ std::shared_ptr<const PlantEffectType> Registry::findPlantEffect(std::string_vie
 }
 
 const std::vector<std::string>& builtinPlantParts() {
-  static const std::vector<std::string> parts{"robot", "friction", "disturbance", "actuator", "sensing", "seed"};
+  static const std::vector<std::string> parts{"robot", "friction", "disturbance", "actuator", "sensing"};
   return parts;
 }
 

@@ -53,7 +53,8 @@ class Registry {
   std::vector<std::shared_ptr<const PlantEffectType>> plant_effects_;
 };
 
-/// The parts of a plant that are not modules, as the scenario file names them.
+/// The parts of a plant that are not modules, as the scenario file names them (beside them a
+/// plant has its seed).
 const std::vector<std::string>& builtinPlantParts();
 
 /// The built-in registry, made once and never changed (safe to read from any thread).
