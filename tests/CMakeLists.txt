@@ -79,6 +79,7 @@ if(WMR_BUILD_APP)
     ui/document/session_document_test.cpp
     ui/panels/slider_scale_test.cpp
     ui/panels/plant_panel_test.cpp
+    ui/panels/scenario_panel_test.cpp
     ui/panels/pso_panel_test.cpp
     ui/panels/run_verdict_test.cpp
     ui/panels/gains_panel_test.cpp

@@ -267,10 +267,18 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
     const std::shared_ptr<const ControllerType> controller = scenario_->controller();
     gains_->setController(*controller);
     pso_->setContext(*controller, doc_.edits().caseName());
-    doc_.edits().edit([this](Scenario& s) { s = scenario_->applyTo(s); });
+    doc_.edits().edit([this](Scenario& s) { s = scenario_->applyChoicesTo(s); });
+  });
+  // A box's number, as typed, by its key: the case has every number the Scenario panel shows.
+  connect(scenario_, &ScenarioPanel::numberEdited, this, [this](const QString& key, double value) {
+    const bool present = doc_.edits().setNumber(key.toStdString(), value);
+    WMR_DEMAND(present && "a Scenario box whose number the case lacks");
   });
   connect(plant_, &PlantPanel::edited, this,
           [this](const QString& action) { doc_.edits().setPlant(plant_->plant(), action.toStdString()); });
+  connect(plant_, &PlantPanel::numberEdited, this, [this](const QString& key, double value) {
+    if (!doc_.edits().setNumber(key.toStdString(), value)) doc_.edits().setPlant(plant_->plant());
+  });
   connect(uncertainty_, &UncertaintyPanel::edited, this, [this] { takeUncertainty(); });
   connect(sim, &SimulationWorker::bandFinished, this, &MainWindow::onBandFinished);
   connect(sim, &SimulationWorker::bandFailed, this, [this](const QString& message, quint64) {

@@ -6,7 +6,8 @@
 // uncertainty and here; but nothing here goes through JSON. Uncertainty sampling and its key
 // checks, --set of numbers and the case document's edit of a number by key address numbers
 // through this table, and constraints, margins and estimation are to; JSON stays at the file
-// boundaries. (The window's boxes neither set numbers by key nor take their ranges from it yet.)
+// boundaries. The window's Scenario and Plant boxes are the table's numbers: they take its ranges
+// and send their values by key.
 //
 // A parameter is *present* in a scenario when the scenario has the part that holds it:
 // plant.friction.* only with a friction, trajectory.radius_m only on a circle, controller.

@@ -29,6 +29,7 @@
 #include <QSvgRenderer>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <nlohmann/json.hpp>
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
@@ -44,6 +45,7 @@
 #include "main_window.hpp"
 #include "io/session_io.hpp"
 #include "panels/gains_panel.hpp"
+#include "document/case_document.hpp"
 #include "panels/plant_panel.hpp"
 #include "plots/study_plots.hpp"
 #include "panels/uncertainty_panel.hpp"
@@ -507,6 +509,36 @@ class MainWindowTest : public QObject {
     w.loadCase("infinity-1");
     QTRY_VERIFY(w.currentResult()->scenario.trajectory.typeName() == "infinity");
     QCOMPARE(w.scenarioPanel()->referenceCount(), std::size_t{5});
+  }
+
+  /// A number beyond what a box once took by hand (a 150 kg plant robot, where the Plant box ended
+  /// at 100 kg) is held as the file has it through every other edit, and each box's edit is told
+  /// by its key in the history.
+  void aNumberBeyondAnOldBoxMaximumSurvivesEveryOtherEditAndEachBoxIsToldByItsKey() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    QTemporaryDir dir;
+    nlohmann::json json = nlohmann::json::parse(slurp(QString(WMR_SOURCE_SCENARIO_DIR) + "/line-1.json"));
+    json["name"] = "heavy";
+    json["plant"] = {{"robot", {{"mass_kg", 150.0}}}, {"friction", {{"viscous_Nms", 0.001}, {"coulomb_Nm", 0.0}}}};
+    std::ofstream((dir.path() + "/heavy.json").toStdString()) << json.dump();
+    QVERIFY(w.openFile(dir.path() + "/heavy.json"));
+    QTRY_COMPARE(QString::fromStdString(w.currentResult()->scenario.name), QString("heavy"));
+    PlantPanel* plant = w.plantPanel();
+    QCOMPARE(plant->box("robot.mass_kg")->value(), 150.0);
+    // Edits elsewhere in the plant (a number, a group) and in the Scenario dock keep the 150 kg.
+    plant->box("friction.viscous_Nms")->setValue(0.002);
+    plant->group(PlantPanel::kSensing)->setChecked(true);
+    w.scenarioPanel()->massBox()->setValue(0.7);
+    QTRY_COMPARE(w.currentResult()->scenario.robot.mass_kg, 0.7);
+    const Scenario& edited = w.caseDocument().scenario();
+    QVERIFY(edited.plant.sensing.has_value());
+    QCOMPARE(edited.plant.friction->viscous_Nms, 0.002);
+    QCOMPARE(edited.plant.robot->mass_kg, 150.0);
+    const QUndoStack* stack = w.caseDocument().undoStack();
+    QCOMPARE(stack->count(), 3);
+    QCOMPARE(stack->text(0), QString("plant.friction.viscous_Nms 0.001 → 0.002"));
+    QCOMPARE(stack->text(2), QString("robot.mass_kg 0.65 → 0.7"));
   }
 
   void thePlantPanelSwitchesEffectsAndTheFiguresShowThem() {

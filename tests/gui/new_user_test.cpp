@@ -180,13 +180,13 @@ class NewUserTest : public QObject {
     QDoubleSpinBox* mass = w.scenarioPanel()->massBox();
     const double mass_before = mass->value();
     QTRY_VERIFY(w.currentResult()->scenario.gains.k1 == 2.5e-5);
-    typeInto(mass, "1e308");
+    typeInto(mass, "-1");
     QCOMPARE(mass->value(), mass_before);
     QVERIFY(mass->property("refused").toBool());
-    QVERIFY2(mass->toolTip().startsWith("'1e308' refused: expected a number 0 … "), qPrintable(mass->toolTip()));
+    QVERIFY2(mass->toolTip().startsWith("'-1' refused: expected a number > 0 kg"), qPrintable(mass->toolTip()));
     // Its examples of spelling are numbers the box takes (no "-3" for a mass).
     QVERIFY2(mass->toolTip().contains("kg (e.g. 0.5, 20 or 5e-5)"), qPrintable(mass->toolTip()));
-    QVERIFY2(w.statusBar()->currentMessage().startsWith("'1e308' refused"), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("'-1' refused"), qPrintable(w.statusBar()->currentMessage()));
     if (const QByteArray dir = qgetenv("WMR_SCREENSHOT_DIR"); !dir.isEmpty()) {
       w.findChild<QDockWidget*>("dock-scenario")->raise();
       QTest::qWait(100);
@@ -206,7 +206,7 @@ class NewUserTest : public QObject {
       w.findChild<QDockWidget*>("dock-scenario")->raise();  // the mark goes when the box is drawn again
       QTRY_VERIFY(!mass->property("refused").toBool());
       QVERIFY2(!mass->toolTip().contains("refused"), qPrintable(mass->toolTip()));
-      typeInto(mass, "1e308");
+      typeInto(mass, "-1");
       QVERIFY(mass->property("refused").toBool());
     }
     // The next value taken clears the mark.
@@ -343,15 +343,20 @@ class NewUserTest : public QObject {
   }
 
   /// Item 6: on b6cbc58 99999999 typed into the duration was clamped to 99999 s in silence, and the
-  /// run then showed nothing for minutes: no progress, no way to stop but another edit.
+  /// run then showed nothing for minutes: no progress, no way to stop but another edit. (The box
+  /// now takes any duration the file takes, and the run refuses one of more than 1e7 samples.)
   void aLongRunShowsItsProgressAndStops() {
     MainWindow& w = fx_.open();
     QTRY_VERIFY(w.currentResult() != nullptr);
     const CaseRunPtr before = w.currentResult();
     QDoubleSpinBox* duration = w.scenarioPanel()->durationBox();
+    // Taken as typed, never clamped, and refused by the run, which says why (at most 1e7 samples).
     typeInto(duration, "99999999");
-    QCOMPARE(duration->value(), before->scenario.simulation.duration_s);  // refused, not clamped
-    QVERIFY2(duration->property("refused").toBool(), qPrintable(duration->toolTip()));
+    QCOMPARE(duration->value(), 99999999.0);
+    QVERIFY2(w.scenarioPanel()->errorLabel()->text().contains("simulation.duration_s"),
+             qPrintable(w.scenarioPanel()->errorLabel()->text()));
+    QTest::qWait(50);
+    QCOMPARE(w.currentResult(), before);
     typeInto(duration, "1e5");
     QCOMPARE(duration->value(), 1e5);
     // Past half a second the status bar shows the run's progress and a Stop button.

@@ -105,9 +105,20 @@ void CaseDocument::setParameter(std::string_view key, double value, const std::s
   if (!parameter) throw std::invalid_argument(std::string(key) + ": no such number in this case");
   if (!parameter->info.range.contains(value))
     throw std::invalid_argument(std::string(key) + ": " + formatSignificant(value) + " is not " + parameter->info.range.text());
-  if (parameter->get(edited_) == value) return;  // nothing changes (a plant robot is not made for it)
-  parameter->set(edited_, value);
-  const ScenarioParameter& p = *parameter;
+  setPresent(*parameter, value, action);
+}
+
+bool CaseDocument::setNumber(std::string_view key, double value, const std::string& action) {
+  if (history_->restoring()) return true;  // the state being restored: it has the number
+  const std::optional<ScenarioParameter> parameter = findParameter(edited_, key);
+  if (!parameter) return false;
+  setPresent(*parameter, value, action);
+  return true;
+}
+
+void CaseDocument::setPresent(const ScenarioParameter& p, double value, const std::string& action) {
+  if (p.get(edited_) == value) return;  // nothing changes (a plant robot is not made for it)
+  p.set(edited_, value);
   finishEdit(action, {p.info.key, [p](const Scenario& before, const Scenario& after) -> std::string {
                         const std::optional<double> a = p.get(before), b = p.get(after);
                         if (a == b) return {};

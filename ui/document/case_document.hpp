@@ -9,8 +9,8 @@
 // setting merges into one). Values are taken as typed, valid or not: Scenario::validate() judges
 // the case before a run (RunCoordinator), so that a box being typed in never loses what it shows.
 // What is refused on the way in, with std::invalid_argument and nothing changed: an uncertainty
-// that is not valid or names a number the case lacks, a number by key the case lacks or outside
-// its range, a path no spline follows (its points go back to the last step's). An edit elsewhere
+// that is not valid or names a number the case lacks, a number by key (setParameter) the case
+// lacks or outside its range, a path no spline follows (its points go back to the last step's). An edit elsewhere
 // can still leave the uncertainty naming a number the case no longer has (friction switched off
 // under a friction draw): the case is kept as edited, and the run refuses it, naming the key. An
 // edit sent while an undo or redo puts its state on the panels is that state's echo, and ignored.
@@ -29,6 +29,10 @@
 #include "scenario/scenario.hpp"
 
 class QUndoStack;
+
+namespace wmr {
+struct ScenarioParameter;
+}
 
 namespace wmr::ui {
 
@@ -66,6 +70,10 @@ class CaseDocument : public QObject {
   /// std::invalid_argument naming the key for a key the case lacks or a value outside the
   /// number's range, and changes nothing.
   void setParameter(std::string_view key, double value, const std::string& action = {});
+  /// A box's number by its key path, as typed: taken whatever its value, for the run to judge
+  /// (Scenario::validate() names the key), so that the box keeps what it shows. False, and nothing
+  /// changed, where the case lacks the key (a part that is off, a field of another reference type).
+  bool setNumber(std::string_view key, double value, const std::string& action = {});
   /// A user path's points. While a drag goes on (`finished` false) the case takes each move and
   /// the history waits; once finished the edit is one step, if a spline can follow the points: if
   /// not, the points go back to where they were before the drag and std::invalid_argument says
@@ -90,6 +98,8 @@ class CaseDocument : public QObject {
  private:
   /// After an edit of edited_: records it (a typed edit says what it changed) and says changed().
   void finishEdit(const std::string& action, const EditHistory::Change& change = {});
+  /// Sets a parameter the case has; its history entry is told and merged by its key.
+  void setPresent(const ScenarioParameter& parameter, double value, const std::string& action);
 
   Scenario loaded_, edited_;
   std::string case_name_;

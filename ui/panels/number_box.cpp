@@ -5,12 +5,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QPalette>
 #include <QRegularExpression>
 #include <QStatusTipEvent>
+#include <QStyle>
+#include <QStyleOptionSpinBox>
 
 #include "common/value_check.hpp"
 
@@ -154,8 +157,36 @@ void NumberBox::fixup(QString& input) const {
   if (specialValueText().isEmpty() || input != specialValueText()) refused_text_ = input;
 }
 
+namespace {
+/// The width Qt's spin box measures, for values of ordinary size (within ±100) only: the box grows
+/// with its dock, and scrolls a longer text.
+QSize measured(const NumberBox& box, const QString& fixed, int height, const QStyleOptionSpinBox& option) {
+  const QFontMetrics metrics(box.fontMetrics());
+  int width = 0;
+  for (const double v : {std::max(box.minimum(), -100.0), std::min(box.maximum(), 100.0)})
+    width = std::max(width, metrics.horizontalAdvance(box.textFromValue(v).left(18) + fixed));
+  const QSize content(width + 2, height);  // + 2: the cursor's room, as Qt's
+  return box.style()->sizeFromContents(QStyle::CT_SpinBox, &option, content, &box).expandedTo(QApplication::globalStrut());
+}
+}  // namespace
+
+QSize NumberBox::sizeHint() const {
+  ensurePolished();
+  QStyleOptionSpinBox option;
+  initStyleOption(&option);
+  return measured(*this, prefix() + suffix() + ' ', lineEdit()->sizeHint().height(), option);
+}
+
+QSize NumberBox::minimumSizeHint() const {
+  ensurePolished();
+  QStyleOptionSpinBox option;
+  initStyleOption(&option);
+  return measured(*this, prefix() + ' ', lineEdit()->minimumSizeHint().height(), option);  // as Qt's: no suffix
+}
+
 void NumberBox::finishEdit() {
-  const QString range = (whole_ ? "a whole number " : "a number ") + shown(minimum()) + " … " + shown(maximum()) + suffix() +
+  const QString bounds = expected_.isEmpty() ? shown(minimum()) + " … " + shown(maximum()) + suffix() : QString();
+  const QString range = (expected_.isEmpty() ? (whole_ ? "a whole number " : "a number ") + bounds : expected_) +
                         // How a number is spelled, in examples the range itself takes (no "-3" for a box of
                         // positive numbers).
                         (whole_ ? " (e.g. 50 or 1e3)" : minimum() < 0.0 ? " (e.g. 0.5, -3 or 5e-5)" : " (e.g. 0.5, 20 or 5e-5)");
@@ -169,6 +200,16 @@ void setShownDecimals(QDoubleSpinBox* box, int decimals) {
     number->setShownDecimals(decimals);
   else
     box->setDecimals(decimals);
+}
+
+void setParameterRange(NumberBox* box, const ParameterInfo& info, const QString& tip) {
+  const ValueRange& r = info.range;
+  box->setRange(std::isfinite(r.lower) ? r.lower : -DBL_MAX, std::isfinite(r.upper) ? r.upper : DBL_MAX);
+  box->setWholeNumbers(r.whole);
+  const QString unit = info.unit.empty() || info.unit == "-" ? QString() : " " + QString::fromStdString(info.unit);
+  box->setExpected(QString::fromStdString(r.text()) + (std::isfinite(r.lower) || std::isfinite(r.upper) ? unit : QString()));
+  const QString key = QString::fromStdString(info.key);
+  box->setToolTip(tip + "\n" + (tip.contains(key) ? QString("takes ") : key + ": ") + QString::fromStdString(r.text()));
 }
 
 IntegerBox::IntegerBox(QWidget* parent) : QSpinBox(parent) {

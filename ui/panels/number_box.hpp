@@ -10,6 +10,8 @@
 #include <QSpinBox>
 #include <QString>
 
+#include "scenario/parameter_paths.hpp"
+
 namespace wmr::ui {
 
 class NumberBox : public QDoubleSpinBox {
@@ -24,6 +26,12 @@ class NumberBox : public QDoubleSpinBox {
   void setWholeNumbers(bool whole) { whole_ = whole; }
   /// The last text refused, with why ("" when the last edit was taken).
   const QString& refusal() const { return refusal_; }
+  /// What a refusal says the box takes ("a number > 0"); empty: its minimum … maximum.
+  void setExpected(const QString& expected) { expected_ = expected; }
+  /// Measured at ordinary sizes: Qt measures the texts of the minimum and maximum, and a box
+  /// that takes any number (±DBL_MAX) would be as wide as "-1.797693134862316e+308".
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
 
   QValidator::State validate(QString& text, int& pos) const override;
   double valueFromText(const QString& text) const override;
@@ -46,6 +54,7 @@ class NumberBox : public QDoubleSpinBox {
   mutable QString refused_text_;
   QString refusal_;
   QString tip_;
+  QString expected_;
 };
 
 class IntegerBox : public QSpinBox {
@@ -76,5 +85,11 @@ class IntegerBox : public QSpinBox {
 
 /// A NumberBox's shown decimals, or another box's decimals.
 void setShownDecimals(QDoubleSpinBox* box, int decimals);
+
+/// A box for the number `info` describes (scenario/parameter_paths.hpp): it takes the closed hull
+/// of the number's range (an open end, such as a mass of 0, is taken as typed and refused by the
+/// run, naming the key), whole numbers only for a count, and its tooltip is `tip` with the key and
+/// the range. Nothing outside the range can be typed, and nothing inside it is clamped.
+void setParameterRange(NumberBox* box, const ParameterInfo& info, const QString& tip);
 
 }  // namespace wmr::ui

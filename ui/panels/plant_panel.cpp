@@ -13,10 +13,12 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "common/demand.hpp"
 #include "panels/number_box.hpp"
 #include "io/json_reader.hpp"
 #include "io/scenario_io.hpp"
 #include "panels/exact_value.hpp"
+#include "scenario/parameter_paths.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wmr::ui {
@@ -95,16 +97,16 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
                             (*p.robot).*field = v;
                           });
   };
-  const auto addRobot = [&](const char* key, const char* label, const char* unit, double max, int decimals,
+  const auto addRobot = [&](const char* key, const char* label, const char* unit, int decimals,
                             double RobotParams::*field) {
     const auto [get, set] = robot(field);
-    addField(kModelError, QString("robot.") + key, label, unit, max, decimals, get, set, "plant.robot." + QString(key));
+    addField(kModelError, QString("robot.") + key, label, unit, decimals, get, set, "plant.robot." + QString(key));
   };
-  addRobot("mass_kg", "Mass m", " kg", 100, 4, &RobotParams::mass_kg);
-  addRobot("inertia_c_kgm2", "Inertia I_c", " kg·m²", 10, 8, &RobotParams::inertia_c_kgm2);
-  addRobot("half_track_m", "Half track L", " m", 10, 4, &RobotParams::half_track_m);
-  addRobot("wheel_radius_m", "Wheel radius r", " m", 10, 4, &RobotParams::wheel_radius_m);
-  addRobot("com_offset_m", "Offset d", " m", 10, 4, &RobotParams::com_offset_m);
+  addRobot("mass_kg", "Mass m", " kg", 4, &RobotParams::mass_kg);
+  addRobot("inertia_c_kgm2", "Inertia I_c", " kg·m²", 8, &RobotParams::inertia_c_kgm2);
+  addRobot("half_track_m", "Half track L", " m", 4, &RobotParams::half_track_m);
+  addRobot("wheel_radius_m", "Wheel radius r", " m", 4, &RobotParams::wheel_radius_m);
+  addRobot("com_offset_m", "Offset d", " m", 4, &RobotParams::com_offset_m);
 
   const auto friction = [](double FrictionParams::*field) {
     return std::make_pair([field](const P& p) { return p.friction ? (*p.friction).*field : 0.0; },
@@ -115,11 +117,11 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
   };
   {
     auto [g1, s1] = friction(&FrictionParams::viscous_Nms);
-    addField(kFriction, "friction.viscous_Nms", "Viscous b", " N·m·s/rad", 10, 6, g1, s1, "plant.friction.viscous_Nms");
+    addField(kFriction, "friction.viscous_Nms", "Viscous b", " N·m·s/rad", 6, g1, s1, "plant.friction.viscous_Nms");
     auto [g2, s2] = friction(&FrictionParams::coulomb_Nm);
-    addField(kFriction, "friction.coulomb_Nm", "Coulomb c", " N·m", 10, 5, g2, s2, "plant.friction.coulomb_Nm");
+    addField(kFriction, "friction.coulomb_Nm", "Coulomb c", " N·m", 5, g2, s2, "plant.friction.coulomb_Nm");
     auto [g3, s3] = friction(&FrictionParams::smoothing_radps);
-    addField(kFriction, "friction.smoothing_radps", "Width ε", " rad/s", 10, 7, g3, s3,
+    addField(kFriction, "friction.smoothing_radps", "Width ε", " rad/s", 7, g3, s3,
              "plant.friction.smoothing_radps: the tanh's width; 1e-5 by default (docs/model.md §10)");
   }
 
@@ -128,7 +130,7 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
     const QString unit = torque ? " N·m" : " N";
     const QString what = torque ? "Torque" : "Force";
     const QString base = "disturbance." + name;
-    addField(kDisturbance, base + ".constant", what + " constant", unit, 100, 4,
+    addField(kDisturbance, base + ".constant", what + " constant", unit, 4,
              [torque](const P& p) { return channel(p, torque).constant; },
              [torque](P& p, double v) { channel(p, torque).constant = v; }, "plant." + base + ".constant");
     // A part of the channel (step, sine, noise): present while its first number is not 0, made
@@ -137,7 +139,6 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
       const char* key;
       const char* label;
       QString unit;
-      double max;
       int decimals;
     };
     const auto addPart = [&]<class Part>(const char* part_key, std::optional<Part> DisturbanceProfile::*part, Part fresh,
@@ -149,43 +150,43 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
           return (present ? *present : fresh).*field;
         };
       };
-      addField(kDisturbance, key + a.key, what + a.label, a.unit, a.max, a.decimals, value(first),
+      addField(kDisturbance, key + a.key, what + a.label, a.unit, a.decimals, value(first),
                [torque, part, fresh, first](P& p, double v) {
                  std::optional<Part>& present = channel(p, torque).*part;
                  if (v == 0.0) return present.reset();
                  if (!present) present = fresh;
                  (*present).*first = v;
                },
-               "plant." + key + a.key + " (0: no " + part_key + ")");
-      addField(kDisturbance, key + b.key, what + b.label, b.unit, b.max, b.decimals, value(second),
+               "plant." + key + a.key + " (0: no " + part_key + ")", true);
+      addField(kDisturbance, key + b.key, what + b.label, b.unit, b.decimals, value(second),
                [torque, part, second](P& p, double v) {
                  if (std::optional<Part>& present = channel(p, torque).*part) (*present).*second = v;
                },
                "plant." + key + b.key);
     };
     using Profile = DisturbanceProfile;
-    addPart("step", &Profile::step, Profile::Step{}, &Profile::Step::value, {"value", " step", unit, 100, 4},
-            &Profile::Step::at_s, {"at_s", " step at", " s", 1e6, 2});
+    addPart("step", &Profile::step, Profile::Step{}, &Profile::Step::value, {"value", " step", unit, 4},
+            &Profile::Step::at_s, {"at_s", " step at", " s", 2});
     addPart("sine", &Profile::sine, Profile::Sine{0.0, 0.5, 0.0}, &Profile::Sine::amplitude,
-            {"amplitude", " sine", unit, 100, 4}, &Profile::Sine::frequency_hz, {"frequency_hz", " sine at", " Hz", 1000, 3});
-    addPart("noise", &Profile::noise, Profile::Noise{}, &Profile::Noise::std, {"std", " noise σ", unit, 100, 5},
-            &Profile::Noise::bandwidth_hz, {"bandwidth_hz", " noise below", " Hz", kMaxNoiseBandwidthHz, 3});
+            {"amplitude", " sine", unit, 4}, &Profile::Sine::frequency_hz, {"frequency_hz", " sine at", " Hz", 3});
+    addPart("noise", &Profile::noise, Profile::Noise{}, &Profile::Noise::std, {"std", " noise σ", unit, 5},
+            &Profile::Noise::bandwidth_hz, {"bandwidth_hz", " noise below", " Hz", 3});
   }
 
-  addField(kActuator, "actuator.max_torque_Nm", "Max torque τ_max", " N·m", 1e3, 4,
+  addField(kActuator, "actuator.max_torque_Nm", "Max torque τ_max", " N·m", 4,
            [](const P& p) { return p.actuator ? p.actuator->max_torque_Nm : 0.0; },
            [](P& p, double v) {
              if (!p.actuator) p.actuator = ActuatorLimits{};
              p.actuator->max_torque_Nm = v;
            },
            "plant.actuator.max_torque_Nm: the stall torque at the wheel");
-  addField(kActuator, "actuator.no_load_speed_radps", "No-load speed φ̇₀", " rad/s", 1e4, 2,
+  addField(kActuator, "actuator.no_load_speed_radps", "No-load speed φ̇₀", " rad/s", 2,
            [](const P& p) { return p.actuator && p.actuator->no_load_speed_radps ? *p.actuator->no_load_speed_radps : 0.0; },
            [](P& p, double v) {
              if (!p.actuator) p.actuator = ActuatorLimits{};
              p.actuator->no_load_speed_radps = v > 0.0 ? std::optional<double>(v) : std::nullopt;
            },
-           "plant.actuator.no_load_speed_radps at the wheel (0: no speed limit)");
+           "plant.actuator.no_load_speed_radps at the wheel (0: no speed limit)", true);
 
   const auto sensing = [](double SensingParams::*field) {
     return std::make_pair([field](const P& p) { return p.sensing ? (*p.sensing).*field : 0.0; },
@@ -202,18 +203,18 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
       {"omega_radps", "Noise σ ω", " rad/s", 4, &SensingParams::noise_omega_radps}};
   for (const auto& [key, label, unit, decimals, field] : noises) {
     auto [g, s] = sensing(field);
-    addField(kSensing, QString("sensing.noise.") + key, label, unit, 10, decimals, g, s, QString("plant.sensing.noise.") + key);
+    addField(kSensing, QString("sensing.noise.") + key, label, unit, decimals, g, s, QString("plant.sensing.noise.") + key);
   }
-  addField(kSensing, "sensing.encoder_counts_per_rev", "Encoder counts", " /rev", kMaxEncoderCounts, 0,
+  addField(kSensing, "sensing.encoder_counts_per_rev", "Encoder counts", " /rev", 0,
            [](const P& p) { return p.sensing && p.sensing->encoder_counts_per_rev ? *p.sensing->encoder_counts_per_rev : 0.0; },
            [](P& p, double v) {
              if (!p.sensing) p.sensing = SensingParams{};
              p.sensing->encoder_counts_per_rev = v > 0.0 ? std::optional<double>(v) : std::nullopt;
            },
-           "plant.sensing.encoder_counts_per_rev per wheel revolution (0: the exact velocities)");
+           "plant.sensing.encoder_counts_per_rev per wheel revolution (0: the exact velocities)", true);
   {
     auto [g, s] = sensing(&SensingParams::delay_s);
-    addField(kSensing, "sensing.delay_s", "Delay", " s", 10, 4, g, s, "plant.sensing.delay_s: 0 … T0");
+    addField(kSensing, "sensing.delay_s", "Delay", " s", 4, g, s, "plant.sensing.delay_s: 0 … T0");
   }
 
   // The module effects: a box per field of each one's table.
@@ -224,7 +225,7 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
       const std::string name = type->name;
       const double fallback = f.default_value;
       addField(kGroups + m, QString::fromStdString(name + "." + f.key), QString::fromStdString(f.label),
-               f.unit.empty() || f.unit == "-" ? QString() : QString::fromStdString(" " + f.unit), 1e6, 6,
+               f.unit.empty() || f.unit == "-" ? QString() : QString::fromStdString(" " + f.unit), 6,
                [name, i, fallback](const P& p) {
                  const EffectSpec* e = p.effect(name);
                  return e ? e->values[i] : fallback;
@@ -234,9 +235,9 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
                  p.effect(name)->values[i] = v;
                },
                QString::fromStdString("plant." + name + "." + f.key));
-      if (f.rule == ValueRule::Finite) fields_.back().box->setMinimum(-1e6);
     }
   }
+  setRanges(registry);
 
   auto* seed_row = new QFormLayout();
   seed_ = new IntegerBox(this);
@@ -271,19 +272,49 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
   });
 }
 
-void PlantPanel::addField(std::size_t g, const QString& key, const QString& label, const QString& unit, double max,
-                          int decimals, std::function<double(const PlantSettings&)> get,
-                          std::function<void(PlantSettings&, double)> set, const QString& tip) {
+void PlantPanel::addField(std::size_t g, const QString& key, const QString& label, const QString& unit, int decimals,
+                          std::function<double(const PlantSettings&)> get, std::function<void(PlantSettings&, double)> set,
+                          const QString& tip, bool none_at_zero) {
   auto* box = new NumberBox(groups_[g]);
-  box->setRange(0.0, max);  // 0 lets the plant's own checks say what is wrong
   setShownDecimals(box, decimals);
   box->setSuffix(unit);
   box->setKeyboardTracking(false);
   box->setToolTip(tip);
   box->setObjectName("plant." + key);
   static_cast<QFormLayout*>(groups_[g]->layout())->addRow(label, box);
-  connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { Q_EMIT edited(); });
-  fields_.push_back({key, box, std::move(get), std::move(set)});
+  connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, key, g, none_at_zero](double value) {
+    if (none_at_zero || !groups_[g]->isChecked()) return Q_EMIT edited();
+    Q_EMIT numberEdited("plant." + key, value);
+  });
+  fields_.push_back({key, g, box, std::move(get), std::move(set), none_at_zero});
+}
+
+void PlantPanel::setRanges(const Registry& registry) {
+  // A plant with every part and every optional number, so that the table has each box's key.
+  Scenario every;
+  every.trajectory = TrajectorySpec::defaults(registry.trajectories().front());
+  every.plant = realistic_levels_;
+  PlantSettings& p = every.plant;
+  if (!p.robot) p.robot = RobotParams{};
+  if (!p.friction) p.friction = FrictionParams{};
+  if (!p.disturbance) p.disturbance = DisturbanceParams{};
+  for (DisturbanceProfile* c : {&p.disturbance->force_N, &p.disturbance->torque_Nm}) {
+    if (!c->step) c->step = DisturbanceProfile::Step{};
+    if (!c->sine) c->sine = DisturbanceProfile::Sine{};
+    if (!c->noise) c->noise = DisturbanceProfile::Noise{};
+  }
+  if (!p.actuator) p.actuator = ActuatorLimits{};
+  if (!p.actuator->no_load_speed_radps) p.actuator->no_load_speed_radps = 1.0;
+  if (!p.sensing) p.sensing = SensingParams{};
+  if (!p.sensing->encoder_counts_per_rev) p.sensing->encoder_counts_per_rev = 1.0;
+  for (const auto& type : modules_) p.effects.push_back(EffectSpec::defaults(type));
+  for (const Field& f : fields_) {
+    const std::optional<ScenarioParameter> parameter = findParameter(every, "plant." + f.key.toStdString());
+    WMR_DEMAND(parameter && "a Plant box without a number in the parameter table");
+    ParameterInfo info = parameter->info;
+    if (f.none_at_zero && info.range.lower >= 0.0) info.range.lower = 0.0, info.range.lower_open = false;  // 0: none
+    setParameterRange(static_cast<NumberBox*>(f.box), info, f.box->toolTip());
+  }
 }
 
 void PlantPanel::showError(const QString& message) {

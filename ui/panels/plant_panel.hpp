@@ -50,19 +50,29 @@ class PlantPanel : public QWidget {
   QDoubleSpinBox* box(const QString& key) const;
 
  Q_SIGNALS:
+  /// The plant as a whole (plant()): a group switched on or off, the seed, a number whose 0 means
+  /// "none" (a disturbance part, the no-load speed, the encoder), a box of a group that is off.
   /// action: "Realistic plant" or "Ideal plant" for the buttons (an undo step of its own), else empty.
   void edited(QString action = {});
+  /// A box of a group that is on, by its number's key path ("plant.friction.coulomb_Nm"), as typed.
+  /// The case may lack the number (a step's time while the step is 0): then the plant as a whole.
+  void numberEdited(QString key, double value);
 
  private:
   struct Field {
-    QString key;
+    QString key;  ///< below "plant"
+    std::size_t group;
     QDoubleSpinBox* box;
     std::function<double(const PlantSettings&)> get;
     std::function<void(PlantSettings&, double)> set;
+    bool none_at_zero;  ///< 0 means the part is absent: not the parameter table's number
   };
-  void addField(std::size_t g, const QString& key, const QString& label, const QString& unit, double max, int decimals,
+  /// A box of group g; its range is the parameter table's for "plant." + key (with 0 for none_at_zero).
+  void addField(std::size_t g, const QString& key, const QString& label, const QString& unit, int decimals,
                 std::function<double(const PlantSettings&)> get, std::function<void(PlantSettings&, double)> set,
-                const QString& tip);
+                const QString& tip, bool none_at_zero = false);
+  /// Every box's range from the parameter table, found on a plant with every part.
+  void setRanges(const Registry& registry);
   void show(const PlantSettings& values, const std::vector<bool>& on);
   /// A module effect as its boxes show it (on or off).
   EffectSpec shownEffect(const std::shared_ptr<const PlantEffectType>& type) const;

@@ -1,7 +1,9 @@
 #pragma once
 // The Scenario panel: the built-in cases, open/save a scenario file, the controller, the robot's
-// parameters, the reference's numbers and the robot's start, and the timing. It edits a Scenario; the window validates it before every run and
-// shows the first error inline.
+// parameters, the reference's numbers and the robot's start, and the timing. Each number box is a
+// number of the parameter table (scenario/parameter_paths.hpp), by its key: it takes that number's
+// range, and an edit sends the key and the value as typed (numberEdited); the run judges the case
+// and the panel shows the first error inline, told by the box's label.
 
 #include <array>
 #include <memory>
@@ -32,9 +34,8 @@ class ScenarioPanel : public QWidget {
 
   /// Shows the scenario (no edited()). `case_name` selects the built-in entry; empty: a file's.
   void setScenario(const Scenario& scenario, const std::string& case_name);
-  /// The scenario with the panel's controller, robot, reference numbers, start and timing (the
-  /// gains, the plant, the uncertainty and a path's points are the other panels').
-  Scenario applyTo(Scenario scenario) const;
+  /// The scenario with the panel's controller and integrator (its numbers are sent one by one).
+  Scenario applyChoicesTo(Scenario scenario) const;
   /// The first problem of the scenario being edited, or empty when it is valid.
   /// Shows a scenario error under the panel; one that starts with a file key this panel has a box
   /// for is told by the box's label ("mass m: … (file key robot.mass_kg)").
@@ -60,19 +61,29 @@ class ScenarioPanel : public QWidget {
   std::size_t referenceCount() const { return reference_.size(); }
   QDoubleSpinBox* initialThetaBox() const { return initial_theta_; }
   QLabel* errorLabel() const { return error_; }
+  /// The box of the number at a key path ("robot.mass_kg", "trajectory.radius_m"); nullptr if none.
+  QDoubleSpinBox* box(const QString& key) const;
 
  Q_SIGNALS:
+  /// The controller or the integrator chosen.
   void edited();
+  /// A number box's value, as typed, by its key path.
+  void numberEdited(QString key, double value);
   void caseChosen(QString name);
   void openRequested();
   void saveRequested();
 
  private:
   const Registry& registry_;
-  /// A form row whose box sets the file key `key`: errors on that key are told by `label`.
-  void addKeyedRow(QFormLayout* form, const QString& label, QWidget* box, const QString& key);
+  /// A form row whose box sets the number at `key`: errors on that key are told by `label`.
+  void addKeyedRow(QFormLayout* form, const QString& label, QDoubleSpinBox* box, const QString& key);
 
-  std::vector<std::pair<QString, QString>> key_labels_;  ///< (file key, row label) of the fixed rows
+  struct Keyed {
+    QString key, label;
+    QDoubleSpinBox* box;
+    QString tip;  ///< the box's own tooltip, before the key and range are added
+  };
+  std::vector<Keyed> keyed_;  ///< the fixed rows', then the reference type's
   QComboBox* case_;
   QPushButton* open_;
   QPushButton* save_;

@@ -7,6 +7,7 @@
 #include <QUndoStack>
 #include <gtest/gtest.h>
 
+#include "common/value_check.hpp"
 #include "io/scenario_io.hpp"
 #include "support/paper_cases.hpp"
 
@@ -179,6 +180,34 @@ TEST(CaseDocumentTest, WhatDoesNotFitTheCaseIsRefusedNamingItAndNothingChanges) 
   doc.edit([](Scenario& s) { s.simulation.duration_s = -3.0; });
   EXPECT_EQ(doc.scenario().simulation.duration_s, -3.0);
   EXPECT_EQ(doc.undoStack()->count(), 2);
+}
+
+TEST(CaseDocumentTest, ABoxNumberIsTakenAsTypedByItsKeyToldByTheTableAndAKeyTheCaseLacksChangesNothing) {
+  CaseDocument doc;
+  Signals seen(doc);
+  const Scenario line = testing::loadPaperCase("line-1");
+  doc.load(line, "line-1");
+  // Out of its range, as a box holds it: taken, and the run's check names the key.
+  EXPECT_TRUE(doc.setNumber("robot.mass_kg", 0.0));
+  EXPECT_EQ(doc.scenario().robot.mass_kg, 0.0);
+  EXPECT_EQ(testing::invalidArgumentMessage([&] { doc.scenario().validate(); }).rfind("robot.mass_kg", 0), 0u);
+  EXPECT_TRUE(doc.setNumber("simulation.duration_s", 2e5));  // no box maximum cuts a number the file takes
+  EXPECT_EQ(doc.scenario().simulation.duration_s, 2e5);
+  ASSERT_EQ(doc.undoStack()->count(), 2);
+  EXPECT_EQ(doc.undoStack()->text(0).toStdString(), "robot.mass_kg 0.65 → 0");
+  EXPECT_EQ(doc.undoStack()->text(1).toStdString(), "simulation.duration_s " + formatSignificant(line.simulation.duration_s) +
+                                                         " → 2e+05");
+  // A number the case lacks (the ideal plant has no friction; a line has no radius): nothing.
+  EXPECT_FALSE(doc.setNumber("plant.friction.coulomb_Nm", 0.01));
+  EXPECT_FALSE(doc.setNumber("trajectory.radius_m", 1.0));
+  EXPECT_EQ(seen.changed, 2);
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+  EXPECT_FALSE(doc.scenario().plant.friction);
+  // The same value again is no step.
+  EXPECT_TRUE(doc.setNumber("simulation.duration_s", 2e5));
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+  EXPECT_TRUE(doc.undo());
+  EXPECT_EQ(doc.scenario().simulation.duration_s, line.simulation.duration_s);
 }
 
 TEST(CaseDocumentTest, APathDragRunsEachMoveIsOneStepWhenFinishedAndAPathNoSplineFollowsGoesBack) {

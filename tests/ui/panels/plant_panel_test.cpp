@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
+#include <utility>
+#include <vector>
+
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QPushButton>
@@ -37,10 +41,10 @@ TEST(PlantPanelTest, AModuleEffectHasAGroupWithABoxPerFieldThatSetsItsNumbers) {
   EXPECT_EQ(linear->value(), 0.25);
   EXPECT_EQ(panel.plant(), plant);
 
-  int edited = 0;
-  QObject::connect(&panel, &PlantPanel::edited, [&] { ++edited; });
+  QString sent;
+  QObject::connect(&panel, &PlantPanel::numberEdited, [&](const QString& key, double) { sent = key; });
   angular->setValue(0.5);
-  EXPECT_EQ(edited, 1);
+  EXPECT_EQ(sent, "plant.test_drag.angular_Nmsprad");
   ASSERT_EQ(panel.plant().effects.size(), 1u);
   EXPECT_EQ(panel.plant().effects[0].values, (std::vector<double>{0.25, 0.5}));
   // Off: no effect; on again: its numbers as they were. Realistic leaves it as it is.
@@ -57,6 +61,53 @@ TEST(PlantPanelTest, AModuleEffectHasAGroupWithABoxPerFieldThatSetsItsNumbers) {
   ASSERT_EQ(panel.plant().effects.size(), 2u);
   EXPECT_EQ(panel.plant().effects[1].name(), "test_viscous");
   EXPECT_EQ(panel.plant().effects[1].values, (std::vector<double>{0.0}));
+}
+
+TEST(PlantPanelTest, ABoxOfAGroupThatIsOnSendsItsTableKeyAndTheBoxesTakeTheTablesRanges) {
+  PlantPanel panel(testing::registryWithTestEffects());
+  const Scenario circle = testing::loadPaperCase("circle-1");
+  PlantSettings plant;
+  plant.friction = FrictionParams{0.001, 0.006, 1e-5};
+  panel.setPlant(plant, circle.robot);
+  std::vector<std::pair<QString, double>> sent;
+  int whole = 0;
+  QObject::connect(&panel, &PlantPanel::numberEdited, [&](const QString& key, double v) { sent.emplace_back(key, v); });
+  QObject::connect(&panel, &PlantPanel::edited, [&] { ++whole; });
+
+  // On: by its key. Off (the drive's group): the plant as a whole, which the box does not change.
+  panel.box("friction.coulomb_Nm")->setValue(0.01);
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0], std::make_pair(QString("plant.friction.coulomb_Nm"), 0.01));
+  panel.box("actuator.max_torque_Nm")->setValue(0.5);
+  EXPECT_EQ(whole, 1);
+  EXPECT_FALSE(panel.plant().actuator);
+  // A number whose 0 means none (a step, the no-load speed, the encoder) is the plant as a whole.
+  panel.group(PlantPanel::kDisturbance)->setChecked(true);
+  panel.group(PlantPanel::kSensing)->setChecked(true);
+  whole = 0;
+  panel.box("disturbance.force_N.step.value")->setValue(-0.2);  // a push forwards: negative values are typed too
+  panel.box("sensing.encoder_counts_per_rev")->setValue(0.0);
+  EXPECT_EQ(whole, 2);
+  EXPECT_EQ(sent.size(), 1u);
+  ASSERT_TRUE(panel.plant().disturbance && panel.plant().disturbance->force_N.step);
+  EXPECT_EQ(panel.plant().disturbance->force_N.step->value, -0.2);
+  EXPECT_FALSE(panel.plant().sensing->encoder_counts_per_rev);
+  // A module effect's box, on: by its key.
+  panel.effectGroup("test_drag")->setChecked(true);
+  panel.box("test_drag.linear_Nspm")->setValue(0.3);
+  ASSERT_EQ(sent.size(), 2u);
+  EXPECT_EQ(sent[1].first, "plant.test_drag.linear_Nspm");
+
+  // The ranges: the table's (with 0 for "none"), never a hand-set maximum.
+  EXPECT_EQ(panel.box("disturbance.force_N.noise.bandwidth_hz")->maximum(), kMaxNoiseBandwidthHz);
+  EXPECT_EQ(panel.box("disturbance.force_N.step.at_s")->maximum(), DBL_MAX);
+  EXPECT_EQ(panel.box("disturbance.force_N.step.value")->minimum(), -DBL_MAX);
+  QDoubleSpinBox* encoder = panel.box("sensing.encoder_counts_per_rev");
+  EXPECT_EQ(encoder->minimum(), 0.0);
+  EXPECT_EQ(encoder->maximum(), kMaxEncoderCounts);
+  EXPECT_TRUE(encoder->toolTip().contains("a whole number 0 … 1e+09")) << encoder->toolTip().toStdString();
+  EXPECT_EQ(panel.box("robot.mass_kg")->maximum(), DBL_MAX);
+  EXPECT_EQ(panel.box("test_drag.linear_Nspm")->minimum(), 0.0);
 }
 
 }  // namespace
