@@ -581,7 +581,7 @@ void MainWindow::onRunFinished(const CaseRunPtr& result, quint64 generation) {
   run_generation_ = generation;
   const auto log = logOf(doc_.result());
   for (FigureWidget* f : figures_) {
-    f->setPlant(doc_.result()->scenario.plant);
+    f->setPlant(doc_.result()->scenario.plant, doc_.result()->scenario.robot);
     f->setRun(log);
   }
   robot_->setRun(log, doc_.result()->scenario.robot, doc_.result()->summary.status == RunStatus::Ok);

@@ -17,4 +17,9 @@ void EffectSpec::validate() const {
     requireRule("plant." + type->name + "." + type->fields[i].key, type->fields[i].rule, values[i]);
 }
 
+std::vector<EffectLine> EffectSpec::lines(const RobotParams& plant_robot) const {
+  if (!type->lines) return {};
+  return type->lines(values, plant_robot);
+}
+
 }  // namespace wmr

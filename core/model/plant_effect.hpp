@@ -42,14 +42,33 @@ class PlantForce {
   virtual EffectTerm at(double t, const PlantState& s, const Eigen::Vector2d& wheel_speeds) const = 0;
 };
 
+/// A level of a signal of the run that an effect sets, which the figures draw over the run (the
+/// window's and the exported ones) as a dotted line at value, and at −value where both_signs: the
+/// drives' ±τ_max on the wheel torques, a module's bound. It widens the figure's axis only where
+/// the signal comes within a quarter of it (far below, it would flatten the signal into a line).
+struct EffectLine {
+  enum class Signal { WheelTorques, Speed, YawRate };  ///< τ_r and τ_l [N·m], v [m/s], ω [rad/s]
+  Signal signal = Signal::WheelTorques;
+  std::string label;  ///< the legend's entry: "drive limit ±τ_max"
+  double value = 0.0;
+  bool both_signs = true;
+  bool operator==(const EffectLine&) const = default;
+};
+
 struct PlantEffectType {
   /// Builds the term from the values in `fields` order (each checked by its rule) and the plant's robot.
   using Factory = std::function<std::unique_ptr<const PlantForce>(std::span<const double> values, const RobotParams& plant_robot)>;
+  /// The levels the figures draw for the values (in `fields` order) and the plant's robot.
+  using Lines = std::function<std::vector<EffectLine>(std::span<const double> values, const RobotParams& plant_robot)>;
   std::string name;         ///< "rolling_drag": the scenario file's plant.<name>
   std::string title;        ///< "rolling drag", as the Plant dock shows it
   std::string description;  ///< one line: the term's equation, for tooltips and docs
   std::vector<NumberField> fields;
   Factory make;
+  Lines lines;  ///< optional: none drawn without
+  /// The values (in `fields` order) of a realistic robot, which the window's Realistic button
+  /// switches the effect on at (docs/real-robot.md); empty: the button leaves the effect as it is.
+  std::vector<double> realistic;
 };
 
 /// A module effect as a plant holds it: its type and the values of its fields.
@@ -63,6 +82,8 @@ struct EffectSpec {
   /// Each value by its field's rule: throws std::invalid_argument naming "plant.<name>.<key>".
   void validate() const;
   bool operator==(const EffectSpec& other) const { return type->name == other.type->name && values == other.values; }
+  /// The type's lines for these values (none where the type draws none).
+  std::vector<EffectLine> lines(const RobotParams& plant_robot) const;
 };
 
 }  // namespace wmr

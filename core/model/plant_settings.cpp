@@ -103,4 +103,12 @@ void PlantSettings::validateFor(double duration_s, double sample_period_s) const
   knots(disturbance->torque_Nm, "plant.disturbance.torque_Nm");
 }
 
+std::vector<EffectLine> PlantSettings::lines(const RobotParams& nominal) const {
+  std::vector<EffectLine> out;
+  if (actuator) out.push_back({EffectLine::Signal::WheelTorques, "drive limit ±τ_max", actuator->max_torque_Nm, true});
+  for (const EffectSpec& e : effects)
+    for (EffectLine& line : e.lines(robot ? *robot : nominal)) out.push_back(std::move(line));
+  return out;
+}
+
 }  // namespace wmr

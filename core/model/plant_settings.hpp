@@ -109,6 +109,9 @@ struct PlantSettings {
   void validate() const;  ///< names "plant.…"
   /// Also the checks that need the run: the delay within T0, the noise knots within kMaxNoiseKnots.
   void validateFor(double duration_s, double sample_period_s) const;
+  /// The levels the figures draw (EffectLine): the drives' ±τ_max, then each module effect's, for
+  /// the plant's robot (`nominal` where it has none of its own).
+  std::vector<EffectLine> lines(const RobotParams& nominal) const;
   bool operator==(const PlantSettings&) const = default;
 };
 

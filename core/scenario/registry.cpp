@@ -61,6 +61,17 @@ void Registry::add(PlantEffectType type) {
   if (!isFileKey(type.name)) throw std::logic_error("registry: a plant effect's name '" + type.name + "' is not letters, digits and '_'");
   for (const NumberField& f : type.fields)
     if (!isFileKey(f.key)) throw std::logic_error("registry: the plant effect '" + type.name + "' has a field key '" + f.key + "' that is not letters, digits and '_'");
+  if (!type.realistic.empty()) {
+    // Each a value its field takes, so that the Realistic button never makes a plant the run refuses.
+    if (type.realistic.size() != type.fields.size())
+      throw std::logic_error("registry: the plant effect '" + type.name + "' has " + std::to_string(type.realistic.size()) +
+                             " realistic values for " + std::to_string(type.fields.size()) + " fields");
+    for (std::size_t i = 0; i < type.fields.size(); ++i) try {
+        requireRule("plant." + type.name + "." + type.fields[i].key, type.fields[i].rule, type.realistic[i]);
+      } catch (const std::invalid_argument& e) {
+        throw std::logic_error(std::string("registry: a realistic value its field refuses: ") + e.what());
+      }
+  }
   const auto& parts = builtinPlantParts();
   if (type.name == "seed" || std::find(parts.begin(), parts.end(), type.name) != parts.end())
     throw std::logic_error("registry: '" + type.name + "' is a built-in part of a plant, not a module effect's name");

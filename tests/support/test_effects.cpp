@@ -40,12 +40,24 @@ class WheelViscous final : public PlantForce {
 }  // namespace
 
 PlantEffectType dragEffectType() {
-  return {"test_drag",
-          "test drag",
-          "f = −c_v v, −c_ω ω",
-          {{"linear_Nspm", "linear", "N·s/m", 0.0, ValueRule::NonNegative},
-           {"angular_Nmsprad", "angular", "N·m·s/rad", 0.0, ValueRule::NonNegative}},
-          [](std::span<const double> v, const RobotParams&) { return std::make_unique<Drag>(v[0], v[1]); }};
+  PlantEffectType type{"test_drag",
+                       "test drag",
+                       "f = −c_v v, −c_ω ω",
+                       {{"linear_Nspm", "linear", "N·s/m", 0.0, ValueRule::NonNegative},
+                        {"angular_Nmsprad", "angular", "N·m·s/rad", 0.0, ValueRule::NonNegative}},
+                       [](std::span<const double> v, const RobotParams&) { return std::make_unique<Drag>(v[0], v[1]); },
+                       {},
+                       {}};
+  // The speeds at which the drag takes 0.01 N and 1 mN·m: a level on v (the velocity figure's left
+  // axis) and one on ω (its right axis), for the figures' test.
+  type.lines = [](std::span<const double> v, const RobotParams&) {
+    std::vector<EffectLine> lines;
+    if (v[0] > 0.0) lines.push_back({EffectLine::Signal::Speed, "test drag 0.01 N", 0.01 / v[0], false});
+    if (v[1] > 0.0) lines.push_back({EffectLine::Signal::YawRate, "test drag 1 mN·m", 1e-3 / v[1], true});
+    return lines;
+  };
+  type.realistic = {0.05, 0.002};
+  return type;
 }
 
 PlantEffectType viscousEffectType() {
@@ -53,7 +65,9 @@ PlantEffectType viscousEffectType() {
           "test viscous",
           "τ_e = −b φ̇",
           {{"viscous_Nms", "b", "N·m·s/rad", 0.0, ValueRule::NonNegative}},
-          [](std::span<const double> v, const RobotParams&) { return std::make_unique<WheelViscous>(v[0]); }};
+          [](std::span<const double> v, const RobotParams&) { return std::make_unique<WheelViscous>(v[0]); },
+          {},
+          {}};
 }
 
 const Registry& registryWithTestEffects() {

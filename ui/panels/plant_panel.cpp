@@ -255,11 +255,19 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
   layout->addStretch(1);
 
   connect(realistic_, &QPushButton::clicked, this, [this] {
-    // The built-in effects on at their levels; the module effects as they are.
+    // The built-in effects on at their levels, and each module effect that has a realistic level;
+    // the others as they are.
     PlantSettings levels = realistic_levels_;
-    for (const auto& type : modules_) levels.effects.push_back(shownEffect(type));
     std::vector<bool> on(groups_.size(), true);
-    for (std::size_t m = 0; m < modules_.size(); ++m) on[kGroups + m] = groups_[kGroups + m]->isChecked();
+    for (std::size_t m = 0; m < modules_.size(); ++m) {
+      const std::shared_ptr<const PlantEffectType>& type = modules_[m];
+      if (type->realistic.empty()) {
+        levels.effects.push_back(shownEffect(type));
+        on[kGroups + m] = groups_[kGroups + m]->isChecked();
+      } else {
+        levels.effects.push_back(EffectSpec{type, type->realistic});
+      }
+    }
     show(levels, on);
     Q_EMIT edited("Realistic plant");
   });

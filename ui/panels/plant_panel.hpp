@@ -6,7 +6,8 @@
 // when they are switched on again; a group switched on for the first time starts at docs/real-robot.md's
 // realistic levels. "Realistic" switches everything on at those levels, "Ideal" everything off.
 // Every module effect of the registry (model/plant_effect.hpp) has a group too, with a box per field
-// of its table, starting at the fields' defaults; Realistic leaves those as they are.
+// of its table, starting at the fields' defaults; Realistic switches one on at its realistic level
+// where its type has one (PlantEffectType::realistic), and leaves the others as they are.
 
 #include <functional>
 #include <tuple>

@@ -24,7 +24,7 @@ std::vector<FigureFile> renderCaseFigures(const CaseRun& result, const FigureOpt
   auto log = std::make_shared<const RunLog>(result.log);
   for (const FigureSpec& spec : runFigures()) {
     FigureWidget widget(spec);
-    widget.setPlant(result.scenario.plant);
+    widget.setPlant(result.scenario.plant, result.scenario.robot);
     widget.setRun(log);
     if (baseline) widget.setBaseline(baseline);
     widget.prepareFor(options.render.logicalSize());
@@ -56,7 +56,7 @@ std::vector<FigureFile> renderMonteCarloFigures(const MonteCarloCase& mc, const 
   for (const FigureSpec& spec : runFigures()) {
     if (spec.id != "trajectory" && spec.id != "position-error" && spec.id != "orientation-error") continue;
     FigureWidget widget(spec);
-    widget.setPlant(mc.scenario.plant);
+    widget.setPlant(mc.scenario.plant, mc.scenario.robot);
     widget.setUncertainty(result);
     widget.setRun(log);
     widget.prepareFor(options.render.logicalSize());

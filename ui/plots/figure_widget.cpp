@@ -98,13 +98,14 @@ void FigureWidget::setBaseline(std::shared_ptr<const RunLog> log) {
   rebuild();
 }
 
-void FigureWidget::setPlant(const PlantSettings& plant) {
-  const std::optional<double> limit =
-      plant.actuator ? std::optional<double>(plant.actuator->max_torque_Nm) : std::nullopt;
+void FigureWidget::setPlant(const PlantSettings& plant, const RobotParams& nominal) {
+  std::vector<EffectLine> lines = plant.lines(nominal);
+  const bool clamped = plant.actuator.has_value();
   const bool measured = plant.sensing && (plant.sensing->noise_x_m > 0.0 || plant.sensing->noise_y_m > 0.0);
   // Other items than the last run's: the next setRun builds them anew.
-  if (limit != torque_limit_ || measured != measured_pose_) plant_changed_ = true;
-  torque_limit_ = limit;
+  if (lines != lines_ || clamped != clamped_ || measured != measured_pose_) plant_changed_ = true;
+  lines_ = std::move(lines);
+  clamped_ = clamped;
   measured_pose_ = measured;
 }
 
@@ -297,27 +298,60 @@ void FigureWidget::addTimeItems(const std::shared_ptr<const RunLog>& log, bool g
     if (!ghost) run_curves_.push_back({curve, time, c.y});
     showInLegend(plot_, curve, !ghost);
   }
-  if (!ghost && torque_limit_ && spec_.id == "torque" && !log->samples.empty()) addDriveLimitItems(log);
+  if (ghost || log->samples.empty()) return;
+  addEffectLines(log);
+  const bool torques = std::any_of(spec_.curves.begin(), spec_.curves.end(),
+                                   [](const CurveSpec& c) { return c.band == BandSignal::TauR; });
+  if (clamped_ && torques) addCommandedTorques(log);
 }
 
-void FigureWidget::addDriveLimitItems(const std::shared_ptr<const RunLog>& log) {
-  // The drives' bounds as curves over the run (so that the axis always shows them) and what
-  // the controller asked for where they clamped it.
-  const double t0 = log->samples.front().t, t1 = log->samples.back().t;
-  // The bounds widen the axis only where the torques come near them (a quarter of τ_max):
-  // far below, they would flatten the torques into a line; the legend and the scores still say.
-  double peak = 0.0;
-  for (const Sample& k : log->samples)
-    peak = std::max({peak, std::abs(k.tau_r), std::abs(k.tau_l), std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
-  for (const double sign : {1.0, -1.0}) {
-    auto* bound = new QwtPlotCurve(sign > 0 ? "drive limit ±τ_max" : "−τ_max");
-    bound->setSamples(QVector<QPointF>{{t0, sign * *torque_limit_}, {t1, sign * *torque_limit_}});
-    bound->setPen(QPen(QColor(190, 30, 30), 1.5, Qt::DotLine));
-    bound->setItemAttribute(QwtPlotItem::Legend, sign > 0);
-    bound->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-    bound->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * *torque_limit_);
-    bound->attach(plot_);
+namespace {
+/// The curves' signals a line of `signal` bounds.
+bool bounds(EffectLine::Signal signal, std::optional<BandSignal> curve) {
+  switch (signal) {
+    case EffectLine::Signal::WheelTorques: return curve == BandSignal::TauR || curve == BandSignal::TauL;
+    case EffectLine::Signal::Speed: return curve == BandSignal::V;
+    case EffectLine::Signal::YawRate: return curve == BandSignal::Omega;
   }
+  return false;
+}
+}  // namespace
+
+void FigureWidget::addEffectLines(const std::shared_ptr<const RunLog>& log) {
+  // Each level over the run, as a curve (so that the axis can show it), on the axis of the curves
+  // it bounds; a figure that plots none of its signal draws none.
+  static const QColor kLineColours[] = {QColor(190, 30, 30), QColor(120, 40, 160), QColor(20, 130, 90), QColor(150, 100, 0)};
+  const double t0 = log->samples.front().t, t1 = log->samples.back().t;
+  std::size_t drawn = 0;
+  for (const EffectLine& line : lines_) {
+    std::vector<const CurveSpec*> bounded;
+    for (const CurveSpec& c : spec_.curves)
+      if (bounds(line.signal, c.band)) bounded.push_back(&c);
+    if (bounded.empty() || !std::isfinite(line.value)) continue;
+    // It widens the axis only where the signal comes near it (a quarter of the level): far below,
+    // it would flatten the signal into a line; the legend and the scores still say. The drives'
+    // peak counts what the controller asked for, which the clamp cut.
+    double peak = 0.0;
+    for (const Sample& k : log->samples) {
+      for (const CurveSpec* c : bounded) peak = std::max(peak, std::abs(c->y(k)));
+      if (line.signal == EffectLine::Signal::WheelTorques) peak = std::max({peak, std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
+    }
+    const QColor colour = kLineColours[drawn++ % std::size(kLineColours)];
+    for (const double sign : {1.0, -1.0}) {
+      if (sign < 0.0 && !line.both_signs) break;
+      auto* curve = new QwtPlotCurve(QString::fromStdString(line.label) + (sign > 0 ? "" : " (negative)"));
+      curve->setSamples(QVector<QPointF>{{t0, sign * line.value}, {t1, sign * line.value}});
+      curve->setPen(QPen(colour, 1.5, Qt::DotLine));
+      curve->setYAxis(bounded.front()->right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+      curve->setItemAttribute(QwtPlotItem::Legend, sign > 0);
+      curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+      curve->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * std::abs(line.value));
+      curve->attach(plot_);
+    }
+  }
+}
+
+void FigureWidget::addCommandedTorques(const std::shared_ptr<const RunLog>& log) {
   const SampleValue commanded[2] = {sample_value::tauRCommanded, sample_value::tauLCommanded};
   const char* names[2] = {"τ_r commanded", "τ_l commanded"};
   const QColor colours[2] = {QColor(31, 78, 156, 100), QColor(230, 120, 20, 100)};

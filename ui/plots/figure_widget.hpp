@@ -64,9 +64,11 @@ class FigureWidget : public QWidget {
   QwtPlot* plot() const { return plot_; }
   /// Shows a run (replacing the previous one). A pinned baseline and hidden curves stay.
   void setRun(std::shared_ptr<const RunLog> log);
-  /// The plant the next setRun's log ran on (docs/model.md §10): with drive limits the torque plot
-  /// draws ±τ_max and the commanded torques, with pose noise the trajectory the measured positions.
-  void setPlant(const PlantSettings& plant);
+  /// The plant the next setRun's log ran on (docs/model.md §10) and the nominal robot: a figure
+  /// draws the plant's levels of the signals it plots (PlantSettings::lines: the drives' ±τ_max,
+  /// a module effect's), the torque plot with drive limits also the commanded torques, and with
+  /// pose noise the trajectory the measured positions.
+  void setPlant(const PlantSettings& plant, const RobotParams& nominal);
   /// A second run drawn as faint "ghost" curves under the current one (none: nullptr).
   void setBaseline(std::shared_ptr<const RunLog> log);
   /// A Monte Carlo evaluation drawn behind the run (none: nullptr): on time plots the p5–p95 band
@@ -128,7 +130,8 @@ class FigureWidget : public QWidget {
   void addTrajectoryItems(const std::shared_ptr<const RunLog>& log, bool ghost);
   /// A run's (or, `ghost`, the baseline's) curves against time; on the torque plot the drives' limits.
   void addTimeItems(const std::shared_ptr<const RunLog>& log, bool ghost);
-  void addDriveLimitItems(const std::shared_ptr<const RunLog>& log);  ///< ±τ_max and the commanded torques
+  void addEffectLines(const std::shared_ptr<const RunLog>& log);       ///< the plant's levels (lines_)
+  void addCommandedTorques(const std::shared_ptr<const RunLog>& log);  ///< what the clamped drives were asked for
   void useCompactPens();     ///< setCompact()'s thin curves
   void applyHiddenCurves();  ///< hides the items hidden_ names, and marks their legend entries so
   void createCursor();  ///< the cursor's items, hidden, once per rebuild
@@ -158,8 +161,9 @@ class FigureWidget : public QWidget {
     std::vector<Signal> bands;  ///< time plots
   };
   BandItems band_items_;  ///< owned by the plot
-  std::optional<double> torque_limit_;  ///< τ_max of the plant's drives [N·m]
-  bool measured_pose_ = false;          ///< the plant's sensors add noise to x or y
+  std::vector<EffectLine> lines_;  ///< the plant's levels, of every signal
+  bool clamped_ = false;           ///< the plant's drives clamp the torques
+  bool measured_pose_ = false;     ///< the plant's sensors add noise to x or y
   bool plant_changed_ = false;          ///< since the last setRun: rebuild the items
   struct RunCurve {
     QwtPlotCurve* curve;

@@ -95,11 +95,36 @@ TEST(PlantModuleTest, ARegistryRefusesAModuleNamedAsABuiltInPartOrTwice) {
   PlantEffectType dashed = testing::dragEffectType();
   dashed.name = "test-drag";  // not a file key: --set plant.test-drag.… could not name it
   EXPECT_THROW(r.add(dashed), std::logic_error);
+  // A realistic level the Realistic button could not switch on: one value short, or one its rule refuses.
+  PlantEffectType short_level = testing::dragEffectType();
+  short_level.realistic = {0.05};
+  EXPECT_THROW(r.add(short_level), std::logic_error);
+  PlantEffectType negative_level = testing::dragEffectType();
+  negative_level.realistic = {0.05, -0.002};
+  try {
+    r.add(negative_level);
+    ADD_FAILURE() << "a negative realistic drag was taken";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.test_drag.angular_Nmsprad"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(r.findPlantEffect("test_drag"), nullptr);
   r.add(testing::dragEffectType());
   EXPECT_THROW(r.add(testing::dragEffectType()), std::logic_error);
   Scenario s = withPlant(R"({"test_drag": {}})");
   s.plant.effects.push_back(s.plant.effects.front());
   EXPECT_EQ(testing::invalidArgumentMessage([&] { s.validate(); }), "plant.test_drag: expected one of a kind, got two");
+}
+
+TEST(PlantModuleTest, APlantsLinesAreTheDrivesLimitThenEachModulesForThePlantsRobot) {
+  Scenario s = withPlant(R"({"actuator": {"max_torque_Nm": 0.2}, "test_drag": {"linear_Nspm": 0.02, "angular_Nmsprad": 0.01}})");
+  const std::vector<EffectLine> lines = s.plant.lines(s.robot);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], (EffectLine{EffectLine::Signal::WheelTorques, "drive limit ±τ_max", 0.2, true}));
+  EXPECT_EQ(lines[1], (EffectLine{EffectLine::Signal::Speed, "test drag 0.01 N", 0.01 / 0.02, false}));
+  EXPECT_EQ(lines[2], (EffectLine{EffectLine::Signal::YawRate, "test drag 1 mN·m", 1e-3 / 0.01, true}));
+  // A module that draws nothing for its values, and the ideal plant: none.
+  EXPECT_TRUE(withPlant(R"({"test_drag": {}})").plant.lines(s.robot).empty());
+  EXPECT_TRUE(PlantSettings{}.lines(s.robot).empty());
 }
 
 }  // namespace

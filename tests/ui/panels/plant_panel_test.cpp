@@ -47,15 +47,19 @@ TEST(PlantPanelTest, AModuleEffectHasAGroupWithABoxPerFieldThatSetsItsNumbers) {
   EXPECT_EQ(sent, "plant.test_drag.angular_Nmsprad");
   ASSERT_EQ(panel.plant().effects.size(), 1u);
   EXPECT_EQ(panel.plant().effects[0].values, (std::vector<double>{0.25, 0.5}));
-  // Off: no effect; on again: its numbers as they were. Realistic leaves it as it is.
+  // Off: no effect; on again: its numbers as they were.
   drag->setChecked(false);
-  EXPECT_TRUE(panel.plant().effects.empty());
-  panel.realisticButton()->click();
-  EXPECT_TRUE(panel.plant().friction.has_value());
   EXPECT_TRUE(panel.plant().effects.empty());
   drag->setChecked(true);
   ASSERT_EQ(panel.plant().effects.size(), 1u);
   EXPECT_EQ(panel.plant().effects[0].values, (std::vector<double>{0.25, 0.5}));
+  // Realistic switches an effect with a realistic level on at it, and leaves one without as it is.
+  panel.realisticButton()->click();
+  EXPECT_TRUE(panel.plant().friction.has_value());
+  ASSERT_EQ(panel.plant().effects.size(), 1u);
+  EXPECT_EQ(panel.plant().effects[0].values, (std::vector<double>{0.05, 0.002}));
+  EXPECT_EQ(linear->value(), 0.05);
+  EXPECT_FALSE(panel.effectGroup("test_viscous")->isChecked());
   // The other effect switched on starts at its fields' defaults.
   panel.effectGroup("test_viscous")->setChecked(true);
   ASSERT_EQ(panel.plant().effects.size(), 2u);

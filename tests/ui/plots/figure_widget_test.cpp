@@ -1,6 +1,10 @@
 #include "plots/figure_widget.hpp"
 
+#include <algorithm>
+#include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <QCoreApplication>
 #include <QImage>
@@ -8,6 +12,7 @@
 #include <QSvgRenderer>
 #include <gtest/gtest.h>
 #include <qwt_plot.h>
+#include <qwt_plot_curve.h>
 #include <qwt_legend_label.h>
 #include <qwt_legend.h>
 #include <qwt_plot_canvas.h>
@@ -18,6 +23,7 @@
 #include "plots/plot_style.hpp"
 #include "plots/study_plots.hpp"
 #include "support/paper_cases.hpp"
+#include "support/test_effects.hpp"
 #include "tuning/tuning_run.hpp"
 
 namespace wmr::ui {
@@ -339,6 +345,59 @@ TEST(FigureWidgetTest, AHiddenCurvesLegendEntryIsGreyedOut) {
   EXPECT_NE(shown_colour, QColor(150, 150, 150));
   shown->setCurveHidden(title, false);
   EXPECT_EQ(label_of(title)->palette().color(QPalette::WindowText), shown_colour);
+}
+
+TEST(FigureWidgetTest, APlantsLevelsAreDrawnOnTheFiguresOfTheirSignalsOnTheirAxes) {
+  // The drives' ±τ_max and a module effect's two levels: 2 m/s on v (far above the run's 0.16 m/s
+  // peak, so it leaves the axis alone) and ±0.1 rad/s on ω (which the run passes).
+  Scenario s = testing::loadPaperCase("circle-1");
+  s.plant.actuator = ActuatorLimits{};
+  s.plant.actuator->max_torque_Nm = 0.2;
+  EffectSpec drag = EffectSpec::defaults(testing::registryWithTestEffects().findPlantEffect("test_drag"));
+  drag.values = {0.005, 0.01};
+  s.plant.effects.push_back(drag);
+  auto log = std::make_shared<RunLog>();
+  testing::simulate(s, log.get());
+  struct Drawn {
+    double y;
+    int axis;
+    bool legend, autoscale;
+  };
+  const auto lines = [&](const std::string& id) {
+    FigureWidget w(*std::find_if(runFigures().begin(), runFigures().end(), [&](const FigureSpec& f) { return f.id == id; }));
+    w.setPlant(s.plant, s.robot);
+    w.setRun(log);
+    std::map<std::string, std::vector<Drawn>> out;
+    for (QwtPlotItem* item : w.plot()->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+      auto* c = static_cast<QwtPlotCurve*>(item);
+      const std::string title = c->title().text().toStdString();
+      if (title.find("drive limit") == std::string::npos && title.find("test drag") == std::string::npos) continue;
+      out[title].push_back({c->sample(0).y(), c->yAxis(), c->testItemAttribute(QwtPlotItem::Legend),
+                            c->testItemAttribute(QwtPlotItem::AutoScale)});
+    }
+    return out;
+  };
+  const auto velocity = lines("velocity");
+  ASSERT_EQ(velocity.size(), 3u);
+  ASSERT_EQ(velocity.at("test drag 0.01 N").size(), 1u);  // one sign only
+  const Drawn v = velocity.at("test drag 0.01 N")[0];
+  EXPECT_EQ(v.y, 2.0);
+  EXPECT_EQ(v.axis, QwtPlot::yLeft);
+  EXPECT_TRUE(v.legend);
+  EXPECT_FALSE(v.autoscale);
+  const Drawn omega = velocity.at("test drag 1 mN·m")[0], below = velocity.at("test drag 1 mN·m (negative)")[0];
+  EXPECT_DOUBLE_EQ(omega.y, 0.1);
+  EXPECT_DOUBLE_EQ(below.y, -0.1);
+  EXPECT_EQ(omega.axis, QwtPlot::yRight);
+  EXPECT_TRUE(omega.autoscale);
+  EXPECT_TRUE(omega.legend);
+  EXPECT_FALSE(below.legend);
+  const auto torque = lines("torque");
+  ASSERT_EQ(torque.size(), 2u);
+  EXPECT_EQ(torque.at("drive limit ±τ_max")[0].y, 0.2);
+  EXPECT_EQ(torque.at("drive limit ±τ_max (negative)")[0].y, -0.2);
+  EXPECT_TRUE(lines("trajectory").empty());
+  EXPECT_TRUE(lines("position-error").empty());
 }
 
 TEST(FigureWidgetTest, FiguresHaveText) {
