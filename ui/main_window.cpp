@@ -273,6 +273,7 @@ MainWindow::MainWindow(std::vector<Scenario> builtins, std::string version, cons
   connect(scenario_, &ScenarioPanel::numberEdited, this, [this](const QString& key, double value) {
     const bool present = doc_.edits().setNumber(key.toStdString(), value);
     WMR_DEMAND(present && "a Scenario box whose number the case lacks");
+    if (key.startsWith("robot.")) plant_->setNominal(doc_.edits().scenario().robot);
   });
   connect(plant_, &PlantPanel::edited, this,
           [this](const QString& action) { doc_.edits().setPlant(plant_->plant(), action.toStdString()); });

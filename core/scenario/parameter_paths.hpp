@@ -7,7 +7,7 @@
 // checks, --set of numbers and the case document's edit of a number by key address numbers
 // through this table, and constraints, margins and estimation are to; JSON stays at the file
 // boundaries. The window's Scenario and Plant boxes are the table's numbers: they take its ranges
-// and send their values by key.
+// and send their values by key (but for the Plant boxes whose 0 means "none").
 //
 // A parameter is *present* in a scenario when the scenario has the part that holds it:
 // plant.friction.* only with a friction, trajectory.radius_m only on a circle, controller.

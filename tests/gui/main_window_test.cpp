@@ -541,6 +541,17 @@ class MainWindowTest : public QObject {
     QCOMPARE(stack->text(2), QString("robot.mass_kg 0.65 → 0.7"));
   }
 
+  /// The model error switched on after the Scenario dock's mass changed starts from that mass.
+  void theModelErrorSwitchedOnStartsFromTheNominalRobotAsEdited() {
+    MainWindow& w = open();
+    QTRY_VERIFY(w.currentResult() != nullptr);
+    w.scenarioPanel()->massBox()->setValue(0.7);
+    QTRY_COMPARE(w.currentResult()->scenario.robot.mass_kg, 0.7);
+    w.plantPanel()->group(PlantPanel::kModelError)->setChecked(true);
+    QTRY_VERIFY(w.currentResult()->scenario.plant.robot.has_value());
+    QCOMPARE(w.currentResult()->scenario.plant.robot->mass_kg, 0.7);
+  }
+
   void thePlantPanelSwitchesEffectsAndTheFiguresShowThem() {
     MainWindow& w = open();
     QTRY_VERIFY(w.currentResult() != nullptr);

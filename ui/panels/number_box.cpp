@@ -108,8 +108,14 @@ NumberBox::NumberBox(QWidget* parent) : QDoubleSpinBox(parent) {
 
 }
 
+void NumberBox::setHelp(const QString& help) {
+  tip_ = help;
+  setToolTip(refusal_.isEmpty() ? help : refusal_ + (help.isEmpty() ? "" : "\n\n" + help));
+}
+
 void NumberBox::setShownDecimals(int decimals) {
   shown_decimals_ = decimals;
+  updateGeometry();  // its texts, so its size hint
   setValue(value());  // the text again
   lineEdit()->setText(textFromValue(value()));
 }
@@ -158,13 +164,15 @@ void NumberBox::fixup(QString& input) const {
 }
 
 namespace {
-/// The width Qt's spin box measures, for values of ordinary size (within ±100) only: the box grows
-/// with its dock, and scrolls a longer text.
+/// The width Qt's spin box measures; an end of the range that is no end (a box of any number, up
+/// to ±DBL_MAX) is measured as 100: the box grows with its dock, and scrolls a longer text.
 QSize measured(const NumberBox& box, const QString& fixed, int height, const QStyleOptionSpinBox& option) {
   const QFontMetrics metrics(box.fontMetrics());
+  const auto ordinary = [](double end) { return std::abs(end) < 1e15 ? end : std::copysign(100.0, end); };
   int width = 0;
-  for (const double v : {std::max(box.minimum(), -100.0), std::min(box.maximum(), 100.0)})
+  for (const double v : {ordinary(box.minimum()), ordinary(box.maximum())})
     width = std::max(width, metrics.horizontalAdvance(box.textFromValue(v).left(18) + fixed));
+  if (!box.specialValueText().isEmpty()) width = std::max(width, metrics.horizontalAdvance(box.specialValueText()));
   const QSize content(width + 2, height);  // + 2: the cursor's room, as Qt's
   return box.style()->sizeFromContents(QStyle::CT_SpinBox, &option, content, &box).expandedTo(QApplication::globalStrut());
 }
@@ -209,7 +217,7 @@ void setParameterRange(NumberBox* box, const ParameterInfo& info, const QString&
   const QString unit = info.unit.empty() || info.unit == "-" ? QString() : " " + QString::fromStdString(info.unit);
   box->setExpected(QString::fromStdString(r.text()) + (std::isfinite(r.lower) || std::isfinite(r.upper) ? unit : QString()));
   const QString key = QString::fromStdString(info.key);
-  box->setToolTip(tip + "\n" + (tip.contains(key) ? QString("takes ") : key + ": ") + QString::fromStdString(r.text()));
+  box->setHelp(tip + "\n" + (tip.contains(key) ? QString("takes ") : key + ": ") + QString::fromStdString(r.text()));
 }
 
 IntegerBox::IntegerBox(QWidget* parent) : QSpinBox(parent) {

@@ -28,8 +28,11 @@ class NumberBox : public QDoubleSpinBox {
   const QString& refusal() const { return refusal_; }
   /// What a refusal says the box takes ("a number > 0"); empty: its minimum … maximum.
   void setExpected(const QString& expected) { expected_ = expected; }
-  /// Measured at ordinary sizes: Qt measures the texts of the minimum and maximum, and a box
-  /// that takes any number (±DBL_MAX) would be as wide as "-1.797693134862316e+308".
+  /// The box's own tooltip: shown as it is, or under the refusal while the box is marked.
+  void setHelp(const QString& help);
+  /// As Qt's, but an end of the range that is no end is measured as 100: Qt measures the texts of
+  /// the minimum and maximum, and a box that takes any number (±DBL_MAX) would be as wide as
+  /// "-1.797693134862316e+308".
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 

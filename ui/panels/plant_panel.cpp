@@ -237,15 +237,18 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
                QString::fromStdString("plant." + name + "." + f.key));
     }
   }
-  setRanges(registry);
 
   auto* seed_row = new QFormLayout();
-  seed_ = new IntegerBox(this);
-  seed_->setRange(0, 2147483647);
+  seed_ = new NumberBox(this);
+  seed_->setShownDecimals(0);
+  seed_->setObjectName("plant.seed");
   seed_->setToolTip("plant.seed: the seed of the disturbance's and the sensors' noise (the same seed, the same run)");
   seed_row->addRow("Noise seed", seed_);
   layout->addLayout(seed_row);
-  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { Q_EMIT edited(); });
+  // By its key; on the ideal plant, which has no seed of its own, the plant as a whole.
+  connect(seed_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this](double value) { Q_EMIT numberEdited("plant.seed", value); });
+  setRanges(registry);
   error_ = new QLabel(this);
   error_->setObjectName("plant-error");
   error_->setWordWrap(true);
@@ -258,6 +261,7 @@ PlantPanel::PlantPanel(const Registry& registry, QWidget* parent)
     // The built-in effects on at their levels, and each module effect that has a realistic level;
     // the others as they are.
     PlantSettings levels = realistic_levels_;
+    levels.seed = static_cast<std::uint64_t>(seed_->value());  // the case's noise stays the case's
     std::vector<bool> on(groups_.size(), true);
     for (std::size_t m = 0; m < modules_.size(); ++m) {
       const std::shared_ptr<const PlantEffectType>& type = modules_[m];
@@ -316,6 +320,7 @@ void PlantPanel::setRanges(const Registry& registry) {
   if (!p.sensing) p.sensing = SensingParams{};
   if (!p.sensing->encoder_counts_per_rev) p.sensing->encoder_counts_per_rev = 1.0;
   for (const auto& type : modules_) p.effects.push_back(EffectSpec::defaults(type));
+  setParameterRange(seed_, findParameter(every, "plant.seed")->info, seed_->toolTip());
   for (const Field& f : fields_) {
     const std::optional<ScenarioParameter> parameter = findParameter(every, "plant." + f.key.toStdString());
     WMR_DEMAND(parameter && "a Plant box without a number in the parameter table");
@@ -360,7 +365,7 @@ void PlantPanel::show(const PlantSettings& values, const std::vector<bool>& on) 
     groups_[g]->setChecked(on[g]);
   }
   const QSignalBlocker block(seed_);
-  seed_->setValue(static_cast<int>(std::min<std::uint64_t>(values.seed, 2147483647u)));
+  seed_->setValue(static_cast<double>(values.seed));
 }
 
 void PlantPanel::setPlant(const PlantSettings& plant, const RobotParams& nominal) {
@@ -381,6 +386,16 @@ void PlantPanel::setPlant(const PlantSettings& plant, const RobotParams& nominal
   show(values, on);
 }
 
+void PlantPanel::setNominal(const RobotParams& nominal) {
+  if (groups_[kModelError]->isChecked()) return;
+  shown_.robot = nominal;
+  for (const Field& f : fields_)
+    if (f.group == kModelError) {
+      const QSignalBlocker block(f.box);
+      f.box->setValue(f.get(shown_));
+    }
+}
+
 PlantSettings PlantPanel::plant() const {
   PlantSettings values = shown_;
   for (const Field& f : fields_) f.set(values, exactOr(f.box, f.get(shown_)));
@@ -392,9 +407,7 @@ PlantSettings PlantPanel::plant() const {
   if (groups_[kSensing]->isChecked()) p.sensing = values.sensing;
   for (std::size_t m = 0; m < modules_.size(); ++m)
     if (groups_[kGroups + m]->isChecked()) p.effects.push_back(*values.effect(modules_[m]->name));
-  p.seed = seed_->value() == static_cast<int>(std::min<std::uint64_t>(shown_.seed, 2147483647u))
-               ? shown_.seed
-               : static_cast<std::uint64_t>(seed_->value());
+  p.seed = static_cast<std::uint64_t>(seed_->value());
   return p;
 }
 

@@ -25,6 +25,10 @@ class QPushButton;
 class QSpinBox;
 
 namespace wmr::ui {
+class NumberBox;
+}
+
+namespace wmr::ui {
 
 class PlantPanel : public QWidget {
   Q_OBJECT
@@ -35,6 +39,9 @@ class PlantPanel : public QWidget {
 
   /// Shows a scenario's plant (no edited()); `nominal` fills the model-error group when it is off.
   void setPlant(const PlantSettings& plant, const RobotParams& nominal);
+  /// The nominal robot edited (the Scenario dock): the model-error group, while it is off, shows
+  /// it, so that switching it on starts from the robot as it now is.
+  void setNominal(const RobotParams& nominal);
   /// The plant as the panel sets it (the checked groups only).
   PlantSettings plant() const;
 
@@ -81,7 +88,7 @@ class PlantPanel : public QWidget {
   std::vector<QGroupBox*> groups_;  ///< the built-in effects' (Group order), then the modules'
   std::vector<std::shared_ptr<const PlantEffectType>> modules_;
   std::vector<Field> fields_;
-  QSpinBox* seed_ = nullptr;
+  NumberBox* seed_ = nullptr;  ///< plant.seed: a whole number up to 2^53, as the file takes
   QLabel* error_ = nullptr;
   QPushButton* realistic_ = nullptr;
   QPushButton* ideal_ = nullptr;

@@ -103,7 +103,7 @@ class ScenarioPanel : public QWidget {
   QComboBox* integrator_;
   QLabel* description_;
   QLabel* error_;
-  Scenario shown_;  ///< as last set, for the values the boxes show rounded
+  Scenario shown_;  ///< as last set: its reference type, for the points' label
   int shown_case_ = 0;
 };
 

@@ -89,6 +89,7 @@ void FigureWidget::setRun(std::shared_ptr<const RunLog> log) {
     start_markers_[0]->setValue(first.x_r, first.y_r);
     start_markers_[1]->setValue(first.x, first.y);
   }
+  updateEffectLines();
   updateCursor();
   autoscale();
 }
@@ -100,6 +101,8 @@ void FigureWidget::setBaseline(std::shared_ptr<const RunLog> log) {
 
 void FigureWidget::setPlant(const PlantSettings& plant, const RobotParams& nominal) {
   std::vector<EffectLine> lines = plant.lines(nominal);
+  // A level that is no number draws nothing (and would make every run look like another plant's).
+  std::erase_if(lines, [](const EffectLine& line) { return !std::isfinite(line.value); });
   const bool clamped = plant.actuator.has_value();
   const bool measured = plant.sensing && (plant.sensing->noise_x_m > 0.0 || plant.sensing->noise_y_m > 0.0);
   // Other items than the last run's: the next setRun builds them anew.
@@ -254,6 +257,7 @@ void FigureWidget::clearItems() {
   plot_->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
   plot_->detachItems(QwtPlotItem::Rtti_PlotTextLabel, true);
   run_curves_.clear();
+  line_items_.clear();
   cursor_ = {};
   start_markers_ = {nullptr, nullptr};
 }
@@ -299,13 +303,16 @@ void FigureWidget::addTimeItems(const std::shared_ptr<const RunLog>& log, bool g
     showInLegend(plot_, curve, !ghost);
   }
   if (ghost || log->samples.empty()) return;
-  addEffectLines(log);
+  addEffectLines();
   const bool torques = std::any_of(spec_.curves.begin(), spec_.curves.end(),
                                    [](const CurveSpec& c) { return c.band == BandSignal::TauR; });
   if (clamped_ && torques) addCommandedTorques(log);
 }
 
 namespace {
+/// The title of a level's mirror at −value (no legend entry of its own: it goes with the level's).
+const QString kNegativeLine = " (negative)";
+
 /// The curves' signals a line of `signal` bounds.
 bool bounds(EffectLine::Signal signal, std::optional<BandSignal> curve) {
   switch (signal) {
@@ -317,37 +324,48 @@ bool bounds(EffectLine::Signal signal, std::optional<BandSignal> curve) {
 }
 }  // namespace
 
-void FigureWidget::addEffectLines(const std::shared_ptr<const RunLog>& log) {
+void FigureWidget::addEffectLines() {
   // Each level over the run, as a curve (so that the axis can show it), on the axis of the curves
   // it bounds; a figure that plots none of its signal draws none.
   static const QColor kLineColours[] = {QColor(190, 30, 30), QColor(120, 40, 160), QColor(20, 130, 90), QColor(150, 100, 0)};
-  const double t0 = log->samples.front().t, t1 = log->samples.back().t;
+  line_items_.clear();
   std::size_t drawn = 0;
-  for (const EffectLine& line : lines_) {
-    std::vector<const CurveSpec*> bounded;
-    for (const CurveSpec& c : spec_.curves)
-      if (bounds(line.signal, c.band)) bounded.push_back(&c);
-    if (bounded.empty() || !std::isfinite(line.value)) continue;
-    // It widens the axis only where the signal comes near it (a quarter of the level): far below,
-    // it would flatten the signal into a line; the legend and the scores still say. The drives'
-    // peak counts what the controller asked for, which the clamp cut.
-    double peak = 0.0;
-    for (const Sample& k : log->samples) {
-      for (const CurveSpec* c : bounded) peak = std::max(peak, std::abs(c->y(k)));
-      if (line.signal == EffectLine::Signal::WheelTorques) peak = std::max({peak, std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
-    }
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const EffectLine& line = lines_[i];
+    const auto bounded = std::find_if(spec_.curves.begin(), spec_.curves.end(),
+                                      [&](const CurveSpec& c) { return bounds(line.signal, c.band); });
+    if (bounded == spec_.curves.end()) continue;
     const QColor colour = kLineColours[drawn++ % std::size(kLineColours)];
     for (const double sign : {1.0, -1.0}) {
       if (sign < 0.0 && !line.both_signs) break;
-      auto* curve = new QwtPlotCurve(QString::fromStdString(line.label) + (sign > 0 ? "" : " (negative)"));
-      curve->setSamples(QVector<QPointF>{{t0, sign * line.value}, {t1, sign * line.value}});
+      auto* curve = new QwtPlotCurve(QString::fromStdString(line.label) + (sign > 0 ? "" : kNegativeLine));
       curve->setPen(QPen(colour, 1.5, Qt::DotLine));
-      curve->setYAxis(bounded.front()->right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
+      curve->setYAxis(bounded->right_axis ? QwtPlot::yRight : QwtPlot::yLeft);
       curve->setItemAttribute(QwtPlotItem::Legend, sign > 0);
       curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-      curve->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * std::abs(line.value));
       curve->attach(plot_);
+      line_items_.push_back({curve, i, sign});
     }
+  }
+  updateEffectLines();
+}
+
+void FigureWidget::updateEffectLines() {
+  if (line_items_.empty() || !log_ || log_->samples.empty()) return;
+  // Over this run's time, and widening the axis only where this run's signal comes near the level
+  // (a quarter of it): far below, it would flatten the signal into a line; the legend and the
+  // scores still say. The drives' peak counts what the controller asked for, which the clamp cut.
+  const double t0 = log_->samples.front().t, t1 = log_->samples.back().t;
+  for (const LineItem& item : line_items_) {
+    const EffectLine& line = lines_[item.line];
+    double peak = 0.0;
+    for (const Sample& k : log_->samples) {
+      for (const CurveSpec& c : spec_.curves)
+        if (bounds(line.signal, c.band)) peak = std::max(peak, std::abs(c.y(k)));
+      if (line.signal == EffectLine::Signal::WheelTorques) peak = std::max({peak, std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
+    }
+    item.curve->setSamples(QVector<QPointF>{{t0, item.sign * line.value}, {t1, item.sign * line.value}});
+    item.curve->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * std::abs(line.value));
   }
 }
 
@@ -384,7 +402,8 @@ void FigureWidget::applyHiddenCurves() {
       if (w->focusPolicy() & Qt::TabFocus) w->setFocusPolicy(Qt::ClickFocus);
   const bool baseline_hidden = hidden_.count(kBaselineEntry) != 0;
   for (QwtPlotItem* item : plot_->itemList()) {
-    const QString title = item->title().text();
+    QString title = item->title().text();
+    if (title.endsWith(kNegativeLine)) title.chop(kNegativeLine.size());  // hidden with its level's entry
     const bool hide = hidden_.count(title) != 0 || (baseline_hidden && isGhost(title));
     item->setVisible(!hide);
     if (legend)

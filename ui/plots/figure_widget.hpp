@@ -128,9 +128,10 @@ class FigureWidget : public QWidget {
   void clearItems();  ///< rebuild's first step: detaches the last items (all but the grid)
   /// A run's (or, `ghost`, the baseline's) paths, and for the run its start markers and measured positions.
   void addTrajectoryItems(const std::shared_ptr<const RunLog>& log, bool ghost);
-  /// A run's (or, `ghost`, the baseline's) curves against time; on the torque plot the drives' limits.
+  /// A run's (or, `ghost`, the baseline's) curves against time; for the run, the plant's levels.
   void addTimeItems(const std::shared_ptr<const RunLog>& log, bool ghost);
-  void addEffectLines(const std::shared_ptr<const RunLog>& log);       ///< the plant's levels (lines_)
+  void addEffectLines();  ///< the plant's levels (lines_) of the signals this figure plots
+  void updateEffectLines();  ///< the levels' curves over log_'s time span, autoscaling by its signal
   void addCommandedTorques(const std::shared_ptr<const RunLog>& log);  ///< what the clamped drives were asked for
   void useCompactPens();     ///< setCompact()'s thin curves
   void applyHiddenCurves();  ///< hides the items hidden_ names, and marks their legend entries so
@@ -162,6 +163,12 @@ class FigureWidget : public QWidget {
   };
   BandItems band_items_;  ///< owned by the plot
   std::vector<EffectLine> lines_;  ///< the plant's levels, of every signal
+  struct LineItem {
+    QwtPlotCurve* curve;  ///< owned by the plot
+    std::size_t line;     ///< in lines_
+    double sign;
+  };
+  std::vector<LineItem> line_items_;  ///< the levels this figure draws, for the current run
   bool clamped_ = false;           ///< the plant's drives clamp the torques
   bool measured_pose_ = false;     ///< the plant's sensors add noise to x or y
   bool plant_changed_ = false;          ///< since the last setRun: rebuild the items

@@ -11,6 +11,7 @@
 #include <QGroupBox>
 #include <QPushButton>
 
+#include "common/random.hpp"
 #include "panels/plant_panel.hpp"
 #include "support/paper_cases.hpp"
 #include "support/test_effects.hpp"
@@ -112,6 +113,43 @@ TEST(PlantPanelTest, ABoxOfAGroupThatIsOnSendsItsTableKeyAndTheBoxesTakeTheTable
   EXPECT_TRUE(encoder->toolTip().contains("a whole number 0 … 1e+09")) << encoder->toolTip().toStdString();
   EXPECT_EQ(panel.box("robot.mass_kg")->maximum(), DBL_MAX);
   EXPECT_EQ(panel.box("test_drag.linear_Nspm")->minimum(), 0.0);
+}
+
+TEST(PlantPanelTest, TheSeedIsAnyWholeNumberTheFileTakesAndTheOffModelErrorFollowsTheNominalRobot) {
+  PlantPanel panel(builtinRegistry());
+  const Scenario circle = testing::loadPaperCase("circle-1");
+  PlantSettings plant;
+  plant.friction = FrictionParams{0.001, 0.006, 1e-5};
+  plant.seed = 3000000000u;  // beyond an int, as a file may hold
+  panel.setPlant(plant, circle.robot);
+  auto* seed = panel.findChild<QDoubleSpinBox*>("plant.seed");
+  ASSERT_NE(seed, nullptr);
+  EXPECT_EQ(seed->value(), 3e9);
+  EXPECT_EQ(seed->maximum(), kMaxSeed);
+  EXPECT_EQ(panel.plant().seed, 3000000000u);
+  std::vector<std::pair<QString, double>> sent;
+  QObject::connect(&panel, &PlantPanel::numberEdited, [&](const QString& key, double v) { sent.emplace_back(key, v); });
+  seed->setValue(4e9);
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0], std::make_pair(QString("plant.seed"), 4e9));
+  // Realistic switches the effects on and keeps the case's seed.
+  panel.realisticButton()->click();
+  EXPECT_EQ(panel.plant().seed, 4000000000u);
+  EXPECT_TRUE(panel.plant().robot.has_value());
+
+  // The model error off: it shows the nominal robot as edited, and switched on starts from it.
+  panel.setPlant(PlantSettings{}, circle.robot);
+  RobotParams heavier = circle.robot;
+  heavier.mass_kg = 0.7;
+  panel.setNominal(heavier);
+  EXPECT_EQ(panel.box("robot.mass_kg")->value(), 0.7);
+  panel.group(PlantPanel::kModelError)->setChecked(true);
+  ASSERT_TRUE(panel.plant().robot.has_value());
+  EXPECT_EQ(panel.plant().robot->mass_kg, 0.7);
+  // On, it is the plant's own robot: the nominal's edits leave it.
+  heavier.mass_kg = 0.9;
+  panel.setNominal(heavier);
+  EXPECT_EQ(panel.plant().robot->mass_kg, 0.7);
 }
 
 }  // namespace

@@ -59,6 +59,13 @@ TEST(ScenarioPanelTest, EachBoxIsATableNumberWithItsRangeAndSendsItsKeyAndTheVal
   Q_EMIT mass->editingFinished();
   EXPECT_TRUE(mass->refusal().startsWith("'-2' refused: expected a number > 0 kg")) << mass->refusal().toStdString();
   EXPECT_EQ(mass->value(), 0.0);
+  // The case shown again with the value the box keeps (an undo of another edit): still marked, and
+  // the tooltip still says why.
+  Scenario as_held = circle;
+  as_held.robot.mass_kg = 0.0;
+  panel.setScenario(as_held, "circle-1");
+  EXPECT_TRUE(mass->toolTip().startsWith("'-2' refused")) << mass->toolTip().toStdString();
+  EXPECT_TRUE(mass->toolTip().contains("robot.mass_kg: a number > 0")) << mass->toolTip().toStdString();
 
   // Another reference type: its own boxes, by its own keys; the circle's are gone.
   panel.setScenario(testing::loadPaperCase("line-1"), "line-1");

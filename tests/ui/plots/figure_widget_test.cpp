@@ -400,6 +400,44 @@ TEST(FigureWidgetTest, APlantsLevelsAreDrawnOnTheFiguresOfTheirSignalsOnTheirAxe
   EXPECT_TRUE(lines("position-error").empty());
 }
 
+TEST(FigureWidgetTest, ALevelFollowsEachRunOfTheSamePlantOverItsTimeAndItsSignal) {
+  // A slider move or a duration edit keeps the plant, so the figure takes the fast path: the
+  // level's line must still span the new run and scale by its torques.
+  Scenario s = testing::loadPaperCase("circle-1");
+  s.plant.actuator = ActuatorLimits{};
+  s.plant.actuator->max_torque_Nm = 0.1;  // above 4 × the run's peak of 0.0085 N·m: off the axis
+  const auto run = [&](double duration) {
+    Scenario t = s;
+    t.simulation.duration_s = duration;
+    auto log = std::make_shared<RunLog>();
+    testing::simulate(t, log.get());
+    return log;
+  };
+  FigureWidget w(*std::find_if(runFigures().begin(), runFigures().end(), [](const FigureSpec& f) { return f.id == "torque"; }));
+  const auto limit = [&]() -> QwtPlotCurve* {
+    for (QwtPlotItem* item : w.plot()->itemList(QwtPlotItem::Rtti_PlotCurve))
+      if (item->title().text() == "drive limit ±τ_max") return static_cast<QwtPlotCurve*>(item);
+    return nullptr;
+  };
+  w.setPlant(s.plant, s.robot);
+  w.setRun(run(30.0));
+  ASSERT_NE(limit(), nullptr);
+  EXPECT_NEAR(limit()->sample(1).x(), 30.0, 1e-9);
+  EXPECT_FALSE(limit()->testItemAttribute(QwtPlotItem::AutoScale));
+  QwtPlotCurve* const first = limit();
+  w.setPlant(s.plant, s.robot);
+  w.setRun(run(45.0));
+  EXPECT_EQ(limit(), first) << "the same plant keeps its items";
+  EXPECT_NEAR(limit()->sample(1).x(), 45.0, 1e-9);
+  // A tighter drive is another plant: the level is drawn anew, and the torques now reach it.
+  s.plant.actuator->max_torque_Nm = 0.01;
+  w.setPlant(s.plant, s.robot);
+  w.setRun(run(45.0));
+  ASSERT_NE(limit(), nullptr);
+  EXPECT_EQ(limit()->sample(0).y(), 0.01);
+  EXPECT_TRUE(limit()->testItemAttribute(QwtPlotItem::AutoScale));
+}
+
 TEST(FigureWidgetTest, FiguresHaveText) {
   const auto log = circleOneLog();
   const RenderSettings settings{QSize(900, 600), 96};
