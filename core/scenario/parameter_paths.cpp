@@ -356,9 +356,15 @@ std::vector<ScenarioParameter> scenarioParameters(const Scenario& s) {
 }
 
 std::optional<ScenarioParameter> findParameter(const Scenario& scenario, std::string_view key) {
-  for (ScenarioParameter& p : scenarioParameters(scenario))
-    if (p.info.key == key) return std::move(p);
+  const std::vector<ScenarioParameter> table = scenarioParameters(scenario);
+  if (const ScenarioParameter* p = findParameter(table, key)) return *p;
   return std::nullopt;
+}
+
+const ScenarioParameter* findParameter(const std::vector<ScenarioParameter>& table, std::string_view key) {
+  for (const ScenarioParameter& p : table)
+    if (p.info.key == key) return &p;
+  return nullptr;
 }
 
 std::vector<std::string> sampledKeys(const Scenario& scenario) {

@@ -61,6 +61,9 @@ struct ScenarioParameter {
 std::vector<ScenarioParameter> scenarioParameters(const Scenario& scenario);
 /// The parameter at KEY if present in the scenario, else nullopt.
 std::optional<ScenarioParameter> findParameter(const Scenario& scenario, std::string_view key);
+/// The parameter at KEY in a table scenarioParameters() made, else nullptr: for many keys of one
+/// scenario, which findParameter would make the table for again each time.
+const ScenarioParameter* findParameter(const std::vector<ScenarioParameter>& table, std::string_view key);
 /// The keys an uncertainty may name in the scenario (info.sampled), in scenarioParameters' order.
 std::vector<std::string> sampledKeys(const Scenario& scenario);
 

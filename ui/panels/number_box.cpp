@@ -16,6 +16,7 @@
 #include <QStyleOptionSpinBox>
 
 #include "common/value_check.hpp"
+#include "scenario/parameter_paths.hpp"
 
 namespace wmr::ui {
 

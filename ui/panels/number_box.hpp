@@ -10,7 +10,9 @@
 #include <QSpinBox>
 #include <QString>
 
-#include "scenario/parameter_paths.hpp"
+namespace wmr {
+struct ParameterInfo;
+}
 
 namespace wmr::ui {
 

@@ -320,9 +320,10 @@ void PlantPanel::setRanges(const Registry& registry) {
   if (!p.sensing) p.sensing = SensingParams{};
   if (!p.sensing->encoder_counts_per_rev) p.sensing->encoder_counts_per_rev = 1.0;
   for (const auto& type : modules_) p.effects.push_back(EffectSpec::defaults(type));
-  setParameterRange(seed_, findParameter(every, "plant.seed")->info, seed_->toolTip());
+  const std::vector<ScenarioParameter> table = scenarioParameters(every);
+  setParameterRange(seed_, findParameter(table, "plant.seed")->info, seed_->toolTip());
   for (const Field& f : fields_) {
-    const std::optional<ScenarioParameter> parameter = findParameter(every, "plant." + f.key.toStdString());
+    const ScenarioParameter* parameter = findParameter(table, "plant." + f.key.toStdString());
     WMR_DEMAND(parameter && "a Plant box without a number in the parameter table");
     ParameterInfo info = parameter->info;
     if (f.none_at_zero && info.range.lower >= 0.0) info.range.lower = 0.0, info.range.lower_open = false;  // 0: none

@@ -192,8 +192,9 @@ void ScenarioPanel::setScenario(const Scenario& s, const std::string& case_name)
   reference_group_->setToolTip(QString::fromStdString(s.trajectory.type->description));
   setPoints(s.trajectory.points);
   // Every number box shows its number, in the range the parameter table gives it.
+  const std::vector<ScenarioParameter> table = scenarioParameters(s);
   for (const Keyed& k : keyed_) {
-    const std::optional<ScenarioParameter> parameter = findParameter(s, k.key.toStdString());
+    const ScenarioParameter* parameter = findParameter(table, k.key.toStdString());
     WMR_DEMAND(parameter && parameter->get(s) && "a Scenario box whose number the case lacks");
     setParameterRange(static_cast<NumberBox*>(k.box), parameter->info, k.tip);
     k.box->setValue(*parameter->get(s));

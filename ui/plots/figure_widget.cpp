@@ -358,12 +358,14 @@ void FigureWidget::updateEffectLines() {
   const double t0 = log_->samples.front().t, t1 = log_->samples.back().t;
   for (const LineItem& item : line_items_) {
     const EffectLine& line = lines_[item.line];
+    std::vector<SampleValue> signal;  // the values of the curves it bounds
+    for (const CurveSpec& c : spec_.curves)
+      if (bounds(line.signal, c.band)) signal.push_back(c.y);
+    if (line.signal == EffectLine::Signal::WheelTorques)
+      signal.insert(signal.end(), {sample_value::tauRCommanded, sample_value::tauLCommanded});
     double peak = 0.0;
-    for (const Sample& k : log_->samples) {
-      for (const CurveSpec& c : spec_.curves)
-        if (bounds(line.signal, c.band)) peak = std::max(peak, std::abs(c.y(k)));
-      if (line.signal == EffectLine::Signal::WheelTorques) peak = std::max({peak, std::abs(k.tau_r_cmd), std::abs(k.tau_l_cmd)});
-    }
+    for (const Sample& k : log_->samples)
+      for (const SampleValue value : signal) peak = std::max(peak, std::abs(value(k)));
     item.curve->setSamples(QVector<QPointF>{{t0, item.sign * line.value}, {t1, item.sign * line.value}});
     item.curve->setItemAttribute(QwtPlotItem::AutoScale, peak >= 0.25 * std::abs(line.value));
   }
